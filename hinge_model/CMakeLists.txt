@@ -10,5 +10,4 @@ add_library(hexbench_hinge_model
   pivot.cc)
 add_library(hexbench::hinge_model ALIAS hexbench_hinge_model)
 target_include_directories(hexbench_hinge_model PUBLIC ${PROJECT_SOURCE_DIR})
-# kinematics for the shared message helpers (text.h); both are Eigen only.
-target_link_libraries(hexbench_hinge_model PUBLIC hexbench::kinematics Eigen3::Eigen PRIVATE hexbench_warnings)
+target_link_libraries(hexbench_hinge_model PUBLIC hexbench::common Eigen3::Eigen PRIVATE hexbench_warnings)

@@ -8,7 +8,7 @@
 namespace hexbench::hinge {
 namespace {
 
-using kinematics::formatNumber;
+using hexbench::formatNumber;
 
 constexpr double kPi = 3.14159265358979323846;
 

@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/text.h"
+#include "common/text.h"
 
 namespace hexbench::hinge {
 
@@ -23,7 +23,7 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 enum HingeCoordinate : int { kBendX = 0, kBendY = 1, kTorsion = 2, kShearX = 3, kShearY = 4, kAxial = 5 };
 
 /// Thrown for stiffness, damping, stop or stress parameters that do not describe a hinge.
-class InvalidHinge : public kinematics::InvalidParameters {
+class InvalidHinge : public hexbench::InvalidParameters {
  public:
   explicit InvalidHinge(std::vector<std::string> problems)
       : InvalidParameters("invalid hinge model", std::move(problems)) {}

@@ -5,7 +5,7 @@
 namespace hexbench::hinge {
 namespace {
 
-using kinematics::formatNumber;
+using hexbench::formatNumber;
 
 void check(const NotchDesignTarget& t, const NotchDesignBounds& b) {
   std::vector<std::string> problems;

@@ -6,7 +6,7 @@
 namespace hexbench::hinge {
 namespace {
 
-using kinematics::formatNumber;
+using hexbench::formatNumber;
 
 // Gauss–Legendre nodes and weights on [−1, 1], from Newton iteration on P_n.
 struct GaussLegendre {

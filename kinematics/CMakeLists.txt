@@ -7,8 +7,7 @@ add_library(hexbench_kinematics
   limits.cc
   mobility.cc
   pose.cc
-  stiffness.cc
-  text.cc)
+  stiffness.cc)
 add_library(hexbench::kinematics ALIAS hexbench_kinematics)
 target_include_directories(hexbench_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexbench_kinematics PUBLIC Eigen3::Eigen PRIVATE hexbench_warnings)
+target_link_libraries(hexbench_kinematics PUBLIC hexbench::common Eigen3::Eigen PRIVATE hexbench_warnings)

@@ -5,7 +5,7 @@
 
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/jacobian.h"
-#include "kinematics/text.h"
+#include "common/text.h"
 
 namespace hexbench::kinematics {
 

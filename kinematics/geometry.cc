@@ -4,8 +4,8 @@
 #include <numeric>
 
 #include "kinematics/jacobian.h"
-#include "kinematics/text.h"
-#include "kinematics/units.h"
+#include "common/text.h"
+#include "common/units.h"
 
 namespace hexbench::kinematics {
 namespace {

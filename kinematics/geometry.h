@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "kinematics/pose.h"
-#include "kinematics/text.h"
+#include "common/text.h"
 
 namespace hexbench::kinematics {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kinematics/units.h"
+#include "common/units.h"
 
 namespace hexbench::kinematics {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "kinematics/text.h"
-#include "kinematics/units.h"
+#include "common/text.h"
+#include "common/units.h"
 
 namespace hexbench::kinematics {
 

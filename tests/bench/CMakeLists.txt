@@ -5,6 +5,6 @@ target_link_libraries(kinematics_benchmark PRIVATE hexbench::kinematics benchmar
 target_include_directories(kinematics_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 
 add_executable(compliant_benchmark compliant_benchmark.cc)
-target_link_libraries(compliant_benchmark PRIVATE hexbench::sim benchmark::benchmark hexbench_warnings)
+target_link_libraries(compliant_benchmark PRIVATE hexbench::sim_app benchmark::benchmark hexbench_warnings)
 target_include_directories(compliant_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(compliant_benchmark PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,10 +7,11 @@
 #include <random>
 #include <stdexcept>
 
-#include "kinematics/units.h"
-#include "sim/compliant_model.h"
-#include "sim/runner.h"
-#include "sim/scenario.h"
+#include "common/units.h"
+#include "sim/config/hexapod_reader.h"
+#include "sim/model/compliant_model.h"
+#include "sim/app/runner.h"
+#include "sim/kinds/scenario.h"
 #include "tests/bench/benchmark_targets.h"
 
 namespace hexbench::sim {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/scenario.h"
+#include "sim/kinds/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const hexbench::sim::Scenario scenario =
         hexbench::sim::parseScenario(text, std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/fuzz_input.yaml");
     (void)scenario;
-  } catch (const hexbench::sim::ConfigError&) {
+  } catch (const hexbench::ConfigError&) {
   }
   return 0;
 }

@@ -4,7 +4,7 @@
 #include <random>
 
 #include "kinematics/geometry.h"
-#include "kinematics/units.h"
+#include "common/units.h"
 
 namespace hexbench::kinematics::testing {
 

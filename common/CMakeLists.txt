@@ -1,0 +1,10 @@
+# hexbench::common — the standard library only: units (the one conversion table), number
+# formatting and parameter errors, configuration errors, whole-file I/O, the paper's figures.
+# Shared by every other target.
+add_library(hexbench_common
+  config_error.cc
+  files.cc
+  text.cc)
+add_library(hexbench::common ALIAS hexbench_common)
+target_include_directories(hexbench_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hexbench_common PRIVATE hexbench_warnings)

@@ -1,0 +1,32 @@
+#include "common/config_error.h"
+
+namespace hexbench {
+namespace {
+
+std::string joinProblems(const std::vector<ConfigProblem>& problems) {
+  std::string text;
+  for (const ConfigProblem& p : problems) {
+    if (!text.empty()) text += '\n';
+    text += p.format();
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string ConfigProblem::format() const {
+  std::string text = file;
+  if (line > 0) text += ":" + std::to_string(line) + ":" + std::to_string(column);
+  text += ": ";
+  if (!key.empty()) {
+    text += key;
+    if (!value.empty()) text += " = " + value;
+    text += ": ";
+  }
+  return text + message;
+}
+
+ConfigError::ConfigError(std::vector<ConfigProblem> problems)
+    : std::runtime_error(joinProblems(problems)), problems_(std::move(problems)) {}
+
+}  // namespace hexbench

@@ -1,0 +1,28 @@
+// Number formatting for messages a user reads.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hexbench {
+
+/// Thrown when parameters do not describe a valid object. what() is `heading` followed by
+/// every problem, one per line; problems() gives them one by one.
+class InvalidParameters : public std::invalid_argument {
+ public:
+  InvalidParameters(const std::string& heading, std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+/// `value` with up to `significant` significant digits, shortest form ("0.55", "3.15e+08",
+/// "nan", "inf").
+std::string formatNumber(double value, int significant = 6);
+
+/// `value_si` divided by `to_si` and followed by the unit symbol ("550 mm").
+std::string formatQuantity(double value_si, double to_si, const char* symbol, int significant = 6);
+
+}  // namespace hexbench

@@ -1,0 +1,309 @@
+// The hexbench command line.
+//
+// Exit codes: 0 success; 2 bad input from the user (arguments, YAML, a pose outside the limits,
+// lengths no pose has); 1 an internal error, or differences beyond tolerance for `compare`.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "kinematics/forward_kinematics.h"
+#include "kinematics/geometry.h"
+#include "kinematics/limits.h"
+#include "common/units.h"
+#include "sim/config/hexapod_reader.h"
+#include "sim/report/golden.h"
+#include "sim/config/hexapod_config.h"
+#include "sim/kinds/kinematics_report.h"
+#include "sim/app/runner.h"
+#include "sim/kinds/scenario.h"
+
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace units = hexbench::units;
+using hexbench::kinematics::kNumLegs;
+using hexbench::kinematics::Pose;
+
+constexpr int kExitUserError = 2;
+
+#ifndef HEXBENCH_SOURCE_DIR
+#define HEXBENCH_SOURCE_DIR "."
+#endif
+
+/// The hexapod file: the one given, else scenarios/hexapod.yaml in the working directory,
+/// else the one in the source tree this program was built from.
+std::string hexapodPath(const std::string& given) {
+  if (!given.empty()) return given;
+  const fs::path local = fs::path("scenarios") / "hexapod.yaml";
+  if (fs::exists(local)) return local.string();
+  return (fs::path(HEXBENCH_SOURCE_DIR) / "scenarios" / "hexapod.yaml").string();
+}
+
+const CLI::Validator kFinite(
+    [](const std::string& text) {
+      std::istringstream in(text);
+      double value = 0.0;
+      in >> value;
+      if (!in || !in.eof() || !std::isfinite(value)) return "'" + text + "' is not a finite number";
+      return std::string();
+    },
+    "FINITE");
+
+struct CommonOptions {
+  std::string hexapod;
+  std::string format = "table";
+};
+
+void addCommonOptions(CLI::App* command, CommonOptions& options) {
+  command->add_option("--hexapod", options.hexapod,
+                      "hexapod YAML file (default: scenarios/hexapod.yaml)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--format", options.format, "output format")
+      ->check(CLI::IsMember({"table", "csv"}))
+      ->capture_default_str();
+}
+
+void print(const hexbench::sim::ResultTable& table, const CommonOptions& o) {
+  std::cout << (o.format == "csv" ? hexbench::sim::toCsv(table) : hexbench::sim::toText(table));
+}
+
+struct IkOptions {
+  CommonOptions common;
+  double x_mm = 0, y_mm = 0, z_mm = 0, alpha_deg = 0, beta_deg = 0, gamma_deg = 0;
+};
+
+int runIk(const IkOptions& o) {
+  const hexbench::sim::HexapodConfig config = hexbench::sim::loadHexapodConfig(hexapodPath(o.common.hexapod));
+  const hexbench::kinematics::HexapodGeometry geometry = config.geometry();
+  Pose pose = geometry.homePose();
+  pose[0] += o.x_mm * units::kMm;
+  pose[1] += o.y_mm * units::kMm;
+  pose[2] += o.z_mm * units::kMm;
+  pose[3] += o.alpha_deg * units::kDeg;
+  pose[4] += o.beta_deg * units::kDeg;
+  pose[5] += o.gamma_deg * units::kDeg;
+  const hexbench::kinematics::LimitReport limits = hexbench::kinematics::checkLimits(geometry, pose);
+  if (o.common.format == "table") {
+    std::cout << "hexapod: " << config.source << "\n"
+              << "pose from home: x " << o.x_mm << " mm, y " << o.y_mm << " mm, z " << o.z_mm
+              << " mm, alpha " << o.alpha_deg << " deg, beta " << o.beta_deg << " deg, gamma "
+              << o.gamma_deg << " deg (R = Rz(gamma)*Ry(beta)*Rx(alpha), fixed axes of B)\n";
+  }
+  hexbench::sim::ResultTable table = hexbench::sim::inverseKinematicsTable(geometry, "");
+  hexbench::sim::appendInverseKinematicsRows(table, geometry, pose, "command");
+  print(table, o.common);
+  if (o.common.format == "table") {
+    const auto& act = geometry.actuator();
+    std::cout << "delta = L - L0; active = what the motor must produce (dL1); passive = spiral (dL2, eq. 13); "
+                 "twist = screw relative to nut (eq. 12)\n"
+              << "limits: stroke [" << act.stroke_min / units::kMm << ", " << act.stroke_max / units::kMm
+              << "] mm, hinge stop +-" << act.hinge_angle_limit / units::kDeg << " deg per bending axis\n";
+  }
+  if (!limits.withinLimits()) {
+    std::cerr << "hexbench ik: the pose is outside the hexapod's limits:\n";
+    for (const auto& v : limits.violations) std::cerr << "  " << v.describe() << "\n";
+    return kExitUserError;
+  }
+  return 0;
+}
+
+struct FkOptions {
+  CommonOptions common;
+  std::vector<double> lengths_mm;
+  std::vector<double> delta_mm;
+  int max_iterations = 30;
+};
+
+int runFk(const FkOptions& o) {
+  const hexbench::sim::HexapodConfig config = hexbench::sim::loadHexapodConfig(hexapodPath(o.common.hexapod));
+  const hexbench::kinematics::HexapodGeometry geometry = config.geometry();
+  hexbench::kinematics::Vector6d lengths;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    lengths[i] = o.lengths_mm.empty() ? geometry.homeLength(i) + o.delta_mm[k] * units::kMm
+                                      : o.lengths_mm[k] * units::kMm;
+  }
+  hexbench::kinematics::ForwardKinematicsOptions options;
+  options.max_iterations = o.max_iterations;
+  const auto result = hexbench::kinematics::solveForwardKinematics(geometry, lengths, options);
+  if (!result.converged()) {
+    std::cerr << "hexbench fk: no pose found for these leg lengths: " << hexbench::kinematics::toString(result.status)
+              << " after " << result.iterations << " iterations: " << result.message << "\n";
+    return kExitUserError;
+  }
+  if (o.common.format == "table")
+    std::cout << "hexapod: " << config.source << "\npose X_BP (R = Rz(gamma)*Ry(beta)*Rx(alpha), fixed axes of B):\n";
+  print(hexbench::sim::forwardKinematicsTable(geometry, result), o.common);
+  return 0;
+}
+
+struct RunCommandOptions {
+  std::vector<std::string> paths;
+  std::string out = "results";
+  int jobs = 1;
+  bool update_golden = false;
+  std::string golden = "results/golden";
+};
+
+int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, bool ran) {
+  int failed_user = 0, failed_internal = 0;
+  for (const auto& o : outcomes) {
+    if (o.ok) {
+      char seconds[32];
+      std::snprintf(seconds, sizeof seconds, "%.2f s", o.seconds);
+      std::cout << "ok      " << o.name << (ran ? " (" + std::string(seconds) + "): " : ": ") << o.summary << "\n";
+      for (const std::string& change : o.golden_changes) std::cout << "        golden " << change << "\n";
+      for (const std::string& warning : o.warnings) std::cout << "        warning: " << warning << "\n";
+    } else {
+      (o.user_error ? failed_user : failed_internal)++;
+      std::cout << "FAILED  " << o.name << "\n";
+      std::cerr << o.summary << "\n";
+    }
+  }
+  std::cout << outcomes.size() - static_cast<std::size_t>(failed_user + failed_internal) << " of " << outcomes.size()
+            << " scenarios " << (ran ? "ran" : "are valid") << "\n";
+  if (failed_internal > 0) return 1;
+  return failed_user > 0 ? kExitUserError : 0;
+}
+
+int runScenariosCommand(const RunCommandOptions& o) {
+  hexbench::sim::RunOptions options;
+  options.out_dir = o.out;
+  options.jobs = o.jobs;
+  options.progress = isatty(2) != 0;
+  if (o.update_golden) options.golden_dir = o.golden;
+  const auto files = hexbench::sim::expandScenarioPaths(o.paths);
+  return reportOutcomes(hexbench::sim::runScenarios(files, options), true);
+}
+
+int checkScenariosCommand(const std::vector<std::string>& paths) {
+  std::vector<hexbench::sim::ScenarioOutcome> outcomes;
+  for (const std::string& file : hexbench::sim::expandScenarioPaths(paths)) {
+    hexbench::sim::ScenarioOutcome o;
+    o.file = file;
+    o.name = fs::path(file).stem().string();
+    try {
+      const hexbench::sim::Scenario scenario = hexbench::sim::loadScenario(file);
+      o.ok = true;
+      o.summary = scenario.kind->name() + " scenario, valid";
+    } catch (const hexbench::ConfigError& e) {
+      o.user_error = true;
+      o.summary = e.what();
+    }
+    outcomes.push_back(std::move(o));
+  }
+  return reportOutcomes(outcomes, false);
+}
+
+int compareCommand(const std::string& results, const std::string& golden) {
+  const std::vector<std::string> differences = hexbench::sim::compareWithGolden(results, golden);
+  for (const std::string& d : differences) std::cout << d << "\n";
+  if (differences.empty()) {
+    std::cout << "no differences beyond tolerance between " << results << " and " << golden << "\n";
+    return 0;
+  }
+  std::cout << differences.size() << " differences from the reference tables (beyond tolerance, missing or without a reference)\n";
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hexbench: simulation testbench for the flexure-jointed M2 hexapod"};
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 success, 2 bad input (arguments, YAML, limits, no solution), 1 internal error.");
+
+  IkOptions ik_options;
+  CLI::App* ik = app.add_subcommand(
+      "ik", "Rigid inverse kinematics with the passive-spiral correction (eqs. 3-13) for one pose "
+            "given as a displacement from home");
+  addCommonOptions(ik, ik_options.common);
+  ik->add_option("--x-mm", ik_options.x_mm, "translation along x of B")->check(kFinite);
+  ik->add_option("--y-mm", ik_options.y_mm, "translation along y of B")->check(kFinite);
+  ik->add_option("--z-mm", ik_options.z_mm, "translation along z of B (toward the mirror)")->check(kFinite);
+  ik->add_option("--alpha-deg", ik_options.alpha_deg, "rotation about the fixed x axis")->check(kFinite);
+  ik->add_option("--beta-deg", ik_options.beta_deg, "rotation about the fixed y axis")->check(kFinite);
+  ik->add_option("--gamma-deg", ik_options.gamma_deg, "rotation about the fixed z axis")->check(kFinite);
+
+  FkOptions fk_options;
+  CLI::App* fk = app.add_subcommand(
+      "fk", "Forward kinematics: the pose for six leg lengths, by Newton-Raphson from home");
+  addCommonOptions(fk, fk_options.common);
+  auto* lengths = fk->add_option("--lengths-mm", fk_options.lengths_mm, "six leg lengths L1..L6")
+                      ->expected(kNumLegs)->delimiter(',')->check(kFinite);
+  auto* delta = fk->add_option("--delta-mm", fk_options.delta_mm, "six leg length changes from home")
+                    ->expected(kNumLegs)->delimiter(',')->check(kFinite);
+  lengths->excludes(delta);
+  fk->add_option("--max-iterations", fk_options.max_iterations, "Newton iteration limit")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
+
+  RunCommandOptions run_options;
+  CLI::App* run = app.add_subcommand("run", "Run scenarios and write their results (a folder means every scenario in it)");
+  run->add_option("paths", run_options.paths, "scenario files or folders")->required();
+  run->add_option("--out", run_options.out, "results folder")->capture_default_str();
+  run->add_option("--jobs", run_options.jobs, "scenarios run in parallel")->check(CLI::Range(1, 256))->capture_default_str();
+  run->add_flag("--update-golden", run_options.update_golden,
+                "make this run's tables the new golden references (and say what changed)");
+  run->add_option("--golden", run_options.golden, "golden reference folder")->capture_default_str();
+
+  std::vector<std::string> check_paths;
+  CLI::App* check = app.add_subcommand("check", "Validate scenario files without running them");
+  check->add_option("paths", check_paths, "scenario files or folders")->required();
+
+  CLI::App* list = app.add_subcommand("list", "List the scenario kinds");
+
+  std::string compare_results, compare_golden;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Compare result tables with golden references, column by column, within their declared tolerances");
+  compare->add_option("results", compare_results, "results folder")->required();
+  compare->add_option("golden", compare_golden, "golden reference folder")->required();
+
+  try {
+    const std::vector<CLI::App*> commands_list = app.get_subcommands([](CLI::App*) { return true; });
+    bool known = argc < 2 || argv[1][0] == '-';
+    std::string commands;
+    for (const CLI::App* c : commands_list) {
+      commands += (commands.empty() ? "" : ", ") + c->get_name();
+      known = known || c->get_name() == argv[1];
+    }
+    if (!known) {
+      throw CLI::ExtrasError(std::string("unknown command '") + argv[1] + "' (commands: " + commands + ")",
+                             CLI::ExitCodes::ExtrasError);
+    }
+    app.parse(argc, argv);
+    if (fk->parsed() && fk_options.lengths_mm.empty() && fk_options.delta_mm.empty())
+      throw CLI::RequiredError("--lengths-mm or --delta-mm");
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "hexbench: " << e.what() << "\nRun with --help for usage.\n";
+    return kExitUserError;
+  }
+
+  try {
+    if (ik->parsed()) return runIk(ik_options);
+    if (fk->parsed()) return runFk(fk_options);
+    if (run->parsed()) return runScenariosCommand(run_options);
+    if (check->parsed()) return checkScenariosCommand(check_paths);
+    if (compare->parsed()) return compareCommand(compare_results, compare_golden);
+    if (list->parsed()) {
+      for (const hexbench::sim::ScenarioKind* kind : hexbench::sim::scenarioKinds())
+        std::printf("%-18s %s\n", kind->name().c_str(), kind->summary().c_str());
+      return 0;
+    }
+  } catch (const hexbench::ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUserError;
+  } catch (const hexbench::kinematics::InvalidGeometry& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUserError;
+  } catch (const std::exception& e) {
+    std::cerr << "hexbench: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,68 @@
+// The hexapod description as plain structs, in SI (read from YAML by hexapod_reader.h). This
+// header holds no yaml-cpp and no Simbody: the model and every other user of a hexapod include it.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hinge_model/hinge_model.h"
+#include "kinematics/geometry.h"
+#include "sim/config/assumption.h"
+
+namespace hexbench::sim {
+
+inline constexpr int kHexapodSchemaVersion = 1;
+
+/// The drive train of one leg (sim/rig/drive_train.h): from the screw angle the kinematics ask
+/// for to the screw angle reached. Angles in rad, lengths in m; every error source is off at 0.
+struct DriveTrainParameters {
+  double pitch = 1e-3 / (2.0 * 3.14159265358979323846);  // m of leg per rad of screw (lead/2π, signed by hand)
+  double harmonic_ratio = 100.0;    // motor turns per screw turn
+  int encoder_counts_per_rev = 0;   // motor encoder; 0 = continuous (no quantisation)
+  int dead_band_counts = 0;         // the loop settles within ± this many counts
+  double transmission_error = 0.0;  // rad at the screw, amplitude of the twice-per-turn error of the wave generator
+  double lost_motion = 0.0;         // rad at the screw, total width of the hysteresis band
+  double smallest_step = 0.0;       // m of leg: stick-slip threshold
+  double lead_error_periodic = 0.0;    // m, amplitude of a once-per-screw-turn length error
+  double lead_error_cumulative = 0.0;  // relative error of the lead (m per m of travel)
+  double thermal_expansion = 0.0;   // m of leg per K of leg temperature above its reference
+};
+
+struct RigidBodyConfig {
+  double mass = 0.0;                                         // kg
+  Eigen::Vector3d center_of_mass = Eigen::Vector3d::Zero();  // m, in the body's frame
+  Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();  // kg·m², about the centre of mass
+};
+
+struct LegBodiesConfig {
+  double housing_mass = 0.0;  // kg, motor, harmonic drive and housing (lower half)
+  double screw_mass = 0.0;    // kg, roller screw
+  double nut_mass = 0.0;      // kg, nut and rod (upper half)
+};
+
+struct HexapodConfig {
+  std::string source;  // file it came from
+  kinematics::SymmetricParameters symmetric;
+  kinematics::ActuatorParameters actuator;
+  /// Actuator axial stiffness in series with the hinges, N/m; infinity = rigid (the paper's
+  /// co-simulation).
+  double actuator_stiffness = std::numeric_limits<double>::infinity();
+  /// Every one of the twelve hinges (the rotation limit is also in actuator.hinge_angle_limit,
+  /// for the kinematic limit checks).
+  hinge::HingeModel hinge = hinge::HingeModel::paperDefault();
+  RigidBodyConfig platform;  // frame P
+  RigidBodyConfig payload;   // mirror and cell, in frame P
+  LegBodiesConfig leg_bodies;
+  /// Drive train of every leg (its pitch is set from the geometry's lead and hand).
+  DriveTrainParameters drive;
+  double homing_repeatability = 0.0;  // m, 1σ of the hall-switch home position per leg
+  /// m, resolution of the magnetic scale, an absolute leg-length reading; 0 = no scale.
+  double magnetic_scale_resolution = 0.0;
+  std::vector<Assumption> assumptions;  // values marked as assumptions, with their reasons
+
+  kinematics::HexapodGeometry geometry() const;
+};
+
+}  // namespace hexbench::sim

@@ -1,0 +1,169 @@
+// Strict reading of YAML configuration files.
+//
+// Every key a program reads is asked for by name; whatever the file holds beyond that is an
+// unknown key. Every problem (parse error, unknown key, missing key, wrong type, non-finite or
+// out-of-range value) is collected with its file, line, column, dotted key and value, and the
+// caller throws them all together with YamlDocument::throwIfProblems().
+//
+// Units come from the key's suffix through the one conversion table (kinematics/units.h): a
+// key `radius_mm` holds millimetres, and quantity() returns metres. Ranges are written in the
+// key's own unit, so that messages speak the user's language.
+//
+// Any value may be written as `{value: V, assumption: "why"}` to record that it is an
+// assumption rather than a figure from the paper; the reasons are collected with their keys.
+//
+// Any map may hold `include: FILE` (relative to the file that says it): the included file's
+// top-level map is the base and the map's other keys override it, recursively for maps and
+// wholesale for everything else. Missing files and include cycles are problems like any other,
+// and every problem names the file its key actually came from.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/config_error.h"
+#include "sim/config/assumption.h"
+
+namespace hexbench::sim {
+
+/// An accepted interval, in the unit of the key it applies to.
+struct Range {
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool lower_open = false;  // lower itself excluded
+  bool upper_open = false;
+
+  static Range positive(double upper = std::numeric_limits<double>::infinity()) {
+    return {0.0, upper, true, false};
+  }
+  static Range nonNegative(double upper = std::numeric_limits<double>::infinity()) {
+    return {0.0, upper, false, false};
+  }
+  static Range closed(double lower, double upper) { return {lower, upper, false, false}; }
+  static Range any() { return {}; }
+
+  bool contains(double value) const;
+  /// "must be greater than 0 mm and at most 1e+05 mm"
+  std::string describe(const std::string& unit) const;
+};
+
+class YamlMap;
+
+class YamlDocument {
+ public:
+  /// Reads and parses `path`. Parse errors, an empty file or a root that is not a map become
+  /// problems; nothing is thrown here.
+  static YamlDocument load(const std::string& path);
+  /// Parses `text` as if it were the file `name` (for tests and inline documents).
+  static YamlDocument parse(const std::string& text, const std::string& name);
+
+  /// The root map. Reading from it when the root is unusable yields nothing and adds nothing.
+  YamlMap root();
+
+  const std::string& file() const { return file_; }
+  const std::vector<ConfigProblem>& problems() const { return problems_; }
+  const std::vector<Assumption>& assumptions() const { return assumptions_; }
+  bool usable() const { return usable_; }
+  /// Records a problem at `mark` of the file that key `key` came from.
+  void addProblem(const YAML::Mark& mark, std::string key, std::string value, std::string message);
+  /// Records a problem in a named file (for files reached through includes).
+  void addProblemIn(const std::string& file, const YAML::Mark& mark, std::string key, std::string value,
+                    std::string message);
+  void addAssumption(Assumption assumption) { assumptions_.push_back(std::move(assumption)); }
+  /// Takes over the problems of another document (a file this one refers to).
+  void addProblems(const std::vector<ConfigProblem>& problems) {
+    problems_.insert(problems_.end(), problems.begin(), problems.end());
+  }
+  /// Throws ConfigError with every problem collected so far, if there is one.
+  void throwIfProblems() const;
+
+ private:
+  YamlDocument() = default;
+  void parseText(const std::string& text);
+  /// Parses one file's text; problems go to `file`. Nothing when it is unusable.
+  std::optional<YAML::Node> parseFile(const std::string& text, const std::string& file);
+  YAML::Node resolveIncludes(const YAML::Node& node, const std::string& file, const std::string& path,
+                             std::vector<std::string>& stack);
+  YAML::Node merge(const YAML::Node& base, const std::string& base_file, const YAML::Node& overlay,
+                   const std::string& overlay_file, const std::string& path);
+  std::string fileOf(const std::string& key) const;
+
+  std::string file_;
+  std::map<std::string, std::string> origin_;  // dotted key path → file it came from
+  YAML::Node root_;
+  bool usable_ = false;
+  std::vector<ConfigProblem> problems_;
+  std::vector<Assumption> assumptions_;
+};
+
+/// One map of a document. Each accessor marks its key as known; finish() reports the rest.
+/// Accessors return NaN (or an empty value) for a bad entry after recording the problem, so
+/// that reading goes on and every problem of a file is found in one pass.
+class YamlMap {
+ public:
+  /// A required number in the key's unit (from its suffix, or from `unit_key`'s suffix when
+  /// given), returned in SI.
+  double quantity(const std::string& key, const Range& range, const std::string& unit_key = "");
+  /// As quantity(), or nothing when the key is absent.
+  std::optional<double> optionalQuantity(const std::string& key, const Range& range,
+                                         const std::string& unit_key = "");
+  /// A required list of three numbers in the key's unit, returned in SI.
+  Eigen::Vector3d vector3(const std::string& key, const Range& range);
+  /// An optional 6×6 matrix written as six lists of six numbers (rows), in SI; each entry must
+  /// be finite. Nothing when the key is absent.
+  std::optional<Eigen::Matrix<double, 6, 6>> optionalMatrix6(const std::string& key);
+  /// A required plain string.
+  std::string text(const std::string& key);
+  /// True when `key` is present and holds a plain value (not a list or map).
+  bool isScalar(const std::string& key) const;
+  /// Marks every key of this map as known (for a section whose reading was skipped because of
+  /// problems reported elsewhere).
+  void claimAll();
+  /// A required whole number within range.
+  int integer(const std::string& key, const Range& range);
+  /// A required string that must be one of `options`.
+  std::string choice(const std::string& key, const std::vector<std::string>& options);
+  /// A required sub-map; an unusable stand-in when it is missing or not a map.
+  YamlMap map(const std::string& key);
+  /// A required, non-empty list of maps, paths "key[i]".
+  std::vector<YamlMap> mapList(const std::string& key);
+  bool has(const std::string& key) const;
+  /// False for the stand-in of a missing or malformed section.
+  bool usable() const { return node_.IsMap(); }
+  /// Marks `key` as known without reading it (for a key already reported otherwise).
+  void claim(const std::string& key) { known_.insert(key); }
+  /// Reports keys that were never asked for, and duplicated keys.
+  void finish();
+
+  /// Where `key` is written, or where this map starts when it is absent.
+  YAML::Mark markOf(const std::string& key) const;
+  /// Dotted path of this map ("" for the root).
+  const std::string& path() const { return path_; }
+  /// Dotted path of a key of this map.
+  std::string pathOf(const std::string& key) const;
+  const YAML::Mark& mark() const { return mark_; }
+
+ private:
+  friend class YamlDocument;
+  YamlMap(YamlDocument* document, YAML::Node node, std::string path, YAML::Mark mark)
+      : document_(document), node_(std::move(node)), path_(std::move(path)), mark_(mark) {}
+  /// The value node of `key` with an {value, assumption} wrapper removed; nothing when the
+  /// key is absent (recorded as missing if `required`) or has no value (recorded).
+  std::optional<YAML::Node> valueOf(const std::string& key, bool required);
+  std::optional<double> number(const YAML::Node& node, const std::string& key);
+
+  YamlDocument* document_;
+  YAML::Node node_;  // a map, or null for a stand-in
+  std::string path_;
+  YAML::Mark mark_;
+  std::set<std::string> known_;
+};
+
+}  // namespace hexbench::sim

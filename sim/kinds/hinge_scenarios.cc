@@ -1,0 +1,184 @@
+// notch_design: which two-notch hinge meets a bending and axial stiffness with the safety
+// factor at the stop, per material, and how the safety factor trades against the notch radius.
+#include "sim/kinds/hinge_scenarios.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "hinge_model/notch_design.h"
+#include "common/units.h"
+
+namespace hexbench::sim {
+namespace {
+
+using units::kDeg;
+using units::kMm;
+
+struct NotchDesignParameters {
+  hinge::NotchDesignTarget target;  // material filled per row
+  hinge::NotchDesignBounds bounds;
+  int radii = 12;
+};
+
+class NotchDesignJob : public ScenarioJob {
+ public:
+  NotchDesignJob(NotchDesignParameters p, double current_stress) : p_(p), current_stress_(current_stress) {}
+
+  ResultSet run() const override {
+    // Relative: the throat is bisected to 1e-12 of itself and everything else follows from it in
+    // closed form, so 1e-11 is ten times the coarsest step.
+    const double tol = 1e-11;
+    ResultTable best;
+    best.name = "notch_design";
+    best.title = "Best two-notch hinge per material (largest safety factor at the stop)";
+    best.columns = {{"material", 0},
+                    {"radius_mm", 3, 0, tol},
+                    {"min_thickness_mm", 4, 0, tol},
+                    {"width_mm", 3, 0, tol},
+                    {"bending_Nm_per_rad", 1, 0, tol},
+                    {"axial_N_per_m", 0, 0, tol},
+                    {"torsion_Nm_per_rad", 1, 0, tol},
+                    {"shear_N_per_m", 0, 0, tol},
+                    {"stress_at_stop_MPa", 1, 0, tol},
+                    {"safety_factor", 3, 0, tol},
+                    {"required_safety_factor", 2}};
+    ResultTable scan;
+    scan.name = "notch_tradeoff";
+    scan.title = "Design at each notch radius";
+    scan.columns = {{"material", 0},          {"radius_mm", 3, 0, tol},          {"min_thickness_mm", 4, 0, tol},
+                    {"width_mm", 3, 0, tol},  {"stress_at_stop_MPa", 1, 0, tol}, {"safety_factor", 3, 0, tol}};
+    Plot plot;
+    plot.name = "notch_tradeoff";
+    plot.title = "Safety factor at the stop against notch radius";
+    std::string plot_lines, at_largest_radius;
+    int blocks = 0;  // data blocks in the plot: one per material with at least one design
+    for (std::size_t m = 0; m < hinge::knownMaterials().size(); ++m) {
+      const hinge::Material& material = hinge::knownMaterials()[m];
+      hinge::NotchDesignTarget target = p_.target;
+      target.material = material;
+      const hinge::NotchDesign d = hinge::designNotchHinge(target, p_.bounds);
+      best.addRow({Cell::of(material.name), Cell::of(d.notch.radius / kMm), Cell::of(d.notch.min_thickness / kMm),
+                   Cell::of(d.notch.width / kMm), Cell::of(d.stiffness.bending_x), Cell::of(d.stiffness.axial),
+                   Cell::of(d.stiffness.torsion), Cell::of(d.stiffness.shear_x), Cell::of(d.stress_at_stop / 1e6),
+                   Cell::of(d.safety_factor), Cell::of(target.required_safety)},
+                  d.found ? "ok" : d.reason);
+      if (d.safety_factor > 0.0 && d.notch.radius >= p_.bounds.radius_max * (1.0 - 1e-12))
+        at_largest_radius += (at_largest_radius.empty() ? "" : ", ") + material.name;
+      std::string block;
+      for (int k = 0; k < p_.radii; ++k) {
+        const double radius =
+            p_.bounds.radius_min * std::pow(p_.bounds.radius_max / p_.bounds.radius_min, k / double(p_.radii - 1));
+        const hinge::NotchDesign at = hinge::designNotchAtRadius(target, p_.bounds, radius);
+        scan.addRow({Cell::of(material.name), Cell::of(radius / kMm), Cell::of(at.notch.min_thickness / kMm),
+                     Cell::of(at.notch.width / kMm), Cell::of(at.stress_at_stop / 1e6), Cell::of(at.safety_factor)},
+                    at.found ? "ok" : at.reason);
+        if (at.safety_factor > 0.0) {
+          char line[96];
+          std::snprintf(line, sizeof line, "%.9g %.9g\n", radius / kMm, at.safety_factor);
+          block += line;
+        }
+      }
+      if (block.empty()) continue;  // no radius meets the stiffness: nothing to draw
+      plot.data += block + "\n\n";
+      if (!plot_lines.empty()) plot_lines += ", ";
+      plot_lines += "'DATA' index " + std::to_string(blocks++) + " using 1:2 with linespoints title '" + material.name + "'";
+    }
+    char notes[640];
+    std::snprintf(notes, sizeof notes,
+                  "Targets: bending %.4g N·m/rad about each axis, axial %.4g N/m for the two notches in series, "
+                  "stress checked at %.3g deg against yield / %.2g. Stress is the beam value 6M/(b·t²) at the "
+                  "throat, without a notch stress-concentration factor (a factor above 1 would lower every "
+                  "safety factor here). For comparison, the hexapod file's hinge reaches %.0f MPa at its stop "
+                  "(the paper's FEA: 574 MPa at 2.5 deg in 17-4 PH).",
+                  p_.target.bending_stiffness, p_.target.axial_stiffness, p_.target.stop_angle / kDeg,
+                  p_.target.required_safety, current_stress_ / 1e6);
+    best.notes = notes;
+    if (!at_largest_radius.empty())
+      best.notes += " Best design at the largest radius allowed (" + at_largest_radius +
+                    "): the safety factor is highest at the upper radius bound, so a larger bound (a longer "
+                    "notch, 2R) may do better.";
+    scan.notes = "Throat and width that meet both stiffness targets at each radius (log-spaced over the bounds); "
+                 "a row whose status is not ok says which condition fails there.";
+    ResultSet result;
+    result.tables.push_back(std::move(best));
+    result.tables.push_back(std::move(scan));
+    if (blocks > 0 && p_.bounds.radius_max > p_.bounds.radius_min) {
+      char tail[192];
+      std::snprintf(tail, sizeof tail, ", %.9g with lines dashtype 2 title 'required'\n", p_.target.required_safety);
+      char range[96];
+      std::snprintf(range, sizeof range, "set xrange [%.9g:%.9g]\n", p_.bounds.radius_min / kMm, p_.bounds.radius_max / kMm);
+      plot.script = std::string("set logscale x\n") + range +
+                    "set xlabel 'notch radius (mm)'\nset ylabel 'safety factor at the stop'\nset grid\nplot " +
+                    plot_lines + tail;
+      result.plots.push_back(std::move(plot));
+    }
+    int found = 0;
+    for (const std::string& status : result.tables[0].status) found += status == "ok";
+    result.summary = std::to_string(found) + " of " + std::to_string(hinge::knownMaterials().size()) +
+                     " materials reach the required safety factor with circular notches";
+    return result;
+  }
+  void describeInputs(JsonWriter& json) const override {
+    json.field("bending_stiffness_Nm_per_rad", p_.target.bending_stiffness);
+    json.field("axial_stiffness_N_per_m", p_.target.axial_stiffness);
+    json.field("stop_angle_deg", p_.target.stop_angle / kDeg);
+    json.field("required_safety_factor", p_.target.required_safety);
+    json.field("radius_min_mm", p_.bounds.radius_min / kMm).field("radius_max_mm", p_.bounds.radius_max / kMm);
+    json.field("thickness_min_mm", p_.bounds.thickness_min / kMm).field("thickness_max_mm", p_.bounds.thickness_max / kMm);
+    json.field("width_min_mm", p_.bounds.width_min / kMm).field("width_max_mm", p_.bounds.width_max / kMm);
+    json.field("radii", p_.radii);
+  }
+
+ private:
+  NotchDesignParameters p_;
+  double current_stress_;
+};
+
+class NotchDesignKind : public ScenarioKind {
+ public:
+  std::string name() const override { return "notch_design"; }
+  std::string summary() const override {
+    return "circular-notch hinge meeting a bending and axial stiffness with the safety factor at the stop, per material";
+  }
+  std::unique_ptr<ScenarioJob> prepare(const ScenarioContext& context, YamlDocument& document,
+                                       YamlMap& parameters) const override {
+    const std::size_t before = document.problems().size();
+    // Targets default to the hexapod file's hinge: its stiffness and its stop.
+    const hinge::HingeModel& hinge = context.hexapod.hinge;
+    NotchDesignParameters p;
+    p.target.bending_stiffness = parameters.optionalQuantity("bending_stiffness_Nm_per_rad", Range::positive(1e9))
+                                     .value_or(hinge.parameters().stiffness(hinge::kBendX, hinge::kBendX));
+    p.target.axial_stiffness = parameters.optionalQuantity("axial_stiffness_N_per_m", Range::positive(1e13))
+                                   .value_or(hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial));
+    p.target.stop_angle =
+        parameters.optionalQuantity("stop_angle_deg", Range::positive(45)).value_or(hinge.parameters().stop.limit());
+    p.target.required_safety =
+        parameters.optionalQuantity("required_safety_factor", Range::positive(100)).value_or(hinge::kRequiredSafetyFactor);
+    const char* bound_keys[6] = {"radius_min_mm", "radius_max_mm", "thickness_min_mm",
+                                 "thickness_max_mm", "width_min_mm", "width_max_mm"};
+    double bounds[6];
+    for (int k = 0; k < 6; ++k) bounds[k] = parameters.quantity(bound_keys[k], Range::positive(1e4));
+    p.radii = parameters.integer("radii", Range::closed(2, 1000));
+    parameters.finish();
+    if (document.problems().size() != before) return nullptr;
+    for (int k = 0; k < 6; k += 2) {
+      if (bounds[k + 1] >= bounds[k]) continue;
+      document.addProblem(parameters.markOf(bound_keys[k + 1]), parameters.pathOf(bound_keys[k + 1]),
+                          hexbench::formatNumber(bounds[k + 1] / kMm) + " mm",
+                          std::string("must not be below ") + bound_keys[k] + " (" +
+                              hexbench::formatNumber(bounds[k] / kMm) + " mm)");
+    }
+    if (document.problems().size() != before) return nullptr;
+    p.bounds = {bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]};
+    return std::make_unique<NotchDesignJob>(p, hinge.vonMisesAtStop());
+  }
+};
+
+}  // namespace
+
+const ScenarioKind& notchDesignKind() {
+  static const NotchDesignKind kind;
+  return kind;
+}
+
+}  // namespace hexbench::sim

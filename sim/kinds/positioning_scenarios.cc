@@ -1,0 +1,326 @@
+// The paper's resolution and repeatability experiments (sections 6.3, 6.4) on the virtual rig.
+#include <algorithm>
+#include <cmath>
+
+#include "common/units.h"
+#include "sim/rig/positioning_rig.h"
+#include "sim/kinds/positioning_scenarios.h"
+#include "sim/rig/statistics.h"
+
+namespace hexbench::sim {
+namespace {
+
+using kinematics::Pose;
+using units::kArcsec;
+using units::kUm;
+
+constexpr const char* kAxes[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
+
+int axisIndex(const std::string& name) {
+  for (int k = 0; k < 6; ++k)
+    if (name == kAxes[k]) return k;
+  return -1;
+}
+
+// Every configuration of the error-source table: all on, then each source off in turn.
+std::vector<std::pair<std::string, ErrorSources>> configurations() {
+  std::vector<std::pair<std::string, ErrorSources>> out{{"all sources", ErrorSources{}}};
+  for (const std::string& name : ErrorSources::names()) {
+    ErrorSources s;
+    s.set(name, false);
+    out.push_back({"without " + name, s});
+  }
+  out.push_back({"no source", ErrorSources::none()});
+  return out;
+}
+
+double unitOf(int axis) { return axis < 3 ? kUm : kArcsec; }
+const char* unitName(int axis) { return axis < 3 ? "um" : "arcsec"; }
+
+// The gnuplot script of a plot with one data block per tested axis (translation first, then
+// rotation), both drawn with `style`.
+std::string twoAxisPlotScript(const std::string& xlabel, const std::string& ylabel, const std::string& style,
+                              int translation_axis, int rotation_axis) {
+  return "set xlabel '" + xlabel + "'\nset ylabel '" + ylabel + "'\nset grid\nplot 'DATA' index 0 using 1:2 with " +
+         style + " title '" + kAxes[translation_axis] + " (um)', 'DATA' index 1 using 1:2 with " + style + " title '" +
+         kAxes[rotation_axis] + " (arcsec)'\n";
+}
+
+// The measurement chain and the lab, from the scenario's `sensors` map (units in the keys).
+SensorParameters readSensors(YamlMap& parameters) {
+  YamlMap m = parameters.map("sensors");
+  SensorParameters s;
+  s.resolution = m.quantity("resolution_um", Range::nonNegative(1e3));
+  s.linear_error = m.quantity("linear_error_ratio", Range::nonNegative(0.1));
+  s.range = m.quantity("range_mm", Range::positive(1e3));
+  s.noise = m.quantity("noise_um", Range::nonNegative(1e3));
+  s.sample_rate = m.quantity("sample_rate_Hz", Range::positive(1e6));
+  s.gross_error_probability = m.quantity("gross_error_probability", Range::closed(0, 1));
+  s.gross_error_magnitude = m.quantity("gross_error_um", Range::nonNegative(1e3));
+  s.lever = m.quantity("rotation_lever_mm", Range::positive(1e4));
+  s.vibration = m.quantity("vibration_um", Range::nonNegative(1e3));
+  s.thermal_drift_rate = m.quantity("thermal_drift_K_per_s", Range::closed(-1, 1));
+  s.thermal_gradient = m.quantity("thermal_gradient_ratio", Range::closed(0, 10));
+  m.finish();
+  return s;
+}
+
+// What both experiments share: the two axes they test, the dwell times and the sensors.
+struct ExperimentSetup {
+  int translation_axis = 0, rotation_axis = 5;
+  double sample_time = 0.0, settle_time = 0.0;  // s
+  SensorParameters sensors;
+};
+
+ExperimentSetup readSetup(YamlMap& parameters) {
+  ExperimentSetup s;
+  s.translation_axis = axisIndex(parameters.choice("translation_axis", {"x", "y", "z"}));
+  s.rotation_axis = axisIndex(parameters.choice("rotation_axis", {"alpha", "beta", "gamma"}));
+  s.sample_time = parameters.quantity("sample_time_s", Range::positive(600));
+  s.settle_time = parameters.quantity("settle_time_s", Range::nonNegative(600));
+  s.sensors = readSensors(parameters);
+  return s;
+}
+
+void describeSetup(JsonWriter& json, const ExperimentSetup& s) {
+  json.field("translation_axis", kAxes[s.translation_axis]).field("rotation_axis", kAxes[s.rotation_axis]);
+  json.field("sample_time_s", s.sample_time).field("settle_time_s", s.settle_time);
+}
+
+// --- resolution --------------------------------------------------------------------------------
+
+struct ResolutionParameters {
+  ExperimentSetup setup;
+  double translation_step = 0.3e-6, rotation_step = 0.5 * kArcsec;
+  int segments = 7;
+};
+
+class ResolutionJob : public ScenarioJob {
+ public:
+  ResolutionJob(HexapodConfig config, ResolutionParameters p, std::uint64_t seed)
+      : config_(std::move(config)), p_(p), seed_(seed) {}
+
+  ResultSet run() const override {
+    ResultTable t;
+    t.name = "resolution";
+    t.title = "Table 4 analogue: steps estimated by the paper's statistics (eqs. 17-27)";
+    const double tol = 1e-9;
+    t.columns = {{"sources", 0}, {"axis", 0}, {"unit", 0}, {"step", 4, tol}, {"estimated_step", 4, tol},
+                 {"minus_3_sigma", 4, tol}, {"plus_3_sigma", 4, tol}, {"rejected_readings", 0}, {"resolved", 0}};
+    Plot steps, errors;
+    steps.name = "resolution_steps";
+    steps.title = "Readings through the steps (all sources), like Fig. 15";
+    errors.name = "resolution_errors";
+    errors.title = "Reading minus theoretical value per segment (all sources), like Fig. 16";
+    for (const auto& [label, sources] : configurations()) {
+      for (const int axis : {p_.setup.translation_axis, p_.setup.rotation_axis}) {
+        const double step = axis < 3 ? p_.translation_step : p_.rotation_step;
+        PositioningRig rig(config_, sources, p_.setup.sensors, seed_);
+        const Pose home = rig.geometry().homePose();
+        // Take up the lost motion in the direction of the steps, then read the start.
+        Pose start = home;
+        start[axis] -= 20.0 * step;
+        rig.command(start, p_.setup.settle_time);
+        rig.command(home, p_.setup.settle_time);
+        const double baseline = mean(rig.read(rig.command(home, p_.setup.settle_time), axis, 1.0));
+        std::vector<std::vector<double>> segments;
+        std::vector<double> theoretical;
+        double time = 0.0;
+        for (int j = 1; j <= p_.segments; ++j) {
+          Pose target = home;
+          target[axis] += j * step;
+          const Pose reached = rig.command(target, p_.setup.settle_time);
+          std::vector<double> readings = rig.read(reached, axis, p_.setup.sample_time);
+          for (double& r : readings) r -= baseline;
+          if (label == "all sources") {
+            for (const double r : readings) {
+              char line[64];
+              std::snprintf(line, sizeof line, "%.6g %.9g\n", time, r / unitOf(axis));
+              steps.data += line;
+              time += 1.0 / p_.setup.sensors.sample_rate;
+            }
+            for (std::size_t i = 0; i < readings.size(); ++i) {
+              char line[64];
+              std::snprintf(line, sizeof line, "%.6g %.9g\n", j + double(i) / double(readings.size()),
+                            (readings[i] - j * step) / unitOf(axis));
+              errors.data += line;
+            }
+          }
+          segments.push_back(std::move(readings));
+          theoretical.push_back(j * step);
+        }
+        if (label == "all sources") {
+          steps.data += "\n\n";
+          errors.data += "\n\n";
+        }
+        const StepEstimate e = estimateStep(segments, theoretical, step);
+        const bool resolved = e.lower() > 0.0 && std::abs(e.step - step) < 0.5 * step;
+        t.addRow({Cell::of(label), Cell::of(std::string(kAxes[axis])), Cell::of(std::string(unitName(axis))),
+                  Cell::of(step / unitOf(axis)), Cell::of(e.step / unitOf(axis)), Cell::of(e.lower() / unitOf(axis)),
+                  Cell::of(e.upper() / unitOf(axis)), Cell::of(e.rejected), Cell::of(std::string(resolved ? "yes" : "no"))});
+      }
+    }
+    t.notes = "Seven segments of one step each, read by a laser sensor (0.03 um resolution, linear error up to 0.03 % "
+              "of 2 mm, noise, ambient vibration and occasional shocks; rotations from arctan(H/R), eq. 16), cleaned "
+              "by the 3-sigma rule (eq. 20), step estimated by eq. 27 with the pooled sigma of eq. 26. A step counts as "
+              "resolved when its -3 sigma bound is above zero and the estimate is within half a step of the command. "
+              "Paper (section 6.3, Table 4): 0.3 um and 0.5 arcsec resolved. The rows with one source off show which "
+              "source limits the resolution.";
+    steps.script = twoAxisPlotScript("time (s)", "reading", "lines", p_.setup.translation_axis, p_.setup.rotation_axis);
+    errors.script =
+        twoAxisPlotScript("segment", "error", "points pt 7 ps 0.3", p_.setup.translation_axis, p_.setup.rotation_axis);
+    ResultSet result;
+    result.tables.push_back(std::move(t));
+    result.plots.push_back(std::move(steps));
+    result.plots.push_back(std::move(errors));
+    result.summary = "resolution with " + std::to_string(configurations().size()) + " error-source configurations";
+    return result;
+  }
+  void describeInputs(JsonWriter& json) const override {
+    describeSetup(json, p_.setup);
+    json.field("translation_step_um", p_.translation_step / kUm).field("rotation_step_arcsec", p_.rotation_step / kArcsec);
+    json.field("segments", p_.segments);
+  }
+
+ private:
+  HexapodConfig config_;
+  ResolutionParameters p_;
+  std::uint64_t seed_;
+};
+
+class ResolutionKind : public ScenarioKind {
+ public:
+  std::string name() const override { return "resolution"; }
+  std::string summary() const override {
+    return "the paper's resolution test: seven one-step segments read by laser sensors, eqs. 17-27, per error source";
+  }
+  std::unique_ptr<ScenarioJob> prepare(const ScenarioContext& context, YamlDocument& document,
+                                       YamlMap& parameters) const override {
+    const std::size_t before = document.problems().size();
+    ResolutionParameters p;
+    p.setup = readSetup(parameters);
+    p.translation_step = parameters.quantity("translation_step_um", Range::positive(1e3));
+    p.rotation_step = parameters.quantity("rotation_step_arcsec", Range::positive(3600));
+    p.segments = parameters.integer("segments", Range::closed(2, 100));
+    parameters.finish();
+    if (document.problems().size() != before) return nullptr;
+    return std::make_unique<ResolutionJob>(context.hexapod, p, context.seed);
+  }
+};
+
+// --- repeatability -----------------------------------------------------------------------------
+
+struct RepeatabilityParameters {
+  ExperimentSetup setup;
+  double translation_step = 0.5e-3, rotation_step = 1250 * kArcsec;
+  int cycles = 5;
+};
+
+class RepeatabilityJob : public ScenarioJob {
+ public:
+  RepeatabilityJob(HexapodConfig config, RepeatabilityParameters p, std::uint64_t seed)
+      : config_(std::move(config)), p_(p), seed_(seed) {}
+
+  ResultSet run() const override {
+    ResultTable t;
+    t.name = "repeatability";
+    t.title = "Bidirectional repeatability (0 -> -S -> 0 -> +S -> 0, repeated)";
+    const double tol = 1e-9;
+    t.columns = {{"sources", 0}, {"axis", 0}, {"unit", 0}, {"step", 4, tol}, {"repeatability_plus_minus", 4, tol},
+                 {"paper_plus_minus", 2}, {"within_paper", 0}};
+    Plot plot;
+    plot.name = "repeatability";
+    plot.title = "Readings at the four positions of each cycle (all sources)";
+    for (const auto& [label, sources] : configurations()) {
+      for (const int axis : {p_.setup.translation_axis, p_.setup.rotation_axis}) {
+        const double S = axis < 3 ? p_.translation_step : p_.rotation_step;
+        PositioningRig rig(config_, sources, p_.setup.sensors, seed_);
+        const Pose home = rig.geometry().homePose();
+        // Positions of a cycle: −S, 0 (from below), +S, 0 (from above).
+        const double offsets[4] = {-S, 0.0, S, 0.0};
+        std::vector<double> at[4];
+        rig.command(home, p_.setup.settle_time);
+        for (int c = 0; c < p_.cycles; ++c) {
+          for (int k = 0; k < 4; ++k) {
+            Pose target = home;
+            target[axis] += offsets[k];
+            const double reading = mean(rig.read(rig.command(target, p_.setup.settle_time), axis, p_.setup.sample_time));
+            at[k].push_back(reading);
+            if (label == "all sources") {
+              char line[64];
+              std::snprintf(line, sizeof line, "%d %.9g\n", 4 * c + k, (reading - offsets[k]) / unitOf(axis));
+              plot.data += line;
+            }
+          }
+        }
+        if (label == "all sources") plot.data += "\n\n";
+        // Zero is reached from both sides in every cycle, so its spread is the bidirectional one
+        // (lost motion shows there); ±S are reached from one side each.
+        std::vector<double> zero = at[1];
+        zero.insert(zero.end(), at[3].begin(), at[3].end());
+        double worst = 0.0;
+        for (const std::vector<double>* readings : {&at[0], &zero, &at[2]}) {
+          const auto [lo, hi] = std::minmax_element(readings->begin(), readings->end());
+          worst = std::max(worst, 0.5 * (*hi - *lo));
+        }
+        const double paper = 0.5;  // ±0.5 um and ±0.5 arcsec alike (section 6.4), in the row's unit
+        t.addRow({Cell::of(label), Cell::of(std::string(kAxes[axis])), Cell::of(std::string(unitName(axis))),
+                  Cell::of(S / unitOf(axis)), Cell::of(worst / unitOf(axis)), Cell::of(paper),
+                  Cell::of(std::string(worst / unitOf(axis) <= paper ? "yes" : "no"))});
+      }
+    }
+    t.notes = "Each cycle visits -S, 0, +S and 0; the repeatability is half the largest spread, over the cycles, of "
+              "the mean reading at -S, at +S, or at 0 reached from either side. Paper (section 6.4, Fig. 17): +-0.5 um and +-0.5 arcsec "
+              "with steps of 0.5 mm and 1250 arcsec.";
+    plot.script = twoAxisPlotScript("visit", "reading minus target", "linespoints", p_.setup.translation_axis,
+                                    p_.setup.rotation_axis);
+    ResultSet result;
+    result.tables.push_back(std::move(t));
+    result.plots.push_back(std::move(plot));
+    result.summary = "repeatability with " + std::to_string(configurations().size()) + " error-source configurations";
+    return result;
+  }
+  void describeInputs(JsonWriter& json) const override {
+    describeSetup(json, p_.setup);
+    json.field("translation_step_mm", p_.translation_step / units::kMm).field("rotation_step_arcsec", p_.rotation_step / kArcsec);
+    json.field("cycles", p_.cycles);
+  }
+
+ private:
+  HexapodConfig config_;
+  RepeatabilityParameters p_;
+  std::uint64_t seed_;
+};
+
+class RepeatabilityKind : public ScenarioKind {
+ public:
+  std::string name() const override { return "repeatability"; }
+  std::string summary() const override {
+    return "the paper's bidirectional repeatability test (0, -S, 0, +S, 0 repeated) on the virtual rig, per error source";
+  }
+  std::unique_ptr<ScenarioJob> prepare(const ScenarioContext& context, YamlDocument& document,
+                                       YamlMap& parameters) const override {
+    const std::size_t before = document.problems().size();
+    RepeatabilityParameters p;
+    p.setup = readSetup(parameters);
+    p.translation_step = parameters.quantity("translation_step_mm", Range::positive(10));
+    p.rotation_step = parameters.quantity("rotation_step_arcsec", Range::positive(7200));
+    p.cycles = parameters.integer("cycles", Range::closed(2, 100));
+    parameters.finish();
+    if (document.problems().size() != before) return nullptr;
+    return std::make_unique<RepeatabilityJob>(context.hexapod, p, context.seed);
+  }
+};
+
+}  // namespace
+
+const ScenarioKind& resolutionKind() {
+  static const ResolutionKind kind;
+  return kind;
+}
+const ScenarioKind& repeatabilityKind() {
+  static const RepeatabilityKind kind;
+  return kind;
+}
+
+}  // namespace hexbench::sim

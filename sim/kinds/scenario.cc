@@ -1,0 +1,87 @@
+#include "sim/kinds/scenario.h"
+
+#include <filesystem>
+
+#include "sim/config/hexapod_reader.h"
+
+namespace hexbench::sim {
+
+const ScenarioKind* findScenarioKind(const std::string& name) {
+  for (const ScenarioKind* kind : scenarioKinds())
+    if (kind->name() == name) return kind;
+  return nullptr;
+}
+
+bool isScenarioFile(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return root.IsMap() && root["kind"];
+  } catch (const YAML::Exception&) {
+    return true;  // let loadScenario report what is wrong with it
+  }
+}
+
+namespace {
+
+Scenario readScenario(YamlDocument& document, const std::string& path) {
+  namespace fs = std::filesystem;
+  YamlMap root = document.root();
+  Scenario scenario;
+  ScenarioContext& c = scenario.context;
+  c.name = fs::path(path).stem().string();
+  c.source = path;
+
+  const int version = root.integer("schema_version", Range::closed(1, 1e6));
+  if (version != 0 && version != kScenarioSchemaVersion)
+    document.addProblem(root.markOf("schema_version"), "schema_version", std::to_string(version),
+                        "this hexbench reads scenario schema version " + std::to_string(kScenarioSchemaVersion));
+  std::vector<std::string> kind_names;
+  for (const ScenarioKind* k : scenarioKinds()) kind_names.push_back(k->name());
+  const std::string kind_name = root.choice("kind", kind_names);
+  scenario.kind = findScenarioKind(kind_name);
+  if (root.has("description")) c.description = root.text("description");
+  c.seed = static_cast<std::uint64_t>(root.has("seed") ? root.integer("seed", Range::closed(0, 2147483647)) : 1);
+
+  // The hexapod: a file name, or an inline map (which may include a file and override it).
+  bool hexapod_ok = false;
+  if (root.has("hexapod") && root.isScalar("hexapod")) {
+    const std::string file = (fs::path(path).parent_path() / root.text("hexapod")).lexically_normal().string();
+    YamlDocument hexapod_document = YamlDocument::load(file);
+    YamlMap hexapod_root = hexapod_document.root();
+    c.hexapod = readHexapodConfig(hexapod_document, hexapod_root);
+    document.addProblems(hexapod_document.problems());
+    hexapod_ok = hexapod_document.problems().empty();
+    for (const Assumption& a : hexapod_document.assumptions()) document.addAssumption(a);
+  } else {
+    const std::size_t before = document.problems().size();
+    YamlMap hexapod = root.map("hexapod");
+    c.hexapod = readHexapodConfig(document, hexapod);
+    hexapod_ok = hexapod.usable() && document.problems().size() == before;
+  }
+
+  YamlMap parameters = root.map("parameters");
+  if (scenario.kind != nullptr && hexapod_ok && parameters.usable()) {
+    scenario.job = scenario.kind->prepare(c, document, parameters);
+  } else {
+    parameters.claimAll();
+  }
+  root.finish();
+  scenario.assumptions = document.assumptions();
+  document.throwIfProblems();
+  if (!scenario.job) throw ConfigError({{path, 0, 0, "", "", "the scenario could not be prepared"}});
+  return scenario;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) {
+  YamlDocument document = YamlDocument::load(path);
+  return readScenario(document, path);
+}
+
+Scenario parseScenario(const std::string& text, const std::string& name) {
+  YamlDocument document = YamlDocument::parse(text, name);
+  return readScenario(document, name);
+}
+
+}  // namespace hexbench::sim

@@ -1,0 +1,110 @@
+// The compliant hexapod in Simbody and its static equilibrium solver (issue 5, first part).
+//
+// Bodies (DESIGN.md): the platform (with the payload when loaded) on a Free mobilizer; per leg a
+// housing on a Free mobilizer from Ground, the screw on a Pin about the leg axis relative to the
+// housing (its angle is the motor command), and the nut and rod on a Screw mobilizer relative to
+// the screw with pitch lead/2π, so the passive spiral comes out of the physics. Each hinge is a
+// custom force with Force::LinearBushing's coordinates whose law is the hinge model (its full
+// 6×6 stiffness and its mechanical stop): at B_i between Ground (x along n_i, z along the leg at
+// home) and the housing, at A_i between the platform (x along j_i) and the nut. A finite
+// actuator stiffness (hexapod YAML, actuator.axial_stiffness_N_per_m) puts a rod on a Slider
+// with a linear spring between nut and platform hinge; the default is rigid, as in the paper's
+// co-simulation.
+//
+// This header is free of Simbody types (SIMBODY-NOTES.md, trap 2); one model per thread.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kinematics/pose.h"
+#include "sim/config/hexapod_config.h"
+
+namespace hexbench::sim {
+
+struct ModelOptions {
+  bool payload = true;          // the 1.2 t mirror and cell on the platform
+  bool gravity = true;
+  double elevation = 1.5707963267948966;  // rad; π/2 = zenith: gravity along −z of the base
+  double gravity_magnitude = 9.80665;     // m/s²
+};
+
+struct StaticOptions {
+  int max_iterations = 40;
+  double step_tolerance = 1e-12;      // m and rad: the last Newton step must be below this
+  double residual_tolerance = 1e-6;   // N and N·m: the generalized residual must be below this
+  double jacobian_step = 1e-7;        // m and rad, for the central-difference Jacobian
+};
+
+enum class StaticStatus { kConverged, kMaxIterations, kSingular, kNonFinite };
+const char* toString(StaticStatus status);
+
+struct StaticSolution {
+  StaticStatus status = StaticStatus::kNonFinite;
+  std::string message;        // why it failed; empty when converged
+  int iterations = 0;
+  int jacobian_builds = 0;
+  double residual = 0.0;      // largest generalized residual force at the end (N or N·m)
+  double last_step = 0.0;     // largest component of the last Newton step (m or rad)
+  kinematics::Pose pose = kinematics::Pose::Zero();  // X_BP; meaningful only when converged
+  std::array<double, 6> leg_axial_force{};  // N, tension positive (from each base hinge)
+  std::array<double, 6> motor_torque{};     // N·m the motor must hold on each screw
+  struct Hinge {
+    double bend_x = 0.0, bend_y = 0.0;  // rad, about the hinge's first and second axes
+    double torsion = 0.0;                // rad
+    double von_mises = 0.0;      // Pa
+    double safety_factor = 0.0;  // eq. 2
+    bool stop_engaged = false;
+  };
+  std::array<Hinge, 12> hinges{};  // base hinges of legs 1..6, then platform hinges 1..6
+  /// Stroke and hinge-stop checks of the rigid kinematics at the solved pose.
+  std::vector<std::string> limit_violations;
+  bool converged() const { return status == StaticStatus::kConverged; }
+};
+
+class CompliantModel {
+ public:
+  CompliantModel(const HexapodConfig& config, const ModelOptions& options = {});
+  ~CompliantModel();
+  CompliantModel(const CompliantModel&) = delete;
+  CompliantModel& operator=(const CompliantModel&) = delete;
+
+  /// Screw (motor output) angles relative to the housings that command `pose` by the rigid
+  /// inverse kinematics, with or without the passive-spiral correction (eqs. 6–13).
+  kinematics::Vector6d motorAngles(const kinematics::Pose& pose, bool passive_spiral_correction) const;
+
+  /// Static equilibrium with the six screw angles held at `motor_angles`, by Newton iteration
+  /// on the generalized residual force, starting from the rigid-kinematics configuration of
+  /// `guess` (usually the commanded pose): platform at the pose, each leg half along its rigid
+  /// leg, each nut advanced by the rigid length change. Starting there matters: the motor turns
+  /// the screw by many revolutions, and the bushings' torsion coordinate is periodic, so Newton
+  /// from far away can find a spurious equilibrium with a nut turned by whole revolutions.
+  StaticSolution solve(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
+                       const StaticOptions& options = {});
+  /// Forgets the factored Jacobian kept from the last solve, so the next solve starts cold.
+  void forgetJacobian();
+
+  /// For comparison only (tests/bench): the pose Simbody's LocalEnergyMinimizer reaches from the
+  /// same start at `tolerance`. It does not honour the motor locks (the screws turn), and the
+  /// external load, which has no potential energy, is ignored by it.
+  kinematics::Pose minimizeEnergy(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
+                                  double tolerance);
+  /// For comparison only: the pose after damped dynamic settling from the same start, screws
+  /// locked, every other mobility damped near critically, integrated (Runge–Kutta–Merson,
+  /// accuracy 1e-6) until the speeds fall below 1e-9 or `time_limit` seconds have passed.
+  kinematics::Pose settle(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess, double time_limit);
+
+  /// A force (N, in B) applied at a point of the platform (p_PoQ in P) and a moment (N·m, in B).
+  void setExternalLoad(const Eigen::Vector3d& force_B, const Eigen::Vector3d& moment_B,
+                       const Eigen::Vector3d& p_PoQ_P);
+
+  const kinematics::HexapodGeometry& geometry() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hexbench::sim

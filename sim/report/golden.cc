@@ -1,0 +1,189 @@
+#include "sim/report/golden.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include "common/config_error.h"
+#include "common/files.h"
+
+namespace hexbench::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+using Row = std::vector<std::string>;
+
+std::vector<Row> parseCsv(const std::string& text) {
+  std::vector<Row> rows;
+  Row row;
+  std::string field;
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      row.push_back(field);
+      field.clear();
+    } else if (c == '\n') {
+      row.push_back(field);
+      rows.push_back(row);
+      row.clear();
+      field.clear();
+    } else {
+      field += c;
+    }
+  }
+  if (!field.empty() || !row.empty()) {
+    row.push_back(field);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+bool parseNumber(const std::string& text, double& value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+
+std::string readText(const fs::path& path) { return readFile(path.string()).value_or(""); }
+
+}  // namespace
+
+std::vector<std::string> compareTable(const std::string& result_csv, const std::string& golden_csv,
+                                      const std::string& tolerances_csv, const std::string& label) {
+  std::vector<std::string> differences;
+  const std::vector<Row> result = parseCsv(result_csv), golden = parseCsv(golden_csv);
+  std::map<std::string, std::pair<double, double>> tolerance;
+  for (const Row& r : parseCsv(tolerances_csv)) {
+    double abs = 0.0, rel = 0.0;
+    if (r.size() == 3 && parseNumber(r[1], abs) && parseNumber(r[2], rel)) tolerance[r[0]] = {abs, rel};
+  }
+  if (result.empty() || golden.empty() || result[0] != golden[0]) {
+    differences.push_back(label + ": the columns differ from the reference");
+    return differences;
+  }
+  if (result.size() != golden.size()) {
+    differences.push_back(label + ": " + std::to_string(result.size() - 1) + " rows, the reference has " +
+                          std::to_string(golden.size() - 1));
+    return differences;
+  }
+  const Row& header = golden[0];
+  for (std::size_t r = 1; r < golden.size(); ++r) {
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      const std::string got = c < result[r].size() ? result[r][c] : "";
+      const std::string want = c < golden[r].size() ? golden[r][c] : "";
+      double a = 0.0, b = 0.0;
+      const auto tol = tolerance.find(header[c]);
+      bool same = got == want;
+      std::string allowed;
+      if (!same && tol != tolerance.end() && parseNumber(got, a) && parseNumber(want, b)) {
+        const double limit = tol->second.first + tol->second.second * std::abs(b);
+        same = std::abs(a - b) <= limit;
+        allowed = " (difference " + std::to_string(a - b) + ", tolerance " + std::to_string(limit) + ")";
+      }
+      if (!same)
+        differences.push_back(label + " row " + std::to_string(r) + " column " + header[c] + ": " + got +
+                              ", reference " + want + allowed);
+    }
+  }
+  return differences;
+}
+
+std::vector<std::string> compareWithGolden(const std::string& results_dir, const std::string& golden_dir) {
+  std::vector<ConfigProblem> problems;
+  for (const std::string& d : {results_dir, golden_dir})
+    if (!fs::is_directory(d)) problems.push_back({d, 0, 0, "", "", "no such folder"});
+  if (!problems.empty()) throw ConfigError(problems);
+  std::vector<std::string> differences;
+  std::vector<fs::path> tables;
+  for (const auto& entry : fs::recursive_directory_iterator(golden_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && entry.path().extension() == ".csv" && name.find(".tolerances.") == std::string::npos)
+      tables.push_back(entry.path());
+  }
+  std::sort(tables.begin(), tables.end());
+  if (tables.empty()) differences.push_back(golden_dir + ": holds no reference tables");
+  for (const fs::path& g : tables) {
+    const fs::path relative = fs::relative(g, golden_dir);
+    const fs::path r = fs::path(results_dir) / relative;
+    if (!fs::exists(r)) {
+      differences.push_back(relative.string() + ": missing from " + results_dir);
+      continue;
+    }
+    fs::path tolerances = g;
+    tolerances.replace_extension(".tolerances.csv");
+    const std::vector<std::string> d =
+        compareTable(readText(r), readText(g), fs::exists(tolerances) ? readText(tolerances) : "", relative.string());
+    differences.insert(differences.end(), d.begin(), d.end());
+  }
+  // A result table without a reference would never be checked: say so.
+  std::vector<fs::path> unreferenced;
+  for (const auto& entry : fs::recursive_directory_iterator(results_dir)) {
+    if (!entry.is_regular_file() || entry.path().extension() != ".csv") continue;
+    const fs::path relative = fs::relative(entry.path(), results_dir);
+    if (!fs::exists(fs::path(golden_dir) / relative)) unreferenced.push_back(relative);
+  }
+  std::sort(unreferenced.begin(), unreferenced.end());
+  for (const fs::path& relative : unreferenced)
+    differences.push_back(relative.string() + ": no reference in " + golden_dir +
+                          " (new table? `hexbench run ... --update-golden` writes one)");
+  return differences;
+}
+
+std::string tolerancesCsv(const ResultTable& table) {
+  std::string out = "column,abs,rel\n";
+  for (const Column& c : table.columns) {
+    if (c.abs_tolerance == 0.0 && c.rel_tolerance == 0.0) continue;
+    char line[160];
+    std::snprintf(line, sizeof line, "%s,%.6g,%.6g\n", c.name.c_str(), c.abs_tolerance, c.rel_tolerance);
+    out += line;
+  }
+  return out;
+}
+
+std::vector<std::string> updateGolden(const std::string& golden_dir, const std::string& scenario,
+                                      const std::vector<ResultTable>& tables) {
+  std::vector<std::string> changes;
+  const fs::path folder = fs::path(golden_dir) / scenario;
+  fs::create_directories(folder);
+  for (const ResultTable& t : tables) {
+    const fs::path csv = folder / (t.name + ".csv");
+    const std::string label = (fs::path(scenario) / (t.name + ".csv")).string();
+    const std::string fresh = toCsv(t), tolerances = tolerancesCsv(t);
+    if (!fs::exists(csv)) {
+      changes.push_back(label + ": new reference (" + std::to_string(t.rows.size()) + " rows)");
+    } else {
+      const std::string old = readText(csv);
+      if (old == fresh) {
+        changes.push_back(label + ": unchanged");
+      } else {
+        const std::vector<std::string> beyond = compareTable(fresh, old, tolerances, label);
+        const std::size_t changed = compareTable(fresh, old, "", label).size();
+        changes.push_back(label + ": " + std::to_string(beyond.size()) + " cells changed beyond tolerance, " +
+                          std::to_string(changed - std::min(changed, beyond.size())) + " within it");
+        for (std::size_t k = 0; k < beyond.size() && k < 20; ++k) changes.push_back("  " + beyond[k]);
+        if (beyond.size() > 20) changes.push_back("  ... and " + std::to_string(beyond.size() - 20) + " more");
+      }
+    }
+    writeFileAtomically(csv.string(), fresh);
+    writeFileAtomically((folder / (t.name + ".tolerances.csv")).string(), tolerances);
+  }
+  return changes;
+}
+
+}  // namespace hexbench::sim

@@ -1,0 +1,34 @@
+// Golden reference tables: comparison of results with them, and their explicit update.
+//
+// results/golden/<scenario>/<table>.csv is a reference table; beside it
+// <table>.tolerances.csv declares, per column, the absolute and relative tolerance
+// (`column,abs,rel`): a number passes when |result − golden| ≤ abs + rel·|golden|. Columns
+// without a tolerance line, and text columns, must match exactly.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/report/results.h"
+
+namespace hexbench::sim {
+
+/// The differences beyond tolerance between one result table and its reference, each a line
+/// naming the table, row, column and both values. `label` prefixes every line.
+std::vector<std::string> compareTable(const std::string& result_csv, const std::string& golden_csv,
+                                      const std::string& tolerances_csv, const std::string& label);
+
+/// Compares every reference table under `golden_dir` with the same table under `results_dir`.
+/// A missing result table is a difference, and so is a result table with no reference. Throws
+/// ConfigError when a folder does not exist.
+std::vector<std::string> compareWithGolden(const std::string& results_dir, const std::string& golden_dir);
+
+/// The tolerance file of a table, from its columns' declared tolerances.
+std::string tolerancesCsv(const ResultTable& table);
+
+/// Writes the scenario's tables as its new references and returns what changed (one line per
+/// table: new, unchanged, or the differences).
+std::vector<std::string> updateGolden(const std::string& golden_dir, const std::string& scenario,
+                                      const std::vector<ResultTable>& tables);
+
+}  // namespace hexbench::sim

@@ -1,0 +1,109 @@
+#include "sim/report/results.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hexbench::sim {
+namespace {
+
+std::string csvNumber(double value) {
+  if (!std::isfinite(value)) return "";
+  if (value == 0.0) return "0";  // no "-0"
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.12g", value);
+  return buffer;
+}
+
+std::string csvText(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+}  // namespace
+
+void ResultTable::addRow(std::vector<Cell> cells, std::string row_status) {
+  rows.push_back(std::move(cells));
+  status.push_back(std::move(row_status));
+}
+
+std::string toCsv(const ResultTable& table) {
+  std::string out;
+  for (const Column& c : table.columns) out += c.name + ",";
+  out += "status\n";
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    for (const Cell& cell : table.rows[r]) out += (cell.is_text ? csvText(cell.text) : csvNumber(cell.number)) + ",";
+    out += csvText(table.status[r]) + "\n";
+  }
+  return out;
+}
+
+namespace {
+
+std::string formatted(const Cell& cell, int digits) {
+  if (cell.is_text) return cell.text;
+  if (!std::isfinite(cell.number)) return "-";
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, cell.number);
+  return buffer;
+}
+
+}  // namespace
+
+std::string toText(const ResultTable& table) {
+  std::vector<std::vector<std::string>> grid;
+  std::vector<std::string> header;
+  for (const Column& c : table.columns) header.push_back(c.name);
+  header.push_back("status");
+  grid.push_back(header);
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    std::vector<std::string> line;
+    for (std::size_t k = 0; k < table.rows[r].size(); ++k) line.push_back(formatted(table.rows[r][k], table.columns[k].digits));
+    line.push_back(table.status[r]);
+    grid.push_back(line);
+  }
+  std::vector<std::size_t> width(header.size(), 0);
+  for (const auto& line : grid)
+    for (std::size_t k = 0; k < line.size(); ++k) width[k] = std::max(width[k], line[k].size());
+  std::string out;
+  for (const auto& line : grid) {
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      const bool last = k + 1 == line.size();
+      out += last ? line[k] : std::string(width[k] - line[k].size(), ' ') + line[k] + "  ";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string toMarkdown(const std::string& scenario, const std::string& description,
+                       const std::vector<ResultTable>& tables) {
+  std::string out = "# " + scenario + "\n\n";
+  if (!description.empty()) out += description + "\n\n";
+  for (const ResultTable& t : tables) {
+    if (!t.in_report) {
+      out += "## " + t.title + "\n\n" + std::to_string(t.rows.size()) + " rows: see " + t.name + ".csv.\n\n";
+      continue;
+    }
+    out += "## " + t.title + "\n\n|";
+    for (const Column& c : t.columns) out += " " + c.name + " |";
+    out += " status |\n|";
+    for (std::size_t k = 0; k <= t.columns.size(); ++k) out += "---|";
+    out += "\n";
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      const bool flagged = t.status[r] != "ok";
+      out += "|";
+      for (std::size_t k = 0; k < t.rows[r].size(); ++k) {
+        out += " " + formatted(t.rows[r][k], t.columns[k].digits) + " |";
+      }
+      out += flagged ? " **" + t.status[r] + "** |\n" : " ok |\n";
+    }
+    if (!t.notes.empty()) out += "\n" + t.notes + "\n";
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace hexbench::sim

@@ -1,0 +1,61 @@
+// Result tables of a scenario and the files they are written to.
+//
+// One ResultSet per scenario run: tables (each written as CSV, all of them in one Markdown
+// report and one JSON record) and plots (PNG through gnuplot). Column names carry their unit
+// (`length_mm`, `err_x_um`); every table ends with a `status` column, and a row whose status
+// is not "ok" (a limit crossed, a solve that did not converge) is marked so in every format.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace hexbench::sim {
+
+struct Column {
+  std::string name;        // with its unit, e.g. "length_mm"
+  int digits = 6;          // decimals in the Markdown table
+  double abs_tolerance = 0.0;  // for golden comparison, in the column's unit
+  double rel_tolerance = 0.0;
+};
+
+struct Cell {
+  double number = 0.0;
+  std::string text;
+  bool is_text = false;
+  static Cell of(double value) { return {value, "", false}; }
+  static Cell of(int value) { return {static_cast<double>(value), "", false}; }
+  static Cell of(std::string value) { return {0.0, std::move(value), true}; }
+};
+
+struct ResultTable {
+  std::string name;   // file stem: <scenario>/<name>.csv
+  std::string title;  // heading in the Markdown report
+  std::vector<Column> columns;  // without the status column, which every table has last
+  std::vector<std::vector<Cell>> rows;
+  std::vector<std::string> status;  // per row: "ok" or what is wrong
+  std::string notes;  // Markdown paragraph under the table (paper figures, assumptions)
+  bool in_report = true;  // false for tables too long for people: CSV and JSON only
+
+  void addRow(std::vector<Cell> cells, std::string row_status = "ok");
+};
+
+struct Plot {
+  std::string name;    // file stem: <scenario>/<name>.png
+  std::string title;
+  std::string data;    // whitespace-separated columns, one point per line, blank lines split blocks
+  std::string script;  // gnuplot commands after terminal/output are set; the data file is 'DATA'
+};
+
+struct ResultSet {
+  std::vector<ResultTable> tables;
+  std::vector<Plot> plots;
+  std::string summary;  // one line for the end-of-run summary
+};
+
+std::string toCsv(const ResultTable& table);
+/// Plain text with aligned columns, for a terminal.
+std::string toText(const ResultTable& table);
+std::string toMarkdown(const std::string& scenario, const std::string& description,
+                       const std::vector<ResultTable>& tables);
+
+}  // namespace hexbench::sim

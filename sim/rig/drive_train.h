@@ -1,0 +1,44 @@
+// The drive train of one leg (issue 6, first piece): from the screw angle the kinematics ask for
+// to the screw angle the leg actually reaches, through the motor encoder and the position loop.
+//
+//   wanted screw angle θ* (rad; from δL1, eq. 6)
+//   → motor angle ratio·θ* → encoder target, whole counts (quantisation)
+//   → position loop: it stops as soon as the encoder is inside its dead band, on the side it
+//     comes from
+//   → harmonic drive: θ = φ/ratio + transmission error(φ) − lost motion/2 · direction of travel
+//   → stick-slip: a move shorter than the smallest step (in leg length) does not happen
+//   → the screw angle the Simbody model takes, plus the roller screw's lead error and the leg's
+//     thermal expansion as equivalent screw angles (they change length per turn, not the turn).
+// Every error source is off when its parameter is zero. Angles in rad, lengths in m.
+#pragma once
+
+#include "sim/config/hexapod_config.h"
+
+namespace hexbench::sim {
+
+struct DriveState {
+  long encoder = 0;         // counts reached
+  double screw = 0.0;       // rad, mechanical screw angle reached
+  int direction = 0;        // +1, −1: last direction of travel (for lost motion); 0 before any move
+  double model_angle = 0.0; // rad: what the Simbody model takes (screw + lead and thermal equivalents)
+};
+
+class DriveTrain {
+ public:
+  /// Throws std::invalid_argument for a non-positive ratio or negative counts, band or errors.
+  explicit DriveTrain(const DriveTrainParameters& parameters);
+
+  /// Moves toward the wanted screw angle with the leg at `temperature_offset` K; returns the state
+  /// reached. Deterministic: the same sequence of calls gives the same states.
+  const DriveState& move(double wanted_screw_angle, double temperature_offset = 0.0);
+
+  const DriveState& state() const { return state_; }
+  /// Leg length per encoder count, m.
+  double lengthPerCount() const;
+
+ private:
+  DriveTrainParameters p_;
+  DriveState state_;
+};
+
+}  // namespace hexbench::sim

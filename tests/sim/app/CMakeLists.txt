@@ -1,0 +1,23 @@
+# Runs the built `hexbench` program as a user would and checks its output and exit codes.
+hexbench_add_test(cli_test
+  SOURCES cli_test.cc
+  LIBS GTest::gmock)
+target_compile_definitions(cli_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
+add_dependencies(cli_test hexbench)
+
+# The default suite against the golden references, as CI runs it.
+add_test(NAME golden_regression
+  COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/regression_results' && '$<TARGET_FILE:hexbench>' run scenarios --out '${CMAKE_CURRENT_BINARY_DIR}/regression_results' --jobs 2 && '$<TARGET_FILE:hexbench>' compare '${CMAKE_CURRENT_BINARY_DIR}/regression_results' results/golden"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+hexbench_add_test(bad_scenarios_test
+  SOURCES bad_scenarios_test.cc
+  LIBS GTest::gmock)
+target_compile_definitions(bad_scenarios_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
+add_dependencies(bad_scenarios_test hexbench)
+
+hexbench_add_test(runner_test
+  SOURCES runner_test.cc
+  LIBS hexbench::sim_app GTest::gmock)
+target_compile_definitions(runner_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
+add_dependencies(runner_test hexbench)

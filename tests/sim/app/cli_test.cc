@@ -1,0 +1,107 @@
+// Runs the `hexbench` program as a user would.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
+#include "tests/sim/app/run_command.h"
+
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+using hexbench::testing::CommandRun;
+
+CommandRun hexbench(const std::string& arguments) {
+  return hexbench::testing::runCommand(std::string("cd '") + HEXBENCH_SOURCE_DIR + "' && '" + HEXBENCH_BINARY +
+                                       "' " + arguments);
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const char* command : {"--help", "ik --help", "fk --help"}) {
+    const CommandRun run = hexbench(command);
+    EXPECT_EQ(run.exit_code, 0) << command;
+    EXPECT_THAT(run.output, HasSubstr("Usage:")) << command;
+  }
+  EXPECT_THAT(hexbench("ik --help").output, HasSubstr("--gamma-deg"));
+  EXPECT_THAT(hexbench("fk --help").output, HasSubstr("--lengths-mm"));
+}
+
+TEST(Cli, InverseKinematicsOfTheDefaultHexapod) {
+  const CommandRun run = hexbench("ik --gamma-deg 0.6");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("hexapod: scenarios/hexapod.yaml"));
+  EXPECT_THAT(run.output, HasSubstr("passive_length_um"));
+  EXPECT_THAT(run.output, Not(HasSubstr("VIOLATED")));
+}
+
+TEST(Cli, InverseKinematicsCsvHasUnitsInTheHeader) {
+  const CommandRun run = hexbench("ik --x-mm 6 --format csv");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.output.rfind("pose,leg,length_mm,delta_length_um,active_length_um,passive_length_um,twist_deg,", 0), 0u)
+      << run.output;
+}
+
+TEST(Cli, PoseOutsideTheLimitsExitsWithTwoAndNamesTheLimit) {
+  const CommandRun run = hexbench("ik --z-mm 13");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("the pose is outside the hexapod's limits"));
+  EXPECT_THAT(run.output, HasSubstr("leg 1: stroke 10.9168 mm is outside [-10, 10] mm"));
+}
+
+TEST(Cli, ForwardKinematicsRoundTrip) {
+  const CommandRun run = hexbench("fk --delta-mm 1,1,1,1,1,1");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  // 1 mm on every leg is a pure piston of about 1 mm / cos(33.2°) = 1.195 mm.
+  EXPECT_THAT(run.output, HasSubstr("542.494643524"));
+  EXPECT_THAT(run.output, HasSubstr("1194.643524"));
+  EXPECT_THAT(run.output, HasSubstr("iterations"));
+}
+
+TEST(Cli, ForwardKinematicsWithoutSolutionIsAnErrorNotAPose) {
+  const CommandRun run = hexbench("fk --lengths-mm 100,2000,100,2000,100,2000");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("no pose found for these leg lengths"));
+  EXPECT_THAT(run.output, Not(HasSubstr("pose X_BP")));
+}
+
+TEST(Cli, BadArgumentsExitWithTwo) {
+  struct Case {
+    const char* arguments;
+    const char* message;
+  };
+  for (const Case& c : {Case{"", "A subcommand is required"},
+                        Case{"ik --x-mm nan", "--x-mm: 'nan' is not a finite number"},
+                        Case{"ik --x-mm six", "--x-mm: 'six' is not a finite number"},
+                        Case{"ik --speed 3", "The following arguments were not expected: 3 --speed"},
+                        Case{"ik --format xml", "--format: xml not in {table,csv}"},
+                        Case{"ik --hexapod /nonexistent.yaml", "File does not exist: /nonexistent.yaml"},
+                        Case{"fk", "--lengths-mm or --delta-mm is required"},
+                        Case{"fk --delta-mm 1,2,3", "--delta-mm: At least 6 required but received 3"},
+                        Case{"fk --delta-mm 1,1,1,1,1,1 --lengths-mm 1,1,1,1,1,1", "excludes"},
+                        Case{"frobnicate", "unknown command 'frobnicate' (commands: ik, fk, run, check, list, compare)"}}) {
+    const CommandRun run = hexbench(c.arguments);
+    EXPECT_EQ(run.exit_code, 2) << c.arguments << "\n" << run.output;
+    EXPECT_THAT(run.output, HasSubstr(c.message)) << c.arguments;
+    EXPECT_THAT(run.output, HasSubstr("Run with --help for usage.")) << c.arguments;
+  }
+}
+
+TEST(Cli, BadHexapodFileExitsWithTwoAndNamesThePlace) {
+  char path[] = "/tmp/hexbench_cli_test_XXXXXX";
+  const int fd = mkstemp(path);
+  ASSERT_GE(fd, 0);
+  const std::string text = "schema_version: 1\ngeometry: 3\n";
+  ASSERT_EQ(write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size()));
+  close(fd);
+  const CommandRun run = hexbench(std::string("ik --hexapod ") + path);
+  std::remove(path);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr(std::string(path) + ":2:1: geometry = 3: expected a map of keys, found \"3\""));
+  EXPECT_THAT(run.output, HasSubstr(std::string(path) + ":1:1: actuator: missing required section"));
+}
+
+}  // namespace

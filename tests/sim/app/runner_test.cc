@@ -1,0 +1,269 @@
+#include "sim/app/runner.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/report/golden.h"
+#include "sim/kinds/scenario.h"
+#include "tests/sim/app/run_command.h"
+
+namespace hexbench::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kSource = HEXBENCH_SOURCE_DIR;
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Runner : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // The process id keeps suites that run at the same time (a sanitizer build beside the
+    // plain one) out of each other's folders.
+    dir_ = fs::temp_directory_path() / ("hexbench_runner_test_" + std::to_string(getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  std::string scenario(const char* name) const { return (kSource / "scenarios" / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(Runner, WritesCsvMarkdownJsonAndPng) {
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  const auto outcomes = runScenarios({scenario("stiffness.yaml"), scenario("workspace_xy.yaml")}, options);
+  ASSERT_TRUE(outcomes[0].ok) << outcomes[0].summary;
+  ASSERT_TRUE(outcomes[1].ok) << outcomes[1].summary;
+  const fs::path s = dir_ / "out" / "stiffness";
+  EXPECT_EQ(readText(s / "stiffness.csv").rfind("quantity,hexbench_N_per_um,paper_simulated_N_per_um,paper_measured_N_per_um,status\n", 0), 0u);
+  EXPECT_THAT(readText(s / "report.md"), HasSubstr("| lateral x, platform free to rotate | 141.131 | 139.71 | 131.6 | ok |"));
+  const std::string json = readText(s / "record.json");
+  for (const char* key : {"\"git_revision\"", "\"eigen\":\"3.4.0\"", "\"yaml_cpp\"", "\"inputs\"", "\"point_mm\"",
+                          "\"assumptions\"", "\"hinge_stiffness_SI\""})
+    EXPECT_THAT(json, HasSubstr(key));
+  ASSERT_TRUE(gnuplotAvailable()) << "dev.sh installs gnuplot-nox";
+  const std::string png = readText(dir_ / "out" / "workspace_xy" / "workspace.png");
+  EXPECT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+TEST_F(Runner, AFailedScenarioLosesNothingElseAndLeavesNoPartialFiles) {
+  const std::string bad = write("broken.yaml", "schema_version: 1\nkind: stiffness\nhexapod: " + (kSource / "scenarios/hexapod.yaml").string() +
+                                                   "\nparameters: {point_mm: [0, 0]}\n");
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  fs::create_directories(dir_ / "out" / "stiffness");
+  std::ofstream(dir_ / "out" / "stiffness" / "stale.txt") << "from an earlier run";
+  const auto outcomes = runScenarios({bad, scenario("stiffness.yaml")}, options);
+  EXPECT_FALSE(outcomes[0].ok);
+  EXPECT_TRUE(outcomes[0].user_error);
+  EXPECT_THAT(outcomes[0].summary, HasSubstr("broken.yaml:4:24: parameters.point_mm = [...]: expected a list of three numbers"));
+  EXPECT_TRUE(outcomes[1].ok);
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "broken"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "stiffness" / "stale.txt"));  // replaced as a whole
+  for (const auto& entry : fs::directory_iterator(dir_ / "out"))
+    EXPECT_NE(entry.path().filename().string()[0], '.') << "left behind: " << entry.path();
+}
+
+TEST_F(Runner, ResultsDoNotDependOnTheNumberOfJobs) {
+  const std::vector<std::string> files = expandScenarioPaths({(kSource / "scenarios").string()});
+  ASSERT_GE(files.size(), 4u);
+  RunOptions one, two;
+  one.out_dir = (dir_ / "one").string();
+  two.out_dir = (dir_ / "two").string();
+  two.jobs = 2;
+  for (const RunOptions* options : {&one, &two})
+    for (const ScenarioOutcome& o : runScenarios(files, *options)) EXPECT_TRUE(o.ok) << o.name << ": " << o.summary;
+  const std::vector<std::string> differences = compareWithGolden(one.out_dir, two.out_dir);
+  EXPECT_TRUE(differences.empty()) << differences.size() << " differences, the first: " << differences.front();
+  EXPECT_EQ(readText(dir_ / "one" / "workspace_xy" / "workspace.csv"), readText(dir_ / "two" / "workspace_xy" / "workspace.csv"));
+}
+
+TEST_F(Runner, FoldersSkipHexapodDescriptionsAndMissingPathsAreErrors) {
+  const std::vector<std::string> files = expandScenarioPaths({(kSource / "scenarios").string()});
+  for (const std::string& f : files) EXPECT_THAT(f, ::testing::Not(HasSubstr("hexapod.yaml")));
+  EXPECT_THROW(expandScenarioPaths({(dir_ / "nothing.yaml").string()}), ConfigError);
+}
+
+TEST_F(Runner, InlineHexapodOverridesAnIncludedFile) {
+  const std::string file = write("stiff.yaml", "schema_version: 1\nkind: stiffness\nhexapod:\n  include: " +
+                                                   (kSource / "scenarios/hexapod.yaml").string() +
+                                                   "\n  hinge: {axial_stiffness_N_per_m: 6.3e8}\nparameters: {point_mm: [0, 0, 0]}\n");
+  const Scenario s = loadScenario(file);
+  EXPECT_EQ(s.context.hexapod.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial), 6.3e8);
+  EXPECT_EQ(s.context.hexapod.hinge.parameters().stiffness(hinge::kBendX, hinge::kBendX), 1.17e3);
+  const ResultSet r = s.job->run();
+  const ResultSet plain = loadScenario(scenario("stiffness.yaml")).job->run();
+  // Twice the hinge, twice the stiffness.
+  EXPECT_NEAR(r.tables[0].rows[0][1].number / plain.tables[0].rows[0][1].number, 2.0, 1e-12);
+
+  const std::string typo = write("typo.yaml", "schema_version: 1\nkind: stiffness\nhexapod:\n  include: " +
+                                                  (kSource / "scenarios/hexapod.yaml").string() +
+                                                  "\n  hinge: {axial_stifness_N_per_m: 6.3e8}\nparameters: {point_mm: [0, 0, 0]}\n");
+  try {
+    loadScenario(typo);
+    FAIL();
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].file, typo);  // the override's own file and line
+    EXPECT_EQ(e.problems()[0].line, 5);
+    EXPECT_EQ(e.problems()[0].key, "hexapod.hinge.axial_stifness_N_per_m");
+  }
+}
+
+TEST_F(Runner, ANotchHingeReplacesTheIncludedStiffnessWhenItsKeysAreRemoved) {
+  // The README's example: the Ti-6Al-4V notch hinge that notch_design finds, over the default file.
+  const std::string head = "schema_version: 1\nkind: stiffness\nhexapod:\n  include: " +
+                           (kSource / "scenarios/hexapod.yaml").string() +
+                           "\n  hinge:\n    material: Ti-6Al-4V\n"
+                           "    notch: {radius_mm: 50, min_thickness_mm: 3.187, width_mm: 56.24}\n";
+  const std::string removed =
+      "    axial_stiffness_N_per_m: ~\n    bending_stiffness_Nm_per_rad: ~\n    torsion_stiffness_Nm_per_rad: ~\n"
+      "    shear_stiffness_N_per_m: ~\n    stress_at_limit_MPa: ~\n    throat_area_mm2: ~\n"
+      "    torsion_section_modulus_mm3: ~\n";
+  const std::string tail = "parameters: {point_mm: [0, 0, 0]}\n";
+  const Scenario s = loadScenario(write("notch.yaml", head + removed + tail));
+  const hinge::HingeModel& h = s.context.hexapod.hinge;
+  // The rounded dimensions give the targets to 1e-4 (the designed ones give them to 1e-9).
+  EXPECT_NEAR(h.parameters().stiffness(hinge::kAxial, hinge::kAxial) / 3.15e8, 1.0, 1e-3);
+  EXPECT_NEAR(h.parameters().stiffness(hinge::kBendY, hinge::kBendY) / 1.17e3, 1.0, 1e-3);
+  EXPECT_EQ(h.parameters().material.name, "Ti-6Al-4V");
+  EXPECT_NEAR(h.vonMisesAtStop() / 1e6, 536.4, 0.5);  // notch_design's figure for this hinge
+
+  // Without removing them the included keys conflict with the notch, each reported.
+  try {
+    loadScenario(write("conflict.yaml", head + tail));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.problems().size(), 7u);
+    EXPECT_THAT(e.what(), HasSubstr("give either notch or this key, not both"));
+  }
+}
+
+TEST_F(Runner, NotchDesignFindsTheTitaniumHingeAndSaysWhySteelFails) {
+  const Scenario s = loadScenario(scenario("notch_design.yaml"));
+  const ResultSet r = s.job->run();
+  ASSERT_EQ(r.tables.size(), 2u);
+  const ResultTable& best = r.tables[0];
+  ASSERT_EQ(best.rows.size(), 2u);
+  EXPECT_EQ(best.rows[0][0].text, "17-4PH");
+  EXPECT_THAT(best.status[0], HasSubstr("safety factor of 1.19 at the stop, below the required 1.4"));
+  EXPECT_EQ(best.status[1], "ok");
+  EXPECT_NEAR(best.rows[1][9].number, 1.641, 0.001);  // Ti-6Al-4V safety factor
+  // Targets default to the hexapod file's hinge.
+  EXPECT_NEAR(best.rows[1][4].number / 1.17e3, 1.0, 1e-9);
+  EXPECT_NEAR(best.rows[1][5].number / 3.15e8, 1.0, 1e-9);
+  // The trade-off: the safety factor grows with the radius, and the best design is its last row.
+  const ResultTable& scan = r.tables[1];
+  ASSERT_EQ(scan.rows.size(), 24u);
+  for (std::size_t m = 0; m < 2; ++m) {
+    for (std::size_t k = 1; k < 12; ++k) EXPECT_GT(scan.rows[12 * m + k][5].number, scan.rows[12 * m + k - 1][5].number);
+    EXPECT_EQ(scan.rows[12 * m + 11][5].number, best.rows[m][9].number);
+  }
+
+  ASSERT_EQ(r.plots.size(), 1u);
+  // Bounds where no radius meets the stiffness: every row says why, and there is no plot.
+  std::string text = readText(scenario("notch_design.yaml"));
+  text.replace(text.find("thickness_min_mm: 0.2"), 21, "thickness_min_mm: 10");
+  text.replace(text.find("hexapod: hexapod.yaml"), 21, "hexapod: " + (kSource / "scenarios/hexapod.yaml").string());
+  const ResultSet none = loadScenario(write("none.yaml", text)).job->run();
+  EXPECT_TRUE(none.plots.empty());
+  for (const std::string& status : none.tables[0].status) EXPECT_THAT(status, HasSubstr("no throat thickness within [0.01, 0.02] m"));
+  for (const std::string& status : none.tables[1].status) EXPECT_THAT(status, HasSubstr("at this radius"));
+
+  const std::string inverted = write("inverted.yaml", "schema_version: 1\nkind: notch_design\nhexapod: " +
+                                                          (kSource / "scenarios/hexapod.yaml").string() +
+                                                          "\nparameters:\n  radius_min_mm: 50\n  radius_max_mm: 1\n"
+                                                          "  thickness_min_mm: 0.2\n  thickness_max_mm: 20\n"
+                                                          "  width_min_mm: 1\n  width_max_mm: 100\n  radii: 12\n");
+  try {
+    loadScenario(inverted);
+    FAIL();
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].line, 6);
+    EXPECT_THAT(e.problems()[0].format(), HasSubstr("parameters.radius_max_mm = 1 mm: must not be below radius_min_mm (50 mm)"));
+  }
+}
+
+TEST_F(Runner, CompareReportsDifferencesBeyondTheDeclaredTolerance) {
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  runScenarios({scenario("stiffness.yaml")}, options);
+  const std::string golden = (dir_ / "golden").string();
+  const Scenario s = loadScenario(scenario("stiffness.yaml"));
+  const ResultSet r = s.job->run();
+  const std::vector<std::string> first = updateGolden(golden, "stiffness", r.tables);
+  EXPECT_EQ(first[0], "stiffness/stiffness.csv: new reference (6 rows)");
+  EXPECT_EQ(updateGolden(golden, "stiffness", r.tables)[0], "stiffness/stiffness.csv: unchanged");
+  ResultSet moved = r;
+  moved.tables[0].rows[0][1].number += 1e-9;  // within the 1e-6 N/um tolerance
+  moved.tables[0].rows[1][1].number += 1.0;   // beyond it
+  const std::vector<std::string> changed = updateGolden(golden, "stiffness", moved.tables);
+  EXPECT_EQ(changed[0], "stiffness/stiffness.csv: 1 cells changed beyond tolerance, 1 within it");
+  EXPECT_THAT(changed[1], HasSubstr("row 2 column hexbench_N_per_um"));
+  updateGolden(golden, "stiffness", r.tables);
+  EXPECT_TRUE(compareWithGolden(options.out_dir, golden).empty());
+
+  // Within tolerance (1e-6 N/µm + 1e-9 relative) and beyond it.
+  const fs::path csv = dir_ / "golden" / "stiffness" / "stiffness.csv";
+  std::string text = readText(csv);
+  const std::string row = "\"lateral x, platform free to rotate\",";
+  ASSERT_NE(text.find(row), std::string::npos);
+  const auto at = text.find(row) + row.size();
+  const std::string original = text;
+  const double value = std::stod(text.substr(at, text.find(',', at) - at));
+  std::ofstream(csv) << text.replace(at, text.find(',', at) - at, std::to_string(value + 5e-7));
+  EXPECT_TRUE(compareWithGolden(options.out_dir, golden).empty());
+  text = original;
+  std::ofstream(csv) << text.replace(at, text.find(',', at) - at, "139.71");
+  const std::vector<std::string> d = compareWithGolden(options.out_dir, golden);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_THAT(d[0], HasSubstr("stiffness/stiffness.csv row 1 column hexbench_N_per_um: 141.13"));
+  EXPECT_THAT(d[0], HasSubstr("reference 139.71"));
+  fs::remove(dir_ / "out" / "stiffness" / "stiffness_matrix.csv");
+  EXPECT_THAT(compareWithGolden(options.out_dir, golden), ::testing::Contains(HasSubstr("stiffness_matrix.csv: missing from")));
+  // A result table that has no reference is reported, not silently left unchecked.
+  std::ofstream(dir_ / "out" / "stiffness" / "extra.csv") << "a,status\n1,ok\n";
+  EXPECT_THAT(compareWithGolden(options.out_dir, golden),
+              ::testing::Contains(HasSubstr("stiffness/extra.csv: no reference in " + golden)));
+}
+
+TEST_F(Runner, CommandLineExitCodes) {
+  auto exitCode = [&](const std::string& arguments) {
+    return testing::runCommand("cd '" + kSource.string() + "' && '" + HEXBENCH_BINARY + "' " + arguments).exit_code;
+  };
+  const std::string out = (dir_ / "out").string();
+  EXPECT_EQ(exitCode("run scenarios/stiffness.yaml --out " + out), 0);
+  EXPECT_EQ(exitCode("compare " + out + " " + out), 0);
+  EXPECT_EQ(exitCode("run " + (dir_ / "missing.yaml").string() + " --out " + out), 2);
+  EXPECT_EQ(exitCode("check scenarios"), 0);
+  EXPECT_EQ(exitCode("list"), 0);
+  EXPECT_EQ(exitCode("compare " + out + " " + (dir_ / "nowhere").string()), 2);
+  // A regression: a reference that disagrees.
+  fs::create_directories(dir_ / "golden" / "stiffness");
+  std::ofstream(dir_ / "golden" / "stiffness" / "stiffness.csv") << "quantity,status\nx,ok\n";
+  EXPECT_EQ(exitCode("compare " + out + " " + (dir_ / "golden").string()), 1);
+}
+
+}  // namespace
+}  // namespace hexbench::sim

@@ -1,0 +1,342 @@
+#include "sim/config/hexapod_config.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "hinge_model/notch_flexure.h"
+#include "common/units.h"
+#include "sim/config/hexapod_reader.h"
+
+namespace hexbench::sim {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+const std::string kDefaultPath = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/hexapod.yaml";
+
+std::string defaultText() {
+  std::ifstream in(kDefaultPath);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The default file with `from` replaced by `to` (which must occur exactly once).
+std::string edited(const std::string& from, const std::string& to) {
+  std::string text = defaultText();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+int lineOf(const std::string& text, const std::string& needle) {
+  const auto at = text.find(needle);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+std::vector<std::string> problemsOf(const std::string& text) {
+  YamlDocument doc = YamlDocument::parse(text, "h.yaml");
+  YamlMap root = doc.root();
+  readHexapodConfig(doc, root);
+  std::vector<std::string> out;
+  for (const ConfigProblem& p : doc.problems()) out.push_back(p.format());
+  return out;
+}
+
+TEST(HexapodConfig, DefaultFileLoadsInSI) {
+  const HexapodConfig c = loadHexapodConfig(kDefaultPath);
+  EXPECT_DOUBLE_EQ(c.symmetric.base_radius, 0.55);
+  EXPECT_DOUBLE_EQ(c.symmetric.platform_radius, 0.40);
+  EXPECT_DOUBLE_EQ(c.symmetric.height, 0.5413);
+  EXPECT_DOUBLE_EQ(c.symmetric.base_pair_separation, 20 * units::kDeg);
+  EXPECT_DOUBLE_EQ(c.actuator.screw_lead, 1e-3);
+  EXPECT_EQ(c.actuator.screw_hand, kinematics::ScrewHand::kRight);
+  EXPECT_DOUBLE_EQ(c.actuator.hinge_angle_limit, 2.5 * units::kDeg);
+  EXPECT_EQ(c.actuator_stiffness, std::numeric_limits<double>::infinity());
+  const hinge::HingeModelParameters& h = c.hinge.parameters();
+  EXPECT_DOUBLE_EQ(h.stiffness(hinge::kAxial, hinge::kAxial), 3.15e8);
+  EXPECT_DOUBLE_EQ(h.stiffness(hinge::kBendX, hinge::kBendX), 1.17e3);
+  EXPECT_DOUBLE_EQ(h.stiffness(hinge::kBendY, hinge::kBendY), 1.17e3);
+  EXPECT_DOUBLE_EQ(h.stiffness(hinge::kTorsion, hinge::kTorsion), 7.7e2);
+  EXPECT_DOUBLE_EQ(h.stop.limit(), 2.5 * units::kDeg);
+  EXPECT_DOUBLE_EQ(h.stress.parameters().throat_area, 60e-6);
+  EXPECT_DOUBLE_EQ(h.stress.parameters().torsion_section_modulus, 60e-9);
+  EXPECT_EQ(h.material.name, "17-4PH");
+  // The YAML hinge is the library's paper default: stress at the stop 574 MPa, SF 1.92.
+  EXPECT_NEAR(c.hinge.vonMisesAtStop(), 574e6, 1e-3);
+  EXPECT_EQ(c.hinge.parameters().stiffness.matrix(), hinge::HingeModel::paperDefault().parameters().stiffness.matrix());
+  EXPECT_DOUBLE_EQ(c.payload.mass, 1200.0);
+  EXPECT_DOUBLE_EQ(c.payload.center_of_mass.z(), 0.3);
+  EXPECT_EQ(c.source, kDefaultPath);
+  EXPECT_NO_THROW(c.geometry());
+}
+
+TEST(HexapodConfig, EveryValueThePaperDoesNotGiveIsAnAssumption) {
+  const HexapodConfig c = loadHexapodConfig(kDefaultPath);
+  std::set<std::string> assumed;
+  for (const Assumption& a : c.assumptions) {
+    EXPECT_FALSE(a.reason.empty()) << a.key;
+    assumed.insert(a.key);
+  }
+  // The values the paper gives: lead, hinge axial and bending stiffness, rotation limit and the
+  // payload mass. Everything else the file holds is assumed.
+  const std::set<std::string> expected = {
+      "geometry.base_radius_mm", "geometry.platform_radius_mm", "geometry.base_pair_separation_deg",
+      "geometry.platform_pair_separation_deg", "geometry.height_mm", "geometry.azimuth_offset_deg",
+      "actuator.screw_hand", "actuator.stroke_min_mm", "actuator.stroke_max_mm",
+      "hinge.torsion_stiffness_Nm_per_rad", "hinge.shear_stiffness_N_per_m",
+      "hinge.stop_stiffness_Nm_per_rad", "hinge.throat_area_mm2", "hinge.torsion_section_modulus_mm3",
+      "hinge.damping_ratio", "hinge.damping_reference_frequency_Hz",
+      "platform.mass_kg", "platform.center_of_mass_mm", "platform.principal_inertia_kg_m2",
+      "payload.center_of_mass_mm", "payload.principal_inertia_kg_m2",
+      "leg_bodies.housing_mass_kg", "leg_bodies.screw_mass_kg", "leg_bodies.nut_mass_kg",
+      "drive.harmonic_ratio", "drive.encoder_counts_per_rev", "drive.dead_band_counts",
+      "drive.transmission_error_arcsec", "drive.lost_motion_arcsec", "drive.smallest_step_nm",
+      "drive.lead_error_periodic_um", "drive.lead_error_cumulative_ratio", "drive.thermal_expansion_um_per_K",
+      "drive.homing_repeatability_um"};
+  EXPECT_EQ(assumed, expected);
+}
+
+TEST(HexapodConfig, ActuatorStiffnessIsOptional) {
+  const HexapodConfig c = [] {
+    YamlDocument doc = YamlDocument::parse(
+        edited("  screw_lead_mm: 1.0", "  axial_stiffness_N_per_m: 2.0e8\n  screw_lead_mm: 1.0"), "h.yaml");
+    YamlMap root = doc.root();
+    HexapodConfig config = readHexapodConfig(doc, root);
+    EXPECT_TRUE(doc.problems().empty());
+    return config;
+  }();
+  EXPECT_DOUBLE_EQ(c.actuator_stiffness, 2.0e8);
+}
+
+struct BadCase {
+  const char* name;
+  std::string from, to;
+  std::string expected;  // the message, after "h.yaml:LINE:COL: "
+};
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
+class HexapodConfigBadValue : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(HexapodConfigBadValue, IsReportedWithFileLineKeyValueAndUnit) {
+  const BadCase& c = GetParam();
+  const std::string text = edited(c.from, c.to);
+  const std::vector<std::string> problems = problemsOf(text);
+  ASSERT_EQ(problems.size(), 1u) << ::testing::PrintToString(problems);
+  // The problem sits on the line of the edited value: the first line of `to` that `from`
+  // does not have.
+  std::string changed = c.to;
+  for (std::size_t start = 0; start < c.to.size();) {
+    const std::size_t end = c.to.find('\n', start);
+    const std::string line = c.to.substr(start, end - start);
+    if (c.from.find(line) == std::string::npos) {
+      changed = line;
+      break;
+    }
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  const std::string prefix = "h.yaml:" + std::to_string(lineOf(text, changed)) + ":";
+  EXPECT_EQ(problems[0].rfind(prefix, 0), 0u) << problems[0];
+  EXPECT_THAT(problems[0], HasSubstr(c.expected));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, HexapodConfigBadValue,
+    ::testing::Values(
+        BadCase{"NegativeRadius", "base_radius_mm:\n    value: 550\n", "base_radius_mm:\n    value: -550\n",
+                "geometry.base_radius_mm = -550: must be greater than 0 mm and at most 100000 mm"},
+        BadCase{"AbsurdRadius", "base_radius_mm:\n    value: 550\n", "base_radius_mm:\n    value: 5.5e9\n",
+                "geometry.base_radius_mm = 5.5e9: must be greater than 0 mm and at most 100000 mm"},
+        BadCase{"NaN", "  screw_lead_mm: 1.0", "  screw_lead_mm: .nan",
+                "actuator.screw_lead_mm = .nan: must be a finite number"},
+        BadCase{"Infinity", "axial_stiffness_N_per_m: 3.15e8", "axial_stiffness_N_per_m: .inf",
+                "hinge.axial_stiffness_N_per_m = .inf: must be a finite number"},
+        BadCase{"ZeroStiffness", "bending_stiffness_Nm_per_rad: 1.17e3", "bending_stiffness_Nm_per_rad: 0",
+                "hinge.bending_stiffness_Nm_per_rad = 0: must be greater than 0 N·m/rad and at most 1e+09 N·m/rad"},
+        BadCase{"WrongType", "  mass_kg: 1200", "  mass_kg: heavy",
+                "payload.mass_kg = heavy: expected a number, found \"heavy\""},
+        BadCase{"QuotedNumber", "  mass_kg: 1200", "  mass_kg: \"1200\"",
+                "payload.mass_kg = \"1200\": expected a number, found a quoted string"},
+        BadCase{"Hand", "    value: right\n", "    value: up\n",
+                "actuator.screw_hand = up: must be one of right, left"},
+        BadCase{"PositiveStrokeMin", "    value: -10\n", "    value: 1\n",
+                "actuator.stroke_min_mm = 1: must be at least -100000 mm and at most 0 mm"},
+        BadCase{"Material", "  material: 17-4PH ", "  material: unobtainium ",
+                "hinge.material = unobtainium: must be one of 17-4PH, Ti-6Al-4V"},
+        BadCase{"RotationLimit", "  rotation_limit_deg: 2.5", "  rotation_limit_deg: 95",
+                "hinge.rotation_limit_deg = 95: must be greater than 0 deg and less than 90 deg"},
+        BadCase{"ShortVector", "    value: [0, 0, 300]\n", "    value: [0, 300]\n",
+                "payload.center_of_mass_mm = [...]: expected a list of three numbers [x, y, z], found a list of 2"},
+        BadCase{"NegativeInertia", "    value: [133, 133, 254]\n", "    value: [133, -133, 254]\n",
+                "payload.principal_inertia_kg_m2[1] = -133: must be at least 0 kg·m² and at most 1e+06 kg·m²"},
+        BadCase{"UnknownKey", "  nut_mass_kg:", "  nut_mas_kg: 3\n  nut_mass_kg:",
+                "leg_bodies.nut_mas_kg: unknown key (known here: housing_mass_kg, nut_mass_kg, screw_mass_kg)"},
+        BadCase{"UnknownSection", "schema_version: 1\n", "thermal: {}\nschema_version: 1\n",
+                "thermal: unknown key (known here: actuator, drive, geometry, hinge, leg_bodies, payload, platform, schema_version)"},
+        BadCase{"SchemaVersion", "schema_version: 1\n", "schema_version: 2\n",
+                "schema_version = 2: this hexbench reads schema version 1"},
+        BadCase{"EmptyAssumption", "    assumption: stroke not given; ±10 mm covers the 6 mm moves of Table 3 with margin\n  stroke_max_mm",
+                "    assumption: \"\"\n  stroke_max_mm",
+                "actuator.stroke_min_mm.assumption: must be a one-line reason"}),
+    [](const ::testing::TestParamInfo<BadCase>& param) { return param.param.name; });
+
+TEST(HexapodConfig, FullStiffnessMatrixReplacesTheFourValues) {
+  const std::string matrix =
+      "  stiffness_matrix_SI:\n"
+      "    - [1.17e3, 0, 0, 0, -2.0e4, 0]\n"
+      "    - [0, 1.17e3, 0, 2.0e4, 0, 0]\n"
+      "    - [0, 0, 7.7e2, 0, 0, 0]\n"
+      "    - [0, 2.0e4, 0, 1.0e8, 0, 0]\n"
+      "    - [-2.0e4, 0, 0, 0, 1.0e8, 0]\n"
+      "    - [0, 0, 0, 0, 0, 3.15e8]\n";
+  std::string text = defaultText();
+  const auto from = text.find("  axial_stiffness_N_per_m: 3.15e8");
+  const auto to = text.find("  # stiffness_matrix_SI");
+  text.replace(from, to - from, matrix);
+  YamlDocument doc = YamlDocument::parse(text, "h.yaml");
+  YamlMap root = doc.root();
+  const HexapodConfig c = readHexapodConfig(doc, root);
+  ASSERT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
+  EXPECT_FALSE(c.hinge.parameters().stiffness.isDiagonal());
+  EXPECT_EQ(c.hinge.parameters().stiffness(hinge::kShearY, hinge::kBendX), -2.0e4);
+
+  // Both forms at once, and a matrix that is not positive definite.
+  std::string both = defaultText();
+  both.replace(both.find("  # stiffness_matrix_SI"), 0, matrix);
+  const std::vector<std::string> problems = problemsOf(both);
+  ASSERT_EQ(problems.size(), 4u);
+  EXPECT_THAT(problems[0], HasSubstr("hinge.axial_stiffness_N_per_m: give either stiffness_matrix_SI or the four stiffness values, not both"));
+  std::string indefinite = text;
+  indefinite.replace(indefinite.find("[1.17e3, 0, 0, 0, -2.0e4, 0]"), 28, "[1.17e3, 0, 0, 0, -2.0e6, 0]");
+  indefinite.replace(indefinite.find("[-2.0e4, 0, 0, 0, 1.0e8, 0]"), 27, "[-2.0e6, 0, 0, 0, 1.0e8, 0]");
+  EXPECT_THAT(problemsOf(indefinite),
+              ElementsAre(AllOf(HasSubstr(":1: hinge: the matrix is not positive definite (smallest eigenvalue"),
+                                HasSubstr("h.yaml:" + std::to_string(lineOf(indefinite, "hinge:"))))));
+  std::string ragged = text;
+  ragged.replace(ragged.find("[0, 0, 7.7e2, 0, 0, 0]"), 22, "[0, 0, 7.7e2, 0, 0]");
+  EXPECT_THAT(problemsOf(ragged),
+              ElementsAre(HasSubstr("hinge.stiffness_matrix_SI[2] = [...]: expected a row of six numbers, found a list of 5")));
+}
+
+// The default file with the hinge's stiffness and stress keys replaced by a notch geometry.
+std::string withNotch(const std::string& notch) {
+  std::string text = defaultText();
+  const auto stiffness_from = text.find("  axial_stiffness_N_per_m: 3.15e8");
+  text.erase(stiffness_from, text.find("  # stiffness_matrix_SI") - stiffness_from);
+  const auto stress_from = text.find("  stress_at_limit_MPa: 574");
+  text.erase(stress_from, text.find("  pivot_drift_along_m_per_rad") - stress_from);
+  return text.replace(text.find("  # stiffness_matrix_SI"), 0, notch);
+}
+
+TEST(HexapodConfig, NotchGeometryGivesTheHingeStiffnessAndStress) {
+  const std::string notch = "  notch: {radius_mm: 20, min_thickness_mm: 3.363, width_mm: 17.76}\n";
+  YamlDocument doc = YamlDocument::parse(withNotch(notch), "h.yaml");
+  YamlMap root = doc.root();
+  const HexapodConfig c = readHexapodConfig(doc, root);
+  ASSERT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
+  const hinge::CircularNotch n{20e-3, 3.363e-3, 17.76e-3};
+  const hinge::Material steel = hinge::material17_4PH();
+  const hinge::DiagonalStiffness k = hinge::notchHingeStiffness({n, n, steel});
+  const hinge::HingeStiffness& K = c.hinge.parameters().stiffness;
+  EXPECT_TRUE(K.isDiagonal());
+  EXPECT_EQ(K(hinge::kBendX, hinge::kBendX), k.bending_x);
+  EXPECT_EQ(K(hinge::kAxial, hinge::kAxial), k.axial);
+  EXPECT_EQ(K(hinge::kTorsion, hinge::kTorsion), k.torsion);
+  EXPECT_EQ(K(hinge::kShearY, hinge::kShearY), k.shear_y);
+  // This notch has the paper's stiffness (the default hinge's torsion and shear come from it)...
+  EXPECT_NEAR(k.bending_x / 1.17e3, 1.0, 1e-3);
+  EXPECT_NEAR(k.axial / 3.15e8, 1.0, 1e-3);
+  // ...but its own stress at the stop, well above the paper's FEA hinge (574 MPa).
+  EXPECT_DOUBLE_EQ(c.hinge.vonMisesAtStop(), hinge::notchPeakStress(n, steel, 2.5 * units::kDeg));
+  EXPECT_GT(c.hinge.vonMisesAtStop(), 1000e6);
+
+  // With Ti-6Al-4V the same notch is softer by the modulus ratio.
+  std::string titanium = withNotch(notch);
+  titanium.replace(titanium.find("material: 17-4PH"), 16, "material: Ti-6Al-4V");
+  YamlDocument ti_doc = YamlDocument::parse(titanium, "h.yaml");
+  YamlMap ti_root = ti_doc.root();
+  const HexapodConfig ti = readHexapodConfig(ti_doc, ti_root);
+  ASSERT_TRUE(ti_doc.problems().empty()) << ti_doc.problems()[0].format();
+  EXPECT_NEAR(ti.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial) / k.axial, 113.8 / 196.5, 1e-12);
+}
+
+TEST(HexapodConfig, NotchGeometryConflictsAndBadDimensionsAreReported) {
+  const std::string notch = "  notch: {radius_mm: 20, min_thickness_mm: 3.363, width_mm: 17.76}\n";
+  std::string both = withNotch(notch + "  axial_stiffness_N_per_m: 3.15e8\n  throat_area_mm2: 60\n");
+  EXPECT_THAT(problemsOf(both),
+              ElementsAre(AllOf(HasSubstr("h.yaml:" + std::to_string(lineOf(both, "  axial_stiffness_N_per_m")) + ":"),
+                                HasSubstr("hinge.axial_stiffness_N_per_m: the notch geometry gives the hinge's "
+                                          "stiffness and stress; give either notch or this key, not both")),
+                          HasSubstr("hinge.throat_area_mm2: the notch geometry gives")));
+  const std::string bad = withNotch("  notch: {radius_mm: -20, min_thickness_mm: 3.363, width_mm: 17.76}\n");
+  EXPECT_THAT(problemsOf(bad), ElementsAre(AllOf(HasSubstr("h.yaml:" + std::to_string(lineOf(bad, "  notch:"))),
+                                                 HasSubstr("hinge.notch.radius_mm = -20"))));
+  EXPECT_THAT(problemsOf(withNotch("  notch: {radius_mm: 20, width_mm: 17.76}\n")),
+              ElementsAre(HasSubstr("hinge.notch.min_thickness_mm")));
+}
+
+TEST(HexapodConfig, MissingKeyIsNamedAtItsSection) {
+  const std::string text = edited("  screw_mass_kg:\n    value: 2\n", "");
+  EXPECT_THAT(problemsOf(text),
+              ElementsAre("h.yaml:" + std::to_string(lineOf(text, "leg_bodies:")) +
+                          ":1: leg_bodies.screw_mass_kg: missing required key"));
+}
+
+TEST(HexapodConfig, MissingSectionIsNamed) {
+  std::string text = defaultText();
+  text = text.substr(0, text.find("leg_bodies:"));
+  EXPECT_THAT(problemsOf(text), ElementsAre("h.yaml:1:1: leg_bodies: missing required section"));
+}
+
+TEST(HexapodConfig, AllProblemsOfAFileAreReportedTogether) {
+  std::string text = edited("  screw_lead_mm: 1.0", "  screw_lead_mm: -1");
+  text.replace(text.find("  mass_kg: 1200"), 15, "  mass_kg: lots");
+  text += "colour: blue\n";
+  try {
+    YamlDocument doc = YamlDocument::parse(text, "h.yaml");
+    YamlMap root = doc.root();
+    readHexapodConfig(doc, root);
+    doc.throwIfProblems();
+    FAIL();
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.problems().size(), 3u);
+    EXPECT_EQ(e.problems()[0].key, "actuator.screw_lead_mm");
+    EXPECT_EQ(e.problems()[1].key, "payload.mass_kg");
+    EXPECT_EQ(e.problems()[2].key, "colour");
+  }
+}
+
+TEST(HexapodConfig, GeometryThatCannotBeBuiltIsReportedAtTheGeometrySection) {
+  // Equal radii with 60° pairs put every platform hinge straight above its base hinge.
+  std::string text = edited("  platform_radius_mm:\n    value: 400", "  platform_radius_mm:\n    value: 550");
+  for (const char* key : {"base_pair_separation_deg:\n    value: 20", "platform_pair_separation_deg:\n    value: 20"}) {
+    const std::string from(key);
+    text.replace(text.find(from), from.size(), from.substr(0, from.size() - 2) + "60");
+  }
+  const std::vector<std::string> problems = problemsOf(text);
+  ASSERT_EQ(problems.size(), 6u);
+  EXPECT_EQ(problems[0], "h.yaml:" + std::to_string(lineOf(text, "geometry:")) +
+                             ":1: geometry: leg 1 is vertical at home, so a horizontal hinge axis "
+                             "perpendicular to it is not defined: give explicit coordinates and axes");
+}
+
+TEST(HexapodConfig, LoadThrowsWithTheFileName) {
+  try {
+    loadHexapodConfig("/nonexistent/hexapod.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/hexapod.yaml: cannot open the file for reading");
+  }
+}
+
+}  // namespace
+}  // namespace hexbench::sim

@@ -1,0 +1,219 @@
+#include "sim/model/compliant_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "kinematics/forward_kinematics.h"
+#include "kinematics/inverse_kinematics.h"
+#include "kinematics/stiffness.h"
+#include "common/units.h"
+#include "tests/kinematics/reference_geometry.h"
+#include "sim/config/hexapod_reader.h"
+
+namespace hexbench::sim {
+namespace {
+
+using kinematics::Pose;
+using kinematics::Vector6d;
+const std::string kHexapod = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/hexapod.yaml";
+
+// The default hexapod with the hinges' bending stiffness `factor` times the paper's and the
+// torsion `torsion_factor` times the default.
+HexapodConfig withSoftHinges(double factor, double torsion_factor = 1.0) {
+  HexapodConfig c = loadHexapodConfig(kHexapod);
+  hinge::HingeModelParameters p = c.hinge.parameters();
+  hinge::Matrix6d K = p.stiffness.matrix();
+  K(hinge::kBendX, hinge::kBendX) *= factor;
+  K(hinge::kBendY, hinge::kBendY) *= factor;
+  K(hinge::kTorsion, hinge::kTorsion) *= torsion_factor;
+  p.stiffness = hinge::HingeStiffness::fromMatrix(K);
+  c.hinge = hinge::HingeModel(p);
+  return c;
+}
+
+ModelOptions unloaded() {
+  ModelOptions o;
+  o.gravity = false;
+  o.payload = false;
+  return o;
+}
+
+// Also the guard for SIMBODY-NOTES trap 1: the default build is Release, and a Release client
+// built with NDEBUG would crash in this first solve.
+TEST(CompliantModel, HomeCommandIsHomeWithoutLoads) {
+  CompliantModel model(loadHexapodConfig(kHexapod), unloaded());
+  const StaticSolution s = model.solve(model.motorAngles(model.geometry().homePose(), true), model.geometry().homePose());
+  ASSERT_TRUE(s.converged()) << s.message;
+  EXPECT_LT((s.pose - model.geometry().homePose()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(CompliantModel, SoftBendingReturnsTheCommandedPoseWithTheSpiralCorrection) {
+  // Bending 1e-9 of the paper's: the hinges are nearly ideal Hooke joints, torsion, shear and
+  // axial stiffness kept. Commanding the rigid-IK motor angles with the passive-spiral
+  // correction must then put the platform where it was commanded.
+  CompliantModel model(withSoftHinges(1e-9), unloaded());
+  kinematics::testing::RandomPoses poses(model.geometry(), 6e-3, 0.6 * units::kDeg, 5);
+  double worst_position = 0.0, worst_angle = 0.0;
+  for (int n = 0; n < 10; ++n) {
+    const Pose pose = poses.next();
+    const StaticSolution s = model.solve(model.motorAngles(pose, true), pose);
+    ASSERT_TRUE(s.converged()) << s.message;
+    worst_position = std::max(worst_position, (s.pose.head<3>() - pose.head<3>()).cwiseAbs().maxCoeff());
+    worst_angle = std::max(worst_angle, (s.pose.tail<3>() - pose.tail<3>()).cwiseAbs().maxCoeff());
+  }
+  // The issue asks for 1e-9 m and rad; the measured worst cases are 1.9e-15 m and 2.3e-15 rad
+  // (Newton to rounding), so ten times those is asserted.
+  EXPECT_LT(worst_position, 2e-14);
+  EXPECT_LT(worst_angle, 3e-14);
+}
+
+TEST(CompliantModel, LeavingOutTheSpiralCorrectionCostsWhatEquation13Predicts) {
+  CompliantModel model(withSoftHinges(1e-9), unloaded());
+  Pose pose = model.geometry().homePose();
+  pose[5] += 0.6 * units::kDeg;  // yaw twists every leg (kinematics tests)
+  const StaticSolution with = model.solve(model.motorAngles(pose, true), pose);
+  const StaticSolution without = model.solve(model.motorAngles(pose, false), pose);
+  ASSERT_TRUE(with.converged() && without.converged());
+  // Without the correction each leg ends δL2 off; mapped through the Jacobian that is the
+  // forward kinematics of L + δL2.
+  const kinematics::InverseKinematics ik = kinematics::solveInverseKinematics(model.geometry(), pose);
+  Vector6d lengths;
+  for (int i = 0; i < 6; ++i) lengths[i] = ik.legs[std::size_t(i)].length + ik.legs[std::size_t(i)].passive_length;
+  const kinematics::ForwardKinematicsResult predicted = kinematics::solveForwardKinematics(model.geometry(), lengths, pose);
+  ASSERT_TRUE(predicted.converged());
+  const double error_with = (with.pose - pose).cwiseAbs().maxCoeff();
+  const double error_without = (without.pose - pose).cwiseAbs().maxCoeff();
+  // Measured: 1.3e-15 with the correction, 1.67e-6 (m or rad) without, and the uncorrected pose
+  // within 1.5e-12 of the eq. 13 prediction.
+  EXPECT_GT(error_without, 1e-6);
+  EXPECT_LT(error_with, 2e-14);
+  EXPECT_LT((without.pose - predicted.pose()).cwiseAbs().maxCoeff(), 1.5e-11);
+}
+
+TEST(CompliantModel, SoftBendingGivesTheAnalyticStiffnessWithTheScrewBackDrive) {
+  // Bending near zero; torsion stays at its default. The screw pair is reversible in the model:
+  // an axial force F turns the nut with torque F·pitch against the two hinges' torsion in
+  // series, so each leg is the two hinges' axial stiffness in series with the back-drive
+  // stiffness k_t/(2·pitch²) (1.5e10 N/m, 1 % of the leg). With torsion near zero too, the
+  // back-drive would leave the legs almost free (measured 1.32 N/um lateral at 1e-4 torsion),
+  // so the analytic figure is compared with that compliance included.
+  const HexapodConfig config = withSoftHinges(1e-9);
+  CompliantModel model(config, unloaded());
+  const Vector6d home_angles = model.motorAngles(model.geometry().homePose(), true);
+  const double push = 1000.0;  // N
+  double measured[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    f[axis] = push;
+    model.setExternalLoad(f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const StaticSolution s = model.solve(home_angles, model.geometry().homePose());
+    ASSERT_TRUE(s.converged()) << toString(s.status) << ": " << s.message;
+    measured[axis] = push / (s.pose[axis] - model.geometry().homePose()[axis]);
+  }
+  const double pitch = model.geometry().actuator().screw_lead / (2.0 * M_PI);
+  const double torsion = config.hinge.parameters().stiffness(hinge::kTorsion, hinge::kTorsion);
+  const double back_drive = torsion / (2.0 * pitch * pitch);
+  const kinematics::StiffnessSummary analytic = kinematics::stiffnessAt(
+      model.geometry(), model.geometry().homePose(), Vector6d::Constant(kinematics::legAxialStiffness(3.15e8, back_drive)),
+      Eigen::Vector3d::Zero());
+  // Measured 136.5843 / 136.5846 / 661.1455 N/um against 136.5846 / 136.5846 / 661.1449: within
+  // 2.2e-6 (the issue allows 0.5 %, and 0.1 % between x and y); ten times that is asserted.
+  EXPECT_NEAR(measured[0] / analytic.lateral_x, 1.0, 2e-5);
+  EXPECT_NEAR(measured[1] / analytic.lateral_y, 1.0, 2e-5);
+  EXPECT_NEAR(measured[2] / analytic.vertical, 1.0, 2e-5);
+  EXPECT_NEAR(measured[0] / measured[1], 1.0, 2e-5);
+}
+
+TEST(CompliantModel, ActuatorStiffnessActsInSeriesWithTheHinges) {
+  // An actuator as stiff as one hinge: each leg becomes three springs of 3.15e8 N/m (plus the
+  // screw back-drive) in series, and the lateral stiffness follows the analytic K.
+  HexapodConfig config = withSoftHinges(1e-9);
+  config.actuator_stiffness = 3.15e8;
+  CompliantModel model(config, unloaded());
+  const Pose home = model.geometry().homePose();
+  const Vector6d motors = model.motorAngles(home, true);
+  model.solve(motors, home);
+  model.setExternalLoad(Eigen::Vector3d(1000.0, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const StaticSolution s = model.solve(motors, home);
+  ASSERT_TRUE(s.converged()) << s.message;
+  const double measured = 1000.0 / (s.pose[0] - home[0]);
+  const double pitch = model.geometry().actuator().screw_lead / (2.0 * M_PI);
+  const double back_drive = config.hinge.parameters().stiffness(hinge::kTorsion, hinge::kTorsion) / (2.0 * pitch * pitch);
+  const double k_leg = 1.0 / (2.0 / 3.15e8 + 1.0 / 3.15e8 + 1.0 / back_drive);
+  const kinematics::StiffnessSummary analytic =
+      kinematics::stiffnessAt(model.geometry(), home, Vector6d::Constant(k_leg), Eigen::Vector3d::Zero());
+  // Same agreement as the rigid-actuator case (2e-6 measured there).
+  EXPECT_NEAR(measured / analytic.lateral_x, 1.0, 2e-5);
+  // And with the spiral correction the commanded pose is still reached without load.
+  model.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  Pose pose = home;
+  pose[5] += 0.6 * units::kDeg;
+  const StaticSolution moved = model.solve(model.motorAngles(pose, true), pose);
+  ASSERT_TRUE(moved.converged());
+  EXPECT_LT((moved.pose - pose).cwiseAbs().maxCoeff(), 2e-14);
+}
+
+TEST(CompliantModel, AFailedSolveIsReportedAndTheNextStartsAfresh) {
+  CompliantModel model(loadHexapodConfig(kHexapod));
+  Pose pose = model.geometry().homePose();
+  pose[0] += 3e-3;
+  StaticOptions one_step;
+  one_step.max_iterations = 1;
+  const StaticSolution failed = model.solve(model.motorAngles(pose, true), pose, one_step);
+  EXPECT_FALSE(failed.converged());
+  EXPECT_EQ(failed.status, StaticStatus::kMaxIterations);
+  EXPECT_EQ(failed.message.rfind("no convergence in 1 iterations: residual ", 0), 0u) << failed.message;
+  EXPECT_STREQ(toString(failed.status), "not converged (iteration limit)");
+  const StaticSolution s = model.solve(model.motorAngles(pose, true), pose);
+  EXPECT_TRUE(s.converged()) << s.message;
+  EXPECT_EQ(s.jacobian_builds, 1);
+}
+
+TEST(CompliantModel, GravityLoadsTheLegsAndTheMotors) {
+  // Zenith, 1.2 t: six legs carry the weight of platform, payload and the upper leg halves.
+  const HexapodConfig config = loadHexapodConfig(kHexapod);
+  CompliantModel model(config);
+  const Pose home = model.geometry().homePose();
+  const StaticSolution s = model.solve(model.motorAngles(home, true), home);
+  ASSERT_TRUE(s.converged()) << s.message;
+  const double cos_leg = home[2] / model.geometry().homeLength(0);
+  const double carried = (config.payload.mass + config.platform.mass) * 9.80665;
+  double total = 0.0;
+  for (const double f : s.leg_axial_force) total += f * cos_leg;
+  // The legs also carry part of their own weight (the nuts and half the rest), so the vertical
+  // sum exceeds the platform's weight by at most the leg masses; compression is negative.
+  EXPECT_LT(total, -carried);
+  EXPECT_GT(total, -carried - 6 * 17.0 * 9.80665);
+  // The load tries to turn the screw: the motor holds T = F·pitch (lead 1 mm), where F is the
+  // force in the screw pair, the base hinge's less the weight of housing and screw along the leg.
+  const double pitch = 1e-3 / (2 * M_PI);
+  const double lower_weight = (config.leg_bodies.housing_mass + config.leg_bodies.screw_mass) * 9.80665 * cos_leg;
+  for (std::size_t leg = 0; leg < 6; ++leg) {
+    const double expected = (std::abs(s.leg_axial_force[leg]) - lower_weight) * pitch;
+    // Agreement to six digits measured (the hinges' bending takes a trace of the load).
+    EXPECT_NEAR(std::abs(s.motor_torque[leg]) / expected, 1.0, 1e-5);
+  }
+  EXPECT_TRUE(s.limit_violations.empty());
+}
+
+TEST(CompliantModel, TheStopEngagesBeyondTheRotationLimit) {
+  // 30 mm sideways bends the hinges about 2.6°, past the 2.5° stop (and the 10 mm stroke, which
+  // is reported as a limit violation, not refused: the model still solves).
+  CompliantModel model(loadHexapodConfig(kHexapod), unloaded());
+  Pose pose = model.geometry().homePose();
+  pose[0] += 30e-3;
+  const StaticSolution s = model.solve(model.motorAngles(pose, true), pose);
+  ASSERT_TRUE(s.converged()) << s.message;
+  int engaged = 0;
+  for (const auto& h : s.hinges) engaged += h.stop_engaged ? 1 : 0;
+  EXPECT_GT(engaged, 0);
+  EXPECT_FALSE(s.limit_violations.empty());
+  for (const auto& h : s.hinges)
+    if (h.stop_engaged) {
+      EXPECT_GE(std::max(std::abs(h.bend_x), std::abs(h.bend_y)), 2.5 * units::kDeg);
+    }
+}
+
+}  // namespace
+}  // namespace hexbench::sim

@@ -1,0 +1,84 @@
+#include "sim/report/results.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/files.h"
+#include "sim/report/golden.h"
+#include "sim/report/json_writer.h"
+
+namespace hexbench::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+ResultTable sample() {
+  ResultTable t;
+  t.name = "sample";
+  t.title = "Sample";
+  t.columns = {{"label", 0}, {"length_mm", 3, 1e-6, 0}};
+  t.addRow({Cell::of(std::string("a, \"quoted\"")), Cell::of(1.5)});
+  t.addRow({Cell::of(std::string("b")), Cell::of(-0.0)}, "limit: leg 2: stroke 12 mm is outside [-10, 10] mm");
+  t.addRow({Cell::of(std::string("c")), Cell::of(std::numeric_limits<double>::quiet_NaN())}, "not converged");
+  return t;
+}
+
+TEST(Results, CsvHasOneHeaderRowUnitsAndStatus) {
+  EXPECT_EQ(toCsv(sample()),
+            "label,length_mm,status\n"
+            "\"a, \"\"quoted\"\"\",1.5,ok\n"
+            "b,0,\"limit: leg 2: stroke 12 mm is outside [-10, 10] mm\"\n"
+            "c,,not converged\n");
+}
+
+TEST(Results, MarkdownMarksRowsThatAreNotOk) {
+  const std::string md = toMarkdown("demo", "A demo.", {sample()});
+  EXPECT_THAT(md, HasSubstr("# demo\n\nA demo.\n\n## Sample\n\n| label | length_mm | status |"));
+  EXPECT_THAT(md, HasSubstr("| b | -0.000 | **limit: leg 2: stroke 12 mm is outside [-10, 10] mm** |"));
+  EXPECT_THAT(md, HasSubstr("| c | - | **not converged** |"));  // never a plain number
+  ResultTable big = sample();
+  big.in_report = false;
+  EXPECT_THAT(toMarkdown("demo", "", {big}), HasSubstr("3 rows: see sample.csv."));
+}
+
+TEST(Results, TextAlignsColumns) {
+  EXPECT_EQ(toText(sample()).substr(0, 42), "      label  length_mm  status\na, \"quoted\"");
+}
+
+TEST(Results, AtomicWriteLeavesOnlyTheFinalFile) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hexbench_results_test_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  writeFileAtomically((dir / "a.csv").string(), "x\n1\n");
+  writeFileAtomically((dir / "a.csv").string(), "x\n2\n");
+  std::ifstream in(dir / "a.csv");
+  std::ostringstream s;
+  s << in.rdbuf();
+  EXPECT_EQ(s.str(), "x\n2\n");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
+  EXPECT_THROW(writeFileAtomically((dir / "no" / "such" / "b.csv").string(), "x"), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Results, TolerancesAreDeclaredPerColumn) {
+  EXPECT_EQ(tolerancesCsv(sample()), "column,abs,rel\nlength_mm,1e-06,0\n");
+  EXPECT_TRUE(compareTable(toCsv(sample()), toCsv(sample()), tolerancesCsv(sample()), "s").empty());
+}
+
+TEST(JsonWriter, WritesNestedValuesAndEscapes) {
+  JsonWriter j;
+  j.beginObject().field("name", "a \"b\"\n").field("n", 1.5).field("i", 3).field("ok", true);
+  j.key("list").beginArray().value(1.0).value(std::numeric_limits<double>::infinity()).null().endArray();
+  j.key("empty").beginObject().endObject().endObject();
+  EXPECT_EQ(j.str(), "{\"name\":\"a \\\"b\\\"\\n\",\"n\":1.5,\"i\":3,\"ok\":true,\"list\":[1,null,null],\"empty\":{}}");
+  EXPECT_EQ(jsonQuote(std::string("\x01", 1)), "\"\\u0001\"");
+}
+
+}  // namespace
+}  // namespace hexbench::sim

@@ -1,0 +1,6 @@
+hexbench_add_test(sim_rig_test
+  SOURCES
+    drive_train_test.cc
+    positioning_test.cc
+    statistics_test.cc
+  LIBS hexbench::sim_rig)
