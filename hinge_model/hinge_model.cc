@@ -55,6 +55,15 @@ HingeResponse HingeModel::evaluate(const Vector6d& d) const {
   return r;
 }
 
+double HingeModel::potentialEnergy(const Vector6d& d) const {
+  double energy = 0.5 * d.dot(p_.stiffness.matrix() * d);
+  for (const int axis : {kBendX, kBendY}) {
+    const StopState stop = p_.stop.evaluate(d[axis]);
+    energy += 0.5 * p_.stop.stopStiffness() * stop.penetration * stop.penetration;
+  }
+  return energy;
+}
+
 double HingeModel::vonMisesAtStop() const {
   return p_.stress.vonMises(p_.stop.limit(), 0.0, 0.0, 0.0, p_.material);
 }

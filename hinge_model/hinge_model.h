@@ -47,6 +47,9 @@ class HingeModel {
   HingeModel withMaterial(const Material& material) const;
 
   HingeResponse evaluate(const Vector6d& deformation) const;
+  /// Elastic energy of the deformation, J: ½·dᵀ·K·d plus the stop's ½·k_stop·(|θ| − limit)²
+  /// per engaged bending axis, so that evaluate().force = −∂U/∂d.
+  double potentialEnergy(const Vector6d& deformation) const;
   Matrix6d dampingMatrix() const { return p_.damping.matrix(p_.stiffness); }
   /// Stress and safety factor at the stop, bending about one axis only, no other load.
   double vonMisesAtStop() const;

@@ -16,6 +16,15 @@ Eigen::Vector3d pivotPosition(const PivotDrift& drift, double bend_x, double ben
   return Eigen::Vector3d(drift.across * bend_y, -drift.across * bend_x, drift.along * magnitude);
 }
 
+Eigen::Matrix<double, 3, 2> pivotJacobian(const PivotDrift& drift, double bend_x, double bend_y) {
+  const double magnitude = std::hypot(bend_x, bend_y);
+  Eigen::Matrix<double, 3, 2> J;
+  J << 0.0, drift.across,
+       -drift.across, 0.0,
+       magnitude > 0.0 ? drift.along * bend_x / magnitude : 0.0, magnitude > 0.0 ? drift.along * bend_y / magnitude : 0.0;
+  return J;
+}
+
 Eigen::Vector3d checkPointPosition(const PivotDrift& drift, double bend_x, double bend_y,
                                    const Eigen::Vector3d& p_OF_H) {
   return pivotPosition(drift, bend_x, bend_y) + hingeRotation(bend_x, bend_y) * p_OF_H;

@@ -27,6 +27,11 @@ Eigen::Matrix3d hingeRotation(double bend_x, double bend_y);
 /// Centre of rotation c(θx, θy) in H.
 Eigen::Vector3d pivotPosition(const PivotDrift& drift, double bend_x, double bend_y);
 
+/// ∂c/∂(θx, θy): the columns are the centre's motion per radian of each bending angle. At
+/// θ = 0, where |θ| has no derivative, the along-the-leg part is taken as zero (its one-sided
+/// derivatives are ±along).
+Eigen::Matrix<double, 3, 2> pivotJacobian(const PivotDrift& drift, double bend_x, double bend_y);
+
 /// Position in H of a point that sits at `p_OF_H` when the hinge is straight, after bending
 /// (θx, θy) about the drifting pivot: c + R·p_OF.
 Eigen::Vector3d checkPointPosition(const PivotDrift& drift, double bend_x, double bend_y,

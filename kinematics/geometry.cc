@@ -191,4 +191,8 @@ HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e,
   return g;
 }
 
+double signedPitch(const ActuatorParameters& actuator) {
+  return actuator.screw_lead / (2.0 * units::kPi) * (actuator.screw_hand == ScrewHand::kRight ? 1.0 : -1.0);
+}
+
 }  // namespace hexbench::kinematics

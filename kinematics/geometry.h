@@ -62,6 +62,10 @@ struct ActuatorParameters {
   double hinge_angle_limit = 0.0; // rad, mechanical stop, per bending axis of each hinge
 };
 
+/// The roller screw's signed pitch, m of nut advance per rad of the nut relative to the screw:
+/// lead/2π, negative for a left-hand thread (the hand of eq. 13).
+double signedPitch(const ActuatorParameters& actuator);
+
 /// Thrown when parameters do not describe a valid hexapod; lists every problem found.
 class InvalidGeometry : public InvalidParameters {
  public:

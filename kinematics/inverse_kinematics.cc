@@ -40,8 +40,7 @@ double passiveLength(const ActuatorParameters& actuator, double passive_rotation
   // for a left-hand one. The paper states the opposite assignment; with eq. 12's sign
   // convention it would move a right-hand nut the wrong way; the independent universal-joint
   // construction in tests/kinematics/inverse_kinematics_test.cc checks the assignment used here.
-  const double sign = actuator.screw_hand == ScrewHand::kRight ? -1.0 : 1.0;
-  return sign * passive_rotation / (2.0 * units::kPi) * actuator.screw_lead;
+  return -signedPitch(actuator) * passive_rotation;
 }
 
 InverseKinematics solveInverseKinematics(const HexapodGeometry& geometry, const Pose& pose) {

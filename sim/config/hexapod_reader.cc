@@ -189,7 +189,7 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
     }
   }
   if (std::isfinite(c.actuator.screw_lead))
-    c.drive.pitch = c.actuator.screw_lead / (2.0 * units::kPi) * (c.actuator.screw_hand == ScrewHand::kLeft ? -1.0 : 1.0);
+    c.drive.pitch = kinematics::signedPitch(c.actuator);
   c.assumptions = document.assumptions();
   return c;
 }

@@ -68,23 +68,25 @@ MoveResult summarize(const StaticSolution& s, const Pose& desired, int axis) {
   return r;
 }
 
-MoveResult solveMove(CompliantModel& model, int axis, double amount, bool corrected) {
+MoveResult solveMove(ModelWorkspace& workspace, int axis, double amount, bool corrected) {
+  const CompliantModel& model = workspace.model();
   Pose desired = model.geometry().homePose();
   if (axis >= 0) desired[axis] += amount;
-  return summarize(model.solve(model.motorAngles(desired, corrected), desired), desired, axis);
+  return summarize(workspace.solve(model.motorAngles(desired, corrected), desired), desired, axis);
 }
 
 // Lateral stiffness along x (axis 0) or y (1) at the platform origin from one push of `force`.
-double pushStiffness(CompliantModel& model, int axis, double force) {
+double pushStiffness(ModelWorkspace& workspace, int axis, double force) {
+  const CompliantModel& model = workspace.model();
   const Pose home = model.geometry().homePose();
   const kinematics::Vector6d motors = model.motorAngles(home, true);
-  model.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  const StaticSolution rest = model.solve(motors, home);
+  workspace.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const StaticSolution rest = workspace.solve(motors, home);
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
   f[axis] = force;
-  model.setExternalLoad(f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  const StaticSolution pushed = model.solve(motors, home);
-  model.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  workspace.setExternalLoad(f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const StaticSolution pushed = workspace.solve(motors, home);
+  workspace.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   if (!rest.converged() || !pushed.converged()) return kNan;
   return force / (pushed.pose[axis] - rest.pose[axis]) / units::kNPerUm;
 }
@@ -141,9 +143,10 @@ class Table3Job : public ScenarioJob {
       options.payload = loaded;
       options.elevation = elevation_;
       CompliantModel model(config_, options);
+      ModelWorkspace workspace(model);
       for (int axis = 0; axis < 6; ++axis) {
         const bool translation = axis < 3;
-        const MoveResult r = solveMove(model, axis, translation ? translation_ : rotation_, corrected);
+        const MoveResult r = solveMove(workspace, axis, translation ? translation_ : rotation_, corrected);
         const std::string move = std::string(kAxisNames[axis]) + " " +
                                  (translation ? hexbench::formatNumber(translation_ / kMm) + " mm"
                                               : hexbench::formatNumber(rotation_ / kDeg) + " deg");
@@ -220,6 +223,7 @@ class LateralStiffnessJob : public ScenarioJob {
     ModelOptions options;
     options.payload = payload_;
     CompliantModel model(config_, options);
+    ModelWorkspace workspace(model);
     const Pose home = model.geometry().homePose();
     const kinematics::Vector6d motors = model.motorAngles(home, true);
     ResultTable points;
@@ -249,8 +253,8 @@ class LateralStiffnessJob : public ScenarioJob {
         const double force = max_force_ * level / steps_;
         Eigen::Vector3d f = Eigen::Vector3d::Zero();
         f[axis] = force;
-        model.setExternalLoad(f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-        const StaticSolution s = model.solve(motors, home);
+        workspace.setExternalLoad(f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+        const StaticSolution s = workspace.solve(motors, home);
         if (!s.converged()) {
           points.addRow({Cell::of(std::string(kAxisNames[axis])), Cell::of(force), Cell::of(kNan)},
                         std::string(toString(s.status)) + ": " + s.message);
@@ -267,7 +271,7 @@ class LateralStiffnessJob : public ScenarioJob {
         data += line;
       }
       data += "\n\n";
-      model.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+      workspace.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
       // Least-squares line force = k·d + c and its R².
       const double n = double(forces.size());
       double sd = 0, sf = 0, sdd = 0, sdf = 0, sff = 0;
@@ -304,10 +308,9 @@ class LateralStiffnessJob : public ScenarioJob {
     {
       ModelOptions off;
       off.payload = false;
-      CompliantModel unloaded(config_, off);
-      ModelOptions on;
-      CompliantModel loaded(config_, on);
-      const MoveResult a = solveMove(unloaded, -1, 0.0, true), b = solveMove(loaded, -1, 0.0, true);
+      const CompliantModel unloaded(config_, off), loaded(config_, ModelOptions{});
+      ModelWorkspace at_rest(unloaded), under_payload(loaded);
+      const MoveResult a = solveMove(at_rest, -1, 0.0, true), b = solveMove(under_payload, -1, 0.0, true);
       const bool ok = a.converged && b.converged;
       sag.addRow({Cell::of(std::string("piston under the payload")), Cell::of(ok ? (b.error[2] - a.error[2]) / kUm : kNan),
                   Cell::of(-17.20)},
@@ -381,6 +384,7 @@ class HelixJob : public ScenarioJob {
       ModelOptions options;
       options.payload = loaded;
       CompliantModel model(config_, options);
+      ModelWorkspace workspace(model);
       ResultTable t;
       t.name = loaded ? "helix_payload" : "helix_platform_alone";
       t.title = std::string("Helix of eq. 14, ") + (loaded ? "1.2 t payload" : "platform alone");
@@ -397,7 +401,7 @@ class HelixJob : public ScenarioJob {
         desired[0] += -2.0 * kMm * std::cos(2.0 * units::kPi * s);
         desired[1] += 2.0 * kMm * std::sin(2.0 * units::kPi * s);
         desired[2] += 20.0 / 7.0 * kMm * s;
-        const MoveResult r = summarize(model.solve(model.motorAngles(desired, true), desired), desired, -1);
+        const MoveResult r = summarize(workspace.solve(model.motorAngles(desired, true), desired), desired, -1);
         const Pose& e = r.error;
         const double pos = r.converged ? e.head<3>().norm() / kUm : kNan;
         const double rot = r.converged ? e.tail<3>().norm() / kArcsec : kNan;
@@ -474,7 +478,8 @@ class ElevationSweepJob : public ScenarioJob {
       ModelOptions options;
       options.elevation = elevation;
       CompliantModel model(config_, options);
-      const MoveResult r = solveMove(model, -1, 0.0, true);
+      ModelWorkspace workspace(model);
+      const MoveResult r = solveMove(workspace, -1, 0.0, true);
       const Pose& e = r.error;
       t.addRow({Cell::of(elevation / kDeg), Cell::of(e[0] / kUm), Cell::of(e[1] / kUm), Cell::of(e[2] / kUm),
                 Cell::of(e[3] / kArcsec), Cell::of(e[4] / kArcsec), Cell::of(r.max_stress / units::kMPa),
@@ -559,10 +564,11 @@ class HingeSweepJob : public ScenarioJob {
         p.stiffness = p.stiffness.scaledPerCoordinate(scale);  // couplings of a 6x6 hinge scale with it
         c.hinge = hinge::HingeModel(p);
         CompliantModel model(c, ModelOptions{});
+        ModelWorkspace workspace(model);
         double worst[4] = {0, 0, 0, 0};
         std::string status = "ok";
         for (int axis = 0; axis < 6; ++axis) {
-          const MoveResult r = solveMove(model, axis, axis < 3 ? translation_ : rotation_, true);
+          const MoveResult r = solveMove(workspace, axis, axis < 3 ? translation_ : rotation_, true);
           if (!r.converged) status = r.status;
           if (axis < 3) {
             worst[0] = std::max(worst[0], r.error_um);
@@ -572,7 +578,7 @@ class HingeSweepJob : public ScenarioJob {
             worst[3] = std::max(worst[3], r.parasitic_um);
           }
         }
-        const double lateral = pushStiffness(model, 0, 1000.0);
+        const double lateral = pushStiffness(workspace, 0, 1000.0);
         t.addRow({Cell::of(std::string(names[q])), Cell::of(factor), Cell::of(worst[0]), Cell::of(worst[1]),
                   Cell::of(worst[2]), Cell::of(worst[3]), Cell::of(lateral)},
                  status);

@@ -2,7 +2,9 @@
 # constant model, its workspace and the static solver. Simbody stays private: the public
 # header compliant_model.h holds no Simbody type (SIMBODY-NOTES.md, trap 2).
 add_library(hexbench_sim_model
-  compliant_model.cc)
+  compliant_model.cc
+  hinge_force.cc
+  platform_load.cc)
 add_library(hexbench::sim_model ALIAS hexbench_sim_model)
 target_include_directories(hexbench_sim_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexbench_sim_model PUBLIC hexbench::sim_config PRIVATE SimTKsimbody hexbench_warnings)

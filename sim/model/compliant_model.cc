@@ -6,9 +6,12 @@
 #include <cmath>
 #include <vector>
 
+#include "common/text.h"
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/limits.h"
-#include "common/text.h"
+#include "sim/model/hinge_force.h"
+#include "sim/model/platform_load.h"
+#include "sim/model/simbody_conversions.h"
 
 namespace hexbench::sim {
 namespace {
@@ -19,31 +22,6 @@ namespace {
 constexpr double kHousingCom = 0.12, kHousingRadius = 0.05, kHousingLength = 0.25;
 constexpr double kScrewRadius = 0.02, kScrewLength = 0.25;
 constexpr double kNutCom = -0.15, kNutRadius = 0.025, kNutLength = 0.30;
-
-SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-
-SimTK::Rotation toRotation(const Eigen::Matrix3d& R) {
-  SimTK::Mat33 m;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = R(r, c);
-  return SimTK::Rotation(m, true);
-}
-
-Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
-  Eigen::Matrix3d m;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = R.asMat33()(r, c);
-  return m;
-}
-
-// X_BP of the platform body as a pose.
-kinematics::Pose poseOf(const SimTK::MobilizedBody& platform, const SimTK::State& state) {
-  const SimTK::Transform& X_GP = platform.getBodyTransform(state);
-  kinematics::Transform X;
-  X.R_BP = toEigen(X_GP.R());
-  X.p_BoPo_B = Eigen::Vector3d(X_GP.p()[0], X_GP.p()[1], X_GP.p()[2]);
-  return kinematics::poseFromTransform(X);
-}
 
 // A cylinder along z of mass m, centre of mass at (0, 0, z_com), as body mass properties.
 SimTK::MassProperties cylinder(double mass, double z_com, double radius, double length) {
@@ -69,80 +47,6 @@ SimTK::MassProperties platformBody(const HexapodConfig& c, bool payload) {
   return SimTK::MassProperties(mass, first_moment / mass, inertia);
 }
 
-// An external force at a platform point and a moment, re-evaluated at every configuration.
-class PlatformLoad : public SimTK::Force::Custom::Implementation {
- public:
-  explicit PlatformLoad(const SimTK::MobilizedBody& platform) : platform_(platform) {}
-  void set(const SimTK::Vec3& force, const SimTK::Vec3& moment, const SimTK::Vec3& station) {
-    force_ = force;
-    moment_ = moment;
-    station_ = station;
-  }
-  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-    platform_.applyForceToBodyPoint(state, station_, force_, body_forces);
-    platform_.applyBodyTorque(state, moment_, body_forces);
-  }
-  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
-
- private:
-  SimTK::MobilizedBody platform_;
-  SimTK::Vec3 force_{0}, moment_{0}, station_{0};
-};
-
-// One flexure hinge between frame F on body 1 and frame M on body 2, evaluated by the hinge model
-// (hinge_model/hinge_model.h) in Simbody's bushing coordinates: d = [body-fixed x-y-z angles of M
-// in F, position of Mo from Fo in F]. The model returns the restoring generalized force τ; the
-// moment on M is E⁻ᵀ·τ_rot (E maps the angle rates to the angular velocity of M in F, in F) and
-// the force on M at Mo is τ_trans in F; body 1 gets the opposite at the same point. This is
-// Force::LinearBushing's law with the hinge model's full 6×6 stiffness and mechanical stop.
-class HingeForce : public SimTK::Force::Custom::Implementation {
- public:
-  HingeForce(const hinge::HingeModel& model, const SimTK::MobilizedBody& body_F, const SimTK::Transform& X_B1F,
-             const SimTK::MobilizedBody& body_M, const SimTK::Transform& X_B2M)
-      : model_(model), body_F_(body_F), body_M_(body_M), X_B1F_(X_B1F), X_B2M_(X_B2M) {}
-
-  hinge::Vector6d deformation(const SimTK::State& state) const {
-    const SimTK::Transform X_FM = ~(body_F_.getBodyTransform(state) * X_B1F_) * (body_M_.getBodyTransform(state) * X_B2M_);
-    const SimTK::Vec3 angles = X_FM.R().convertRotationToBodyFixedXYZ();
-    hinge::Vector6d d;
-    d << angles[0], angles[1], angles[2], X_FM.p()[0], X_FM.p()[1], X_FM.p()[2];
-    return d;
-  }
-
-  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-    const SimTK::Transform X_GF = body_F_.getBodyTransform(state) * X_B1F_;
-    const SimTK::Transform X_FM = ~X_GF * (body_M_.getBodyTransform(state) * X_B2M_);
-    const hinge::Vector6d d = deformation(state);
-    const hinge::HingeResponse r = model_.evaluate(d);
-    const double s1 = std::sin(d[0]), c1 = std::cos(d[0]), s2 = std::sin(d[1]), c2 = std::cos(d[1]);
-    Eigen::Matrix3d E;
-    E << 1.0, 0.0, s2,
-         0.0, c1, -s1 * c2,
-         0.0, s1, c1 * c2;
-    const Eigen::Vector3d moment_F = E.transpose().lu().solve(r.force.head<3>());
-    const SimTK::Vec3 moment_G = X_GF.R() * toVec3(moment_F);
-    const SimTK::Vec3 force_G = X_GF.R() * toVec3(r.force.tail<3>());
-    body_M_.applyForceToBodyPoint(state, X_B2M_.p(), force_G, body_forces);
-    body_M_.applyBodyTorque(state, moment_G, body_forces);
-    body_F_.applyForceToBodyPoint(state, X_B1F_ * X_FM.p(), -force_G, body_forces);
-    body_F_.applyBodyTorque(state, -moment_G, body_forces);
-  }
-
-  SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override {
-    const hinge::Vector6d d = deformation(state);
-    return 0.5 * d.dot(model_.parameters().stiffness.matrix() * d);
-  }
-
-  const hinge::HingeModel& model() const { return model_; }
-
- private:
-  hinge::HingeModel model_;
-  SimTK::MobilizedBody body_F_, body_M_;
-  SimTK::Transform X_B1F_, X_B2M_;
-};
-
 }  // namespace
 
 const char* toString(StaticStatus status) {
@@ -156,13 +60,14 @@ const char* toString(StaticStatus status) {
 }
 
 struct CompliantModel::Impl {
-  explicit Impl(const HexapodConfig& c, const ModelOptions& options)
-      : config(c), geometry(c.geometry()), matter(system), forces(system) {
+  Impl(const HexapodConfig& c, const ModelOptions& o)
+      : config(c), options(o), geometry(c.geometry()), signed_pitch(kinematics::signedPitch(geometry.actuator())),
+        matter(system), forces(system) {
     using namespace SimTK;
     const kinematics::Transform X_home = kinematics::transformFromPose(geometry.homePose());
     // Platform on a Free mobilizer whose zero is the home pose.
-    platform = MobilizedBody::Free(matter.Ground(), Transform(toRotation(X_home.R_BP), toVec3(X_home.p_BoPo_B)),
-                                   Body::Rigid(platformBody(c, options.payload)), Transform());
+    platform = MobilizedBody::Free(matter.Ground(), toTransform(X_home), Body::Rigid(platformBody(c, o.payload)),
+                                   Transform());
     for (std::size_t leg = 0; leg < 6; ++leg) {
       const int i = int(leg);
       const Transform X_G_Hb(toRotation(geometry.R_BHb(i)), toVec3(geometry.p_BoBi_B(i)));
@@ -188,23 +93,26 @@ struct CompliantModel::Impl {
         Force::MobilityLinearSpring(forces, rods[leg], MobilizerQIndex(0), c.actuator_stiffness, 0.0);
         upper[leg] = rods[leg];
       }
-      base_hinges[leg] = new HingeForce(c.hinge, matter.Ground(), X_G_Hb, housings[leg], Transform());
-      Force::Custom(forces, base_hinges[leg]);
+      auto* base = new HingeForce(c.hinge, matter.Ground(), X_G_Hb, housings[leg], Transform());
+      Force::Custom(forces, base);  // the force subsystem owns the implementation
+      base_hinges[leg] = base;
       // The nut's frame at home is the housing's; the platform hinge frame M on the nut is turned
       // so that it coincides with the platform's hinge frame at home (no preload).
       const ::Eigen::Matrix3d R_nut_M = geometry.R_BHb(i).transpose() * X_home.R_BP * geometry.R_PHp(i);
-      platform_hinges[leg] = new HingeForce(c.hinge, platform, Transform(toRotation(geometry.R_PHp(i)), toVec3(geometry.p_PoAi_P(i))),
-                                            upper[leg], Transform(toRotation(R_nut_M)));
-      Force::Custom(forces, platform_hinges[leg]);
+      auto* top = new HingeForce(c.hinge, platform, Transform(toRotation(geometry.R_PHp(i)), toVec3(geometry.p_PoAi_P(i))),
+                                 upper[leg], Transform(toRotation(R_nut_M)));
+      Force::Custom(forces, top);
+      platform_hinges[leg] = top;
     }
-    if (options.gravity) {
+    if (o.gravity) {
       // Elevation e about the base's y axis: zenith (π/2) puts gravity along −z of B.
-      const Vec3 g = options.gravity_magnitude * Vec3(-std::cos(options.elevation), 0.0, -std::sin(options.elevation));
+      const Vec3 g = o.gravity_magnitude * Vec3(-std::cos(o.elevation), 0.0, -std::sin(o.elevation));
       Force::Gravity(forces, matter, g);
     }
-    load = new PlatformLoad(platform);
-    Force::Custom(forces, load);  // the force subsystem owns the implementation
-    // Dampers on every mobility but the screws, off unless settle() turns them on.
+    auto* platform_load = new PlatformLoad(forces, platform);
+    Force::Custom(forces, platform_load);
+    load = platform_load;
+    // Dampers on every mobility but the screws, off unless settle() turns them on (in a State).
     auto damp = [&](const MobilizedBody& body, int count) {
       for (int k2 = 0; k2 < count; ++k2) dampers.push_back(Force::MobilityLinearDamper(forces, body, MobilizerUIndex(k2), 0.0));
     };
@@ -215,12 +123,12 @@ struct CompliantModel::Impl {
       if (rods[leg].isInSubsystem()) damp(rods[leg], 1);
     }
 
-    state = system.realizeTopology();
-    matter.setUseEulerAngles(state, true);
-    system.realizeModel(state);
+    default_state = system.realizeTopology();
+    matter.setUseEulerAngles(default_state, true);
+    system.realizeModel(default_state);
     auto add = [&](const MobilizedBody& body) {
-      for (int k2 = 0; k2 < body.getNumQ(state); ++k2) q_index.push_back(int(body.getFirstQIndex(state)) + k2);
-      for (int k2 = 0; k2 < body.getNumU(state); ++k2) u_index.push_back(int(body.getFirstUIndex(state)) + k2);
+      for (int k2 = 0; k2 < body.getNumQ(default_state); ++k2) q_index.push_back(int(body.getFirstQIndex(default_state)) + k2);
+      for (int k2 = 0; k2 < body.getNumU(default_state); ++k2) u_index.push_back(int(body.getFirstUIndex(default_state)) + k2);
     };
     add(platform);
     for (std::size_t leg = 0; leg < 6; ++leg) {
@@ -228,56 +136,104 @@ struct CompliantModel::Impl {
       add(nuts[leg]);
       if (rods[leg].isInSubsystem()) add(rods[leg]);
     }
-    system.realize(state, Stage::Position);
+  }
+
+  const HexapodConfig config;
+  const ModelOptions options;
+  const kinematics::HexapodGeometry geometry;
+  // Screw mobilizer pitch, m per rad of the nut relative to the screw: lead/2π, negative for a
+  // left-hand thread.
+  const double signed_pitch;
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter;
+  SimTK::GeneralForceSubsystem forces;
+  SimTK::MobilizedBody::Free platform;
+  std::array<SimTK::MobilizedBody::Free, 6> housings;
+  std::array<SimTK::MobilizedBody::Pin, 6> screws;
+  std::array<SimTK::MobilizedBody::Screw, 6> nuts;
+  std::array<SimTK::MobilizedBody::Slider, 6> rods;  // only with a finite actuator stiffness
+  std::array<SimTK::MobilizedBody, 6> upper;         // what the platform hinge holds: rod or nut
+  std::array<const HingeForce*, 6> base_hinges{}, platform_hinges{};  // owned by the force subsystem
+  const PlatformLoad* load = nullptr;                                  // owned by the force subsystem
+  std::vector<SimTK::Force::MobilityLinearDamper> dampers;  // in the order of u_index
+  SimTK::State default_state;  // realized to Model, Euler angles on; copied into each workspace
+  std::vector<int> q_index, u_index;  // the unknowns: every mobility but the screw pins
+};
+
+CompliantModel::CompliantModel(const HexapodConfig& config, const ModelOptions& options)
+    : impl_(std::make_unique<const Impl>(config, options)) {}
+
+CompliantModel::~CompliantModel() = default;
+
+const kinematics::HexapodGeometry& CompliantModel::geometry() const { return impl_->geometry; }
+const HexapodConfig& CompliantModel::config() const { return impl_->config; }
+const ModelOptions& CompliantModel::options() const { return impl_->options; }
+
+kinematics::Vector6d CompliantModel::motorAngles(const kinematics::Pose& pose, bool passive_spiral_correction) const {
+  const kinematics::InverseKinematics ik = kinematics::solveInverseKinematics(impl_->geometry, pose);
+  kinematics::Vector6d angles;
+  for (int i = 0; i < kinematics::kNumLegs; ++i) {
+    const kinematics::LegState& leg = ik.legs[std::size_t(i)];
+    // The nut's advance is pitch × (its turn relative to the screw) = pitch × (twist − motor
+    // angle): the motor supplies δL1 = −pitch·θ (eq. 6), the twist supplies δL2 (eq. 13).
+    const double active = passive_spiral_correction ? leg.active_length : leg.delta_length;
+    angles[i] = -active / impl_->signed_pitch;
+  }
+  return angles;
+}
+
+struct ModelWorkspace::Data {
+  explicit Data(const CompliantModel& owner) : model(owner), m(*owner.impl_), state(m.default_state) {
+    state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);  // SIMBODY-NOTES trap 3
+    m.system.realize(state, SimTK::Stage::Position);
   }
 
   // Every body where the rigid kinematics put it for `pose`, screws at `motor_angles`.
   void setRigidConfiguration(const kinematics::Pose& pose, const kinematics::Vector6d& motor_angles) {
     using namespace SimTK;
-    const kinematics::Transform X_home = kinematics::transformFromPose(geometry.homePose());
     const kinematics::Transform X = kinematics::transformFromPose(pose);
-    const Transform X_GF(toRotation(X_home.R_BP), toVec3(X_home.p_BoPo_B));
-    platform.setQToFitTransform(state, ~X_GF * Transform(toRotation(X.R_BP), toVec3(X.p_BoPo_B)));
-    const kinematics::InverseKinematics ik = kinematics::solveInverseKinematics(geometry, pose);
-    const auto angles = kinematics::hingeAngles(geometry, pose);
+    const Transform X_GF = toTransform(kinematics::transformFromPose(m.geometry.homePose()));
+    m.platform.setQToFitTransform(state, ~X_GF * toTransform(X));
+    const kinematics::InverseKinematics ik = kinematics::solveInverseKinematics(m.geometry, pose);
+    const auto angles = kinematics::hingeAngles(m.geometry, pose);
     for (std::size_t leg = 0; leg < 6; ++leg) {
       const Rotation R_F_housing = Rotation(angles[leg].base.about_first_axis, XAxis) *
                                    Rotation(angles[leg].base.about_second_axis, YAxis);
-      housings[leg].setQToFitTransform(state, Transform(R_F_housing, Vec3(0)));
-      screws[leg].setOneQ(state, 0, motor_angles[int(leg)]);
-      nuts[leg].setOneQ(state, 0, ik.legs[leg].delta_length / signed_pitch);
-      if (rods[leg].isInSubsystem()) rods[leg].setOneQ(state, 0, 0.0);
+      m.housings[leg].setQToFitTransform(state, Transform(R_F_housing, Vec3(0)));
+      m.screws[leg].setOneQ(state, 0, motor_angles[int(leg)]);
+      m.nuts[leg].setOneQ(state, 0, ik.legs[leg].delta_length / m.signed_pitch);
+      if (m.rods[leg].isInSubsystem()) m.rods[leg].setOneQ(state, 0, 0.0);
     }
   }
-
 
   // Jᵀ·F + mobility forces for every mobility (SIMBODY-NOTES: the negative of Simbody's
   // residual force ignoring constraints).
   SimTK::Vector generalizedForces() {
-    system.realize(state, SimTK::Stage::Dynamics);
+    ++counters.residual_evaluations;
+    m.system.realize(state, SimTK::Stage::Dynamics);
     SimTK::Vector f;
-    matter.multiplyBySystemJacobianTranspose(state, system.getRigidBodyForces(state, SimTK::Stage::Dynamics), f);
-    f += system.getMobilityForces(state, SimTK::Stage::Dynamics);
+    m.matter.multiplyBySystemJacobianTranspose(state, m.system.getRigidBodyForces(state, SimTK::Stage::Dynamics), f);
+    f += m.system.getMobilityForces(state, SimTK::Stage::Dynamics);
     return f;
   }
 
   // The generalized forces on the unknown mobilities (everything but the screws).
   Eigen::VectorXd residual() {
     const SimTK::Vector f = generalizedForces();
-    Eigen::VectorXd r(u_index.size());
-    for (std::size_t k = 0; k < u_index.size(); ++k) r[Eigen::Index(k)] = f[u_index[k]];
+    Eigen::VectorXd r(m.u_index.size());
+    for (std::size_t k = 0; k < m.u_index.size(); ++k) r[Eigen::Index(k)] = f[m.u_index[k]];
     return r;
   }
 
   Eigen::VectorXd unknowns() const {
-    Eigen::VectorXd x(q_index.size());
-    for (std::size_t k = 0; k < q_index.size(); ++k) x[Eigen::Index(k)] = state.getQ()[q_index[k]];
+    Eigen::VectorXd x(m.q_index.size());
+    for (std::size_t k = 0; k < m.q_index.size(); ++k) x[Eigen::Index(k)] = state.getQ()[m.q_index[k]];
     return x;
   }
 
   void setUnknowns(const Eigen::VectorXd& x) {
     SimTK::Vector& q = state.updQ();
-    for (std::size_t k = 0; k < q_index.size(); ++k) q[q_index[k]] = x[Eigen::Index(k)];
+    for (std::size_t k = 0; k < m.q_index.size(); ++k) q[m.q_index[k]] = x[Eigen::Index(k)];
   }
 
   Eigen::MatrixXd jacobian(double h) {
@@ -297,117 +253,91 @@ struct CompliantModel::Impl {
     return J;
   }
 
-  HexapodConfig config;
-  kinematics::HexapodGeometry geometry;
-  // Screw mobilizer pitch, m per rad of the nut relative to the screw: lead/2π, negative for a
-  // left-hand thread.
-  double signed_pitch = geometry.actuator().screw_lead / (2.0 * SimTK::Pi) *
-                        (geometry.actuator().screw_hand == kinematics::ScrewHand::kRight ? 1.0 : -1.0);
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter;
-  SimTK::GeneralForceSubsystem forces;
-  SimTK::MobilizedBody::Free platform;
-  std::array<SimTK::MobilizedBody::Free, 6> housings;
-  std::array<SimTK::MobilizedBody::Pin, 6> screws;
-  std::array<SimTK::MobilizedBody::Screw, 6> nuts;
-  std::array<SimTK::MobilizedBody::Slider, 6> rods;  // only with a finite actuator stiffness
-  std::array<SimTK::MobilizedBody, 6> upper;         // what the platform hinge holds: rod or nut
-  std::array<HingeForce*, 6> base_hinges{}, platform_hinges{};  // owned by the force subsystem
-  PlatformLoad* load = nullptr;  // owned by the force subsystem
+  const CompliantModel& model;
+  const CompliantModel::Impl& m;
   SimTK::State state;
-  std::vector<int> q_index, u_index;
-  std::vector<SimTK::Force::MobilityLinearDamper> dampers;  // in the order of u_index
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool have_jacobian = false;
+  Counters counters;
 };
 
-CompliantModel::CompliantModel(const HexapodConfig& config, const ModelOptions& options)
-    : impl_(std::make_unique<Impl>(config, options)) {}
+ModelWorkspace::ModelWorkspace(const CompliantModel& model) : data_(std::make_unique<Data>(model)) {}
 
-CompliantModel::~CompliantModel() = default;
+ModelWorkspace::~ModelWorkspace() = default;
 
-const kinematics::HexapodGeometry& CompliantModel::geometry() const { return impl_->geometry; }
+const ModelWorkspace::Counters& ModelWorkspace::counters() const { return data_->counters; }
+const CompliantModel& ModelWorkspace::model() const { return data_->model; }
 
-kinematics::Vector6d CompliantModel::motorAngles(const kinematics::Pose& pose, bool passive_spiral_correction) const {
-  const kinematics::InverseKinematics ik = kinematics::solveInverseKinematics(impl_->geometry, pose);
-  kinematics::Vector6d angles;
-  for (int i = 0; i < kinematics::kNumLegs; ++i) {
-    const kinematics::LegState& leg = ik.legs[std::size_t(i)];
-    // The nut's advance is pitch × (its turn relative to the screw) = pitch × (twist − motor
-    // angle): the motor supplies δL1 = −pitch·θ (eq. 6), the twist supplies δL2 (eq. 13).
-    const double active = passive_spiral_correction ? leg.active_length : leg.delta_length;
-    angles[i] = -active / impl_->signed_pitch;
-  }
-  return angles;
+void ModelWorkspace::forgetJacobian() { data_->have_jacobian = false; }
+
+void ModelWorkspace::setExternalLoad(const Eigen::Vector3d& force_B, const Eigen::Vector3d& moment_B,
+                                     const Eigen::Vector3d& p_PoQ_P) {
+  data_->m.load->set(data_->state, toVec3(force_B), toVec3(moment_B), toVec3(p_PoQ_P));
 }
 
-void CompliantModel::forgetJacobian() { impl_->have_jacobian = false; }
-
-kinematics::Pose CompliantModel::minimizeEnergy(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
+kinematics::Pose ModelWorkspace::minimizeEnergy(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
                                                 double tolerance) {
-  Impl& m = *impl_;
-  m.setRigidConfiguration(guess, motor_angles);
+  Data& d = *data_;
+  d.setRigidConfiguration(guess, motor_angles);
   try {
-    SimTK::LocalEnergyMinimizer::minimizeEnergy(m.system, m.state, tolerance);
+    SimTK::LocalEnergyMinimizer::minimizeEnergy(d.m.system, d.state, tolerance);
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("LocalEnergyMinimizer failed: ") + e.what());
   }
-  m.system.realize(m.state, SimTK::Stage::Position);
-  return poseOf(m.platform, m.state);
+  d.m.system.realize(d.state, SimTK::Stage::Position);
+  return poseOf(d.m.platform, d.state);
 }
 
-kinematics::Pose CompliantModel::settle(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
+kinematics::Pose ModelWorkspace::settle(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
                                         double time_limit) {
-  Impl& m = *impl_;
-  m.setRigidConfiguration(guess, motor_angles);
+  Data& d = *data_;
+  const CompliantModel::Impl& m = d.m;
+  d.setRigidConfiguration(guess, motor_angles);
   // Near-critical damping per mobility from the stiffness and mass diagonals: c = 2·√(k·m).
-  const Eigen::MatrixXd K = m.jacobian(1e-7);
+  const Eigen::MatrixXd K = d.jacobian(1e-7);
   SimTK::Matrix M;
-  m.system.realize(m.state, SimTK::Stage::Position);
-  m.matter.calcM(m.state, M);
+  m.system.realize(d.state, SimTK::Stage::Position);
+  m.matter.calcM(d.state, M);
   for (std::size_t k = 0; k < m.u_index.size(); ++k) {
     const int u = m.u_index[k];
-    m.dampers[k].setDamping(m.state, 2.0 * std::sqrt(std::abs(K(Eigen::Index(k), Eigen::Index(k))) * M(u, u)));
+    m.dampers[k].setDamping(d.state, 2.0 * std::sqrt(std::abs(K(Eigen::Index(k), Eigen::Index(k))) * M(u, u)));
   }
-  for (std::size_t leg = 0; leg < 6; ++leg) m.screws[leg].lock(m.state);
-  m.state.updU() = 0.0;
-  m.state.setTime(0.0);
+  for (std::size_t leg = 0; leg < 6; ++leg) m.screws[leg].lock(d.state);
+  d.state.updU() = 0.0;
+  d.state.setTime(0.0);
   SimTK::RungeKuttaMersonIntegrator integrator(m.system);
   integrator.setAccuracy(1e-6);
   SimTK::TimeStepper stepper(m.system, integrator);
-  stepper.initialize(m.state);
+  stepper.initialize(d.state);
   for (double t = 0.01; t <= time_limit + 1e-12; t += 0.01) {
     stepper.stepTo(t);
     if (integrator.getState().getU().normInf() < 1e-9) break;
   }
-  m.state = integrator.getState();
-  m.state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);  // SIMBODY-NOTES trap 3
-  for (std::size_t leg = 0; leg < 6; ++leg) m.screws[leg].unlock(m.state);
-  for (auto& d : m.dampers) d.setDamping(m.state, 0.0);
-  m.state.updU() = 0.0;
-  m.system.realize(m.state, SimTK::Stage::Position);
-  return poseOf(m.platform, m.state);
+  d.state = integrator.getState();
+  d.state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);  // SIMBODY-NOTES trap 3
+  for (std::size_t leg = 0; leg < 6; ++leg) m.screws[leg].unlock(d.state);
+  for (const auto& damper : m.dampers) damper.setDamping(d.state, 0.0);
+  d.state.updU() = 0.0;
+  m.system.realize(d.state, SimTK::Stage::Position);
+  return poseOf(m.platform, d.state);
 }
 
-void CompliantModel::setExternalLoad(const Eigen::Vector3d& force_B, const Eigen::Vector3d& moment_B,
-                                     const Eigen::Vector3d& p_PoQ_P) {
-  impl_->load->set(toVec3(force_B), toVec3(moment_B), toVec3(p_PoQ_P));
-  impl_->state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);
-}
-
-StaticSolution CompliantModel::solve(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
+StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
                                      const StaticOptions& options) {
-  Impl& m = *impl_;
-  m.setRigidConfiguration(guess, motor_angles);
+  Data& w = *data_;
+  const CompliantModel::Impl& m = w.m;
+  ++w.counters.solves;
+  w.setRigidConfiguration(guess, motor_angles);
   StaticSolution s;
   // The factored Jacobian is kept between solves (chord Newton across nearby commands) and
   // rebuilt only when a chord step fails to reduce a residual that is still above tolerance
   // (below it, the residual is at its rounding floor and only the step still has to shrink).
-  Eigen::PartialPivLU<Eigen::MatrixXd>& lu = m.lu;
-  bool& have_jacobian = m.have_jacobian;
+  Eigen::PartialPivLU<Eigen::MatrixXd>& lu = w.lu;
+  bool& have_jacobian = w.have_jacobian;
   double previous = std::numeric_limits<double>::infinity();
   for (s.iterations = 0; s.iterations <= options.max_iterations; ++s.iterations) {
-    const Eigen::VectorXd r = m.residual();
+    ++w.counters.iterations;
+    const Eigen::VectorXd r = w.residual();
     s.residual = r.cwiseAbs().maxCoeff();
     if (!std::isfinite(s.residual)) {
       have_jacobian = false;  // whatever led here, the next solve starts with a fresh Jacobian
@@ -427,7 +357,8 @@ StaticSolution CompliantModel::solve(const kinematics::Vector6d& motor_angles, c
       return s;
     }
     if (!have_jacobian || (s.residual > 0.999 * previous && s.residual > options.residual_tolerance)) {
-      lu.compute(m.jacobian(options.jacobian_step));
+      lu.compute(w.jacobian(options.jacobian_step));
+      ++w.counters.jacobian_builds;
       ++s.jacobian_builds;
       have_jacobian = true;
       // The reciprocal condition estimate, not the determinant, which over- or underflows for a
@@ -442,18 +373,18 @@ StaticSolution CompliantModel::solve(const kinematics::Vector6d& motor_angles, c
     previous = s.residual;
     const Eigen::VectorXd step = lu.solve(-r);
     s.last_step = step.cwiseAbs().maxCoeff();
-    m.setUnknowns(m.unknowns() + step);
+    w.setUnknowns(w.unknowns() + step);
   }
-  s.pose = poseOf(m.platform, m.state);
+  s.pose = poseOf(m.platform, w.state);
   // The motor holds what the screw pin's generalized residual force would otherwise accelerate.
-  const SimTK::Vector f = m.generalizedForces();
+  const SimTK::Vector f = w.generalizedForces();
   for (std::size_t leg = 0; leg < 6; ++leg) {
-    const hinge::Vector6d d_base = m.base_hinges[leg]->deformation(m.state);
-    const hinge::Vector6d d_top = m.platform_hinges[leg]->deformation(m.state);
+    const hinge::Vector6d d_base = m.base_hinges[leg]->deformation(w.state);
+    const hinge::Vector6d d_top = m.platform_hinges[leg]->deformation(w.state);
     const hinge::HingeResponse base = m.base_hinges[leg]->model().evaluate(d_base);
     const hinge::HingeResponse top = m.platform_hinges[leg]->model().evaluate(d_top);
     s.leg_axial_force[leg] = -base.force[hinge::kAxial];  // tension when the hinge is stretched
-    s.motor_torque[leg] = -f[int(m.screws[leg].getFirstUIndex(m.state))];
+    s.motor_torque[leg] = -f[int(m.screws[leg].getFirstUIndex(w.state))];
     s.hinges[leg] = {d_base[0], d_base[1], d_base[2], base.von_mises, base.safety_factor, base.stopEngaged()};
     s.hinges[leg + 6] = {d_top[0], d_top[1], d_top[2], top.von_mises, top.safety_factor, top.stopEngaged()};
   }

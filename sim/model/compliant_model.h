@@ -1,17 +1,27 @@
-// The compliant hexapod in Simbody and its static equilibrium solver (issue 5, first part).
+// The compliant hexapod in Simbody and its static equilibrium solver.
 //
 // Bodies (DESIGN.md): the platform (with the payload when loaded) on a Free mobilizer; per leg a
 // housing on a Free mobilizer from Ground, the screw on a Pin about the leg axis relative to the
 // housing (its angle is the motor command), and the nut and rod on a Screw mobilizer relative to
 // the screw with pitch lead/2π, so the passive spiral comes out of the physics. Each hinge is a
-// custom force with Force::LinearBushing's coordinates whose law is the hinge model (its full
-// 6×6 stiffness and its mechanical stop): at B_i between Ground (x along n_i, z along the leg at
-// home) and the housing, at A_i between the platform (x along j_i) and the nut. A finite
+// HingeForce (hinge_force.h): Force::LinearBushing's coordinates with the hinge model's law (full
+// 6×6 stiffness, mechanical stop, pivot drift), at B_i between Ground (x along n_i, z along the
+// leg at home) and the housing, at A_i between the platform (x along j_i) and the nut. A finite
 // actuator stiffness (hexapod YAML, actuator.axial_stiffness_N_per_m) puts a rod on a Slider
 // with a linear spring between nut and platform hinge; the default is rigid, as in the paper's
 // co-simulation.
 //
-// This header is free of Simbody types (SIMBODY-NOTES.md, trap 2); one model per thread.
+// Model and workspace (Pinocchio's Model/Data split): a CompliantModel is built once and never
+// changes; everything a solve changes (the Simbody State, the kept factored Jacobian, the external
+// load, counters) lives in a ModelWorkspace made from it. Results depend only on the model, the
+// workspace's load and the arguments, and on the kept Jacobian only to rounding.
+//
+// Threads: Simbody's System is not safe to use from two threads at once, even with separate
+// States (its force subsystem keeps one mutable task object, SIMBODY-NOTES.md). So a model and
+// all the workspaces made from it belong to one thread at a time; give each thread its own model
+// (building one costs well under a millisecond). Different models may be used concurrently.
+//
+// This header is free of Simbody types (SIMBODY-NOTES.md, trap 2).
 #pragma once
 
 #include <array>
@@ -64,6 +74,7 @@ struct StaticSolution {
   bool converged() const { return status == StaticStatus::kConverged; }
 };
 
+/// The constant part: the Simbody system built for one hexapod and one set of model options.
 class CompliantModel {
  public:
   CompliantModel(const HexapodConfig& config, const ModelOptions& options = {});
@@ -75,16 +86,40 @@ class CompliantModel {
   /// inverse kinematics, with or without the passive-spiral correction (eqs. 6–13).
   kinematics::Vector6d motorAngles(const kinematics::Pose& pose, bool passive_spiral_correction) const;
 
+  const kinematics::HexapodGeometry& geometry() const;
+  const HexapodConfig& config() const;
+  const ModelOptions& options() const;
+
+ private:
+  friend class ModelWorkspace;
+  struct Impl;
+  std::unique_ptr<const Impl> impl_;
+};
+
+/// Everything a solve changes, for one model. Keep the model alive as long as its workspaces.
+class ModelWorkspace {
+ public:
+  explicit ModelWorkspace(const CompliantModel& model);
+  ~ModelWorkspace();
+  ModelWorkspace(const ModelWorkspace&) = delete;
+  ModelWorkspace& operator=(const ModelWorkspace&) = delete;
+
   /// Static equilibrium with the six screw angles held at `motor_angles`, by Newton iteration
   /// on the generalized residual force, starting from the rigid-kinematics configuration of
   /// `guess` (usually the commanded pose): platform at the pose, each leg half along its rigid
   /// leg, each nut advanced by the rigid length change. Starting there matters: the motor turns
   /// the screw by many revolutions, and the bushings' torsion coordinate is periodic, so Newton
   /// from far away can find a spurious equilibrium with a nut turned by whole revolutions.
+  /// The factored Jacobian is kept for the next solve (chord Newton across nearby commands).
   StaticSolution solve(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
                        const StaticOptions& options = {});
   /// Forgets the factored Jacobian kept from the last solve, so the next solve starts cold.
   void forgetJacobian();
+
+  /// A force (N, in B) applied at a point of the platform (p_PoQ in P) and a moment (N·m, in B),
+  /// for every solve from now on.
+  void setExternalLoad(const Eigen::Vector3d& force_B, const Eigen::Vector3d& moment_B,
+                       const Eigen::Vector3d& p_PoQ_P);
 
   /// For comparison only (tests/bench): the pose Simbody's LocalEnergyMinimizer reaches from the
   /// same start at `tolerance`. It does not honour the motor locks (the screws turn), and the
@@ -96,15 +131,20 @@ class CompliantModel {
   /// accuracy 1e-6) until the speeds fall below 1e-9 or `time_limit` seconds have passed.
   kinematics::Pose settle(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess, double time_limit);
 
-  /// A force (N, in B) applied at a point of the platform (p_PoQ in P) and a moment (N·m, in B).
-  void setExternalLoad(const Eigen::Vector3d& force_B, const Eigen::Vector3d& moment_B,
-                       const Eigen::Vector3d& p_PoQ_P);
+  /// Work done in this workspace so far.
+  struct Counters {
+    long solves = 0;
+    long iterations = 0;
+    long jacobian_builds = 0;
+    long residual_evaluations = 0;
+  };
+  const Counters& counters() const;
 
-  const kinematics::HexapodGeometry& geometry() const;
+  const CompliantModel& model() const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  struct Data;
+  std::unique_ptr<Data> data_;
 };
 
 }  // namespace hexbench::sim

@@ -32,7 +32,7 @@ void ErrorSources::set(const std::string& name, bool on) {
 
 PositioningRig::PositioningRig(const HexapodConfig& config, const ErrorSources& sources, const SensorParameters& sensors,
                                std::uint64_t seed)
-    : model_(config), sources_(sources), sensors_(sensors), rng_(seed) {
+    : model_(config), workspace_(model_), sources_(sources), sensors_(sensors), rng_(seed) {
   DriveTrainParameters p = config.drive;
   if (!sources.quantisation) p.encoder_counts_per_rev = 0;
   if (!sources.dead_band || !sources.quantisation) p.dead_band_counts = 0;
@@ -66,7 +66,7 @@ kinematics::Pose PositioningRig::command(const kinematics::Pose& desired, double
     const double leg_temperature = temperature * (1.0 + sensors_.thermal_gradient * std::cos(2.0 * 3.14159265358979323846 * i / 6.0));
     reached[i] = drives_[std::size_t(i)].move(wanted[i], leg_temperature).model_angle + home_offset_[i];
   }
-  const StaticSolution s = model_.solve(reached, desired);
+  const StaticSolution s = workspace_.solve(reached, desired);
   if (!s.converged()) throw std::runtime_error(std::string("equilibrium solve failed: ") + s.message);
   return s.pose;
 }

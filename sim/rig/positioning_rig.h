@@ -62,6 +62,7 @@ class PositioningRig {
   double readOnce(double true_value);
 
   CompliantModel model_;
+  ModelWorkspace workspace_;
   std::vector<DriveTrain> drives_;
   kinematics::Vector6d home_offset_ = kinematics::Vector6d::Zero();  // rad of screw, hall-switch homing
   ErrorSources sources_;

@@ -34,14 +34,15 @@ std::vector<kinematics::Pose> commands(const kinematics::HexapodGeometry& g, int
 
 void BM_SolveReusedJacobian(benchmark::State& state) {
   CompliantModel model(loadHexapodConfig(kScenarios + "hexapod.yaml"));
+  ModelWorkspace workspace(model);
   const auto poses = commands(model.geometry(), 50);
   std::vector<kinematics::Vector6d> motors;
   for (const auto& p : poses) motors.push_back(model.motorAngles(p, true));
-  model.solve(motors[0], poses[0]);  // builds the Jacobian once
+  workspace.solve(motors[0], poses[0]);  // builds the Jacobian once
   std::size_t i = 0;
   int builds = 0, iterations = 0;
   for (auto _ : state) {
-    const StaticSolution s = model.solve(motors[i], poses[i]);
+    const StaticSolution s = workspace.solve(motors[i], poses[i]);
     if (!s.converged()) state.SkipWithError("a solve did not converge");
     builds += s.jacobian_builds;
     iterations += s.iterations;
@@ -54,11 +55,12 @@ BENCHMARK(BM_SolveReusedJacobian)->Unit(benchmark::kMillisecond)->Repetitions(5)
 
 void BM_SolveCold(benchmark::State& state) {
   CompliantModel model(loadHexapodConfig(kScenarios + "hexapod.yaml"));
+  ModelWorkspace workspace(model);
   const auto poses = commands(model.geometry(), 10);
   std::size_t i = 0;
   for (auto _ : state) {
-    model.forgetJacobian();
-    const StaticSolution s = model.solve(model.motorAngles(poses[i], true), poses[i]);
+    workspace.forgetJacobian();
+    const StaticSolution s = workspace.solve(model.motorAngles(poses[i], true), poses[i]);
     if (!s.converged()) state.SkipWithError("a solve did not converge");
     i = (i + 1) % poses.size();
   }
@@ -74,14 +76,15 @@ void recordError(benchmark::State& state, const kinematics::Pose& pose, const ki
 // The default model at the first benchmark command, with its Newton solution as the reference.
 struct Comparison {
   CompliantModel model{loadHexapodConfig(kScenarios + "hexapod.yaml")};
+  ModelWorkspace workspace{model};
   kinematics::Pose pose = commands(model.geometry(), 1)[0];
   kinematics::Vector6d motors = model.motorAngles(pose, true);
-  kinematics::Pose newton = model.solve(motors, pose).pose;
+  kinematics::Pose newton = workspace.solve(motors, pose).pose;
 };
 
 void BM_LocalEnergyMinimizer(benchmark::State& state) {
   Comparison c;
-  CompliantModel& model = c.model;
+  ModelWorkspace& workspace = c.workspace;
   const kinematics::Pose& pose = c.pose;
   const kinematics::Vector6d& motors = c.motors;
   const kinematics::Pose& newton = c.newton;
@@ -89,7 +92,7 @@ void BM_LocalEnergyMinimizer(benchmark::State& state) {
   const double tolerance = 1.0 / std::pow(10.0, double(state.range(0)));
   for (auto _ : state) {
     try {
-      result = model.minimizeEnergy(motors, pose, tolerance);
+      result = workspace.minimizeEnergy(motors, pose, tolerance);
     } catch (const std::runtime_error& e) {
       state.SkipWithError(e.what());
       return;
@@ -103,7 +106,7 @@ BENCHMARK(BM_LocalEnergyMinimizer)->Unit(benchmark::kMillisecond)->Iterations(1)
 void BM_DampedSettling(benchmark::State& state) {
   Comparison c;
   kinematics::Pose result;
-  for (auto _ : state) result = c.model.settle(c.motors, c.pose, 1.0);
+  for (auto _ : state) result = c.workspace.settle(c.motors, c.pose, 1.0);
   recordError(state, result, c.newton);
 }
 BENCHMARK(BM_DampedSettling)->Unit(benchmark::kMillisecond)->Iterations(1);

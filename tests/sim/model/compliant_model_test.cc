@@ -43,7 +43,8 @@ ModelOptions unloaded() {
 // built with NDEBUG would crash in this first solve.
 TEST(CompliantModel, HomeCommandIsHomeWithoutLoads) {
   CompliantModel model(loadHexapodConfig(kHexapod), unloaded());
-  const StaticSolution s = model.solve(model.motorAngles(model.geometry().homePose(), true), model.geometry().homePose());
+  ModelWorkspace workspace(model);
+  const StaticSolution s = workspace.solve(model.motorAngles(model.geometry().homePose(), true), model.geometry().homePose());
   ASSERT_TRUE(s.converged()) << s.message;
   EXPECT_LT((s.pose - model.geometry().homePose()).cwiseAbs().maxCoeff(), 1e-12);
 }
@@ -53,11 +54,12 @@ TEST(CompliantModel, SoftBendingReturnsTheCommandedPoseWithTheSpiralCorrection) 
   // axial stiffness kept. Commanding the rigid-IK motor angles with the passive-spiral
   // correction must then put the platform where it was commanded.
   CompliantModel model(withSoftHinges(1e-9), unloaded());
+  ModelWorkspace workspace(model);
   kinematics::testing::RandomPoses poses(model.geometry(), 6e-3, 0.6 * units::kDeg, 5);
   double worst_position = 0.0, worst_angle = 0.0;
   for (int n = 0; n < 10; ++n) {
     const Pose pose = poses.next();
-    const StaticSolution s = model.solve(model.motorAngles(pose, true), pose);
+    const StaticSolution s = workspace.solve(model.motorAngles(pose, true), pose);
     ASSERT_TRUE(s.converged()) << s.message;
     worst_position = std::max(worst_position, (s.pose.head<3>() - pose.head<3>()).cwiseAbs().maxCoeff());
     worst_angle = std::max(worst_angle, (s.pose.tail<3>() - pose.tail<3>()).cwiseAbs().maxCoeff());
@@ -70,10 +72,11 @@ TEST(CompliantModel, SoftBendingReturnsTheCommandedPoseWithTheSpiralCorrection) 
 
 TEST(CompliantModel, LeavingOutTheSpiralCorrectionCostsWhatEquation13Predicts) {
   CompliantModel model(withSoftHinges(1e-9), unloaded());
+  ModelWorkspace workspace(model);
   Pose pose = model.geometry().homePose();
   pose[5] += 0.6 * units::kDeg;  // yaw twists every leg (kinematics tests)
-  const StaticSolution with = model.solve(model.motorAngles(pose, true), pose);
-  const StaticSolution without = model.solve(model.motorAngles(pose, false), pose);
+  const StaticSolution with = workspace.solve(model.motorAngles(pose, true), pose);
+  const StaticSolution without = workspace.solve(model.motorAngles(pose, false), pose);
   ASSERT_TRUE(with.converged() && without.converged());
   // Without the correction each leg ends δL2 off; mapped through the Jacobian that is the
   // forward kinematics of L + δL2.
@@ -100,14 +103,15 @@ TEST(CompliantModel, SoftBendingGivesTheAnalyticStiffnessWithTheScrewBackDrive) 
   // so the analytic figure is compared with that compliance included.
   const HexapodConfig config = withSoftHinges(1e-9);
   CompliantModel model(config, unloaded());
+  ModelWorkspace workspace(model);
   const Vector6d home_angles = model.motorAngles(model.geometry().homePose(), true);
   const double push = 1000.0;  // N
   double measured[3];
   for (int axis = 0; axis < 3; ++axis) {
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     f[axis] = push;
-    model.setExternalLoad(f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-    const StaticSolution s = model.solve(home_angles, model.geometry().homePose());
+    workspace.setExternalLoad(f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const StaticSolution s = workspace.solve(home_angles, model.geometry().homePose());
     ASSERT_TRUE(s.converged()) << toString(s.status) << ": " << s.message;
     measured[axis] = push / (s.pose[axis] - model.geometry().homePose()[axis]);
   }
@@ -131,11 +135,12 @@ TEST(CompliantModel, ActuatorStiffnessActsInSeriesWithTheHinges) {
   HexapodConfig config = withSoftHinges(1e-9);
   config.actuator_stiffness = 3.15e8;
   CompliantModel model(config, unloaded());
+  ModelWorkspace workspace(model);
   const Pose home = model.geometry().homePose();
   const Vector6d motors = model.motorAngles(home, true);
-  model.solve(motors, home);
-  model.setExternalLoad(Eigen::Vector3d(1000.0, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  const StaticSolution s = model.solve(motors, home);
+  workspace.solve(motors, home);
+  workspace.setExternalLoad(Eigen::Vector3d(1000.0, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const StaticSolution s = workspace.solve(motors, home);
   ASSERT_TRUE(s.converged()) << s.message;
   const double measured = 1000.0 / (s.pose[0] - home[0]);
   const double pitch = model.geometry().actuator().screw_lead / (2.0 * M_PI);
@@ -146,26 +151,27 @@ TEST(CompliantModel, ActuatorStiffnessActsInSeriesWithTheHinges) {
   // Same agreement as the rigid-actuator case (2e-6 measured there).
   EXPECT_NEAR(measured / analytic.lateral_x, 1.0, 2e-5);
   // And with the spiral correction the commanded pose is still reached without load.
-  model.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  workspace.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   Pose pose = home;
   pose[5] += 0.6 * units::kDeg;
-  const StaticSolution moved = model.solve(model.motorAngles(pose, true), pose);
+  const StaticSolution moved = workspace.solve(model.motorAngles(pose, true), pose);
   ASSERT_TRUE(moved.converged());
   EXPECT_LT((moved.pose - pose).cwiseAbs().maxCoeff(), 2e-14);
 }
 
 TEST(CompliantModel, AFailedSolveIsReportedAndTheNextStartsAfresh) {
   CompliantModel model(loadHexapodConfig(kHexapod));
+  ModelWorkspace workspace(model);
   Pose pose = model.geometry().homePose();
   pose[0] += 3e-3;
   StaticOptions one_step;
   one_step.max_iterations = 1;
-  const StaticSolution failed = model.solve(model.motorAngles(pose, true), pose, one_step);
+  const StaticSolution failed = workspace.solve(model.motorAngles(pose, true), pose, one_step);
   EXPECT_FALSE(failed.converged());
   EXPECT_EQ(failed.status, StaticStatus::kMaxIterations);
   EXPECT_EQ(failed.message.rfind("no convergence in 1 iterations: residual ", 0), 0u) << failed.message;
   EXPECT_STREQ(toString(failed.status), "not converged (iteration limit)");
-  const StaticSolution s = model.solve(model.motorAngles(pose, true), pose);
+  const StaticSolution s = workspace.solve(model.motorAngles(pose, true), pose);
   EXPECT_TRUE(s.converged()) << s.message;
   EXPECT_EQ(s.jacobian_builds, 1);
 }
@@ -174,8 +180,9 @@ TEST(CompliantModel, GravityLoadsTheLegsAndTheMotors) {
   // Zenith, 1.2 t: six legs carry the weight of platform, payload and the upper leg halves.
   const HexapodConfig config = loadHexapodConfig(kHexapod);
   CompliantModel model(config);
+  ModelWorkspace workspace(model);
   const Pose home = model.geometry().homePose();
-  const StaticSolution s = model.solve(model.motorAngles(home, true), home);
+  const StaticSolution s = workspace.solve(model.motorAngles(home, true), home);
   ASSERT_TRUE(s.converged()) << s.message;
   const double cos_leg = home[2] / model.geometry().homeLength(0);
   const double carried = (config.payload.mass + config.platform.mass) * 9.80665;
@@ -201,9 +208,10 @@ TEST(CompliantModel, TheStopEngagesBeyondTheRotationLimit) {
   // 30 mm sideways bends the hinges about 2.6°, past the 2.5° stop (and the 10 mm stroke, which
   // is reported as a limit violation, not refused: the model still solves).
   CompliantModel model(loadHexapodConfig(kHexapod), unloaded());
+  ModelWorkspace workspace(model);
   Pose pose = model.geometry().homePose();
   pose[0] += 30e-3;
-  const StaticSolution s = model.solve(model.motorAngles(pose, true), pose);
+  const StaticSolution s = workspace.solve(model.motorAngles(pose, true), pose);
   ASSERT_TRUE(s.converged()) << s.message;
   int engaged = 0;
   for (const auto& h : s.hinges) engaged += h.stop_engaged ? 1 : 0;
