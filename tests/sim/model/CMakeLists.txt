@@ -2,4 +2,5 @@ hexbench_add_test(sim_model_test
   SOURCES
     build_flags_test.cc
     compliant_model_test.cc
-  LIBS hexbench::sim_model GTest::gmock)
+    hinge_force_test.cc
+  LIBS hexbench::sim_model SimTKsimbody GTest::gmock)

@@ -223,5 +223,52 @@ TEST(CompliantModel, TheStopEngagesBeyondTheRotationLimit) {
     }
 }
 
+TEST(ModelWorkspace, WorkspacesOfOneModelDoNotShareLoadsOrHistory) {
+  const CompliantModel model(loadHexapodConfig(kHexapod));
+  Pose pose = model.geometry().homePose();
+  pose[0] += 3e-3;
+  const Vector6d motors = model.motorAngles(pose, true);
+  ModelWorkspace pushed(model), plain(model);
+  pushed.setExternalLoad(Eigen::Vector3d(2000.0, 0.0, 0.0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const StaticSolution a = pushed.solve(motors, pose);
+  const StaticSolution b = plain.solve(motors, pose);
+  ASSERT_TRUE(a.converged() && b.converged());
+  // 2 kN at about 140 N/um moves the platform some 14 um; the other workspace does not see it.
+  EXPECT_GT(a.pose[0] - b.pose[0], 10e-6);
+  // A workspace that solved other commands first (and keeps their Jacobian) ends where a new
+  // one does, to the solver's step tolerance (1e-12).
+  ModelWorkspace used(model);
+  Pose other = pose;
+  other[5] += 0.5 * units::kDeg;
+  ASSERT_TRUE(used.solve(model.motorAngles(other, true), other).converged());
+  const StaticSolution c = used.solve(motors, pose);
+  ASSERT_TRUE(c.converged());
+  EXPECT_LT((c.pose - b.pose).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(used.counters().solves, 2);
+  EXPECT_GE(used.counters().jacobian_builds, 1);
+  EXPECT_GT(used.counters().residual_evaluations, used.counters().iterations);
+}
+
+TEST(CompliantModel, PivotDriftMovesTheHingeCentresOfTheWholeModel) {
+  // 6 mm sideways bends the hinges about 0.5°; a drift of 0.05 m/rad along the leg moves each
+  // rotation centre some 0.4 mm along its hinge frame's z (from the base toward the platform).
+  // Base and platform hinge of a leg bend by nearly the same angle, so the leg shifts nearly as
+  // a whole and the platform keeps only the difference: 63 nm measured, against 1e-12 m of
+  // solver tolerance; 10 nm asserted.
+  HexapodConfig config = loadHexapodConfig(kHexapod);
+  const CompliantModel ideal(config, unloaded());
+  hinge::HingeModelParameters p = config.hinge.parameters();
+  p.pivot = {0.05, 0.0};
+  config.hinge = hinge::HingeModel(p);
+  const CompliantModel drifting(config, unloaded());
+  Pose pose = ideal.geometry().homePose();
+  pose[0] += 6e-3;
+  ModelWorkspace a(ideal), b(drifting);
+  const StaticSolution s_ideal = a.solve(ideal.motorAngles(pose, true), pose);
+  const StaticSolution s_drift = b.solve(drifting.motorAngles(pose, true), pose);
+  ASSERT_TRUE(s_ideal.converged() && s_drift.converged());
+  EXPECT_GT((s_drift.pose - s_ideal.pose).head<3>().norm(), 10e-9);
+}
+
 }  // namespace
 }  // namespace hexbench::sim
