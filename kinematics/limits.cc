@@ -1,6 +1,7 @@
 #include "kinematics/limits.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "common/text.h"
 #include "common/units.h"
@@ -50,6 +51,19 @@ LimitReport checkLimits(const HexapodGeometry& geometry, const InverseKinematics
 
 LimitReport checkLimits(const HexapodGeometry& geometry, const Pose& pose) {
   return checkLimits(geometry, solveInverseKinematics(geometry, pose), hingeAngles(geometry, pose));
+}
+
+const LimitCheck* LimitReport::tightest() const {
+  const LimitCheck* worst = nullptr;
+  double worst_relative = std::numeric_limits<double>::infinity();
+  for (const LimitCheck& c : checks) {
+    const double relative = c.margin() / (c.upper - c.lower);
+    if (relative < worst_relative) {
+      worst_relative = relative;
+      worst = &c;
+    }
+  }
+  return worst;
 }
 
 }  // namespace hexbench::kinematics

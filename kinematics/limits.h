@@ -36,6 +36,9 @@ struct LimitReport {
   std::vector<LimitCheck> checks;      // every check made, 30 per pose
   std::vector<LimitCheck> violations;  // the failed ones
   bool withinLimits() const { return violations.empty(); }
+  /// The check with the smallest margin relative to its range (the limit that binds first), or
+  /// nullptr when there are no checks.
+  const LimitCheck* tightest() const;
 };
 
 LimitReport checkLimits(const HexapodGeometry& geometry, const InverseKinematics& ik,

@@ -9,12 +9,19 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 
 namespace hexbench::kinematics {
 
 using Pose = Eigen::Matrix<double, 6, 1>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+/// The names of the six pose coordinates, in order: translations along and rotations about the
+/// fixed x, y, z axes of B.
+inline constexpr std::array<const char*, 6> kPoseAxisNames{"x", "y", "z", "alpha", "beta", "gamma"};
+/// The same coordinates as the rows of a stiffness matrix: x, y, z, then rx, ry, rz.
+inline constexpr std::array<const char*, 6> kTwistAxisNames{"x", "y", "z", "rx", "ry", "rz"};
 
 /// Rigid transform X_BP: rotation R_BP and translation p_BoPo_B.
 struct Transform {
@@ -37,5 +44,11 @@ Eigen::Matrix3d angularVelocityMap(double alpha, double beta, double gamma);
 
 /// Skew-symmetric matrix [v]× with [v]×·w = v × w.
 Eigen::Matrix3d skew(const Eigen::Vector3d& v);
+
+/// The error of pose `actual` against `desired` as Pinocchio's log6 would split it: the
+/// translation actual − desired (in B) and the rotation vector log(R_desiredᵀ·R_actual), i.e. the
+/// small rotation that takes the desired platform frame to the actual one, about the desired
+/// frame's axes. Unlike a difference of angle triples it does not depend on the angle convention.
+Vector6d poseError(const Pose& actual, const Pose& desired);
 
 }  // namespace hexbench::kinematics

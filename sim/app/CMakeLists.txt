@@ -1,14 +1,24 @@
 # hexbench::sim_app — the batch runner (worker threads, result folders) and the `hexbench` program.
+
+# The revision the program is built from, regenerated at every build (cmake/BuildInfo.cmake).
+set(build_info ${CMAKE_CURRENT_BINARY_DIR}/generated/hexbench_revision.h)
+add_custom_target(hexbench_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${build_info} -DVERSION=${PROJECT_VERSION}
+          -P ${PROJECT_SOURCE_DIR}/cmake/BuildInfo.cmake
+  BYPRODUCTS ${build_info}
+  COMMENT "Recording the git revision")
+
 add_library(hexbench_sim_app
+  build_info.cc
+  result_folder.cc
   runner.cc)
 add_library(hexbench::sim_app ALIAS hexbench_sim_app)
-target_include_directories(hexbench_sim_app PUBLIC ${PROJECT_SOURCE_DIR})
+add_dependencies(hexbench_sim_app hexbench_build_info)
+target_include_directories(hexbench_sim_app PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(hexbench_sim_app PUBLIC hexbench::sim_kinds hexbench::sim_report Threads::Threads
   PRIVATE hexbench_warnings)
-target_compile_definitions(hexbench_sim_app PRIVATE
-  HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  HEXBENCH_VERSION="${PROJECT_VERSION}"
-  HEXBENCH_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
+target_compile_definitions(hexbench_sim_app PRIVATE HEXBENCH_YAML_CPP_VERSION="${yaml-cpp_VERSION}"
+  HEXBENCH_NLOHMANN_JSON_VERSION="${nlohmann_json_VERSION}" HEXBENCH_SIMBODY_VERSION="${Simbody_VERSION}")
 
 add_executable(hexbench hexbench_main.cc)
 target_link_libraries(hexbench PRIVATE hexbench::sim_app CLI11::CLI11 hexbench_warnings)

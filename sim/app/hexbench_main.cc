@@ -291,8 +291,8 @@ int main(int argc, char** argv) {
     if (check->parsed()) return checkScenariosCommand(check_paths);
     if (compare->parsed()) return compareCommand(compare_results, compare_golden);
     if (list->parsed()) {
-      for (const hexbench::sim::ScenarioKind* kind : hexbench::sim::scenarioKinds())
-        std::printf("%-18s %s\n", kind->name().c_str(), kind->summary().c_str());
+      for (const hexbench::sim::ScenarioKind& kind : hexbench::sim::scenarioKinds())
+        std::printf("%-18s %s\n", kind.name().c_str(), kind.summary().c_str());
       return 0;
     }
   } catch (const hexbench::ConfigError& e) {

@@ -37,11 +37,4 @@ std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& arg
 
 std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files, const RunOptions& options);
 
-/// Whether gnuplot can be run; checked once per process.
-bool gnuplotAvailable();
-
-/// Version and revision strings recorded in every JSON result.
-std::string hexbenchVersion();
-std::string gitRevision();
-
 }  // namespace hexbench::sim

@@ -1,13 +1,22 @@
-# hexbench::sim_kinds — scenario files, the kinds of scenario and their registry.
+# hexbench::sim_kinds — scenario files, the kinds of scenario (one unit each, or one per small
+# family) and their registry.
 add_library(hexbench_sim_kinds
-  compliant_scenarios.cc
-  hinge_scenarios.cc
-  kinematic_scenarios.cc
+  elevation_sweep.cc
+  helix.cc
+  hinge_sweep.cc
+  ik_table.cc
   kinematics_report.cc
-  positioning_scenarios.cc
+  lateral_stiffness.cc
+  moves.cc
+  notch_design.cc
+  pose_input.cc
+  positioning.cc
+  registry.cc
   scenario.cc
-  scenario_registry.cc)
+  stiffness.cc
+  table3.cc
+  workspace.cc)
 add_library(hexbench::sim_kinds ALIAS hexbench_sim_kinds)
 target_include_directories(hexbench_sim_kinds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexbench_sim_kinds PUBLIC hexbench::sim_rig hexbench::sim_model hexbench::sim_config hexbench::sim_report
-  PRIVATE hexbench_warnings)
+  nlohmann_json::nlohmann_json PRIVATE hexbench_warnings)

@@ -2,14 +2,63 @@
 
 #include <filesystem>
 
+#include "common/units.h"
 #include "sim/config/hexapod_reader.h"
 
 namespace hexbench::sim {
 
+void KindInput::problem(const YamlMap& map, const std::string& key, const std::string& value,
+                        const std::string& message) {
+  document.addProblem(key.empty() ? map.mark() : map.markOf(key), key.empty() ? map.path() : map.pathOf(key), value,
+                      message);
+}
+
+std::unique_ptr<ScenarioJob> ScenarioKind::prepare(const ScenarioContext& context, YamlDocument& document,
+                                                   YamlMap& parameters) const {
+  KindInput input{context, document, parameters, document.problems().size()};
+  std::unique_ptr<ScenarioJob> job = reader_(input);
+  parameters.finish();
+  if (!input.clean()) return nullptr;
+  return job;
+}
+
 const ScenarioKind* findScenarioKind(const std::string& name) {
-  for (const ScenarioKind* kind : scenarioKinds())
-    if (kind->name() == name) return kind;
+  for (const ScenarioKind& kind : scenarioKinds())
+    if (kind.name() == name) return &kind;
   return nullptr;
+}
+
+Json Scenario::record() const {
+  Json r;
+  r["scenario"] = context.name;
+  r["kind"] = kind->name();
+  r["source"] = context.source;
+  r["description"] = context.description;
+  r["seed"] = context.seed;
+  const HexapodConfig& h = context.hexapod;
+  Json hexapod;
+  hexapod["source"] = h.source;
+  hexapod["base_radius_mm"] = h.symmetric.base_radius / units::kMm;
+  hexapod["platform_radius_mm"] = h.symmetric.platform_radius / units::kMm;
+  hexapod["height_mm"] = h.symmetric.height / units::kMm;
+  hexapod["screw_lead_mm"] = h.actuator.screw_lead / units::kMm;
+  hexapod["hinge_rotation_limit_rad"] = h.actuator.hinge_angle_limit;
+  Json stiffness = Json::array();
+  for (int row = 0; row < 6; ++row) {
+    Json values = Json::array();
+    for (int column = 0; column < 6; ++column) values.push_back(h.hinge.parameters().stiffness(row, column));
+    stiffness.push_back(values);
+  }
+  hexapod["hinge_stiffness_SI"] = stiffness;
+  hexapod["hinge_material"] = h.hinge.parameters().material.name;
+  hexapod["hinge_stress_at_limit_MPa"] = h.hinge.vonMisesAtStop() / units::kMPa;
+  hexapod["payload_mass_kg"] = h.payload.mass;
+  hexapod["platform_mass_kg"] = h.platform.mass;
+  r["inputs"] = {{"hexapod", hexapod}, {"parameters", job->inputs()}};
+  Json list = Json::array();
+  for (const Assumption& a : assumptions) list.push_back({{"key", a.key}, {"reason", a.reason}});
+  r["assumptions"] = list;
+  return r;
 }
 
 bool isScenarioFile(const std::string& path) {
@@ -36,7 +85,7 @@ Scenario readScenario(YamlDocument& document, const std::string& path) {
     document.addProblem(root.markOf("schema_version"), "schema_version", std::to_string(version),
                         "this hexbench reads scenario schema version " + std::to_string(kScenarioSchemaVersion));
   std::vector<std::string> kind_names;
-  for (const ScenarioKind* k : scenarioKinds()) kind_names.push_back(k->name());
+  for (const ScenarioKind& k : scenarioKinds()) kind_names.push_back(k.name());
   const std::string kind_name = root.choice("kind", kind_names);
   scenario.kind = findScenarioKind(kind_name);
   if (root.has("description")) c.description = root.text("description");

@@ -1,5 +1,4 @@
-// Scenarios: what one YAML file in scenarios/ asks hexbench to do, and the registry of the
-// kinds of scenario it knows.
+// Scenarios: what one YAML file in scenarios/ asks hexbench to do, and the kinds of scenario.
 //
 // A scenario file:
 //   schema_version: 1
@@ -11,17 +10,18 @@
 //   seed: 1                        # optional, for kinds that draw random numbers
 //   parameters: {...}              # the kind's own keys
 // Every scenario passes through loadScenario (strict: every problem in the file together) and
-// its kind's prepare(), which validates the parameters and returns a job to run.
+// its kind's reader, which validates the parameters and returns a job to run.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "sim/config/hexapod_config.h"
 #include "sim/config/yaml_reader.h"
-#include "sim/report/json_writer.h"
+#include "sim/report/record.h"
 #include "sim/report/results.h"
 
 namespace hexbench::sim {
@@ -42,23 +42,45 @@ class ScenarioJob {
  public:
   virtual ~ScenarioJob() = default;
   virtual ResultSet run() const = 0;
-  /// The kind's inputs after defaults, for the JSON record (an object's fields).
-  virtual void describeInputs(JsonWriter& json) const = 0;
+  /// The kind's inputs after defaults, for the JSON record (an object).
+  virtual Json inputs() const = 0;
 };
 
+/// What a kind's reader gets: the scenario, its `parameters` map, and the document that collects
+/// problems. A reader asks for every key it knows; the kind calls parameters.finish() after it.
+struct KindInput {
+  const ScenarioContext& context;
+  YamlDocument& document;
+  YamlMap& parameters;
+  std::size_t problems_before;
+  /// No problem was found since the reader started.
+  bool clean() const { return document.problems().size() == problems_before; }
+  /// A problem at `map`'s key `key` (or at the map itself when the key is empty).
+  void problem(const YamlMap& map, const std::string& key, const std::string& value, const std::string& message);
+};
+
+/// One kind of scenario: a name, a line for `hexbench list`, and the reader that turns the
+/// parameters into a job.
 class ScenarioKind {
  public:
-  virtual ~ScenarioKind() = default;
-  virtual std::string name() const = 0;
-  virtual std::string summary() const = 0;  // one line for `hexbench list`
-  /// Reads and checks `parameters` (problems go to `document`); returns nothing when the
-  /// document has problems.
-  virtual std::unique_ptr<ScenarioJob> prepare(const ScenarioContext& context, YamlDocument& document,
-                                               YamlMap& parameters) const = 0;
+  using Reader = std::function<std::unique_ptr<ScenarioJob>(KindInput&)>;
+  ScenarioKind(std::string name, std::string summary, Reader reader)
+      : name_(std::move(name)), summary_(std::move(summary)), reader_(std::move(reader)) {}
+
+  const std::string& name() const { return name_; }
+  const std::string& summary() const { return summary_; }
+  /// Runs the reader, then reports unknown keys of `parameters`; nothing when the document got
+  /// a problem on the way.
+  std::unique_ptr<ScenarioJob> prepare(const ScenarioContext& context, YamlDocument& document,
+                                       YamlMap& parameters) const;
+
+ private:
+  std::string name_, summary_;
+  Reader reader_;
 };
 
 /// Every scenario kind, in the order `hexbench list` shows them.
-const std::vector<const ScenarioKind*>& scenarioKinds();
+const std::vector<ScenarioKind>& scenarioKinds();
 /// The kind called `name`, or nullptr.
 const ScenarioKind* findScenarioKind(const std::string& name);
 
@@ -67,6 +89,9 @@ struct Scenario {
   const ScenarioKind* kind = nullptr;
   std::unique_ptr<ScenarioJob> job;
   std::vector<Assumption> assumptions;
+  /// The record of what was run: scenario, kind, source, seed, inputs (hexapod and parameters
+  /// after defaults) and assumptions. The runner adds versions, tables and the summary.
+  Json record() const;
 };
 
 /// Reads and validates a scenario file. Throws ConfigError with every problem found.

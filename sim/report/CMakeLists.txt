@@ -2,7 +2,8 @@
 # golden comparison and update, plots. No Simbody and no yaml-cpp.
 add_library(hexbench_sim_report
   golden.cc
-  json_writer.cc
+  plot.cc
+  record.cc
   results.cc)
 add_library(hexbench::sim_report ALIAS hexbench_sim_report)
 target_include_directories(hexbench_sim_report PUBLIC ${PROJECT_SOURCE_DIR})

@@ -56,5 +56,14 @@ TEST(Limits, MarginIsDistanceToTheNearerLimit) {
   EXPECT_EQ(c.describe(), "leg 2: stroke 4 mm is inside [-10, 10] mm");
 }
 
+TEST(Limits, TheTightestCheckIsTheSmallestMarginRelativeToItsRangeAndNoneWhenNothingWasChecked) {
+  LimitReport report;
+  EXPECT_EQ(report.tightest(), nullptr);
+  report.checks.push_back({1, LimitQuantity::kStroke, 8e-3, -10e-3, 10e-3});                 // 2 mm of 20 mm
+  report.checks.push_back({2, LimitQuantity::kBaseHingeFirstAxis, 0.04, -0.0436, 0.0436});  // 0.0036 of 0.0873
+  ASSERT_NE(report.tightest(), nullptr);
+  EXPECT_EQ(report.tightest()->leg, 2);
+}
+
 }  // namespace
 }  // namespace hexbench::kinematics

@@ -9,8 +9,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/report/golden.h"
 #include "sim/kinds/scenario.h"
+#include "sim/report/golden.h"
+#include "sim/report/plot.h"
+#include "sim/report/record.h"
 #include "tests/sim/app/run_command.h"
 
 namespace hexbench::sim {
@@ -18,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
 
 const fs::path kSource = HEXBENCH_SOURCE_DIR;
 
@@ -56,10 +59,19 @@ TEST_F(Runner, WritesCsvMarkdownJsonAndPng) {
   const fs::path s = dir_ / "out" / "stiffness";
   EXPECT_EQ(readText(s / "stiffness.csv").rfind("quantity,hexbench_N_per_um,paper_simulated_N_per_um,paper_measured_N_per_um,status\n", 0), 0u);
   EXPECT_THAT(readText(s / "report.md"), HasSubstr("| lateral x, platform free to rotate | 141.131 | 139.71 | 131.6 | ok |"));
-  const std::string json = readText(s / "record.json");
-  for (const char* key : {"\"git_revision\"", "\"eigen\":\"3.4.0\"", "\"yaml_cpp\"", "\"inputs\"", "\"point_mm\"",
-                          "\"assumptions\"", "\"hinge_stiffness_SI\""})
-    EXPECT_THAT(json, HasSubstr(key));
+  const Json record = Json::parse(readText(s / "record.json"));
+  EXPECT_EQ(record["scenario"], "stiffness");
+  EXPECT_EQ(record["kind"], "stiffness");
+  // The revision this program was built from (fixed at build time), with a dirty flag.
+  EXPECT_THAT(record["versions"]["git_revision"].get<std::string>(), MatchesRegex("[0-9a-f]{12}(-dirty)?|unknown"));
+  for (const char* dependency : {"eigen", "yaml_cpp", "simbody", "nlohmann_json", "gnuplot"})
+    EXPECT_FALSE(record["versions"][dependency].get<std::string>().empty()) << dependency;
+  EXPECT_EQ(record["inputs"]["parameters"]["point_mm"], Json({0.0, 0.0, 0.0}));
+  EXPECT_EQ(record["inputs"]["hexapod"]["hinge_stiffness_SI"].size(), 6u);
+  EXPECT_FALSE(record["assumptions"].empty());
+  ASSERT_EQ(record["tables"].size(), 2u);
+  EXPECT_EQ(record["tables"][0]["name"], "stiffness");
+  EXPECT_EQ(record["tables"][0]["rows"][0][0], "lateral x, platform free to rotate");
   ASSERT_TRUE(gnuplotAvailable()) << "dev.sh installs gnuplot-nox";
   const std::string png = readText(dir_ / "out" / "workspace_xy" / "workspace.png");
   EXPECT_GT(png.size(), 1000u);

@@ -11,7 +11,7 @@
 
 #include "common/files.h"
 #include "sim/report/golden.h"
-#include "sim/report/json_writer.h"
+#include "sim/report/record.h"
 
 namespace hexbench::sim {
 namespace {
@@ -71,13 +71,28 @@ TEST(Results, TolerancesAreDeclaredPerColumn) {
   EXPECT_TRUE(compareTable(toCsv(sample()), toCsv(sample()), tolerancesCsv(sample()), "s").empty());
 }
 
-TEST(JsonWriter, WritesNestedValuesAndEscapes) {
-  JsonWriter j;
-  j.beginObject().field("name", "a \"b\"\n").field("n", 1.5).field("i", 3).field("ok", true);
-  j.key("list").beginArray().value(1.0).value(std::numeric_limits<double>::infinity()).null().endArray();
-  j.key("empty").beginObject().endObject().endObject();
-  EXPECT_EQ(j.str(), "{\"name\":\"a \\\"b\\\"\\n\",\"n\":1.5,\"i\":3,\"ok\":true,\"list\":[1,null,null],\"empty\":{}}");
-  EXPECT_EQ(jsonQuote(std::string("\x01", 1)), "\"\\u0001\"");
+TEST(Record, TablesGoIntoTheRecordWithNullForCellsThatAreNotNumbers) {
+  ResultTable t = sample();
+  t.addRow({Cell::of(std::string("d")), Cell::of(std::numeric_limits<double>::infinity())}, "not converged");
+  const Json record = Json::parse(recordText({{"tables", tablesJson({t})}}));
+  const Json& table = record["tables"][0];
+  EXPECT_EQ(table["name"], t.name);
+  EXPECT_EQ(table["columns"].back(), "status");
+  EXPECT_EQ(table["rows"][0][1], 1.5);
+  EXPECT_TRUE(table["rows"][2][1].is_null());     // NaN
+  EXPECT_TRUE(table["rows"].back()[1].is_null());  // infinity
+  EXPECT_EQ(table["rows"].back().back(), "not converged");
+}
+
+TEST(Record, EveryStringIsMadeValidUtf8SoThatAnyFileNameParses) {
+  const std::string name = std::string("r\xc3\xa9sultat-") + "\xff\xfe" + "-\xe2\x82" + "\"q\"\n";  // é, two bad bytes, a cut euro sign
+  EXPECT_EQ(utf8Escaped(name), std::string("r\xc3\xa9sultat-\\xFF\\xFE-\\xE2\\x82\"q\"\n"));
+  const std::string text = recordText({{"source", name}, {name, {1.0, std::numeric_limits<double>::infinity()}}});
+  const Json parsed = Json::parse(text);  // throws on invalid UTF-8
+  EXPECT_EQ(parsed["source"], utf8Escaped(name));
+  EXPECT_TRUE(parsed[utf8Escaped(name)][1].is_null());
+  EXPECT_EQ(utf8Escaped("\xed\xa0\x80"), "\\xED\\xA0\\x80");  // a UTF-16 surrogate is not UTF-8
+  EXPECT_EQ(utf8Escaped("\xf0\x9f\x94\xad"), "\xf0\x9f\x94\xad");  // a 4-byte character is
 }
 
 }  // namespace

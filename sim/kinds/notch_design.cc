@@ -1,12 +1,13 @@
 // notch_design: which two-notch hinge meets a bending and axial stiffness with the safety
 // factor at the stop, per material, and how the safety factor trades against the notch radius.
-#include "sim/kinds/hinge_scenarios.h"
-
 #include <cmath>
 #include <cstdio>
 
-#include "hinge_model/notch_design.h"
+#include "common/paper.h"
+#include "common/text.h"
 #include "common/units.h"
+#include "hinge_model/notch_design.h"
+#include "sim/kinds/kinds.h"
 
 namespace hexbench::sim {
 namespace {
@@ -83,16 +84,14 @@ class NotchDesignJob : public ScenarioJob {
       if (!plot_lines.empty()) plot_lines += ", ";
       plot_lines += "'DATA' index " + std::to_string(blocks++) + " using 1:2 with linespoints title '" + material.name + "'";
     }
-    char notes[640];
-    std::snprintf(notes, sizeof notes,
-                  "Targets: bending %.4g N·m/rad about each axis, axial %.4g N/m for the two notches in series, "
-                  "stress checked at %.3g deg against yield / %.2g. Stress is the beam value 6M/(b·t²) at the "
-                  "throat, without a notch stress-concentration factor (a factor above 1 would lower every "
-                  "safety factor here). For comparison, the hexapod file's hinge reaches %.0f MPa at its stop "
-                  "(the paper's FEA: 574 MPa at 2.5 deg in 17-4 PH).",
-                  p_.target.bending_stiffness, p_.target.axial_stiffness, p_.target.stop_angle / kDeg,
-                  p_.target.required_safety, current_stress_ / 1e6);
-    best.notes = notes;
+    best.notes = "Targets: bending " + formatNumber(p_.target.bending_stiffness, 4) + " N·m/rad about each axis, axial " +
+                 formatNumber(p_.target.axial_stiffness, 4) + " N/m for the two notches in series, stress checked at " +
+                 formatNumber(p_.target.stop_angle / kDeg, 3) + " deg against yield / " +
+                 formatNumber(p_.target.required_safety, 2) +
+                 ". Stress is the beam value 6M/(b·t²) at the throat, without a notch stress-concentration factor (a "
+                 "factor above 1 would lower every safety factor here). For comparison, the hexapod file's hinge "
+                 "reaches " + formatNumber(std::round(current_stress_ / units::kMPa), 6) + " MPa at its stop (the paper's FEA: " +
+                 paper::kHingeStressAtLimit.printed + " MPa at " + paper::kHingeRotationLimit.printed + " deg in 17-4 PH).";
     if (!at_largest_radius.empty())
       best.notes += " Best design at the largest radius allowed (" + at_largest_radius +
                     "): the safety factor is highest at the upper radius bound, so a larger bound (a longer "
@@ -118,15 +117,18 @@ class NotchDesignJob : public ScenarioJob {
                      " materials reach the required safety factor with circular notches";
     return result;
   }
-  void describeInputs(JsonWriter& json) const override {
-    json.field("bending_stiffness_Nm_per_rad", p_.target.bending_stiffness);
-    json.field("axial_stiffness_N_per_m", p_.target.axial_stiffness);
-    json.field("stop_angle_deg", p_.target.stop_angle / kDeg);
-    json.field("required_safety_factor", p_.target.required_safety);
-    json.field("radius_min_mm", p_.bounds.radius_min / kMm).field("radius_max_mm", p_.bounds.radius_max / kMm);
-    json.field("thickness_min_mm", p_.bounds.thickness_min / kMm).field("thickness_max_mm", p_.bounds.thickness_max / kMm);
-    json.field("width_min_mm", p_.bounds.width_min / kMm).field("width_max_mm", p_.bounds.width_max / kMm);
-    json.field("radii", p_.radii);
+  Json inputs() const override {
+    return {{"bending_stiffness_Nm_per_rad", p_.target.bending_stiffness},
+            {"axial_stiffness_N_per_m", p_.target.axial_stiffness},
+            {"stop_angle_deg", p_.target.stop_angle / kDeg},
+            {"required_safety_factor", p_.target.required_safety},
+            {"radius_min_mm", p_.bounds.radius_min / kMm},
+            {"radius_max_mm", p_.bounds.radius_max / kMm},
+            {"thickness_min_mm", p_.bounds.thickness_min / kMm},
+            {"thickness_max_mm", p_.bounds.thickness_max / kMm},
+            {"width_min_mm", p_.bounds.width_min / kMm},
+            {"width_max_mm", p_.bounds.width_max / kMm},
+            {"radii", p_.radii}};
   }
 
  private:
@@ -134,51 +136,39 @@ class NotchDesignJob : public ScenarioJob {
   double current_stress_;
 };
 
-class NotchDesignKind : public ScenarioKind {
- public:
-  std::string name() const override { return "notch_design"; }
-  std::string summary() const override {
-    return "circular-notch hinge meeting a bending and axial stiffness with the safety factor at the stop, per material";
-  }
-  std::unique_ptr<ScenarioJob> prepare(const ScenarioContext& context, YamlDocument& document,
-                                       YamlMap& parameters) const override {
-    const std::size_t before = document.problems().size();
-    // Targets default to the hexapod file's hinge: its stiffness and its stop.
-    const hinge::HingeModel& hinge = context.hexapod.hinge;
-    NotchDesignParameters p;
-    p.target.bending_stiffness = parameters.optionalQuantity("bending_stiffness_Nm_per_rad", Range::positive(1e9))
-                                     .value_or(hinge.parameters().stiffness(hinge::kBendX, hinge::kBendX));
-    p.target.axial_stiffness = parameters.optionalQuantity("axial_stiffness_N_per_m", Range::positive(1e13))
-                                   .value_or(hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial));
-    p.target.stop_angle =
-        parameters.optionalQuantity("stop_angle_deg", Range::positive(45)).value_or(hinge.parameters().stop.limit());
-    p.target.required_safety =
-        parameters.optionalQuantity("required_safety_factor", Range::positive(100)).value_or(hinge::kRequiredSafetyFactor);
-    const char* bound_keys[6] = {"radius_min_mm", "radius_max_mm", "thickness_min_mm",
-                                 "thickness_max_mm", "width_min_mm", "width_max_mm"};
-    double bounds[6];
-    for (int k = 0; k < 6; ++k) bounds[k] = parameters.quantity(bound_keys[k], Range::positive(1e4));
-    p.radii = parameters.integer("radii", Range::closed(2, 1000));
-    parameters.finish();
-    if (document.problems().size() != before) return nullptr;
-    for (int k = 0; k < 6; k += 2) {
-      if (bounds[k + 1] >= bounds[k]) continue;
-      document.addProblem(parameters.markOf(bound_keys[k + 1]), parameters.pathOf(bound_keys[k + 1]),
-                          hexbench::formatNumber(bounds[k + 1] / kMm) + " mm",
-                          std::string("must not be below ") + bound_keys[k] + " (" +
-                              hexbench::formatNumber(bounds[k] / kMm) + " mm)");
-    }
-    if (document.problems().size() != before) return nullptr;
-    p.bounds = {bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]};
-    return std::make_unique<NotchDesignJob>(p, hinge.vonMisesAtStop());
-  }
-};
-
 }  // namespace
 
-const ScenarioKind& notchDesignKind() {
-  static const NotchDesignKind kind;
-  return kind;
+
+ScenarioKind notchDesignKind() {
+  return {"notch_design",
+          "circular-notch hinge meeting a bending and axial stiffness with the safety factor at the stop, per material",
+          [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
+            // Targets default to the hexapod file's hinge: its stiffness and its stop.
+            const hinge::HingeModel& hinge = in.context.hexapod.hinge;
+            NotchDesignParameters p;
+            p.target.bending_stiffness = in.parameters.optionalQuantity("bending_stiffness_Nm_per_rad", Range::positive(1e9))
+                                             .value_or(hinge.parameters().stiffness(hinge::kBendX, hinge::kBendX));
+            p.target.axial_stiffness = in.parameters.optionalQuantity("axial_stiffness_N_per_m", Range::positive(1e13))
+                                           .value_or(hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial));
+            p.target.stop_angle =
+                in.parameters.optionalQuantity("stop_angle_deg", Range::positive(45)).value_or(hinge.parameters().stop.limit());
+            p.target.required_safety =
+                in.parameters.optionalQuantity("required_safety_factor", Range::positive(100)).value_or(hinge::kRequiredSafetyFactor);
+            const char* bound_keys[6] = {"radius_min_mm", "radius_max_mm", "thickness_min_mm",
+                                         "thickness_max_mm", "width_min_mm", "width_max_mm"};
+            double bounds[6];
+            for (int k = 0; k < 6; ++k) bounds[k] = in.parameters.quantity(bound_keys[k], Range::positive(1e4));
+            p.radii = in.parameters.integer("radii", Range::closed(2, 1000));
+            if (!in.clean()) return nullptr;
+            for (int k = 0; k < 6; k += 2) {
+              if (bounds[k + 1] >= bounds[k]) continue;
+              in.problem(in.parameters, bound_keys[k + 1], formatNumber(bounds[k + 1] / kMm) + " mm",
+                         std::string("must not be below ") + bound_keys[k] + " (" + formatNumber(bounds[k] / kMm) + " mm)");
+            }
+            if (!in.clean()) return nullptr;
+            p.bounds = {bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]};
+            return std::make_unique<NotchDesignJob>(p, hinge.vonMisesAtStop());
+          }};
 }
 
 }  // namespace hexbench::sim

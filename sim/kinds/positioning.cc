@@ -2,9 +2,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/paper.h"
+#include "common/text.h"
 #include "common/units.h"
+#include "sim/kinds/kinds.h"
+#include "sim/kinds/pose_input.h"
 #include "sim/rig/positioning_rig.h"
-#include "sim/kinds/positioning_scenarios.h"
 #include "sim/rig/statistics.h"
 
 namespace hexbench::sim {
@@ -14,11 +17,11 @@ using kinematics::Pose;
 using units::kArcsec;
 using units::kUm;
 
-constexpr const char* kAxes[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
+const char* axisName(int axis) { return kinematics::kPoseAxisNames[std::size_t(axis)]; }
 
 int axisIndex(const std::string& name) {
   for (int k = 0; k < 6; ++k)
-    if (name == kAxes[k]) return k;
+    if (name == axisName(k)) return k;
   return -1;
 }
 
@@ -34,16 +37,13 @@ std::vector<std::pair<std::string, ErrorSources>> configurations() {
   return out;
 }
 
-double unitOf(int axis) { return axis < 3 ? kUm : kArcsec; }
-const char* unitName(int axis) { return axis < 3 ? "um" : "arcsec"; }
-
 // The gnuplot script of a plot with one data block per tested axis (translation first, then
 // rotation), both drawn with `style`.
 std::string twoAxisPlotScript(const std::string& xlabel, const std::string& ylabel, const std::string& style,
                               int translation_axis, int rotation_axis) {
   return "set xlabel '" + xlabel + "'\nset ylabel '" + ylabel + "'\nset grid\nplot 'DATA' index 0 using 1:2 with " +
-         style + " title '" + kAxes[translation_axis] + " (um)', 'DATA' index 1 using 1:2 with " + style + " title '" +
-         kAxes[rotation_axis] + " (arcsec)'\n";
+         style + " title '" + axisName(translation_axis) + " (um)', 'DATA' index 1 using 1:2 with " + style + " title '" +
+         axisName(rotation_axis) + " (arcsec)'\n";
 }
 
 // The measurement chain and the lab, from the scenario's `sensors` map (units in the keys).
@@ -82,9 +82,11 @@ ExperimentSetup readSetup(YamlMap& parameters) {
   return s;
 }
 
-void describeSetup(JsonWriter& json, const ExperimentSetup& s) {
-  json.field("translation_axis", kAxes[s.translation_axis]).field("rotation_axis", kAxes[s.rotation_axis]);
-  json.field("sample_time_s", s.sample_time).field("settle_time_s", s.settle_time);
+Json setupJson(const ExperimentSetup& s) {
+  return {{"translation_axis", axisName(s.translation_axis)},
+          {"rotation_axis", axisName(s.rotation_axis)},
+          {"sample_time_s", s.sample_time},
+          {"settle_time_s", s.settle_time}};
 }
 
 // --- resolution --------------------------------------------------------------------------------
@@ -135,14 +137,14 @@ class ResolutionJob : public ScenarioJob {
           if (label == "all sources") {
             for (const double r : readings) {
               char line[64];
-              std::snprintf(line, sizeof line, "%.6g %.9g\n", time, r / unitOf(axis));
+              std::snprintf(line, sizeof line, "%.6g %.9g\n", time, r / reportUnit(axis));
               steps.data += line;
               time += 1.0 / p_.setup.sensors.sample_rate;
             }
             for (std::size_t i = 0; i < readings.size(); ++i) {
               char line[64];
               std::snprintf(line, sizeof line, "%.6g %.9g\n", j + double(i) / double(readings.size()),
-                            (readings[i] - j * step) / unitOf(axis));
+                            (readings[i] - j * step) / reportUnit(axis));
               errors.data += line;
             }
           }
@@ -155,17 +157,20 @@ class ResolutionJob : public ScenarioJob {
         }
         const StepEstimate e = estimateStep(segments, theoretical, step);
         const bool resolved = e.lower() > 0.0 && std::abs(e.step - step) < 0.5 * step;
-        t.addRow({Cell::of(label), Cell::of(std::string(kAxes[axis])), Cell::of(std::string(unitName(axis))),
-                  Cell::of(step / unitOf(axis)), Cell::of(e.step / unitOf(axis)), Cell::of(e.lower() / unitOf(axis)),
-                  Cell::of(e.upper() / unitOf(axis)), Cell::of(e.rejected), Cell::of(std::string(resolved ? "yes" : "no"))});
+        t.addRow({Cell::of(label), Cell::of(std::string(axisName(axis))), Cell::of(std::string(reportUnitName(axis))),
+                  Cell::of(step / reportUnit(axis)), Cell::of(e.step / reportUnit(axis)), Cell::of(e.lower() / reportUnit(axis)),
+                  Cell::of(e.upper() / reportUnit(axis)), Cell::of(e.rejected), Cell::of(std::string(resolved ? "yes" : "no"))});
       }
     }
-    t.notes = "Seven segments of one step each, read by a laser sensor (0.03 um resolution, linear error up to 0.03 % "
-              "of 2 mm, noise, ambient vibration and occasional shocks; rotations from arctan(H/R), eq. 16), cleaned "
-              "by the 3-sigma rule (eq. 20), step estimated by eq. 27 with the pooled sigma of eq. 26. A step counts as "
-              "resolved when its -3 sigma bound is above zero and the estimate is within half a step of the command. "
-              "Paper (section 6.3, Table 4): 0.3 um and 0.5 arcsec resolved. The rows with one source off show which "
-              "source limits the resolution.";
+    const SensorParameters& sensor = p_.setup.sensors;
+    t.notes = "Segments of one step each, read by a laser sensor (" + formatNumber(sensor.resolution / kUm) +
+              " um resolution, linear error up to " + formatNumber(100.0 * sensor.linear_error) + " % of the reading, range " +
+              formatNumber(sensor.range / units::kMm) + " mm, noise, ambient vibration and occasional shocks; rotations "
+              "from arctan(H/R), eq. 16), cleaned by the 3-sigma rule (eq. 20), step estimated by eq. 27 with the pooled "
+              "sigma of eq. 26. A step counts as resolved when its -3 sigma bound is above zero and the estimate is "
+              "within half a step of the command. Paper (section " + paper::kTranslationResolution.section + ", Table 4): " +
+              paper::kTranslationResolution.printed + " um and " + paper::kRotationResolution.printed +
+              " arcsec resolved. The rows with one source off show which source limits the resolution.";
     steps.script = twoAxisPlotScript("time (s)", "reading", "lines", p_.setup.translation_axis, p_.setup.rotation_axis);
     errors.script =
         twoAxisPlotScript("segment", "error", "points pt 7 ps 0.3", p_.setup.translation_axis, p_.setup.rotation_axis);
@@ -176,10 +181,12 @@ class ResolutionJob : public ScenarioJob {
     result.summary = "resolution with " + std::to_string(configurations().size()) + " error-source configurations";
     return result;
   }
-  void describeInputs(JsonWriter& json) const override {
-    describeSetup(json, p_.setup);
-    json.field("translation_step_um", p_.translation_step / kUm).field("rotation_step_arcsec", p_.rotation_step / kArcsec);
-    json.field("segments", p_.segments);
+  Json inputs() const override {
+    Json json = setupJson(p_.setup);
+    json["translation_step_um"] = p_.translation_step / kUm;
+    json["rotation_step_arcsec"] = p_.rotation_step / kArcsec;
+    json["segments"] = p_.segments;
+    return json;
   }
 
  private:
@@ -188,25 +195,6 @@ class ResolutionJob : public ScenarioJob {
   std::uint64_t seed_;
 };
 
-class ResolutionKind : public ScenarioKind {
- public:
-  std::string name() const override { return "resolution"; }
-  std::string summary() const override {
-    return "the paper's resolution test: seven one-step segments read by laser sensors, eqs. 17-27, per error source";
-  }
-  std::unique_ptr<ScenarioJob> prepare(const ScenarioContext& context, YamlDocument& document,
-                                       YamlMap& parameters) const override {
-    const std::size_t before = document.problems().size();
-    ResolutionParameters p;
-    p.setup = readSetup(parameters);
-    p.translation_step = parameters.quantity("translation_step_um", Range::positive(1e3));
-    p.rotation_step = parameters.quantity("rotation_step_arcsec", Range::positive(3600));
-    p.segments = parameters.integer("segments", Range::closed(2, 100));
-    parameters.finish();
-    if (document.problems().size() != before) return nullptr;
-    return std::make_unique<ResolutionJob>(context.hexapod, p, context.seed);
-  }
-};
 
 // --- repeatability -----------------------------------------------------------------------------
 
@@ -248,7 +236,7 @@ class RepeatabilityJob : public ScenarioJob {
             at[k].push_back(reading);
             if (label == "all sources") {
               char line[64];
-              std::snprintf(line, sizeof line, "%d %.9g\n", 4 * c + k, (reading - offsets[k]) / unitOf(axis));
+              std::snprintf(line, sizeof line, "%d %.9g\n", 4 * c + k, (reading - offsets[k]) / reportUnit(axis));
               plot.data += line;
             }
           }
@@ -263,15 +251,19 @@ class RepeatabilityJob : public ScenarioJob {
           const auto [lo, hi] = std::minmax_element(readings->begin(), readings->end());
           worst = std::max(worst, 0.5 * (*hi - *lo));
         }
-        const double paper = 0.5;  // ±0.5 um and ±0.5 arcsec alike (section 6.4), in the row's unit
-        t.addRow({Cell::of(label), Cell::of(std::string(kAxes[axis])), Cell::of(std::string(unitName(axis))),
-                  Cell::of(S / unitOf(axis)), Cell::of(worst / unitOf(axis)), Cell::of(paper),
-                  Cell::of(std::string(worst / unitOf(axis) <= paper ? "yes" : "no"))});
+        // ± in the row's unit (section 6.4).
+        const double bound = (axis < 3 ? paper::kTranslationRepeatability : paper::kRotationRepeatability).value;
+        t.addRow({Cell::of(label), Cell::of(std::string(axisName(axis))), Cell::of(std::string(reportUnitName(axis))),
+                  Cell::of(S / reportUnit(axis)), Cell::of(worst / reportUnit(axis)), Cell::of(bound),
+                  Cell::of(std::string(worst / reportUnit(axis) <= bound ? "yes" : "no"))});
       }
     }
     t.notes = "Each cycle visits -S, 0, +S and 0; the repeatability is half the largest spread, over the cycles, of "
-              "the mean reading at -S, at +S, or at 0 reached from either side. Paper (section 6.4, Fig. 17): +-0.5 um and +-0.5 arcsec "
-              "with steps of 0.5 mm and 1250 arcsec.";
+              "the mean reading at -S, at +S, or at 0 reached from either side. Paper (section " +
+              std::string(paper::kTranslationRepeatability.section) + ", Fig. 17): +-" +
+              paper::kTranslationRepeatability.printed + " um and +-" + paper::kRotationRepeatability.printed +
+              " arcsec with steps of " + paper::kRepeatabilityTranslationStep.printed + " mm and " +
+              paper::kRepeatabilityRotationStep.printed + " arcsec.";
     plot.script = twoAxisPlotScript("visit", "reading minus target", "linespoints", p_.setup.translation_axis,
                                     p_.setup.rotation_axis);
     ResultSet result;
@@ -280,10 +272,12 @@ class RepeatabilityJob : public ScenarioJob {
     result.summary = "repeatability with " + std::to_string(configurations().size()) + " error-source configurations";
     return result;
   }
-  void describeInputs(JsonWriter& json) const override {
-    describeSetup(json, p_.setup);
-    json.field("translation_step_mm", p_.translation_step / units::kMm).field("rotation_step_arcsec", p_.rotation_step / kArcsec);
-    json.field("cycles", p_.cycles);
+  Json inputs() const override {
+    Json json = setupJson(p_.setup);
+    json["translation_step_mm"] = p_.translation_step / units::kMm;
+    json["rotation_step_arcsec"] = p_.rotation_step / kArcsec;
+    json["cycles"] = p_.cycles;
+    return json;
   }
 
  private:
@@ -292,35 +286,33 @@ class RepeatabilityJob : public ScenarioJob {
   std::uint64_t seed_;
 };
 
-class RepeatabilityKind : public ScenarioKind {
- public:
-  std::string name() const override { return "repeatability"; }
-  std::string summary() const override {
-    return "the paper's bidirectional repeatability test (0, -S, 0, +S, 0 repeated) on the virtual rig, per error source";
-  }
-  std::unique_ptr<ScenarioJob> prepare(const ScenarioContext& context, YamlDocument& document,
-                                       YamlMap& parameters) const override {
-    const std::size_t before = document.problems().size();
-    RepeatabilityParameters p;
-    p.setup = readSetup(parameters);
-    p.translation_step = parameters.quantity("translation_step_mm", Range::positive(10));
-    p.rotation_step = parameters.quantity("rotation_step_arcsec", Range::positive(7200));
-    p.cycles = parameters.integer("cycles", Range::closed(2, 100));
-    parameters.finish();
-    if (document.problems().size() != before) return nullptr;
-    return std::make_unique<RepeatabilityJob>(context.hexapod, p, context.seed);
-  }
-};
 
 }  // namespace
 
-const ScenarioKind& resolutionKind() {
-  static const ResolutionKind kind;
-  return kind;
+ScenarioKind resolutionKind() {
+  return {"resolution",
+          "the paper's resolution test: seven one-step segments read by laser sensors, eqs. 17-27, per error source",
+          [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
+            ResolutionParameters p;
+            p.setup = readSetup(in.parameters);
+            p.translation_step = in.parameters.quantity("translation_step_um", Range::positive(1e3));
+            p.rotation_step = in.parameters.quantity("rotation_step_arcsec", Range::positive(3600));
+            p.segments = in.parameters.integer("segments", Range::closed(2, 100));
+            return std::make_unique<ResolutionJob>(in.context.hexapod, p, in.context.seed);
+          }};
 }
-const ScenarioKind& repeatabilityKind() {
-  static const RepeatabilityKind kind;
-  return kind;
+
+ScenarioKind repeatabilityKind() {
+  return {"repeatability",
+          "the paper's bidirectional repeatability test (0, -S, 0, +S, 0 repeated) on the virtual rig, per error source",
+          [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
+            RepeatabilityParameters p;
+            p.setup = readSetup(in.parameters);
+            p.translation_step = in.parameters.quantity("translation_step_mm", Range::positive(10));
+            p.rotation_step = in.parameters.quantity("rotation_step_arcsec", Range::positive(7200));
+            p.cycles = in.parameters.integer("cycles", Range::closed(2, 100));
+            return std::make_unique<RepeatabilityJob>(in.context.hexapod, p, in.context.seed);
+          }};
 }
 
 }  // namespace hexbench::sim

@@ -1,0 +1,82 @@
+// elevation_sweep: the home command from horizon to zenith.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "common/units.h"
+#include "sim/kinds/kinds.h"
+#include "sim/kinds/moves.h"
+
+namespace hexbench::sim {
+namespace {
+
+using units::kArcsec;
+using units::kDeg;
+using units::kUm;
+
+class ElevationSweepJob : public ScenarioJob {
+ public:
+  ElevationSweepJob(HexapodConfig config, double step) : config_(std::move(config)), step_(step) {}
+
+  ResultSet run() const override {
+    ResultTable t;
+    t.name = "elevation_sweep";
+    t.title = "Home command against telescope elevation, 1.2 t payload";
+    const double tol = 1e-6;
+    t.columns = {{"elevation_deg", 1, 1e-9}, {"decentre_x_um", 4, tol}, {"decentre_y_um", 4, tol},
+                 {"piston_um", 4, tol},      {"tilt_alpha_arcsec", 4, tol}, {"tilt_beta_arcsec", 4, tol},
+                 {"max_hinge_stress_MPa", 3, 1e-6}, {"min_safety_factor", 3, 1e-6}};
+    std::string data;
+    const int count = int(std::floor(90.0 * kDeg / step_ + 1e-9));
+    for (int k = 0; k <= count; ++k) {
+      const double elevation = std::min(90.0 * kDeg, k * step_);
+      ModelOptions options;
+      options.elevation = elevation;
+      const CompliantModel model(config_, options);
+      ModelWorkspace workspace(model);
+      const MoveResult r = solveMove(workspace, -1, 0.0, true);
+      const kinematics::Vector6d& e = r.error;
+      t.addRow({Cell::of(elevation / kDeg), Cell::of(e[0] / kUm), Cell::of(e[1] / kUm), Cell::of(e[2] / kUm),
+                Cell::of(e[3] / kArcsec), Cell::of(e[4] / kArcsec), Cell::of(r.max_stress / units::kMPa),
+                Cell::of(r.min_safety_factor)},
+               r.status);
+      char line[160];
+      std::snprintf(line, sizeof line, "%.6g %.9g %.9g %.9g %.9g\n", elevation / kDeg, e[0] / kUm, e[2] / kUm,
+                    e[4] / kArcsec, r.max_stress / units::kMPa);
+      data += line;
+    }
+    t.notes = "Gravity turns about the base's y axis with elevation (90 deg = zenith, gravity along -z of the base); "
+              "decentre, piston and tilt are the platform's offsets from home under the home command (the tilts as "
+              "components of the rotation vector).";
+    ResultSet result;
+    result.tables.push_back(std::move(t));
+    Plot plot;
+    plot.name = "elevation_sweep";
+    plot.title = "Elevation sweep";
+    plot.data = data;
+    plot.script = "set xlabel 'elevation (deg)'\nset ylabel 'um'\nset y2label 'arcsec'\nset y2tics\nset grid\n"
+                  "plot 'DATA' using 1:2 with linespoints title 'decentre x (um)', 'DATA' using 1:3 with linespoints title "
+                  "'piston (um)', 'DATA' using 1:4 axes x1y2 with linespoints title 'tilt beta (arcsec)'\n";
+    result.plots.push_back(std::move(plot));
+    result.summary = std::to_string(count + 1) + " elevations from 0 to 90 deg";
+    return result;
+  }
+  Json inputs() const override { return {{"step_deg", step_ / kDeg}}; }
+
+ private:
+  HexapodConfig config_;
+  double step_;
+};
+
+}  // namespace
+
+ScenarioKind elevationSweepKind() {
+  return {"elevation_sweep",
+          "home command from horizon to zenith: decentre, tilt, piston, hinge stress and safety against elevation",
+          [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
+            const double step = in.parameters.quantity("step_deg", Range::closed(0.1, 90));
+            return std::make_unique<ElevationSweepJob>(in.context.hexapod, step);
+          }};
+}
+
+}  // namespace hexbench::sim

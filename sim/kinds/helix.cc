@@ -1,0 +1,105 @@
+// helix: the helix trajectory of eq. 14 in the compliant model (the paper's Fig. 9).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "common/units.h"
+#include "sim/kinds/kinds.h"
+#include "sim/kinds/moves.h"
+#include "sim/kinds/pose_input.h"
+
+namespace hexbench::sim {
+namespace {
+
+using kinematics::Pose;
+using units::kArcsec;
+using units::kMm;
+using units::kUm;
+
+class HelixJob : public ScenarioJob {
+ public:
+  HelixJob(HexapodConfig config, int steps) : config_(std::move(config)), steps_(steps) {}
+
+  ResultSet run() const override {
+    ResultSet result;
+    Plot position, orientation;
+    position.name = "helix_position_error";
+    position.title = "Position error along the helix";
+    orientation.name = "helix_orientation_error";
+    orientation.title = "Orientation error along the helix";
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    double worst[2] = {0, 0};
+    for (const bool loaded : {false, true}) {
+      ModelOptions options;
+      options.payload = loaded;
+      const CompliantModel model(config_, options);
+      ModelWorkspace workspace(model);
+      const Pose home = model.geometry().homePose();
+      ResultTable t;
+      t.name = loaded ? "helix_payload" : "helix_platform_alone";
+      t.title = std::string("Helix of eq. 14, ") + (loaded ? "1.2 t payload" : "platform alone");
+      const double tol = 1e-6;
+      t.columns = {{"t", 3, 1e-12},          {"x_mm", 4, 1e-9},      {"y_mm", 4, 1e-9},       {"z_mm", 4, 1e-9},
+                   {"ex_um", 4, tol},        {"ey_um", 4, tol},      {"ez_um", 4, tol},       {"position_error_um", 4, tol},
+                   {"ealpha_arcsec", 4, tol}, {"ebeta_arcsec", 4, tol}, {"egamma_arcsec", 4, tol},
+                   {"orientation_error_arcsec", 4, tol}};
+      t.in_report = false;
+      for (int k = 0; k <= steps_; ++k) {
+        const double s = double(k) / steps_;
+        // eq. 14: x = −2cos(2πt), y = 2sin(2πt), z = 20t/7 (mm), no rotation.
+        Pose desired = home;
+        desired[0] += -2.0 * kMm * std::cos(2.0 * units::kPi * s);
+        desired[1] += 2.0 * kMm * std::sin(2.0 * units::kPi * s);
+        desired[2] += 20.0 / 7.0 * kMm * s;
+        const MoveResult r = summarize(workspace.solve(model.motorAngles(desired, true), desired), desired, -1);
+        const kinematics::Vector6d& e = r.error;
+        const double pos = r.converged ? e.head<3>().norm() / kUm : nan;
+        const double rot = r.converged ? e.tail<3>().norm() / kArcsec : nan;
+        worst[loaded] = std::max(worst[loaded], r.converged ? pos : 0.0);
+        std::vector<Cell> cells{Cell::of(s)};
+        for (int i = 0; i < 3; ++i) cells.push_back(Cell::of((desired[i] - home[i]) / kMm));
+        for (int i = 0; i < 3; ++i) cells.push_back(Cell::of(e[i] / kUm));
+        cells.push_back(Cell::of(pos));
+        for (int i = 3; i < 6; ++i) cells.push_back(Cell::of(e[i] / kArcsec));
+        cells.push_back(Cell::of(rot));
+        t.addRow(std::move(cells), r.status);
+        char line[96];
+        std::snprintf(line, sizeof line, "%.6g %.9g %.9g\n", s, pos, rot);
+        position.data += line;
+      }
+      position.data += "\n\n";
+      result.tables.push_back(std::move(t));
+    }
+    orientation.data = position.data;
+    position.script = "set xlabel 't'\nset ylabel 'position error (um)'\nset grid\n"
+                      "plot 'DATA' index 0 using 1:2 with lines title 'platform alone', 'DATA' index 1 using 1:2 with lines title '1.2 t payload'\n";
+    orientation.script = "set xlabel 't'\nset ylabel 'orientation error (arcsec)'\nset grid\n"
+                         "plot 'DATA' index 0 using 1:3 with lines title 'platform alone', 'DATA' index 1 using 1:3 with lines title '1.2 t payload'\n";
+    result.plots.push_back(std::move(position));
+    result.plots.push_back(std::move(orientation));
+    result.tables[0].notes = "Trajectory of eq. 14 commanded with the rigid IK and the passive-spiral correction; errors are "
+                             "output minus desired under gravity at zenith (so they include the sag), the rotation as "
+                             "the vector log(R_desired^T R). See the PNG plots (like the paper's Fig. 9) and the CSV files.";
+    char line[128];
+    std::snprintf(line, sizeof line, "largest position error %.2f um alone, %.2f um with the payload", worst[0], worst[1]);
+    result.summary = line;
+    return result;
+  }
+  Json inputs() const override { return {{"steps", steps_}}; }
+
+ private:
+  HexapodConfig config_;
+  int steps_;
+};
+
+}  // namespace
+
+ScenarioKind helixKind() {
+  return {"helix", "the helix of eq. 14 in the compliant model, with and without payload: position and orientation error (Fig. 9)",
+          [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
+            const int steps = in.parameters.integer("steps", Range::closed(100, 100000));
+            return std::make_unique<HelixJob>(in.context.hexapod, steps);
+          }};
+}
+
+}  // namespace hexbench::sim

@@ -1,0 +1,24 @@
+// The kinds of scenario, one unit each (or one per small family); registry.cc lists them.
+#pragma once
+
+#include "sim/kinds/scenario.h"
+
+namespace hexbench::sim {
+
+// Kinematics only.
+ScenarioKind ikTableKind();     // ik_table.cc
+ScenarioKind stiffnessKind();   // stiffness.cc
+ScenarioKind workspaceKind();   // workspace.cc
+// The compliant Simbody model.
+ScenarioKind table3Kind();             // table3.cc
+ScenarioKind lateralStiffnessKind();   // lateral_stiffness.cc
+ScenarioKind helixKind();              // helix.cc
+ScenarioKind elevationSweepKind();     // elevation_sweep.cc
+ScenarioKind hingeSweepKind();         // hinge_sweep.cc
+// The virtual test rig of the paper's section 6.
+ScenarioKind resolutionKind();     // positioning.cc
+ScenarioKind repeatabilityKind();  // positioning.cc
+// One hinge alone.
+ScenarioKind notchDesignKind();  // notch_design.cc
+
+}  // namespace hexbench::sim

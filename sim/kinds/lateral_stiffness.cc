@@ -1,0 +1,182 @@
+// lateral_stiffness: push-pull at the platform origin in the compliant model (the paper's Fig. 14).
+#include <cmath>
+#include <cstdio>
+
+#include "common/paper.h"
+#include "common/units.h"
+#include "kinematics/stiffness.h"
+#include "sim/kinds/kinds.h"
+#include "sim/kinds/moves.h"
+#include "sim/kinds/pose_input.h"
+
+namespace hexbench::sim {
+namespace {
+
+using kinematics::Pose;
+using units::kUm;
+
+struct LineFit {
+  double slope = 0.0, intercept = 0.0, r_squared = 0.0;
+};
+
+// Least-squares line y = slope·x + intercept and its R².
+LineFit fitLine(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = double(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
+  }
+  LineFit f;
+  f.slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  f.intercept = (sy - f.slope * sx) / n;
+  double ss_res = 0, ss_tot = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    ss_res += std::pow(y[i] - (f.slope * x[i] + f.intercept), 2);
+    ss_tot += std::pow(y[i] - sy / n, 2);
+  }
+  f.r_squared = 1.0 - ss_res / ss_tot;
+  return f;
+}
+
+class LateralStiffnessJob : public ScenarioJob {
+ public:
+  LateralStiffnessJob(HexapodConfig config, double max_force, int steps, bool payload)
+      : config_(std::move(config)), max_force_(max_force), steps_(steps), payload_(payload) {}
+
+  ResultSet run() const override {
+    ModelOptions options;
+    options.payload = payload_;
+    const CompliantModel model(config_, options);
+    ModelWorkspace workspace(model);
+    const Pose home = model.geometry().homePose();
+    const kinematics::Vector6d motors = model.motorAngles(home, true);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    ResultTable points;
+    points.name = "push_pull";
+    points.title = "Push-pull at the platform origin";
+    points.columns = {{"axis", 0}, {"force_N", 1, 1e-9}, {"displacement_um", 5, 1e-6}};
+    ResultTable summary;
+    summary.name = "lateral_stiffness";
+    summary.title = "Lateral stiffness at the platform origin";
+    summary.columns = {{"axis", 0}, {"hexbench_N_per_um", 3, 1e-6}, {"fit_r_squared", 9, 1e-9},
+                       {"paper_simulated_N_per_um", 2}, {"paper_measured_N_per_um", 1},
+                       {"analytic_ideal_hinges_N_per_um", 3, 1e-6}};
+    std::string data;
+    const kinematics::StiffnessSummary analytic = kinematics::stiffnessAt(
+        model.geometry(), home,
+        kinematics::Vector6d::Constant(kinematics::legAxialStiffness(
+            config_.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial), config_.actuator_stiffness)),
+        Eigen::Vector3d::Zero());
+    const Eigen::Vector3d none = Eigen::Vector3d::Zero();
+    double stiffness[2] = {0, 0};
+    for (int axis = 0; axis < 2; ++axis) {
+      const std::string axis_name = kinematics::kPoseAxisNames[std::size_t(axis)];
+      // 0 → max → 0 in `steps` equal steps each way, as the paper's push-pull gauge (Fig. 14).
+      std::vector<double> forces, displacements;
+      double reference = 0.0;
+      bool failed = false;
+      for (int k = 0; k <= 2 * steps_; ++k) {
+        const int level = k <= steps_ ? k : 2 * steps_ - k;
+        const double force = max_force_ * level / steps_;
+        Eigen::Vector3d f = Eigen::Vector3d::Zero();
+        f[axis] = force;
+        workspace.setExternalLoad(f, none, none);
+        const StaticSolution s = workspace.solve(motors, home);
+        if (!s.converged()) {
+          points.addRow({Cell::of(axis_name), Cell::of(force), Cell::of(nan)},
+                        std::string(toString(s.status)) + ": " + s.message);
+          failed = true;
+          continue;
+        }
+        if (k == 0) reference = s.pose[axis];
+        const double d = (s.pose[axis] - reference) / kUm;
+        forces.push_back(force);
+        displacements.push_back(d);
+        points.addRow({Cell::of(axis_name), Cell::of(force), Cell::of(d)});
+        char line[64];
+        std::snprintf(line, sizeof line, "%.9g %.9g\n", d, force);
+        data += line;
+      }
+      data += "\n\n";
+      workspace.setExternalLoad(none, none, none);
+      const LineFit fit = fitLine(displacements, forces);
+      stiffness[axis] = fit.slope;
+      const paper::Figure& measured = axis == 0 ? paper::kMeasuredLateralStiffnessX : paper::kMeasuredLateralStiffnessY;
+      summary.addRow({Cell::of(axis_name), Cell::of(failed ? nan : fit.slope), Cell::of(failed ? nan : fit.r_squared),
+                      Cell::of(paper::kSimulatedLateralStiffness.value), Cell::of(measured.value),
+                      Cell::of((axis == 0 ? analytic.lateral_x : analytic.lateral_y) / units::kNPerUm)},
+                     failed ? "a solve did not converge" : "ok");
+    }
+    summary.notes = std::string("Force along x or y at the platform origin, ") + (payload_ ? "with" : "without") +
+                    " the payload, gravity at zenith, platform free to rotate; stiffness is the slope of a straight-line "
+                    "fit over the loading and unloading points. Paper: " + paper::kSimulatedLateralStiffness.printed +
+                    " N/um simulated (section " + paper::kSimulatedLateralStiffness.section + "), " +
+                    paper::kMeasuredLateralStiffnessX.printed + " (x) and " + paper::kMeasuredLateralStiffnessY.printed +
+                    " (y) N/um measured (section " + paper::kMeasuredLateralStiffnessX.section +
+                    "). The analytic figure has ideal hinges and no screw back-drive.";
+    // The sag of the payload that follows from the calibrated geometry: home command at zenith,
+    // payload on minus payload off.
+    ResultTable sag;
+    sag.name = "payload_sag";
+    sag.title = "Sag of the 1.2 t payload at zenith (home command)";
+    sag.columns = {{"quantity", 0}, {"hexbench_um", 3, 1e-6}, {"paper_um", 2}};
+    {
+      ModelOptions off;
+      off.payload = false;
+      const CompliantModel unloaded(config_, off), loaded(config_, ModelOptions{});
+      ModelWorkspace at_rest(unloaded), under_payload(loaded);
+      const MoveResult a = solveMove(at_rest, -1, 0.0, true), b = solveMove(under_payload, -1, 0.0, true);
+      const bool ok = a.converged && b.converged;
+      sag.addRow({Cell::of(std::string("piston under the payload")), Cell::of(ok ? (b.error[2] - a.error[2]) / kUm : nan),
+                  Cell::of(-paper::kTranslationMoveErrorLoaded.value)},
+                 ok ? "ok" : "a solve did not converge");
+      sag.notes = std::string("A prediction of the calibrated default hexapod (its platform height is set so that the "
+                              "lateral stiffness above is the paper's 139.7 N/um), set beside the paper's bound of ") +
+                  paper::kTranslationMoveErrorLoaded.printed + " um for the 1.2 t z error (section " +
+                  paper::kTranslationMoveErrorLoaded.section + ").";
+    }
+    ResultSet result;
+    result.tables.push_back(std::move(summary));
+    result.tables.push_back(std::move(sag));
+    result.tables.push_back(std::move(points));
+    Plot plot;
+    plot.name = "lateral_stiffness";
+    plot.title = "Lateral stiffness";
+    plot.data = data;
+    plot.script = "set xlabel 'displacement (um)'\nset ylabel 'force (N)'\nset key left top\nset grid\n"
+                  "plot 'DATA' index 0 using 1:2 with linespoints title 'x', 'DATA' index 1 using 1:2 with linespoints title 'y'\n";
+    result.plots.push_back(std::move(plot));
+    char line[160];
+    std::snprintf(line, sizeof line, "x %.2f N/um, y %.2f N/um (paper: %s simulated, %s / %s measured)", stiffness[0],
+                  stiffness[1], paper::kSimulatedLateralStiffness.printed, paper::kMeasuredLateralStiffnessX.printed,
+                  paper::kMeasuredLateralStiffnessY.printed);
+    result.summary = line;
+    return result;
+  }
+
+  Json inputs() const override { return {{"max_force_N", max_force_}, {"steps", steps_}, {"payload", payload_}}; }
+
+ private:
+  HexapodConfig config_;
+  double max_force_;
+  int steps_;
+  bool payload_;
+};
+
+}  // namespace
+
+ScenarioKind lateralStiffnessKind() {
+  return {"lateral_stiffness",
+          "push-pull in x and y at the platform origin in the compliant model, straight-line fit and R^2 (Fig. 14)",
+          [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
+            const double max_force = in.parameters.quantity("max_force_N", Range::positive(1e6));
+            const int steps = in.parameters.integer("steps", Range::closed(1, 1000));
+            const std::string payload = in.parameters.choice("payload", {"on", "off"});
+            return std::make_unique<LateralStiffnessJob>(in.context.hexapod, max_force, steps, payload == "on");
+          }};
+}
+
+}  // namespace hexbench::sim

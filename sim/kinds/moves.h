@@ -1,0 +1,47 @@
+// What the compliant-model kinds share: one commanded move solved and summarised as the paper's
+// Table 3 reports it, a lateral push, and the paper's Table 3 bounds.
+#pragma once
+
+#include <limits>
+#include <string>
+
+#include "kinematics/pose.h"
+#include "sim/model/compliant_model.h"
+
+namespace hexbench::sim {
+
+/// The paper's Table 3 bounds (section 5) for a move: translation moves bound the error (µm)
+/// and the parasitic rotation (arcsec); rotation moves the parasitic translation (µm) and the
+/// error (arcsec).
+struct PaperBound {
+  double um, arcsec;
+};
+PaperBound paperBound(bool loaded, bool translation_move);
+
+/// One commanded move on one axis, solved: the errors as the paper's Table 3 reports them.
+struct MoveResult {
+  bool converged = false;
+  std::string status;  // "ok", or what went wrong
+  /// kinematics::poseError(reached, desired): translation in B, rotation vector about the
+  /// desired platform axes (m, rad).
+  kinematics::Vector6d error = kinematics::Vector6d::Zero();
+  double error_um = std::numeric_limits<double>::quiet_NaN();      // along the commanded axis
+  double error_arcsec = std::numeric_limits<double>::quiet_NaN();  // (the other one stays NaN)
+  double parasitic_um = 0.0, parasitic_arcsec = 0.0;  // largest of the other axes
+  double min_safety_factor = std::numeric_limits<double>::quiet_NaN();
+  double max_stress = std::numeric_limits<double>::quiet_NaN();  // Pa
+  bool stop_engaged = false;
+};
+
+/// The errors of a solved command against `desired`, `axis` the commanded one (−1: none).
+MoveResult summarize(const StaticSolution& s, const kinematics::Pose& desired, int axis);
+
+/// Commands home + `amount` on `axis` (−1: home itself) with the rigid IK, with or without the
+/// passive-spiral correction, and solves it.
+MoveResult solveMove(ModelWorkspace& workspace, int axis, double amount, bool corrected);
+
+/// Lateral stiffness along x (axis 0) or y (1) at the platform origin from one push of `force`
+/// (N), in N/µm; NaN when a solve fails. Leaves the workspace without external load.
+double pushStiffness(ModelWorkspace& workspace, int axis, double force);
+
+}  // namespace hexbench::sim

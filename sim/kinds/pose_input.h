@@ -1,0 +1,38 @@
+// Poses as scenario files write them (a displacement from home, units in the keys) and the
+// units the result tables report pose coordinates in.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "kinematics/geometry.h"
+#include "sim/kinds/scenario.h"
+
+namespace hexbench::sim {
+
+/// The six pose coordinates as YAML keys, with their units.
+inline constexpr std::array<const char*, 6> kPoseKeys{"x_mm", "y_mm", "z_mm", "alpha_deg", "beta_deg", "gamma_deg"};
+
+/// SI per unit of a pose coordinate as scenario files give it (mm, deg).
+double inputUnit(int axis);
+/// SI per unit of a pose error as the tables report it (µm, arcsec), and the unit's name.
+double reportUnit(int axis);
+const char* reportUnitName(int axis);
+
+struct NamedPose {
+  std::string name;
+  kinematics::Pose offset = kinematics::Pose::Zero();  // from home, SI
+};
+
+/// A pose given as its displacement from home; every coordinate defaults to 0. With `named`,
+/// the map also holds a `name`. Finishes the map.
+NamedPose readPose(YamlMap& map, bool named);
+
+/// The pose as the record writes it (the keys of readPose).
+Json poseJson(const NamedPose& pose);
+
+/// A pose outside the stroke or the hinge stop is a user error at the place it is written.
+void requireReachable(KindInput& input, const YamlMap& map, const kinematics::HexapodGeometry& geometry,
+                      const kinematics::Pose& pose);
+
+}  // namespace hexbench::sim

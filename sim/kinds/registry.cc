@@ -1,0 +1,14 @@
+// The one registry of scenario kinds. A new kind is added here and nowhere else.
+#include "sim/kinds/kinds.h"
+
+namespace hexbench::sim {
+
+const std::vector<ScenarioKind>& scenarioKinds() {
+  static const std::vector<ScenarioKind> kinds = {ikTableKind(),     stiffnessKind(),        workspaceKind(),
+                                                  table3Kind(),      lateralStiffnessKind(), helixKind(),
+                                                  elevationSweepKind(), hingeSweepKind(),    resolutionKind(),
+                                                  repeatabilityKind(), notchDesignKind()};
+  return kinds;
+}
+
+}  // namespace hexbench::sim

@@ -1,0 +1,108 @@
+// stiffness: the analytic stiffness K = Jᵀ·diag(k_leg)·J at a pose and a point.
+#include <cstdio>
+#include <limits>
+
+#include "common/paper.h"
+#include "common/text.h"
+#include "common/units.h"
+#include "kinematics/stiffness.h"
+#include "sim/kinds/kinds.h"
+#include "sim/kinds/pose_input.h"
+
+namespace hexbench::sim {
+namespace {
+
+using units::kMm;
+
+class StiffnessJob : public ScenarioJob {
+ public:
+  StiffnessJob(const HexapodConfig& hexapod, NamedPose pose, Eigen::Vector3d point)
+      : geometry_(hexapod.geometry()),
+        hinge_axial_(hexapod.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial)),
+        actuator_(hexapod.actuator_stiffness), pose_(std::move(pose)), p_PoQ_P_(point) {}
+
+  ResultSet run() const override {
+    const kinematics::Pose pose = geometry_.homePose() + pose_.offset;
+    const kinematics::Vector6d k = kinematics::Vector6d::Constant(kinematics::legAxialStiffness(hinge_axial_, actuator_));
+    const Eigen::Vector3d p_PoQ_B = kinematics::transformFromPose(pose).R_BP * p_PoQ_P_;
+    const kinematics::StiffnessSummary s = kinematics::stiffnessAt(geometry_, pose, k, p_PoQ_B);
+    ResultSet result;
+    ResultTable summary;
+    summary.name = "stiffness";
+    summary.title = "Stiffness at the point (analytic, ideal hinges)";
+    const double tol = 1e-6;  // N/µm; the analytic figures are deterministic to rounding
+    summary.columns = {{"quantity", 0}, {"hexbench_N_per_um", 3, tol, 1e-9}, {"paper_simulated_N_per_um", 2},
+                       {"paper_measured_N_per_um", 1}};
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    auto row = [&](const char* q, double value, double simulated, double measured) {
+      summary.addRow({Cell::of(q), Cell::of(value / units::kNPerUm), Cell::of(simulated), Cell::of(measured)});
+    };
+    const double simulated = paper::kSimulatedLateralStiffness.value;
+    row("lateral x, platform free to rotate", s.lateral_x, simulated, paper::kMeasuredLateralStiffnessX.value);
+    row("lateral y, platform free to rotate", s.lateral_y, simulated, paper::kMeasuredLateralStiffnessY.value);
+    row("vertical, platform free to rotate", s.vertical, nan, nan);
+    row("lateral x, rotation held", s.lateral_x_rotation_held, nan, nan);
+    row("lateral y, rotation held", s.lateral_y_rotation_held, nan, nan);
+    row("vertical, rotation held", s.vertical_rotation_held, nan, nan);
+    summary.notes = "K = J^T diag(k_leg) J (kinematics/stiffness.h): legs of two hinges (axial " + formatNumber(hinge_axial_) +
+                    " N/m each) in series with the actuator; hinge bending and torsion are left out, and so is the "
+                    "screw's back-drive through the hinges' torsion, which makes each leg softer: the compliant model "
+                    "(lateral_stiffness) comes out softer than this figure. Paper: " +
+                    paper::kSimulatedLateralStiffness.printed + " N/um simulated (section " + paper::kSimulatedLateralStiffness.section +
+                    "), " + paper::kMeasuredLateralStiffnessX.printed + " (x) and " +
+                    paper::kMeasuredLateralStiffnessY.printed + " (y) N/um measured (section " +
+                    paper::kMeasuredLateralStiffnessX.section + "); requirement at least " +
+                    paper::kRequiredLateralStiffness.printed + " N/um.";
+    result.tables.push_back(std::move(summary));
+
+    const kinematics::Matrix6d K = kinematics::stiffnessMatrix(geometry_, pose, k);
+    ResultTable matrix;
+    matrix.name = "stiffness_matrix";
+    matrix.title = "Stiffness matrix K about Po in B (rows/columns x, y, z [m], rx, ry, rz [rad]; N/m, N/rad, N*m/rad)";
+    matrix.columns = {{"row", 0}};
+    for (const char* c : kinematics::kTwistAxisNames) matrix.columns.push_back({std::string("K_") + c + "_SI", 1, 1e-3, 1e-9});
+    for (int r = 0; r < 6; ++r) {
+      std::vector<Cell> cells{Cell::of(std::string(kinematics::kTwistAxisNames[std::size_t(r)]))};
+      for (int c = 0; c < 6; ++c) cells.push_back(Cell::of(K(r, c)));
+      matrix.addRow(std::move(cells));
+    }
+    result.tables.push_back(std::move(matrix));
+    char line[160];
+    std::snprintf(line, sizeof line, "lateral %.2f / %.2f N/um, vertical %.1f N/um (paper simulated %s)",
+                  s.lateral_x / units::kNPerUm, s.lateral_y / units::kNPerUm, s.vertical / units::kNPerUm,
+                  paper::kSimulatedLateralStiffness.printed);
+    result.summary = line;
+    return result;
+  }
+  Json inputs() const override {
+    return {{"pose", poseJson(pose_)},
+            {"point_mm", {p_PoQ_P_[0] / kMm, p_PoQ_P_[1] / kMm, p_PoQ_P_[2] / kMm}},
+            {"hinge_axial_stiffness_N_per_m", hinge_axial_},
+            {"actuator_stiffness_N_per_m", actuator_}};
+  }
+
+ private:
+  kinematics::HexapodGeometry geometry_;
+  double hinge_axial_, actuator_;
+  NamedPose pose_;
+  Eigen::Vector3d p_PoQ_P_;
+};
+
+}  // namespace
+
+ScenarioKind stiffnessKind() {
+  return {"stiffness", "analytic stiffness K = J^T diag(k_leg) J, lateral and vertical stiffness and compliance at a point",
+          [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
+            const kinematics::HexapodGeometry geometry = in.context.hexapod.geometry();
+            NamedPose pose;
+            if (in.parameters.has("pose")) {
+              YamlMap pose_map = in.parameters.map("pose");
+              pose = readPose(pose_map, false);
+              if (in.clean()) requireReachable(in, pose_map, geometry, geometry.homePose() + pose.offset);
+            }
+            const Eigen::Vector3d point = in.parameters.vector3("point_mm", Range::closed(-1e4, 1e4));
+            return std::make_unique<StiffnessJob>(in.context.hexapod, pose, point);
+          }};
+}
+
+}  // namespace hexbench::sim

@@ -1,0 +1,158 @@
+// workspace: reachability over a grid of two pose coordinates, with the limit that binds.
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+#include "common/units.h"
+#include "kinematics/limits.h"
+#include "sim/kinds/kinds.h"
+#include "sim/kinds/pose_input.h"
+
+namespace hexbench::sim {
+namespace {
+
+using kinematics::Pose;
+using units::kDeg;
+using units::kMm;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct GridAxis {
+  int coordinate = 0;  // index into the pose
+  double from = 0.0, to = 0.0;  // SI
+  int steps = 0;
+  double at(int i) const { return steps == 1 ? from : from + (to - from) * i / (steps - 1); }
+  const char* key() const { return kPoseKeys[std::size_t(coordinate)]; }
+};
+
+class WorkspaceJob : public ScenarioJob {
+ public:
+  WorkspaceJob(kinematics::HexapodGeometry geometry, GridAxis a, GridAxis b, NamedPose fixed)
+      : geometry_(std::move(geometry)), a_(a), b_(b), fixed_(std::move(fixed)) {}
+
+  ResultSet run() const override {
+    const double unit_a = inputUnit(a_.coordinate), unit_b = inputUnit(b_.coordinate);
+    ResultTable points;
+    points.name = "workspace";
+    points.title = "Reachability over the grid";
+    points.columns = {{a_.key(), 4, 1e-9, 0}, {b_.key(), 4, 1e-9, 0},
+                      {"reachable", 0}, {"limiting_leg", 0}, {"limiting_quantity", 0},
+                      {"stroke_margin_mm", 4, 1e-9, 1e-9}, {"hinge_margin_deg", 4, 1e-9, 1e-9}};
+    std::string data;
+    int reachable = 0;
+    for (int i = 0; i < a_.steps; ++i) {
+      for (int j = 0; j < b_.steps; ++j) {
+        Pose pose = geometry_.homePose() + fixed_.offset;
+        pose[a_.coordinate] += a_.at(i);
+        pose[b_.coordinate] += b_.at(j);
+        const kinematics::LimitReport limits = kinematics::checkLimits(geometry_, pose);
+        double stroke_margin = kInfinity, hinge_margin = kInfinity;
+        for (const kinematics::LimitCheck& c : limits.checks) {
+          double& margin = c.quantity == kinematics::LimitQuantity::kStroke ? stroke_margin : hinge_margin;
+          margin = std::min(margin, c.margin());
+        }
+        const kinematics::LimitCheck* binding = limits.tightest();
+        const bool ok = limits.withinLimits();
+        reachable += ok ? 1 : 0;
+        points.addRow({Cell::of(a_.at(i) / unit_a), Cell::of(b_.at(j) / unit_b), Cell::of(ok ? 1.0 : 0.0),
+                       Cell::of(binding != nullptr ? binding->leg : 0),
+                       Cell::of(std::string(binding != nullptr ? kinematics::toString(binding->quantity) : "-")),
+                       Cell::of(stroke_margin / kMm), Cell::of(hinge_margin / kDeg)},
+                      ok ? "ok" : "limit: " + limits.violations[0].describe());
+        char line[96];
+        std::snprintf(line, sizeof line, "%.9g %.9g %d\n", a_.at(i) / unit_a, b_.at(j) / unit_b, ok ? 1 : 0);
+        data += line;
+      }
+      data += "\n";
+    }
+    const int total = a_.steps * b_.steps;
+    points.notes = "Rows marked 'limit' are outside the stroke or the hinge stop; the limiting leg and quantity "
+                   "are those with the smallest margin relative to their range. Margins are negative when violated.";
+    points.in_report = false;
+    ResultSet result;
+    ResultTable summary;
+    summary.name = "workspace_summary";
+    summary.title = "Reach along each axis through home";
+    summary.columns = {{"coordinate", 0}, {"lowest_reachable", 4, 1e-9, 0}, {"highest_reachable", 4, 1e-9, 0},
+                       {"reachable_points", 0}, {"grid_points", 0}};
+    for (const GridAxis* axis : {&a_, &b_}) {
+      double lowest = kInfinity, highest = -kInfinity;
+      int count = 0;
+      for (int i = 0; i < axis->steps; ++i) {
+        Pose pose = geometry_.homePose() + fixed_.offset;
+        pose[axis->coordinate] += axis->at(i);
+        if (!kinematics::checkLimits(geometry_, pose).withinLimits()) continue;
+        const double unit = inputUnit(axis->coordinate);
+        lowest = std::min(lowest, axis->at(i) / unit);
+        highest = std::max(highest, axis->at(i) / unit);
+        ++count;
+      }
+      summary.addRow({Cell::of(std::string(axis->key())), Cell::of(lowest), Cell::of(highest), Cell::of(count),
+                      Cell::of(axis->steps)},
+                     count == 0 ? "nothing reachable along this axis" : "ok");
+    }
+    summary.notes = "Each axis alone, the other grid coordinate at zero (plus the fixed offsets).";
+    result.tables.push_back(std::move(summary));
+    result.tables.push_back(std::move(points));
+    Plot plot;
+    plot.name = "workspace";
+    plot.title = "Reachable poses";
+    plot.data = data;
+    plot.script = std::string("set xlabel '") + a_.key() + "'\nset ylabel '" + b_.key() +
+                  "'\nset title 'Reachable (1) and outside the limits (0)'\nset cbrange [0:1]\nset palette defined (0 '#d73027', 1 '#1a9850')\n"
+                  "plot 'DATA' using 1:2:3 with image notitle\n";
+    result.plots.push_back(std::move(plot));
+    result.summary = std::to_string(reachable) + " of " + std::to_string(total) + " grid points reachable";
+    return result;
+  }
+  Json inputs() const override {
+    Json grid = Json::object();
+    for (const GridAxis* axis : {&a_, &b_}) {
+      const double unit = inputUnit(axis->coordinate);
+      grid[axis->key()] = {{"from", axis->from / unit}, {"to", axis->to / unit}, {"steps", axis->steps}};
+    }
+    return {{"grid", grid}, {"fixed", poseJson(fixed_)}};
+  }
+
+ private:
+  kinematics::HexapodGeometry geometry_;
+  GridAxis a_, b_;
+  NamedPose fixed_;
+};
+
+}  // namespace
+
+ScenarioKind workspaceKind() {
+  return {"workspace", "a grid over two pose coordinates: reachable or not by stroke and hinge limits, with the limiting leg",
+          [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
+            YamlMap grid = in.parameters.map("grid");
+            std::vector<GridAxis> axes;
+            for (int k = 0; k < 6; ++k) {
+              const char* key = kPoseKeys[std::size_t(k)];
+              if (!grid.has(key)) continue;
+              YamlMap axis_map = grid.map(key);
+              GridAxis axis;
+              axis.coordinate = k;
+              const Range range = k < 3 ? Range::closed(-1e4, 1e4) : Range::closed(-180, 180);
+              axis.from = axis_map.quantity("from", range, key);
+              axis.to = axis_map.quantity("to", range, key);
+              axis.steps = axis_map.integer("steps", Range::closed(1, 1000));
+              axis_map.finish();
+              axes.push_back(axis);
+            }
+            if (grid.usable() && axes.size() != 2)
+              in.problem(grid, "", "",
+                         "give exactly two of x_mm, y_mm, z_mm, alpha_deg, beta_deg, gamma_deg (found " +
+                             std::to_string(axes.size()) + ")");
+            grid.finish();
+            NamedPose fixed;
+            if (in.parameters.has("fixed")) {
+              YamlMap fixed_map = in.parameters.map("fixed");
+              fixed = readPose(fixed_map, false);
+            }
+            if (axes.size() != 2) return nullptr;
+            return std::make_unique<WorkspaceJob>(in.context.hexapod.geometry(), axes[0], axes[1], fixed);
+          }};
+}
+
+}  // namespace hexbench::sim

@@ -1,0 +1,27 @@
+// The JSON record of a scenario run (record.json), written with nlohmann-json.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/report/results.h"
+
+namespace hexbench::sim {
+
+/// The JSON value type of records (keys stay in the order they were set).
+using Json = nlohmann::ordered_json;
+
+/// The tables as the record holds them: name, title, columns (status last), rows (numbers, or
+/// null where a cell is empty or not finite), notes.
+Json tablesJson(const std::vector<ResultTable>& tables);
+
+/// `text` with every byte that is not part of valid UTF-8 written as the four characters
+/// "\xNN", so that any file name can go into a record.
+std::string utf8Escaped(const std::string& text);
+
+/// The record as text: every string and key made valid UTF-8 (utf8Escaped), indented, a final
+/// newline.
+std::string recordText(const Json& record);
+
+}  // namespace hexbench::sim
