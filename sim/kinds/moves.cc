@@ -25,7 +25,7 @@ MoveResult summarize(const StaticSolution& s, const kinematics::Pose& desired, i
     return r;
   }
   r.status = "ok";
-  r.error = s.pose - desired;
+  r.error = kinematics::poseError(s.pose, desired);
   for (int k = 0; k < 6; ++k) {
     const double v = std::abs(r.error[k]) / reportUnit(k);
     if (k == axis) (k < 3 ? r.error_um : r.error_arcsec) = v;
