@@ -25,4 +25,12 @@ std::string formatNumber(double value, int significant = 6);
 /// `value_si` divided by `to_si` and followed by the unit symbol ("550 mm").
 std::string formatQuantity(double value_si, double to_si, const char* symbol, int significant = 6);
 
+/// Offset of the first byte that is not part of a well-formed UTF-8 sequence (RFC 3629: no
+/// overlong forms, no surrogates, nothing above U+10FFFF), or npos.
+std::size_t firstInvalidUtf8(const std::string& text);
+
+/// `text` with every byte that is not part of well-formed UTF-8 written as the four characters
+/// "\xNN", so that any file name can go into a JSON record.
+std::string utf8Escaped(const std::string& text);
+
 }  // namespace hexbench

@@ -9,6 +9,12 @@ function(hexbench_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+hexbench_add_test(common_test
+  SOURCES
+    common/process_test.cc
+    common/text_test.cc
+  LIBS hexbench::common)
+
 hexbench_add_test(kinematics_test
   SOURCES
     kinematics/forward_kinematics_test.cc

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 #include "common/files.h"
@@ -74,20 +75,6 @@ std::string Range::describe(const std::string& unit) const {
 }
 
 namespace {
-
-// Offset of the first byte that does not belong to a well-formed UTF-8 sequence, or npos.
-std::size_t firstInvalidUtf8(const std::string& text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    const std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-    if (length == 0 || i + length > text.size()) return i;
-    for (std::size_t k = 1; k < length; ++k)
-      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return i;
-    i += length;
-  }
-  return std::string::npos;
-}
 
 std::string childPath(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
@@ -497,13 +484,17 @@ int YamlMap::integer(const std::string& key, const Range& range) {
   const YAML::Node& node = *found;
   const std::optional<double> value = number(node, key);
   if (!value) return 0;
-  if (!std::isfinite(*value) || std::floor(*value) != *value || std::abs(*value) > 1e9) {
+  if (!std::isfinite(*value) || std::floor(*value) != *value) {
     document_->addProblem(node.Mark(), pathOf(key), node.Scalar(), "must be a whole number");
     return 0;
   }
-  if (!range.contains(*value)) {
-    document_->addProblem(node.Mark(), pathOf(key), node.Scalar(), range.describe(""));
-    return 0;
+  // The range first, so that a large whole number is told the range it is outside of.
+  const Range representable = Range::closed(std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+  for (const Range& r : {range, representable}) {
+    if (!r.contains(*value)) {
+      document_->addProblem(node.Mark(), pathOf(key), node.Scalar(), r.describe(""));
+      return 0;
+    }
   }
   return static_cast<int>(*value);
 }

@@ -16,12 +16,8 @@ using Json = nlohmann::ordered_json;
 /// null where a cell is empty or not finite), notes.
 Json tablesJson(const std::vector<ResultTable>& tables);
 
-/// `text` with every byte that is not part of valid UTF-8 written as the four characters
-/// "\xNN", so that any file name can go into a record.
-std::string utf8Escaped(const std::string& text);
-
-/// The record as text: every string and key made valid UTF-8 (utf8Escaped), indented, a final
-/// newline.
+/// The record as text: every string and key made valid UTF-8 (common/text.h, utf8Escaped),
+/// indented, a final newline.
 std::string recordText(const Json& record);
 
 }  // namespace hexbench::sim

@@ -1,4 +1,4 @@
-// The drive train of one leg (issue 6, first piece): from the screw angle the kinematics ask for
+// The drive train of one leg: from the screw angle the kinematics ask for
 // to the screw angle the leg actually reaches, through the motor encoder and the position loop.
 //
 //   wanted screw angle θ* (rad; from δL1, eq. 6)

@@ -19,14 +19,15 @@ struct ErrorSources {
        lead_error = true, thermal_drift = true, homing = true, sensor_noise = true, gross_errors = true,
        vibration = true;
   static ErrorSources none();
-  /// The names, in the order of allSourceNames(); `off(name)` switches one off.
+  /// The names of the sources, in the order of the fields above; set(name, false) switches one
+  /// off.
   static std::vector<std::string> names();
   void set(const std::string& name, bool on);
 };
 
 struct SensorParameters {
   double resolution = 0.03e-6;       // m (paper, section 6.1)
-  double linear_error = 3e-4;        // fraction of the range (paper: < ±0.03 %)
+  double linear_error = 3e-4;        // gain error bound, fraction of the reading (paper: < ±0.03 %)
   double range = 2e-3;               // m (paper)
   double noise = 0.01e-6;            // m, 1σ (assumption)
   double sample_rate = 100.0;        // Hz (assumption)

@@ -1,4 +1,4 @@
-// Speed of the compliant model's static solver (issue 5). Targets: one equilibrium solve with a
+// Speed of the compliant model's static solver. Targets: one equilibrium solve with a
 // reused Jacobian ≤ 0.5 ms median; from cold (Jacobian rebuilt) ≤ 10 ms; the table3 scenario
 // ≤ 1 s. Beside them, on the same pose, Simbody's LocalEnergyMinimizer and damped dynamic
 // settling, each with the accuracy it reached against the Newton solution (counters
@@ -142,8 +142,8 @@ BENCHMARK(BM_SuiteTwoJobs)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterat
 
 int main(int argc, char** argv) {
   return hexbench::bench::runWithTargets(argc, argv,
-                                         {{"BM_SolveReusedJacobian", 0.5e-3, "issue 5"},
-                                          {"BM_SolveCold", 10e-3, "issue 5"},
-                                          {"BM_Table3Scenario", 1.0, "issue 5"}},
-                                         {{"BM_SuiteOneJob", "BM_SuiteTwoJobs", 1.6, "issue 5: --jobs 2 on the suite"}});
+                                         {{"BM_SolveReusedJacobian", 0.5e-3, "warm solve"},
+                                          {"BM_SolveCold", 10e-3, "cold solve"},
+                                          {"BM_Table3Scenario", 1.0, "the table3 scenario"}},
+                                         {{"BM_SuiteOneJob", "BM_SuiteTwoJobs", 1.6, "--jobs 2 on the suite"}});
 }

@@ -1,4 +1,4 @@
-// Speed of the kinematics library. Targets (issue 2): inverse kinematics with the passive-spiral
+// Speed of the kinematics library. Targets: inverse kinematics with the passive-spiral
 // correction ≤ 0.5 µs per pose; forward kinematics from home to a 6 mm / 0.6° pose, converged
 // to 1e-12 m, ≤ 10 µs.
 #include "kinematics/forward_kinematics.h"
@@ -81,6 +81,6 @@ BENCHMARK(BM_StiffnessAtOrigin)->Repetitions(5)->ReportAggregatesOnly(true);
 int main(int argc, char** argv) {
   return hexbench::bench::runWithTargets(
       argc, argv,
-      {{"BM_InverseKinematicsWithSpiral", 0.5e-6, "issue 2; the paper reports < 50 ms"},
-       {"BM_ForwardKinematicsFromHome", 10e-6, "issue 2"}});
+      {{"BM_InverseKinematicsWithSpiral", 0.5e-6, "IK; the paper reports < 50 ms"},
+       {"BM_ForwardKinematicsFromHome", 10e-6, "FK from home"}});
 }

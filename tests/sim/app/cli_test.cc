@@ -35,7 +35,8 @@ TEST(Cli, InverseKinematicsOfTheDefaultHexapod) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("hexapod: scenarios/hexapod.yaml"));
   EXPECT_THAT(run.output, HasSubstr("passive_length_um"));
-  EXPECT_THAT(run.output, Not(HasSubstr("VIOLATED")));
+  // Every leg's status is ok: a leg outside a limit would say "limit: leg …" (next test).
+  EXPECT_THAT(run.output, Not(HasSubstr("limit:")));
 }
 
 TEST(Cli, InverseKinematicsCsvHasUnitsInTheHeader) {
@@ -50,6 +51,7 @@ TEST(Cli, PoseOutsideTheLimitsExitsWithTwoAndNamesTheLimit) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.output, HasSubstr("the pose is outside the hexapod's limits"));
   EXPECT_THAT(run.output, HasSubstr("leg 1: stroke 10.9168 mm is outside [-10, 10] mm"));
+  EXPECT_THAT(run.output, HasSubstr("limit: leg 1: stroke"));
 }
 
 TEST(Cli, ForwardKinematicsRoundTrip) {

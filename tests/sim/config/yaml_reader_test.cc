@@ -122,6 +122,22 @@ TEST(YamlReader, IntegerRangeIsReported) {
   EXPECT_THAT(messages(doc), ElementsAre("i.yaml:1:8: count = 12: must be at least 1 and at most 10"));
 }
 
+TEST(YamlReader, LargeWholeNumbersAreWholeAndToldTheirRange) {
+  YamlDocument doc = YamlDocument::parse("seed: 5e9\ncount: 3000000000\nhalf: 2.5\nbig: 1e10\n", "w.yaml");
+  YamlMap root = doc.root();
+  root.integer("seed", Range::closed(0, 2147483647));
+  root.integer("count", Range::closed(0, 1e6));
+  root.integer("half", Range::closed(0, 10));
+  root.integer("big", Range::any());
+  EXPECT_THAT(messages(doc), ElementsAre("w.yaml:1:7: seed = 5e9: must be at least 0 and at most 2.14748e+09",
+                                         "w.yaml:2:8: count = 3000000000: must be at least 0 and at most 1e+06",
+                                         "w.yaml:3:7: half = 2.5: must be a whole number",
+                                         "w.yaml:4:6: big = 1e10: must be at least -2.14748e+09 and at most 2.14748e+09"));
+  YamlDocument ok = YamlDocument::parse("seed: 2147483647\n", "w.yaml");
+  EXPECT_EQ(ok.root().integer("seed", Range::closed(0, 2147483647)), 2147483647);
+  EXPECT_TRUE(ok.problems().empty());
+}
+
 TEST(YamlReader, DuplicateKeysAreReported) {
   YamlDocument doc = YamlDocument::parse("a_mm: 1\nb_mm: 2\na_mm: 3\n", "d.yaml");
   YamlMap root = doc.root();

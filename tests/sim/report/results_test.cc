@@ -11,6 +11,7 @@
 
 #include "common/files.h"
 #include "sim/report/golden.h"
+#include "common/text.h"
 #include "sim/report/record.h"
 
 namespace hexbench::sim {
@@ -91,8 +92,6 @@ TEST(Record, EveryStringIsMadeValidUtf8SoThatAnyFileNameParses) {
   const Json parsed = Json::parse(text);  // throws on invalid UTF-8
   EXPECT_EQ(parsed["source"], utf8Escaped(name));
   EXPECT_TRUE(parsed[utf8Escaped(name)][1].is_null());
-  EXPECT_EQ(utf8Escaped("\xed\xa0\x80"), "\\xED\\xA0\\x80");  // a UTF-16 surrogate is not UTF-8
-  EXPECT_EQ(utf8Escaped("\xf0\x9f\x94\xad"), "\xf0\x9f\x94\xad");  // a 4-byte character is
 }
 
 }  // namespace

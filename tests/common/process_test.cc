@@ -1,0 +1,33 @@
+#include "common/process.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace hexbench {
+namespace {
+
+TEST(Process, ArgumentsReachTheProgramLiterallyWithoutAShell) {
+  // Quotes, $(…), backticks, a semicolon and a newline: a shell would run `touch` here.
+  const std::string marker = std::filesystem::temp_directory_path() / ("hexbench_process_test_" + std::to_string(::getpid()));
+  const std::string hostile = "a'b\"c $(touch " + marker + ") `touch " + marker + "`; touch " + marker + "\nz";
+  const ProgramResult r = runProgram({"printf", "%s|", hostile, "second"});
+  ASSERT_TRUE(r.succeeded()) << r.output;
+  EXPECT_EQ(r.output, hostile + "|second|");
+  EXPECT_FALSE(std::filesystem::exists(marker));
+}
+
+TEST(Process, ExitStatusWorkingDirectoryAndAMissingProgram) {
+  EXPECT_EQ(runProgram({"false"}).exit_code, 1);
+  EXPECT_TRUE(runProgram({"false"}).started);
+  const ProgramResult pwd = runProgram({"pwd"}, "/tmp");
+  EXPECT_EQ(pwd.output, "/tmp\n");
+  const ProgramResult missing = runProgram({"hexbench-no-such-program"});
+  EXPECT_FALSE(missing.started);
+  EXPECT_FALSE(missing.succeeded());
+}
+
+}  // namespace
+}  // namespace hexbench
