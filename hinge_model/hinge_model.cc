@@ -1,24 +1,23 @@
 #include "hinge_model/hinge_model.h"
 
+#include "common/paper.h"
+#include "common/units.h"
+
 namespace hexbench::hinge {
-namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
-}  // namespace
 
 HingeModel HingeModel::paperDefault() {
   DiagonalStiffness k;
-  k.bending_x = k.bending_y = 1.17e3;  // FEA, section 3
-  k.axial = 3.15e8;                    // FEA, section 3
+  k.bending_x = k.bending_y = paper::kHingeBendingStiffness.value;  // FEA
+  k.axial = paper::kHingeAxialStiffness.value;                       // FEA
   // Assumptions (not in the paper): torsion and shear of the circular-notch hinge that
   // designNotchHinge finds for the paper's bending and axial stiffness in 17-4 PH with a 20 mm
   // notch radius (t = 3.36 mm, b = 17.8 mm; tests/hinge_model/notch_test.cc), rounded.
   k.torsion = 7.7e2;
   k.shear_x = k.shear_y = 1.0e8;
   StressParameters s;
-  s.anchor_angle = 2.5 * kDeg;  // section 3
-  s.anchor_stress = 574e6;      // section 3
+  const double limit = paper::kHingeRotationLimit.value * units::kDeg;
+  s.anchor_angle = limit;
+  s.anchor_stress = paper::kHingeStressAtLimit.value * units::kMPa;
   s.anchor_youngs_modulus = material17_4PH().youngs_modulus;
   // Assumption: throat of the same designed notch, b·t = 59.7 mm² and the rectangle's torsion
   // modulus 58.9 mm³ (notchStressParameters), rounded.
@@ -26,7 +25,7 @@ HingeModel HingeModel::paperDefault() {
   s.torsion_section_modulus = 6.0e-8;
   return HingeModel({HingeStiffness::diagonal(k), HingeDamping::none(),
                      // Assumption: the closed groove adds 100 times the bending stiffness.
-                     MechanicalStop(2.5 * kDeg, 1.17e5), StressModel(s), material17_4PH(), PivotDrift{}});
+                     MechanicalStop(limit, 100.0 * k.bending_x), StressModel(s), material17_4PH(), PivotDrift{}});
 }
 
 HingeModel HingeModel::withMaterial(const Material& material) const {

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <string>
 
+#include "common/units.h"
+
 namespace hexbench::hinge {
 namespace {
 
-using hexbench::formatNumber;
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::string entry(int r, int c) { return "K(" + std::to_string(r) + "," + std::to_string(c) + ")"; }
 
@@ -115,7 +115,7 @@ HingeDamping HingeDamping::explicitValues(const Vector6d& values) {
 Matrix6d HingeDamping::matrix(const HingeStiffness& stiffness) const {
   switch (kind_) {
     case Kind::kNone: return Matrix6d::Zero();
-    case Kind::kRatio: return (2.0 * damping_ratio_ / (2.0 * kPi * reference_frequency_)) * stiffness.matrix();
+    case Kind::kRatio: return (2.0 * damping_ratio_ / (2.0 * units::kPi * reference_frequency_)) * stiffness.matrix();
     case Kind::kExplicit: return values_.asDiagonal();
   }
   return Matrix6d::Zero();

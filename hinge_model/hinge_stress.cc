@@ -12,7 +12,7 @@ StressModel::StressModel(const StressParameters& p) : p_(p) {
   std::vector<std::string> problems;
   auto positive = [&](const char* name, double value, const char* unit) {
     if (!(std::isfinite(value) && value > 0.0))
-      problems.push_back(std::string(name) + " = " + hexbench::formatNumber(value) + " " + unit +
+      problems.push_back(std::string(name) + " = " + formatNumber(value) + " " + unit +
                          ": must be positive and finite");
   };
   positive("stress anchor angle", p.anchor_angle, "rad");

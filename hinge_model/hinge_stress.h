@@ -12,12 +12,13 @@
 // coincide, which is conservative.
 #pragma once
 
+#include "common/paper.h"
 #include "hinge_model/material.h"
 
 namespace hexbench::hinge {
 
-/// The safety factor the paper requires at the stop (section 3).
-inline constexpr double kRequiredSafetyFactor = 1.4;
+/// The safety factor the paper requires at the stop.
+inline constexpr double kRequiredSafetyFactor = paper::kRequiredSafetyFactor.value;
 
 struct StressParameters {
   double anchor_angle = 0.0;         // rad, FEA bending angle (2.5°)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/units.h"
 #include "hinge_model/hinge_stiffness.h"
 
 namespace hexbench::hinge {
@@ -9,10 +10,10 @@ namespace hexbench::hinge {
 MechanicalStop::MechanicalStop(double limit, double stop_stiffness)
     : limit_(limit), stop_stiffness_(stop_stiffness) {
   std::vector<std::string> problems;
-  if (!(std::isfinite(limit) && limit > 0.0 && limit < 0.5 * 3.14159265358979323846))
-    problems.push_back("stop limit = " + hexbench::formatNumber(limit) + " rad: must lie between 0 and 90 deg");
+  if (!(std::isfinite(limit) && limit > 0.0 && limit < 0.5 * units::kPi))
+    problems.push_back("stop limit = " + formatNumber(limit) + " rad: must lie between 0 and 90 deg");
   if (!(std::isfinite(stop_stiffness) && stop_stiffness > 0.0))
-    problems.push_back("stop stiffness = " + hexbench::formatNumber(stop_stiffness) +
+    problems.push_back("stop stiffness = " + formatNumber(stop_stiffness) +
                        " N·m/rad: must be positive and finite");
   if (!problems.empty()) throw InvalidHinge(problems);
 }

@@ -5,7 +5,6 @@
 namespace hexbench::hinge {
 namespace {
 
-using hexbench::formatNumber;
 
 void check(const NotchDesignTarget& t, const NotchDesignBounds& b) {
   std::vector<std::string> problems;

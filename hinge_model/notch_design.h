@@ -10,6 +10,7 @@
 
 #include <string>
 
+#include "hinge_model/hinge_stress.h"
 #include "hinge_model/notch_flexure.h"
 
 namespace hexbench::hinge {
@@ -18,9 +19,8 @@ struct NotchDesignTarget {
   double bending_stiffness = 0.0;  // N·m/rad, about each hinge axis
   double axial_stiffness = 0.0;    // N/m, of the whole hinge (two notches in series)
   double stop_angle = 0.0;         // rad, bending angle at which the stress is checked
-  double required_safety = kRequiredSafetyFactorForDesign;
+  double required_safety = kRequiredSafetyFactor;
   Material material;
-  static constexpr double kRequiredSafetyFactorForDesign = 1.4;
 };
 
 struct NotchDesignBounds {

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/units.h"
+
 namespace hexbench::hinge {
 namespace {
 
-using hexbench::formatNumber;
 
 // Gauss–Legendre nodes and weights on [−1, 1], from Newton iteration on P_n.
 struct GaussLegendre {
@@ -14,7 +15,7 @@ struct GaussLegendre {
   double node[kOrder], weight[kOrder];
   GaussLegendre() {
     for (int i = 0; i < kOrder; ++i) {
-      double x = std::cos(3.14159265358979323846 * (i + 0.75) / (kOrder + 0.5));
+      double x = std::cos(units::kPi * (i + 0.75) / (kOrder + 0.5));
       double derivative = 0.0;
       for (int iteration = 0; iteration < 100; ++iteration) {
         double p0 = 1.0, p1 = x;
@@ -60,7 +61,7 @@ double profileIntegral(const CircularNotch& n, const std::function<double(double
   const auto g = [&](double phi) {
     return f(n.min_thickness + 2.0 * n.radius * (1.0 - std::cos(phi))) * n.radius * std::cos(phi);
   };
-  const double end = 0.5 * 3.14159265358979323846;
+  const double end = 0.5 * units::kPi;
   double lower = 0.0;
   double upper = std::min(end, 0.25 * std::sqrt(n.min_thickness / n.radius));
   double sum = 0.0;
@@ -92,7 +93,7 @@ double notchAxialStiffness(const CircularNotch& n, const Material& m) {
   // δ/F = 1/(E·b) · [2(2s + 1)/√(4s + 1) · arctan √(4s + 1) − π/2]
   const double s = n.radius / n.min_thickness;
   const double q = 4.0 * s + 1.0;
-  const double compliance = (2.0 * (2.0 * s + 1.0) / std::sqrt(q) * std::atan(std::sqrt(q)) - 0.5 * 3.14159265358979323846) /
+  const double compliance = (2.0 * (2.0 * s + 1.0) / std::sqrt(q) * std::atan(std::sqrt(q)) - 0.5 * units::kPi) /
                             (m.youngs_modulus * n.width);
   return 1.0 / compliance;
 }

@@ -11,10 +11,13 @@
 
 #include <Eigen/Core>
 
+#include "common/paper.h"
+#include "common/units.h"
+
 namespace hexbench::hinge {
 
 /// OF of the paper, m.
-inline constexpr double kCheckPointDistance = 64.1e-3;
+inline constexpr double kCheckPointDistance = paper::kCheckPointDistance.value * units::kMm;
 
 struct PivotDrift {
   double along = 0.0;   // m/rad

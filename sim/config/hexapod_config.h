@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/units.h"
 #include "hinge_model/hinge_model.h"
 #include "kinematics/geometry.h"
 #include "sim/config/assumption.h"
@@ -18,7 +19,7 @@ inline constexpr int kHexapodSchemaVersion = 1;
 /// The drive train of one leg (sim/rig/drive_train.h): from the screw angle the kinematics ask
 /// for to the screw angle reached. Angles in rad, lengths in m; every error source is off at 0.
 struct DriveTrainParameters {
-  double pitch = 1e-3 / (2.0 * 3.14159265358979323846);  // m of leg per rad of screw (lead/2π, signed by hand)
+  double pitch = 1e-3 / (2.0 * units::kPi);  // m of leg per rad of screw (kinematics::signedPitch of the actuator)
   double harmonic_ratio = 100.0;    // motor turns per screw turn
   int encoder_counts_per_rev = 0;   // motor encoder; 0 = continuous (no quantisation)
   int dead_band_counts = 0;         // the loop settles within ± this many counts

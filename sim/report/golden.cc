@@ -8,6 +8,7 @@
 
 #include "common/config_error.h"
 #include "common/files.h"
+#include "common/text.h"
 
 namespace hexbench::sim {
 namespace {
@@ -94,7 +95,7 @@ std::vector<std::string> compareTable(const std::string& result_csv, const std::
       if (!same && tol != tolerance.end() && parseNumber(got, a) && parseNumber(want, b)) {
         const double limit = tol->second.first + tol->second.second * std::abs(b);
         same = std::abs(a - b) <= limit;
-        allowed = " (difference " + std::to_string(a - b) + ", tolerance " + std::to_string(limit) + ")";
+        allowed = " (difference " + formatNumber(a - b, 3) + ", tolerance " + formatNumber(limit, 3) + ")";
       }
       if (!same)
         differences.push_back(label + " row " + std::to_string(r) + " column " + header[c] + ": " + got +

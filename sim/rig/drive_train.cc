@@ -4,10 +4,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/units.h"
+
 namespace hexbench::sim {
 namespace {
 
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * units::kPi;
 
 }  // namespace
 

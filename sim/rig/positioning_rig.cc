@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/units.h"
 #include "kinematics/inverse_kinematics.h"
 
 namespace hexbench::sim {
@@ -63,7 +64,7 @@ kinematics::Pose PositioningRig::command(const kinematics::Pose& desired, double
   kinematics::Vector6d reached;
   for (int i = 0; i < 6; ++i) {
     // The drive reaches its own screw angle; the homing error shifts where "zero" was.
-    const double leg_temperature = temperature * (1.0 + sensors_.thermal_gradient * std::cos(2.0 * 3.14159265358979323846 * i / 6.0));
+    const double leg_temperature = temperature * (1.0 + sensors_.thermal_gradient * std::cos(2.0 * units::kPi * i / 6.0));
     reached[i] = drives_[std::size_t(i)].move(wanted[i], leg_temperature).model_angle + home_offset_[i];
   }
   const StaticSolution s = workspace_.solve(reached, desired);

@@ -72,6 +72,14 @@ TEST(Results, TolerancesAreDeclaredPerColumn) {
   EXPECT_TRUE(compareTable(toCsv(sample()), toCsv(sample()), tolerancesCsv(sample()), "s").empty());
 }
 
+TEST(Results, GoldenDifferencesArePrintedWithDigitsThatShowThem) {
+  const std::string tolerances = "column,abs,rel\nlength_mm,1e-09,0\n";
+  const auto d = compareTable("label,length_mm,status\na,1.000000003,ok\n", "label,length_mm,status\na,1.000000001,ok\n",
+                              tolerances, "t.csv");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0], "t.csv row 1 column length_mm: 1.000000003, reference 1.000000001 (difference 2e-09, tolerance 1e-09)");
+}
+
 TEST(Record, TablesGoIntoTheRecordWithNullForCellsThatAreNotNumbers) {
   ResultTable t = sample();
   t.addRow({Cell::of(std::string("d")), Cell::of(std::numeric_limits<double>::infinity())}, "not converged");
