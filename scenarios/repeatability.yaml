@@ -29,8 +29,8 @@ parameters:
       value: 1.0
       assumption: not in the paper; a shock's size
     rotation_lever_mm:
-      value: 300
-      assumption: not in the paper; radius R of the rotation readings of eq. 16
+      value: 150
+      assumption: not in the paper; radius R of the rotation readings of eq. 16, short enough that +-1250 arcsec (R tan = +-0.91 mm) stays inside the sensor's 2 mm range (300 mm would need 3.6 mm)
     vibration_um:
       value: 0.02
       assumption: not in the paper; 1-sigma ambient vibration of the platform against the sensor stand

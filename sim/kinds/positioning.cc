@@ -1,6 +1,7 @@
 // The paper's resolution and repeatability experiments (sections 6.3, 6.4) on the virtual rig.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/paper.h"
 #include "common/text.h"
@@ -63,6 +64,14 @@ SensorParameters readSensors(YamlMap& parameters) {
   s.thermal_gradient = m.quantity("thermal_gradient_ratio", Range::closed(0, 10));
   m.finish();
   return s;
+}
+
+// Empty when every reading of the rig was inside the sensor's linear range, else what is wrong.
+std::string rangeStatus(const PositioningRig& rig, const SensorParameters& sensors) {
+  if (rig.outOfRangeReadings() == 0) return "";
+  return std::to_string(rig.outOfRangeReadings()) + " readings outside the sensor's linear range (+-" +
+         formatNumber(0.5 * sensors.range / units::kMm) + " mm about home, range_mm " +
+         formatNumber(sensors.range / units::kMm) + "): no result";
 }
 
 // What both experiments share: the two axes they test, the dwell times and the sensors.
@@ -157,9 +166,13 @@ class ResolutionJob : public ScenarioJob {
         }
         const StepEstimate e = estimateStep(segments, theoretical, step);
         const bool resolved = e.lower() > 0.0 && std::abs(e.step - step) < 0.5 * step;
+        const std::string range = rangeStatus(rig, p_.setup.sensors);
+        const double valid = range.empty() ? 1.0 : std::numeric_limits<double>::quiet_NaN();
         t.addRow({Cell::of(label), Cell::of(std::string(axisName(axis))), Cell::of(std::string(reportUnitName(axis))),
-                  Cell::of(step / reportUnit(axis)), Cell::of(e.step / reportUnit(axis)), Cell::of(e.lower() / reportUnit(axis)),
-                  Cell::of(e.upper() / reportUnit(axis)), Cell::of(e.rejected), Cell::of(std::string(resolved ? "yes" : "no"))});
+                  Cell::of(step / reportUnit(axis)), Cell::of(valid * e.step / reportUnit(axis)),
+                  Cell::of(valid * e.lower() / reportUnit(axis)), Cell::of(valid * e.upper() / reportUnit(axis)),
+                  Cell::of(valid * e.rejected), Cell::of(std::string(range.empty() ? (resolved ? "yes" : "no") : "-"))},
+                 range.empty() ? "ok" : range);
       }
     }
     const SensorParameters& sensor = p_.setup.sensors;
@@ -253,9 +266,12 @@ class RepeatabilityJob : public ScenarioJob {
         }
         // ± in the row's unit (section 6.4).
         const double bound = (axis < 3 ? paper::kTranslationRepeatability : paper::kRotationRepeatability).value;
+        const std::string range = rangeStatus(rig, p_.setup.sensors);
+        const double valid = range.empty() ? 1.0 : std::numeric_limits<double>::quiet_NaN();
         t.addRow({Cell::of(label), Cell::of(std::string(axisName(axis))), Cell::of(std::string(reportUnitName(axis))),
-                  Cell::of(S / reportUnit(axis)), Cell::of(worst / reportUnit(axis)), Cell::of(bound),
-                  Cell::of(std::string(worst / reportUnit(axis) <= bound ? "yes" : "no"))});
+                  Cell::of(S / reportUnit(axis)), Cell::of(valid * worst / reportUnit(axis)), Cell::of(bound),
+                  Cell::of(std::string(range.empty() ? (worst / reportUnit(axis) <= bound ? "yes" : "no") : "-"))},
+                 range.empty() ? "ok" : range);
       }
     }
     t.notes = "Each cycle visits -S, 0, +S and 0; the repeatability is half the largest spread, over the cycles, of "

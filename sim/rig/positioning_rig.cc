@@ -84,6 +84,7 @@ std::vector<double> PositioningRig::readScales(const kinematics::Pose& pose) con
 }
 
 double PositioningRig::readOnce(double true_value) {
+  if (std::abs(true_value) > 0.5 * sensors_.range) ++out_of_range_;
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   double v = true_value * (1.0 + gain_error_);

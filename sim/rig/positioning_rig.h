@@ -28,7 +28,7 @@ struct ErrorSources {
 struct SensorParameters {
   double resolution = 0.03e-6;       // m (paper, section 6.1)
   double linear_error = 3e-4;        // gain error bound, fraction of the reading (paper: < ±0.03 %)
-  double range = 2e-3;               // m (paper)
+  double range = 2e-3;               // m, the linear range (paper), centred on the home reading
   double noise = 0.01e-6;            // m, 1σ (assumption)
   double sample_rate = 100.0;        // Hz (assumption)
   double gross_error_probability = 0.002;  // per sample, shocks (assumption)
@@ -50,8 +50,12 @@ class PositioningRig {
   kinematics::Pose command(const kinematics::Pose& desired, double dwell);
 
   /// `seconds` of sensor readings of coordinate `axis` of `pose` (0–2 translation in m, 3–5
-  /// rotation in rad from arctan(H/R), eq. 16), relative to the home pose.
+  /// rotation in rad from arctan(H/R), eq. 16), relative to the home pose. A displacement the
+  /// sensor sees beyond half its range from the home reading is outside its linear range: it is
+  /// counted (outOfRangeReadings) and its reading is not to be trusted.
   std::vector<double> read(const kinematics::Pose& pose, int axis, double seconds);
+  /// How many readings so far fell outside the sensor's linear range.
+  int outOfRangeReadings() const { return out_of_range_; }
 
   const kinematics::HexapodGeometry& geometry() const { return model_.geometry(); }
 
@@ -70,6 +74,7 @@ class PositioningRig {
   SensorParameters sensors_;
   double pitch_ = 0.0, thermal_expansion_ = 0.0, scale_resolution_ = 0.0;
   double time_ = 0.0, gain_error_ = 0.0;
+  int out_of_range_ = 0;
   std::mt19937_64 rng_;
 };
 

@@ -136,6 +136,24 @@ TEST(PositioningRig, MagneticScaleReadsLegsAndTightensHoming) {
   }
 }
 
+TEST(PositioningRig, ReadingsBeyondHalfTheSensorRangeAreCounted) {
+  SensorParameters sensors;
+  sensors.range = 2e-3;   // ±1 mm about the home reading
+  sensors.lever = 0.3;    // rotations read as H = R·tan(angle)
+  PositioningRig rig(loadHexapodConfig(kHexapod), ErrorSources::none(), sensors, 1);
+  Pose pose = rig.geometry().homePose();
+  pose[0] += 0.9e-3;
+  rig.read(pose, 0, 0.1);  // 10 readings at 100 Hz, inside
+  EXPECT_EQ(rig.outOfRangeReadings(), 0);
+  pose[0] += 0.2e-3;
+  rig.read(pose, 0, 0.1);  // 1.1 mm: outside
+  EXPECT_EQ(rig.outOfRangeReadings(), 10);
+  Pose turned = rig.geometry().homePose();
+  turned[5] += 1250.0 * units::kArcsec;  // H = 0.3 m · tan(1250") = 1.82 mm
+  rig.read(turned, 5, 0.1);
+  EXPECT_EQ(rig.outOfRangeReadings(), 20);
+}
+
 TEST(PositioningRig, SameSeedSameReadings) {
   const StepEstimate a = stepTest(ErrorSources{}, 0.3e-6, 9), b = stepTest(ErrorSources{}, 0.3e-6, 9);
   EXPECT_EQ(a.step, b.step);
