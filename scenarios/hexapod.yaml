@@ -62,7 +62,7 @@ hinge:      # every one of the twelve flexure hinges (hinge_model/); frame: x, y
   rotation_limit_deg: 2.5                # mechanical stop of the limiting groove, section 3
   stop_stiffness_Nm_per_rad:
     value: 1.17e5
-    assumption: not in the paper; the closed groove taken as 100 times the bending stiffness
+    assumption: not in the paper; the closed groove taken as 100 times the bending stiffness; acts only once a hinge reaches its stop, which the kinds refuse to command
   stress_at_limit_MPa: 574               # FEA von Mises stress at the rotation limit, section 3
   throat_area_mm2:
     value: 60
@@ -70,14 +70,18 @@ hinge:      # every one of the twelve flexure hinges (hinge_model/); frame: x, y
   torsion_section_modulus_mm3:
     value: 60
     assumption: not in the paper; torsion modulus of the same throat, for the torsional shear
+  # Drift of the rotation centre with the bend (hinge_model/pivot.h), in each hinge's frame (z from
+  # the base toward the platform); the compliant model moves the centre by it.
   pivot_drift_along_m_per_rad: 0         # the paper fixes the shaft at the geometric centre (Fig. 5)
   pivot_drift_across_m_per_rad: 0
+  # The two damping keys are read and checked but not used by any kind yet: the static kinds
+  # have no damping; modal analysis and frequency responses will use them.
   damping_ratio:
     value: 0.02
-    assumption: not in the paper; a typical structural damping ratio for steel flexures, used only in time-domain runs
+    assumption: not in the paper; a typical structural damping ratio for steel flexures; not used by any kind yet
   damping_reference_frequency_Hz:
     value: 50
-    assumption: not in the paper; near the first modes of the loaded platform (47-113 Hz in DESIGN.md)
+    assumption: not in the paper; near the first modes of the loaded platform (47-113 Hz in DESIGN.md); not used by any kind yet
 
 platform:   # the moving platform alone, in frame P (origin at the centre of its hinge plane)
   mass_kg:
@@ -88,7 +92,7 @@ platform:   # the moving platform alone, in frame P (origin at the centre of its
     assumption: not in the paper; a plate a few centimetres thick above the hinge plane
   principal_inertia_kg_m2:
     value: [12, 12, 24]
-    assumption: not in the paper; a 100 kg plate of 0.7 m radius (I_zz = m·r²/2, I_xx = I_yy = m·r²/4)
+    assumption: not in the paper; a 100 kg plate of 0.7 m radius (I_zz = m·r²/2, I_xx = I_yy = m·r²/4); in the Simbody body, but not used by any kind yet (statics do not depend on inertia)
 
 payload:    # mirror and cell, in frame P
   mass_kg: 1200                          # 1.2 t optical load (sections 2 and 5)
@@ -97,7 +101,7 @@ payload:    # mirror and cell, in frame P
     assumption: not in the paper; mirror and cell centroid 0.3 m above the platform hinge plane
   principal_inertia_kg_m2:
     value: [133, 133, 254]
-    assumption: not in the paper; a uniform disc of 1.3 m diameter and 0.25 m thickness
+    assumption: not in the paper; a uniform disc of 1.3 m diameter and 0.25 m thickness; in the Simbody body, but not used by any kind yet (statics do not depend on inertia)
 
 drive:      # per leg: torque motor -> harmonic drive -> roller screw, incremental motor encoder (Fig. 2)
   harmonic_ratio:

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "hinge_model/notch_flexure.h"
+#include "common/text.h"
 #include "common/units.h"
 
 namespace hexbench::sim {
@@ -20,12 +21,30 @@ constexpr double kMaxRotationalStiffness_Nm_per_rad = 1e9;
 constexpr double kMaxMass_kg = 1e5;
 constexpr double kMaxInertia_kg_m2 = 1e6;
 
-RigidBodyConfig readBody(YamlMap map) {
+// A rigid body: mass, centre of mass and principal moments of inertia about it. The moments
+// must be those of a real body (each at most the sum of the other two), and a body without mass
+// has none.
+RigidBodyConfig readBody(YamlDocument& document, YamlMap map) {
   RigidBodyConfig body;
+  const std::size_t before = document.problems().size();
   body.mass = map.quantity("mass_kg", Range::nonNegative(kMaxMass_kg));
   body.center_of_mass = map.vector3("center_of_mass_mm", Range::closed(-kMaxLength_mm, kMaxLength_mm));
   body.principal_inertia = map.vector3("principal_inertia_kg_m2", Range::nonNegative(kMaxInertia_kg_m2));
   map.finish();
+  if (document.problems().size() != before) return body;
+  const Eigen::Vector3d& I = body.principal_inertia;
+  const std::string written = "[" + formatNumber(I[0]) + ", " + formatNumber(I[1]) + ", " + formatNumber(I[2]) + "] kg·m²";
+  if (body.mass == 0.0 && I.cwiseAbs().maxCoeff() > 0.0)
+    document.addProblem(map.valueMarkOf("principal_inertia_kg_m2"), map.pathOf("principal_inertia_kg_m2"), written,
+                        "a body without mass (mass_kg 0) has no inertia");
+  for (int k = 0; k < 3; ++k) {
+    // The triangle inequality, with a margin of rounding (a thin plate has I_zz = I_xx + I_yy).
+    if (I[k] > I[(k + 1) % 3] + I[(k + 2) % 3] + 1e-12 * I.sum()) {
+      document.addProblem(map.valueMarkOf("principal_inertia_kg_m2"), map.pathOf("principal_inertia_kg_m2"), written,
+                          "no body has these principal moments: each must be at most the sum of the other two");
+      break;
+    }
+  }
   return body;
 }
 
@@ -154,8 +173,8 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   c.actuator.hinge_angle_limit =
       hinge_model ? hinge_model->parameters().stop.limit() : std::numeric_limits<double>::quiet_NaN();
 
-  c.platform = readBody(root.map("platform"));
-  c.payload = readBody(root.map("payload"));
+  c.platform = readBody(document, root.map("platform"));
+  c.payload = readBody(document, root.map("payload"));
 
   YamlMap drive = root.map("drive");
   c.drive.harmonic_ratio = drive.quantity("harmonic_ratio", Range::positive(1e4));

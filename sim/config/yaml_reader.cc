@@ -289,6 +289,16 @@ YAML::Mark YamlMap::markOf(const std::string& key) const {
   return mark_;
 }
 
+YAML::Mark YamlMap::valueMarkOf(const std::string& key) const {
+  if (node_.IsMap())
+    for (const auto& entry : node_) {
+      if (!entry.first.IsScalar() || entry.first.Scalar() != key) continue;
+      const YAML::Node value = entry.second;
+      return value.IsMap() && value["value"] ? value["value"].Mark() : value.Mark();
+    }
+  return mark_;
+}
+
 bool YamlMap::has(const std::string& key) const {
   if (!node_.IsMap()) return false;
   for (const auto& entry : node_)

@@ -144,6 +144,9 @@ class YamlMap {
 
   /// Where `key` is written, or where this map starts when it is absent.
   YAML::Mark markOf(const std::string& key) const;
+  /// Where the value of `key` is written (inside a {value, assumption} wrapper when there is
+  /// one), or where this map starts when the key is absent.
+  YAML::Mark valueMarkOf(const std::string& key) const;
   /// Dotted path of this map ("" for the root).
   const std::string& path() const { return path_; }
   /// Dotted path of a key of this map.

@@ -44,7 +44,8 @@ SimTK::MassProperties platformBody(const HexapodConfig& c, bool payload) {
     inertia += SimTK::Inertia(toVec3(c.payload.principal_inertia))
                    .shiftFromMassCenter(toVec3(c.payload.center_of_mass), c.payload.mass);
   }
-  return SimTK::MassProperties(mass, first_moment / mass, inertia);
+  // A massless platform (allowed: statics need no mass) has its centre of mass at its origin.
+  return SimTK::MassProperties(mass, mass > 0.0 ? first_moment / mass : SimTK::Vec3(0), inertia);
 }
 
 }  // namespace

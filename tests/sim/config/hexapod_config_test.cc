@@ -178,6 +178,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "payload.center_of_mass_mm = [...]: expected a list of three numbers [x, y, z], found a list of 2"},
         BadCase{"NegativeInertia", "    value: [133, 133, 254]\n", "    value: [133, -133, 254]\n",
                 "payload.principal_inertia_kg_m2[1] = -133: must be at least 0 kg·m² and at most 1e+06 kg·m²"},
+        BadCase{"InertiaNoBodyHas", "    value: [133, 133, 254]\n", "    value: [133, 133, 300]\n",
+                "payload.principal_inertia_kg_m2 = [133, 133, 300] kg·m²: no body has these principal moments: each "
+                "must be at most the sum of the other two"},
         BadCase{"UnknownKey", "  nut_mass_kg:", "  nut_mas_kg: 3\n  nut_mass_kg:",
                 "leg_bodies.nut_mas_kg: unknown key (known here: housing_mass_kg, nut_mass_kg, screw_mass_kg)"},
         BadCase{"UnknownSection", "schema_version: 1\n", "thermal: {}\nschema_version: 1\n",
@@ -188,6 +191,13 @@ INSTANTIATE_TEST_SUITE_P(
                 "    assumption: \"\"\n  stroke_max_mm",
                 "actuator.stroke_min_mm.assumption: must be a one-line reason"}),
     [](const ::testing::TestParamInfo<BadCase>& param) { return param.param.name; });
+
+TEST(HexapodConfig, ABodyWithoutMassHasNoInertia) {
+  const std::vector<std::string> problems = problemsOf(edited("  mass_kg: 1200", "  mass_kg: 0"));
+  ASSERT_EQ(problems.size(), 1u) << ::testing::PrintToString(problems);
+  EXPECT_THAT(problems[0], HasSubstr("payload.principal_inertia_kg_m2 = [133, 133, 254] kg·m²: a body without mass "
+                                     "(mass_kg 0) has no inertia"));
+}
 
 TEST(HexapodConfig, FullStiffnessMatrixReplacesTheFourValues) {
   const std::string matrix =
