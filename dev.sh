@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake make g++ libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev
-          libbenchmark-dev libcli11-dev gnuplot-nox)
+          libbenchmark-dev libcli11-dev nlohmann-json3-dev gnuplot-nox)
 
 install_missing() {
   local missing=()

@@ -7,4 +7,4 @@ add_library(hexbench_sim_model
   platform_load.cc)
 add_library(hexbench::sim_model ALIAS hexbench_sim_model)
 target_include_directories(hexbench_sim_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexbench_sim_model PUBLIC hexbench::sim_config PRIVATE SimTKsimbody hexbench_warnings)
+target_link_libraries(hexbench_sim_model PUBLIC hexbench::sim_hexapod PRIVATE SimTKsimbody hexbench_warnings)

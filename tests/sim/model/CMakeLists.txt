@@ -3,4 +3,4 @@ hexbench_add_test(sim_model_test
     build_flags_test.cc
     compliant_model_test.cc
     hinge_force_test.cc
-  LIBS hexbench::sim_model SimTKsimbody GTest::gmock)
+  LIBS hexbench::sim_model hexbench::sim_config SimTKsimbody GTest::gmock)

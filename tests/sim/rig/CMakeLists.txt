@@ -3,4 +3,4 @@ hexbench_add_test(sim_rig_test
     drive_train_test.cc
     positioning_test.cc
     statistics_test.cc
-  LIBS hexbench::sim_rig)
+  LIBS hexbench::sim_rig hexbench::sim_config)
