@@ -91,25 +91,81 @@ ExperimentSetup readSetup(YamlMap& parameters) {
   return s;
 }
 
-Json setupJson(const ExperimentSetup& s) {
-  return {{"translation_axis", axisName(s.translation_axis)},
-          {"rotation_axis", axisName(s.rotation_axis)},
-          {"sample_time_s", s.sample_time},
-          {"settle_time_s", s.settle_time}};
-}
+// One run of an experiment: one error-source configuration, one tested axis, a fresh rig.
+struct ExperimentRun {
+  const std::string& label;
+  int axis;
+  double step;  // m or rad
+  PositioningRig& rig;
+  bool plotted() const { return label == "all sources"; }  // the plots show the first configuration
+};
+
+// What both experiments are: the hexapod, the setup, a step per axis and the seed; each runs
+// every error-source configuration on both axes and writes one row per run.
+class ExperimentJob : public ScenarioJob {
+ public:
+  ExperimentJob(HexapodConfig config, ExperimentSetup setup, double translation_step, double rotation_step,
+                std::uint64_t seed)
+      : config_(std::move(config)), setup_(setup), translation_step_(translation_step), rotation_step_(rotation_step),
+        seed_(seed) {}
+
+ protected:
+  template <class F>
+  void forEachRun(F&& f) const {
+    for (const auto& [label, sources] : configurations())
+      for (const int axis : {setup_.translation_axis, setup_.rotation_axis}) {
+        PositioningRig rig(config_, sources, setup_.sensors, seed_);
+        f(ExperimentRun{label, axis, axis < 3 ? translation_step_ : rotation_step_, rig});
+      }
+  }
+
+  // One row: sources, axis, unit, step, then the measured values (empty when a reading left the
+  // sensor's range), the references, and the verdict ("-" without a result).
+  void addRow(ResultTable& t, const ExperimentRun& run, const std::vector<double>& measured,
+              const std::vector<double>& references, bool verdict) const {
+    const std::string range = rangeStatus(run.rig, setup_.sensors);
+    const double unit = reportUnit(run.axis);
+    std::vector<Cell> cells{Cell::of(run.label), Cell::of(std::string(axisName(run.axis))),
+                            Cell::of(std::string(reportUnitName(run.axis))), Cell::of(run.step / unit)};
+    for (const double v : measured) cells.push_back(Cell::of(range.empty() ? v : std::numeric_limits<double>::quiet_NaN()));
+    for (const double v : references) cells.push_back(Cell::of(v));
+    cells.push_back(Cell::of(std::string(range.empty() ? (verdict ? "yes" : "no") : "-")));
+    t.addRow(std::move(cells), range.empty() ? "ok" : range);
+  }
+
+  // The plot script: one data block per tested axis (translation first), drawn with `style`.
+  std::string plotScript(const std::string& xlabel, const std::string& ylabel, const std::string& style) const {
+    return twoAxisPlotScript(xlabel, ylabel, style, setup_.translation_axis, setup_.rotation_axis);
+  }
+
+  ResultSet result(ResultTable table, std::vector<Plot> plots, const std::string& experiment) const {
+    ResultSet r;
+    r.tables.push_back(std::move(table));
+    r.plots = std::move(plots);
+    r.summary = experiment + " with " + std::to_string(configurations().size()) + " error-source configurations";
+    return r;
+  }
+
+  Json setupInputs() const {
+    return {{"translation_axis", axisName(setup_.translation_axis)},
+            {"rotation_axis", axisName(setup_.rotation_axis)},
+            {"sample_time_s", setup_.sample_time},
+            {"settle_time_s", setup_.settle_time}};
+  }
+
+  HexapodConfig config_;
+  ExperimentSetup setup_;
+  double translation_step_, rotation_step_;
+  std::uint64_t seed_;
+};
 
 // --- resolution --------------------------------------------------------------------------------
 
-struct ResolutionParameters {
-  ExperimentSetup setup;
-  double translation_step = 0.3e-6, rotation_step = 0.5 * kArcsec;
-  int segments = 7;
-};
-
-class ResolutionJob : public ScenarioJob {
+class ResolutionJob : public ExperimentJob {
  public:
-  ResolutionJob(HexapodConfig config, ResolutionParameters p, std::uint64_t seed)
-      : config_(std::move(config)), p_(p), seed_(seed) {}
+  ResolutionJob(HexapodConfig config, ExperimentSetup setup, double translation_step, double rotation_step, int segments,
+                std::uint64_t seed)
+      : ExperimentJob(std::move(config), setup, translation_step, rotation_step, seed), segments_(segments) {}
 
   ResultSet run() const override {
     ResultTable t;
@@ -123,59 +179,52 @@ class ResolutionJob : public ScenarioJob {
     steps.title = "Readings through the steps (all sources), like Fig. 15";
     errors.name = "resolution_errors";
     errors.title = "Reading minus theoretical value per segment (all sources), like Fig. 16";
-    for (const auto& [label, sources] : configurations()) {
-      for (const int axis : {p_.setup.translation_axis, p_.setup.rotation_axis}) {
-        const double step = axis < 3 ? p_.translation_step : p_.rotation_step;
-        PositioningRig rig(config_, sources, p_.setup.sensors, seed_);
-        const Pose home = rig.geometry().homePose();
-        // Take up the lost motion in the direction of the steps, then read the start.
-        Pose start = home;
-        start[axis] -= 20.0 * step;
-        rig.command(start, p_.setup.settle_time);
-        rig.command(home, p_.setup.settle_time);
-        const double baseline = mean(rig.read(rig.command(home, p_.setup.settle_time), axis, 1.0));
-        std::vector<std::vector<double>> segments;
-        std::vector<double> theoretical;
-        double time = 0.0;
-        for (int j = 1; j <= p_.segments; ++j) {
-          Pose target = home;
-          target[axis] += j * step;
-          const Pose reached = rig.command(target, p_.setup.settle_time);
-          std::vector<double> readings = rig.read(reached, axis, p_.setup.sample_time);
-          for (double& r : readings) r -= baseline;
-          if (label == "all sources") {
-            for (const double r : readings) {
-              char line[64];
-              std::snprintf(line, sizeof line, "%.6g %.9g\n", time, r / reportUnit(axis));
-              steps.data += line;
-              time += 1.0 / p_.setup.sensors.sample_rate;
-            }
-            for (std::size_t i = 0; i < readings.size(); ++i) {
-              char line[64];
-              std::snprintf(line, sizeof line, "%.6g %.9g\n", j + double(i) / double(readings.size()),
-                            (readings[i] - j * step) / reportUnit(axis));
-              errors.data += line;
-            }
+    forEachRun([&](const ExperimentRun& run) {
+      const int axis = run.axis;
+      const double step = run.step, unit = reportUnit(axis);
+      PositioningRig& rig = run.rig;
+      const Pose home = rig.geometry().homePose();
+      // Take up the lost motion in the direction of the steps, then read the start.
+      Pose start = home;
+      start[axis] -= 20.0 * step;
+      rig.command(start, setup_.settle_time);
+      rig.command(home, setup_.settle_time);
+      const double baseline = mean(rig.read(rig.command(home, setup_.settle_time), axis, 1.0));
+      std::vector<std::vector<double>> segments;
+      std::vector<double> theoretical;
+      double time = 0.0;
+      for (int j = 1; j <= segments_; ++j) {
+        Pose target = home;
+        target[axis] += j * step;
+        const Pose reached = rig.command(target, setup_.settle_time);
+        std::vector<double> readings = rig.read(reached, axis, setup_.sample_time);
+        for (double& r : readings) r -= baseline;
+        if (run.plotted()) {
+          for (const double r : readings) {
+            char line[64];
+            std::snprintf(line, sizeof line, "%.6g %.9g\n", time, r / unit);
+            steps.data += line;
+            time += 1.0 / setup_.sensors.sample_rate;
           }
-          segments.push_back(std::move(readings));
-          theoretical.push_back(j * step);
+          for (std::size_t i = 0; i < readings.size(); ++i) {
+            char line[64];
+            std::snprintf(line, sizeof line, "%.6g %.9g\n", j + double(i) / double(readings.size()),
+                          (readings[i] - j * step) / unit);
+            errors.data += line;
+          }
         }
-        if (label == "all sources") {
-          steps.data += "\n\n";
-          errors.data += "\n\n";
-        }
-        const StepEstimate e = estimateStep(segments, theoretical, step);
-        const bool resolved = e.lower() > 0.0 && std::abs(e.step - step) < 0.5 * step;
-        const std::string range = rangeStatus(rig, p_.setup.sensors);
-        const double valid = range.empty() ? 1.0 : std::numeric_limits<double>::quiet_NaN();
-        t.addRow({Cell::of(label), Cell::of(std::string(axisName(axis))), Cell::of(std::string(reportUnitName(axis))),
-                  Cell::of(step / reportUnit(axis)), Cell::of(valid * e.step / reportUnit(axis)),
-                  Cell::of(valid * e.lower() / reportUnit(axis)), Cell::of(valid * e.upper() / reportUnit(axis)),
-                  Cell::of(valid * e.rejected), Cell::of(std::string(range.empty() ? (resolved ? "yes" : "no") : "-"))},
-                 range.empty() ? "ok" : range);
+        segments.push_back(std::move(readings));
+        theoretical.push_back(j * step);
       }
-    }
-    const SensorParameters& sensor = p_.setup.sensors;
+      if (run.plotted()) {
+        steps.data += "\n\n";
+        errors.data += "\n\n";
+      }
+      const StepEstimate e = estimateStep(segments, theoretical, step);
+      const bool resolved = e.lower() > 0.0 && std::abs(e.step - step) < 0.5 * step;
+      addRow(t, run, {e.step / unit, e.lower() / unit, e.upper() / unit, double(e.rejected)}, {}, resolved);
+    });
+    const SensorParameters& sensor = setup_.sensors;
     t.notes = "Segments of one step each, read by a laser sensor (" + formatNumber(sensor.resolution / kUm) +
               " um resolution, linear error up to " + formatNumber(100.0 * sensor.linear_error) + " % of the reading, range " +
               formatNumber(sensor.range / units::kMm) + " mm, noise, ambient vibration and occasional shocks; rotations "
@@ -184,43 +233,29 @@ class ResolutionJob : public ScenarioJob {
               "within half a step of the command. Paper (section " + paper::kTranslationResolution.section + ", Table 4): " +
               paper::kTranslationResolution.printed + " um and " + paper::kRotationResolution.printed +
               " arcsec resolved. The rows with one source off show which source limits the resolution.";
-    steps.script = twoAxisPlotScript("time (s)", "reading", "lines", p_.setup.translation_axis, p_.setup.rotation_axis);
-    errors.script =
-        twoAxisPlotScript("segment", "error", "points pt 7 ps 0.3", p_.setup.translation_axis, p_.setup.rotation_axis);
-    ResultSet result;
-    result.tables.push_back(std::move(t));
-    result.plots.push_back(std::move(steps));
-    result.plots.push_back(std::move(errors));
-    result.summary = "resolution with " + std::to_string(configurations().size()) + " error-source configurations";
-    return result;
+    steps.script = plotScript("time (s)", "reading", "lines");
+    errors.script = plotScript("segment", "error", "points pt 7 ps 0.3");
+    return result(std::move(t), {std::move(steps), std::move(errors)}, "resolution");
   }
   Json inputs() const override {
-    Json json = setupJson(p_.setup);
-    json["translation_step_um"] = p_.translation_step / kUm;
-    json["rotation_step_arcsec"] = p_.rotation_step / kArcsec;
-    json["segments"] = p_.segments;
+    Json json = setupInputs();
+    json["translation_step_um"] = translation_step_ / kUm;
+    json["rotation_step_arcsec"] = rotation_step_ / kArcsec;
+    json["segments"] = segments_;
     return json;
   }
 
  private:
-  HexapodConfig config_;
-  ResolutionParameters p_;
-  std::uint64_t seed_;
+  int segments_;
 };
-
 
 // --- repeatability -----------------------------------------------------------------------------
 
-struct RepeatabilityParameters {
-  ExperimentSetup setup;
-  double translation_step = 0.5e-3, rotation_step = 1250 * kArcsec;
-  int cycles = 5;
-};
-
-class RepeatabilityJob : public ScenarioJob {
+class RepeatabilityJob : public ExperimentJob {
  public:
-  RepeatabilityJob(HexapodConfig config, RepeatabilityParameters p, std::uint64_t seed)
-      : config_(std::move(config)), p_(p), seed_(seed) {}
+  RepeatabilityJob(HexapodConfig config, ExperimentSetup setup, double translation_step, double rotation_step, int cycles,
+                   std::uint64_t seed)
+      : ExperimentJob(std::move(config), setup, translation_step, rotation_step, seed), cycles_(cycles) {}
 
   ResultSet run() const override {
     ResultTable t;
@@ -232,76 +267,62 @@ class RepeatabilityJob : public ScenarioJob {
     Plot plot;
     plot.name = "repeatability";
     plot.title = "Readings at the four positions of each cycle (all sources)";
-    for (const auto& [label, sources] : configurations()) {
-      for (const int axis : {p_.setup.translation_axis, p_.setup.rotation_axis}) {
-        const double S = axis < 3 ? p_.translation_step : p_.rotation_step;
-        PositioningRig rig(config_, sources, p_.setup.sensors, seed_);
-        const Pose home = rig.geometry().homePose();
-        // Positions of a cycle: −S, 0 (from below), +S, 0 (from above).
-        const double offsets[4] = {-S, 0.0, S, 0.0};
-        std::vector<double> at[4];
-        rig.command(home, p_.setup.settle_time);
-        for (int c = 0; c < p_.cycles; ++c) {
-          for (int k = 0; k < 4; ++k) {
-            Pose target = home;
-            target[axis] += offsets[k];
-            const double reading = mean(rig.read(rig.command(target, p_.setup.settle_time), axis, p_.setup.sample_time));
-            at[k].push_back(reading);
-            if (label == "all sources") {
-              char line[64];
-              std::snprintf(line, sizeof line, "%d %.9g\n", 4 * c + k, (reading - offsets[k]) / reportUnit(axis));
-              plot.data += line;
-            }
+    forEachRun([&](const ExperimentRun& run) {
+      const int axis = run.axis;
+      const double S = run.step, unit = reportUnit(axis);
+      PositioningRig& rig = run.rig;
+      const Pose home = rig.geometry().homePose();
+      // Positions of a cycle: −S, 0 (from below), +S, 0 (from above).
+      const double offsets[4] = {-S, 0.0, S, 0.0};
+      std::vector<double> at[4];
+      rig.command(home, setup_.settle_time);
+      for (int c = 0; c < cycles_; ++c) {
+        for (int k = 0; k < 4; ++k) {
+          Pose target = home;
+          target[axis] += offsets[k];
+          const double reading = mean(rig.read(rig.command(target, setup_.settle_time), axis, setup_.sample_time));
+          at[k].push_back(reading);
+          if (run.plotted()) {
+            char line[64];
+            std::snprintf(line, sizeof line, "%d %.9g\n", 4 * c + k, (reading - offsets[k]) / unit);
+            plot.data += line;
           }
         }
-        if (label == "all sources") plot.data += "\n\n";
-        // Zero is reached from both sides in every cycle, so its spread is the bidirectional one
-        // (lost motion shows there); ±S are reached from one side each.
-        std::vector<double> zero = at[1];
-        zero.insert(zero.end(), at[3].begin(), at[3].end());
-        double worst = 0.0;
-        for (const std::vector<double>* readings : {&at[0], &zero, &at[2]}) {
-          const auto [lo, hi] = std::minmax_element(readings->begin(), readings->end());
-          worst = std::max(worst, 0.5 * (*hi - *lo));
-        }
-        // ± in the row's unit (section 6.4).
-        const double bound = (axis < 3 ? paper::kTranslationRepeatability : paper::kRotationRepeatability).value;
-        const std::string range = rangeStatus(rig, p_.setup.sensors);
-        const double valid = range.empty() ? 1.0 : std::numeric_limits<double>::quiet_NaN();
-        t.addRow({Cell::of(label), Cell::of(std::string(axisName(axis))), Cell::of(std::string(reportUnitName(axis))),
-                  Cell::of(S / reportUnit(axis)), Cell::of(valid * worst / reportUnit(axis)), Cell::of(bound),
-                  Cell::of(std::string(range.empty() ? (worst / reportUnit(axis) <= bound ? "yes" : "no") : "-"))},
-                 range.empty() ? "ok" : range);
       }
-    }
+      if (run.plotted()) plot.data += "\n\n";
+      // Zero is reached from both sides in every cycle, so its spread is the bidirectional one
+      // (lost motion shows there); ±S are reached from one side each.
+      std::vector<double> zero = at[1];
+      zero.insert(zero.end(), at[3].begin(), at[3].end());
+      double worst = 0.0;
+      for (const std::vector<double>* readings : {&at[0], &zero, &at[2]}) {
+        const auto [lo, hi] = std::minmax_element(readings->begin(), readings->end());
+        worst = std::max(worst, 0.5 * (*hi - *lo));
+      }
+      // ± in the row's unit (section 6.4).
+      const double bound = (axis < 3 ? paper::kTranslationRepeatability : paper::kRotationRepeatability).value;
+      addRow(t, run, {worst / unit}, {bound}, worst / unit <= bound);
+    });
     t.notes = "Each cycle visits -S, 0, +S and 0; the repeatability is half the largest spread, over the cycles, of "
               "the mean reading at -S, at +S, or at 0 reached from either side. Paper (section " +
               std::string(paper::kTranslationRepeatability.section) + ", Fig. 17): +-" +
               paper::kTranslationRepeatability.printed + " um and +-" + paper::kRotationRepeatability.printed +
               " arcsec with steps of " + paper::kRepeatabilityTranslationStep.printed + " mm and " +
               paper::kRepeatabilityRotationStep.printed + " arcsec.";
-    plot.script = twoAxisPlotScript("visit", "reading minus target", "linespoints", p_.setup.translation_axis,
-                                    p_.setup.rotation_axis);
-    ResultSet result;
-    result.tables.push_back(std::move(t));
-    result.plots.push_back(std::move(plot));
-    result.summary = "repeatability with " + std::to_string(configurations().size()) + " error-source configurations";
-    return result;
+    plot.script = plotScript("visit", "reading minus target", "linespoints");
+    return result(std::move(t), {std::move(plot)}, "repeatability");
   }
   Json inputs() const override {
-    Json json = setupJson(p_.setup);
-    json["translation_step_mm"] = p_.translation_step / units::kMm;
-    json["rotation_step_arcsec"] = p_.rotation_step / kArcsec;
-    json["cycles"] = p_.cycles;
+    Json json = setupInputs();
+    json["translation_step_mm"] = translation_step_ / units::kMm;
+    json["rotation_step_arcsec"] = rotation_step_ / kArcsec;
+    json["cycles"] = cycles_;
     return json;
   }
 
  private:
-  HexapodConfig config_;
-  RepeatabilityParameters p_;
-  std::uint64_t seed_;
+  int cycles_;
 };
-
 
 }  // namespace
 
@@ -309,12 +330,12 @@ ScenarioKind resolutionKind() {
   return {"resolution",
           "the paper's resolution test: seven one-step segments read by laser sensors, eqs. 17-27, per error source",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
-            ResolutionParameters p;
-            p.setup = readSetup(in.parameters);
-            p.translation_step = in.parameters.quantity("translation_step_um", Range::positive(1e3));
-            p.rotation_step = in.parameters.quantity("rotation_step_arcsec", Range::positive(3600));
-            p.segments = in.parameters.integer("segments", Range::closed(2, 100));
-            return std::make_unique<ResolutionJob>(in.context.hexapod, p, in.context.seed);
+            const ExperimentSetup setup = readSetup(in.parameters);
+            const double translation = in.parameters.quantity("translation_step_um", Range::positive(1e3));
+            const double rotation = in.parameters.quantity("rotation_step_arcsec", Range::positive(3600));
+            const int segments = in.parameters.integer("segments", Range::closed(2, 100));
+            return std::make_unique<ResolutionJob>(in.context.hexapod, setup, translation, rotation, segments,
+                                                   in.context.seed);
           }};
 }
 
@@ -322,12 +343,12 @@ ScenarioKind repeatabilityKind() {
   return {"repeatability",
           "the paper's bidirectional repeatability test (0, -S, 0, +S, 0 repeated) on the virtual rig, per error source",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
-            RepeatabilityParameters p;
-            p.setup = readSetup(in.parameters);
-            p.translation_step = in.parameters.quantity("translation_step_mm", Range::positive(10));
-            p.rotation_step = in.parameters.quantity("rotation_step_arcsec", Range::positive(7200));
-            p.cycles = in.parameters.integer("cycles", Range::closed(2, 100));
-            return std::make_unique<RepeatabilityJob>(in.context.hexapod, p, in.context.seed);
+            const ExperimentSetup setup = readSetup(in.parameters);
+            const double translation = in.parameters.quantity("translation_step_mm", Range::positive(10));
+            const double rotation = in.parameters.quantity("rotation_step_arcsec", Range::positive(7200));
+            const int cycles = in.parameters.integer("cycles", Range::closed(2, 100));
+            return std::make_unique<RepeatabilityJob>(in.context.hexapod, setup, translation, rotation, cycles,
+                                                      in.context.seed);
           }};
 }
 
