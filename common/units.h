@@ -16,6 +16,7 @@ inline constexpr double kPi = 3.14159265358979323846;
 
 inline constexpr double kMm = 1e-3;                     // m per mm
 inline constexpr double kUm = 1e-6;                     // m per µm
+inline constexpr double kNm = 1e-9;                     // m per nm
 inline constexpr double kDeg = kPi / 180.0;             // rad per degree
 inline constexpr double kArcsec = kPi / (180.0 * 3600.0);  // rad per arc second
 inline constexpr double kNPerUm = 1e6;                  // (N/m) per (N/µm)
@@ -49,7 +50,7 @@ inline constexpr std::array<UnitSuffix, 24> kUnitSuffixes{{
     {"_rad", 1.0, "rad"},
     {"_mm", kMm, "mm"},
     {"_um", kUm, "µm"},
-    {"_nm", 1e-9, "nm"},
+    {"_nm", kNm, "nm"},
     {"_kg", 1.0, "kg"},
     {"_Nm", 1.0, "N·m"},
     {"_N", 1.0, "N"},

@@ -64,7 +64,7 @@ ResultTable forwardKinematicsTable(const kinematics::HexapodGeometry& geometry,
   if (!result.converged()) {
     std::vector<Cell> cells(9, Cell::of(nan));
     cells.push_back(Cell::of(result.iterations));
-    cells.push_back(Cell::of(result.residual / 1e-9));
+    cells.push_back(Cell::of(result.residual / units::kNm));
     t.addRow(std::move(cells), std::string(kinematics::toString(result.status)) + ": " + result.message);
     return t;
   }
@@ -72,7 +72,7 @@ ResultTable forwardKinematicsTable(const kinematics::HexapodGeometry& geometry,
   const kinematics::Pose d = q - geometry.homePose();
   t.addRow({Cell::of(q[0] / kMm), Cell::of(q[1] / kMm), Cell::of(q[2] / kMm), Cell::of(q[3] / kDeg),
             Cell::of(q[4] / kDeg), Cell::of(q[5] / kDeg), Cell::of(d[0] / kUm), Cell::of(d[1] / kUm),
-            Cell::of(d[2] / kUm), Cell::of(result.iterations), Cell::of(result.residual / 1e-9)});
+            Cell::of(d[2] / kUm), Cell::of(result.iterations), Cell::of(result.residual / units::kNm)});
   return t;
 }
 

@@ -134,7 +134,8 @@ class LateralStiffnessJob : public ScenarioJob {
                   Cell::of(-paper::kTranslationMoveErrorLoaded.value)},
                  ok ? "ok" : "a solve did not converge");
       sag.notes = std::string("A prediction of the calibrated default hexapod (its platform height is set so that the "
-                              "lateral stiffness above is the paper's 139.7 N/um), set beside the paper's bound of ") +
+                              "lateral stiffness above is the paper's ") +
+                  paper::kSimulatedLateralStiffness.printed + " N/um), set beside the paper's bound of " +
                   paper::kTranslationMoveErrorLoaded.printed + " um for the 1.2 t z error (section " +
                   paper::kTranslationMoveErrorLoaded.section + ").";
     }

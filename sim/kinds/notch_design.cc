@@ -60,7 +60,7 @@ class NotchDesignJob : public ScenarioJob {
       const hinge::NotchDesign d = hinge::designNotchHinge(target, p_.bounds);
       best.addRow({Cell::of(material.name), Cell::of(d.notch.radius / kMm), Cell::of(d.notch.min_thickness / kMm),
                    Cell::of(d.notch.width / kMm), Cell::of(d.stiffness.bending_x), Cell::of(d.stiffness.axial),
-                   Cell::of(d.stiffness.torsion), Cell::of(d.stiffness.shear_x), Cell::of(d.stress_at_stop / 1e6),
+                   Cell::of(d.stiffness.torsion), Cell::of(d.stiffness.shear_x), Cell::of(d.stress_at_stop / units::kMPa),
                    Cell::of(d.safety_factor), Cell::of(target.required_safety)},
                   d.found ? "ok" : d.reason);
       if (d.safety_factor > 0.0 && d.notch.radius >= p_.bounds.radius_max * (1.0 - 1e-12))
@@ -71,7 +71,7 @@ class NotchDesignJob : public ScenarioJob {
             p_.bounds.radius_min * std::pow(p_.bounds.radius_max / p_.bounds.radius_min, k / double(p_.radii - 1));
         const hinge::NotchDesign at = hinge::designNotchAtRadius(target, p_.bounds, radius);
         scan.addRow({Cell::of(material.name), Cell::of(radius / kMm), Cell::of(at.notch.min_thickness / kMm),
-                     Cell::of(at.notch.width / kMm), Cell::of(at.stress_at_stop / 1e6), Cell::of(at.safety_factor)},
+                     Cell::of(at.notch.width / kMm), Cell::of(at.stress_at_stop / units::kMPa), Cell::of(at.safety_factor)},
                     at.found ? "ok" : at.reason);
         if (at.safety_factor > 0.0) {
           char line[96];

@@ -59,6 +59,8 @@ TEST_F(Runner, WritesCsvMarkdownJsonAndPng) {
   const fs::path s = dir_ / "out" / "stiffness";
   EXPECT_EQ(readText(s / "stiffness.csv").rfind("quantity,hexbench_N_per_um,paper_simulated_N_per_um,paper_measured_N_per_um,status\n", 0), 0u);
   EXPECT_THAT(readText(s / "report.md"), HasSubstr("| lateral x, platform free to rotate | 141.131 | 139.71 | 131.6 | ok |"));
+  // The compliant model (139.70 N/um in lateral_stiffness) is softer than this analytic figure.
+  EXPECT_THAT(readText(s / "report.md"), HasSubstr("the compliant model (lateral_stiffness) comes out softer"));
   const Json record = Json::parse(readText(s / "record.json"));
   EXPECT_EQ(record["scenario"], "stiffness");
   EXPECT_EQ(record["kind"], "stiffness");
@@ -193,6 +195,10 @@ TEST_F(Runner, NotchDesignFindsTheTitaniumHingeAndSaysWhySteelFails) {
   }
 
   ASSERT_EQ(r.plots.size(), 1u);
+  // The notes are whole (they were once cut at 640 bytes): the last sentence of the comparison
+  // with the paper is there, and so is the one about the radius bound that follows it.
+  EXPECT_THAT(best.notes, HasSubstr("(the paper's FEA: 574 MPa at 2.5 deg in 17-4 PH)."));
+  EXPECT_THAT(best.notes, HasSubstr("Best design at the largest radius allowed (17-4PH, Ti-6Al-4V)"));
   // Bounds where no radius meets the stiffness: every row says why, and there is no plot.
   std::string text = readText(scenario("notch_design.yaml"));
   text.replace(text.find("thickness_min_mm: 0.2"), 21, "thickness_min_mm: 10");
