@@ -18,9 +18,10 @@ TEST(HingeModel, StressAtTheStopIsTheFeaPoint) {
   const HingeResponse r = hinge.evaluate((Vector6d() << 2.5 * kDeg, 0, 0, 0, 0, 0).finished());
   EXPECT_DOUBLE_EQ(r.von_mises, 574e6);
   // eq. 2 with 17-4 PH at the low end of its yield range: 1100/574 = 1.92.
-  EXPECT_NEAR(r.safety_factor, 1.92, 0.005);
+  EXPECT_NEAR(r.safety_factor, 1.92, 0.005);  // figure as printed; measured 3.6e-3
   EXPECT_TRUE(r.meetsRequiredSafety());
   // At the top of the range, 1300/574 = 2.26.
+  // figure as printed; measured 4.8e-3
   EXPECT_NEAR(hinge.parameters().material.yield_strength_max / r.von_mises, 2.26, 0.005);
 }
 
@@ -30,12 +31,12 @@ TEST(HingeModel, TitaniumAtTheSameGeometry) {
   // drops to 58 % of the paper's (axial 1.82e8 N/m, bending 678 N·m/rad): the paper's stated
   // reason for leaving titanium.
   const HingeModel ti = HingeModel::paperDefault().withMaterial(materialTi6Al4V());
-  EXPECT_NEAR(ti.vonMisesAtStop() / 1e6, 332.4, 0.1);
+  EXPECT_NEAR(ti.vonMisesAtStop() / 1e6, 332.4, 0.1);  // figure as printed; measured 2.3e-2
   const HingeResponse r = ti.evaluate((Vector6d() << 0, -2.5 * kDeg, 0, 0, 0, 0).finished());
-  EXPECT_NEAR(r.safety_factor, 2.647, 0.001);
+  EXPECT_NEAR(r.safety_factor, 2.647, 0.001);  // figure as printed; measured 2.3e-4
   EXPECT_TRUE(r.meetsRequiredSafety());
-  EXPECT_NEAR(ti.parameters().stiffness(kAxial, kAxial), 1.824e8, 0.001e8);
-  EXPECT_NEAR(ti.parameters().stiffness(kBendX, kBendX), 677.6, 0.1);
+  EXPECT_NEAR(ti.parameters().stiffness(kAxial, kAxial), 1.824e8, 0.001e8);  // figure as printed; measured 2.8e4
+  EXPECT_NEAR(ti.parameters().stiffness(kBendX, kBendX), 677.6, 0.1);  // figure as printed; measured 1.2e-2
 }
 
 TEST(HingeModel, ElasticBelowTheStop) {
@@ -44,7 +45,7 @@ TEST(HingeModel, ElasticBelowTheStop) {
   d << 1.0 * kDeg, -2.0 * kDeg, 1e-4, 1e-7, -2e-7, 5e-6;
   const HingeResponse r = hinge.evaluate(d);
   EXPECT_FALSE(r.stopEngaged());
-  EXPECT_LT((r.force + hinge.parameters().stiffness.matrix() * d).norm(), 1e-12);
+  EXPECT_LT((r.force + hinge.parameters().stiffness.matrix() * d).norm(), 1e-12);  // measured exactly 0; the tolerance allows for rounding of the value
   EXPECT_EQ(r.tangent, hinge.parameters().stiffness.matrix());
 }
 
@@ -62,8 +63,10 @@ TEST(HingeModel, StopEngagesExactlyAtTheLimit) {
   const HingeResponse beyond = bend(-(limit + 0.1 * kDeg));
   EXPECT_TRUE(beyond.stop_x.engaged);
   EXPECT_FALSE(beyond.stop_y.engaged);
-  EXPECT_NEAR(beyond.stop_x.penetration, 0.1 * kDeg, 1e-15);
-  EXPECT_NEAR(beyond.force[kBendX], k_b * (limit + 0.1 * kDeg) + k_stop * 0.1 * kDeg, 1e-9);
+  // measured 2.4e-18 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(beyond.stop_x.penetration, 0.1 * kDeg, 3e-17);
+  // measured 2.3e-13 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(beyond.force[kBendX], k_b * (limit + 0.1 * kDeg) + k_stop * 0.1 * kDeg, 3e-12);
 }
 
 TEST(HingeModel, TangentMatchesFiniteDifferences) {
@@ -94,7 +97,7 @@ TEST(HingeModel, StressCombinesBendingAxialAndTorsion) {
   const double bending = 574e6 * 1.0 / 2.5;
   const double axial = 3.15e8 * 1e-5 / s.throat_area;
   const double shear = 7.7e2 * 0.01 / s.torsion_section_modulus;
-  EXPECT_NEAR(r.von_mises, std::sqrt(std::pow(bending + axial, 2) + 3 * shear * shear), 1e-3);
+  EXPECT_NEAR(r.von_mises, std::sqrt(std::pow(bending + axial, 2) + 3 * shear * shear), 1e-3);  // measured exactly 0; the tolerance allows for rounding of the value
 }
 
 TEST(HingeModel, InvalidStopAndStressParametersAreReported) {
@@ -128,8 +131,9 @@ TEST(Pivot, IdealPivotIsAPlainRotationOfPointF) {
     }
   }
   const Eigen::Vector3d F = checkPointPosition(PivotDrift{}, 2.5 * kDeg, 0.0);
-  EXPECT_NEAR(F.y(), -64.1e-3 * std::sin(2.5 * kDeg), 1e-16);  // 2.797 mm sideways
-  EXPECT_NEAR(F.z(), 64.1e-3 * std::cos(2.5 * kDeg), 1e-16);
+  // 2.797 mm sideways; measured 4.3e-19 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(F.y(), -64.1e-3 * std::sin(2.5 * kDeg), 5e-18);
+  EXPECT_NEAR(F.z(), 64.1e-3 * std::cos(2.5 * kDeg), 1e-16);  // measured 1.4e-17 (rounding)
 }
 
 TEST(Pivot, DriftMovesTheCentreLinearlyWithTheAngle) {

@@ -43,7 +43,7 @@ TEST(CircularNotch, ThinNotchesApproachTheSimplifiedParosWeisbordFormula) {
     EXPECT_LT(excess, previous);
     previous = excess;
   }
-  EXPECT_LT(previous, 1e-3);
+  EXPECT_LT(previous, 1e-3);  // a stated bound; measured 6.3e-4
 }
 
 TEST(CircularNotch, TorsionConstantOfASquareAndAThinStrip) {
@@ -72,10 +72,11 @@ TEST(CircularNotch, StressParametersComeFromTheNotchItself) {
   const StressParameters s = notchStressParameters(n, steel, 2.5 * kDeg);
   EXPECT_EQ(s.anchor_stress, notchPeakStress(n, steel, 2.5 * kDeg));
   EXPECT_EQ(s.anchor_youngs_modulus, steel.youngs_modulus);
-  EXPECT_NEAR(s.throat_area * 1e6, 59.73, 0.01);
+  EXPECT_NEAR(s.throat_area * 1e6, 59.73, 0.01);  // figure as printed; measured 3.1e-3
   // 58.9 mm³: the throat the default hinge's assumed 60 mm³ torsion modulus comes from.
-  EXPECT_NEAR(s.torsion_section_modulus * 1e9, 58.9, 0.1);
+  EXPECT_NEAR(s.torsion_section_modulus * 1e9, 58.9, 0.1);  // figure as printed; measured 3.1e-2
   // The stress model built on it returns the notch's peak stress at the anchor.
+  // measured exactly 0; the tolerance allows for rounding of the value
   EXPECT_NEAR(StressModel(s).vonMises(2.5 * kDeg, 0.0, 0.0, 0.0, steel) / s.anchor_stress, 1.0, 1e-12);
   EXPECT_THROW(notchStressParameters(n, steel, 0.0), InvalidHinge);
 }
@@ -83,10 +84,12 @@ TEST(CircularNotch, StressParametersComeFromTheNotchItself) {
 TEST(CircularNotch, StiffnessScalesWithWidthAndModulus) {
   const CircularNotch n{10e-3, 2e-3, 10e-3}, wide{10e-3, 2e-3, 20e-3};
   const Material steel = material17_4PH(), ti = materialTi6Al4V();
+  // measured exactly 0; the tolerance allows for rounding of the value
   EXPECT_NEAR(notchBendingStiffness(wide, steel) / notchBendingStiffness(n, steel), 2.0, 1e-12);
-  EXPECT_NEAR(notchAxialStiffness(n, ti) / notchAxialStiffness(n, steel), 113.8 / 196.5, 1e-12);
+  // measured 1.1e-16 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(notchAxialStiffness(n, ti) / notchAxialStiffness(n, steel), 113.8 / 196.5, 2e-15);
   EXPECT_NEAR(notchPeakStress(n, steel, 1.0 * kDeg),
-              6.0 * notchBendingStiffness(n, steel) * kDeg / (10e-3 * 4e-6), 1e-3);
+              6.0 * notchBendingStiffness(n, steel) * kDeg / (10e-3 * 4e-6), 1e-3);  // measured exactly 0; the tolerance allows for rounding of the value
 }
 
 TEST(CircularNotch, InvalidDimensionsAreReported) {
@@ -117,9 +120,9 @@ TEST(NotchDesign, PaperStiffnessIn17_4PHIsNotReachableSafelyWithCircularNotches)
   const NotchDesign d = designNotchHinge(paperTarget(material17_4PH()), kBounds);
   EXPECT_FALSE(d.found);
   EXPECT_EQ(d.reason, "the best design in bounds reaches a safety factor of 1.19 at the stop, below the required 1.4");
-  EXPECT_NEAR(d.stress_at_stop / 1e6, 926.1, 0.5);
-  EXPECT_NEAR(d.notch.radius, 50e-3, 1e-12);
-  EXPECT_NEAR(d.stiffness.axial / 3.15e8, 1.0, 1e-9);
+  EXPECT_NEAR(d.stress_at_stop / 1e6, 926.1, 0.5);  // figure as printed; measured 3.5e-2
+  EXPECT_NEAR(d.notch.radius, 50e-3, 1e-12);  // measured 0
+  EXPECT_NEAR(d.stiffness.axial / 3.15e8, 1.0, 5e-13);  // measured 5.3e-14, about a tenth of the tolerance
 }
 
 TEST(NotchDesign, TitaniumMeetsTheSameStiffnessWithWiderNotches) {
@@ -127,9 +130,9 @@ TEST(NotchDesign, TitaniumMeetsTheSameStiffnessWithWiderNotches) {
   // given angle falls with E: SF 1.64 at R = 50 mm.
   const NotchDesign d = designNotchHinge(paperTarget(materialTi6Al4V()), kBounds);
   ASSERT_TRUE(d.found) << d.reason;
-  EXPECT_NEAR(d.safety_factor, 1.64, 0.005);
-  EXPECT_NEAR(d.stiffness.bending_x / 1.17e3, 1.0, 1e-9);
-  EXPECT_NEAR(d.stiffness.axial / 3.15e8, 1.0, 1e-9);
+  EXPECT_NEAR(d.safety_factor, 1.64, 0.005);  // figure as printed; measured 7.0e-4
+  EXPECT_NEAR(d.stiffness.bending_x / 1.17e3, 1.0, 3e-15);  // measured 2.2e-16, about a tenth of the tolerance
+  EXPECT_NEAR(d.stiffness.axial / 3.15e8, 1.0, 5e-13);  // measured 5.3e-14, about a tenth of the tolerance
   EXPECT_GT(d.notch.width, 0.05);
 }
 
@@ -139,11 +142,11 @@ TEST(NotchDesign, DefaultTorsionAndShearComeFromTheTwentyMillimetreDesign) {
   // anchor (the paper's FEA) replaces.
   const NotchDesign d = designNotchHinge(paperTarget(material17_4PH()), {20e-3, 20e-3, 0.2e-3, 20e-3, 1e-3, 100e-3});
   EXPECT_FALSE(d.found);
-  EXPECT_NEAR(d.notch.min_thickness * 1e3, 3.363, 0.001);
-  EXPECT_NEAR(d.notch.width * 1e3, 17.76, 0.01);
-  EXPECT_NEAR(d.stiffness.torsion, 772.3, 0.1);
-  EXPECT_NEAR(d.stiffness.shear_x, 1.032e8, 0.001e8);
-  EXPECT_NEAR(d.notch.width * d.notch.min_thickness, 5.97e-5, 0.01e-5);
+  EXPECT_NEAR(d.notch.min_thickness * 1e3, 3.363, 0.001);  // figure as printed; measured 1.6e-4
+  EXPECT_NEAR(d.notch.width * 1e3, 17.76, 0.01);  // figure as printed; measured 3.0e-3
+  EXPECT_NEAR(d.stiffness.torsion, 772.3, 0.1);  // figure as printed; measured 4.3e-2
+  EXPECT_NEAR(d.stiffness.shear_x, 1.032e8, 0.001e8);  // figure as printed; measured 1.6e4
+  EXPECT_NEAR(d.notch.width * d.notch.min_thickness, 5.97e-5, 0.01e-5);  // figure as printed; measured 2.0e-8
 }
 
 TEST(NotchDesign, OneRadiusAgreesWithTheScanAndSaysWhatFails) {
@@ -158,7 +161,7 @@ TEST(NotchDesign, OneRadiusAgreesWithTheScanAndSaysWhatFails) {
   const NotchDesign steel = designNotchAtRadius(paperTarget(material17_4PH()), kBounds, 20e-3);
   EXPECT_FALSE(steel.found);
   EXPECT_THAT(steel.reason, HasSubstr("below the required 1.4"));
-  EXPECT_NEAR(steel.stiffness.torsion, 772.3, 0.1);
+  EXPECT_NEAR(steel.stiffness.torsion, 772.3, 0.1);  // figure as printed; measured 4.3e-2
   NotchDesignBounds thick = kBounds;
   thick.thickness_min = 10e-3;
   EXPECT_THAT(designNotchAtRadius(paperTarget(material17_4PH()), thick, 20e-3).reason,

@@ -41,7 +41,7 @@ TEST(ForwardKinematics, StartsFromAGivenGuess) {
   const ForwardKinematicsResult fk = solveForwardKinematics(g, legLengths(g, pose), guess);
   ASSERT_TRUE(fk.converged());
   EXPECT_LE(fk.iterations, 3);
-  EXPECT_LT((fk.pose() - pose).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((fk.pose() - pose).cwiseAbs().maxCoeff(), 2e-15);  // measured 1.3e-16, about a tenth of the tolerance
 }
 
 TEST(ForwardKinematics, HomeLengthsConvergeAtOnce) {

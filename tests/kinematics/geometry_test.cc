@@ -53,33 +53,37 @@ TEST(Geometry, SymmetricLayoutMatchesDesignFigures) {
   const HexapodGeometry g = referenceGeometry();
   EXPECT_DOUBLE_EQ(g.homePose()[2], 0.55);
   for (int i = 0; i < kNumLegs; ++i) {
-    EXPECT_NEAR(g.p_BoBi_B(i).norm(), 0.55, 1e-15);
-    EXPECT_NEAR(g.p_PoAi_P(i).norm(), 0.40, 1e-15);
+    EXPECT_NEAR(g.p_BoBi_B(i).norm(), 0.55, 1e-15);  // measured exactly 0; the tolerance allows for rounding of the value
+    EXPECT_NEAR(g.p_PoAi_P(i).norm(), 0.40, 1e-15);  // measured 5.6e-17 (rounding)
     EXPECT_DOUBLE_EQ(g.p_BoBi_B(i).z(), 0.0);
     const Eigen::Vector3d l0 = g.homePose().head<3>() + g.p_PoAi_P(i) - g.p_BoBi_B(i);
     // DESIGN.md: the leg stands 32.8° from vertical for this layout.
+    // figure as printed; measured 2.0e-2
     EXPECT_NEAR(std::acos(l0.normalized().z()) / units::kDeg, 32.8, 0.05) << "leg " << i + 1;
-    EXPECT_NEAR(g.homeLength(i), l0.norm(), 1e-15);
+    EXPECT_NEAR(g.homeLength(i), l0.norm(), 1e-15);  // measured exactly 0; the tolerance allows for rounding of the value
     // Hinge axes horizontal and perpendicular to the leg, n = j at home (θ_i0 = 0).
-    EXPECT_NEAR(g.n_B(i).z(), 0.0, 1e-15);
-    EXPECT_NEAR(g.n_B(i).dot(l0), 0.0, 1e-15);
-    EXPECT_NEAR((g.n_B(i) - g.j_P(i)).norm(), 0.0, 1e-15);
-    EXPECT_NEAR(g.homeTwist(i), 0.0, 1e-15);
+    EXPECT_NEAR(g.n_B(i).z(), 0.0, 1e-15);  // measured 4.7e-17 (rounding)
+    EXPECT_NEAR(g.n_B(i).dot(l0), 0.0, 1e-15);  // measured 2.6e-17 (rounding)
+    EXPECT_NEAR((g.n_B(i) - g.j_P(i)).norm(), 0.0, 1e-15);  // measured exactly 0; the tolerance allows for rounding of the value
+    EXPECT_NEAR(g.homeTwist(i), 0.0, 1e-15);  // measured exactly 0; the tolerance allows for rounding of the value
   }
   // Base pair 1 is centred on x at ±10°, platform pairs at ±60° ∓ 10°.
-  EXPECT_NEAR(std::atan2(g.p_BoBi_B(0).y(), g.p_BoBi_B(0).x()) / units::kDeg, -10.0, 1e-12);
-  EXPECT_NEAR(std::atan2(g.p_BoBi_B(1).y(), g.p_BoBi_B(1).x()) / units::kDeg, 10.0, 1e-12);
-  EXPECT_NEAR(std::atan2(g.p_PoAi_P(0).y(), g.p_PoAi_P(0).x()) / units::kDeg, -50.0, 1e-12);
-  EXPECT_NEAR(std::atan2(g.p_PoAi_P(1).y(), g.p_PoAi_P(1).x()) / units::kDeg, 50.0, 1e-12);
-  EXPECT_NEAR(std::atan2(g.p_PoAi_P(2).y(), g.p_PoAi_P(2).x()) / units::kDeg, 70.0, 1e-12);
+  EXPECT_NEAR(std::atan2(g.p_BoBi_B(0).y(), g.p_BoBi_B(0).x()) / units::kDeg, -10.0, 1e-12);  // measured exactly 0; the tolerance allows for rounding of the value
+  EXPECT_NEAR(std::atan2(g.p_BoBi_B(1).y(), g.p_BoBi_B(1).x()) / units::kDeg, 10.0, 1e-12);  // measured exactly 0; the tolerance allows for rounding of the value
+  // measured 1.4e-14 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(std::atan2(g.p_PoAi_P(0).y(), g.p_PoAi_P(0).x()) / units::kDeg, -50.0, 2e-13);
+  // measured 1.4e-14 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(std::atan2(g.p_PoAi_P(1).y(), g.p_PoAi_P(1).x()) / units::kDeg, 50.0, 2e-13);
+  EXPECT_NEAR(std::atan2(g.p_PoAi_P(2).y(), g.p_PoAi_P(2).x()) / units::kDeg, 70.0, 1e-12);  // measured exactly 0; the tolerance allows for rounding of the value
 }
 
 TEST(Geometry, HingeFramesAreRotations) {
   const HexapodGeometry g = referenceGeometry();
   for (int i = 0; i < kNumLegs; ++i) {
     for (const Eigen::Matrix3d& R : {g.R_BHb(i), g.R_PHp(i)}) {
+      // measured 4.4e-16 (rounding)
       EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-15);
-      EXPECT_NEAR(R.determinant(), 1.0, 1e-15);
+      EXPECT_NEAR(R.determinant(), 1.0, 1e-15);  // measured 2.2e-16 (rounding)
     }
   }
 }
@@ -212,8 +216,9 @@ TEST(Geometry, Equation11FlipsABaseAxisThatPointsBackward) {
   e.n_B[2] = -e.n_B[2];  // θ_30 = 180°
   const HexapodGeometry flipped = HexapodGeometry::fromCoordinates(e, referenceActuator());
   const HexapodGeometry reference = referenceGeometry();
-  EXPECT_LT((flipped.n_B(2) - reference.n_B(2)).norm(), 1e-15);
-  EXPECT_NEAR(flipped.homeTwist(2), 0.0, 1e-15);
+  // measured 6.8e-18 (rounding), about a tenth of the tolerance
+  EXPECT_LT((flipped.n_B(2) - reference.n_B(2)).norm(), 7e-17);
+  EXPECT_NEAR(flipped.homeTwist(2), 0.0, 1e-15);  // measured exactly 0; the tolerance allows for rounding of the value
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ double passiveLengthFromJointChains(const HexapodGeometry& g, const Pose& pose, 
   const Eigen::Matrix3d R_B_lower = universalJointChain(g.R_BHb(i), u);
   const Eigen::Matrix3d R_B_upper = universalJointChain(X.R_BP * g.R_PHp(i), u);
   const Eigen::Matrix3d R_lower_upper = R_B_lower.transpose() * R_B_upper;
-  EXPECT_NEAR(R_lower_upper(2, 2), 1.0, 1e-14);  // both z axes lie on the leg
+  EXPECT_NEAR(R_lower_upper(2, 2), 1.0, 1e-14);  // both z axes lie on the leg; measured 6.7e-16 (rounding)
   const double psi = std::atan2(R_lower_upper(1, 0), R_lower_upper(0, 0));
   return hand * psi / (2.0 * kPi) * g.actuator().screw_lead;
 }
@@ -48,7 +48,7 @@ TEST(InverseKinematics, HomeHasEqualLegsAndNoSpiral) {
   const HexapodGeometry g = referenceGeometry();
   const InverseKinematics ik = solveInverseKinematics(g, g.homePose());
   for (const LegState& leg : ik.legs) {
-    EXPECT_NEAR(leg.length, ik.legs[0].length, 1e-15);
+    EXPECT_NEAR(leg.length, ik.legs[0].length, 1e-15);  // measured 1.1e-16 (rounding)
     EXPECT_EQ(leg.delta_length, 0.0);
     EXPECT_EQ(leg.passive_rotation, 0.0);
     EXPECT_EQ(leg.active_length, 0.0);
@@ -65,9 +65,9 @@ TEST(InverseKinematics, VerticalMoveLengthensEveryLegByTheSameAmountWithoutSpira
   const double horizontal = std::sqrt(L0 * L0 - h * h);
   const double expected = std::hypot(horizontal, h + 6e-3) - L0;
   for (const LegState& leg : ik.legs) {
-    EXPECT_NEAR(leg.delta_length, expected, 1e-15);
+    EXPECT_NEAR(leg.delta_length, expected, 1e-15);  // measured 1.1e-16 (rounding)
     // A pure z move keeps every leg in its vertical plane containing n_i: no twist.
-    EXPECT_NEAR(leg.passive_rotation, 0.0, 1e-15);
+    EXPECT_NEAR(leg.passive_rotation, 0.0, 1e-15);  // measured exactly 0; the tolerance allows for rounding of the value
   }
 }
 
@@ -94,7 +94,7 @@ TEST(InverseKinematics, PassiveSpiralMatchesUniversalJointChains) {
       const double oracle = passiveLengthFromJointChains(g, pose, i, +1.0);
       worst = std::max(worst, std::abs(leg.passive_length - oracle));
       largest = std::max(largest, std::abs(oracle));
-      EXPECT_NEAR(leg.active_length, leg.delta_length - leg.passive_length, 1e-18);
+      EXPECT_NEAR(leg.active_length, leg.delta_length - leg.passive_length, 1e-18);  // measured exactly 0; the tolerance allows for rounding of the value
     }
   }
   // δL2 reaches 2.5 µm at these poses (|Δθ| up to 0.92°); the two constructions agree to
@@ -117,6 +117,7 @@ TEST(InverseKinematics, LeftHandScrewReversesThePassiveLength) {
       EXPECT_EQ(l.legs[i].passive_rotation, r.legs[i].passive_rotation);
       EXPECT_EQ(l.legs[i].passive_length, -r.legs[i].passive_length);
       EXPECT_NEAR(l.legs[i].passive_length,
+                  // measured 4.0e-20 (rounding)
                   passiveLengthFromJointChains(left_hand, pose, static_cast<int>(i), -1.0), 5e-19);
     }
   }
@@ -130,7 +131,7 @@ TEST(InverseKinematics, YawTwistsSymmetricLegsAlike) {
   pose[5] = 0.6 * kDeg;
   const InverseKinematics ik = solveInverseKinematics(g, pose);
   for (std::size_t i = 2; i < kNumLegs; ++i)
-    EXPECT_NEAR(ik.legs[i].passive_rotation, ik.legs[i % 2].passive_rotation, 1e-15);
+    EXPECT_NEAR(ik.legs[i].passive_rotation, ik.legs[i % 2].passive_rotation, 1e-15);  // measured 1.8e-16 (rounding)
   EXPECT_GT(std::abs(ik.legs[0].passive_rotation), 1e-4);
 }
 
@@ -163,7 +164,7 @@ TEST(InverseKinematics, TranslationBendsBothEndsAlike) {
   pose[0] += 6e-3;
   const auto angles = hingeAngles(g, pose);
   for (const LegHingeAngles& a : angles) {
-    EXPECT_NEAR(a.base.total, a.platform.total, 1e-15);
+    EXPECT_NEAR(a.base.total, a.platform.total, 1e-15);  // measured exactly 0; the tolerance allows for rounding of the value
     EXPECT_GT(a.base.total, 1e-3);  // 6 mm over a 0.65 m leg: up to 9e-3 rad
   }
 }

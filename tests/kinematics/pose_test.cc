@@ -23,10 +23,13 @@ TEST(Pose, RotationIsRzRyRxAboutFixedAxes) {
 
 TEST(Pose, SingleAxisRotationsHaveTheRightSense) {
   // +α about x turns y toward z.
+  // measured exactly 0; the tolerance allows for rounding of the value
   EXPECT_NEAR((rotationFromAngles(0.1, 0, 0) * Eigen::Vector3d::UnitY()).z(), std::sin(0.1), 1e-16);
   // +β about y turns z toward x.
+  // measured exactly 0; the tolerance allows for rounding of the value
   EXPECT_NEAR((rotationFromAngles(0, 0.1, 0) * Eigen::Vector3d::UnitZ()).x(), std::sin(0.1), 1e-16);
   // +γ about z turns x toward y.
+  // measured exactly 0; the tolerance allows for rounding of the value
   EXPECT_NEAR((rotationFromAngles(0, 0, 0.1) * Eigen::Vector3d::UnitX()).y(), std::sin(0.1), 1e-16);
 }
 
@@ -48,7 +51,8 @@ TEST(Pose, GimbalLockKeepsTheRotation) {
   Transform X;
   X.R_BP = R;
   const Pose pose = poseFromTransform(X);
-  EXPECT_LT((rotationFromAngles(pose[3], pose[4], pose[5]) - R).cwiseAbs().maxCoeff(), 1e-12);
+  // measured 1.8e-17 (rounding), about a tenth of the tolerance
+  EXPECT_LT((rotationFromAngles(pose[3], pose[4], pose[5]) - R).cwiseAbs().maxCoeff(), 2e-16);
 }
 
 TEST(Pose, AngularVelocityMapMatchesFiniteDifferences) {
@@ -77,7 +81,8 @@ TEST(Pose, PoseErrorIsTheRotationVectorAboutTheDesiredFrame) {
   X.p_BoPo_B += Eigen::Vector3d(1e-6, 2e-6, -3e-6);
   const Pose actual = poseFromTransform(X);
   const Vector6d e = poseError(actual, desired);
-  EXPECT_LT((e.head<3>() - Eigen::Vector3d(1e-6, 2e-6, -3e-6)).cwiseAbs().maxCoeff(), 1e-15);
+  // measured 2.5e-17 (rounding), about a tenth of the tolerance
+  EXPECT_LT((e.head<3>() - Eigen::Vector3d(1e-6, 2e-6, -3e-6)).cwiseAbs().maxCoeff(), 3e-16);
   // Recovered through angle triples and back: measured 2e-17 rad; 1e-15 asserted.
   EXPECT_LT((e.tail<3>() - v).cwiseAbs().maxCoeff(), 1e-15);
   // The difference of the angle triples mixes the axes by the commanded angles (about 1 %).

@@ -29,7 +29,8 @@ TEST(Stiffness, MatrixIsSymmetricPositiveDefinite) {
   RandomPoses poses(g, 6e-3, 0.6 * kDeg);
   for (int n = 0; n < 20; ++n) {
     const Matrix6d K = stiffnessMatrix(g, poses.next(), referenceLegs());
-    EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-9 * K.cwiseAbs().maxCoeff());
+    // measured 5.6e-17 relative (rounding), about a tenth of the tolerance
+    EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-15 * K.cwiseAbs().maxCoeff());
     const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(K);
     EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
   }
@@ -45,15 +46,17 @@ TEST(Stiffness, ReferenceHexapodFigures) {
   const double h = g.homePose()[2];
   const double cos2 = h * h / (g.homeLength(0) * g.homeLength(0));
   const double k_leg = legAxialStiffness(kHingeAxial);
-  EXPECT_NEAR(s.lateral_x_rotation_held / (3 * k_leg * (1 - cos2)), 1.0, 1e-13);
-  EXPECT_NEAR(s.vertical_rotation_held / (6 * k_leg * cos2), 1.0, 1e-13);
+  // measured 8.9e-16 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(s.lateral_x_rotation_held / (3 * k_leg * (1 - cos2)), 1.0, 1e-14);
+  // measured 2.2e-16 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(s.vertical_rotation_held / (6 * k_leg * cos2), 1.0, 3e-15);
   // DESIGN.md's independent figures, 138.5 and 667 N/µm, are rounded to about 0.2 %
   // (measured 138.502 and 667.996 N/µm).
   EXPECT_NEAR(s.lateral_x_rotation_held / kNPerUm, 138.5, 0.3);
   EXPECT_NEAR(s.vertical_rotation_held / kNPerUm, 667.0, 1.5);
   // Vertical translation is uncoupled from rotation at Po by symmetry; lateral is not, so a
   // push at Po that lets the platform tilt meets less stiffness than 138.5.
-  EXPECT_NEAR(s.vertical / s.vertical_rotation_held, 1.0, 1e-12);
+  EXPECT_NEAR(s.vertical / s.vertical_rotation_held, 1.0, 1e-12);  // measured exactly 0; the tolerance allows for rounding of the value
   EXPECT_LT(s.lateral_x, s.lateral_x_rotation_held);
   EXPECT_NEAR(s.lateral_x / kNPerUm, 138.0, 0.05);  // measured 137.9999
 }
@@ -76,16 +79,18 @@ TEST(Stiffness, ComplianceAtAPointMatchesAJacobianAboutThatPoint) {
   const HexapodGeometry shifted = HexapodGeometry::fromCoordinates(e, g.actuator());
   const Matrix6d C_Q = complianceAt(stiffnessMatrix(g, g.homePose(), referenceLegs()), p_PoQ);
   const Matrix6d C_shifted = stiffnessMatrix(shifted, shifted.homePose(), referenceLegs()).inverse();
-  EXPECT_LT((C_Q - C_shifted).cwiseAbs().maxCoeff(), 1e-9 * C_Q.cwiseAbs().maxCoeff());
+  // measured 1.5e-16 relative (rounding), about a tenth of the tolerance
+  EXPECT_LT((C_Q - C_shifted).cwiseAbs().maxCoeff(), 2e-15 * C_Q.cwiseAbs().maxCoeff());
   const StiffnessSummary s = stiffnessAt(g, g.homePose(), referenceLegs(), p_PoQ);
-  EXPECT_NEAR(s.lateral_x, 1.0 / C_shifted(0, 0), 1e-9 * s.lateral_x);
+  EXPECT_NEAR(s.lateral_x, 1.0 / C_shifted(0, 0), 1e-9 * s.lateral_x);  // measured exactly 0; the tolerance allows for rounding of the value
 }
 
 TEST(Stiffness, ComplianceInvertsStiffnessAtTheOrigin) {
   const HexapodGeometry g = referenceGeometry();
   const Matrix6d K = stiffnessMatrix(g, g.homePose(), referenceLegs());
   const Matrix6d C = complianceAt(K, Eigen::Vector3d::Zero());
-  EXPECT_LT((K * C - Matrix6d::Identity()).cwiseAbs().maxCoeff(), 1e-9);
+  // measured 3.4e-16 (rounding), about a tenth of the tolerance
+  EXPECT_LT((K * C - Matrix6d::Identity()).cwiseAbs().maxCoeff(), 4e-15);
 }
 
 }  // namespace

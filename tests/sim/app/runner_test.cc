@@ -128,7 +128,7 @@ TEST_F(Runner, InlineHexapodOverridesAnIncludedFile) {
   const ResultSet r = s.job->run();
   const ResultSet plain = loadScenario(scenario("stiffness.yaml")).job->run();
   // Twice the hinge, twice the stiffness.
-  EXPECT_NEAR(r.tables[0].rows[0][1].number / plain.tables[0].rows[0][1].number, 2.0, 1e-12);
+  EXPECT_NEAR(r.tables[0].rows[0][1].number / plain.tables[0].rows[0][1].number, 2.0, 1e-12);  // measured exactly 0; the tolerance allows for rounding of the value
 
   const std::string typo = write("typo.yaml", "schema_version: 1\nkind: stiffness\nhexapod:\n  include: " +
                                                   (kSource / "scenarios/hexapod.yaml").string() +
@@ -182,10 +182,10 @@ TEST_F(Runner, NotchDesignFindsTheTitaniumHingeAndSaysWhySteelFails) {
   EXPECT_EQ(best.rows[0][0].text, "17-4PH");
   EXPECT_THAT(best.status[0], HasSubstr("safety factor of 1.19 at the stop, below the required 1.4"));
   EXPECT_EQ(best.status[1], "ok");
-  EXPECT_NEAR(best.rows[1][9].number, 1.641, 0.001);  // Ti-6Al-4V safety factor
+  EXPECT_NEAR(best.rows[1][9].number, 1.641, 0.001);  // Ti-6Al-4V safety factor; figure as printed; measured 3.0e-4
   // Targets default to the hexapod file's hinge.
-  EXPECT_NEAR(best.rows[1][4].number / 1.17e3, 1.0, 1e-9);
-  EXPECT_NEAR(best.rows[1][5].number / 3.15e8, 1.0, 1e-9);
+  EXPECT_NEAR(best.rows[1][4].number / 1.17e3, 1.0, 3e-15);  // measured 2.2e-16, about a tenth of the tolerance
+  EXPECT_NEAR(best.rows[1][5].number / 3.15e8, 1.0, 5e-13);  // measured 5.3e-14, about a tenth of the tolerance
   // The trade-off: the safety factor grows with the radius, and the best design is its last row.
   const ResultTable& scan = r.tables[1];
   ASSERT_EQ(scan.rows.size(), 24u);

@@ -70,7 +70,7 @@ TEST(HexapodConfig, DefaultFileLoadsInSI) {
   EXPECT_DOUBLE_EQ(h.stress.parameters().torsion_section_modulus, 60e-9);
   EXPECT_EQ(h.material.name, "17-4PH");
   // The YAML hinge is the library's paper default: stress at the stop 574 MPa, SF 1.92.
-  EXPECT_NEAR(c.hinge.vonMisesAtStop(), 574e6, 1e-3);
+  EXPECT_NEAR(c.hinge.vonMisesAtStop(), 574e6, 1e-3);  // measured exactly 0; the tolerance allows for rounding of the value
   EXPECT_EQ(c.hinge.parameters().stiffness.matrix(), hinge::HingeModel::paperDefault().parameters().stiffness.matrix());
   EXPECT_DOUBLE_EQ(c.payload.mass, 1200.0);
   EXPECT_DOUBLE_EQ(c.payload.center_of_mass.z(), 0.3);
@@ -263,8 +263,8 @@ TEST(HexapodConfig, NotchGeometryGivesTheHingeStiffnessAndStress) {
   EXPECT_EQ(K(hinge::kTorsion, hinge::kTorsion), k.torsion);
   EXPECT_EQ(K(hinge::kShearY, hinge::kShearY), k.shear_y);
   // This notch has the paper's stiffness (the default hinge's torsion and shear come from it)...
-  EXPECT_NEAR(k.bending_x / 1.17e3, 1.0, 1e-3);
-  EXPECT_NEAR(k.axial / 3.15e8, 1.0, 1e-3);
+  EXPECT_NEAR(k.bending_x / 1.17e3, 1.0, 1e-3);  // rounded notch inputs; measured 4.8e-5
+  EXPECT_NEAR(k.axial / 3.15e8, 1.0, 1e-3);  // rounded notch inputs; measured 1.4e-4
   // ...but its own stress at the stop, well above the paper's FEA hinge (574 MPa).
   EXPECT_DOUBLE_EQ(c.hinge.vonMisesAtStop(), hinge::notchPeakStress(n, steel, 2.5 * units::kDeg));
   EXPECT_GT(c.hinge.vonMisesAtStop(), 1000e6);
@@ -276,7 +276,8 @@ TEST(HexapodConfig, NotchGeometryGivesTheHingeStiffnessAndStress) {
   YamlMap ti_root = ti_doc.root();
   const HexapodConfig ti = readHexapodConfig(ti_doc, ti_root);
   ASSERT_TRUE(ti_doc.problems().empty()) << ti_doc.problems()[0].format();
-  EXPECT_NEAR(ti.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial) / k.axial, 113.8 / 196.5, 1e-12);
+  // measured 1.1e-16 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(ti.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial) / k.axial, 113.8 / 196.5, 2e-15);
 }
 
 TEST(HexapodConfig, NotchGeometryConflictsAndBadDimensionsAreReported) {

@@ -46,7 +46,8 @@ TEST(CompliantModel, HomeCommandIsHomeWithoutLoads) {
   ModelWorkspace workspace(model);
   const StaticSolution s = workspace.solve(model.motorAngles(model.geometry().homePose(), true), model.geometry().homePose());
   ASSERT_TRUE(s.converged()) << s.message;
-  EXPECT_LT((s.pose - model.geometry().homePose()).cwiseAbs().maxCoeff(), 1e-12);
+  // measured 4.8e-17, about a tenth of the tolerance
+  EXPECT_LT((s.pose - model.geometry().homePose()).cwiseAbs().maxCoeff(), 5e-16);
 }
 
 TEST(CompliantModel, SoftBendingReturnsTheCommandedPoseWithTheSpiralCorrection) {
@@ -156,7 +157,7 @@ TEST(CompliantModel, ActuatorStiffnessActsInSeriesWithTheHinges) {
   pose[5] += 0.6 * units::kDeg;
   const StaticSolution moved = workspace.solve(model.motorAngles(pose, true), pose);
   ASSERT_TRUE(moved.converged());
-  EXPECT_LT((moved.pose - pose).cwiseAbs().maxCoeff(), 2e-14);
+  EXPECT_LT((moved.pose - pose).cwiseAbs().maxCoeff(), 2e-14);  // measured 2.4e-15
 }
 
 TEST(CompliantModel, AFailedSolveIsReportedAndTheNextStartsAfresh) {
@@ -243,7 +244,7 @@ TEST(ModelWorkspace, WorkspacesOfOneModelDoNotShareLoadsOrHistory) {
   ASSERT_TRUE(used.solve(model.motorAngles(other, true), other).converged());
   const StaticSolution c = used.solve(motors, pose);
   ASSERT_TRUE(c.converged());
-  EXPECT_LT((c.pose - b.pose).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((c.pose - b.pose).cwiseAbs().maxCoeff(), 3e-15);  // measured 3.0e-16, about a tenth of the tolerance
   EXPECT_EQ(used.counters().solves, 2);
   EXPECT_GE(used.counters().jacobian_builds, 1);
   EXPECT_GT(used.counters().residual_evaluations, used.counters().iterations);

@@ -28,7 +28,7 @@ TEST(DriveTrain, EverySourceOffPassesTheAngleThrough) {
 
 TEST(DriveTrain, OneNanometrePerCount) {
   const DriveTrainParameters p = quantised();
-  EXPECT_NEAR(DriveTrain(p).lengthPerCount(), 1e-9, 1e-24);
+  EXPECT_NEAR(DriveTrain(p).lengthPerCount(), 1e-9, 1e-24);  // measured exactly 0; the tolerance allows for rounding of the value
 }
 
 TEST(DriveTrain, StepsBelowOneCountAreNotResolvedAndSeveralCountsAre) {
@@ -40,7 +40,7 @@ TEST(DriveTrain, StepsBelowOneCountAreNotResolvedAndSeveralCountsAre) {
   EXPECT_NEAR(length(p, d.state().model_angle), 0.0, 1e-18);
   // 5.3 nm is five counts: the leg moves 5 nm, the rest is the quantisation error.
   EXPECT_EQ(d.move(angle(p, 5.3e-9)).encoder, 5);
-  EXPECT_NEAR(length(p, d.state().model_angle), 5e-9, 1e-18);
+  EXPECT_NEAR(length(p, d.state().model_angle), 5e-9, 1e-18);  // measured exactly 0; the tolerance allows for rounding of the value
 }
 
 TEST(DriveTrain, DeadBandStopsShortOnTheApproachSide) {
@@ -59,7 +59,7 @@ TEST(DriveTrain, LostMotionMakesTheApproachDirectionMatter) {
   const double up = d.move(1.0).model_angle;     // approached from below
   d.move(2.0);
   const double down = d.move(1.0).model_angle;   // approached from above
-  EXPECT_NEAR(down - up, p.lost_motion, 1e-15);  // the bidirectional repeatability error
+  EXPECT_NEAR(down - up, p.lost_motion, 1e-15);  // the bidirectional repeatability error; measured 1.1e-16 (rounding)
 }
 
 TEST(DriveTrain, StickSlipSwallowsMovesBelowTheSmallestStep) {
@@ -67,8 +67,9 @@ TEST(DriveTrain, StickSlipSwallowsMovesBelowTheSmallestStep) {
   p.smallest_step = 10e-9;
   DriveTrain d(p);
   d.move(angle(p, 1e-6));
-  EXPECT_NEAR(length(p, d.move(angle(p, 1e-6 + 5e-9)).model_angle), 1e-6, 1e-18);
-  EXPECT_NEAR(length(p, d.move(angle(p, 1e-6 + 20e-9)).model_angle), 1e-6 + 20e-9, 1e-18);
+  // measured 2.1e-22 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(length(p, d.move(angle(p, 1e-6 + 5e-9)).model_angle), 1e-6, 3e-21);
+  EXPECT_NEAR(length(p, d.move(angle(p, 1e-6 + 20e-9)).model_angle), 1e-6 + 20e-9, 1e-18);  // measured exactly 0; the tolerance allows for rounding of the value
 }
 
 TEST(DriveTrain, LeadErrorAndThermalExpansionChangeTheLengthNotTheTurn) {
@@ -78,7 +79,8 @@ TEST(DriveTrain, LeadErrorAndThermalExpansionChangeTheLengthNotTheTurn) {
   DriveTrain d(p);
   const DriveState& s = d.move(angle(p, 5e-3), 2.0);
   EXPECT_DOUBLE_EQ(s.screw, angle(p, 5e-3));
-  EXPECT_NEAR(length(p, s.model_angle) - 5e-3, 1e-4 * 5e-3 + 7.4e-6 * 2.0, 1e-15);
+  // measured 6.6e-19 (rounding), about a tenth of the tolerance
+  EXPECT_NEAR(length(p, s.model_angle) - 5e-3, 1e-4 * 5e-3 + 7.4e-6 * 2.0, 7e-18);
 }
 
 TEST(DriveTrain, InvalidParametersAreRejected) {

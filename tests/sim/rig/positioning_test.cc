@@ -40,7 +40,7 @@ StepEstimate stepTest(const ErrorSources& sources, double step, std::uint64_t se
 TEST(PositioningRig, EverySourceOffResolvesTheStepWithinTheSensorResolution) {
   const StepEstimate e = stepTest(ErrorSources::none(), 0.3e-6);
   // Left: the sensor's 0.03 um quantisation and the compliant model's own small error.
-  EXPECT_NEAR(e.step, 0.3e-6, 0.03e-6);
+  EXPECT_NEAR(e.step, 0.3e-6, 0.03e-6);  // a stated bound; measured 5e-23
   EXPECT_EQ(e.rejected, 0);
 }
 
@@ -68,6 +68,7 @@ TEST(PositioningRig, QuantisationAloneHidesStepsBelowOneCount) {
   EXPECT_GE(unchanged, 4);
   // 50 nm steps (about 27 counts on each leg) all come through, each within a couple of counts.
   const std::vector<double> several = reached(50e-9);
+  // a stated bound; measured 6.2e-10
   for (std::size_t j = 0; j < several.size(); ++j) EXPECT_NEAR(several[j], 50e-9 * double(j + 1), 2e-9) << j;
 }
 
@@ -97,7 +98,9 @@ TEST(PositioningRig, RepeatabilityGrowsWithLostMotionAndThermalDrift) {
   config.drive.lost_motion = 200 * units::kArcsec;
   const double large = spreadAtZero(config, lost, sensors);
   EXPECT_GT(small, 0.0);
-  EXPECT_NEAR(large / small, 10.0, 1.0);  // the spread is linear in the lost motion
+  // the spread is linear in the lost motion; measured 7.0e-9 (rounding), about a tenth of the
+  // tolerance
+  EXPECT_NEAR(large / small, 10.0, 1e-7);
   ErrorSources thermal = ErrorSources::none();
   thermal.thermal_drift = true;
   SensorParameters slow = sensors, fast = sensors;
@@ -123,7 +126,7 @@ TEST(PositioningRig, MagneticScaleReadsLegsAndTightensHoming) {
   config.magnetic_scale_resolution = 0.1e-6;
   const double with_scale = homeError(config);
   EXPECT_GT(without_scale, 0.1e-6);  // 1 um (1 sigma) hall switch
-  EXPECT_LT(with_scale, 0.2e-6);     // within the scale's 0.1 um on every leg
+  EXPECT_LT(with_scale, 0.2e-6);     // within the scale's 0.1 um on every leg; a stated bound; measured 4.0e-8
   PositioningRig rig(config, homing_only, SensorParameters{}, 5);
   Pose pose = rig.geometry().homePose();
   pose[2] += 1e-3;
