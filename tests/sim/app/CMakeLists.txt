@@ -7,8 +7,8 @@ add_dependencies(cli_test hexbench)
 
 # The default suite against the golden references, as CI runs it.
 add_test(NAME golden_regression
-  COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/regression_results' && '$<TARGET_FILE:hexbench>' run scenarios --out '${CMAKE_CURRENT_BINARY_DIR}/regression_results' --jobs 2 && '$<TARGET_FILE:hexbench>' compare '${CMAKE_CURRENT_BINARY_DIR}/regression_results' results/golden"
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  COMMAND ${CMAKE_COMMAND} -DHEXBENCH=$<TARGET_FILE:hexbench> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/regression_results -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_regression.cmake)
 
 hexbench_add_test(bad_scenarios_test
   SOURCES bad_scenarios_test.cc
