@@ -1,7 +1,6 @@
 // The hexbench command line.
 //
-// Exit codes: 0 success; 2 bad input from the user (arguments, YAML, a pose outside the limits,
-// lengths no pose has); 1 an internal error, or differences beyond tolerance for `compare`.
+// Exit codes: sim/app/exit_codes.h.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -17,6 +16,7 @@
 #include "sim/report/golden.h"
 #include "sim/config/hexapod_config.h"
 #include "sim/kinds/kinematics_report.h"
+#include "sim/app/exit_codes.h"
 #include "sim/app/runner.h"
 #include "sim/kinds/scenario.h"
 
@@ -29,7 +29,6 @@ namespace units = hexbench::units;
 using hexbench::kinematics::kNumLegs;
 using hexbench::kinematics::Pose;
 
-constexpr int kExitUserError = 2;
 
 #ifndef HEXBENCH_SOURCE_DIR
 #define HEXBENCH_SOURCE_DIR "."
@@ -107,7 +106,7 @@ int runIk(const IkOptions& o) {
   if (!limits.withinLimits()) {
     std::cerr << "hexbench ik: the pose is outside the hexapod's limits:\n";
     for (const auto& v : limits.violations) std::cerr << "  " << v.describe() << "\n";
-    return kExitUserError;
+    return hexbench::sim::kExitBadInput;
   }
   return 0;
 }
@@ -134,7 +133,7 @@ int runFk(const FkOptions& o) {
   if (!result.converged()) {
     std::cerr << "hexbench fk: no pose found for these leg lengths: " << hexbench::kinematics::toString(result.status)
               << " after " << result.iterations << " iterations: " << result.message << "\n";
-    return kExitUserError;
+    return hexbench::sim::kExitBadInput;
   }
   if (o.common.format == "table")
     std::cout << "hexapod: " << config.source << "\npose X_BP (R = Rz(gamma)*Ry(beta)*Rx(alpha), fixed axes of B):\n";
@@ -151,12 +150,15 @@ struct RunCommandOptions {
 };
 
 int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, bool ran) {
-  int failed_user = 0, failed_internal = 0;
+  int failed_user = 0, failed_internal = 0, partial = 0;
   for (const auto& o : outcomes) {
     if (o.ok) {
       char seconds[32];
       std::snprintf(seconds, sizeof seconds, "%.2f s", o.seconds);
-      std::cout << "ok      " << o.name << (ran ? " (" + std::string(seconds) + "): " : ": ") << o.summary << "\n";
+      // A scenario some of whose solves did not converge ran, but is not ok.
+      partial += o.failed_solves > 0 ? 1 : 0;
+      std::cout << (o.failed_solves > 0 ? "PARTIAL " : "ok      ") << o.name
+                << (ran ? " (" + std::string(seconds) + "): " : ": ") << o.summary << "\n";
       for (const std::string& change : o.golden_changes) std::cout << "        golden " << change << "\n";
       for (const std::string& warning : o.warnings) std::cout << "        warning: " << warning << "\n";
     } else {
@@ -166,9 +168,12 @@ int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, 
     }
   }
   std::cout << outcomes.size() - static_cast<std::size_t>(failed_user + failed_internal) << " of " << outcomes.size()
-            << " scenarios " << (ran ? "ran" : "are valid") << "\n";
-  if (failed_internal > 0) return 1;
-  return failed_user > 0 ? kExitUserError : 0;
+            << " scenarios " << (ran ? "ran" : "are valid");
+  if (partial > 0) std::cout << ", " << partial << " of them with solves that did not converge";
+  std::cout << "\n";
+  if (failed_internal > 0) return hexbench::sim::kExitInternal;
+  if (failed_user > 0) return hexbench::sim::kExitBadInput;
+  return partial > 0 ? hexbench::sim::kExitFailedSolves : hexbench::sim::kExitOk;
 }
 
 int runScenariosCommand(const RunCommandOptions& o) {
@@ -208,7 +213,7 @@ int compareCommand(const std::string& results, const std::string& golden) {
     return 0;
   }
   std::cout << differences.size() << " differences from the reference tables (beyond tolerance, missing or without a reference)\n";
-  return 1;
+  return hexbench::sim::kExitDifferences;
 }
 
 }  // namespace
@@ -216,7 +221,7 @@ int compareCommand(const std::string& results, const std::string& golden) {
 int main(int argc, char** argv) {
   CLI::App app{"hexbench: simulation testbench for the flexure-jointed M2 hexapod"};
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 success, 2 bad input (arguments, YAML, limits, no solution), 1 internal error.");
+  app.footer(hexbench::sim::kExitCodeHelp);
 
   IkOptions ik_options;
   CLI::App* ik = app.add_subcommand(
@@ -281,7 +286,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "hexbench: " << e.what() << "\nRun with --help for usage.\n";
-    return kExitUserError;
+    return hexbench::sim::kExitBadInput;
   }
 
   try {
@@ -297,13 +302,13 @@ int main(int argc, char** argv) {
     }
   } catch (const hexbench::ConfigError& e) {
     std::cerr << e.what() << "\n";
-    return kExitUserError;
+    return hexbench::sim::kExitBadInput;
   } catch (const hexbench::kinematics::InvalidGeometry& e) {
     std::cerr << e.what() << "\n";
-    return kExitUserError;
+    return hexbench::sim::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "hexbench: internal error: " << e.what() << "\n";
-    return 1;
+    return hexbench::sim::kExitInternal;
   }
-  return 0;
+  return hexbench::sim::kExitOk;
 }

@@ -76,7 +76,9 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
                                        options.out_dir);
         if (!options.golden_dir.empty()) o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables);
         o.ok = true;
-        o.summary = results.summary;
+        o.summary = results.fullSummary();
+        o.solves = results.solves;
+        o.failed_solves = results.failed_solves;
       } catch (const ConfigError& e) {
         o.user_error = true;
         o.summary = e.what();

@@ -18,6 +18,7 @@ struct ScenarioOutcome {
   bool ok = false;
   bool user_error = false;  // the scenario file is bad (exit code 2), not hexbench
   std::string summary;      // one line: what came out, or what went wrong
+  int solves = 0, failed_solves = 0;  // static equilibria asked for, and those that did not converge
   double seconds = 0.0;
   std::vector<std::string> golden_changes;  // with RunOptions::golden_dir: what changed there
   std::vector<std::string> warnings;        // plots that could not be drawn (tables were written)

@@ -16,9 +16,11 @@ using units::kUm;
 
 class ElevationSweepJob : public ScenarioJob {
  public:
-  ElevationSweepJob(HexapodConfig config, double step) : config_(std::move(config)), step_(step) {}
+  ElevationSweepJob(HexapodConfig config, StaticOptions solver, double step)
+      : config_(std::move(config)), solver_(solver), step_(step) {}
 
   ResultSet run() const override {
+    ResultSet result;
     ResultTable t;
     t.name = "elevation_sweep";
     t.title = "Home command against telescope elevation, 1.2 t payload";
@@ -33,9 +35,11 @@ class ElevationSweepJob : public ScenarioJob {
       ModelOptions options;
       options.elevation = elevation;
       const CompliantModel model(config_, options);
-      ModelWorkspace workspace(model);
+      ModelWorkspace workspace(model, solver_);
       const MoveResult r = solveMove(workspace, -1, 0.0, true);
-      const kinematics::Vector6d& e = r.error;
+      tally(result, workspace);
+      // A solve that did not converge has no offsets: its cells stay empty.
+      const kinematics::Vector6d e = r.converged ? r.error : kinematics::Vector6d::Constant(std::nan(""));
       t.addRow({Cell::of(elevation / kDeg), Cell::of(e[0] / kUm), Cell::of(e[1] / kUm), Cell::of(e[2] / kUm),
                 Cell::of(e[3] / kArcsec), Cell::of(e[4] / kArcsec), Cell::of(r.max_stress / units::kMPa),
                 Cell::of(r.min_safety_factor)},
@@ -48,7 +52,6 @@ class ElevationSweepJob : public ScenarioJob {
     t.notes = "Gravity turns about the base's y axis with elevation (90 deg = zenith, gravity along -z of the base); "
               "decentre, piston and tilt are the platform's offsets from home under the home command (the tilts as "
               "components of the rotation vector).";
-    ResultSet result;
     result.tables.push_back(std::move(t));
     Plot plot;
     plot.name = "elevation_sweep";
@@ -65,6 +68,7 @@ class ElevationSweepJob : public ScenarioJob {
 
  private:
   HexapodConfig config_;
+  StaticOptions solver_;
   double step_;
 };
 
@@ -75,7 +79,7 @@ ScenarioKind elevationSweepKind() {
           "home command from horizon to zenith: decentre, tilt, piston, hinge stress and safety against elevation",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
             const double step = in.parameters.quantity("step_deg", Range::closed(0.1, 90));
-            return std::make_unique<ElevationSweepJob>(in.context.hexapod, step);
+            return std::make_unique<ElevationSweepJob>(in.context.hexapod, in.context.solver, step);
           }};
 }
 

@@ -18,7 +18,8 @@ using units::kUm;
 
 class HelixJob : public ScenarioJob {
  public:
-  HelixJob(HexapodConfig config, int steps) : config_(std::move(config)), steps_(steps) {}
+  HelixJob(HexapodConfig config, StaticOptions solver, int steps)
+      : config_(std::move(config)), solver_(solver), steps_(steps) {}
 
   ResultSet run() const override {
     ResultSet result;
@@ -33,7 +34,7 @@ class HelixJob : public ScenarioJob {
       ModelOptions options;
       options.payload = loaded;
       const CompliantModel model(config_, options);
-      ModelWorkspace workspace(model);
+      ModelWorkspace workspace(model, solver_);
       const Pose home = model.geometry().homePose();
       ResultTable t;
       t.name = loaded ? "helix_payload" : "helix_platform_alone";
@@ -52,10 +53,11 @@ class HelixJob : public ScenarioJob {
         desired[1] += 2.0 * kMm * std::sin(2.0 * units::kPi * s);
         desired[2] += 20.0 / 7.0 * kMm * s;
         const MoveResult r = summarize(workspace.solve(model.motorAngles(desired, true), desired), desired, -1);
-        const kinematics::Vector6d& e = r.error;
-        const double pos = r.converged ? e.head<3>().norm() / kUm : nan;
-        const double rot = r.converged ? e.tail<3>().norm() / kArcsec : nan;
-        worst[loaded] = std::max(worst[loaded], r.converged ? pos : 0.0);
+        // A solve that did not converge has no error: every cell of it stays empty.
+        const kinematics::Vector6d e = r.converged ? r.error : kinematics::Vector6d::Constant(nan);
+        const double pos = e.head<3>().norm() / kUm;
+        const double rot = e.tail<3>().norm() / kArcsec;
+        if (r.converged) worst[loaded] = std::max(worst[loaded], pos);
         std::vector<Cell> cells{Cell::of(s)};
         for (int i = 0; i < 3; ++i) cells.push_back(Cell::of((desired[i] - home[i]) / kMm));
         for (int i = 0; i < 3; ++i) cells.push_back(Cell::of(e[i] / kUm));
@@ -69,6 +71,7 @@ class HelixJob : public ScenarioJob {
       }
       position.data += "\n\n";
       result.tables.push_back(std::move(t));
+      tally(result, workspace);
     }
     orientation.data = position.data;
     position.script = "set xlabel 't'\nset ylabel 'position error (um)'\nset grid\n"
@@ -89,6 +92,7 @@ class HelixJob : public ScenarioJob {
 
  private:
   HexapodConfig config_;
+  StaticOptions solver_;
   int steps_;
 };
 
@@ -98,7 +102,7 @@ ScenarioKind helixKind() {
   return {"helix", "the helix of eq. 14 in the compliant model, with and without payload: position and orientation error (Fig. 9)",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
             const int steps = in.parameters.integer("steps", Range::closed(100, 100000));
-            return std::make_unique<HelixJob>(in.context.hexapod, steps);
+            return std::make_unique<HelixJob>(in.context.hexapod, in.context.solver, steps);
           }};
 }
 

@@ -16,10 +16,13 @@ using units::kMm;
 
 class HingeSweepJob : public ScenarioJob {
  public:
-  HingeSweepJob(HexapodConfig config, std::vector<double> factors, double translation, double rotation)
-      : config_(std::move(config)), factors_(std::move(factors)), translation_(translation), rotation_(rotation) {}
+  HingeSweepJob(HexapodConfig config, StaticOptions solver, std::vector<double> factors, double translation,
+                double rotation)
+      : config_(std::move(config)), solver_(solver), factors_(std::move(factors)), translation_(translation),
+        rotation_(rotation) {}
 
   ResultSet run() const override {
+    ResultSet result;
     ResultTable t;
     t.name = "hinge_sweep";
     t.title = "Table 3 errors (1.2 t payload) and lateral stiffness against hinge stiffness";
@@ -48,12 +51,15 @@ class HingeSweepJob : public ScenarioJob {
         p.stiffness = p.stiffness.scaledPerCoordinate(scale);  // couplings of a 6x6 hinge scale with it
         c.hinge = hinge::HingeModel(p);
         const CompliantModel model(c, ModelOptions{});
-        ModelWorkspace workspace(model);
+        ModelWorkspace workspace(model, solver_);
         double worst[4] = {0, 0, 0, 0};
         std::string status = "ok";
         for (int axis = 0; axis < 6; ++axis) {
           const MoveResult r = solveMove(workspace, axis, axis < 3 ? translation_ : rotation_, true);
-          if (!r.converged) status = r.status;
+          if (!r.converged) {
+            status = r.status;
+            continue;
+          }
           if (axis < 3) {
             worst[0] = std::max(worst[0], r.error_um);
             worst[1] = std::max(worst[1], r.parasitic_arcsec);
@@ -63,6 +69,10 @@ class HingeSweepJob : public ScenarioJob {
           }
         }
         const double lateral = pushStiffness(workspace, 0, 1000.0);
+        tally(result, workspace);
+        // The largest errors over the six moves exist only when every move converged.
+        if (status != "ok") std::fill(std::begin(worst), std::end(worst), std::nan(""));
+        if (status == "ok" && !std::isfinite(lateral)) status = "the lateral push did not converge";
         t.addRow({Cell::of(std::string(names[q])), Cell::of(factor), Cell::of(worst[0]), Cell::of(worst[1]),
                   Cell::of(worst[2]), Cell::of(worst[3]), Cell::of(lateral)},
                  status);
@@ -75,7 +85,6 @@ class HingeSweepJob : public ScenarioJob {
     t.notes = "Each row scales one hinge stiffness of all twelve hinges by the factor (bending and shear scale both axes); "
               "the Table 3 moves are solved with the passive-spiral correction and the payload at zenith; the lateral "
               "stiffness is a 1000 N push along x at the platform origin.";
-    ResultSet result;
     result.tables.push_back(std::move(t));
     Plot plot;
     plot.name = "hinge_sweep";
@@ -95,6 +104,7 @@ class HingeSweepJob : public ScenarioJob {
 
  private:
   HexapodConfig config_;
+  StaticOptions solver_;
   std::vector<double> factors_;
   double translation_, rotation_;
 };
@@ -119,7 +129,7 @@ ScenarioKind hingeSweepKind() {
             }
             std::vector<double> factors;
             for (int k = 0; k < points; ++k) factors.push_back(low * std::pow(high / low, double(k) / (points - 1)));
-            return std::make_unique<HingeSweepJob>(in.context.hexapod, factors, translation, rotation);
+            return std::make_unique<HingeSweepJob>(in.context.hexapod, in.context.solver, factors, translation, rotation);
           }};
 }
 

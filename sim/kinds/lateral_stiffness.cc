@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "common/paper.h"
+#include "common/text.h"
 #include "common/units.h"
 #include "kinematics/stiffness.h"
 #include "sim/kinds/kinds.h"
@@ -43,14 +44,15 @@ LineFit fitLine(const std::vector<double>& x, const std::vector<double>& y) {
 
 class LateralStiffnessJob : public ScenarioJob {
  public:
-  LateralStiffnessJob(HexapodConfig config, double max_force, int steps, bool payload)
-      : config_(std::move(config)), max_force_(max_force), steps_(steps), payload_(payload) {}
+  LateralStiffnessJob(HexapodConfig config, StaticOptions solver, double max_force, int steps, bool payload)
+      : config_(std::move(config)), solver_(solver), max_force_(max_force), steps_(steps), payload_(payload) {}
 
   ResultSet run() const override {
     ModelOptions options;
     options.payload = payload_;
+    ResultSet result;
     const CompliantModel model(config_, options);
-    ModelWorkspace workspace(model);
+    ModelWorkspace workspace(model, solver_);
     const Pose home = model.geometry().homePose();
     const kinematics::Vector6d motors = model.motorAngles(home, true);
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -103,7 +105,7 @@ class LateralStiffnessJob : public ScenarioJob {
       data += "\n\n";
       workspace.setExternalLoad(none, none, none);
       const LineFit fit = fitLine(displacements, forces);
-      stiffness[axis] = fit.slope;
+      stiffness[axis] = failed ? nan : fit.slope;
       const paper::Figure& measured = axis == 0 ? paper::kMeasuredLateralStiffnessX : paper::kMeasuredLateralStiffnessY;
       summary.addRow({Cell::of(axis_name), Cell::of(failed ? nan : fit.slope), Cell::of(failed ? nan : fit.r_squared),
                       Cell::of(paper::kSimulatedLateralStiffness.value), Cell::of(measured.value),
@@ -127,8 +129,10 @@ class LateralStiffnessJob : public ScenarioJob {
       ModelOptions off;
       off.payload = false;
       const CompliantModel unloaded(config_, off), loaded(config_, ModelOptions{});
-      ModelWorkspace at_rest(unloaded), under_payload(loaded);
+      ModelWorkspace at_rest(unloaded, solver_), under_payload(loaded, solver_);
       const MoveResult a = solveMove(at_rest, -1, 0.0, true), b = solveMove(under_payload, -1, 0.0, true);
+      tally(result, at_rest);
+      tally(result, under_payload);
       const bool ok = a.converged && b.converged;
       sag.addRow({Cell::of(std::string("piston under the payload")), Cell::of(ok ? (b.error[2] - a.error[2]) / kUm : nan),
                   Cell::of(-paper::kTranslationMoveErrorLoaded.value)},
@@ -139,7 +143,7 @@ class LateralStiffnessJob : public ScenarioJob {
                   paper::kTranslationMoveErrorLoaded.printed + " um for the 1.2 t z error (section " +
                   paper::kTranslationMoveErrorLoaded.section + ").";
     }
-    ResultSet result;
+    tally(result, workspace);
     result.tables.push_back(std::move(summary));
     result.tables.push_back(std::move(sag));
     result.tables.push_back(std::move(points));
@@ -150,11 +154,15 @@ class LateralStiffnessJob : public ScenarioJob {
     plot.script = "set xlabel 'displacement (um)'\nset ylabel 'force (N)'\nset key left top\nset grid\n"
                   "plot 'DATA' index 0 using 1:2 with linespoints title 'x', 'DATA' index 1 using 1:2 with linespoints title 'y'\n";
     result.plots.push_back(std::move(plot));
-    char line[160];
-    std::snprintf(line, sizeof line, "x %.2f N/um, y %.2f N/um (paper: %s simulated, %s / %s measured)", stiffness[0],
-                  stiffness[1], paper::kSimulatedLateralStiffness.printed, paper::kMeasuredLateralStiffnessX.printed,
-                  paper::kMeasuredLateralStiffnessY.printed);
-    result.summary = line;
+    auto figure = [](double k) {
+      if (!std::isfinite(k)) return std::string("not converged");
+      char text[32];
+      std::snprintf(text, sizeof text, "%.2f N/um", k);
+      return std::string(text);
+    };
+    result.summary = "x " + figure(stiffness[0]) + ", y " + figure(stiffness[1]) + " (paper: " +
+                     paper::kSimulatedLateralStiffness.printed + " simulated, " + paper::kMeasuredLateralStiffnessX.printed +
+                     " / " + paper::kMeasuredLateralStiffnessY.printed + " measured)";
     return result;
   }
 
@@ -162,6 +170,7 @@ class LateralStiffnessJob : public ScenarioJob {
 
  private:
   HexapodConfig config_;
+  StaticOptions solver_;
   double max_force_;
   int steps_;
   bool payload_;
@@ -176,7 +185,8 @@ ScenarioKind lateralStiffnessKind() {
             const double max_force = in.parameters.quantity("max_force_N", Range::positive(1e6));
             const int steps = in.parameters.integer("steps", Range::closed(1, 1000));
             const std::string payload = in.parameters.choice("payload", {"on", "off"});
-            return std::make_unique<LateralStiffnessJob>(in.context.hexapod, max_force, steps, payload == "on");
+            return std::make_unique<LateralStiffnessJob>(in.context.hexapod, in.context.solver, max_force, steps,
+                                                         payload == "on");
           }};
 }
 

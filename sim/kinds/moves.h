@@ -7,6 +7,7 @@
 
 #include "kinematics/pose.h"
 #include "sim/model/compliant_model.h"
+#include "sim/report/results.h"
 
 namespace hexbench::sim {
 
@@ -39,6 +40,9 @@ MoveResult summarize(const StaticSolution& s, const kinematics::Pose& desired, i
 /// Commands home + `amount` on `axis` (−1: home itself) with the rigid IK, with or without the
 /// passive-spiral correction, and solves it.
 MoveResult solveMove(ModelWorkspace& workspace, int axis, double amount, bool corrected);
+
+/// Adds the workspace's solves and failed solves to the result's counts.
+void tally(ResultSet& result, const ModelWorkspace& workspace);
 
 /// Lateral stiffness along x (axis 0) or y (1) at the platform origin from one push of `force`
 /// (N), in N/µm; NaN when a solve fails. Leaves the workspace without external load.

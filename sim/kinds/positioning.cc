@@ -104,33 +104,43 @@ struct ExperimentRun {
 // every error-source configuration on both axes and writes one row per run.
 class ExperimentJob : public ScenarioJob {
  public:
-  ExperimentJob(HexapodConfig config, ExperimentSetup setup, double translation_step, double rotation_step,
-                std::uint64_t seed)
-      : config_(std::move(config)), setup_(setup), translation_step_(translation_step), rotation_step_(rotation_step),
-        seed_(seed) {}
+  ExperimentJob(HexapodConfig config, StaticOptions solver, ExperimentSetup setup, double translation_step,
+                double rotation_step, std::uint64_t seed)
+      : config_(std::move(config)), solver_(solver), setup_(setup), translation_step_(translation_step),
+        rotation_step_(rotation_step), seed_(seed) {}
 
  protected:
-  template <class F>
-  void forEachRun(F&& f) const {
+  // Calls `f` for every run; a run whose equilibrium solve fails goes to `failed` with the
+  // reason instead. The rigs' solves are counted in `result`.
+  template <class F, class G>
+  void forEachRun(ResultSet& result, F&& f, G&& failed) const {
     for (const auto& [label, sources] : configurations())
       for (const int axis : {setup_.translation_axis, setup_.rotation_axis}) {
-        PositioningRig rig(config_, sources, setup_.sensors, seed_);
-        f(ExperimentRun{label, axis, axis < 3 ? translation_step_ : rotation_step_, rig});
+        PositioningRig rig(config_, sources, setup_.sensors, seed_, solver_);
+        const ExperimentRun run{label, axis, axis < 3 ? translation_step_ : rotation_step_, rig};
+        try {
+          f(run);
+        } catch (const SolveFailed& e) {
+          failed(run, std::string("a solve did not converge: ") + e.what());
+        }
+        result.solves += int(rig.solverCounters().solves);
+        result.failed_solves += int(rig.solverCounters().failed_solves);
       }
   }
 
   // One row: sources, axis, unit, step, then the measured values (empty when a reading left the
-  // sensor's range), the references, and the verdict ("-" without a result).
+  // sensor's range or a solve failed: `failure` says why), the references, and the verdict ("-"
+  // without a result).
   void addRow(ResultTable& t, const ExperimentRun& run, const std::vector<double>& measured,
-              const std::vector<double>& references, bool verdict) const {
-    const std::string range = rangeStatus(run.rig, setup_.sensors);
+              const std::vector<double>& references, bool verdict, const std::string& failure = "") const {
+    const std::string problem = failure.empty() ? rangeStatus(run.rig, setup_.sensors) : failure;
     const double unit = reportUnit(run.axis);
     std::vector<Cell> cells{Cell::of(run.label), Cell::of(std::string(axisName(run.axis))),
                             Cell::of(std::string(reportUnitName(run.axis))), Cell::of(run.step / unit)};
-    for (const double v : measured) cells.push_back(Cell::of(range.empty() ? v : std::numeric_limits<double>::quiet_NaN()));
+    for (const double v : measured) cells.push_back(Cell::of(problem.empty() ? v : std::numeric_limits<double>::quiet_NaN()));
     for (const double v : references) cells.push_back(Cell::of(v));
-    cells.push_back(Cell::of(std::string(range.empty() ? (verdict ? "yes" : "no") : "-")));
-    t.addRow(std::move(cells), range.empty() ? "ok" : range);
+    cells.push_back(Cell::of(std::string(problem.empty() ? (verdict ? "yes" : "no") : "-")));
+    t.addRow(std::move(cells), problem.empty() ? "ok" : problem);
   }
 
   // The plot script: one data block per tested axis (translation first), drawn with `style`.
@@ -138,8 +148,7 @@ class ExperimentJob : public ScenarioJob {
     return twoAxisPlotScript(xlabel, ylabel, style, setup_.translation_axis, setup_.rotation_axis);
   }
 
-  ResultSet result(ResultTable table, std::vector<Plot> plots, const std::string& experiment) const {
-    ResultSet r;
+  ResultSet result(ResultSet r, ResultTable table, std::vector<Plot> plots, const std::string& experiment) const {
     r.tables.push_back(std::move(table));
     r.plots = std::move(plots);
     r.summary = experiment + " with " + std::to_string(configurations().size()) + " error-source configurations";
@@ -154,6 +163,7 @@ class ExperimentJob : public ScenarioJob {
   }
 
   HexapodConfig config_;
+  StaticOptions solver_;
   ExperimentSetup setup_;
   double translation_step_, rotation_step_;
   std::uint64_t seed_;
@@ -163,9 +173,9 @@ class ExperimentJob : public ScenarioJob {
 
 class ResolutionJob : public ExperimentJob {
  public:
-  ResolutionJob(HexapodConfig config, ExperimentSetup setup, double translation_step, double rotation_step, int segments,
-                std::uint64_t seed)
-      : ExperimentJob(std::move(config), setup, translation_step, rotation_step, seed), segments_(segments) {}
+  ResolutionJob(HexapodConfig config, StaticOptions solver, ExperimentSetup setup, double translation_step,
+                double rotation_step, int segments, std::uint64_t seed)
+      : ExperimentJob(std::move(config), solver, setup, translation_step, rotation_step, seed), segments_(segments) {}
 
   ResultSet run() const override {
     ResultTable t;
@@ -179,7 +189,9 @@ class ResolutionJob : public ExperimentJob {
     steps.title = "Readings through the steps (all sources), like Fig. 15";
     errors.name = "resolution_errors";
     errors.title = "Reading minus theoretical value per segment (all sources), like Fig. 16";
-    forEachRun([&](const ExperimentRun& run) {
+    ResultSet out;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    forEachRun(out, [&](const ExperimentRun& run) {
       const int axis = run.axis;
       const double step = run.step, unit = reportUnit(axis);
       PositioningRig& rig = run.rig;
@@ -223,6 +235,8 @@ class ResolutionJob : public ExperimentJob {
       const StepEstimate e = estimateStep(segments, theoretical, step);
       const bool resolved = e.lower() > 0.0 && std::abs(e.step - step) < 0.5 * step;
       addRow(t, run, {e.step / unit, e.lower() / unit, e.upper() / unit, double(e.rejected)}, {}, resolved);
+    }, [&](const ExperimentRun& run, const std::string& why) {
+      addRow(t, run, {nan, nan, nan, nan}, {}, false, why);
     });
     const SensorParameters& sensor = setup_.sensors;
     t.notes = "Segments of one step each, read by a laser sensor (" + formatNumber(sensor.resolution / kUm) +
@@ -235,7 +249,7 @@ class ResolutionJob : public ExperimentJob {
               " arcsec resolved. The rows with one source off show which source limits the resolution.";
     steps.script = plotScript("time (s)", "reading", "lines");
     errors.script = plotScript("segment", "error", "points pt 7 ps 0.3");
-    return result(std::move(t), {std::move(steps), std::move(errors)}, "resolution");
+    return result(std::move(out), std::move(t), {std::move(steps), std::move(errors)}, "resolution");
   }
   Json inputs() const override {
     Json json = setupInputs();
@@ -251,11 +265,14 @@ class ResolutionJob : public ExperimentJob {
 
 // --- repeatability -----------------------------------------------------------------------------
 
+// The paper's bound, ± in the unit of the axis's rows (section 6.4).
+double bound(int axis) { return (axis < 3 ? paper::kTranslationRepeatability : paper::kRotationRepeatability).value; }
+
 class RepeatabilityJob : public ExperimentJob {
  public:
-  RepeatabilityJob(HexapodConfig config, ExperimentSetup setup, double translation_step, double rotation_step, int cycles,
-                   std::uint64_t seed)
-      : ExperimentJob(std::move(config), setup, translation_step, rotation_step, seed), cycles_(cycles) {}
+  RepeatabilityJob(HexapodConfig config, StaticOptions solver, ExperimentSetup setup, double translation_step,
+                   double rotation_step, int cycles, std::uint64_t seed)
+      : ExperimentJob(std::move(config), solver, setup, translation_step, rotation_step, seed), cycles_(cycles) {}
 
   ResultSet run() const override {
     ResultTable t;
@@ -267,7 +284,8 @@ class RepeatabilityJob : public ExperimentJob {
     Plot plot;
     plot.name = "repeatability";
     plot.title = "Readings at the four positions of each cycle (all sources)";
-    forEachRun([&](const ExperimentRun& run) {
+    ResultSet out;
+    forEachRun(out, [&](const ExperimentRun& run) {
       const int axis = run.axis;
       const double S = run.step, unit = reportUnit(axis);
       PositioningRig& rig = run.rig;
@@ -299,9 +317,9 @@ class RepeatabilityJob : public ExperimentJob {
         const auto [lo, hi] = std::minmax_element(readings->begin(), readings->end());
         worst = std::max(worst, 0.5 * (*hi - *lo));
       }
-      // ± in the row's unit (section 6.4).
-      const double bound = (axis < 3 ? paper::kTranslationRepeatability : paper::kRotationRepeatability).value;
-      addRow(t, run, {worst / unit}, {bound}, worst / unit <= bound);
+      addRow(t, run, {worst / unit}, {bound(axis)}, worst / unit <= bound(axis));
+    }, [&](const ExperimentRun& run, const std::string& why) {
+      addRow(t, run, {std::numeric_limits<double>::quiet_NaN()}, {bound(run.axis)}, false, why);
     });
     t.notes = "Each cycle visits -S, 0, +S and 0; the repeatability is half the largest spread, over the cycles, of "
               "the mean reading at -S, at +S, or at 0 reached from either side. Paper (section " +
@@ -310,7 +328,7 @@ class RepeatabilityJob : public ExperimentJob {
               " arcsec with steps of " + paper::kRepeatabilityTranslationStep.printed + " mm and " +
               paper::kRepeatabilityRotationStep.printed + " arcsec.";
     plot.script = plotScript("visit", "reading minus target", "linespoints");
-    return result(std::move(t), {std::move(plot)}, "repeatability");
+    return result(std::move(out), std::move(t), {std::move(plot)}, "repeatability");
   }
   Json inputs() const override {
     Json json = setupInputs();
@@ -334,8 +352,8 @@ ScenarioKind resolutionKind() {
             const double translation = in.parameters.quantity("translation_step_um", Range::positive(1e3));
             const double rotation = in.parameters.quantity("rotation_step_arcsec", Range::positive(3600));
             const int segments = in.parameters.integer("segments", Range::closed(2, 100));
-            return std::make_unique<ResolutionJob>(in.context.hexapod, setup, translation, rotation, segments,
-                                                   in.context.seed);
+            return std::make_unique<ResolutionJob>(in.context.hexapod, in.context.solver, setup, translation, rotation,
+                                                   segments, in.context.seed);
           }};
 }
 
@@ -347,8 +365,8 @@ ScenarioKind repeatabilityKind() {
             const double translation = in.parameters.quantity("translation_step_mm", Range::positive(10));
             const double rotation = in.parameters.quantity("rotation_step_arcsec", Range::positive(7200));
             const int cycles = in.parameters.integer("cycles", Range::closed(2, 100));
-            return std::make_unique<RepeatabilityJob>(in.context.hexapod, setup, translation, rotation, cycles,
-                                                      in.context.seed);
+            return std::make_unique<RepeatabilityJob>(in.context.hexapod, in.context.solver, setup, translation, rotation,
+                                                      cycles, in.context.seed);
           }};
 }
 

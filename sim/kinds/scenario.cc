@@ -35,6 +35,9 @@ Json Scenario::record() const {
   r["source"] = context.source;
   r["description"] = context.description;
   r["seed"] = context.seed;
+  r["solver"] = {{"max_iterations", context.solver.max_iterations},
+                 {"step_tolerance_m", context.solver.step_tolerance},
+                 {"residual_tolerance_N", context.solver.residual_tolerance}};
   const HexapodConfig& h = context.hexapod;
   Json hexapod;
   hexapod["source"] = h.source;
@@ -90,6 +93,11 @@ Scenario readScenario(YamlDocument& document, const std::string& path) {
   scenario.kind = findScenarioKind(kind_name);
   if (root.has("description")) c.description = root.text("description");
   c.seed = static_cast<std::uint64_t>(root.has("seed") ? root.integer("seed", Range::closed(0, 2147483647)) : 1);
+  if (root.has("solver")) {
+    YamlMap solver = root.map("solver");
+    c.solver.max_iterations = solver.integer("max_iterations", Range::closed(1, 1000));
+    solver.finish();
+  }
 
   // The hexapod: a file name, or an inline map (which may include a file and override it).
   bool hexapod_ok = false;

@@ -8,6 +8,7 @@
 //                                  # includes one and overrides keys, e.g.
 //                                  # {include: hexapod.yaml, hinge: {bending_stiffness_Nm_per_rad: 2.34e3}}
 //   seed: 1                        # optional, for kinds that draw random numbers
+//   solver: {max_iterations: 40}   # optional, the compliant model's Newton iteration limit
 //   parameters: {...}              # the kind's own keys
 // Every scenario passes through loadScenario (strict: every problem in the file together) and
 // its kind's reader, which validates the parameters and returns a job to run.
@@ -21,6 +22,7 @@
 
 #include "sim/config/hexapod_config.h"
 #include "sim/config/yaml_reader.h"
+#include "sim/model/compliant_model.h"
 #include "sim/report/record.h"
 #include "sim/report/results.h"
 
@@ -34,6 +36,7 @@ struct ScenarioContext {
   std::string description;
   std::uint64_t seed = 1;
   HexapodConfig hexapod;
+  StaticOptions solver;  // the static solver's settings (`solver:` in the file, optional)
 };
 
 /// A validated scenario ready to run. run() is deterministic for a given seed, and each job

@@ -17,12 +17,13 @@ using units::kMm;
 
 class Table3Job : public ScenarioJob {
  public:
-  Table3Job(HexapodConfig config, double translation, double rotation, double elevation)
-      : config_(std::move(config)), translation_(translation), rotation_(rotation), elevation_(elevation) {}
+  Table3Job(HexapodConfig config, StaticOptions solver, double translation, double rotation, double elevation)
+      : config_(std::move(config)), solver_(solver), translation_(translation), rotation_(rotation),
+        elevation_(elevation) {}
 
   ResultSet run() const override {
     ResultSet result;
-    for (const bool corrected : {true, false}) result.tables.push_back(table(corrected));
+    for (const bool corrected : {true, false}) result.tables.push_back(table(corrected, result));
     int met = 0, total = 0;
     for (const auto& row : result.tables[0].rows) {
       ++total;
@@ -38,7 +39,7 @@ class Table3Job : public ScenarioJob {
   }
 
  private:
-  ResultTable table(bool corrected) const {
+  ResultTable table(bool corrected, ResultSet& result) const {
     ResultTable t;
     t.name = corrected ? "table3" : "table3_without_spiral_correction";
     t.title = corrected ? "Table 3: commanded moves with the passive-spiral correction"
@@ -66,7 +67,7 @@ class Table3Job : public ScenarioJob {
       options.payload = loaded;
       options.elevation = elevation_;
       const CompliantModel model(config_, options);
-      ModelWorkspace workspace(model);
+      ModelWorkspace workspace(model, solver_);
       for (int axis = 0; axis < 6; ++axis) {
         const bool translation = axis < 3;
         const MoveResult r = solveMove(workspace, axis, translation ? translation_ : rotation_, corrected);
@@ -85,6 +86,7 @@ class Table3Job : public ScenarioJob {
         cells.push_back(Cell::of(std::string(r.converged ? (meets ? "yes" : "no") : "-")));
         t.addRow(std::move(cells), r.status);
       }
+      tally(result, workspace);
     }
     t.notes = std::string("Output minus desired pose at static equilibrium under gravity (elevation ") +
               formatNumber(elevation_ / kDeg) + " deg), motor angles from the rigid inverse kinematics" +
@@ -105,6 +107,7 @@ class Table3Job : public ScenarioJob {
   }
 
   HexapodConfig config_;
+  StaticOptions solver_;
   double translation_, rotation_, elevation_;
 };
 
@@ -132,7 +135,7 @@ ScenarioKind table3Kind() {
                 return nullptr;
               }
             }
-            return std::make_unique<Table3Job>(in.context.hexapod, translation, rotation, elevation);
+            return std::make_unique<Table3Job>(in.context.hexapod, in.context.solver, translation, rotation, elevation);
           }};
 }
 

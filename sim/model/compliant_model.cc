@@ -184,7 +184,8 @@ kinematics::Vector6d CompliantModel::motorAngles(const kinematics::Pose& pose, b
 }
 
 struct ModelWorkspace::Data {
-  explicit Data(const CompliantModel& owner) : model(owner), m(*owner.impl_), state(m.default_state) {
+  Data(const CompliantModel& owner, const StaticOptions& solver_options)
+      : model(owner), m(*owner.impl_), options(solver_options), state(m.default_state) {
     state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);  // SIMBODY-NOTES trap 3
     m.system.realize(state, SimTK::Stage::Position);
   }
@@ -256,13 +257,19 @@ struct ModelWorkspace::Data {
 
   const CompliantModel& model;
   const CompliantModel::Impl& m;
+  const StaticOptions options;
   SimTK::State state;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool have_jacobian = false;
   Counters counters;
 };
 
-ModelWorkspace::ModelWorkspace(const CompliantModel& model) : data_(std::make_unique<Data>(model)) {}
+ModelWorkspace::ModelWorkspace(const CompliantModel& model, const StaticOptions& options)
+    : data_(std::make_unique<Data>(model, options)) {}
+
+StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess) {
+  return solve(motor_angles, guess, data_->options);
+}
 
 ModelWorkspace::~ModelWorkspace() = default;
 
@@ -344,6 +351,7 @@ StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, c
       have_jacobian = false;  // whatever led here, the next solve starts with a fresh Jacobian
       s.status = StaticStatus::kNonFinite;
       s.message = "the residual force became non-finite";
+      ++w.counters.failed_solves;
       return s;
     }
     if (s.iterations > 0 && s.last_step < options.step_tolerance && s.residual < options.residual_tolerance) {
@@ -354,7 +362,8 @@ StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, c
       have_jacobian = false;
       s.status = StaticStatus::kMaxIterations;
       s.message = "no convergence in " + std::to_string(options.max_iterations) + " iterations: residual " +
-                  hexbench::formatNumber(s.residual) + ", last step " + hexbench::formatNumber(s.last_step);
+                  formatNumber(s.residual) + ", last step " + formatNumber(s.last_step);
+      ++w.counters.failed_solves;
       return s;
     }
     if (!have_jacobian || (s.residual > 0.999 * previous && s.residual > options.residual_tolerance)) {
@@ -367,7 +376,8 @@ StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, c
       if (!(lu.rcond() > 1e-18)) {
         have_jacobian = false;
         s.status = StaticStatus::kSingular;
-        s.message = "singular equilibrium Jacobian (reciprocal condition " + hexbench::formatNumber(lu.rcond()) + ")";
+        s.message = "singular equilibrium Jacobian (reciprocal condition " + formatNumber(lu.rcond()) + ")";
+        ++w.counters.failed_solves;
         return s;
       }
     }

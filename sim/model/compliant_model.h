@@ -99,7 +99,8 @@ class CompliantModel {
 /// Everything a solve changes, for one model. Keep the model alive as long as its workspaces.
 class ModelWorkspace {
  public:
-  explicit ModelWorkspace(const CompliantModel& model);
+  /// `options` are the solver settings of every solve() that names none.
+  explicit ModelWorkspace(const CompliantModel& model, const StaticOptions& options = {});
   ~ModelWorkspace();
   ModelWorkspace(const ModelWorkspace&) = delete;
   ModelWorkspace& operator=(const ModelWorkspace&) = delete;
@@ -112,7 +113,9 @@ class ModelWorkspace {
   /// from far away can find a spurious equilibrium with a nut turned by whole revolutions.
   /// The factored Jacobian is kept for the next solve (chord Newton across nearby commands).
   StaticSolution solve(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
-                       const StaticOptions& options = {});
+                       const StaticOptions& options);
+  /// The same with the workspace's own solver settings.
+  StaticSolution solve(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess);
   /// Forgets the factored Jacobian kept from the last solve, so the next solve starts cold.
   void forgetJacobian();
 
@@ -134,6 +137,7 @@ class ModelWorkspace {
   /// Work done in this workspace so far.
   struct Counters {
     long solves = 0;
+    long failed_solves = 0;
     long iterations = 0;
     long jacobian_builds = 0;
     long residual_evaluations = 0;

@@ -29,6 +29,11 @@ void ResultTable::addRow(std::vector<Cell> cells, std::string row_status) {
   status.push_back(std::move(row_status));
 }
 
+std::string ResultSet::fullSummary() const {
+  if (failed_solves == 0) return summary;
+  return std::to_string(failed_solves) + " of " + std::to_string(solves) + " solves did not converge; " + summary;
+}
+
 std::string toCsv(const ResultTable& table) {
   std::string out;
   for (const Column& c : table.columns) out += c.name + ",";

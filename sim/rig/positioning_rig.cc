@@ -32,8 +32,8 @@ void ErrorSources::set(const std::string& name, bool on) {
 }
 
 PositioningRig::PositioningRig(const HexapodConfig& config, const ErrorSources& sources, const SensorParameters& sensors,
-                               std::uint64_t seed)
-    : model_(config), workspace_(model_), sources_(sources), sensors_(sensors), rng_(seed) {
+                               std::uint64_t seed, const StaticOptions& solver)
+    : model_(config), workspace_(model_, solver), sources_(sources), sensors_(sensors), rng_(seed) {
   DriveTrainParameters p = config.drive;
   if (!sources.quantisation) p.encoder_counts_per_rev = 0;
   if (!sources.dead_band || !sources.quantisation) p.dead_band_counts = 0;
@@ -68,7 +68,7 @@ kinematics::Pose PositioningRig::command(const kinematics::Pose& desired, double
     reached[i] = drives_[std::size_t(i)].move(wanted[i], leg_temperature).model_angle + home_offset_[i];
   }
   const StaticSolution s = workspace_.solve(reached, desired);
-  if (!s.converged()) throw std::runtime_error(std::string("equilibrium solve failed: ") + s.message);
+  if (!s.converged()) throw SolveFailed(std::string(toString(s.status)) + ": " + s.message);
   return s.pose;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -40,14 +41,23 @@ struct SensorParameters {
   double thermal_gradient = 0.5;
 };
 
+/// A command of the rig whose equilibrium solve did not converge.
+class SolveFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class PositioningRig {
  public:
   PositioningRig(const HexapodConfig& config, const ErrorSources& sources, const SensorParameters& sensors,
-                 std::uint64_t seed);
+                 std::uint64_t seed, const StaticOptions& solver = {});
 
   /// Commands `desired` (absolute pose), lets `dwell` seconds pass (thermal drift), returns the
-  /// pose reached. Throws std::runtime_error if the equilibrium solve does not converge.
+  /// pose reached. Throws SolveFailed if the equilibrium solve does not converge.
   kinematics::Pose command(const kinematics::Pose& desired, double dwell);
+
+  /// The solves so far and how many did not converge.
+  const ModelWorkspace::Counters& solverCounters() const { return workspace_.counters(); }
 
   /// `seconds` of sensor readings of coordinate `axis` of `pose` (0–2 translation in m, 3–5
   /// rotation in rad from arctan(H/R), eq. 16), relative to the home pose. A displacement the

@@ -280,7 +280,11 @@ TEST_F(Runner, CommandLineExitCodes) {
   // A regression: a reference that disagrees.
   fs::create_directories(dir_ / "golden" / "stiffness");
   std::ofstream(dir_ / "golden" / "stiffness" / "stiffness.csv") << "quantity,status\nx,ok\n";
-  EXPECT_EQ(exitCode("compare " + out + " " + (dir_ / "golden").string()), 1);
+  EXPECT_EQ(exitCode("compare " + out + " " + (dir_ / "golden").string()), 3);
+  // A scenario whose solves do not converge runs, writes empty cells and exits with 4.
+  std::ofstream(dir_ / "stuck.yaml") << "schema_version: 1\nkind: table3\nhexapod: " << (kSource / "scenarios/hexapod.yaml").string()
+                                     << "\nsolver: {max_iterations: 1}\nparameters: {translation_mm: 6, rotation_deg: 0.6}\n";
+  EXPECT_EQ(exitCode("run " + (dir_ / "stuck.yaml").string() + " --out " + out), 4);
 }
 
 }  // namespace
