@@ -10,7 +10,9 @@ namespace hexbench {
 std::optional<std::string> readFile(const std::string& path);
 
 /// Writes `content` to `path` through a temporary file in the same folder and a rename, so that
-/// a reader never sees a half-written file. Throws std::runtime_error on failure.
+/// a reader never sees a half-written file; every byte is written and flushed to disk (fsync)
+/// before the rename. Throws std::runtime_error on any failure (a full disk among them), leaving
+/// `path` as it was.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
 }  // namespace hexbench

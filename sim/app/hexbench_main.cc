@@ -20,6 +20,7 @@
 #include "sim/app/runner.h"
 #include "sim/kinds/scenario.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 namespace {
@@ -150,7 +151,7 @@ struct RunCommandOptions {
 };
 
 int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, bool ran) {
-  int failed_user = 0, failed_internal = 0, partial = 0;
+  int failed_user = 0, failed_internal = 0, partial = 0, stopped = 0;
   for (const auto& o : outcomes) {
     if (o.ok) {
       char seconds[32];
@@ -161,13 +162,16 @@ int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, 
                 << (ran ? " (" + std::string(seconds) + "): " : ": ") << o.summary << "\n";
       for (const std::string& change : o.golden_changes) std::cout << "        golden " << change << "\n";
       for (const std::string& warning : o.warnings) std::cout << "        warning: " << warning << "\n";
+    } else if (o.interrupted) {
+      ++stopped;
+      std::cout << "stopped " << o.name << ": " << o.summary << "\n";
     } else {
       (o.user_error ? failed_user : failed_internal)++;
       std::cout << "FAILED  " << o.name << "\n";
       std::cerr << o.summary << "\n";
     }
   }
-  std::cout << outcomes.size() - static_cast<std::size_t>(failed_user + failed_internal) << " of " << outcomes.size()
+  std::cout << outcomes.size() - static_cast<std::size_t>(failed_user + failed_internal + stopped) << " of " << outcomes.size()
             << " scenarios " << (ran ? "ran" : "are valid");
   if (partial > 0) std::cout << ", " << partial << " of them with solves that did not converge";
   std::cout << "\n";
@@ -183,7 +187,18 @@ int runScenariosCommand(const RunCommandOptions& o) {
   options.progress = isatty(2) != 0;
   if (o.update_golden) options.golden_dir = o.golden;
   const auto files = hexbench::sim::expandScenarioPaths(o.paths);
-  return reportOutcomes(hexbench::sim::runScenarios(files, options), true);
+  // SIGINT and SIGTERM: no new scenario starts, no folder is replaced, staging is removed.
+  struct sigaction stop {};
+  stop.sa_handler = [](int signal_number) { hexbench::sim::requestStop(signal_number); };
+  sigemptyset(&stop.sa_mask);
+  sigaction(SIGINT, &stop, nullptr);
+  sigaction(SIGTERM, &stop, nullptr);
+  const int code = reportOutcomes(hexbench::sim::runScenarios(files, options), true);
+  if (const int signal_number = hexbench::sim::stopSignal(); signal_number != 0) {
+    std::cerr << "hexbench: stopped by signal " << signal_number << "; results of unfinished scenarios not written\n";
+    return 128 + signal_number;
+  }
+  return code;
 }
 
 int checkScenariosCommand(const std::vector<std::string>& paths) {

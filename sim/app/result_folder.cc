@@ -1,28 +1,135 @@
 #include "sim/app/result_folder.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <functional>
-#include <thread>
+#include <iostream>
+#include <map>
+#include <random>
+#include <stdexcept>
 
+#include "common/config_error.h"
 #include "common/files.h"
 #include "sim/report/plot.h"
+#include "sim/report/record.h"
 
 namespace hexbench::sim {
+namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> writeResultFolder(const ResultFiles& files, const std::string& out_dir) {
+constexpr const char* kLockName = ".hexbench.lock";
+constexpr const char* kStagingPrefix = ".staging.";
+
+// A folder hexbench wrote: it holds the marker, or (written before there was a marker) a
+// record.json of hexbench's own that names this scenario.
+bool writtenByHexbench(const fs::path& folder) {
+  std::error_code error;
+  if (!fs::is_directory(fs::symlink_status(folder, error))) return false;
+  if (fs::is_regular_file(fs::symlink_status(folder / kResultMarker, error))) return true;
+  if (!fs::is_regular_file(fs::symlink_status(folder / "record.json", error))) return false;
+  const Json record = Json::parse(readFile((folder / "record.json").string()).value_or(""), nullptr, false);
+  if (!record.is_object()) return false;
+  const auto versions = record.find("versions");
+  const auto scenario = record.find("scenario");
+  return versions != record.end() && versions->is_object() && versions->find("hexbench") != versions->end() &&
+         scenario != record.end() && *scenario == folder.filename().string();
+}
+
+// Makes what was written into `folder` durable before it is swapped in.
+void syncFolder(const fs::path& folder) {
+  const int fd = open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0 || fsync(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    if (fd >= 0) close(fd);
+    throw std::runtime_error("cannot flush " + folder.string() + " to disk: " + reason);
+  }
+  close(fd);
+}
+
+std::string randomSuffix() {
+  std::random_device device;
+  char text[24];
+  std::snprintf(text, sizeof text, "%08x%08x", device(), device());
+  return text;
+}
+
+}  // namespace
+
+bool isReservedResultName(const std::string& name) {
+  return name == "golden" || name.empty() || name[0] == '.' || name.find('/') != std::string::npos;
+}
+
+OutputFolder::OutputFolder(std::string path) : path_(std::move(path)) {
+  std::error_code error;
+  fs::create_directories(path_, error);
+  if (!fs::is_directory(path_)) {
+    throw ConfigError({{path_, 0, 0, "", "", "cannot be used as the output folder" +
+                                                 (error ? ": " + error.message() : std::string(": not a folder"))}});
+  }
+  const std::string lock = (fs::path(path_) / kLockName).string();
+  lock_fd_ = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0) throw ConfigError({{lock, 0, 0, "", "", std::string("cannot open the run lock: ") + std::strerror(errno)}});
+  if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    std::cerr << "hexbench: another run is writing to " << path_ << "; waiting for it to finish\n";
+    while (flock(lock_fd_, LOCK_EX) != 0 && errno == EINTR) {
+    }
+  }
+  // With the lock held, a staging folder of ours belongs to a run that died.
+  for (const auto& entry : fs::directory_iterator(path_, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(kStagingPrefix, 0) == 0 && writtenByHexbench(entry.path())) {
+      fs::remove_all(entry.path(), error);
+      ++stale_removed_;
+    }
+  }
+}
+
+OutputFolder::~OutputFolder() {
+  if (lock_fd_ >= 0) close(lock_fd_);  // releases the lock
+}
+
+void OutputFolder::checkNames(const std::vector<std::string>& names, const std::vector<std::string>& sources) const {
+  std::vector<ConfigProblem> problems;
+  std::map<std::string, std::string> first;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
+    if (isReservedResultName(name)) {
+      problems.push_back({sources[i], 0, 0, "", "",
+                          "its results would go to " + (fs::path(path_) / name).string() +
+                              ", a name hexbench reserves (golden, or a name starting with '.'); rename the file"});
+      continue;
+    }
+    const auto [it, fresh] = first.emplace(name, sources[i]);
+    if (!fresh) {
+      problems.push_back({sources[i], 0, 0, "", "",
+                          "writes the same result folder " + (fs::path(path_) / name).string() + " as " + it->second +
+                              "; run them into different --out folders or rename one"});
+      continue;
+    }
+    const fs::path target = fs::path(path_) / name;
+    std::error_code error;
+    if (fs::exists(fs::symlink_status(target, error)) && !writtenByHexbench(target))
+      problems.push_back({sources[i], 0, 0, "", "",
+                          "refusing to replace " + target.string() + ": hexbench did not write it (no " +
+                              kResultMarker + " in it); move it away or choose another --out"});
+  }
+  if (!problems.empty()) throw ConfigError(problems);
+}
+
+std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*cancelled)()) const {
   std::vector<std::string> plot_problems;
-  fs::create_directories(out_dir);
-  const fs::path out(out_dir);
+  const fs::path out(path_);
   const fs::path final_dir = out / files.scenario;
-  const fs::path staging = out / ("." + files.scenario + ".staging." + std::to_string(getpid()) + "." +
-                                  std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id())));
-  fs::remove_all(staging);
+  const fs::path staging = out / (kStagingPrefix + files.scenario + "." + randomSuffix());
   fs::create_directories(staging);
   try {
+    writeFileAtomically((staging / kResultMarker).string(), "written by hexbench: scenario " + files.scenario + "\n");
     for (const ResultTable& t : files.results->tables) writeFileAtomically((staging / (t.name + ".csv")).string(), toCsv(t));
     writeFileAtomically((staging / "report.md").string(), toMarkdown(files.scenario, files.description, files.results->tables));
     writeFileAtomically((staging / "record.json").string(), files.record_json);
@@ -35,12 +142,21 @@ std::vector<std::string> writeResultFolder(const ResultFiles& files, const std::
         if (!problem.empty()) plot_problems.push_back(problem);
       }
     }
-    const fs::path old = out / ("." + files.scenario + ".old." + std::to_string(getpid()));
-    if (fs::exists(final_dir)) fs::rename(final_dir, old);
-    fs::rename(staging, final_dir);
-    fs::remove_all(old);
+    syncFolder(staging);
+    if (cancelled != nullptr && cancelled()) {
+      fs::remove_all(staging);
+      return plot_problems;
+    }
+    // One atomic step: exchange with the old folder when there is one, else a rename that
+    // refuses to replace anything that appeared meanwhile.
+    const bool exists = fs::exists(fs::symlink_status(final_dir));
+    if (renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, final_dir.c_str(), exists ? RENAME_EXCHANGE : RENAME_NOREPLACE) != 0)
+      throw std::runtime_error("cannot put " + final_dir.string() + " in place: " + std::strerror(errno));
+    syncFolder(out);
+    if (exists) fs::remove_all(staging);  // the old folder, now under the staging name
   } catch (...) {
-    fs::remove_all(staging);
+    std::error_code ignored;
+    fs::remove_all(staging, ignored);
     throw;
   }
   return plot_problems;

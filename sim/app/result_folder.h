@@ -1,6 +1,16 @@
-// Writing one scenario's result folder: every file goes into a staging folder beside the
-// output folder, which then replaces <out>/<scenario> whole, so a reader never sees a folder
-// half written and a failed scenario leaves the old results in place.
+// The output folder of a run and the result folders in it.
+//
+// The output folder belongs to the user; hexbench replaces only what it wrote itself. Every
+// result folder it writes holds a marker file (kResultMarker); a folder from before the marker is
+// recognised by its record.json (hexbench's versions, this scenario's name); anything else at
+// <out>/<name> is refused before any computing. A run holds an exclusive lock on <out>/.hexbench.lock (flock),
+// so runs on one folder wait for each other; the holder of the lock removes what a killed run
+// left (staging folders with the marker), recognised by the lock, not by a process id.
+//
+// One scenario's folder is written into a staging folder beside it (every file flushed to disk,
+// every write checked, a PNG complete to its IEND chunk), which then replaces <out>/<name> in one
+// atomic exchange (renameat2 RENAME_EXCHANGE): the name is never missing, and a reader sees the
+// complete old folder or the complete new one.
 #pragma once
 
 #include <string>
@@ -10,6 +20,9 @@
 
 namespace hexbench::sim {
 
+/// The file that marks a folder as written by hexbench.
+inline constexpr const char* kResultMarker = ".hexbench-result";
+
 struct ResultFiles {
   std::string scenario;     // names the folder
   std::string description;  // for report.md
@@ -17,9 +30,39 @@ struct ResultFiles {
   const ResultSet* results = nullptr;
 };
 
-/// Writes <out_dir>/<scenario>/ (CSV per table, report.md, record.json, PNG per plot) and
-/// returns the plots that could not be drawn (the tables are written regardless: a plot is a
-/// view of them). Throws std::runtime_error when a file cannot be written; the old folder stays.
-std::vector<std::string> writeResultFolder(const ResultFiles& files, const std::string& out_dir);
+class OutputFolder {
+ public:
+  /// Creates `path` if needed, takes its lock (waiting for another run that holds it, after
+  /// saying so on stderr) and removes the staging folders a killed run left. Throws ConfigError
+  /// when `path` cannot be used as a folder.
+  explicit OutputFolder(std::string path);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  /// Refuses, with every problem at once (ConfigError): a result folder name that hexbench
+  /// reserves or that is not a plain name, two scenarios that would write the same folder
+  /// (`sources[i]` wrote `names[i]`), and an existing <out>/<name> that hexbench did not write.
+  void checkNames(const std::vector<std::string>& names, const std::vector<std::string>& sources) const;
+
+  /// Writes <out>/<scenario>/ (CSV per table, report.md, record.json, PNG per plot, the marker)
+  /// and returns the plots that could not be drawn (the tables are written regardless: a plot is
+  /// a view of them). Throws std::runtime_error when a file cannot be written completely; the old
+  /// folder then stays as it was. With `cancelled` returning true before the exchange, nothing is
+  /// replaced and the staging folder is removed.
+  std::vector<std::string> write(const ResultFiles& files, bool (*cancelled)() = nullptr) const;
+
+  const std::string& path() const { return path_; }
+  /// Staging folders of killed runs removed when the lock was taken.
+  int staleFoldersRemoved() const { return stale_removed_; }
+
+ private:
+  std::string path_;
+  int lock_fd_ = -1;
+  int stale_removed_ = 0;
+};
+
+/// Names hexbench uses itself in an output folder, which no scenario may take.
+bool isReservedResultName(const std::string& name);
 
 }  // namespace hexbench::sim

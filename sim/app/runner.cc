@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "common/config_error.h"
 #include "sim/app/build_info.h"
 #include "sim/app/result_folder.h"
 #include "sim/kinds/scenario.h"
@@ -19,6 +20,8 @@ namespace hexbench::sim {
 namespace {
 
 namespace fs = std::filesystem;
+
+std::atomic<int> stop_signal{0};
 
 // record.json: what the scenario ran (Scenario::record), the versions, every table, the summary.
 std::string recordJson(const Scenario& scenario, const ResultSet& results) {
@@ -54,7 +57,15 @@ std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& arg
   return files;
 }
 
+void requestStop(int signal_number) { stop_signal.store(signal_number); }
+int stopSignal() { return stop_signal.load(); }
+
 std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files, const RunOptions& options) {
+  // The folder first (its lock, a killed run's leftovers), then every name it will receive.
+  const OutputFolder out(options.out_dir);
+  std::vector<std::string> names;
+  for (const std::string& file : files) names.push_back(fs::path(file).stem().string());
+  out.checkNames(names, files);
   std::vector<ScenarioOutcome> outcomes(files.size());
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
@@ -65,15 +76,24 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
     for (std::size_t i = next++; i < files.size(); i = next++) {
       ScenarioOutcome& o = outcomes[i];
       o.file = files[i];
-      o.name = fs::path(files[i]).stem().string();
+      o.name = names[i];
+      if (stopSignal() != 0) {
+        o.interrupted = true;
+        o.summary = "not run: the run was stopped";
+        continue;
+      }
       const auto start = std::chrono::steady_clock::now();
       try {
         const Scenario scenario = loadScenario(files[i]);
         o.name = scenario.context.name;
         const ResultSet results = scenario.job->run();
-        o.warnings = writeResultFolder({scenario.context.name, scenario.context.description,
-                                        recordJson(scenario, results), &results},
-                                       options.out_dir);
+        o.warnings = out.write({scenario.context.name, scenario.context.description, recordJson(scenario, results), &results},
+                               [] { return stopSignal() != 0; });
+        if (stopSignal() != 0) {
+          o.interrupted = true;
+          o.summary = "not written: the run was stopped";
+          continue;
+        }
         if (!options.golden_dir.empty()) o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables);
         o.ok = true;
         o.summary = results.fullSummary();

@@ -1,10 +1,12 @@
 // Running scenarios and writing their results.
 //
-// Each scenario is loaded, run and written on its own: its files are first written into a
-// staging folder beside the output folder and the folder is then renamed into place, so an
-// interrupted or failed scenario never leaves half-written results, and a failure in one
-// scenario does not touch the results of the others. Jobs run on worker threads, one scenario
-// (with its own model) per worker at a time.
+// Before anything is computed the run takes the output folder (result_folder.h: its lock, the
+// leftovers of killed runs) and checks every result folder name it will write. Each scenario is
+// then loaded, run and written on its own, into a staging folder swapped in whole, so an
+// interrupted or failed scenario never leaves half-written results and a failure in one scenario
+// does not touch the results of the others. Jobs run on worker threads, one scenario (with its
+// own model) per worker at a time. After requestStop() no new scenario starts and no folder is
+// replaced.
 #pragma once
 
 #include <string>
@@ -19,6 +21,7 @@ struct ScenarioOutcome {
   bool user_error = false;  // the scenario file is bad (exit code 2), not hexbench
   std::string summary;      // one line: what came out, or what went wrong
   int solves = 0, failed_solves = 0;  // static equilibria asked for, and those that did not converge
+  bool interrupted = false;  // not run, or not written, because the run was stopped
   double seconds = 0.0;
   std::vector<std::string> golden_changes;  // with RunOptions::golden_dir: what changed there
   std::vector<std::string> warnings;        // plots that could not be drawn (tables were written)
@@ -36,6 +39,13 @@ struct RunOptions {
 /// not exist.
 std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& arguments);
 
+/// Throws ConfigError, before computing anything, for a result folder name that is reserved, taken
+/// twice, or held by something hexbench did not write.
 std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files, const RunOptions& options);
+
+/// Asks a running batch to stop (async-signal-safe: for SIGINT and SIGTERM handlers).
+void requestStop(int signal_number);
+/// The signal that asked the run to stop, or 0.
+int stopSignal();
 
 }  // namespace hexbench::sim

@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
+#include "sim/app/result_folder.h"
 #include "sim/kinds/scenario.h"
 #include "sim/report/golden.h"
 #include "sim/report/plot.h"
@@ -87,6 +89,7 @@ TEST_F(Runner, AFailedScenarioLosesNothingElseAndLeavesNoPartialFiles) {
   options.out_dir = (dir_ / "out").string();
   fs::create_directories(dir_ / "out" / "stiffness");
   std::ofstream(dir_ / "out" / "stiffness" / "stale.txt") << "from an earlier run";
+  std::ofstream(dir_ / "out" / "stiffness" / kResultMarker) << "written by hexbench";
   const auto outcomes = runScenarios({bad, scenario("stiffness.yaml")}, options);
   EXPECT_FALSE(outcomes[0].ok);
   EXPECT_TRUE(outcomes[0].user_error);
@@ -94,8 +97,11 @@ TEST_F(Runner, AFailedScenarioLosesNothingElseAndLeavesNoPartialFiles) {
   EXPECT_TRUE(outcomes[1].ok);
   EXPECT_FALSE(fs::exists(dir_ / "out" / "broken"));
   EXPECT_FALSE(fs::exists(dir_ / "out" / "stiffness" / "stale.txt"));  // replaced as a whole
+  // Nothing left behind but the run lock, which stays (removing it would race with a waiter).
   for (const auto& entry : fs::directory_iterator(dir_ / "out"))
-    EXPECT_NE(entry.path().filename().string()[0], '.') << "left behind: " << entry.path();
+    if (entry.path().filename() != ".hexbench.lock") {
+      EXPECT_NE(entry.path().filename().string()[0], '.') << "left behind: " << entry.path();
+    }
 }
 
 TEST_F(Runner, ResultsDoNotDependOnTheNumberOfJobs) {
@@ -285,6 +291,88 @@ TEST_F(Runner, CommandLineExitCodes) {
   std::ofstream(dir_ / "stuck.yaml") << "schema_version: 1\nkind: table3\nhexapod: " << (kSource / "scenarios/hexapod.yaml").string()
                                      << "\nsolver: {max_iterations: 1}\nparameters: {translation_mm: 6, rotation_deg: 0.6}\n";
   EXPECT_EQ(exitCode("run " + (dir_ / "stuck.yaml").string() + " --out " + out), 4);
+}
+
+TEST_F(Runner, TheOutputFolderBelongsToTheUser) {
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  // A folder hexbench did not write, at the name a scenario would take: refused before any
+  // computing, every byte kept.
+  fs::create_directories(dir_ / "out" / "stiffness");
+  std::ofstream(dir_ / "out" / "stiffness" / "thesis.tex") << "three years of work";
+  try {
+    runScenarios({scenario("stiffness.yaml"), scenario("table3.yaml")}, options);
+    FAIL() << "replaced a folder hexbench did not write";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("refusing to replace " + (dir_ / "out" / "stiffness").string() +
+                                    ": hexbench did not write it (no .hexbench-result in it)"));
+  }
+  EXPECT_EQ(readText(dir_ / "out" / "stiffness" / "thesis.tex"), "three years of work");
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "table3"));  // nothing computed
+  // A record.json of another scenario does not make it hexbench's either; one of its own does
+  // (folders written before the marker existed).
+  std::ofstream(dir_ / "out" / "stiffness" / "record.json") << R"({"scenario": "table3", "versions": {"hexbench": "0.1.0"}})";
+  EXPECT_THROW(runScenarios({scenario("stiffness.yaml")}, options), ConfigError);
+  std::ofstream(dir_ / "out" / "stiffness" / "record.json") << R"({"scenario": "stiffness", "versions": {"hexbench": "0.1.0"}})";
+  EXPECT_TRUE(runScenarios({scenario("stiffness.yaml")}, options)[0].ok);
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "stiffness" / "thesis.tex"));  // it was hexbench's folder after all
+  // Reserved names and two scenarios with one folder, each named with its file.
+  fs::create_directories(dir_ / "a");
+  fs::create_directories(dir_ / "b");
+  fs::copy_file(scenario("stiffness.yaml"), dir_ / "a" / "golden.yaml");
+  fs::copy_file(scenario("table3.yaml"), dir_ / "a" / "twice.yaml");
+  fs::copy_file(scenario("table3.yaml"), dir_ / "b" / "twice.yaml");
+  options.out_dir = (dir_ / "other").string();
+  try {
+    runScenarios({(dir_ / "a" / "golden.yaml").string(), (dir_ / "a" / "twice.yaml").string(),
+                  (dir_ / "b" / "twice.yaml").string()},
+                 options);
+    FAIL();
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.problems().size(), 2u) << e.what();
+    EXPECT_THAT(e.problems()[0].message, HasSubstr("a name hexbench reserves"));
+    EXPECT_EQ(e.problems()[1].file, (dir_ / "b" / "twice.yaml").string());
+    EXPECT_THAT(e.problems()[1].message, HasSubstr("as " + (dir_ / "a" / "twice.yaml").string()));
+  }
+}
+
+TEST_F(Runner, AKilledRunsLeftoversAreRemovedByTheNextAndOnlyThose) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out / ".staging.stiffness.deadbeef");
+  std::ofstream(out / ".staging.stiffness.deadbeef" / kResultMarker) << "written by hexbench";
+  std::ofstream(out / ".staging.stiffness.deadbeef" / "stiffness.csv") << "half";
+  fs::create_directories(out / ".staging.mine");  // looks alike, but not hexbench's: kept
+  std::ofstream(out / ".staging.mine" / "notes.txt") << "mine";
+  RunOptions options;
+  options.out_dir = out.string();
+  const auto outcomes = runScenarios({scenario("stiffness.yaml")}, options);
+  ASSERT_TRUE(outcomes[0].ok);
+  EXPECT_FALSE(fs::exists(out / ".staging.stiffness.deadbeef"));
+  EXPECT_EQ(readText(out / ".staging.mine" / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::exists(out / "stiffness" / kResultMarker));
+  // Replacing a folder hexbench wrote leaves no staging folder behind.
+  ASSERT_TRUE(runScenarios({scenario("stiffness.yaml")}, options)[0].ok);
+  int staging = 0;
+  for (const auto& entry : fs::directory_iterator(out))
+    staging += entry.path().filename().string().rfind(".staging.", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(staging, 1);  // .staging.mine only
+}
+
+TEST_F(Runner, ConcurrentRunsOnOneFolderWaitForEachOther) {
+  // Four processes on one output folder: each waits for the lock, each writes whole folders.
+  const std::string out = (dir_ / "out").string();
+  std::vector<std::thread> runs;
+  std::vector<int> codes(4, -1);
+  for (int k = 0; k < 4; ++k)
+    runs.emplace_back([&, k] {
+      codes[std::size_t(k)] = testing::runCommand("cd '" + kSource.string() + "' && '" + HEXBENCH_BINARY +
+                                                  "' run scenarios/stiffness.yaml scenarios/ik_table3_poses.yaml --out " + out)
+                                  .exit_code;
+    });
+  for (std::thread& t : runs) t.join();
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(codes[std::size_t(k)], 0) << "run " << k;
+  EXPECT_EQ(readText(fs::path(out) / "stiffness" / "stiffness.csv"),
+            readText(kSource / "results" / "golden" / "stiffness" / "stiffness.csv"));
 }
 
 }  // namespace
