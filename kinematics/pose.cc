@@ -62,8 +62,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 Vector6d poseError(const Pose& actual, const Pose& desired) {
   Vector6d e;
   e.head<3>() = actual.head<3>() - desired.head<3>();
-  const Eigen::Matrix3d R_error = rotationFromAngles(desired[3], desired[4], desired[5]).transpose() *
-                                  rotationFromAngles(actual[3], actual[4], actual[5]);
+  const Eigen::Matrix3d R_error = rotationFromAngles(actual[3], actual[4], actual[5]) *
+                                  rotationFromAngles(desired[3], desired[4], desired[5]).transpose();
   const Eigen::AngleAxisd rotation(R_error);
   e.tail<3>() = rotation.angle() * rotation.axis();
   return e;

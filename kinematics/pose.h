@@ -45,10 +45,10 @@ Eigen::Matrix3d angularVelocityMap(double alpha, double beta, double gamma);
 /// Skew-symmetric matrix [v]× with [v]×·w = v × w.
 Eigen::Matrix3d skew(const Eigen::Vector3d& v);
 
-/// The error of pose `actual` against `desired` as Pinocchio's log6 would split it: the
-/// translation actual − desired (in B) and the rotation vector log(R_desiredᵀ·R_actual), i.e. the
-/// small rotation that takes the desired platform frame to the actual one, about the desired
-/// frame's axes. Unlike a difference of angle triples it does not depend on the angle convention.
+/// The error of pose `actual` against `desired`, both parts in B: the translation actual −
+/// desired and the rotation vector log(R_actual·R_desiredᵀ), i.e. the small rotation about B's
+/// fixed x, y, z axes that takes the desired platform orientation to the actual one. Unlike a
+/// difference of angle triples it does not depend on the angle convention.
 Vector6d poseError(const Pose& actual, const Pose& desired);
 
 }  // namespace hexbench::kinematics

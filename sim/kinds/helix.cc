@@ -82,7 +82,7 @@ class HelixJob : public ScenarioJob {
     result.plots.push_back(std::move(orientation));
     result.tables[0].notes = "Trajectory of eq. 14 commanded with the rigid IK and the passive-spiral correction; errors are "
                              "output minus desired under gravity at zenith (so they include the sag), the rotation as "
-                             "the vector log(R_desired^T R). See the PNG plots (like the paper's Fig. 9) and the CSV files.";
+                             "the vector log(R R_desired^T) about B's axes. See the PNG plots (like the paper's Fig. 9) and the CSV files.";
     char line[128];
     std::snprintf(line, sizeof line, "largest position error %.2f um alone, %.2f um with the payload", worst[0], worst[1]);
     result.summary = line;

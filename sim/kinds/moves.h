@@ -23,8 +23,7 @@ PaperBound paperBound(bool loaded, bool translation_move);
 struct MoveResult {
   bool converged = false;
   std::string status;  // "ok", or what went wrong
-  /// kinematics::poseError(reached, desired): translation in B, rotation vector about the
-  /// desired platform axes (m, rad).
+  /// kinematics::poseError(reached, desired): translation and rotation vector, both in B (m, rad).
   kinematics::Vector6d error = kinematics::Vector6d::Zero();
   double error_um = std::numeric_limits<double>::quiet_NaN();      // along the commanded axis
   double error_arcsec = std::numeric_limits<double>::quiet_NaN();  // (the other one stays NaN)

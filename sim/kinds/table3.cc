@@ -91,8 +91,8 @@ class Table3Job : public ScenarioJob {
     t.notes = std::string("Output minus desired pose at static equilibrium under gravity (elevation ") +
               formatNumber(elevation_ / kDeg) + " deg), motor angles from the rigid inverse kinematics" +
               (corrected ? " with the passive-spiral correction (eqs. 6-13)." : " WITHOUT the passive-spiral correction.") +
-              " dx, dy, dz are in B; dalpha, dbeta, dgamma are the rotation vector log(R_desired^T R) about the desired "
-              "platform axes (the error rotation itself, not a difference of angle triples). error is along the "
+              " dx, dy, dz are in B; dalpha, dbeta, dgamma are the rotation vector log(R R_desired^T) about B's fixed "
+              "axes (the error rotation itself, not a difference of angle triples). error is along the "
               "commanded axis; parasitic is the largest of the other translations or rotations. The paper's Table 3 "
               "values are not available; its bounds (section " + paper::kTranslationMoveError.section + ") are: " +
               paper::kTable3Translation.printed + " mm moves, error < " + paper::kTranslationMoveError.printed +

@@ -72,12 +72,12 @@ TEST(Pose, AngularVelocityMapMatchesFiniteDifferences) {
   }
 }
 
-TEST(Pose, PoseErrorIsTheRotationVectorAboutTheDesiredFrame) {
+TEST(Pose, PoseErrorIsTheRotationVectorAboutTheFixedAxes) {
   Pose desired;
   desired << 0.01, -0.02, 0.55, 0.3 * M_PI / 180, -0.2 * M_PI / 180, 0.6 * M_PI / 180;
-  const Eigen::Vector3d v(2e-6, -3e-6, 1.5e-6);  // rad, about the desired platform's axes
+  const Eigen::Vector3d v(2e-6, -3e-6, 1.5e-6);  // rad, about the fixed axes of B
   Transform X = transformFromPose(desired);
-  X.R_BP = X.R_BP * Eigen::AngleAxisd(v.norm(), v.normalized()).toRotationMatrix();
+  X.R_BP = Eigen::AngleAxisd(v.norm(), v.normalized()).toRotationMatrix() * X.R_BP;
   X.p_BoPo_B += Eigen::Vector3d(1e-6, 2e-6, -3e-6);
   const Pose actual = poseFromTransform(X);
   const Vector6d e = poseError(actual, desired);
@@ -85,9 +85,10 @@ TEST(Pose, PoseErrorIsTheRotationVectorAboutTheDesiredFrame) {
   EXPECT_LT((e.head<3>() - Eigen::Vector3d(1e-6, 2e-6, -3e-6)).cwiseAbs().maxCoeff(), 3e-16);
   // Recovered through angle triples and back: measured 2e-17 rad; 1e-15 asserted.
   EXPECT_LT((e.tail<3>() - v).cwiseAbs().maxCoeff(), 1e-15);
-  // The difference of the angle triples mixes the axes by the commanded angles (about 1 %).
+  // The difference of the angle triples is not the rotation: at these angles the angle rates map
+  // to B's axes through a matrix about 1 % from the identity.
   EXPECT_GT(((actual - desired).tail<3>() - v).cwiseAbs().maxCoeff(), 1e-8);
-  EXPECT_EQ(poseError(desired, desired).norm(), 0.0);
+  EXPECT_LT(poseError(desired, desired).norm(), 1e-15);  // measured 2e-19: R·Rᵀ is the identity to rounding
 }
 
 }  // namespace
