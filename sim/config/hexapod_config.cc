@@ -3,7 +3,9 @@
 namespace hexbench::sim {
 
 kinematics::HexapodGeometry HexapodConfig::geometry() const {
-  return kinematics::HexapodGeometry::fromSymmetric(symmetric, actuator);
+  kinematics::ActuatorParameters a = actuator;
+  a.hinge_angle_limit = hinge.parameters().stop.limit();  // the kinematic limit is the hinge's stop
+  return kinematics::HexapodGeometry::fromSymmetric(symmetric, a);
 }
 
 }  // namespace hexbench::sim

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/paper.h"
 #include "common/units.h"
 #include "hinge_model/hinge_model.h"
 #include "kinematics/geometry.h"
@@ -19,7 +20,9 @@ inline constexpr int kHexapodSchemaVersion = 1;
 /// The drive train of one leg (sim/rig/drive_train.h): from the screw angle the kinematics ask
 /// for to the screw angle reached. Angles in rad, lengths in m; every error source is off at 0.
 struct DriveTrainParameters {
-  double pitch = 1e-3 / (2.0 * units::kPi);  // m of leg per rad of screw (kinematics::signedPitch of the actuator)
+  /// m of leg per rad of screw; the default is the paper's lead, right-handed. Whoever builds a
+  /// drive for a hexapod sets it from the actuator (kinematics::signedPitch).
+  double pitch = paper::kScrewLead.value * units::kMm / (2.0 * units::kPi);
   double harmonic_ratio = 100.0;    // motor turns per screw turn
   int encoder_counts_per_rev = 0;   // motor encoder; 0 = continuous (no quantisation)
   int dead_band_counts = 0;         // the loop settles within ± this many counts
@@ -46,17 +49,19 @@ struct LegBodiesConfig {
 struct HexapodConfig {
   std::string source;  // file it came from
   kinematics::SymmetricParameters symmetric;
+  /// Lead, hand and stroke. Its hinge_angle_limit is not used: geometry() takes the limit from
+  /// the hinge's stop, so that the two cannot disagree.
   kinematics::ActuatorParameters actuator;
   /// Actuator axial stiffness in series with the hinges, N/m; infinity = rigid (the paper's
   /// co-simulation).
   double actuator_stiffness = std::numeric_limits<double>::infinity();
-  /// Every one of the twelve hinges (the rotation limit is also in actuator.hinge_angle_limit,
-  /// for the kinematic limit checks).
+  /// Every one of the twelve hinges.
   hinge::HingeModel hinge = hinge::HingeModel::paperDefault();
   RigidBodyConfig platform;  // frame P
   RigidBodyConfig payload;   // mirror and cell, in frame P
   LegBodiesConfig leg_bodies;
-  /// Drive train of every leg (its pitch is set from the geometry's lead and hand).
+  /// Drive train of every leg. Its pitch is not used: the rig takes it from the actuator's lead
+  /// and hand (kinematics::signedPitch), as the model does.
   DriveTrainParameters drive;
   double homing_repeatability = 0.0;  // m, 1σ of the hall-switch home position per leg
   /// m, resolution of the magnetic scale, an absolute leg-length reading; 0 = no scale.

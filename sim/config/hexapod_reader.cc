@@ -170,8 +170,6 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
 
   YamlMap hinge = root.map("hinge");
   std::optional<hinge::HingeModel> hinge_model = readHinge(document, hinge);
-  c.actuator.hinge_angle_limit =
-      hinge_model ? hinge_model->parameters().stop.limit() : std::numeric_limits<double>::quiet_NaN();
 
   c.platform = readBody(document, root.map("platform"));
   c.payload = readBody(document, root.map("payload"));
@@ -207,8 +205,6 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
         document.addProblem(geometry.mark(), "geometry", "", problem);
     }
   }
-  if (std::isfinite(c.actuator.screw_lead))
-    c.drive.pitch = kinematics::signedPitch(c.actuator);
   c.assumptions = document.assumptions();
   return c;
 }

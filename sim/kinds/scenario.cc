@@ -45,7 +45,7 @@ Json Scenario::record() const {
   hexapod["platform_radius_mm"] = h.symmetric.platform_radius / units::kMm;
   hexapod["height_mm"] = h.symmetric.height / units::kMm;
   hexapod["screw_lead_mm"] = h.actuator.screw_lead / units::kMm;
-  hexapod["hinge_rotation_limit_rad"] = h.actuator.hinge_angle_limit;
+  hexapod["hinge_rotation_limit_rad"] = h.hinge.parameters().stop.limit();
   Json stiffness = Json::array();
   for (int row = 0; row < 6; ++row) {
     Json values = Json::array();

@@ -45,9 +45,10 @@ class StiffnessJob : public ScenarioJob {
     row("lateral y, rotation held", s.lateral_y_rotation_held, nan, nan);
     row("vertical, rotation held", s.vertical_rotation_held, nan, nan);
     summary.notes = "K = J^T diag(k_leg) J (kinematics/stiffness.h): legs of two hinges (axial " + formatNumber(hinge_axial_) +
-                    " N/m each) in series with the actuator; hinge bending and torsion are left out, and so is the "
-                    "screw's back-drive through the hinges' torsion, which makes each leg softer: the compliant model "
-                    "(lateral_stiffness) comes out softer than this figure. Paper: " +
+                    " N/m each) in series with the actuator. Left out: the hinges' bending, which stiffens the "
+                    "hexapod, and the screws' back-drive through the hinges' torsion, which softens each leg; the "
+                    "compliant model (lateral_stiffness) has both, and differs from this figure in either direction "
+                    "with the hinges. Paper: " +
                     paper::kSimulatedLateralStiffness.printed + " N/um simulated (section " + paper::kSimulatedLateralStiffness.section +
                     "), " + paper::kMeasuredLateralStiffnessX.printed + " (x) and " +
                     paper::kMeasuredLateralStiffnessY.printed + " (y) N/um measured (section " +

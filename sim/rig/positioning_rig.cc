@@ -35,6 +35,7 @@ PositioningRig::PositioningRig(const HexapodConfig& config, const ErrorSources& 
                                std::uint64_t seed, const StaticOptions& solver)
     : model_(config), workspace_(model_, solver), sources_(sources), sensors_(sensors), rng_(seed) {
   DriveTrainParameters p = config.drive;
+  p.pitch = kinematics::signedPitch(config.actuator);  // the model's pitch, from one place
   if (!sources.quantisation) p.encoder_counts_per_rev = 0;
   if (!sources.dead_band || !sources.quantisation) p.dead_band_counts = 0;
   if (!sources.transmission_error) p.transmission_error = 0.0;

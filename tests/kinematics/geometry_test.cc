@@ -216,8 +216,8 @@ TEST(Geometry, Equation11FlipsABaseAxisThatPointsBackward) {
   e.n_B[2] = -e.n_B[2];  // θ_30 = 180°
   const HexapodGeometry flipped = HexapodGeometry::fromCoordinates(e, referenceActuator());
   const HexapodGeometry reference = referenceGeometry();
-  // measured 6.8e-18 (rounding), about a tenth of the tolerance
-  EXPECT_LT((flipped.n_B(2) - reference.n_B(2)).norm(), 7e-17);
+  // measured 6.8e-18 (rounding); a unit vector's components round at 1.1e-16, so 1e-15 is asserted
+  EXPECT_LT((flipped.n_B(2) - reference.n_B(2)).norm(), 1e-15);
   EXPECT_NEAR(flipped.homeTwist(2), 0.0, 1e-15);  // measured exactly 0; the tolerance allows for rounding of the value
 }
 

@@ -51,8 +51,8 @@ TEST(Pose, GimbalLockKeepsTheRotation) {
   Transform X;
   X.R_BP = R;
   const Pose pose = poseFromTransform(X);
-  // measured 1.8e-17 (rounding), about a tenth of the tolerance
-  EXPECT_LT((rotationFromAngles(pose[3], pose[4], pose[5]) - R).cwiseAbs().maxCoeff(), 2e-16);
+  // measured 1.8e-17 (rounding); entries near 1 round at 1.1e-16, so 8 units (1e-15) are asserted
+  EXPECT_LT((rotationFromAngles(pose[3], pose[4], pose[5]) - R).cwiseAbs().maxCoeff(), 1e-15);
 }
 
 TEST(Pose, AngularVelocityMapMatchesFiniteDifferences) {

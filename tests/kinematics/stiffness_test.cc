@@ -29,7 +29,7 @@ TEST(Stiffness, MatrixIsSymmetricPositiveDefinite) {
   RandomPoses poses(g, 6e-3, 0.6 * kDeg);
   for (int n = 0; n < 20; ++n) {
     const Matrix6d K = stiffnessMatrix(g, poses.next(), referenceLegs());
-    // measured 5.6e-17 relative (rounding), about a tenth of the tolerance
+    // measured 5.6e-17 relative (rounding); 8 units of rounding (1e-15) are asserted
     EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-15 * K.cwiseAbs().maxCoeff());
     const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(K);
     EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);

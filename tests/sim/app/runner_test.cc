@@ -61,8 +61,10 @@ TEST_F(Runner, WritesCsvMarkdownJsonAndPng) {
   const fs::path s = dir_ / "out" / "stiffness";
   EXPECT_EQ(readText(s / "stiffness.csv").rfind("quantity,hexbench_N_per_um,paper_simulated_N_per_um,paper_measured_N_per_um,status\n", 0), 0u);
   EXPECT_THAT(readText(s / "report.md"), HasSubstr("| lateral x, platform free to rotate | 141.131 | 139.71 | 131.6 | ok |"));
-  // The compliant model (139.70 N/um in lateral_stiffness) is softer than this analytic figure.
-  EXPECT_THAT(readText(s / "report.md"), HasSubstr("the compliant model (lateral_stiffness) comes out softer"));
+  // The note names both effects the analytic figure leaves out (with the default hinges the compliant
+  // model is softer, 139.70 against 141.13 N/um; with bending at 100 times it is stiffer, 142.66).
+  EXPECT_THAT(readText(s / "report.md"), HasSubstr("the hinges' bending, which stiffens the hexapod"));
+  EXPECT_THAT(readText(s / "report.md"), HasSubstr("back-drive through the hinges' torsion, which softens each leg"));
   const Json record = Json::parse(readText(s / "record.json"));
   EXPECT_EQ(record["scenario"], "stiffness");
   EXPECT_EQ(record["kind"], "stiffness");

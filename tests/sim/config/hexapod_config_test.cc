@@ -58,7 +58,7 @@ TEST(HexapodConfig, DefaultFileLoadsInSI) {
   EXPECT_DOUBLE_EQ(c.symmetric.base_pair_separation, 20 * units::kDeg);
   EXPECT_DOUBLE_EQ(c.actuator.screw_lead, 1e-3);
   EXPECT_EQ(c.actuator.screw_hand, kinematics::ScrewHand::kRight);
-  EXPECT_DOUBLE_EQ(c.actuator.hinge_angle_limit, 2.5 * units::kDeg);
+  EXPECT_DOUBLE_EQ(c.geometry().actuator().hinge_angle_limit, 2.5 * units::kDeg);  // from the hinge's stop
   EXPECT_EQ(c.actuator_stiffness, std::numeric_limits<double>::infinity());
   const hinge::HingeModelParameters& h = c.hinge.parameters();
   EXPECT_DOUBLE_EQ(h.stiffness(hinge::kAxial, hinge::kAxial), 3.15e8);

@@ -148,7 +148,8 @@ class KeyCoverage : public ::testing::Test {
     pose[0] += 30e-3;
     const StaticSolution s = workspace.solve(model.motorAngles(pose, true), pose);
     char line[256];
-    std::snprintf(line, sizeof line, "%d %.17g %.17g %.17g %.17g", int(s.status), s.pose[0], s.pose[1], s.pose[2], s.pose[4]);
+    std::snprintf(line, sizeof line, "%s %.17g %.17g %.17g %.17g", s.converged() ? "ok" : "not converged", s.pose[0],
+                  s.pose[1], s.pose[2], s.pose[4]);
     out.push_back(line);
     return out;
   }
@@ -187,6 +188,8 @@ TEST_F(KeyCoverage, EveryNumericKeyOfTheDefaultHexapodChangesAnOutputOrSaysItIsN
       }
     }
     const std::vector<std::string> got = outputs(file, reference);
+    // A change is a change of results, not a solve that fails: no probe may stop converging.
+    for (const std::string& text : got) EXPECT_EQ(text.find("not converged"), std::string::npos) << key.path;
     const bool differs = got.size() < reference.size() || got != reference;
     const bool says_unused = key.reason.find(kNotUsedYet) != std::string::npos;
     if (says_unused) documented.push_back(key.path);

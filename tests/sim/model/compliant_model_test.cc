@@ -46,8 +46,8 @@ TEST(CompliantModel, HomeCommandIsHomeWithoutLoads) {
   ModelWorkspace workspace(model);
   const StaticSolution s = workspace.solve(model.motorAngles(model.geometry().homePose(), true), model.geometry().homePose());
   ASSERT_TRUE(s.converged()) << s.message;
-  // measured 4.8e-17, about a tenth of the tolerance
-  EXPECT_LT((s.pose - model.geometry().homePose()).cwiseAbs().maxCoeff(), 5e-16);
+  // measured 4.8e-17; the pose's z of 0.54 m rounds at 1.1e-16 m, so 8 units (1e-15) are asserted
+  EXPECT_LT((s.pose - model.geometry().homePose()).cwiseAbs().maxCoeff(), 1e-15);
 }
 
 TEST(CompliantModel, SoftBendingReturnsTheCommandedPoseWithTheSpiralCorrection) {

@@ -235,16 +235,20 @@ TEST(HingeForce, PivotDriftMovesTheRotationCentreAsTheHingeModelDescribes) {
   at_centre << bend_x, bend_y, 0.0, c.x(), c.y(), c.z();
   rig.place(at_centre);
   const hinge::Vector6d tau = rig.hinge->generalizedForce(at_centre);
+  // What Simbody applies to the body agrees: no force on its translations (the Free
+  // mobilizer's last three generalized forces are the force on the body, in Ground). Placing the
+  // body through transforms leaves about 1e-17 m of rounding times 3e8 N/m: measured 1.1e-8 N,
+  // 1e-7 N asserted, against more than 1e4 N at the undrifted centre below.
+  EXPECT_LT(rig.generalizedForces().tail<3>().cwiseAbs().maxCoeff(), 1e-7);
   // Measured exactly 0 N; the rounding floor of 3e8 N/m times 1e-4 m offsets is about 1e-11 N,
   // so 1e-10 N is asserted (against more than 1e4 N at the undrifted centre below).
   EXPECT_LT(tau.tail<3>().cwiseAbs().maxCoeff(), 1e-10);
   hinge::Vector6d undrifted = at_centre;
   undrifted.tail<3>().setZero();
   EXPECT_GT(rig.hinge->generalizedForce(undrifted).tail<3>().cwiseAbs().maxCoeff(), 1e4);
-  // The paper's check point F (OF = 64.1 mm along the leg) lands where checkPointPosition puts it.
-  const SimTK::Transform X_FM = ~kX_GF * rig.body.getBodyTransform(rig.state) * kX_BM;
-  const Eigen::Vector3d F = toEigen(X_FM * SimTK::Vec3(0, 0, hinge::kCheckPointDistance));
-  EXPECT_LT((F - hinge::checkPointPosition(drift, bend_x, bend_y)).cwiseAbs().maxCoeff(), 1e-15);  // measured 6.9e-17 m
+  // The deformation the hinge model sees there is pure bending: the drift is taken out.
+  const hinge::Vector6d d = rig.hinge->deformation(rig.state);
+  EXPECT_LT(d.tail<3>().cwiseAbs().maxCoeff(), 1e-15);  // rounding of the 1e-4 m offsets
 }
 
 }  // namespace
