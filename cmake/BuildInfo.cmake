@@ -1,6 +1,7 @@
 # Run at every build (cmake -P): writes the revision the program is built from, with a dirty
 # flag, into OUTPUT, touching the file only when its content changes. Inputs: SOURCE_DIR,
-# OUTPUT, VERSION.
+# OUTPUT, VERSION. "dirty" means changes to tracked files (staged or not); files git does not
+# track yet do not count.
 find_package(Git QUIET)
 set(revision "unknown")
 if(GIT_FOUND)

@@ -60,17 +60,15 @@ hinge::Vector6d HingeForce::generalizedForce(const hinge::Vector6d& q) const {
 void HingeForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                            SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
   const SimTK::Transform X_GF = body_1_.getBodyTransform(state) * X_B1F_;
-  const SimTK::Transform X = ~X_GF * (body_2_.getBodyTransform(state) * X_B2M_);
-  const SimTK::Vec3 angles = X.R().convertRotationToBodyFixedXYZ();
-  hinge::Vector6d q;
-  q << angles[0], angles[1], angles[2], X.p()[0], X.p()[1], X.p()[2];
+  const hinge::Vector6d q = coordinates(state);
   const hinge::Vector6d tau = generalizedForce(q);
+  const SimTK::Vec3 p_FoMo_F(q[3], q[4], q[5]);
   const ::Eigen::Vector3d moment_F = bodyXyzRateMatrix(q[0], q[1]).transpose().lu().solve(tau.head<3>());
   const SimTK::Vec3 moment_G = X_GF.R() * toVec3(moment_F);
   const SimTK::Vec3 force_G = X_GF.R() * toVec3(tau.tail<3>());
   body_2_.applyForceToBodyPoint(state, X_B2M_.p(), force_G, body_forces);
   body_2_.applyBodyTorque(state, moment_G, body_forces);
-  body_1_.applyForceToBodyPoint(state, X_B1F_ * X.p(), -force_G, body_forces);
+  body_1_.applyForceToBodyPoint(state, X_B1F_ * p_FoMo_F, -force_G, body_forces);
   body_1_.applyBodyTorque(state, -moment_G, body_forces);
 }
 

@@ -1,6 +1,7 @@
 #include "sim/report/plot.h"
 
 #include <filesystem>
+#include <optional>
 
 #include "common/files.h"
 #include "common/process.h"
@@ -22,19 +23,23 @@ bool isCompletePng(const fs::path& path) {
 
 }  // namespace
 
-bool gnuplotAvailable() {
-  static const bool available = runProgram({"gnuplot", "--version"}).succeeded();
-  return available;
-}
-
-const std::string& gnuplotVersion() {
-  static const std::string version = [] {
-    if (!gnuplotAvailable()) return std::string("not installed");
-    std::string out = runProgram({"gnuplot", "--version"}).output;
+// gnuplot's version line, or nothing when it cannot be run; asked once per process.
+const std::optional<std::string>& gnuplotProbe() {
+  static const std::optional<std::string> probe = []() -> std::optional<std::string> {
+    const ProgramResult r = runProgram({"gnuplot", "--version"});
+    if (!r.succeeded()) return std::nullopt;
+    std::string out = r.output;
     while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
     return out;
   }();
-  return version;
+  return probe;
+}
+
+bool gnuplotAvailable() { return gnuplotProbe().has_value(); }
+
+const std::string& gnuplotVersion() {
+  static const std::string missing = "not installed";
+  return gnuplotAvailable() ? *gnuplotProbe() : missing;
 }
 
 std::string renderPlot(const Plot& plot, const std::string& folder) {

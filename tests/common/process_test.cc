@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -27,6 +28,16 @@ TEST(Process, ExitStatusWorkingDirectoryAndAMissingProgram) {
   const ProgramResult missing = runProgram({"hexbench-no-such-program"});
   EXPECT_FALSE(missing.started);
   EXPECT_FALSE(missing.succeeded());
+}
+
+TEST(Process, AProgramThatHangsIsKilledAtItsTimeout) {
+  const auto start = std::chrono::steady_clock::now();
+  const ProgramResult r = runProgram({"sleep", "30"}, "", 0.3);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_TRUE(r.started);
+  EXPECT_TRUE(r.timed_out);
+  EXPECT_FALSE(r.succeeded());
+  EXPECT_LT(seconds, 10.0);  // not the 30 s it asked for
 }
 
 }  // namespace
