@@ -44,6 +44,19 @@ std::string hexapodPath(const std::string& given) {
   return (fs::path(HEXBENCH_SOURCE_DIR) / "scenarios" / "hexapod.yaml").string();
 }
 
+const CLI::Validator kWholeNumber(
+    [](const std::string& text) {
+      std::size_t end = 0;
+      try {
+        (void)std::stol(text, &end);
+      } catch (const std::exception&) {
+        end = 0;
+      }
+      if (end == 0 || end != text.size()) return "'" + text + "' is not a whole number";
+      return std::string();
+    },
+    "INT");
+
 const CLI::Validator kFinite(
     [](const std::string& text) {
       std::istringstream in(text);
@@ -138,8 +151,18 @@ int runFk(const FkOptions& o) {
   }
   if (o.common.format == "table")
     std::cout << "hexapod: " << config.source << "\npose X_BP (R = Rz(gamma)*Ry(beta)*Rx(alpha), fixed axes of B):\n";
-  print(hexbench::sim::forwardKinematicsTable(geometry, result), o.common);
-  return 0;
+  // The pose exists, but lengths beyond the stroke or bends past a hinge stop are not a command
+  // the hexapod can take: the status says which, and the exit code is 2, as for ik.
+  hexbench::sim::ResultTable table = hexbench::sim::forwardKinematicsTable(geometry, result);
+  const hexbench::kinematics::LimitReport limits = hexbench::kinematics::checkLimits(geometry, result.pose());
+  if (!limits.withinLimits()) table.status[0] = "limit: " + limits.violations[0].describe();
+  print(table, o.common);
+  if (!limits.withinLimits()) {
+    std::cerr << "hexbench fk: the leg lengths are outside the hexapod's limits:\n";
+    for (const auto& v : limits.violations) std::cerr << "  " << v.describe() << "\n";
+    return hexbench::sim::kExitBadInput;
+  }
+  return hexbench::sim::kExitOk;
 }
 
 struct RunCommandOptions {
@@ -266,7 +289,10 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Run scenarios and write their results (a folder means every scenario in it)");
   run->add_option("paths", run_options.paths, "scenario files or folders")->required();
   run->add_option("--out", run_options.out, "results folder")->capture_default_str();
-  run->add_option("--jobs", run_options.jobs, "scenarios run in parallel")->check(CLI::Range(1, 256))->capture_default_str();
+  run->add_option("--jobs", run_options.jobs, "scenarios run in parallel (1 to 256)")
+      ->check(kWholeNumber)
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   run->add_flag("--update-golden", run_options.update_golden,
                 "make this run's tables the new golden references (and say what changed)");
   run->add_option("--golden", run_options.golden, "golden reference folder")->capture_default_str();
@@ -293,6 +319,11 @@ int main(int argc, char** argv) {
     }
     if (!known) {
       throw CLI::ExtrasError(std::string("unknown command '") + argv[1] + "' (commands: " + commands + ")",
+                             CLI::ExitCodes::ExtrasError);
+    }
+    // Before a command only --help is known; anything else would read as "no command".
+    if (argc >= 2 && argv[1][0] == '-' && std::string(argv[1]) != "--help" && std::string(argv[1]) != "-h") {
+      throw CLI::ExtrasError(std::string("unknown option '") + argv[1] + "' (options follow a command: " + commands + ")",
                              CLI::ExitCodes::ExtrasError);
     }
     app.parse(argc, argv);

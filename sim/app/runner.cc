@@ -40,11 +40,18 @@ std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& arg
   for (const std::string& argument : arguments) {
     if (fs::is_directory(argument)) {
       std::vector<std::string> found;
-      for (const auto& entry : fs::directory_iterator(argument)) {
-        const std::string ext = entry.path().extension().string();
-        if (entry.is_regular_file() && (ext == ".yaml" || ext == ".yml") && isScenarioFile(entry.path().string()))
-          found.push_back(entry.path().string());
+      std::error_code error;
+      for (auto it = fs::directory_iterator(argument, error); !error && it != fs::directory_iterator(); it.increment(error)) {
+        const std::string ext = it->path().extension().string();
+        std::error_code entry_error;
+        // Only regular files (a symlink to one counts); a broken or looping entry is skipped.
+        if ((ext == ".yaml" || ext == ".yml") && fs::is_regular_file(it->path(), entry_error) &&
+            isScenarioFile(it->path().string()))
+          found.push_back(it->path().string());
       }
+      if (error) problems.push_back({argument, 0, 0, "", "", "cannot read the folder: " + error.message()});
+      else if (found.empty())
+        problems.push_back({argument, 0, 0, "", "", "holds no scenario file (a .yaml or .yml file with a top-level kind)"});
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else if (fs::exists(argument)) {

@@ -86,14 +86,43 @@ std::string canonical(const std::string& path) {
   return error ? path : p.string();
 }
 
+// The text of a configuration file; nothing, with `problem` saying why, for anything that is not
+// a regular file (a FIFO would block, a device never end) or is larger than kMaxConfigFileSize.
+std::optional<std::string> readConfigFile(const std::string& path, std::string& problem) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status)) {
+    problem = "cannot open the file for reading";
+    return std::nullopt;
+  }
+  if (error) {
+    problem = "cannot open the file for reading: " + error.message();
+    return std::nullopt;
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    problem = std::filesystem::is_directory(status) ? "is a folder, not a file" : "is not a regular file (a FIFO, socket or device)";
+    return std::nullopt;
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxConfigFileSize) {
+    problem = "is " + std::to_string(size) + " bytes, larger than the " + std::to_string(kMaxConfigFileSize >> 20) +
+              " MiB a configuration file may have";
+    return std::nullopt;
+  }
+  std::optional<std::string> text = readFile(path);
+  if (!text) problem = "cannot open the file for reading";
+  return text;
+}
+
 }  // namespace
 
 YamlDocument YamlDocument::load(const std::string& path) {
   YamlDocument doc;
   doc.file_ = path;
-  const std::optional<std::string> text = readFile(path);
+  std::string problem;
+  const std::optional<std::string> text = readConfigFile(path, problem);
   if (!text) {
-    doc.addProblem(YAML::Mark::null_mark(), "", "", "cannot open the file for reading");
+    doc.addProblem(YAML::Mark::null_mark(), "", "", problem);
     return doc;
   }
   doc.parseText(*text);
@@ -188,10 +217,12 @@ YAML::Node YamlDocument::resolveIncludes(const YAML::Node& node, const std::stri
                  "include cycle: " + chain + fs::path(target_id).filename().string());
     return rebuilt;
   }
-  const std::optional<std::string> text = readFile(target_name);
+  std::string problem;
+  const std::optional<std::string> text = readConfigFile(target_name, problem);
   if (!text) {
     addProblemIn(file, include_value.Mark(), include_path, include_value.Scalar(),
-                 "cannot open the included file " + target_name);
+                 problem.rfind("cannot", 0) == 0 ? "cannot open the included file " + target_name
+                                                  : "the included file " + target_name + " " + problem);
     return rebuilt;
   }
   const std::optional<YAML::Node> included = parseFile(*text, target_name);

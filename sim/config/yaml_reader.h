@@ -21,6 +21,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <optional>
@@ -55,6 +56,9 @@ struct Range {
 };
 
 class YamlMap;
+
+/// The largest configuration file read, bytes.
+inline constexpr std::uintmax_t kMaxConfigFileSize = 16u << 20;
 
 class YamlDocument {
  public:

@@ -64,7 +64,12 @@ Json Scenario::record() const {
   return r;
 }
 
+namespace fs = std::filesystem;
+
 bool isScenarioFile(const std::string& path) {
+  std::error_code error;
+  // Too large to be one: let loadScenario say so.
+  if (fs::file_size(path, error) > kMaxConfigFileSize || error) return true;
   try {
     const YAML::Node root = YAML::LoadFile(path);
     return root.IsMap() && root["kind"];

@@ -2,9 +2,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "tests/sim/app/run_command.h"
@@ -84,12 +87,45 @@ TEST(Cli, BadArgumentsExitWithTwo) {
                         Case{"fk", "--lengths-mm or --delta-mm is required"},
                         Case{"fk --delta-mm 1,2,3", "--delta-mm: At least 6 required but received 3"},
                         Case{"fk --delta-mm 1,1,1,1,1,1 --lengths-mm 1,1,1,1,1,1", "excludes"},
-                        Case{"frobnicate", "unknown command 'frobnicate' (commands: ik, fk, run, check, list, compare)"}}) {
+                        Case{"frobnicate", "unknown command 'frobnicate' (commands: ik, fk, run, check, list, compare)"},
+                        Case{"--bogus", "unknown option '--bogus' (options follow a command: ik, fk, run"},
+                        Case{"run scenarios --jobs abc", "--jobs: 'abc' is not a whole number"},
+                        Case{"run scenarios --jobs 0", "--jobs: Value 0 not in range 1 to 256"}}) {
     const CommandRun run = hexbench(c.arguments);
     EXPECT_EQ(run.exit_code, 2) << c.arguments << "\n" << run.output;
     EXPECT_THAT(run.output, HasSubstr(c.message)) << c.arguments;
     EXPECT_THAT(run.output, HasSubstr("Run with --help for usage.")) << c.arguments;
   }
+}
+
+TEST(Cli, ForwardKinematicsBeyondTheStrokeIsALimitNotAnAnswer) {
+  const CommandRun run = hexbench("fk --delta-mm 20,20,20,20,20,20");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("the leg lengths are outside the hexapod's limits"));
+  EXPECT_THAT(run.output, HasSubstr("limit: leg 1: stroke 20 mm is outside [-10, 10] mm"));
+}
+
+TEST(Cli, OnlyRegularFilesAreReadAndAnEmptyFolderIsAnError) {
+  const std::string dir = "/tmp/hexbench_cli_files_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir + "/empty");
+  std::filesystem::create_directories(dir + "/folder.yaml");
+  ASSERT_EQ(mkfifo((dir + "/pipe.yaml").c_str(), 0600), 0);
+  // A FIFO would block a reader for ever; it is refused at once.
+  const CommandRun fifo = hexbench("check " + dir + "/pipe.yaml");
+  EXPECT_EQ(fifo.exit_code, 2);
+  EXPECT_THAT(fifo.output, HasSubstr(dir + "/pipe.yaml: is not a regular file (a FIFO, socket or device)"));
+  const CommandRun folder = hexbench("run " + dir + "/empty --out " + dir + "/out");
+  EXPECT_EQ(folder.exit_code, 2);
+  EXPECT_THAT(folder.output, HasSubstr(dir + "/empty: holds no scenario file"));
+  // Larger than 16 MiB: refused without reading it.
+  {
+    std::ofstream big(dir + "/big.yaml");
+    big << "schema_version: 1\n# " << std::string(17u << 20, 'x') << "\n";
+  }
+  const CommandRun huge = hexbench("check " + dir + "/big.yaml");
+  EXPECT_EQ(huge.exit_code, 2);
+  EXPECT_THAT(huge.output, HasSubstr("larger than the 16 MiB a configuration file may have"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, BadHexapodFileExitsWithTwoAndNamesThePlace) {
