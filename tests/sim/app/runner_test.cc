@@ -377,5 +377,24 @@ TEST_F(Runner, ConcurrentRunsOnOneFolderWaitForEachOther) {
             readText(kSource / "results" / "golden" / "stiffness" / "stiffness.csv"));
 }
 
+TEST_F(Runner, HostilePathsExecuteNothingAndThePlotsAreDrawn) {
+  // Spaces, quotes, $(...), backticks, a newline and a byte that is not UTF-8 in the output path:
+  // gnuplot is started without a shell and runs on fixed file names inside the folder.
+  const fs::path marker = dir_ / "executed";
+  const std::string name = std::string("out 'a\"b $(touch ") + marker.string() + ") `touch " + marker.string() +
+                           "` ;\nline \xff";
+  RunOptions options;
+  options.out_dir = (dir_ / name).string();
+  const auto outcomes = runScenarios({scenario("workspace_xy.yaml")}, options);
+  ASSERT_TRUE(outcomes[0].ok) << outcomes[0].summary;
+  EXPECT_TRUE(outcomes[0].warnings.empty()) << outcomes[0].warnings[0];
+  EXPECT_FALSE(fs::exists(marker));
+  const std::string png = readText(dir_ / name / "workspace_xy" / "workspace.png");
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  // The record parses although the path is not UTF-8.
+  const Json record = Json::parse(readText(dir_ / name / "workspace_xy" / "record.json"));
+  EXPECT_EQ(record["scenario"], "workspace_xy");
+}
+
 }  // namespace
 }  // namespace hexbench::sim
