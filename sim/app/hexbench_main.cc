@@ -244,7 +244,9 @@ int checkScenariosCommand(const std::vector<std::string>& paths) {
 }
 
 int compareCommand(const std::string& results, const std::string& golden) {
-  const std::vector<std::string> differences = hexbench::sim::compareWithGolden(results, golden);
+  std::vector<std::string> notes;
+  const std::vector<std::string> differences = hexbench::sim::compareWithGolden(results, golden, &notes);
+  for (const std::string& n : notes) std::cout << n << "\n";
   for (const std::string& d : differences) std::cout << d << "\n";
   if (differences.empty()) {
     std::cout << "no differences beyond tolerance between " << results << " and " << golden << "\n";

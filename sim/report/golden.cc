@@ -17,11 +17,19 @@ namespace fs = std::filesystem;
 
 using Row = std::vector<std::string>;
 
-std::vector<Row> parseCsv(const std::string& text) {
+// The rows of a CSV table as hexbench writes it: one header row, "\n" line ends, quotes for
+// cells with commas, quotes or newlines, every row as wide as the header. Anything else is a
+// problem in `file` (ConfigError), not a difference.
+std::vector<Row> parseCsv(const std::string& text, const std::string& file) {
+  const auto fail = [&](int line, const std::string& message) {
+    throw ConfigError({{file, line, 1, "", "", message}});
+  };
+  if (text.empty()) fail(0, "is empty: a table has at least its header row");
   std::vector<Row> rows;
   Row row;
   std::string field;
   bool quoted = false;
+  int line = 1;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (quoted) {
@@ -31,6 +39,7 @@ std::vector<Row> parseCsv(const std::string& text) {
       } else if (c == '"') {
         quoted = false;
       } else {
+        if (c == '\n') ++line;
         field += c;
       }
     } else if (c == '"') {
@@ -38,19 +47,27 @@ std::vector<Row> parseCsv(const std::string& text) {
     } else if (c == ',') {
       row.push_back(field);
       field.clear();
+    } else if (c == '\r') {
+      fail(line, "has a carriage return (Windows line ends?); hexbench tables end their lines with \\n only");
     } else if (c == '\n') {
       row.push_back(field);
       rows.push_back(row);
       row.clear();
       field.clear();
+      ++line;
     } else {
       field += c;
     }
   }
+  if (quoted) fail(line, "ends inside a quoted cell");
   if (!field.empty() || !row.empty()) {
     row.push_back(field);
     rows.push_back(row);
   }
+  for (std::size_t r = 1; r < rows.size(); ++r)
+    if (rows[r].size() != rows[0].size())
+      fail(int(r + 1), "row " + std::to_string(r) + " has " + std::to_string(rows[r].size()) +
+                           " cells, the header has " + std::to_string(rows[0].size()));
   return rows;
 }
 
@@ -68,13 +85,24 @@ std::string readText(const fs::path& path) { return readFile(path.string()).valu
 std::vector<std::string> compareTable(const std::string& result_csv, const std::string& golden_csv,
                                       const std::string& tolerances_csv, const std::string& label) {
   std::vector<std::string> differences;
-  const std::vector<Row> result = parseCsv(result_csv), golden = parseCsv(golden_csv);
+  const std::vector<Row> result = parseCsv(result_csv, label), golden = parseCsv(golden_csv, label + " (reference)");
   std::map<std::string, std::pair<double, double>> tolerance;
-  for (const Row& r : parseCsv(tolerances_csv)) {
-    double abs = 0.0, rel = 0.0;
-    if (r.size() == 3 && parseNumber(r[1], abs) && parseNumber(r[2], rel)) tolerance[r[0]] = {abs, rel};
+  if (!tolerances_csv.empty()) {
+    const std::string file = label + " (tolerances)";
+    const std::vector<Row> rows = parseCsv(tolerances_csv, file);
+    if (rows[0] != Row{"column", "abs", "rel"}) throw ConfigError({{file, 1, 1, "", "", "the header must be column,abs,rel"}});
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+      double abs = 0.0, rel = 0.0;
+      // Each tolerance a finite number at least 0: a negative, NaN or text tolerance would make
+      // every comparison pass or fail for no reason.
+      if (!parseNumber(rows[r][1], abs) || !parseNumber(rows[r][2], rel) || !std::isfinite(abs) || !std::isfinite(rel) ||
+          abs < 0.0 || rel < 0.0)
+        throw ConfigError({{file, int(r + 1), 1, rows[r][0], rows[r][1] + "," + rows[r][2],
+                            "tolerances must be finite numbers at least 0"}});
+      tolerance[rows[r][0]] = {abs, rel};
+    }
   }
-  if (result.empty() || golden.empty() || result[0] != golden[0]) {
+  if (result[0] != golden[0]) {
     differences.push_back(label + ": the columns differ from the reference");
     return differences;
   }
@@ -105,7 +133,8 @@ std::vector<std::string> compareTable(const std::string& result_csv, const std::
   return differences;
 }
 
-std::vector<std::string> compareWithGolden(const std::string& results_dir, const std::string& golden_dir) {
+std::vector<std::string> compareWithGolden(const std::string& results_dir, const std::string& golden_dir,
+                                           std::vector<std::string>* notes) {
   std::vector<ConfigProblem> problems;
   for (const std::string& d : {results_dir, golden_dir})
     if (!fs::is_directory(d)) problems.push_back({d, 0, 0, "", "", "no such folder"});
@@ -114,8 +143,10 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
   std::vector<fs::path> tables;
   for (const auto& entry : fs::recursive_directory_iterator(golden_dir)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && entry.path().extension() == ".csv" && name.find(".tolerances.") == std::string::npos)
-      tables.push_back(entry.path());
+    if (entry.path().extension() != ".csv" || name.find(".tolerances.") != std::string::npos) continue;
+    if (!entry.is_regular_file())
+      throw ConfigError({{entry.path().string(), 0, 0, "", "", "is named like a table but is not a file"}});
+    tables.push_back(entry.path());
   }
   std::sort(tables.begin(), tables.end());
   if (tables.empty()) differences.push_back(golden_dir + ": holds no reference tables");
@@ -128,13 +159,26 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
     }
     fs::path tolerances = g;
     tolerances.replace_extension(".tolerances.csv");
+    if (!fs::is_regular_file(r)) throw ConfigError({{r.string(), 0, 0, "", "", "is named like a table but is not a file"}});
+    const bool has_tolerances = fs::exists(tolerances);
+    if (!has_tolerances && notes != nullptr)
+      notes->push_back(relative.string() + ": no tolerance file, compared exactly");
     const std::vector<std::string> d =
-        compareTable(readText(r), readText(g), fs::exists(tolerances) ? readText(tolerances) : "", relative.string());
+        compareTable(readText(r), readText(g), has_tolerances ? readText(tolerances) : "", relative.string());
     differences.insert(differences.end(), d.begin(), d.end());
   }
-  // A result table without a reference would never be checked: say so.
+  // A result table without a reference would never be checked: say so. The references
+  // themselves (results/golden inside results/) and staging folders are not result tables.
   std::vector<fs::path> unreferenced;
-  for (const auto& entry : fs::recursive_directory_iterator(results_dir)) {
+  std::error_code error;
+  const fs::path golden_canonical = fs::weakly_canonical(golden_dir, error);
+  for (auto it = fs::recursive_directory_iterator(results_dir); it != fs::recursive_directory_iterator(); ++it) {
+    const fs::directory_entry& entry = *it;
+    if (entry.is_directory() && (entry.path().filename().string().rfind('.', 0) == 0 ||
+                                 fs::weakly_canonical(entry.path(), error) == golden_canonical)) {
+      it.disable_recursion_pending();
+      continue;
+    }
     if (!entry.is_regular_file() || entry.path().extension() != ".csv") continue;
     const fs::path relative = fs::relative(entry.path(), results_dir);
     if (!fs::exists(fs::path(golden_dir) / relative)) unreferenced.push_back(relative);

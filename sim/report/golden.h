@@ -14,14 +14,19 @@
 namespace hexbench::sim {
 
 /// The differences beyond tolerance between one result table and its reference, each a line
-/// naming the table, row, column and both values. `label` prefixes every line.
+/// naming the table, row, column and both values. `label` prefixes every line. A table that is
+/// not well-formed CSV (a row of another width, CRLF, empty, an open quote) or a tolerance that
+/// is negative, not finite or not a number is a ConfigError naming the file and line.
 std::vector<std::string> compareTable(const std::string& result_csv, const std::string& golden_csv,
                                       const std::string& tolerances_csv, const std::string& label);
 
 /// Compares every reference table under `golden_dir` with the same table under `results_dir`.
-/// A missing result table is a difference, and so is a result table with no reference. Throws
-/// ConfigError when a folder does not exist.
-std::vector<std::string> compareWithGolden(const std::string& results_dir, const std::string& golden_dir);
+/// A missing result table is a difference, and so is a result table with no reference (the
+/// references themselves are skipped when `golden_dir` lies inside `results_dir`, and so are
+/// staging folders). Tables compared exactly for want of a tolerance file are listed in `notes`.
+/// Throws ConfigError when a folder does not exist, or a table or tolerance file is malformed.
+std::vector<std::string> compareWithGolden(const std::string& results_dir, const std::string& golden_dir,
+                                           std::vector<std::string>* notes = nullptr);
 
 /// The tolerance file of a table, from its columns' declared tolerances.
 std::string tolerancesCsv(const ResultTable& table);

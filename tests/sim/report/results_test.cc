@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/config_error.h"
 #include "common/files.h"
 #include "sim/report/golden.h"
 #include "common/text.h"
@@ -78,6 +79,47 @@ TEST(Results, GoldenDifferencesArePrintedWithDigitsThatShowThem) {
                               tolerances, "t.csv");
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0], "t.csv row 1 column length_mm: 1.000000003, reference 1.000000001 (difference 2e-09, tolerance 1e-09)");
+}
+
+TEST(Results, MalformedTablesAndTolerancesAreErrorsNotDifferences) {
+  const std::string good = "label,length_mm,status\na,1,ok\n";
+  const auto message = [&](const std::string& result, const std::string& tolerances) {
+    try {
+      compareTable(result, good, tolerances, "t.csv");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(message("label,length_mm,status\r\na,1,ok\r\n", ""), HasSubstr("t.csv:1:1: has a carriage return"));
+  EXPECT_THAT(message("label,length_mm,status\na,1\n", ""), HasSubstr("t.csv:2:1: row 1 has 2 cells, the header has 3"));
+  EXPECT_THAT(message("label,length_mm,status\na,1,ok,extra\n", ""), HasSubstr("row 1 has 4 cells"));
+  EXPECT_THAT(message("", ""), HasSubstr("t.csv: is empty"));
+  EXPECT_THAT(message("label,\"open\n", ""), HasSubstr("ends inside a quoted cell"));
+  for (const char* bad : {"length_mm,-1e-6,0", "length_mm,nan,0", "length_mm,tiny,0", "length_mm,1e-6,inf"})
+    EXPECT_THAT(message(good, std::string("column,abs,rel\n") + bad + "\n"),
+                HasSubstr("t.csv (tolerances):2:1: length_mm = ")) << bad;
+  EXPECT_THAT(message(good, "name,abs,rel\n"), HasSubstr("the header must be column,abs,rel"));
+  EXPECT_EQ(message(good, "column,abs,rel\nlength_mm,1e-6,0\n"), "no error");
+}
+
+TEST(Results, CompareSkipsTheReferencesInsideTheResultsAndSaysWhatIsComparedExactly) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("hexbench_compare_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "results" / "s");
+  fs::create_directories(dir / "results" / "golden" / "s");
+  fs::create_directories(dir / "results" / ".staging.s.1");
+  std::ofstream(dir / "results" / "s" / "t.csv") << "x,status\n1,ok\n";
+  std::ofstream(dir / "results" / "golden" / "s" / "t.csv") << "x,status\n1,ok\n";
+  std::ofstream(dir / "results" / ".staging.s.1" / "t.csv") << "x,status\n2,ok\n";
+  std::vector<std::string> notes;
+  EXPECT_TRUE(compareWithGolden((dir / "results").string(), (dir / "results" / "golden").string(), &notes).empty());
+  EXPECT_THAT(notes, ::testing::ElementsAre("s/t.csv: no tolerance file, compared exactly"));
+  // A folder named like a table is an error, not a table.
+  fs::create_directories(dir / "results" / "golden" / "s" / "u.csv");
+  EXPECT_THROW(compareWithGolden((dir / "results").string(), (dir / "results" / "golden").string()), ConfigError);
+  fs::remove_all(dir);
 }
 
 TEST(Record, TablesGoIntoTheRecordWithNullForCellsThatAreNotNumbers) {
