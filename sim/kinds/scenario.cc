@@ -108,12 +108,18 @@ Scenario readScenario(YamlDocument& document, const std::string& path) {
   bool hexapod_ok = false;
   if (root.has("hexapod") && root.isScalar("hexapod")) {
     const std::string file = (fs::path(path).parent_path() / root.text("hexapod")).lexically_normal().string();
-    YamlDocument hexapod_document = YamlDocument::load(file);
-    YamlMap hexapod_root = hexapod_document.root();
-    c.hexapod = readHexapodConfig(hexapod_document, hexapod_root);
-    document.addProblems(hexapod_document.problems());
-    hexapod_ok = hexapod_document.problems().empty();
-    for (const Assumption& a : hexapod_document.assumptions()) document.addAssumption(a);
+    std::error_code missing;
+    if (!fs::exists(file, missing)) {
+      // Said where the scenario names it, so that the user sees which file asked for it.
+      document.addProblem(root.valueMarkOf("hexapod"), "hexapod", root.text("hexapod"), "no such hexapod file: " + file);
+    } else {
+      YamlDocument hexapod_document = YamlDocument::load(file);
+      YamlMap hexapod_root = hexapod_document.root();
+      c.hexapod = readHexapodConfig(hexapod_document, hexapod_root);
+      document.addProblems(hexapod_document.problems());
+      hexapod_ok = hexapod_document.problems().empty();
+      for (const Assumption& a : hexapod_document.assumptions()) document.addAssumption(a);
+    }
   } else {
     const std::size_t before = document.problems().size();
     YamlMap hexapod = root.map("hexapod");
