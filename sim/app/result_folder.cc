@@ -83,10 +83,7 @@ OutputFolder::OutputFolder(std::string path) : path_(std::move(path)) {
   // With the lock held, a staging folder of ours belongs to a run that died.
   for (const auto& entry : fs::directory_iterator(path_, error)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind(kStagingPrefix, 0) == 0 && writtenByHexbench(entry.path())) {
-      fs::remove_all(entry.path(), error);
-      ++stale_removed_;
-    }
+    if (name.rfind(kStagingPrefix, 0) == 0 && writtenByHexbench(entry.path())) fs::remove_all(entry.path(), error);
   }
 }
 

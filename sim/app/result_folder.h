@@ -53,13 +53,10 @@ class OutputFolder {
   std::vector<std::string> write(const ResultFiles& files, bool (*cancelled)() = nullptr) const;
 
   const std::string& path() const { return path_; }
-  /// Staging folders of killed runs removed when the lock was taken.
-  int staleFoldersRemoved() const { return stale_removed_; }
 
  private:
   std::string path_;
   int lock_fd_ = -1;
-  int stale_removed_ = 0;
 };
 
 /// Names hexbench uses itself in an output folder, which no scenario may take.

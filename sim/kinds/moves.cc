@@ -49,9 +49,9 @@ MoveResult solveMove(ModelWorkspace& workspace, int axis, double amount, bool co
   return summarize(workspace.solve(model.motorAngles(desired, corrected), desired), desired, axis);
 }
 
-void tally(ResultSet& result, const ModelWorkspace& workspace) {
-  result.solves += int(workspace.counters().solves);
-  result.failed_solves += int(workspace.counters().failed_solves);
+void tally(ResultSet& result, const ModelWorkspace::Counters& counters) {
+  result.solves += int(counters.solves);
+  result.failed_solves += int(counters.failed_solves);
 }
 
 double pushStiffness(ModelWorkspace& workspace, int axis, double force) {

@@ -40,8 +40,9 @@ MoveResult summarize(const StaticSolution& s, const kinematics::Pose& desired, i
 /// passive-spiral correction, and solves it.
 MoveResult solveMove(ModelWorkspace& workspace, int axis, double amount, bool corrected);
 
-/// Adds the workspace's solves and failed solves to the result's counts.
-void tally(ResultSet& result, const ModelWorkspace& workspace);
+/// Adds a workspace's solves and failed solves to the result's counts.
+void tally(ResultSet& result, const ModelWorkspace::Counters& counters);
+inline void tally(ResultSet& result, const ModelWorkspace& workspace) { tally(result, workspace.counters()); }
 
 /// Lateral stiffness along x (axis 0) or y (1) at the platform origin from one push of `force`
 /// (N), in N/µm; NaN when a solve fails. Leaves the workspace without external load.

@@ -7,6 +7,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/kinds/kinds.h"
+#include "sim/kinds/moves.h"
 #include "sim/kinds/pose_input.h"
 #include "sim/rig/positioning_rig.h"
 #include "sim/rig/statistics.h"
@@ -123,8 +124,7 @@ class ExperimentJob : public ScenarioJob {
         } catch (const SolveFailed& e) {
           failed(run, std::string("a solve did not converge: ") + e.what());
         }
-        result.solves += int(rig.solverCounters().solves);
-        result.failed_solves += int(rig.solverCounters().failed_solves);
+        tally(result, rig.solverCounters());
       }
   }
 

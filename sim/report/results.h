@@ -52,11 +52,6 @@ struct ResultSet {
   std::string summary;  // one line for the end-of-run summary
   int solves = 0;         // static equilibria the scenario asked for
   int failed_solves = 0;  // of which did not converge (their outputs are empty, never numbers)
-  /// Counts one solve.
-  void countSolve(bool converged) {
-    ++solves;
-    failed_solves += converged ? 0 : 1;
-  }
   /// The summary line, with "k of n solves did not converge" when some did not.
   std::string fullSummary() const;
 };
