@@ -16,8 +16,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Bounds that catch typing errors (a radius in m written under a _mm key, a stiffness off by
 // many orders of magnitude) without excluding any real hexapod.
 constexpr double kMaxLength_mm = 1e5;      // 100 m
-constexpr double kMaxStiffness_N_per_m = 1e13;
-constexpr double kMaxRotationalStiffness_Nm_per_rad = 1e9;
 constexpr double kMaxMass_kg = 1e5;
 constexpr double kMaxInertia_kg_m2 = 1e6;
 

@@ -10,6 +10,12 @@
 
 namespace hexbench::sim {
 
+/// The largest stiffness a hexapod file may give (the smallest is any positive value): bounds
+/// that catch a value off by many orders of magnitude without excluding any real hexapod. The
+/// compliant model is tested across the whole range (tests/sim/model/convergence_test.cc).
+inline constexpr double kMaxStiffness_N_per_m = 1e13;              // hinge axial and shear, actuator
+inline constexpr double kMaxRotationalStiffness_Nm_per_rad = 1e9;  // hinge bending, torsion, stop
+
 /// Reads `path`. Throws ConfigError listing every problem in the file.
 HexapodConfig loadHexapodConfig(const std::string& path);
 

@@ -3,7 +3,10 @@
 #include <Simbody.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include "common/text.h"
@@ -48,6 +51,13 @@ SimTK::MassProperties platformBody(const HexapodConfig& c, bool payload) {
   return SimTK::MassProperties(mass, mass > 0.0 ? first_moment / mass : SimTK::Vec3(0), inertia);
 }
 
+double lengthScale(const kinematics::HexapodGeometry& geometry) {
+  double size = 1.0;
+  for (int i = 1; i <= kinematics::kNumLegs; ++i)
+    size = std::max({size, geometry.p_BoBi_B(i).norm(), geometry.p_PoAi_P(i).norm() + geometry.homePose().head<3>().norm()});
+  return size;
+}
+
 }  // namespace
 
 const char* toString(StaticStatus status) {
@@ -63,7 +73,7 @@ const char* toString(StaticStatus status) {
 struct CompliantModel::Impl {
   Impl(const HexapodConfig& c, const ModelOptions& o)
       : config(c), options(o), geometry(c.geometry()), signed_pitch(kinematics::signedPitch(geometry.actuator())),
-        matter(system), forces(system) {
+        length_scale(lengthScale(geometry)), matter(system), forces(system) {
     using namespace SimTK;
     const kinematics::Transform X_home = kinematics::transformFromPose(geometry.homePose());
     // Platform on a Free mobilizer whose zero is the home pose.
@@ -145,6 +155,8 @@ struct CompliantModel::Impl {
   // Screw mobilizer pitch, m per rad of the nut relative to the screw: lead/2π, negative for a
   // left-hand thread.
   const double signed_pitch;
+  // m: at least 1 m and at least the size of the hexapod; positions are rounded relative to it.
+  const double length_scale;
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter;
   SimTK::GeneralForceSubsystem forces;
@@ -255,12 +267,47 @@ struct ModelWorkspace::Data {
     return J;
   }
 
+  // Factors the Jacobian at x (the current configuration) and sets the tolerances from it;
+  // says why not when it is not finite or singular.
+  //
+  // Tolerances on the problem's own scale: every coordinate is known only to its rounding,
+  // about ε·max(|x_j|, L) with L the size of the hexapod, so each residual component carries a
+  // rounding noise of about ε·Σ_j |J_kj|·max(|x_j|, L) (1e-5 N for a 1e11 N/m hinge, 1e-7 N for
+  // the paper's), and that noise moves the solution by up to |J⁻¹|·noise. A component's tolerance
+  // is the user's absolute tolerance or kNoiseFactor times its noise, whichever is larger, so a
+  // stiff hexapod converges to its rounding floor instead of failing above it, and a soft one is
+  // still held to the absolute tolerances.
+  std::optional<std::string> buildJacobian(const Eigen::VectorXd& x, const StaticOptions& solver) {
+    ++counters.jacobian_builds;
+    have_jacobian = false;
+    const Eigen::MatrixXd J = jacobian(solver.jacobian_step);
+    if (!J.allFinite()) return std::string("the equilibrium Jacobian is not finite (a hinge force became non-finite)");
+    lu.compute(J);
+    // The reciprocal condition estimate, not the determinant, which over- or underflows for a
+    // 48×48 matrix with entries from 1e-6 to 1e9.
+    if (!(lu.rcond() > 1e-18))
+      return "singular equilibrium Jacobian (reciprocal condition " + formatNumber(lu.rcond()) + ")";
+    constexpr double kNoiseFactor = 4.0;
+    const Eigen::VectorXd scale = x.cwiseAbs().cwiseMax(m.length_scale);
+    const Eigen::VectorXd noise = std::numeric_limits<double>::epsilon() * (J.cwiseAbs() * scale);
+    residual_tolerance = (kNoiseFactor * noise).cwiseMax(solver.residual_tolerance);
+    step_tolerance = (kNoiseFactor * (lu.inverse().cwiseAbs() * noise)).cwiseMax(solver.step_tolerance);
+    have_jacobian = true;
+    return std::nullopt;
+  }
+
+  double scaledResidual(const Eigen::VectorXd& r) const { return r.cwiseAbs().cwiseQuotient(residual_tolerance).maxCoeff(); }
+  bool stepWithinTolerance(const Eigen::VectorXd& step) const {
+    return (step.cwiseAbs().array() <= step_tolerance.array()).all();
+  }
+
   const CompliantModel& model;
   const CompliantModel::Impl& m;
   const StaticOptions options;
   SimTK::State state;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool have_jacobian = false;
+  Eigen::VectorXd residual_tolerance, step_tolerance;  // per unknown, set with the Jacobian
   Counters counters;
 };
 
@@ -337,54 +384,84 @@ StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, c
   ++w.counters.solves;
   w.setRigidConfiguration(guess, motor_angles);
   StaticSolution s;
-  // The factored Jacobian is kept between solves (chord Newton across nearby commands) and
-  // rebuilt only when a chord step fails to reduce a residual that is still above tolerance
-  // (below it, the residual is at its rounding floor and only the step still has to shrink).
-  Eigen::PartialPivLU<Eigen::MatrixXd>& lu = w.lu;
-  bool& have_jacobian = w.have_jacobian;
-  double previous = std::numeric_limits<double>::infinity();
-  for (s.iterations = 0; s.iterations <= options.max_iterations; ++s.iterations) {
+  const auto fail = [&](StaticStatus status, std::string message) {
+    w.have_jacobian = false;  // whatever led here, the next solve starts with a fresh Jacobian
+    s.status = status;
+    s.message = std::move(message);
+    ++w.counters.failed_solves;
+    return s;
+  };
+  // Damped Newton on the generalized residual. The factored Jacobian is kept between solves
+  // (chord Newton across nearby commands). A step is taken only if it lowers the scaled residual
+  // ρ = max_k |r_k| / tol_k (or leaves it within tolerance); a kept Jacobian that fails this is
+  // rebuilt at the current point, a fresh one has its step halved (up to kMaxHalvings times).
+  constexpr int kMaxHalvings = 12;
+  // The first full Newton step is the linearized deflection from the rigid configuration; when
+  // a solve fails, a large one says why: the structure is too soft for its load.
+  double first_step = 0.0;
+  const auto farFromLinear = [&]() -> std::string {
+    if (!(first_step > 1e-2)) return "";
+    return "; the linearized deflection from the rigid configuration is " + formatNumber(first_step) +
+           " m or rad, far beyond the small deflections of the hinge model (too soft for the load?)";
+  };
+  Eigen::VectorXd x = w.unknowns();
+  Eigen::VectorXd r = w.residual();
+  bool fresh = false;  // the Jacobian was built at x
+  double lambda = 1.0;
+  Eigen::VectorXd step;
+  for (s.iterations = 0;; ++s.iterations) {
     ++w.counters.iterations;
-    const Eigen::VectorXd r = w.residual();
     s.residual = r.cwiseAbs().maxCoeff();
-    if (!std::isfinite(s.residual)) {
-      have_jacobian = false;  // whatever led here, the next solve starts with a fresh Jacobian
-      s.status = StaticStatus::kNonFinite;
-      s.message = "the residual force became non-finite";
-      ++w.counters.failed_solves;
-      return s;
+    if (!std::isfinite(s.residual)) return fail(StaticStatus::kNonFinite, "the residual force became non-finite");
+    if (!w.have_jacobian) {
+      if (const std::optional<std::string> problem = w.buildJacobian(x, options)) return fail(StaticStatus::kSingular, *problem);
+      ++s.jacobian_builds;
+      fresh = true;
     }
-    if (s.iterations > 0 && s.last_step < options.step_tolerance && s.residual < options.residual_tolerance) {
+    const double rho = w.scaledResidual(r);
+    if (s.iterations > 0 && rho <= 1.0 && w.stepWithinTolerance(step * lambda)) {
       s.status = StaticStatus::kConverged;
       break;
     }
-    if (s.iterations == options.max_iterations) {
-      have_jacobian = false;
-      s.status = StaticStatus::kMaxIterations;
-      s.message = "no convergence in " + std::to_string(options.max_iterations) + " iterations: residual " +
-                  formatNumber(s.residual) + ", last step " + formatNumber(s.last_step);
-      ++w.counters.failed_solves;
-      return s;
-    }
-    if (!have_jacobian || (s.residual > 0.999 * previous && s.residual > options.residual_tolerance)) {
-      lu.compute(w.jacobian(options.jacobian_step));
-      ++w.counters.jacobian_builds;
-      ++s.jacobian_builds;
-      have_jacobian = true;
-      // The reciprocal condition estimate, not the determinant, which over- or underflows for a
-      // 48×48 matrix with entries from 1e-6 to 1e9.
-      if (!(lu.rcond() > 1e-18)) {
-        have_jacobian = false;
-        s.status = StaticStatus::kSingular;
-        s.message = "singular equilibrium Jacobian (reciprocal condition " + formatNumber(lu.rcond()) + ")";
-        ++w.counters.failed_solves;
-        return s;
+    if (s.iterations == options.max_iterations)
+      return fail(StaticStatus::kMaxIterations,
+                  "no convergence in " + std::to_string(options.max_iterations) + " iterations: residual " +
+                      formatNumber(s.residual) + " (tolerance " + formatNumber(w.residual_tolerance.minCoeff()) +
+                      " to " + formatNumber(w.residual_tolerance.maxCoeff()) + "), last step " +
+                      formatNumber(s.last_step) + farFromLinear());
+    step = w.lu.solve(-r);
+    if (s.iterations == 0) first_step = step.cwiseAbs().maxCoeff();
+    lambda = 1.0;
+    for (int halving = 0;; ++halving) {
+      w.setUnknowns(x + lambda * step);
+      const Eigen::VectorXd trial = w.residual();
+      const double trial_rho = w.scaledResidual(trial);
+      if (trial_rho < rho || trial_rho <= 1.0) {
+        x += lambda * step;
+        r = trial;
+        // A kept Jacobian that only creeps toward the solution is rebuilt at the new point.
+        if (!fresh && trial_rho > 1.0 && trial_rho > 0.5 * rho) w.have_jacobian = false;
+        break;
       }
+      if (!fresh) {  // a kept Jacobian that no longer fits: rebuild it here and step again
+        w.setUnknowns(x);
+        if (const std::optional<std::string> problem = w.buildJacobian(x, options)) return fail(StaticStatus::kSingular, *problem);
+        ++s.jacobian_builds;
+        fresh = true;
+        step = w.lu.solve(-r);
+        halving = -1;
+        continue;
+      }
+      if (halving == kMaxHalvings || !std::isfinite(trial_rho)) {
+        w.setUnknowns(x);
+        return fail(StaticStatus::kMaxIterations,
+                    "no step along the Newton direction lowers the residual " + formatNumber(s.residual) +
+                        " after " + std::to_string(s.iterations) + " iterations" + farFromLinear());
+      }
+      lambda *= 0.5;
     }
-    previous = s.residual;
-    const Eigen::VectorXd step = lu.solve(-r);
-    s.last_step = step.cwiseAbs().maxCoeff();
-    w.setUnknowns(w.unknowns() + step);
+    s.last_step = (lambda * step).cwiseAbs().maxCoeff();
+    fresh = false;
   }
   s.pose = poseOf(m.platform, w.state);
   // The motor holds what the screw pin's generalized residual force would otherwise accelerate.

@@ -41,8 +41,12 @@ struct ModelOptions {
   double gravity_magnitude = 9.80665;     // m/s²
 };
 
+// Convergence: every generalized residual below its tolerance and every component of the last
+// step below its own. A tolerance is the absolute value here or, where the problem's rounding
+// noise is larger (very stiff hinges), four times that noise, estimated from the Jacobian
+// (compliant_model.cc, buildJacobian), so every stiffness in the allowed range can converge.
 struct StaticOptions {
-  int max_iterations = 40;
+  int max_iterations = 40;            // Newton steps (a halved step counts once)
   double step_tolerance = 1e-12;      // m and rad: the last Newton step must be below this
   double residual_tolerance = 1e-6;   // N and N·m: the generalized residual must be below this
   double jacobian_step = 1e-7;        // m and rad, for the central-difference Jacobian
@@ -105,8 +109,9 @@ class ModelWorkspace {
   ModelWorkspace(const ModelWorkspace&) = delete;
   ModelWorkspace& operator=(const ModelWorkspace&) = delete;
 
-  /// Static equilibrium with the six screw angles held at `motor_angles`, by Newton iteration
-  /// on the generalized residual force, starting from the rigid-kinematics configuration of
+  /// Static equilibrium with the six screw angles held at `motor_angles`, by damped Newton
+  /// iteration on the generalized residual force (a step that does not lower the residual is
+  /// halved), starting from the rigid-kinematics configuration of
   /// `guess` (usually the commanded pose): platform at the pose, each leg half along its rigid
   /// leg, each nut advanced by the rigid length change. Starting there matters: the motor turns
   /// the screw by many revolutions, and the bushings' torsion coordinate is periodic, so Newton
