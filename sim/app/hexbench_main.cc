@@ -17,6 +17,7 @@
 #include "sim/config/hexapod_config.h"
 #include "sim/kinds/kinematics_report.h"
 #include "sim/app/exit_codes.h"
+#include "sim/app/result_folder.h"
 #include "sim/app/runner.h"
 #include "sim/kinds/scenario.h"
 
@@ -216,6 +217,9 @@ int runScenariosCommand(const RunCommandOptions& o) {
   sigemptyset(&stop.sa_mask);
   sigaction(SIGINT, &stop, nullptr);
   sigaction(SIGTERM, &stop, nullptr);
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk,
+  // instead of killing the run between two files.
+  signal(SIGXFSZ, SIG_IGN);
   const int code = reportOutcomes(hexbench::sim::runScenarios(files, options), true);
   if (const int signal_number = hexbench::sim::stopSignal(); signal_number != 0) {
     std::cerr << "hexbench: stopped by signal " << signal_number << "; results of unfinished scenarios not written\n";
@@ -224,14 +228,28 @@ int runScenariosCommand(const RunCommandOptions& o) {
   return code;
 }
 
-int checkScenariosCommand(const std::vector<std::string>& paths) {
+// Each scenario as `run` would read it, and the result folders it would write in `out`.
+int checkScenariosCommand(const std::vector<std::string>& paths, const std::string& out) {
+  const std::vector<std::string> files = hexbench::sim::expandScenarioPaths(paths);
+  std::vector<std::string> names;
+  for (const std::string& file : files) names.push_back(fs::path(file).stem().string());
+  std::vector<hexbench::ConfigProblem> name_problems;
+  try {
+    hexbench::sim::checkResultNames(out, names, files);
+  } catch (const hexbench::ConfigError& e) {
+    name_problems = e.problems();
+  }
   std::vector<hexbench::sim::ScenarioOutcome> outcomes;
-  for (const std::string& file : hexbench::sim::expandScenarioPaths(paths)) {
+  for (std::size_t i = 0; i < files.size(); ++i) {
     hexbench::sim::ScenarioOutcome o;
-    o.file = file;
-    o.name = fs::path(file).stem().string();
+    o.file = files[i];
+    o.name = names[i];
+    std::vector<hexbench::ConfigProblem> problems;
+    for (const hexbench::ConfigProblem& p : name_problems)
+      if (p.file == files[i]) problems.push_back(p);
     try {
-      const hexbench::sim::Scenario scenario = hexbench::sim::loadScenario(file);
+      const hexbench::sim::Scenario scenario = hexbench::sim::loadScenario(files[i]);
+      if (!problems.empty()) throw hexbench::ConfigError(problems);
       o.ok = true;
       o.summary = scenario.kind->name() + " scenario, valid";
     } catch (const hexbench::ConfigError& e) {
@@ -300,8 +318,11 @@ int main(int argc, char** argv) {
   run->add_option("--golden", run_options.golden, "golden reference folder")->capture_default_str();
 
   std::vector<std::string> check_paths;
+  std::string check_out = "results";
   CLI::App* check = app.add_subcommand("check", "Validate scenario files without running them");
   check->add_option("paths", check_paths, "scenario files or folders")->required();
+  check->add_option("--out", check_out, "the results folder a run would write: its result folders' names are checked")
+      ->capture_default_str();
 
   CLI::App* list = app.add_subcommand("list", "List the scenario kinds");
 
@@ -341,7 +362,7 @@ int main(int argc, char** argv) {
     if (ik->parsed()) return runIk(ik_options);
     if (fk->parsed()) return runFk(fk_options);
     if (run->parsed()) return runScenariosCommand(run_options);
-    if (check->parsed()) return checkScenariosCommand(check_paths);
+    if (check->parsed()) return checkScenariosCommand(check_paths, check_out);
     if (compare->parsed()) return compareCommand(compare_results, compare_golden);
     if (list->parsed()) {
       for (const hexbench::sim::ScenarioKind& kind : hexbench::sim::scenarioKinds())

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -25,6 +26,8 @@ namespace fs = std::filesystem;
 
 constexpr const char* kLockName = ".hexbench.lock";
 constexpr const char* kStagingPrefix = ".staging.";
+// Bytes kept for the name of a file inside a result folder (a table's CSV, its temporary name).
+constexpr std::size_t kResultFileNameRoom = 96;
 
 // A folder hexbench wrote: it holds the marker, or (written before there was a marker) a
 // record.json of hexbench's own that names this scenario.
@@ -92,24 +95,40 @@ OutputFolder::~OutputFolder() {
 }
 
 void OutputFolder::checkNames(const std::vector<std::string>& names, const std::vector<std::string>& sources) const {
+  checkResultNames(path_, names, sources);
+}
+
+void checkResultNames(const std::string& out, const std::vector<std::string>& names, const std::vector<std::string>& sources) {
   std::vector<ConfigProblem> problems;
   std::map<std::string, std::string> first;
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string& name = names[i];
+    const fs::path target = fs::path(out) / name;
     if (isReservedResultName(name)) {
       problems.push_back({sources[i], 0, 0, "", "",
-                          "its results would go to " + (fs::path(path_) / name).string() +
+                          "its results would go to " + target.string() +
                               ", a name hexbench reserves (golden, or a name starting with '.'); rename the file"});
+      continue;
+    }
+    // The staging folder's name is the longest: the prefix, the name, a dot and 16 hex digits;
+    // a file inside gets up to kResultFileNameRoom bytes.
+    const std::size_t staging_name = std::strlen(kStagingPrefix) + name.size() + 17;
+    if (staging_name > NAME_MAX || out.size() + 1 + staging_name + 1 + kResultFileNameRoom >= PATH_MAX) {
+      problems.push_back({sources[i], 0, 0, "", "",
+                          "its result folder name (" + std::to_string(name.size()) + " bytes) is too long for " +
+                              target.parent_path().string() + ": names up to " +
+                              std::to_string(NAME_MAX - std::strlen(kStagingPrefix) - 17) +
+                              " bytes, and the output path with a file in it under " + std::to_string(PATH_MAX) +
+                              "; shorten the file name or the --out path"});
       continue;
     }
     const auto [it, fresh] = first.emplace(name, sources[i]);
     if (!fresh) {
       problems.push_back({sources[i], 0, 0, "", "",
-                          "writes the same result folder " + (fs::path(path_) / name).string() + " as " + it->second +
+                          "writes the same result folder " + target.string() + " as " + it->second +
                               "; run them into different --out folders or rename one"});
       continue;
     }
-    const fs::path target = fs::path(path_) / name;
     std::error_code error;
     if (fs::exists(fs::symlink_status(target, error)) && !writtenByHexbench(target))
       problems.push_back({sources[i], 0, 0, "", "",
@@ -133,10 +152,13 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
     if (gnuplotAvailable()) {
       for (const Plot& p : files.results->plots) {
         // gnuplot instances started at the same moment can trip over each other (font cache);
-        // a second attempt nearly always succeeds.
-        std::string problem = renderPlot(p, staging.string());
-        for (int attempt = 1; attempt < 3 && !problem.empty(); ++attempt) problem = renderPlot(p, staging.string());
-        if (!problem.empty()) plot_problems.push_back(problem);
+        // a second attempt nearly always succeeds. A plot that still fails fails the scenario
+        // (its folder is not put in place); one with nothing to draw is only noted.
+        PlotOutcome plot = renderPlot(p, staging.string());
+        for (int attempt = 1; attempt < 3 && plot.status == PlotOutcome::Status::kFailed; ++attempt)
+          plot = renderPlot(p, staging.string());
+        if (plot.status == PlotOutcome::Status::kFailed) throw std::runtime_error(plot.message);
+        if (plot.status == PlotOutcome::Status::kNoData) plot_problems.push_back(plot.message);
       }
     }
     syncFolder(staging);

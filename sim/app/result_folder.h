@@ -46,9 +46,10 @@ class OutputFolder {
   void checkNames(const std::vector<std::string>& names, const std::vector<std::string>& sources) const;
 
   /// Writes <out>/<scenario>/ (CSV per table, report.md, record.json, PNG per plot, the marker)
-  /// and returns the plots that could not be drawn (the tables are written regardless: a plot is
-  /// a view of them). Throws std::runtime_error when a file cannot be written completely; the old
-  /// folder then stays as it was. With `cancelled` returning true before the exchange, nothing is
+  /// and returns notes on the plots that had nothing to draw (no solve of them converged).
+  /// Throws std::runtime_error when a file cannot be written completely or gnuplot, when
+  /// installed, fails to draw a plot; the old folder then stays as it was. Without gnuplot the
+  /// tables are written without plots (said once per run). With `cancelled` returning true before the exchange, nothing is
   /// replaced and the staging folder is removed.
   std::vector<std::string> write(const ResultFiles& files, bool (*cancelled)() = nullptr) const;
 
@@ -61,5 +62,11 @@ class OutputFolder {
 
 /// Names hexbench uses itself in an output folder, which no scenario may take.
 bool isReservedResultName(const std::string& name);
+
+/// OutputFolder::checkNames for an output folder `out` that need not exist, without its lock
+/// (hexbench check): reserved names, names or paths too long for the file system, duplicates,
+/// and existing folders hexbench did not write. Throws ConfigError with every problem.
+void checkResultNames(const std::string& out, const std::vector<std::string>& names,
+                      const std::vector<std::string>& sources);
 
 }  // namespace hexbench::sim

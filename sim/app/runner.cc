@@ -110,7 +110,9 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
         o.user_error = true;
         o.summary = e.what();
       } catch (const std::exception& e) {
-        o.summary = std::string("internal error: ") + e.what();
+        o.summary = files[i] + ": internal error: " + e.what();
+      } catch (...) {
+        o.summary = files[i] + ": internal error (an exception of unknown type)";
       }
       o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::size_t finished = ++done;

@@ -24,7 +24,7 @@ struct ScenarioOutcome {
   bool interrupted = false;  // not run, or not written, because the run was stopped
   double seconds = 0.0;
   std::vector<std::string> golden_changes;  // with RunOptions::golden_dir: what changed there
-  std::vector<std::string> warnings;        // plots that could not be drawn (tables were written)
+  std::vector<std::string> warnings;        // plots with nothing to draw (no solve of them converged)
 };
 
 struct RunOptions {

@@ -50,8 +50,18 @@ double unitFactor(const std::string& key) {
   return unit ? unit->to_si : 1.0;
 }
 
+// A bound exactly as it is: six significant digits when they give it back (1e+09, 0.35, 360),
+// else as many as it takes (2147483647, not 2.14748e+09).
+std::string exactly(double value) {
+  for (int digits = 6; digits < 17; ++digits) {
+    const std::string text = formatNumber(value, digits);
+    if (std::strtod(text.c_str(), nullptr) == value) return text;
+  }
+  return formatNumber(value, 17);
+}
+
 std::string withUnit(double value, const std::string& unit) {
-  return unit.empty() ? formatNumber(value) : formatNumber(value) + " " + unit;
+  return unit.empty() ? exactly(value) : exactly(value) + " " + unit;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "common/units.h"
 #include "sim/kinds/kinds.h"
@@ -29,7 +30,8 @@ class HelixJob : public ScenarioJob {
     orientation.name = "helix_orientation_error";
     orientation.title = "Orientation error along the helix";
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    double worst[2] = {0, 0};
+    // The largest error over the solves that converged; none when no solve did.
+    std::optional<double> worst[2];
     for (const bool loaded : {false, true}) {
       ModelOptions options;
       options.payload = loaded;
@@ -57,7 +59,7 @@ class HelixJob : public ScenarioJob {
         const kinematics::Vector6d e = r.converged ? r.error : kinematics::Vector6d::Constant(nan);
         const double pos = e.head<3>().norm() / kUm;
         const double rot = e.tail<3>().norm() / kArcsec;
-        if (r.converged) worst[loaded] = std::max(worst[loaded], pos);
+        if (r.converged) worst[loaded] = std::max(worst[loaded].value_or(0.0), pos);
         std::vector<Cell> cells{Cell::of(s)};
         for (int i = 0; i < 3; ++i) cells.push_back(Cell::of((desired[i] - home[i]) / kMm));
         for (int i = 0; i < 3; ++i) cells.push_back(Cell::of(e[i] / kUm));
@@ -83,9 +85,13 @@ class HelixJob : public ScenarioJob {
     result.tables[0].notes = "Trajectory of eq. 14 commanded with the rigid IK and the passive-spiral correction; errors are "
                              "output minus desired under gravity at zenith (so they include the sag), the rotation as "
                              "the vector log(R R_desired^T) about B's axes. See the PNG plots (like the paper's Fig. 9) and the CSV files.";
-    char line[128];
-    std::snprintf(line, sizeof line, "largest position error %.2f um alone, %.2f um with the payload", worst[0], worst[1]);
-    result.summary = line;
+    const auto largest = [](const std::optional<double>& um) {
+      if (!um) return std::string("none (no solve converged)");
+      char text[32];
+      std::snprintf(text, sizeof text, "%.2f um", *um);
+      return std::string(text);
+    };
+    result.summary = "largest position error " + largest(worst[0]) + " alone, " + largest(worst[1]) + " with the payload";
     return result;
   }
   Json inputs() const override { return {{"steps", steps_}}; }

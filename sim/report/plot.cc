@@ -1,7 +1,10 @@
 #include "sim/report/plot.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 
 #include "common/files.h"
 #include "common/process.h"
@@ -42,8 +45,26 @@ const std::string& gnuplotVersion() {
   return gnuplotAvailable() ? *gnuplotProbe() : missing;
 }
 
-std::string renderPlot(const Plot& plot, const std::string& folder) {
+bool hasFinitePoint(const std::string& data) {
+  std::istringstream lines(data);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream fields(line);
+    int count = 0;
+    bool finite = true;
+    for (std::string field; finite && fields >> field; ++count) {
+      char* end = nullptr;
+      const double value = std::strtod(field.c_str(), &end);
+      finite = *end == '\0' && std::isfinite(value);
+    }
+    if (finite && count >= 2) return true;
+  }
+  return false;
+}
+
+PlotOutcome renderPlot(const Plot& plot, const std::string& folder) {
   const std::string data = plot.name + ".dat", script = plot.name + ".gp", png = plot.name + ".png";
+  if (!hasFinitePoint(plot.data))
+    return {PlotOutcome::Status::kNoData, png + " not drawn: its data has no point (no solve of it converged)"};
   const fs::path dir(folder);
   std::string body = plot.script;
   for (std::size_t at = body.find("'DATA'"); at != std::string::npos; at = body.find("'DATA'", at))
@@ -58,9 +79,13 @@ std::string renderPlot(const Plot& plot, const std::string& folder) {
     fs::remove(dir / png);
     std::string output = run.output;
     while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
-    return "gnuplot did not produce " + png + (output.empty() ? "" : ": " + output);
+    std::string why = !run.started ? "gnuplot could not be started"
+                      : run.timed_out ? "gnuplot ran out of time"
+                      : run.exit_code != 0 ? "gnuplot exited with status " + std::to_string(run.exit_code)
+                                          : "gnuplot's PNG is incomplete (is the disk full?)";
+    return {PlotOutcome::Status::kFailed, "cannot draw " + png + ": " + why + (output.empty() ? "" : ": " + output)};
   }
-  return "";
+  return {PlotOutcome::Status::kDrawn, ""};
 }
 
 }  // namespace hexbench::sim

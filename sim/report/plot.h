@@ -12,9 +12,22 @@ bool gnuplotAvailable();
 /// gnuplot's version line, or "not installed".
 const std::string& gnuplotVersion();
 
+struct PlotOutcome {
+  enum class Status {
+    kDrawn,   // <name>.png is complete
+    kNoData,  // nothing to draw: no line of the data has only finite numbers (every solve failed)
+    kFailed,  // gnuplot failed or its PNG is incomplete (a full disk, a bug in the script)
+  };
+  Status status = Status::kFailed;
+  std::string message;  // why not drawn; empty when drawn
+};
+
 /// Renders `plot` into `folder` as <name>.png. gnuplot runs in `folder` on files of fixed names
-/// (<name>.dat, <name>.gp), so no path reaches its script; both are removed afterwards.
-/// Returns what went wrong, or "" when the PNG is complete.
-std::string renderPlot(const Plot& plot, const std::string& folder);
+/// (<name>.dat, <name>.gp), so no path reaches its script; both are removed afterwards, and so
+/// is a PNG that is not complete. Throws when the data or script cannot be written.
+PlotOutcome renderPlot(const Plot& plot, const std::string& folder);
+
+/// Whether some line of plot data is a point: at least two fields, each a finite number.
+bool hasFinitePoint(const std::string& data);
 
 }  // namespace hexbench::sim

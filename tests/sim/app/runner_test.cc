@@ -338,6 +338,35 @@ TEST_F(Runner, TheOutputFolderBelongsToTheUser) {
   }
 }
 
+TEST_F(Runner, ANameTooLongForTheFileSystemIsRefusedBeforeRunning) {
+  // NAME_MAX is 255 and the staging folder adds 26 bytes: 229 is the longest name.
+  const std::string longest(229, 'n'), too_long(230, 'n');
+  fs::copy_file(scenario("stiffness.yaml"), dir_ / (longest + ".yaml"));
+  fs::copy_file(scenario("stiffness.yaml"), dir_ / (too_long + ".yaml"));
+  fs::copy_file(scenario("hexapod.yaml"), dir_ / "hexapod.yaml");  // which they include
+  const std::string out = (dir_ / "out").string();
+  try {
+    checkResultNames(out, {longest, too_long}, {"a.yaml", "b.yaml"});
+    FAIL() << "a 230-byte name was accepted";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.problems().size(), 1u) << e.what();
+    EXPECT_EQ(e.problems()[0].file, "b.yaml");
+    EXPECT_THAT(e.problems()[0].message, HasSubstr("its result folder name (230 bytes) is too long"));
+    EXPECT_THAT(e.problems()[0].message, HasSubstr("names up to 229 bytes"));
+  }
+  // A path that leaves no room for the files in the folder, however short the name.
+  EXPECT_THROW(checkResultNames("/tmp/" + std::string(3990, 'd'), {"table3"}, {"table3.yaml"}), ConfigError);
+  // The run refuses before computing anything; the longest name runs.
+  RunOptions options;
+  options.out_dir = out;
+  EXPECT_THROW(runScenarios({(dir_ / (longest + ".yaml")).string(), (dir_ / (too_long + ".yaml")).string()}, options),
+               ConfigError);
+  EXPECT_FALSE(fs::exists(dir_ / "out" / longest));
+  const std::vector<ScenarioOutcome> outcomes = runScenarios({(dir_ / (longest + ".yaml")).string()}, options);
+  EXPECT_TRUE(outcomes[0].ok) << outcomes[0].summary;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / longest / "stiffness.csv"));
+}
+
 TEST_F(Runner, AKilledRunsLeftoversAreRemovedByTheNextAndOnlyThose) {
   const fs::path out = dir_ / "out";
   fs::create_directories(out / ".staging.stiffness.deadbeef");

@@ -129,10 +129,10 @@ TEST(YamlReader, LargeWholeNumbersAreWholeAndToldTheirRange) {
   root.integer("count", Range::closed(0, 1e6));
   root.integer("half", Range::closed(0, 10));
   root.integer("big", Range::any());
-  EXPECT_THAT(messages(doc), ElementsAre("w.yaml:1:7: seed = 5e9: must be at least 0 and at most 2.14748e+09",
+  EXPECT_THAT(messages(doc), ElementsAre("w.yaml:1:7: seed = 5e9: must be at least 0 and at most 2147483647",
                                          "w.yaml:2:8: count = 3000000000: must be at least 0 and at most 1e+06",
                                          "w.yaml:3:7: half = 2.5: must be a whole number",
-                                         "w.yaml:4:6: big = 1e10: must be at least -2.14748e+09 and at most 2.14748e+09"));
+                                         "w.yaml:4:6: big = 1e10: must be at least -2147483648 and at most 2147483647"));
   YamlDocument ok = YamlDocument::parse("seed: 2147483647\n", "w.yaml");
   EXPECT_EQ(ok.root().integer("seed", Range::closed(0, 2147483647)), 2147483647);
   EXPECT_TRUE(ok.problems().empty());

@@ -14,6 +14,7 @@ namespace hexbench::sim {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 struct Case {
   const char* kind;
@@ -33,6 +34,9 @@ TEST_P(FailedSolves, AreEmptyCellsWithAStatusAndACount) {
   EXPECT_EQ(r.failed_solves, r.solves);  // one iteration never meets the step tolerance
   EXPECT_THAT(r.fullSummary(), HasSubstr(std::to_string(r.solves) + " of " + std::to_string(r.solves) +
                                          " solves did not converge"));
+  // Nor is the summary made of the failed solves' numbers (helix once said "largest position
+  // error 0.00 um" when no solve had converged).
+  EXPECT_THAT(r.summary, Not(HasSubstr("0.00"))) << r.summary;
   for (const ResultTable& t : r.tables) {
     for (std::size_t row = 0; row < t.rows.size(); ++row) {
       EXPECT_NE(t.status[row], "ok") << t.name << " row " << row;
