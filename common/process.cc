@@ -14,7 +14,8 @@ extern char** environ;
 
 namespace hexbench {
 
-ProgramResult runProgram(const std::vector<std::string>& argv, const std::string& working_directory, double timeout) {
+ProgramResult runProgram(const std::vector<std::string>& argv, const std::string& working_directory, double timeout,
+                         int timeout_signal, double grace) {
   ProgramResult result;
   if (argv.empty()) return result;
   int pipe_fds[2];
@@ -39,15 +40,22 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const std::string
     return result;
   }
   result.started = true;
-  // Read until the program closes its output or the time is up (then it is killed).
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  // Read until the program closes its output. When the time is up it gets the timeout signal
+  // and, unless that was SIGKILL, the grace period to finish before SIGKILL.
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
   char buffer[4096];
   for (;;) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
-      kill(pid, SIGKILL);
+      if (result.timed_out || timeout_signal == SIGKILL) {
+        kill(pid, SIGKILL);
+        result.timed_out = true;
+        break;
+      }
+      kill(pid, timeout_signal);
       result.timed_out = true;
-      break;
+      deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace);
+      continue;
     }
     pollfd fd{pipe_fds[0], POLLIN, 0};
     const int ready = poll(&fd, 1, static_cast<int>(left.count()));
@@ -64,7 +72,8 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const std::string
     waited = waitpid(pid, &status, 0);
   } while (waited < 0 && errno == EINTR);
   if (waited != pid) return result;  // no status to report: exit_code stays −1
-  result.exit_code = WIFEXITED(status) && !result.timed_out ? WEXITSTATUS(status) : -1;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.end_signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   return result;
 }
 

@@ -29,9 +29,11 @@ std::vector<Row> parseCsv(const std::string& text, const std::string& file) {
   Row row;
   std::string field;
   bool quoted = false;
+  bool pending = false;  // the last line has something, if only an empty quoted cell
   int line = 1;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
+    pending = c != '\n' || quoted;
     if (quoted) {
       if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
         field += '"';
@@ -60,7 +62,7 @@ std::vector<Row> parseCsv(const std::string& text, const std::string& file) {
     }
   }
   if (quoted) fail(line, "ends inside a quoted cell");
-  if (!field.empty() || !row.empty()) {
+  if (pending) {
     row.push_back(field);
     rows.push_back(row);
   }

@@ -38,6 +38,18 @@ TEST(Process, AProgramThatHangsIsKilledAtItsTimeout) {
   EXPECT_TRUE(r.timed_out);
   EXPECT_FALSE(r.succeeded());
   EXPECT_LT(seconds, 10.0);  // not the 30 s it asked for
+  EXPECT_EQ(r.end_signal, SIGKILL);
+  EXPECT_EQ(r.exit_code, -1);
+}
+
+TEST(Process, TheTimeoutSignalCanBeOneTheProgramMayHandle) {
+  // sleep does not handle SIGINT, so it ends by it, well before the grace period is over.
+  const auto start = std::chrono::steady_clock::now();
+  const ProgramResult r = runProgram({"sleep", "30"}, "", 0.2, SIGINT, 20.0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_TRUE(r.timed_out);
+  EXPECT_EQ(r.end_signal, SIGINT);
+  EXPECT_LT(seconds, 10.0);
 }
 
 }  // namespace

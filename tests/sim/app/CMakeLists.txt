@@ -1,7 +1,7 @@
 # Runs the built `hexbench` program as a user would and checks its output and exit codes.
 hexbench_add_test(cli_test
   SOURCES cli_test.cc
-  LIBS GTest::gmock)
+  LIBS hexbench::common GTest::gmock)
 target_compile_definitions(cli_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
 add_dependencies(cli_test hexbench)
 
@@ -12,7 +12,7 @@ add_test(NAME golden_regression
 
 hexbench_add_test(bad_scenarios_test
   SOURCES bad_scenarios_test.cc
-  LIBS GTest::gmock)
+  LIBS hexbench::common GTest::gmock)
 target_compile_definitions(bad_scenarios_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
 add_dependencies(bad_scenarios_test hexbench)
 
@@ -21,3 +21,13 @@ hexbench_add_test(runner_test
   LIBS hexbench::sim_app GTest::gmock)
 target_compile_definitions(runner_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
 add_dependencies(runner_test hexbench)
+
+# The reliability suite: kills at random moments, a full disk, concurrent runs, hostile paths.
+# Its own label (ctest -L reliability); .ci/run runs it with everything else.
+add_executable(reliability_test reliability_test.cc)
+target_link_libraries(reliability_test PRIVATE hexbench::sim_app GTest::gmock GTest::gtest_main hexbench_warnings)
+target_include_directories(reliability_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(reliability_test PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
+add_dependencies(reliability_test hexbench)
+gtest_discover_tests(reliability_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reliability TIMEOUT 600)

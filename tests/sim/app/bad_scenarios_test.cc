@@ -38,7 +38,7 @@ TEST(BadScenarios, EachExitsWithTwoAndItsMessage) {
     const auto it = expected.find(name);
     ASSERT_NE(it, expected.end()) << name << " has no line in EXPECTED.tsv";
     const hexbench::testing::CommandRun run =
-        hexbench::testing::runCommand(std::string("'") + HEXBENCH_BINARY + "' check '" + entry.path().string() + "'");
+        hexbench::testing::runHexbench(std::vector<std::string>{"check", entry.path().string()});
     const std::string& output = run.output;
     ASSERT_TRUE(run.exited) << name << " crashed:\n" << output;
     EXPECT_EQ(run.exit_code, 2) << name << "\n" << output;

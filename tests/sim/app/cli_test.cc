@@ -18,10 +18,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using hexbench::testing::CommandRun;
 
-CommandRun hexbench(const std::string& arguments) {
-  return hexbench::testing::runCommand(std::string("cd '") + HEXBENCH_SOURCE_DIR + "' && '" + HEXBENCH_BINARY +
-                                       "' " + arguments);
-}
+CommandRun hexbench(const std::string& arguments) { return hexbench::testing::runHexbench(arguments, HEXBENCH_SOURCE_DIR); }
 
 TEST(Cli, HelpOnEveryCommand) {
   for (const char* command : {"--help", "ik --help", "fk --help"}) {

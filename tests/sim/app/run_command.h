@@ -1,11 +1,12 @@
-// Runs a shell command for the tests that use the `hexbench` program as a user would.
+// Runs the `hexbench` program as a user would, for the tests that check its output and exit
+// codes. No shell: the arguments reach the program as an argument vector (common/process.h).
 #pragma once
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include "common/process.h"
 
 namespace hexbench::testing {
 
@@ -15,17 +16,20 @@ struct CommandRun {
   std::string output;   // stdout and stderr together
 };
 
-inline CommandRun runCommand(const std::string& command) {
-  CommandRun run;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exited = WIFEXITED(status);
-  run.exit_code = run.exited ? WEXITSTATUS(status) : -1;
-  return run;
+/// Runs HEXBENCH_BINARY with `arguments` in `working_directory` (empty: the current one).
+inline CommandRun runHexbench(std::vector<std::string> arguments, const std::string& working_directory = "") {
+  arguments.insert(arguments.begin(), HEXBENCH_BINARY);
+  const ProgramResult r = runProgram(arguments, working_directory, 600.0);
+  return {r.started && r.end_signal == 0 && !r.timed_out, r.exit_code, r.output};
+}
+
+/// The same with the arguments written as one line, split at spaces (no quoting: give a path
+/// with a space in the vector form).
+inline CommandRun runHexbench(const std::string& arguments, const std::string& working_directory = "") {
+  std::vector<std::string> words;
+  std::istringstream in(arguments);
+  for (std::string word; in >> word;) words.push_back(word);
+  return runHexbench(words, working_directory);
 }
 
 }  // namespace hexbench::testing

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "sim/app/result_folder.h"
 #include "sim/kinds/scenario.h"
@@ -276,7 +275,7 @@ TEST_F(Runner, CompareReportsDifferencesBeyondTheDeclaredTolerance) {
 
 TEST_F(Runner, CommandLineExitCodes) {
   auto exitCode = [&](const std::string& arguments) {
-    return testing::runCommand("cd '" + kSource.string() + "' && '" + HEXBENCH_BINARY + "' " + arguments).exit_code;
+    return testing::runHexbench(arguments, kSource.string()).exit_code;
   };
   const std::string out = (dir_ / "out").string();
   EXPECT_EQ(exitCode("run scenarios/stiffness.yaml --out " + out), 0);
@@ -387,42 +386,6 @@ TEST_F(Runner, AKilledRunsLeftoversAreRemovedByTheNextAndOnlyThose) {
   for (const auto& entry : fs::directory_iterator(out))
     staging += entry.path().filename().string().rfind(".staging.", 0) == 0 ? 1 : 0;
   EXPECT_EQ(staging, 1);  // .staging.mine only
-}
-
-TEST_F(Runner, ConcurrentRunsOnOneFolderWaitForEachOther) {
-  // Four processes on one output folder: each waits for the lock, each writes whole folders.
-  const std::string out = (dir_ / "out").string();
-  std::vector<std::thread> runs;
-  std::vector<int> codes(4, -1);
-  for (int k = 0; k < 4; ++k)
-    runs.emplace_back([&, k] {
-      codes[std::size_t(k)] = testing::runCommand("cd '" + kSource.string() + "' && '" + HEXBENCH_BINARY +
-                                                  "' run scenarios/stiffness.yaml scenarios/ik_table3_poses.yaml --out " + out)
-                                  .exit_code;
-    });
-  for (std::thread& t : runs) t.join();
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(codes[std::size_t(k)], 0) << "run " << k;
-  EXPECT_EQ(readText(fs::path(out) / "stiffness" / "stiffness.csv"),
-            readText(kSource / "results" / "golden" / "stiffness" / "stiffness.csv"));
-}
-
-TEST_F(Runner, HostilePathsExecuteNothingAndThePlotsAreDrawn) {
-  // Spaces, quotes, $(...), backticks, a newline and a byte that is not UTF-8 in the output path:
-  // gnuplot is started without a shell and runs on fixed file names inside the folder.
-  const fs::path marker = dir_ / "executed";
-  const std::string name = std::string("out 'a\"b $(touch ") + marker.string() + ") `touch " + marker.string() +
-                           "` ;\nline \xff";
-  RunOptions options;
-  options.out_dir = (dir_ / name).string();
-  const auto outcomes = runScenarios({scenario("workspace_xy.yaml")}, options);
-  ASSERT_TRUE(outcomes[0].ok) << outcomes[0].summary;
-  EXPECT_TRUE(outcomes[0].warnings.empty()) << outcomes[0].warnings[0];
-  EXPECT_FALSE(fs::exists(marker));
-  const std::string png = readText(dir_ / name / "workspace_xy" / "workspace.png");
-  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  // The record parses although the path is not UTF-8.
-  const Json record = Json::parse(readText(dir_ / name / "workspace_xy" / "record.json"));
-  EXPECT_EQ(record["scenario"], "workspace_xy");
 }
 
 }  // namespace

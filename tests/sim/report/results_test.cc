@@ -96,6 +96,11 @@ TEST(Results, MalformedTablesAndTolerancesAreErrorsNotDifferences) {
   EXPECT_THAT(message("label,length_mm,status\na,1,ok,extra\n", ""), HasSubstr("row 1 has 4 cells"));
   EXPECT_THAT(message("", ""), HasSubstr("t.csv: is empty"));
   EXPECT_THAT(message("label,\"open\n", ""), HasSubstr("ends inside a quoted cell"));
+  // Found by tests/fuzz/compare_fuzzer: one empty quoted cell and no line end was read as no
+  // row at all, and the header of nothing was read out of bounds.
+  // It is a table of one empty header cell, which is not the reference's.
+  EXPECT_THAT(compareTable("\"\"", good, "", "t.csv"), ::testing::ElementsAre("t.csv: the columns differ from the reference"));
+  EXPECT_THAT(message(good, "\"\""), HasSubstr("the header must be column,abs,rel"));
   for (const char* bad : {"length_mm,-1e-6,0", "length_mm,nan,0", "length_mm,tiny,0", "length_mm,1e-6,inf"})
     EXPECT_THAT(message(good, std::string("column,abs,rel\n") + bad + "\n"),
                 HasSubstr("t.csv (tolerances):2:1: length_mm = ")) << bad;
