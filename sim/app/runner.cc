@@ -1,5 +1,7 @@
 #include "sim/app/runner.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -43,10 +45,15 @@ std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& arg
       std::error_code error;
       for (auto it = fs::directory_iterator(argument, error); !error && it != fs::directory_iterator(); it.increment(error)) {
         const std::string ext = it->path().extension().string();
+        if (ext != ".yaml" && ext != ".yml") continue;
+        // A regular file (a symlink to one counts) that is a scenario, or any entry that cannot
+        // be read as one (a broken or looping link, a FIFO, a folder, no permission): that one
+        // is reported when it is loaded, and the rest of the batch runs. A hexapod description
+        // beside the scenarios is skipped.
         std::error_code entry_error;
-        // Only regular files (a symlink to one counts); a broken or looping entry is skipped.
-        if ((ext == ".yaml" || ext == ".yml") && fs::is_regular_file(it->path(), entry_error) &&
-            isScenarioFile(it->path().string()))
+        // (Only a regular file is opened: opening a FIFO would wait for a writer.)
+        const bool regular = fs::is_regular_file(it->path(), entry_error);
+        if (!regular || access(it->path().c_str(), R_OK) != 0 || isScenarioFile(it->path().string()))
           found.push_back(it->path().string());
       }
       if (error) problems.push_back({argument, 0, 0, "", "", "cannot read the folder: " + error.message()});

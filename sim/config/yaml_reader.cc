@@ -1,8 +1,10 @@
 #include "sim/config/yaml_reader.h"
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -99,14 +101,17 @@ std::string canonical(const std::string& path) {
 // The text of a configuration file; nothing, with `problem` saying why, for anything that is not
 // a regular file (a FIFO would block, a device never end) or is larger than kMaxConfigFileSize.
 std::optional<std::string> readConfigFile(const std::string& path, std::string& problem) {
+  namespace fs = std::filesystem;
   std::error_code error;
-  const std::filesystem::file_status status = std::filesystem::status(path, error);
-  if (!std::filesystem::exists(status)) {
-    problem = "cannot open the file for reading";
+  const fs::file_status status = fs::status(path, error);
+  if (status.type() == fs::file_type::not_found) {
+    std::error_code link_error;
+    problem = fs::is_symlink(fs::symlink_status(path, link_error)) ? "is a symbolic link to nothing (broken link)"
+                                                                   : "no such file";
     return std::nullopt;
   }
-  if (error) {
-    problem = "cannot open the file for reading: " + error.message();
+  if (error || !fs::exists(status)) {  // a symlink loop, a folder that may not be searched, …
+    problem = "cannot open the file for reading: " + (error ? error.message() : std::string("unknown file type"));
     return std::nullopt;
   }
   if (!std::filesystem::is_regular_file(status)) {
@@ -119,8 +124,9 @@ std::optional<std::string> readConfigFile(const std::string& path, std::string& 
               " MiB a configuration file may have";
     return std::nullopt;
   }
+  errno = 0;
   std::optional<std::string> text = readFile(path);
-  if (!text) problem = "cannot open the file for reading";
+  if (!text) problem = std::string("cannot open the file for reading") + (errno != 0 ? ": " + std::string(std::strerror(errno)) : "");
   return text;
 }
 
@@ -231,8 +237,7 @@ YAML::Node YamlDocument::resolveIncludes(const YAML::Node& node, const std::stri
   const std::optional<std::string> text = readConfigFile(target_name, problem);
   if (!text) {
     addProblemIn(file, include_value.Mark(), include_path, include_value.Scalar(),
-                 problem.rfind("cannot", 0) == 0 ? "cannot open the included file " + target_name
-                                                  : "the included file " + target_name + " " + problem);
+                 "the included file " + target_name + ": " + problem);
     return rebuilt;
   }
   const std::optional<YAML::Node> included = parseFile(*text, target_name);

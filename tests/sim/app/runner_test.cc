@@ -3,10 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "sim/app/result_folder.h"
@@ -123,6 +125,35 @@ TEST_F(Runner, FoldersSkipHexapodDescriptionsAndMissingPathsAreErrors) {
   const std::vector<std::string> files = expandScenarioPaths({(kSource / "scenarios").string()});
   for (const std::string& f : files) EXPECT_THAT(f, ::testing::Not(HasSubstr("hexapod.yaml")));
   EXPECT_THROW(expandScenarioPaths({(dir_ / "nothing.yaml").string()}), ConfigError);
+}
+
+TEST_F(Runner, AnEntryOfAFolderThatCannotBeReadIsReportedAndTheRestRuns) {
+  const fs::path in = dir_ / "in";
+  fs::create_directories(in / "folder.yaml");
+  fs::copy_file(scenario("stiffness.yaml"), in / "stiffness.yaml");
+  fs::copy_file(scenario("hexapod.yaml"), in / "hexapod.yaml");
+  fs::create_symlink("nowhere.yaml", in / "broken.yaml");
+  fs::create_symlink("loop_b.yaml", in / "loop_a.yaml");
+  fs::create_symlink("loop_a.yaml", in / "loop_b.yaml");
+  ASSERT_EQ(mkfifo((in / "pipe.yaml").c_str(), 0600), 0);  // read, it would block the batch
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  const std::vector<ScenarioOutcome> outcomes = runScenarios(expandScenarioPaths({in.string()}), options);
+  std::map<std::string, std::string> failed;
+  for (const ScenarioOutcome& o : outcomes) {
+    if (o.ok) {
+      EXPECT_EQ(o.name, "stiffness");
+    } else {
+      EXPECT_TRUE(o.user_error) << o.name;
+      failed[o.name] = o.summary;
+    }
+  }
+  ASSERT_EQ(outcomes.size(), 6u);  // hexapod.yaml is not a scenario
+  EXPECT_THAT(failed["broken"], HasSubstr("broken.yaml: is a symbolic link to nothing"));
+  EXPECT_THAT(failed["loop_a"], HasSubstr("Too many levels of symbolic links"));
+  EXPECT_THAT(failed["pipe"], HasSubstr("is not a regular file"));
+  EXPECT_THAT(failed["folder"], HasSubstr("is a folder, not a file"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "stiffness" / "stiffness.csv"));
 }
 
 TEST_F(Runner, InlineHexapodOverridesAnIncludedFile) {

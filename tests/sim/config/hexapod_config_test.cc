@@ -345,7 +345,7 @@ TEST(HexapodConfig, LoadThrowsWithTheFileName) {
     loadHexapodConfig("/nonexistent/hexapod.yaml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/hexapod.yaml: cannot open the file for reading");
+    EXPECT_STREQ(e.what(), "/nonexistent/hexapod.yaml: no such file");
   }
 }
 

@@ -158,7 +158,7 @@ TEST(YamlReader, UnusableFilesAreReportedOnce) {
   EXPECT_THAT(messages(YamlDocument::parse("a: [1, 2\n", "y.yaml")),
               ElementsAre("y.yaml:2:1: YAML syntax error: end of sequence flow not found"));
   EXPECT_THAT(messages(YamlDocument::load("/nonexistent/h.yaml")),
-              ElementsAre("/nonexistent/h.yaml: cannot open the file for reading"));
+              ElementsAre("/nonexistent/h.yaml: no such file"));
   // Reading from an unusable document adds nothing further.
   YamlDocument empty = YamlDocument::parse("", "e.yaml");
   YamlMap root = empty.root();
@@ -252,8 +252,8 @@ TEST_F(YamlIncludes, ProblemsNameTheFileTheKeyCameFrom) {
 TEST_F(YamlIncludes, MissingFilesAndCyclesAreReported) {
   const std::string missing = write("missing.yaml", "include: nowhere.yaml\na_mm: 1\n");
   EXPECT_THAT(messages(YamlDocument::load(missing)),
-              ElementsAre(missing + ":1:10: include = nowhere.yaml: cannot open the included file " +
-                          (dir_ / "nowhere.yaml").string()));
+              ElementsAre(missing + ":1:10: include = nowhere.yaml: the included file " +
+                          (dir_ / "nowhere.yaml").string() + ": no such file"));
   write("b.yaml", "include: c.yaml\n");
   write("c.yaml", "include: b.yaml\n");
   const std::string a = write("a.yaml", "include: b.yaml\n");
