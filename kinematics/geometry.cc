@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "kinematics/jacobian.h"
 #include "common/text.h"
@@ -23,11 +24,17 @@ std::string vec(const Eigen::Vector3d& v) {
 }
 
 // |n̂·l̂| above this means the hinge axis is not perpendicular to the leg at home. The
-// geometry's own rounding is around 1e-16; 1e-6 rad accepts coordinates typed with six digits.
-constexpr double kPerpendicularTolerance = 1e-6;
+// geometry's own rounding is around 1e-16; an axis typed as coordinates must be computed, not
+// rounded to a few digits (a 1e-9 tilt of the neutral axis is below any hinge's bending).
+constexpr double kPerpendicularTolerance = 1e-9;
 // Inverse condition number of the scaled home Jacobian below which the home pose is treated as
-// singular. A sound hexapod is near 0.1–0.5.
+// singular. A sound hexapod is near 0.1–0.5 (the paper's: 0.26); at 1e-6 a leg-length error of
+// 1 um could move the platform by up to a metre, which no positioning hexapod is.
 constexpr double kSingularHome = 1e-6;
+// Shortest leg at home, and at the short end of its stroke: below 1 mm the hinges would touch.
+constexpr double kShortestLeg = 1e-3;
+// Hinge centres closer than this are the same point.
+constexpr double kCoincident = 1e-6;
 
 void checkActuator(const ActuatorParameters& a, std::vector<std::string>& problems) {
   if (!(std::isfinite(a.screw_lead) && a.screw_lead > 0.0))
@@ -54,8 +61,13 @@ double signedAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eig
 
 }  // namespace
 
-HexapodGeometry HexapodGeometry::fromSymmetric(const SymmetricParameters& s,
-                                               const ActuatorParameters& actuator) {
+std::optional<Eigen::Vector3d> horizontalHingeAxis(const Eigen::Vector3d& leg_B) {
+  const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ().cross(leg_B);
+  if (!(normal.norm() >= 1e-9 * leg_B.norm())) return std::nullopt;
+  return normal.normalized();
+}
+
+ExplicitParameters symmetricCoordinates(const SymmetricParameters& s) {
   std::vector<std::string> problems;
   auto positive = [&](const char* name, double value) {
     if (!(std::isfinite(value) && value > 0.0))
@@ -89,18 +101,22 @@ HexapodGeometry HexapodGeometry::fromSymmetric(const SymmetricParameters& s,
     e.p_PoAi_P[idx] = {s.platform_radius * std::cos(platform_azimuth),
                        s.platform_radius * std::sin(platform_azimuth), 0.0};
     const Eigen::Vector3d l0 = e.home_pose.head<3>() + e.p_PoAi_P[idx] - e.p_BoBi_B[idx];
-    const Eigen::Vector3d horizontal_normal = Eigen::Vector3d::UnitZ().cross(l0);
-    if (horizontal_normal.norm() < 1e-9 * l0.norm()) {
+    const std::optional<Eigen::Vector3d> axis = horizontalHingeAxis(l0);
+    if (!axis) {
       problems.push_back("leg " + std::to_string(i + 1) +
                          " is vertical at home, so a horizontal hinge axis perpendicular to it "
                          "is not defined: give explicit coordinates and axes");
       continue;
     }
-    e.n_B[idx] = horizontal_normal.normalized();
-    e.j_P[idx] = e.n_B[idx];  // R_BP = I at home
+    e.n_B[idx] = *axis;
+    e.j_P[idx] = *axis;  // R_BP = I at home
   }
   if (!problems.empty()) throw InvalidGeometry(problems);
-  return fromCoordinates(e, actuator);
+  return e;
+}
+
+HexapodGeometry HexapodGeometry::fromSymmetric(const SymmetricParameters& s, const ActuatorParameters& actuator) {
+  return fromCoordinates(symmetricCoordinates(s), actuator);
 }
 
 HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e,
@@ -138,11 +154,14 @@ HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e,
     // eq. 3 at home
     const Eigen::Vector3d l0_B = X_home.p_BoPo_B + X_home.R_BP * L.p_PoAi_P - L.p_BoBi_B;
     L.home_length = l0_B.norm();  // eq. 5
-    if (!(L.home_length > 1e-6)) {
-      problems.push_back("leg " + leg + ": base and platform hinge centres coincide at home (length " +
-                         mm(L.home_length) + ")");
+    if (!(L.home_length >= kShortestLeg)) {
+      problems.push_back("leg " + leg + ": " + mm(L.home_length) + " long at home, shorter than " + mm(kShortestLeg));
       continue;
     }
+    if (std::isfinite(actuator.stroke_min) && !(L.home_length + actuator.stroke_min >= kShortestLeg))
+      problems.push_back("leg " + leg + ": " + mm(L.home_length) + " long at home, so stroke_min " +
+                         mm(actuator.stroke_min) + " cannot be reached (the leg would be shorter than " +
+                         mm(kShortestLeg) + ")");
     const Eigen::Vector3d u0_B = l0_B / L.home_length;
     const Eigen::Vector3d u0_P = X_home.R_BP.transpose() * u0_B;
     Eigen::Vector3d n = e.n_B[idx].normalized();
@@ -174,6 +193,20 @@ HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e,
     L.R_PHp.col(1) = u0_P.cross(j);
     L.R_PHp.col(2) = u0_P;
   }
+  // Two base hinges, or two platform hinges, at one point: each hinge is named once, with the
+  // first one it coincides with.
+  const auto coincident = [&](const std::array<Eigen::Vector3d, kNumLegs>& centres, const std::string& which,
+                              const std::string& frame) {
+    for (std::size_t b = 1; b < centres.size(); ++b)
+      for (std::size_t a = 0; a < b; ++a)
+        if (finite(centres[a]) && (centres[a] - centres[b]).norm() < kCoincident) {
+          problems.push_back("the " + which + " hinges of legs " + std::to_string(a + 1) + " and " +
+                             std::to_string(b + 1) + " coincide at " + vec(centres[a]) + " m" + frame);
+          break;
+        }
+  };
+  coincident(e.p_BoBi_B, "base", "");
+  coincident(e.p_PoAi_P, "platform", " (in P)");
   if (!problems.empty()) throw InvalidGeometry(problems);
 
   double sum = 0.0;

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,15 @@ struct ActuatorParameters {
   double stroke_max = 0.0;        // m, highest δL = L − L0 (≥ 0)
   double hinge_angle_limit = 0.0; // rad, mechanical stop, per bending axis of each hinge
 };
+
+/// The symmetric layout as coordinates: P's origin at the centre of the platform hinge circle,
+/// home pose [0, 0, height, 0, 0, 0], hinge first axes by horizontalHingeAxis. Throws
+/// InvalidGeometry for parameters that describe no layout.
+ExplicitParameters symmetricCoordinates(const SymmetricParameters& symmetric);
+
+/// The default first axis of a hinge: horizontal (perpendicular to z of B) and perpendicular to
+/// the leg direction `leg_B` at home, z × l normalised; nothing for a vertical leg.
+std::optional<Eigen::Vector3d> horizontalHingeAxis(const Eigen::Vector3d& leg_B);
 
 /// The roller screw's signed pitch, m of nut advance per rad of the nut relative to the screw:
 /// lead/2π, negative for a left-hand thread (the hand of eq. 13).

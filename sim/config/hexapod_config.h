@@ -3,7 +3,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,9 +48,27 @@ struct LegBodiesConfig {
   double nut_mass = 0.0;      // kg, nut and rod (upper half)
 };
 
+/// geometry.joints: the twelve hinge centres given as coordinates, the form real hexapods are
+/// specified in. Leg i joins base[i] to platform[i].
+struct JointCoordinates {
+  std::array<Eigen::Vector3d, kinematics::kNumLegs> base;      // m, hinge centres in B
+  std::array<Eigen::Vector3d, kinematics::kNumLegs> platform;  // m, hinge centres in B at home
+  /// m, in B: where P's origin is at home (P's axes are B's at home); default the centroid of
+  /// the platform hinge centres.
+  std::optional<Eigen::Vector3d> platform_origin;
+  /// First axes of the base hinges in B and of the platform hinges in B at home (any length);
+  /// default kinematics::horizontalHingeAxis of each leg.
+  std::optional<std::array<Eigen::Vector3d, kinematics::kNumLegs>> base_axes, platform_axes;
+};
+
 struct HexapodConfig {
   std::string source;  // file it came from
+  /// The geometry in one of two forms: the symmetric 6-6 layout, or (when set) joints.
   kinematics::SymmetricParameters symmetric;
+  std::optional<JointCoordinates> joints;
+  /// m, in P: the point whose pose is commanded and reported, and about which rotations turn.
+  /// The platform frame every kind and the model use is C: origin at the pivot, P's axes.
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
   /// Lead, hand and stroke. Its hinge_angle_limit is not used: geometry() takes the limit from
   /// the hinge's stop, so that the two cannot disagree.
   kinematics::ActuatorParameters actuator;
@@ -68,7 +88,12 @@ struct HexapodConfig {
   double magnetic_scale_resolution = 0.0;
   std::vector<Assumption> assumptions;  // values marked as assumptions, with their reasons
 
+  /// The hinge centres and axes as used: from either form, in C (the pivot frame). Throws
+  /// kinematics::InvalidGeometry.
+  kinematics::ExplicitParameters coordinates() const;
   kinematics::HexapodGeometry geometry() const;
+  /// A body given in P (platform, payload) in C.
+  RigidBodyConfig inPivotFrame(const RigidBodyConfig& body) const;
 };
 
 }  // namespace hexbench::sim

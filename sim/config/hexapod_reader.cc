@@ -1,5 +1,6 @@
 #include "sim/config/hexapod_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -133,6 +134,56 @@ std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map)
   return std::nullopt;
 }
 
+// geometry: the symmetric keys or `joints`, exactly one of the two forms.
+const std::vector<std::string> kSymmetricKeys = {"base_radius_mm",           "platform_radius_mm", "base_pair_separation_deg",
+                                                 "platform_pair_separation_deg", "height_mm",      "azimuth_offset_deg"};
+
+void readGeometry(YamlDocument& document, YamlMap& geometry, HexapodConfig& c) {
+  if (!geometry.usable()) return;
+  bool symmetric = false;
+  for (const std::string& key : kSymmetricKeys) symmetric = symmetric || geometry.has(key);
+  if (geometry.has("joints")) {
+    rejectKeys(document, geometry, kSymmetricKeys,
+               "give the geometry either as joints or as the symmetric layout, not both (an override removes the "
+               "included form's keys with ~)");
+    YamlMap joints = geometry.map("joints");
+    const Range length = Range::closed(-kMaxLength_mm, kMaxLength_mm);
+    const Range component = Range::closed(-1e6, 1e6);
+    JointCoordinates j;
+    const auto copy = [](const std::optional<std::vector<Eigen::Vector3d>>& from, auto& to) {
+      if (from) std::copy(from->begin(), from->end(), to.begin());
+    };
+    copy(joints.vector3List("base_mm", kinematics::kNumLegs, length, true), j.base);
+    copy(joints.vector3List("platform_mm", kinematics::kNumLegs, length, true), j.platform);
+    j.platform_origin = joints.optionalVector3("platform_origin_mm", length);
+    const auto axes = [&](const char* key) -> std::optional<std::array<Eigen::Vector3d, kinematics::kNumLegs>> {
+      const std::optional<std::vector<Eigen::Vector3d>> list = joints.vector3List(key, kinematics::kNumLegs, component, false);
+      if (!list) return std::nullopt;
+      std::array<Eigen::Vector3d, kinematics::kNumLegs> a;
+      copy(list, a);
+      return a;
+    };
+    j.base_axes = axes("base_axes");
+    j.platform_axes = axes("platform_axes");
+    joints.finish();
+    c.joints = j;
+    return;
+  }
+  if (!symmetric) {
+    document.addProblem(geometry.mark(), geometry.path(), "",
+                        "give the geometry as joints (joints: {base_mm, platform_mm, ...}) or as the symmetric layout "
+                        "(base_radius_mm, platform_radius_mm, base_pair_separation_deg, platform_pair_separation_deg, "
+                        "height_mm, azimuth_offset_deg)");
+    return;
+  }
+  c.symmetric.base_radius = geometry.quantity("base_radius_mm", Range::positive(kMaxLength_mm));
+  c.symmetric.platform_radius = geometry.quantity("platform_radius_mm", Range::positive(kMaxLength_mm));
+  c.symmetric.base_pair_separation = geometry.quantity("base_pair_separation_deg", {0.0, 120.0, true, true});
+  c.symmetric.platform_pair_separation = geometry.quantity("platform_pair_separation_deg", {0.0, 120.0, true, true});
+  c.symmetric.height = geometry.quantity("height_mm", Range::positive(kMaxLength_mm));
+  c.symmetric.azimuth_offset = geometry.quantity("azimuth_offset_deg", Range::closed(-360.0, 360.0));
+}
+
 }  // namespace
 
 HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
@@ -145,14 +196,8 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
                         "this hexbench reads schema version " + std::to_string(kHexapodSchemaVersion));
 
   YamlMap geometry = root.map("geometry");
-  c.symmetric.base_radius = geometry.quantity("base_radius_mm", Range::positive(kMaxLength_mm));
-  c.symmetric.platform_radius = geometry.quantity("platform_radius_mm", Range::positive(kMaxLength_mm));
-  c.symmetric.base_pair_separation =
-      geometry.quantity("base_pair_separation_deg", {0.0, 120.0, true, true});
-  c.symmetric.platform_pair_separation =
-      geometry.quantity("platform_pair_separation_deg", {0.0, 120.0, true, true});
-  c.symmetric.height = geometry.quantity("height_mm", Range::positive(kMaxLength_mm));
-  c.symmetric.azimuth_offset = geometry.quantity("azimuth_offset_deg", Range::closed(-360.0, 360.0));
+  readGeometry(document, geometry, c);
+  c.pivot = geometry.optionalVector3("pivot_mm", Range::closed(-kMaxLength_mm, kMaxLength_mm)).value_or(Eigen::Vector3d::Zero());
   geometry.finish();
 
   YamlMap actuator = root.map("actuator");

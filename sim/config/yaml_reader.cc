@@ -474,30 +474,56 @@ void YamlMap::claimAll() {
 }
 
 Eigen::Vector3d YamlMap::vector3(const std::string& key, const Range& range) {
-  Eigen::Vector3d result = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   const std::optional<YAML::Node> found = valueOf(key, true);
-  if (!found) return result;
-  const YAML::Node& node = *found;
+  if (!found) return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  return vector3Of(*found, key, key, range);
+}
+
+std::optional<Eigen::Vector3d> YamlMap::optionalVector3(const std::string& key, const Range& range) {
+  const std::optional<YAML::Node> found = valueOf(key, false);
+  if (!found) return std::nullopt;
+  return vector3Of(*found, key, key, range);
+}
+
+Eigen::Vector3d YamlMap::vector3Of(const YAML::Node& node, const std::string& item_path, const std::string& unit_key,
+                                   const Range& range) {
+  Eigen::Vector3d result = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   if (!node.IsSequence() || node.size() != 3) {
-    document_->addProblem(node.Mark(), pathOf(key), asWritten(node),
+    document_->addProblem(node.Mark(), pathOf(item_path), asWritten(node),
                           "expected a list of three numbers [x, y, z], found " + kindOf(node) +
                               (node.IsSequence() ? " of " + std::to_string(node.size()) : ""));
     return result;
   }
-  const double factor = unitFactor(key);
+  const double factor = unitFactor(unit_key);
   for (std::size_t k = 0; k < 3; ++k) {
     const YAML::Node item = node[k];
-    const std::string item_key = key + "[" + std::to_string(k) + "]";
+    const std::string item_key = item_path + "[" + std::to_string(k) + "]";
     const std::optional<double> value = number(item, item_key);
     if (!value) continue;
     if (!std::isfinite(*value)) {
       document_->addProblem(item.Mark(), pathOf(item_key), item.Scalar(), "must be a finite number");
     } else if (!range.contains(*value)) {
-      document_->addProblem(item.Mark(), pathOf(item_key), item.Scalar(), range.describe(unitSymbol(key)));
+      document_->addProblem(item.Mark(), pathOf(item_key), item.Scalar(), range.describe(unitSymbol(unit_key)));
     } else {
       result[static_cast<Eigen::Index>(k)] = *value * factor;
     }
   }
+  return result;
+}
+
+std::optional<std::vector<Eigen::Vector3d>> YamlMap::vector3List(const std::string& key, std::size_t count,
+                                                                 const Range& range, bool required) {
+  const std::optional<YAML::Node> found = valueOf(key, required);
+  if (!found) return std::nullopt;
+  const YAML::Node& node = *found;
+  if (!node.IsSequence() || node.size() != count) {
+    document_->addProblem(node.Mark(), pathOf(key), asWritten(node),
+                          "expected a list of " + std::to_string(count) + " points [x, y, z], found " + kindOf(node) +
+                              (node.IsSequence() ? " of " + std::to_string(node.size()) : ""));
+    return std::vector<Eigen::Vector3d>(count, Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  }
+  std::vector<Eigen::Vector3d> result;
+  for (std::size_t i = 0; i < count; ++i) result.push_back(vector3Of(node[i], key + "[" + std::to_string(i) + "]", key, range));
   return result;
 }
 

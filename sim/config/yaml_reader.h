@@ -120,6 +120,12 @@ class YamlMap {
                                          const std::string& unit_key = "");
   /// A required list of three numbers in the key's unit, returned in SI.
   Eigen::Vector3d vector3(const std::string& key, const Range& range);
+  /// As vector3(), or nothing when the key is absent.
+  std::optional<Eigen::Vector3d> optionalVector3(const std::string& key, const Range& range);
+  /// A list of exactly `count` lists of three numbers in the key's unit, in SI (paths
+  /// "key[i][k]"); nothing when the key is absent and not `required` (then it is recorded).
+  std::optional<std::vector<Eigen::Vector3d>> vector3List(const std::string& key, std::size_t count, const Range& range,
+                                                          bool required);
   /// An optional 6×6 matrix written as six lists of six numbers (rows), in SI; each entry must
   /// be finite. Nothing when the key is absent.
   std::optional<Eigen::Matrix<double, 6, 6>> optionalMatrix6(const std::string& key);
@@ -165,6 +171,9 @@ class YamlMap {
   /// key is absent (recorded as missing if `required`) or has no value (recorded).
   std::optional<YAML::Node> valueOf(const std::string& key, bool required);
   std::optional<double> number(const YAML::Node& node, const std::string& key);
+  /// Three numbers of `node` (a list), at path `item_path`, in the unit of `unit_key`.
+  Eigen::Vector3d vector3Of(const YAML::Node& node, const std::string& item_path, const std::string& unit_key,
+                            const Range& range);
 
   YamlDocument* document_;
   YAML::Node node_;  // a map, or null for a stand-in

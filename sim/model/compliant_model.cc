@@ -35,17 +35,19 @@ SimTK::MassProperties cylinder(double mass, double z_com, double radius, double 
   return SimTK::MassProperties(mass, com, about_com.shiftFromMassCenter(com, mass));
 }
 
-// Platform and payload as one body in frame P.
+// Platform and payload as one body, in the pivot frame C.
 SimTK::MassProperties platformBody(const HexapodConfig& c, bool payload) {
-  double mass = c.platform.mass;
-  SimTK::Vec3 first_moment = mass * toVec3(c.platform.center_of_mass);
-  SimTK::Inertia inertia = SimTK::Inertia(toVec3(c.platform.principal_inertia))
-                               .shiftFromMassCenter(toVec3(c.platform.center_of_mass), c.platform.mass);
+  // The model's platform frame is C, the pivot frame (HexapodConfig::pivot).
+  const RigidBodyConfig platform = c.inPivotFrame(c.platform), payload_body = c.inPivotFrame(c.payload);
+  double mass = platform.mass;
+  SimTK::Vec3 first_moment = mass * toVec3(platform.center_of_mass);
+  SimTK::Inertia inertia = SimTK::Inertia(toVec3(platform.principal_inertia))
+                               .shiftFromMassCenter(toVec3(platform.center_of_mass), platform.mass);
   if (payload) {
-    mass += c.payload.mass;
-    first_moment += c.payload.mass * toVec3(c.payload.center_of_mass);
-    inertia += SimTK::Inertia(toVec3(c.payload.principal_inertia))
-                   .shiftFromMassCenter(toVec3(c.payload.center_of_mass), c.payload.mass);
+    mass += payload_body.mass;
+    first_moment += payload_body.mass * toVec3(payload_body.center_of_mass);
+    inertia += SimTK::Inertia(toVec3(payload_body.principal_inertia))
+                   .shiftFromMassCenter(toVec3(payload_body.center_of_mass), payload_body.mass);
   }
   // A massless platform (allowed: statics need no mass) has its centre of mass at its origin.
   return SimTK::MassProperties(mass, mass > 0.0 ? first_moment / mass : SimTK::Vec3(0), inertia);

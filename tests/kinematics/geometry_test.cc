@@ -187,21 +187,23 @@ TEST(Geometry, PlatformHingesAtTheOriginAreRejected) {
     const Eigen::Vector3d l0 = e.home_pose.head<3>() - e.p_BoBi_B[i];
     e.n_B[i] = e.j_P[i] = Eigen::Vector3d::UnitZ().cross(l0).normalized();
   }
-  EXPECT_THAT(problemsOf(e, referenceActuator()),
-              ElementsAre("platform hinges: all centres lie at the platform origin"));
+  const std::vector<std::string> problems = problemsOf(e, referenceActuator());
+  ASSERT_EQ(problems.size(), 5u);  // legs 2 to 6, each with leg 1
+  EXPECT_EQ(problems[0], "the platform hinges of legs 1 and 2 coincide at (0, 0, 0) m (in P)");
 }
 
 TEST(Geometry, CoincidentHingesAndSingularLayoutsAreRejected) {
   ExplicitParameters e = explicitFromReference();
   e.p_PoAi_P[4] = e.p_BoBi_B[4] - e.home_pose.head<3>();
   EXPECT_THAT(problemsOf(e, referenceActuator()),
-              ElementsAre("leg 5: base and platform hinge centres coincide at home (length 0 mm)"));
+              ElementsAre("leg 5: 0 mm long at home, shorter than 1 mm"));
 
-  // All six legs through one line of the platform: rotation about it is free.
+  // All six legs through one line of the platform (at six distinct points): rotation about it
+  // is free.
   ExplicitParameters s = explicitFromReference();
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     s.p_PoAi_P[i] = Eigen::Vector3d(0.0, 0.0, 0.0);
-    s.p_PoAi_P[i].x() = (i % 2 == 0) ? 0.3 : -0.3;
+    s.p_PoAi_P[i].x() = ((i % 2 == 0) ? 0.3 : -0.3) + 0.01 * double(i);
   }
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     const Eigen::Vector3d l0 = s.home_pose.head<3>() + s.p_PoAi_P[i] - s.p_BoBi_B[i];
