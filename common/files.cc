@@ -22,6 +22,37 @@ std::optional<std::string> readFile(const std::string& path) {
   return text.str();
 }
 
+std::optional<std::string> readRegularFile(const std::string& path, std::uintmax_t max_size, const std::string& what,
+                                           std::string& problem) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (status.type() == fs::file_type::not_found) {
+    std::error_code link_error;
+    problem = fs::is_symlink(fs::symlink_status(path, link_error)) ? "is a symbolic link to nothing (broken link)"
+                                                                   : "no such file";
+    return std::nullopt;
+  }
+  if (error || !fs::exists(status)) {  // a symlink loop, a folder that may not be searched, …
+    problem = "cannot open the file for reading: " + (error ? error.message() : std::string("unknown file type"));
+    return std::nullopt;
+  }
+  if (!fs::is_regular_file(status)) {
+    problem = fs::is_directory(status) ? "is a folder, not a file" : "is not a regular file (a FIFO, socket or device)";
+    return std::nullopt;
+  }
+  const std::uintmax_t size = fs::file_size(path, error);
+  if (!error && size > max_size) {
+    problem = "is " + std::to_string(size) + " bytes, larger than the " + std::to_string(max_size >> 20) + " MiB " +
+              what + " may have";
+    return std::nullopt;
+  }
+  errno = 0;
+  std::optional<std::string> text = readFile(path);
+  if (!text) problem = std::string("cannot open the file for reading") + (errno != 0 ? ": " + std::string(std::strerror(errno)) : "");
+  return text;
+}
+
 void writeFileAtomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);

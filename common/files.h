@@ -1,6 +1,7 @@
 // Whole-file reading and atomic writing, shared by the YAML reader and the result writers.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -8,6 +9,14 @@ namespace hexbench {
 
 /// The whole content of a file, or nothing when it cannot be opened.
 std::optional<std::string> readFile(const std::string& path);
+
+/// The content of a regular file of at most `max_size` bytes; nothing, with `problem` saying why
+/// in words for a user ("no such file", "is a symbolic link to nothing", "is a folder, not a
+/// file", "is not a regular file (a FIFO, socket or device)", "is N bytes, larger than the M MiB
+/// <what> may have", the system's reason), for anything else. A FIFO or device is never opened
+/// (one would block, the other never end).
+std::optional<std::string> readRegularFile(const std::string& path, std::uintmax_t max_size, const std::string& what,
+                                           std::string& problem);
 
 /// Writes `content` to `path` through a temporary file in the same folder and a rename, so that
 /// a reader never sees a half-written file; every byte is written and flushed to disk (fsync)

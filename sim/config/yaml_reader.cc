@@ -98,36 +98,9 @@ std::string canonical(const std::string& path) {
   return error ? path : p.string();
 }
 
-// The text of a configuration file; nothing, with `problem` saying why, for anything that is not
-// a regular file (a FIFO would block, a device never end) or is larger than kMaxConfigFileSize.
+// The text of a configuration file (common/files.h: regular files only, at most kMaxConfigFileSize).
 std::optional<std::string> readConfigFile(const std::string& path, std::string& problem) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::file_status status = fs::status(path, error);
-  if (status.type() == fs::file_type::not_found) {
-    std::error_code link_error;
-    problem = fs::is_symlink(fs::symlink_status(path, link_error)) ? "is a symbolic link to nothing (broken link)"
-                                                                   : "no such file";
-    return std::nullopt;
-  }
-  if (error || !fs::exists(status)) {  // a symlink loop, a folder that may not be searched, …
-    problem = "cannot open the file for reading: " + (error ? error.message() : std::string("unknown file type"));
-    return std::nullopt;
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    problem = std::filesystem::is_directory(status) ? "is a folder, not a file" : "is not a regular file (a FIFO, socket or device)";
-    return std::nullopt;
-  }
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxConfigFileSize) {
-    problem = "is " + std::to_string(size) + " bytes, larger than the " + std::to_string(kMaxConfigFileSize >> 20) +
-              " MiB a configuration file may have";
-    return std::nullopt;
-  }
-  errno = 0;
-  std::optional<std::string> text = readFile(path);
-  if (!text) problem = std::string("cannot open the file for reading") + (errno != 0 ? ": " + std::string(std::strerror(errno)) : "");
-  return text;
+  return readRegularFile(path, kMaxConfigFileSize, "a configuration file", problem);
 }
 
 }  // namespace
@@ -151,6 +124,48 @@ YamlDocument YamlDocument::parse(const std::string& text, const std::string& nam
   doc.parseText(text);
   return doc;
 }
+
+namespace {
+
+// Whether `node` can be walked: no node inside is its own ancestor (an alias to a map or list
+// that holds the alias), at most kMaxNodes nodes counted with their repetitions through aliases,
+// at most kMaxDepth levels. Says why not, and where.
+constexpr std::size_t kMaxYamlNodes = 1000000;
+constexpr std::size_t kMaxYamlDepth = 200;
+
+bool walkable(const YAML::Node& node, std::vector<YAML::Node>& ancestors, std::size_t& nodes, std::string& problem,
+              YAML::Mark& where) {
+  if (++nodes > kMaxYamlNodes) {
+    problem = "the document expands to more than " + std::to_string(kMaxYamlNodes) +
+              " values (aliases repeated inside aliases?)";
+    where = node.Mark();
+    return false;
+  }
+  if (!node.IsMap() && !node.IsSequence()) return true;
+  for (const YAML::Node& ancestor : ancestors)
+    if (ancestor.is(node)) {
+      problem = "an alias refers to a map or list that contains it, which would never end";
+      where = node.Mark();
+      return false;
+    }
+  if (ancestors.size() >= kMaxYamlDepth) {
+    problem = "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep";
+    where = node.Mark();
+    return false;
+  }
+  ancestors.push_back(node);
+  bool ok = true;
+  if (node.IsMap()) {
+    for (auto it = node.begin(); ok && it != node.end(); ++it)
+      ok = walkable(it->first, ancestors, nodes, problem, where) && walkable(it->second, ancestors, nodes, problem, where);
+  } else {
+    for (auto it = node.begin(); ok && it != node.end(); ++it) ok = walkable(*it, ancestors, nodes, problem, where);
+  }
+  ancestors.pop_back();
+  return ok;
+}
+
+}  // namespace
 
 std::optional<YAML::Node> YamlDocument::parseFile(const std::string& text, const std::string& file) {
   const YAML::Mark none = YAML::Mark::null_mark();
@@ -181,6 +196,16 @@ std::optional<YAML::Node> YamlDocument::parseFile(const std::string& text, const
   }
   if (!root.IsMap()) {
     addProblemIn(file, root.Mark(), "", "", "the top level must be a map of keys, found " + kindOf(root));
+    return std::nullopt;
+  }
+  // yaml-cpp shares an aliased node instead of copying it, so `&a {b: *a}` is a cycle (every
+  // walk over it would recurse without end) and nested aliases can expand exponentially.
+  std::vector<YAML::Node> ancestors;
+  std::size_t nodes = 0;
+  std::string problem;
+  YAML::Mark where = none;
+  if (!walkable(root, ancestors, nodes, problem, where)) {
+    addProblemIn(file, where, "", "", problem);
     return std::nullopt;
   }
   return root;

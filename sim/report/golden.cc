@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "common/config_error.h"
 #include "common/files.h"
@@ -16,6 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 
 using Row = std::vector<std::string>;
+
+bool parseNumber(const std::string& text, double& value);
+bool isForeignNumber(const std::string& text);
 
 // The rows of a CSV table as hexbench writes it: one header row, "\n" line ends, quotes for
 // cells with commas, quotes or newlines, every row as wide as the header. Anything else is a
@@ -66,18 +70,63 @@ std::vector<Row> parseCsv(const std::string& text, const std::string& file) {
     row.push_back(field);
     rows.push_back(row);
   }
-  for (std::size_t r = 1; r < rows.size(); ++r)
+  for (std::size_t r = 1; r < rows.size(); ++r) {
     if (rows[r].size() != rows[0].size())
       fail(int(r + 1), "row " + std::to_string(r) + " has " + std::to_string(rows[r].size()) +
                            " cells, the header has " + std::to_string(rows[0].size()));
+    for (const std::string& cell : rows[r])
+      if (isForeignNumber(cell))
+        fail(int(r + 1), "cell '" + cell + "' is not a number as hexbench writes them (finite, decimal; a value that "
+                         "failed is an empty cell)");
+  }
   return rows;
 }
 
+// A number as hexbench writes one: an optional minus, decimal digits with an optional point,
+// an optional exponent, and finite. Not "nan", "inf", "+1", "0x1p3" or "1e400".
 bool parseNumber(const std::string& text, double& value) {
+  std::size_t i = 0;
+  const auto digits = [&] {
+    const std::size_t start = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+    return i - start;
+  };
+  if (i < text.size() && text[i] == '-') ++i;
+  std::size_t mantissa = digits();
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  if (i != text.size()) return false;
+  value = std::strtod(text.c_str(), nullptr);
+  return std::isfinite(value);
+}
+
+// A cell that reads as a number in C but is not one as hexbench writes them ("nan", "inf",
+// "1e400", "+1", "0x1p3"): hexbench writes a value that failed as an empty cell.
+bool isForeignNumber(const std::string& text) {
   if (text.empty()) return false;
   char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
+  std::strtod(text.c_str(), &end);
+  double ignored = 0.0;
+  return end == text.c_str() + text.size() && !parseNumber(text, ignored);
+}
+
+// Tables as large as hexbench writes them (a million-point workspace is 124 MB), and no more.
+constexpr std::uintmax_t kMaxTableSize = std::uintmax_t(1) << 30;
+
+// A table or tolerance file, or a ConfigError naming it.
+std::string readTable(const fs::path& path) {
+  std::string problem;
+  const std::optional<std::string> text = readRegularFile(path.string(), kMaxTableSize, "a table", problem);
+  if (!text) throw ConfigError({{path.string(), 0, 0, "", "", problem}});
+  return *text;
 }
 
 std::string readText(const fs::path& path) { return readFile(path.string()).value_or(""); }
@@ -85,22 +134,28 @@ std::string readText(const fs::path& path) { return readFile(path.string()).valu
 }  // namespace
 
 std::vector<std::string> compareTable(const std::string& result_csv, const std::string& golden_csv,
-                                      const std::string& tolerances_csv, const std::string& label) {
+                                      const std::optional<std::string>& tolerances_csv, const std::string& label,
+                                      const std::string& tolerances_label) {
   std::vector<std::string> differences;
   const std::vector<Row> result = parseCsv(result_csv, label), golden = parseCsv(golden_csv, label + " (reference)");
   std::map<std::string, std::pair<double, double>> tolerance;
-  if (!tolerances_csv.empty()) {
-    const std::string file = label + " (tolerances)";
-    const std::vector<Row> rows = parseCsv(tolerances_csv, file);
+  if (tolerances_csv) {
+    const std::string file = tolerances_label.empty() ? label + " (tolerances)" : tolerances_label;
+    const std::vector<Row> rows = parseCsv(*tolerances_csv, file);
     if (rows[0] != Row{"column", "abs", "rel"}) throw ConfigError({{file, 1, 1, "", "", "the header must be column,abs,rel"}});
     for (std::size_t r = 1; r < rows.size(); ++r) {
       double abs = 0.0, rel = 0.0;
       // Each tolerance a finite number at least 0: a negative, NaN or text tolerance would make
       // every comparison pass or fail for no reason.
-      if (!parseNumber(rows[r][1], abs) || !parseNumber(rows[r][2], rel) || !std::isfinite(abs) || !std::isfinite(rel) ||
-          abs < 0.0 || rel < 0.0)
+      if (!parseNumber(rows[r][1], abs) || !parseNumber(rows[r][2], rel) || abs < 0.0 || rel < 0.0)
         throw ConfigError({{file, int(r + 1), 1, rows[r][0], rows[r][1] + "," + rows[r][2],
                             "tolerances must be finite numbers at least 0"}});
+      // A second line for a column would loosen (or tighten) the first without saying so, and a
+      // line for a column the table does not have checks nothing.
+      if (tolerance.count(rows[r][0]) > 0)
+        throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "a second tolerance for this column"}});
+      if (std::find(golden[0].begin(), golden[0].end(), rows[r][0]) == golden[0].end())
+        throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "the reference table has no such column"}});
       tolerance[rows[r][0]] = {abs, rel};
     }
   }
@@ -143,48 +198,55 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
   if (!problems.empty()) throw ConfigError(problems);
   std::vector<std::string> differences;
   std::vector<fs::path> tables;
-  for (const auto& entry : fs::recursive_directory_iterator(golden_dir)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.path().extension() != ".csv" || name.find(".tolerances.") != std::string::npos) continue;
-    if (!entry.is_regular_file())
-      throw ConfigError({{entry.path().string(), 0, 0, "", "", "is named like a table but is not a file"}});
-    tables.push_back(entry.path());
+  std::error_code error;
+  for (auto it = fs::recursive_directory_iterator(golden_dir, error); !error && it != fs::recursive_directory_iterator();
+       it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (it->path().extension() != ".csv" || name.find(".tolerances.") != std::string::npos) continue;
+    std::error_code entry_error;
+    if (!it->is_regular_file(entry_error))
+      throw ConfigError({{it->path().string(), 0, 0, "", "", "is named like a table but is not a file"}});
+    tables.push_back(it->path());
   }
+  if (error) throw ConfigError({{golden_dir, 0, 0, "", "", "cannot read the folder: " + error.message()}});
   std::sort(tables.begin(), tables.end());
   if (tables.empty()) differences.push_back(golden_dir + ": holds no reference tables");
   for (const fs::path& g : tables) {
     const fs::path relative = fs::relative(g, golden_dir);
     const fs::path r = fs::path(results_dir) / relative;
-    if (!fs::exists(r)) {
+    std::error_code status_error;
+    if (!fs::exists(fs::symlink_status(r, status_error))) {
       differences.push_back(relative.string() + ": missing from " + results_dir);
       continue;
     }
     fs::path tolerances = g;
     tolerances.replace_extension(".tolerances.csv");
-    if (!fs::is_regular_file(r)) throw ConfigError({{r.string(), 0, 0, "", "", "is named like a table but is not a file"}});
-    const bool has_tolerances = fs::exists(tolerances);
-    if (!has_tolerances && notes != nullptr)
-      notes->push_back(relative.string() + ": no tolerance file, compared exactly");
+    std::optional<std::string> tolerance_text;
+    if (fs::exists(fs::symlink_status(tolerances, status_error))) tolerance_text = readTable(tolerances);
+    else if (notes != nullptr) notes->push_back(relative.string() + ": no tolerance file, compared exactly");
     const std::vector<std::string> d =
-        compareTable(readText(r), readText(g), has_tolerances ? readText(tolerances) : "", relative.string());
+        compareTable(readTable(r), readTable(g), tolerance_text, relative.string(), tolerances.string());
     differences.insert(differences.end(), d.begin(), d.end());
   }
   // A result table without a reference would never be checked: say so. The references
   // themselves (results/golden inside results/) and staging folders are not result tables.
   std::vector<fs::path> unreferenced;
-  std::error_code error;
   const fs::path golden_canonical = fs::weakly_canonical(golden_dir, error);
-  for (auto it = fs::recursive_directory_iterator(results_dir); it != fs::recursive_directory_iterator(); ++it) {
+  for (auto it = fs::recursive_directory_iterator(results_dir, error); !error && it != fs::recursive_directory_iterator();
+       it.increment(error)) {
     const fs::directory_entry& entry = *it;
-    if (entry.is_directory() && (entry.path().filename().string().rfind('.', 0) == 0 ||
-                                 fs::weakly_canonical(entry.path(), error) == golden_canonical)) {
+    std::error_code entry_error;
+    if (entry.is_directory(entry_error) && (entry.path().filename().string().rfind('.', 0) == 0 ||
+                                            fs::weakly_canonical(entry.path(), entry_error) == golden_canonical)) {
       it.disable_recursion_pending();
       continue;
     }
-    if (!entry.is_regular_file() || entry.path().extension() != ".csv") continue;
-    const fs::path relative = fs::relative(entry.path(), results_dir);
-    if (!fs::exists(fs::path(golden_dir) / relative)) unreferenced.push_back(relative);
+    if (entry.path().extension() != ".csv" || entry.path().filename().string().find(".tolerances.") != std::string::npos)
+      continue;
+    const fs::path relative = fs::relative(entry.path(), results_dir, entry_error);
+    if (!fs::exists(fs::symlink_status(fs::path(golden_dir) / relative, entry_error))) unreferenced.push_back(relative);
   }
+  if (error) throw ConfigError({{results_dir, 0, 0, "", "", "cannot read the folder: " + error.message()}});
   std::sort(unreferenced.begin(), unreferenced.end());
   for (const fs::path& relative : unreferenced)
     differences.push_back(relative.string() + ": no reference in " + golden_dir +
@@ -220,7 +282,7 @@ std::vector<std::string> updateGolden(const std::string& golden_dir, const std::
         changes.push_back(label + ": unchanged");
       } else {
         const std::vector<std::string> beyond = compareTable(fresh, old, tolerances, label);
-        const std::size_t changed = compareTable(fresh, old, "", label).size();
+        const std::size_t changed = compareTable(fresh, old, std::nullopt, label).size();
         changes.push_back(label + ": " + std::to_string(beyond.size()) + " cells changed beyond tolerance, " +
                           std::to_string(changed - std::min(changed, beyond.size())) + " within it");
         for (std::size_t k = 0; k < beyond.size() && k < 20; ++k) changes.push_back("  " + beyond[k]);

@@ -6,6 +6,7 @@
 // without a tolerance line, and text columns, must match exactly.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,15 @@
 namespace hexbench::sim {
 
 /// The differences beyond tolerance between one result table and its reference, each a line
-/// naming the table, row, column and both values. `label` prefixes every line. A table that is
-/// not well-formed CSV (a row of another width, CRLF, empty, an open quote) or a tolerance that
-/// is negative, not finite or not a number is a ConfigError naming the file and line.
+/// naming the table, row, column and both values. `label` prefixes every line; without a
+/// tolerance file every cell must match exactly. A table that is not well-formed CSV (a row of
+/// another width, CRLF, empty, an open quote, a cell like "nan" or "inf" that hexbench never
+/// writes) or a tolerance file that is not (another header, a tolerance that is negative, not
+/// finite or not a number, two lines for one column, a column the reference does not have) is a
+/// ConfigError naming the file (`tolerances_label` for the tolerance file) and line.
 std::vector<std::string> compareTable(const std::string& result_csv, const std::string& golden_csv,
-                                      const std::string& tolerances_csv, const std::string& label);
+                                      const std::optional<std::string>& tolerances_csv, const std::string& label,
+                                      const std::string& tolerances_label = "");
 
 /// Compares every reference table under `golden_dir` with the same table under `results_dir`.
 /// A missing result table is a difference, and so is a result table with no reference (the

@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     // Without a tolerance file, and against itself: a well-formed table equals itself.
-    if (!hexbench::sim::compareTable(result, result, "", "fuzz").empty()) std::abort();
+    if (!hexbench::sim::compareTable(result, result, std::nullopt, "fuzz").empty()) std::abort();
   } catch (const hexbench::ConfigError&) {
   }
   return 0;

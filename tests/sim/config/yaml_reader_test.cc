@@ -175,6 +175,26 @@ TEST(YamlReader, DeepNestingIsAnErrorNotACrash) {
   EXPECT_NE(doc.problems()[0].message.find("YAML syntax error"), std::string::npos) << doc.problems()[0].message;
 }
 
+TEST(YamlReader, AnAliasInsideItsOwnAnchorIsAnErrorNotACrash) {
+  // yaml-cpp shares an aliased node, so these are cycles; every walk over them used to recurse
+  // until the stack overflowed (found by a hostile pass).
+  for (const char* text : {"a: &p\n  b: *p\n", "a:\n  b: &p {c: *p}\n", "a: &p\n  <<: *p\n", "a: &l [1, *l]\n"}) {
+    const YamlDocument doc = YamlDocument::parse(text, "alias.yaml");
+    ASSERT_EQ(doc.problems().size(), 1u) << text;
+    EXPECT_EQ(doc.problems()[0].message, "an alias refers to a map or list that contains it, which would never end");
+  }
+  // Aliases of aliases, nine to the ninth values: refused by their count, quickly.
+  std::string laughs = "a: &a [1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (char c = 'b'; c <= 'i'; ++c) {
+    laughs += std::string(1, c) + ": &" + c + " [";
+    for (int k = 0; k < 9; ++k) laughs += std::string(k == 0 ? "*" : ", *") + char(c - 1);
+    laughs += "]\n";
+  }
+  const YamlDocument bomb = YamlDocument::parse(laughs, "laughs.yaml");
+  ASSERT_EQ(bomb.problems().size(), 1u);
+  EXPECT_NE(bomb.problems()[0].message.find("expands to more than 1000000 values"), std::string::npos);
+}
+
 class YamlIncludes : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -3,10 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "common/config_error.h"
@@ -83,7 +85,7 @@ TEST(Results, GoldenDifferencesArePrintedWithDigitsThatShowThem) {
 
 TEST(Results, MalformedTablesAndTolerancesAreErrorsNotDifferences) {
   const std::string good = "label,length_mm,status\na,1,ok\n";
-  const auto message = [&](const std::string& result, const std::string& tolerances) {
+  const auto message = [&](const std::string& result, const std::optional<std::string>& tolerances) {
     try {
       compareTable(result, good, tolerances, "t.csv");
     } catch (const ConfigError& e) {
@@ -91,21 +93,64 @@ TEST(Results, MalformedTablesAndTolerancesAreErrorsNotDifferences) {
     }
     return std::string("no error");
   };
-  EXPECT_THAT(message("label,length_mm,status\r\na,1,ok\r\n", ""), HasSubstr("t.csv:1:1: has a carriage return"));
-  EXPECT_THAT(message("label,length_mm,status\na,1\n", ""), HasSubstr("t.csv:2:1: row 1 has 2 cells, the header has 3"));
-  EXPECT_THAT(message("label,length_mm,status\na,1,ok,extra\n", ""), HasSubstr("row 1 has 4 cells"));
-  EXPECT_THAT(message("", ""), HasSubstr("t.csv: is empty"));
-  EXPECT_THAT(message("label,\"open\n", ""), HasSubstr("ends inside a quoted cell"));
+  EXPECT_THAT(message("label,length_mm,status\r\na,1,ok\r\n", std::nullopt), HasSubstr("t.csv:1:1: has a carriage return"));
+  EXPECT_THAT(message("label,length_mm,status\na,1\n", std::nullopt), HasSubstr("t.csv:2:1: row 1 has 2 cells, the header has 3"));
+  EXPECT_THAT(message("label,length_mm,status\na,1,ok,extra\n", std::nullopt), HasSubstr("row 1 has 4 cells"));
+  EXPECT_THAT(message("", std::nullopt), HasSubstr("t.csv: is empty"));
+  EXPECT_THAT(message("label,\"open\n", std::nullopt), HasSubstr("ends inside a quoted cell"));
   // Found by tests/fuzz/compare_fuzzer: one empty quoted cell and no line end was read as no
   // row at all, and the header of nothing was read out of bounds.
   // It is a table of one empty header cell, which is not the reference's.
-  EXPECT_THAT(compareTable("\"\"", good, "", "t.csv"), ::testing::ElementsAre("t.csv: the columns differ from the reference"));
+  EXPECT_THAT(compareTable("\"\"", good, std::nullopt, "t.csv"), ::testing::ElementsAre("t.csv: the columns differ from the reference"));
   EXPECT_THAT(message(good, "\"\""), HasSubstr("the header must be column,abs,rel"));
   for (const char* bad : {"length_mm,-1e-6,0", "length_mm,nan,0", "length_mm,tiny,0", "length_mm,1e-6,inf"})
     EXPECT_THAT(message(good, std::string("column,abs,rel\n") + bad + "\n"),
-                HasSubstr("t.csv (tolerances):2:1: length_mm = ")) << bad;
+                HasSubstr("t.csv (tolerances):2:1: ")) << bad;
   EXPECT_THAT(message(good, "name,abs,rel\n"), HasSubstr("the header must be column,abs,rel"));
   EXPECT_EQ(message(good, "column,abs,rel\nlength_mm,1e-6,0\n"), "no error");
+  // Found by a hostile pass: each of these was accepted.
+  EXPECT_THAT(message(good, ""), HasSubstr("t.csv (tolerances): is empty"));
+  EXPECT_THAT(message(good, "column,abs,rel\nlength_mm,1e-6,0\nlength_mm,5,5\n"),
+              HasSubstr("t.csv (tolerances):3:1: length_mm: a second tolerance for this column"));
+  EXPECT_THAT(message(good, "column,abs,rel\nwidth_mm,1e-6,0\n"), HasSubstr("the reference table has no such column"));
+  for (const char* cell : {"nan", "inf", "-infinity", "1e400", "+1", "0x1.1ap+7"})
+    EXPECT_THAT(message(std::string("label,length_mm,status\na,") + cell + ",ok\n", std::nullopt),
+                HasSubstr("t.csv:2:1: cell '" + std::string(cell) + "' is not a number as hexbench writes them"))
+        << cell;
+  EXPECT_EQ(message("label,length_mm,status\na,-1.5e-3,ok\n", std::nullopt), "no error");  // a difference, not an error
+}
+
+TEST(Results, CompareReadsOnlyRegularFilesAsTablesAndTolerances) {
+  // A FIFO would block and /dev/zero never end; a folder or a loop is no tolerance file either.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("hexbench_compare_files_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "r" / "s");
+  fs::create_directories(dir / "g" / "s");
+  std::ofstream(dir / "r" / "s" / "t.csv") << "x,status\n1,ok\n";
+  std::ofstream(dir / "g" / "s" / "t.csv") << "x,status\n1,ok\n";
+  const fs::path tolerances = dir / "g" / "s" / "t.tolerances.csv";
+  const auto problem = [&] {
+    try {
+      compareWithGolden((dir / "r").string(), (dir / "g").string());
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  ASSERT_EQ(mkfifo(tolerances.c_str(), 0600), 0);
+  EXPECT_EQ(problem(), tolerances.string() + ": is not a regular file (a FIFO, socket or device)");
+  fs::remove(tolerances);
+  fs::create_symlink("/dev/zero", tolerances);
+  EXPECT_EQ(problem(), tolerances.string() + ": is not a regular file (a FIFO, socket or device)");
+  fs::remove(tolerances);
+  fs::create_directories(tolerances);
+  EXPECT_EQ(problem(), tolerances.string() + ": is a folder, not a file");
+  fs::remove(tolerances);
+  fs::create_symlink("loop_b", tolerances);
+  fs::create_symlink(tolerances.filename(), dir / "g" / "s" / "loop_b");
+  EXPECT_THAT(problem(), HasSubstr("Too many levels of symbolic links"));
+  fs::remove_all(dir);
 }
 
 TEST(Results, CompareSkipsTheReferencesInsideTheResultsAndSaysWhatIsComparedExactly) {
