@@ -150,9 +150,13 @@ TEST_F(Reliability, RunsKilledAtRandomMomentsLeaveOldOrNewFoldersAndTheNextRunCl
     const ProgramResult r = run(variant, out, at, signal);
     SCOPED_TRACE("kill " + std::to_string(k) + ": signal " + std::to_string(signal) + " after " + std::to_string(at) +
                  " s of a run of " + variant);
-    if (!r.timed_out) {
-      ++finished;  // it was done before the signal
-      EXPECT_EQ(r.exit_code, 0) << r.output;
+    const bool completed = r.exit_code == 0 && r.output.find(std::to_string(names_.size()) + " of " +
+                                                             std::to_string(names_.size()) + " scenarios ran") != std::string::npos;
+    if (!r.timed_out || (signal == SIGINT && completed)) {
+      // It was done before the signal, or the signal came after its last check (while the
+      // process was exiting: under a sanitizer the leak check at exit takes a while).
+      ++finished;
+      EXPECT_TRUE(completed) << r.output;
     } else if (signal == SIGINT) {
       EXPECT_EQ(r.exit_code, 128 + SIGINT) << r.output;  // stopped cleanly: staging removed
     } else {
