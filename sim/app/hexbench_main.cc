@@ -209,7 +209,8 @@ int runScenariosCommand(const RunCommandOptions& o) {
   options.out_dir = o.out;
   options.jobs = o.jobs;
   options.progress = isatty(2) != 0;
-  if (o.update_golden) options.golden_dir = o.golden;
+  options.update_golden = o.update_golden;
+  options.golden_dir = o.golden;
   const auto files = hexbench::sim::expandScenarioPaths(o.paths);
   // SIGINT and SIGTERM: no new scenario starts, no folder is replaced, staging is removed.
   struct sigaction stop {};

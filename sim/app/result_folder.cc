@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -11,7 +12,9 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/config_error.h"
@@ -29,19 +32,75 @@ constexpr const char* kStagingPrefix = ".staging.";
 // Bytes kept for the name of a file inside a result folder (a table's CSV, its temporary name).
 constexpr std::size_t kResultFileNameRoom = 96;
 
-// A folder hexbench wrote: it holds the marker, or (written before there was a marker) a
-// record.json of hexbench's own that names this scenario.
-bool writtenByHexbench(const fs::path& folder) {
+constexpr const char* kMarkerHeader = "written by hexbench: scenario ";
+
+// What hexbench writes into a result folder, for one written before its marker listed them.
+bool legacyResultFile(const std::string& name) {
+  const std::string extension = fs::path(name).extension().string();
+  return name == kResultMarker || name == "record.json" || name == "report.md" || extension == ".csv" || extension == ".png";
+}
+
+// The first line of a marker and the files it lists; nothing when `marker` is not a regular
+// file (a symlink or folder named like it is not hexbench's) or does not begin with the header.
+std::optional<std::vector<std::string>> readMarker(const fs::path& marker, std::string& scenario) {
+  std::error_code error;
+  if (!fs::is_regular_file(fs::symlink_status(marker, error)) || fs::file_size(marker, error) > (1u << 20)) return std::nullopt;
+  std::istringstream lines(readFile(marker.string()).value_or(""));
+  std::string first;
+  if (!std::getline(lines, first) || first.rfind(kMarkerHeader, 0) != 0) return std::nullopt;
+  scenario = first.substr(std::strlen(kMarkerHeader));
+  std::vector<std::string> files;
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) files.push_back(line);
+  return files;
+}
+
+// A folder hexbench wrote for `scenario`: its marker names the scenario, or (written before
+// there was a marker) a record.json of hexbench's own names it. Then `foreign` is the first
+// entry in it that hexbench did not write (a file the marker does not list, any folder or
+// link), empty when there is none.
+bool writtenByHexbench(const fs::path& folder, const std::string& scenario, std::string* foreign = nullptr) {
   std::error_code error;
   if (!fs::is_directory(fs::symlink_status(folder, error))) return false;
-  if (fs::is_regular_file(fs::symlink_status(folder / kResultMarker, error))) return true;
-  if (!fs::is_regular_file(fs::symlink_status(folder / "record.json", error))) return false;
-  const Json record = Json::parse(readFile((folder / "record.json").string()).value_or(""), nullptr, false);
-  if (!record.is_object()) return false;
-  const auto versions = record.find("versions");
-  const auto scenario = record.find("scenario");
-  return versions != record.end() && versions->is_object() && versions->find("hexbench") != versions->end() &&
-         scenario != record.end() && *scenario == folder.filename().string();
+  std::string named;
+  std::optional<std::vector<std::string>> listed = readMarker(folder / kResultMarker, named);
+  if (listed && named != scenario) return false;
+  // A marker that is not one (a symlink, a folder, other text) makes the folder not hexbench's;
+  // only a folder without any marker may be one from before there were markers.
+  if (!listed && fs::exists(fs::symlink_status(folder / kResultMarker, error))) return false;
+  if (!listed) {
+    if (!fs::is_regular_file(fs::symlink_status(folder / "record.json", error))) return false;
+    const Json record = Json::parse(readFile((folder / "record.json").string()).value_or(""), nullptr, false);
+    if (!record.is_object()) return false;
+    const auto versions = record.find("versions");
+    const auto name = record.find("scenario");
+    if (versions == record.end() || !versions->is_object() || versions->find("hexbench") == versions->end() ||
+        name == record.end() || *name != scenario)
+      return false;
+  }
+  if (foreign == nullptr) return true;
+  foreign->clear();
+  const bool legacy = !listed || listed->empty();  // a marker from before the file list
+  for (const auto& entry : fs::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    std::error_code entry_error;
+    const bool ours = fs::is_regular_file(entry.symlink_status(entry_error)) &&
+                      (name == kResultMarker ||
+                       (legacy ? legacyResultFile(name) : std::find(listed->begin(), listed->end(), name) != listed->end()));
+    if (!ours) {
+      *foreign = name;
+      break;
+    }
+  }
+  if (error) *foreign = "(unreadable: " + error.message() + ")";
+  return true;
+}
+
+// A staging folder a run left: a marker of hexbench's, whichever scenario it names.
+bool stagingOfHexbench(const fs::path& folder) {
+  std::error_code error;
+  std::string scenario;
+  return fs::is_directory(fs::symlink_status(folder, error)) && readMarker(folder / kResultMarker, scenario).has_value();
 }
 
 // Makes what was written into `folder` durable before it is swapped in.
@@ -86,7 +145,7 @@ OutputFolder::OutputFolder(std::string path) : path_(std::move(path)) {
   // With the lock held, a staging folder of ours belongs to a run that died.
   for (const auto& entry : fs::directory_iterator(path_, error)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind(kStagingPrefix, 0) == 0 && writtenByHexbench(entry.path())) fs::remove_all(entry.path(), error);
+    if (name.rfind(kStagingPrefix, 0) == 0 && stagingOfHexbench(entry.path())) fs::remove_all(entry.path(), error);
   }
 }
 
@@ -130,22 +189,32 @@ void checkResultNames(const std::string& out, const std::vector<std::string>& na
       continue;
     }
     std::error_code error;
-    if (fs::exists(fs::symlink_status(target, error)) && !writtenByHexbench(target))
+    std::string foreign;
+    if (!fs::exists(fs::symlink_status(target, error))) continue;
+    if (!writtenByHexbench(target, name, &foreign))
       problems.push_back({sources[i], 0, 0, "", "",
                           "refusing to replace " + target.string() + ": hexbench did not write it (no " +
-                              kResultMarker + " in it); move it away or choose another --out"});
+                              kResultMarker + " of hexbench's for this scenario in it); move it away or choose another --out"});
+    else if (!foreign.empty())
+      problems.push_back({sources[i], 0, 0, "", "",
+                          "refusing to replace " + target.string() + ": it holds " + foreign +
+                              ", which hexbench did not write; move that away or choose another --out"});
   }
   if (!problems.empty()) throw ConfigError(problems);
 }
 
 std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*cancelled)()) const {
-  std::vector<std::string> plot_problems;
+  std::vector<std::string> notes;
   const fs::path out(path_);
   const fs::path final_dir = out / files.scenario;
   const fs::path staging = out / (kStagingPrefix + files.scenario + "." + randomSuffix());
   fs::create_directories(staging);
   try {
-    writeFileAtomically((staging / kResultMarker).string(), "written by hexbench: scenario " + files.scenario + "\n");
+    // The marker first, with every file the folder will hold: what is not listed is not ours.
+    std::string marker = kMarkerHeader + files.scenario + "\nreport.md\nrecord.json\n";
+    for (const ResultTable& t : files.results->tables) marker += t.name + ".csv\n";
+    for (const Plot& p : files.results->plots) marker += p.name + ".png\n";
+    writeFileAtomically((staging / kResultMarker).string(), marker);
     for (const ResultTable& t : files.results->tables) writeFileAtomically((staging / (t.name + ".csv")).string(), toCsv(t));
     writeFileAtomically((staging / "report.md").string(), toMarkdown(files.scenario, files.description, files.results->tables));
     writeFileAtomically((staging / "record.json").string(), files.record_json);
@@ -158,27 +227,40 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
         for (int attempt = 1; attempt < 3 && plot.status == PlotOutcome::Status::kFailed; ++attempt)
           plot = renderPlot(p, staging.string());
         if (plot.status == PlotOutcome::Status::kFailed) throw std::runtime_error(plot.message);
-        if (plot.status == PlotOutcome::Status::kNoData) plot_problems.push_back(plot.message);
+        if (plot.status == PlotOutcome::Status::kNoData) notes.push_back(plot.message);
       }
     }
     syncFolder(staging);
     if (cancelled != nullptr && cancelled()) {
       fs::remove_all(staging);
-      return plot_problems;
+      return notes;
     }
+    // The old folder is checked again, just before it goes: something put into it while this
+    // scenario ran is the user's.
+    const bool exists = fs::exists(fs::symlink_status(final_dir));
+    std::string foreign;
+    if (exists && (!writtenByHexbench(final_dir, files.scenario, &foreign) || !foreign.empty()))
+      throw ConfigError({{final_dir.string(), 0, 0, "", "", "not replaced: " +
+                              (foreign.empty() ? std::string("it is no longer a result folder of hexbench's")
+                                               : "it now holds " + foreign + ", which hexbench did not write") +
+                              "; the new results were not kept"}});
     // One atomic step: exchange with the old folder when there is one, else a rename that
     // refuses to replace anything that appeared meanwhile.
-    const bool exists = fs::exists(fs::symlink_status(final_dir));
     if (renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, final_dir.c_str(), exists ? RENAME_EXCHANGE : RENAME_NOREPLACE) != 0)
       throw std::runtime_error("cannot put " + final_dir.string() + " in place: " + std::strerror(errno));
     syncFolder(out);
-    if (exists) fs::remove_all(staging);  // the old folder, now under the staging name
   } catch (...) {
     std::error_code ignored;
     fs::remove_all(staging, ignored);
     throw;
   }
-  return plot_problems;
+  // The new folder is in place; the old one, now under the staging name, goes. If it cannot
+  // (a folder the user made read-only), the results still stand and the run says what is left.
+  std::error_code error;
+  if (fs::exists(fs::symlink_status(staging, error)) && fs::remove_all(staging, error) == static_cast<std::uintmax_t>(-1))
+    notes.push_back("the old folder could not be removed (" + error.message() + "); it is left as " +
+                            staging.string());
+  return notes;
 }
 
 }  // namespace hexbench::sim

@@ -3,7 +3,9 @@
 // The output folder belongs to the user; hexbench replaces only what it wrote itself. Every
 // result folder it writes holds a marker file (kResultMarker); a folder from before the marker is
 // recognised by its record.json (hexbench's versions, this scenario's name); anything else at
-// <out>/<name> is refused before any computing. A run holds an exclusive lock on <out>/.hexbench.lock (flock),
+// <out>/<name> is refused before any computing. The marker lists the files it holds; a result
+// folder with anything else in it (a file the user put there) is not replaced either, and it is
+// checked again just before the exchange. A run holds an exclusive lock on <out>/.hexbench.lock (flock),
 // so runs on one folder wait for each other; the holder of the lock removes what a killed run
 // left (staging folders with the marker), recognised by the lock, not by a process id.
 //
@@ -46,7 +48,8 @@ class OutputFolder {
   void checkNames(const std::vector<std::string>& names, const std::vector<std::string>& sources) const;
 
   /// Writes <out>/<scenario>/ (CSV per table, report.md, record.json, PNG per plot, the marker)
-  /// and returns notes on the plots that had nothing to draw (no solve of them converged).
+  /// and returns notes: plots that had nothing to draw (no solve of them converged), an old
+  /// folder that could not be removed after the new one took its place.
   /// Throws std::runtime_error when a file cannot be written completely or gnuplot, when
   /// installed, fails to draw a plot; the old folder then stays as it was. Without gnuplot the
   /// tables are written without plots (said once per run). With `cancelled` returning true before the exchange, nothing is

@@ -71,6 +71,25 @@ std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& arg
   return files;
 }
 
+void checkGoldenFolder(const std::string& golden_dir, const std::string& out_dir, const std::vector<std::string>& names) {
+  const auto refuse = [&](const std::string& why) { throw ConfigError({{golden_dir, 0, 0, "--golden", golden_dir, why}}); };
+  if (golden_dir.empty()) refuse("--update-golden needs a folder for the references (--golden DIR)");
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(golden_dir, error);
+  if (fs::exists(status) && !fs::is_directory(fs::status(golden_dir, error)))
+    refuse("is not a folder: the references are written into a folder");
+  // The references must not be where this run replaces folders: in <out> itself they would be
+  // compared with the results they came from, inside <out>/<scenario> deleted by the next run.
+  const fs::path golden = fs::weakly_canonical(golden_dir, error), out = fs::weakly_canonical(out_dir, error);
+  if (golden == out) refuse("is the output folder; give the references a folder of their own (e.g. " + out_dir + "/golden)");
+  for (const std::string& name : names) {
+    const fs::path folder = out / name;
+    const auto [end, ignored] = std::mismatch(folder.begin(), folder.end(), golden.begin(), golden.end());
+    if (end == folder.end())
+      refuse("lies inside the result folder " + (fs::path(out_dir) / name).string() + ", which runs replace");
+  }
+}
+
 void requestStop(int signal_number) { stop_signal.store(signal_number); }
 int stopSignal() { return stop_signal.load(); }
 
@@ -80,6 +99,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
   std::vector<std::string> names;
   for (const std::string& file : files) names.push_back(fs::path(file).stem().string());
   out.checkNames(names, files);
+  if (options.update_golden) checkGoldenFolder(options.golden_dir, out.path(), names);
   std::vector<ScenarioOutcome> outcomes(files.size());
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
@@ -108,7 +128,15 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
           o.summary = "not written: the run was stopped";
           continue;
         }
-        if (!options.golden_dir.empty()) o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables);
+        if (options.update_golden) {
+          try {
+            o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables);
+          } catch (const std::exception& e) {
+            o.summary = files[i] + ": the results were written, but the golden references in " + options.golden_dir +
+                        " could not be updated: " + e.what();
+            continue;
+          }
+        }
         o.ok = true;
         o.summary = results.fullSummary();
         o.solves = results.solves;

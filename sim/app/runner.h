@@ -31,8 +31,13 @@ struct RunOptions {
   std::string out_dir = "results";
   int jobs = 1;
   bool progress = false;  // a progress line on stderr
-  std::string golden_dir;  // when set, each scenario's tables become its new references there
+  bool update_golden = false;  // each scenario's tables become its new references in golden_dir
+  std::string golden_dir;
 };
+
+/// Refuses (ConfigError) a golden folder for --update-golden that is empty, a file, the output
+/// folder itself, or inside one of the result folders `names` of that output folder.
+void checkGoldenFolder(const std::string& golden_dir, const std::string& out_dir, const std::vector<std::string>& names);
 
 /// Scenario files named by `arguments`: files as given, folders expanded to the scenario files
 /// they hold (sorted; hexapod descriptions skipped). Throws ConfigError for a path that does

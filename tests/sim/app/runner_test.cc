@@ -91,15 +91,15 @@ TEST_F(Runner, AFailedScenarioLosesNothingElseAndLeavesNoPartialFiles) {
   RunOptions options;
   options.out_dir = (dir_ / "out").string();
   fs::create_directories(dir_ / "out" / "stiffness");
-  std::ofstream(dir_ / "out" / "stiffness" / "stale.txt") << "from an earlier run";
-  std::ofstream(dir_ / "out" / "stiffness" / kResultMarker) << "written by hexbench";
+  std::ofstream(dir_ / "out" / "stiffness" / "stale.csv") << "x,status\n1,ok\n";  // a table an earlier version wrote
+  std::ofstream(dir_ / "out" / "stiffness" / kResultMarker) << "written by hexbench: scenario stiffness\n";
   const auto outcomes = runScenarios({bad, scenario("stiffness.yaml")}, options);
   EXPECT_FALSE(outcomes[0].ok);
   EXPECT_TRUE(outcomes[0].user_error);
   EXPECT_THAT(outcomes[0].summary, HasSubstr("broken.yaml:4:24: parameters.point_mm = [...]: expected a list of three numbers"));
   EXPECT_TRUE(outcomes[1].ok);
   EXPECT_FALSE(fs::exists(dir_ / "out" / "broken"));
-  EXPECT_FALSE(fs::exists(dir_ / "out" / "stiffness" / "stale.txt"));  // replaced as a whole
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "stiffness" / "stale.csv"));  // replaced as a whole
   // Nothing left behind but the run lock, which stays (removing it would race with a waiter).
   for (const auto& entry : fs::directory_iterator(dir_ / "out"))
     if (entry.path().filename() != ".hexbench.lock") {
@@ -337,7 +337,7 @@ TEST_F(Runner, TheOutputFolderBelongsToTheUser) {
     FAIL() << "replaced a folder hexbench did not write";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("refusing to replace " + (dir_ / "out" / "stiffness").string() +
-                                    ": hexbench did not write it (no .hexbench-result in it)"));
+                                    ": hexbench did not write it (no .hexbench-result of hexbench's for this scenario in it)"));
   }
   EXPECT_EQ(readText(dir_ / "out" / "stiffness" / "thesis.tex"), "three years of work");
   EXPECT_FALSE(fs::exists(dir_ / "out" / "table3"));  // nothing computed
@@ -346,8 +346,32 @@ TEST_F(Runner, TheOutputFolderBelongsToTheUser) {
   std::ofstream(dir_ / "out" / "stiffness" / "record.json") << R"({"scenario": "table3", "versions": {"hexbench": "0.1.0"}})";
   EXPECT_THROW(runScenarios({scenario("stiffness.yaml")}, options), ConfigError);
   std::ofstream(dir_ / "out" / "stiffness" / "record.json") << R"({"scenario": "stiffness", "versions": {"hexbench": "0.1.0"}})";
+  // Even a folder of hexbench's is not replaced while it holds a file hexbench did not write.
+  try {
+    runScenarios({scenario("stiffness.yaml")}, options);
+    FAIL() << "replaced a result folder holding a user's file";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("it holds thesis.tex, which hexbench did not write"));
+  }
+  fs::remove(dir_ / "out" / "stiffness" / "thesis.tex");
   EXPECT_TRUE(runScenarios({scenario("stiffness.yaml")}, options)[0].ok);
-  EXPECT_FALSE(fs::exists(dir_ / "out" / "stiffness" / "thesis.tex"));  // it was hexbench's folder after all
+  // A marker is hexbench's only when it names the scenario and is a regular file; the files it
+  // lists are the only ones the folder may hold.
+  const fs::path marker = dir_ / "out" / "stiffness" / kResultMarker;
+  EXPECT_THAT(readText(marker), ::testing::StartsWith("written by hexbench: scenario stiffness\n"));
+  EXPECT_THAT(readText(marker), HasSubstr("\nstiffness_matrix.csv\n"));
+  std::ofstream(dir_ / "out" / "stiffness" / "stiffness.yaml") << "the scenario, kept beside its results";
+  EXPECT_THROW(runScenarios({scenario("stiffness.yaml")}, options), ConfigError);
+  fs::remove(dir_ / "out" / "stiffness" / "stiffness.yaml");
+  const std::string written = readText(marker);
+  std::ofstream(marker) << "hello\n";
+  EXPECT_THROW(runScenarios({scenario("stiffness.yaml")}, options), ConfigError);
+  fs::remove(marker);
+  fs::create_symlink(dir_ / "elsewhere", marker);
+  EXPECT_THROW(runScenarios({scenario("stiffness.yaml")}, options), ConfigError);
+  fs::remove(marker);
+  std::ofstream(marker) << written;
+  EXPECT_TRUE(runScenarios({scenario("stiffness.yaml")}, options)[0].ok);
   // Reserved names and two scenarios with one folder, each named with its file.
   fs::create_directories(dir_ / "a");
   fs::create_directories(dir_ / "b");
@@ -397,10 +421,33 @@ TEST_F(Runner, ANameTooLongForTheFileSystemIsRefusedBeforeRunning) {
   EXPECT_TRUE(fs::exists(dir_ / "out" / longest / "stiffness.csv"));
 }
 
+TEST_F(Runner, GoldenReferencesGoWhereNoRunReplacesThem) {
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  options.update_golden = true;
+  const auto refused = [&](const std::string& golden) {
+    options.golden_dir = golden;
+    try {
+      runScenarios({scenario("stiffness.yaml")}, options);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_THAT(refused(""), HasSubstr("--update-golden needs a folder for the references"));
+  EXPECT_THAT(refused(options.out_dir), HasSubstr("is the output folder"));
+  EXPECT_THAT(refused(options.out_dir + "/stiffness/ref"), HasSubstr("lies inside the result folder"));
+  std::ofstream(dir_ / "a_file") << "x";
+  EXPECT_THAT(refused((dir_ / "a_file").string()), HasSubstr("is not a folder"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "stiffness"));  // refused before computing
+  EXPECT_EQ(refused(options.out_dir + "/golden"), "accepted");  // results/golden, as the README does
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "golden" / "stiffness" / "stiffness.csv"));
+}
+
 TEST_F(Runner, AKilledRunsLeftoversAreRemovedByTheNextAndOnlyThose) {
   const fs::path out = dir_ / "out";
   fs::create_directories(out / ".staging.stiffness.deadbeef");
-  std::ofstream(out / ".staging.stiffness.deadbeef" / kResultMarker) << "written by hexbench";
+  std::ofstream(out / ".staging.stiffness.deadbeef" / kResultMarker) << "written by hexbench: scenario stiffness\nstiffness.csv\n";
   std::ofstream(out / ".staging.stiffness.deadbeef" / "stiffness.csv") << "half";
   fs::create_directories(out / ".staging.mine");  // looks alike, but not hexbench's: kept
   std::ofstream(out / ".staging.mine" / "notes.txt") << "mine";
