@@ -25,8 +25,13 @@ std::string LimitCheck::describe() const {
   const bool length = quantity == LimitQuantity::kStroke;
   const double to_si = length ? units::kMm : units::kDeg;
   const char* unit = length ? "mm" : "deg";
+  // Enough digits to tell a value just beyond a limit from the limit.
+  int digits = 6;
+  while (digits < 15 && (formatNumber(value / to_si, digits) == formatNumber(lower / to_si, digits) ||
+                         formatNumber(value / to_si, digits) == formatNumber(upper / to_si, digits)))
+    ++digits;
   return "leg " + std::to_string(leg) + ": " + toString(quantity) + " " +
-         formatQuantity(value, to_si, unit) + (withinLimits() ? " is inside [" : " is outside [") +
+         formatQuantity(value, to_si, unit, digits) + (withinLimits() ? " is inside [" : " is outside [") +
          formatNumber(lower / to_si) + ", " + formatNumber(upper / to_si) + "] " + unit;
 }
 

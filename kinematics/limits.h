@@ -25,7 +25,10 @@ struct LimitCheck {
   double value = 0.0;  // m or rad
   double lower = 0.0;  // m or rad
   double upper = 0.0;  // m or rad
-  bool withinLimits() const { return value >= lower && value <= upper; }
+  /// Inside [lower, upper], to kLimitRounding: a pose computed from lengths at the end of the
+  /// stroke comes back a rounding error beyond it.
+  bool withinLimits() const { return value >= lower - kLimitRounding && value <= upper + kLimitRounding; }
+  static constexpr double kLimitRounding = 1e-9;  // m or rad
   /// Distance to the nearer limit, negative when violated (m or rad).
   double margin() const;
   /// "leg 3: stroke 10.4 mm is outside [-10, 10] mm" with engineering units.

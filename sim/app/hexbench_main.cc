@@ -3,7 +3,10 @@
 // Exit codes: sim/app/exit_codes.h.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -11,6 +14,7 @@
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/geometry.h"
 #include "kinematics/limits.h"
+#include "common/text.h"
 #include "common/units.h"
 #include "sim/config/hexapod_reader.h"
 #include "sim/report/golden.h"
@@ -68,6 +72,19 @@ const CLI::Validator kFinite(
     },
     "FINITE");
 
+// A pose offset beyond these is no command for any hexapod (and its kinematics overflow).
+CLI::Validator withinMagnitude(double limit, const std::string& unit) {
+  return CLI::Validator(
+      [limit, unit](const std::string& text) {
+        const double value = std::strtod(text.c_str(), nullptr);
+        if (std::abs(value) <= limit) return std::string();
+        return "'" + text + "' is beyond +-" + hexbench::formatNumber(limit) + " " + unit;
+      },
+      "");
+}
+const CLI::Validator kTranslationRange = withinMagnitude(1e5, "mm (100 m)");
+const CLI::Validator kRotationRange = withinMagnitude(180.0, "deg");
+
 struct CommonOptions {
   std::string hexapod;
   std::string format = "table";
@@ -75,7 +92,8 @@ struct CommonOptions {
 
 void addCommonOptions(CLI::App* command, CommonOptions& options) {
   command->add_option("--hexapod", options.hexapod,
-                      "hexapod YAML file (default: scenarios/hexapod.yaml)")
+                      "hexapod YAML file (default: scenarios/hexapod.yaml in the current folder, else the default "
+                      "hexapod of the source tree hexbench was built from, " HEXBENCH_SOURCE_DIR "/scenarios/hexapod.yaml)")
       ->check(CLI::ExistingFile);
   command->add_option("--format", options.format, "output format")
       ->check(CLI::IsMember({"table", "csv"}))
@@ -146,8 +164,10 @@ int runFk(const FkOptions& o) {
   options.max_iterations = o.max_iterations;
   const auto result = hexbench::kinematics::solveForwardKinematics(geometry, lengths, options);
   if (!result.converged()) {
-    std::cerr << "hexbench fk: no pose found for these leg lengths: " << hexbench::kinematics::toString(result.status)
-              << " after " << result.iterations << " iterations: " << result.message << "\n";
+    std::cerr << "hexbench fk: the forward kinematics found no pose for these leg lengths: "
+              << hexbench::kinematics::toString(result.status) << " after " << result.iterations
+              << " iterations: " << result.message
+              << (result.iterations >= o.max_iterations ? " (more --max-iterations may find one)" : "") << "\n";
     return hexbench::sim::kExitBadInput;
   }
   if (o.common.format == "table")
@@ -275,6 +295,18 @@ int compareCommand(const std::string& results, const std::string& golden) {
   return hexbench::sim::kExitDifferences;
 }
 
+// Output that could not be written (a full disk, a closed descriptor) is a failure: the exit
+// code must not say success when the answer was lost.
+int checkedOutput(int code) {
+  errno = 0;
+  std::cout.flush();
+  const bool failed = !std::cout.good() || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  if (!failed) return code;
+  const int error = errno;
+  std::cerr << "hexbench: cannot write the output" << (error != 0 ? std::string(": ") + std::strerror(error) : "") << "\n";
+  return code == hexbench::sim::kExitOk ? hexbench::sim::kExitInternal : code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -287,12 +319,12 @@ int main(int argc, char** argv) {
       "ik", "Rigid inverse kinematics with the passive-spiral correction (eqs. 3-13) for one pose "
             "given as a displacement from home");
   addCommonOptions(ik, ik_options.common);
-  ik->add_option("--x-mm", ik_options.x_mm, "translation along x of B")->check(kFinite);
-  ik->add_option("--y-mm", ik_options.y_mm, "translation along y of B")->check(kFinite);
-  ik->add_option("--z-mm", ik_options.z_mm, "translation along z of B (toward the mirror)")->check(kFinite);
-  ik->add_option("--alpha-deg", ik_options.alpha_deg, "rotation about the fixed x axis")->check(kFinite);
-  ik->add_option("--beta-deg", ik_options.beta_deg, "rotation about the fixed y axis")->check(kFinite);
-  ik->add_option("--gamma-deg", ik_options.gamma_deg, "rotation about the fixed z axis")->check(kFinite);
+  ik->add_option("--x-mm", ik_options.x_mm, "translation along x of B")->check(kFinite)->check(kTranslationRange);
+  ik->add_option("--y-mm", ik_options.y_mm, "translation along y of B")->check(kFinite)->check(kTranslationRange);
+  ik->add_option("--z-mm", ik_options.z_mm, "translation along z of B (toward the mirror)")->check(kFinite)->check(kTranslationRange);
+  ik->add_option("--alpha-deg", ik_options.alpha_deg, "rotation about the fixed x axis")->check(kFinite)->check(kRotationRange);
+  ik->add_option("--beta-deg", ik_options.beta_deg, "rotation about the fixed y axis")->check(kFinite)->check(kRotationRange);
+  ik->add_option("--gamma-deg", ik_options.gamma_deg, "rotation about the fixed z axis")->check(kFinite)->check(kRotationRange);
 
   FkOptions fk_options;
   CLI::App* fk = app.add_subcommand(
@@ -359,6 +391,7 @@ int main(int argc, char** argv) {
     return hexbench::sim::kExitBadInput;
   }
 
+  const int code = [&]() -> int {
   try {
     if (ik->parsed()) return runIk(ik_options);
     if (fk->parsed()) return runFk(fk_options);
@@ -381,4 +414,6 @@ int main(int argc, char** argv) {
     return hexbench::sim::kExitInternal;
   }
   return hexbench::sim::kExitOk;
+  }();
+  return checkedOutput(code);
 }

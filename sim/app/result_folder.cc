@@ -218,6 +218,9 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
     for (const ResultTable& t : files.results->tables) writeFileAtomically((staging / (t.name + ".csv")).string(), toCsv(t));
     writeFileAtomically((staging / "report.md").string(), toMarkdown(files.scenario, files.description, files.results->tables));
     writeFileAtomically((staging / "record.json").string(), files.record_json);
+    if (!gnuplotAvailable() && !files.results->plots.empty())
+      notes.push_back(std::to_string(files.results->plots.size()) +
+                      " plot(s) not drawn: gnuplot is not installed (the tables are complete)");
     if (gnuplotAvailable()) {
       for (const Plot& p : files.results->plots) {
         // gnuplot instances started at the same moment can trip over each other (font cache);

@@ -40,7 +40,9 @@ std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& arg
   std::vector<std::string> files;
   std::vector<ConfigProblem> problems;
   for (const std::string& argument : arguments) {
-    if (fs::is_directory(argument)) {
+    std::error_code status_error;
+    const fs::file_status status = fs::status(argument, status_error);
+    if (fs::is_directory(status)) {
       std::vector<std::string> found;
       std::error_code error;
       for (auto it = fs::directory_iterator(argument, error); !error && it != fs::directory_iterator(); it.increment(error)) {
@@ -61,8 +63,8 @@ std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& arg
         problems.push_back({argument, 0, 0, "", "", "holds no scenario file (a .yaml or .yml file with a top-level kind)"});
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
-    } else if (fs::exists(argument)) {
-      files.push_back(argument);
+    } else if (status.type() != fs::file_type::not_found || fs::is_symlink(fs::symlink_status(argument, status_error))) {
+      files.push_back(argument);  // loading says what is wrong with it (a broken link, a loop, …)
     } else {
       problems.push_back({argument, 0, 0, "", "", "no such file or folder"});
     }

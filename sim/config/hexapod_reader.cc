@@ -206,6 +206,9 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   c.actuator.screw_hand = hand == "left" ? ScrewHand::kLeft : ScrewHand::kRight;
   c.actuator.stroke_min = actuator.quantity("stroke_min_mm", Range::closed(-kMaxLength_mm, 0.0));
   c.actuator.stroke_max = actuator.quantity("stroke_max_mm", Range::closed(0.0, kMaxLength_mm));
+  if (c.actuator.stroke_min == 0.0 && c.actuator.stroke_max == 0.0)
+    document.addProblem(actuator.valueMarkOf("stroke_min_mm"), actuator.pathOf("stroke_min_mm"), "0",
+                        "stroke_min_mm and stroke_max_mm are both 0: the legs could not move");
   c.actuator_stiffness = actuator.optionalQuantity("axial_stiffness_N_per_m",
                                                    Range::positive(kMaxStiffness_N_per_m))
                              .value_or(kInf);

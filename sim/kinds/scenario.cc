@@ -71,8 +71,12 @@ bool isScenarioFile(const std::string& path) {
   // Too large to be one: let loadScenario say so.
   if (fs::file_size(path, error) > kMaxConfigFileSize || error) return true;
   try {
+    // A file with a kind, or with a scenario's other keys (hexapod, parameters) and no geometry:
+    // a misspelt `kind` is then reported rather than the file skipped, while hexapod
+    // descriptions and fragments that scenarios include are skipped.
     const YAML::Node root = YAML::LoadFile(path);
-    return root.IsMap() && root["kind"];
+    if (!root.IsMap()) return true;
+    return root["kind"] || (!root["geometry"] && (root["hexapod"] || root["parameters"]));
   } catch (const YAML::Exception&) {
     return true;  // let loadScenario report what is wrong with it
   }

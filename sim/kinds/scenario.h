@@ -102,8 +102,9 @@ Scenario loadScenario(const std::string& path);
 /// The same for text that stands for the file `name` (relative includes resolve beside it).
 Scenario parseScenario(const std::string& text, const std::string& name);
 
-/// True when `path` looks like a scenario (has a top-level `kind`), so that a folder run skips
-/// hexapod descriptions that sit beside the scenarios.
+/// True when `path` looks like a scenario (a top-level `kind`, or `hexapod` or `parameters`
+/// without a `geometry`), so that a folder run skips hexapod descriptions and the fragments
+/// scenarios include, but reports a scenario whose `kind` is misspelt.
 bool isScenarioFile(const std::string& path);
 
 }  // namespace hexbench::sim

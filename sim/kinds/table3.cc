@@ -24,13 +24,17 @@ class Table3Job : public ScenarioJob {
   ResultSet run() const override {
     ResultSet result;
     for (const bool corrected : {true, false}) result.tables.push_back(table(corrected, result));
-    int met = 0, total = 0;
-    for (const auto& row : result.tables[0].rows) {
-      ++total;
-      met += row.back().text == "yes" ? 1 : 0;
+    // Over the moves whose solve converged (a failed one is neither within nor beyond a bound).
+    int met = 0, converged = 0;
+    const ResultTable& corrected = result.tables[0];
+    for (std::size_t r = 0; r < corrected.rows.size(); ++r) {
+      if (corrected.status[r].rfind("not converged", 0) == 0) continue;
+      ++converged;
+      met += corrected.rows[r].back().text == "yes" ? 1 : 0;
     }
-    result.summary = std::to_string(met) + " of " + std::to_string(total) +
-                     " moves within the paper's bounds (with the passive-spiral correction)";
+    result.summary = converged == 0 ? std::string("no move converged (with the passive-spiral correction)")
+                                    : std::to_string(met) + " of " + std::to_string(converged) +
+                                          " converged moves within the paper's bounds (with the passive-spiral correction)";
     return result;
   }
 

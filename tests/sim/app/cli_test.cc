@@ -66,7 +66,7 @@ TEST(Cli, ForwardKinematicsRoundTrip) {
 TEST(Cli, ForwardKinematicsWithoutSolutionIsAnErrorNotAPose) {
   const CommandRun run = hexbench("fk --lengths-mm 100,2000,100,2000,100,2000");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_THAT(run.output, HasSubstr("no pose found for these leg lengths"));
+  EXPECT_THAT(run.output, HasSubstr("found no pose for these leg lengths"));
   EXPECT_THAT(run.output, Not(HasSubstr("pose X_BP")));
 }
 
@@ -80,6 +80,8 @@ TEST(Cli, BadArgumentsExitWithTwo) {
                         Case{"ik --x-mm six", "--x-mm: 'six' is not a finite number"},
                         Case{"ik --speed 3", "The following arguments were not expected: 3 --speed"},
                         Case{"ik --format xml", "--format: xml not in {table,csv}"},
+                        Case{"ik --x-mm 1e200", "--x-mm: '1e200' is beyond +-100000 mm (100 m)"},
+                        Case{"ik --gamma-deg -200", "--gamma-deg: '-200' is beyond +-180 deg"},
                         Case{"ik --hexapod /nonexistent.yaml", "File does not exist: /nonexistent.yaml"},
                         Case{"fk", "--lengths-mm or --delta-mm is required"},
                         Case{"fk --delta-mm 1,2,3", "--delta-mm: At least 6 required but received 3"},
@@ -96,6 +98,12 @@ TEST(Cli, BadArgumentsExitWithTwo) {
 }
 
 TEST(Cli, ForwardKinematicsBeyondTheStrokeIsALimitNotAnAnswer) {
+  // At the end of the stroke, exactly: inside (the pose computed from the lengths comes back a
+  // rounding error beyond it, which used to read "stroke 10 mm is outside [-10, 10] mm").
+  for (const char* at_end : {"fk --delta-mm 10,0,0,0,0,0", "fk --delta-mm -10,0,0,0,0,0"}) {
+    const CommandRun end = hexbench(at_end);
+    EXPECT_EQ(end.exit_code, 0) << at_end << "\n" << end.output;
+  }
   const CommandRun run = hexbench("fk --delta-mm 20,20,20,20,20,20");
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_THAT(run.output, HasSubstr("the leg lengths are outside the hexapod's limits"));

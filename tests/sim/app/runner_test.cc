@@ -125,6 +125,11 @@ TEST_F(Runner, FoldersSkipHexapodDescriptionsAndMissingPathsAreErrors) {
   const std::vector<std::string> files = expandScenarioPaths({(kSource / "scenarios").string()});
   for (const std::string& f : files) EXPECT_THAT(f, ::testing::Not(HasSubstr("hexapod.yaml")));
   EXPECT_THROW(expandScenarioPaths({(dir_ / "nothing.yaml").string()}), ConfigError);
+  // A scenario whose `kind` is misspelt is reported, not skipped as if it were a hexapod.
+  fs::create_directories(dir_ / "typo");
+  std::ofstream(dir_ / "typo" / "typo.yaml") << "schema_version: 1\nKind: stiffness\nhexapod: hexapod.yaml\nparameters: {}\n";
+  std::ofstream(dir_ / "typo" / "fragment.yaml") << "hinge: {bending_stiffness_Nm_per_rad: 2e3}\n";  // an include
+  EXPECT_THAT(expandScenarioPaths({(dir_ / "typo").string()}), ::testing::ElementsAre((dir_ / "typo" / "typo.yaml").string()));
 }
 
 TEST_F(Runner, AnEntryOfAFolderThatCannotBeReadIsReportedAndTheRestRuns) {

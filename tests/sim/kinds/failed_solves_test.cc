@@ -37,6 +37,9 @@ TEST_P(FailedSolves, AreEmptyCellsWithAStatusAndACount) {
   // Nor is the summary made of the failed solves' numbers (helix once said "largest position
   // error 0.00 um" when no solve had converged).
   EXPECT_THAT(r.summary, Not(HasSubstr("0.00"))) << r.summary;
+  if (std::string(c.kind) == "table3") {
+    EXPECT_THAT(r.summary, HasSubstr("no move converged"));  // not "0 of 12 moves within the bounds"
+  }
   for (const ResultTable& t : r.tables) {
     for (std::size_t row = 0; row < t.rows.size(); ++row) {
       EXPECT_NE(t.status[row], "ok") << t.name << " row " << row;
