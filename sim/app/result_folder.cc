@@ -96,11 +96,18 @@ bool writtenByHexbench(const fs::path& folder, const std::string& scenario, std:
   return true;
 }
 
-// A staging folder a run left: a marker of hexbench's, whichever scenario it names.
+// A staging folder a run left: a marker of hexbench's, whichever scenario it names; or, for a
+// run killed between creating the folder and renaming its marker into place, nothing in it but
+// the marker's temporary file (common/files.h names it ".<name>.tmp<pid>").
 bool stagingOfHexbench(const fs::path& folder) {
   std::error_code error;
   std::string scenario;
-  return fs::is_directory(fs::symlink_status(folder, error)) && readMarker(folder / kResultMarker, scenario).has_value();
+  if (!fs::is_directory(fs::symlink_status(folder, error))) return false;
+  if (readMarker(folder / kResultMarker, scenario)) return true;
+  const std::string temporary = std::string(".") + kResultMarker + ".tmp";
+  for (const auto& entry : fs::directory_iterator(folder, error))
+    if (entry.path().filename().string().rfind(temporary, 0) != 0) return false;
+  return !error;
 }
 
 // Makes what was written into `folder` durable before it is swapped in.

@@ -454,6 +454,10 @@ TEST_F(Runner, AKilledRunsLeftoversAreRemovedByTheNextAndOnlyThose) {
   fs::create_directories(out / ".staging.stiffness.deadbeef");
   std::ofstream(out / ".staging.stiffness.deadbeef" / kResultMarker) << "written by hexbench: scenario stiffness\nstiffness.csv\n";
   std::ofstream(out / ".staging.stiffness.deadbeef" / "stiffness.csv") << "half";
+  // Killed before its marker was in place: empty, or only the marker's temporary file.
+  fs::create_directories(out / ".staging.table3.0123");
+  fs::create_directories(out / ".staging.helix.4567");
+  std::ofstream(out / ".staging.helix.4567" / "..hexbench-result.tmp4242") << "written by hex";
   fs::create_directories(out / ".staging.mine");  // looks alike, but not hexbench's: kept
   std::ofstream(out / ".staging.mine" / "notes.txt") << "mine";
   RunOptions options;
@@ -461,6 +465,8 @@ TEST_F(Runner, AKilledRunsLeftoversAreRemovedByTheNextAndOnlyThose) {
   const auto outcomes = runScenarios({scenario("stiffness.yaml")}, options);
   ASSERT_TRUE(outcomes[0].ok);
   EXPECT_FALSE(fs::exists(out / ".staging.stiffness.deadbeef"));
+  EXPECT_FALSE(fs::exists(out / ".staging.table3.0123"));
+  EXPECT_FALSE(fs::exists(out / ".staging.helix.4567"));
   EXPECT_EQ(readText(out / ".staging.mine" / "notes.txt"), "mine");
   EXPECT_TRUE(fs::exists(out / "stiffness" / kResultMarker));
   // Replacing a folder hexbench wrote leaves no staging folder behind.
