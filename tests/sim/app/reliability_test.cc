@@ -176,8 +176,10 @@ TEST_F(Reliability, RunsKilledAtRandomMomentsLeaveOldOrNewFoldersAndTheNextRunCl
   std::printf("20 kills (a full run takes %.2f s): %d runs finished first, %d staging folders left by SIGKILL and "
               "removed by the next run, %d folders found new after a kill\n",
               full_run, finished, leftovers, new_folders);
-  // The moments are spread over the run, so most kills must land while it is running.
-  EXPECT_LE(finished, 6);
+  // The moments are spread over the run, so most kills must land while it is running. (Measured
+  // alone: 1 to 2 of 20 runs finish first; beside the full-disk test, which slows the measured
+  // run, up to 8.)
+  EXPECT_LE(finished, 10);
 }
 
 // Fills the file system of `path` with `filler` until it is full, then frees `free_bytes`.
