@@ -136,14 +136,18 @@ bool isReservedResultName(const std::string& name) {
 
 OutputFolder::OutputFolder(std::string path) : path_(std::move(path)) {
   std::error_code error;
-  fs::create_directories(path_, error);
+  const bool created = fs::create_directories(path_, error);
   if (!fs::is_directory(path_)) {
     throw ConfigError({{path_, 0, 0, "", "", "cannot be used as the output folder" +
                                                  (error ? ": " + error.message() : std::string(": not a folder"))}});
   }
   const std::string lock = (fs::path(path_) / kLockName).string();
   lock_fd_ = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (lock_fd_ < 0) throw ConfigError({{lock, 0, 0, "", "", std::string("cannot open the run lock: ") + std::strerror(errno)}});
+  if (lock_fd_ < 0) {
+    const std::string reason = std::strerror(errno);
+    if (created) fs::remove(path_, error);  // the empty folder this run made (under umask 777, say)
+    throw ConfigError({{lock, 0, 0, "", "", "cannot open the run lock: " + reason}});
+  }
   if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
     std::cerr << "hexbench: another run is writing to " << path_ << "; waiting for it to finish\n";
     while (flock(lock_fd_, LOCK_EX) != 0 && errno == EINTR) {
@@ -152,7 +156,11 @@ OutputFolder::OutputFolder(std::string path) : path_(std::move(path)) {
   // With the lock held, a staging folder of ours belongs to a run that died.
   for (const auto& entry : fs::directory_iterator(path_, error)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind(kStagingPrefix, 0) == 0 && stagingOfHexbench(entry.path())) fs::remove_all(entry.path(), error);
+    std::error_code remove_error;
+    if (name.rfind(kStagingPrefix, 0) == 0 && stagingOfHexbench(entry.path()) &&
+        fs::remove_all(entry.path(), remove_error) == static_cast<std::uintmax_t>(-1))
+      std::cerr << "hexbench: cannot remove " << entry.path().string() << ", left by an earlier run: "
+                << remove_error.message() << "\n";
   }
 }
 
