@@ -28,6 +28,46 @@ const ScenarioKind* findScenarioKind(const std::string& name) {
   return nullptr;
 }
 
+namespace {
+
+Json pointJson(const Eigen::Vector3d& p, double unit) { return Json::array({p.x() / unit, p.y() / unit, p.z() / unit}); }
+
+// The geometry as used, in either form, so that it can be rebuilt from the record alone: the
+// hinge centres in B at home, the hinge axes as normalised by the kinematics (eq. 11), P's
+// origin at home and the pivot in P.
+Json geometryJson(const HexapodConfig& h) {
+  Json g;
+  g["form"] = h.joints ? "joints" : "symmetric";
+  if (!h.joints) {
+    g["symmetric"] = {{"base_radius_mm", h.symmetric.base_radius / units::kMm},
+                      {"platform_radius_mm", h.symmetric.platform_radius / units::kMm},
+                      {"base_pair_separation_deg", h.symmetric.base_pair_separation / units::kDeg},
+                      {"platform_pair_separation_deg", h.symmetric.platform_pair_separation / units::kDeg},
+                      {"height_mm", h.symmetric.height / units::kMm},
+                      {"azimuth_offset_deg", h.symmetric.azimuth_offset / units::kDeg}};
+  }
+  const kinematics::HexapodGeometry geometry = h.geometry();
+  const kinematics::Transform X_home = kinematics::transformFromPose(geometry.homePose());
+  Json joints;
+  Json base = Json::array(), platform = Json::array(), base_axes = Json::array(), platform_axes = Json::array();
+  for (int i = 0; i < kinematics::kNumLegs; ++i) {
+    base.push_back(pointJson(geometry.p_BoBi_B(i), units::kMm));
+    platform.push_back(pointJson(X_home.p_BoPo_B + X_home.R_BP * geometry.p_PoAi_P(i), units::kMm));
+    base_axes.push_back(pointJson(geometry.n_B(i), 1.0));
+    platform_axes.push_back(pointJson(X_home.R_BP * geometry.j_P(i), 1.0));
+  }
+  joints["base_mm"] = base;
+  joints["platform_mm"] = platform;
+  joints["platform_origin_mm"] = pointJson(X_home.p_BoPo_B - X_home.R_BP * h.pivot, units::kMm);
+  joints["base_axes"] = base_axes;
+  joints["platform_axes"] = platform_axes;
+  g["joints"] = joints;
+  g["pivot_mm"] = pointJson(h.pivot, units::kMm);
+  return g;
+}
+
+}  // namespace
+
 Json Scenario::record() const {
   Json r;
   r["scenario"] = context.name;
@@ -41,9 +81,7 @@ Json Scenario::record() const {
   const HexapodConfig& h = context.hexapod;
   Json hexapod;
   hexapod["source"] = h.source;
-  hexapod["base_radius_mm"] = h.symmetric.base_radius / units::kMm;
-  hexapod["platform_radius_mm"] = h.symmetric.platform_radius / units::kMm;
-  hexapod["height_mm"] = h.symmetric.height / units::kMm;
+  hexapod["geometry"] = geometryJson(h);
   hexapod["screw_lead_mm"] = h.actuator.screw_lead / units::kMm;
   hexapod["hinge_rotation_limit_rad"] = h.hinge.parameters().stop.limit();
   Json stiffness = Json::array();

@@ -2,5 +2,6 @@ hexbench_add_test(sim_kinds_test
   SOURCES
     failed_solves_test.cc
     key_coverage_test.cc
+    geometry_forms_test.cc
     scenario_test.cc
   LIBS hexbench::sim_kinds yaml-cpp GTest::gmock)

@@ -1,0 +1,220 @@
+// The two forms of a hexapod's geometry (issue 12): the symmetric layout written out as joints
+// gives the same results in every kind; a pivot moves the commanded point and nothing else.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/config_error.h"
+#include "common/files.h"
+#include "common/units.h"
+#include "kinematics/inverse_kinematics.h"
+#include "kinematics/stiffness.h"
+#include "sim/config/hexapod_reader.h"
+#include "sim/kinds/scenario.h"
+
+namespace hexbench::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+const fs::path kScenarios = fs::path(HEXBENCH_SOURCE_DIR) / "scenarios";
+
+std::string number(double value) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+std::string point(const Eigen::Vector3d& p, double unit) {
+  return "[" + number(p.x() / unit) + ", " + number(p.y() / unit) + ", " + number(p.z() / unit) + "]";
+}
+
+// An inline hexapod: the default file with its symmetric keys removed and its twelve hinge
+// centres given as joints (axes and P's origin left to their defaults), plus `extra` lines in
+// the geometry map.
+std::string defaultAsJoints(const std::string& extra = "") {
+  const HexapodConfig c = loadHexapodConfig((kScenarios / "hexapod.yaml").string());
+  const kinematics::ExplicitParameters e = c.coordinates();
+  std::string base, platform;
+  for (std::size_t i = 0; i < e.p_BoBi_B.size(); ++i) {
+    base += std::string(i == 0 ? "" : ", ") + point(e.p_BoBi_B[i], units::kMm);
+    platform += std::string(i == 0 ? "" : ", ") + point(e.home_pose.head<3>() + e.p_PoAi_P[i], units::kMm);
+  }
+  return "hexapod:\n  include: hexapod.yaml\n  geometry:\n"
+         "    base_radius_mm: ~\n    platform_radius_mm: ~\n    base_pair_separation_deg: ~\n"
+         "    platform_pair_separation_deg: ~\n    height_mm: ~\n    azimuth_offset_deg: ~\n"
+         "    joints:\n      base_mm: [" + base + "]\n      platform_mm: [" + platform + "]\n" + extra;
+}
+
+// A scenario of the default suite with its `hexapod: hexapod.yaml` line replaced.
+std::string withHexapod(const std::string& scenario_text, const std::string& hexapod) {
+  std::string text = scenario_text;
+  const std::size_t at = text.find("hexapod: hexapod.yaml\n");
+  EXPECT_NE(at, std::string::npos);
+  text.replace(at, 22, hexapod);
+  return text;
+}
+
+// The largest difference between two runs' numeric cells, relative to the largest magnitude
+// of the column; text cells and statuses must be equal.
+double largestRelativeDifference(const ResultSet& a, const ResultSet& b, const std::string& scenario) {
+  double worst = 0.0;
+  EXPECT_EQ(a.tables.size(), b.tables.size()) << scenario;
+  for (std::size_t t = 0; t < a.tables.size() && t < b.tables.size(); ++t) {
+    const ResultTable& x = a.tables[t];
+    const ResultTable& y = b.tables[t];
+    EXPECT_EQ(x.status, y.status) << scenario << "/" << x.name;
+    if (x.rows.size() != y.rows.size()) {
+      ADD_FAILURE() << scenario << "/" << x.name << ": rows differ";
+      continue;
+    }
+    for (std::size_t c = 0; c < x.columns.size(); ++c) {
+      double scale = 0.0;
+      for (const auto& row : x.rows)
+        if (!row[c].is_text && std::isfinite(row[c].number)) scale = std::max(scale, std::abs(row[c].number));
+      for (std::size_t r = 0; r < x.rows.size(); ++r) {
+        const Cell& p = x.rows[r][c];
+        const Cell& q = y.rows[r][c];
+        if (p.is_text || q.is_text) {
+          EXPECT_EQ(p.text, q.text) << scenario << "/" << x.name << " row " << r << " column " << x.columns[c].name;
+          continue;
+        }
+        if (!std::isfinite(p.number) || !std::isfinite(q.number)) {
+          EXPECT_EQ(std::isfinite(p.number), std::isfinite(q.number)) << scenario << "/" << x.name;
+          continue;
+        }
+        if (scale > 0.0) worst = std::max(worst, std::abs(p.number - q.number) / scale);
+      }
+    }
+  }
+  return worst;
+}
+
+TEST(GeometryForms, TheSymmetricHexapodWrittenAsJointsGivesTheSameResultsInEveryKind) {
+  int kinds = 0;
+  double worst = 0.0;
+  for (const auto& entry : fs::directory_iterator(kScenarios)) {
+    if (entry.path().extension() != ".yaml" || entry.path().stem() == "hexapod") continue;
+    const std::string text = readFile(entry.path().string()).value();
+    const Scenario symmetric = parseScenario(text, entry.path().string());
+    // P's origin given: the centroid of the written centres is the symmetric origin only to
+    // rounding (1e-17 m), which the solver's 1e-12 m step tolerance and the symmetric layout's
+    // tied limits would then show (see the next test).
+    const Scenario joints = parseScenario(
+        withHexapod(text, defaultAsJoints("      platform_origin_mm: [0, 0, 541.3]\n")), entry.path().string());
+    ASSERT_TRUE(joints.context.hexapod.joints.has_value());
+    const double difference = largestRelativeDifference(symmetric.job->run(), joints.job->run(), entry.path().stem());
+    // Measured: 0, bit for bit (the centres are written with 17 digits and the default axes
+    // follow the same rule in both forms); the issue asks for 1e-12.
+    EXPECT_LT(difference, 1e-12) << entry.path().stem();
+    worst = std::max(worst, difference);
+    ++kinds;
+  }
+  EXPECT_EQ(kinds, 12);
+  std::printf("largest difference, relative to its column: %.3g\n", worst);
+}
+
+TEST(GeometryForms, PsOriginDefaultsToTheCentroidOfThePlatformJoints) {
+  // Without platform_origin_mm the origin is the centroid of the six centres: the symmetric
+  // layout's, to rounding. Every hinge centre and axis and every leg length agree to 1e-15 m.
+  const fs::path file = kScenarios / "ik_table3_poses.yaml";
+  const std::string text = readFile(file.string()).value();
+  const HexapodConfig symmetric = parseScenario(text, file.string()).context.hexapod;
+  const HexapodConfig joints = parseScenario(withHexapod(text, defaultAsJoints()), file.string()).context.hexapod;
+  const kinematics::HexapodGeometry a = symmetric.geometry(), b = joints.geometry();
+  EXPECT_LT((a.homePose() - b.homePose()).cwiseAbs().maxCoeff(), 1e-15);
+  kinematics::Pose pose = a.homePose();
+  pose << 3e-3, -2e-3, a.homePose()[2] + 1e-3, 0.2 * units::kDeg, -0.1 * units::kDeg, 0.3 * units::kDeg;
+  const kinematics::InverseKinematics ik_a = kinematics::solveInverseKinematics(a, pose);
+  const kinematics::InverseKinematics ik_b = kinematics::solveInverseKinematics(b, pose);
+  for (int i = 0; i < kinematics::kNumLegs; ++i) {
+    EXPECT_LT((a.p_PoAi_P(i) - b.p_PoAi_P(i)).norm(), 1e-15);
+    EXPECT_LT((a.n_B(i) - b.n_B(i)).norm(), 1e-15);
+    EXPECT_LT((a.j_P(i) - b.j_P(i)).norm(), 1e-15);
+    EXPECT_NEAR(ik_a.legs[std::size_t(i)].length, ik_b.legs[std::size_t(i)].length, 1e-15);
+  }
+}
+
+TEST(GeometryForms, EitherFormButNotBothAndTheJointsAreChecked) {
+  const fs::path file = kScenarios / "stiffness.yaml";
+  const std::string text = readFile(file.string()).value();
+  const auto problem = [&](const std::string& hexapod) {
+    try {
+      parseScenario(withHexapod(text, hexapod), file.string());
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // Both forms: the symmetric keys are named where they are.
+  std::string both = defaultAsJoints();
+  both.replace(both.find("    base_radius_mm: ~\n"), 22, "");
+  EXPECT_THAT(problem(both), HasSubstr("geometry.base_radius_mm: give the geometry either as joints or as the symmetric layout"));
+  // Neither.
+  EXPECT_THAT(problem("hexapod:\n  include: hexapod.yaml\n  geometry:\n    base_radius_mm: ~\n    platform_radius_mm: ~\n"
+                      "    base_pair_separation_deg: ~\n    platform_pair_separation_deg: ~\n    height_mm: ~\n"
+                      "    azimuth_offset_deg: ~\n    pivot_mm: [0, 0, 0]\n"),
+              HasSubstr("give the geometry as joints (joints: {base_mm, platform_mm, ...}) or as the symmetric layout"));
+  // Five joints; a non-number; an axis along its leg; two base hinges at one point.
+  std::string five = defaultAsJoints();
+  const std::size_t list = five.find("base_mm: [") + 9;
+  five.replace(list, five.find('\n', list) - list, "[[0, 0, 0], [100, 0, 0], [200, 0, 0], [300, 0, 0], [400, 0, 0]]");
+  EXPECT_THAT(problem(five), HasSubstr("geometry.joints.base_mm = [...]: expected a list of 6 points [x, y, z], found a list of 5"));
+  std::string text_value = defaultAsJoints();
+  text_value.replace(text_value.find("base_mm: [[") + 11, 0, "x");
+  EXPECT_THAT(problem(text_value), HasSubstr("geometry.joints.base_mm[0][0]"));
+  EXPECT_THAT(problem(defaultAsJoints("      base_axes: [[0, 0, 1], [1, 0, 0], [1, 0, 0], [1, 0, 0], [1, 0, 0], [1, 0, 0]]\n")),
+              HasSubstr("base hinge 1: axis n is not perpendicular to the leg at home"));
+  const HexapodConfig c = loadHexapodConfig((kScenarios / "hexapod.yaml").string());
+  const kinematics::ExplicitParameters e = c.coordinates();
+  std::string same = defaultAsJoints();
+  const std::string first = point(e.p_BoBi_B[0], units::kMm), other = point(e.p_BoBi_B[1], units::kMm);
+  same.replace(same.find(other), other.size(), first);
+  EXPECT_THAT(problem(same), HasSubstr("the base hinges of legs 1 and 2 coincide"));
+}
+
+TEST(GeometryForms, APivotIsThePointWhosePoseIsCommanded) {
+  // C = P moved by the pivot c (in P): a pose [p, R] of C is the pose [p − R·c, R] of P, and
+  // the leg lengths of the two agree.
+  const fs::path file = kScenarios / "ik_table3_poses.yaml";
+  const std::string text = readFile(file.string()).value();
+  const HexapodConfig plain = parseScenario(text, file.string()).context.hexapod;
+  const HexapodConfig pivoted = parseScenario(
+      withHexapod(text, "hexapod:\n  include: hexapod.yaml\n  geometry:\n    pivot_mm: [12, -30, 850]\n"), file.string())
+                                    .context.hexapod;
+  const Eigen::Vector3d c(12e-3, -30e-3, 850e-3);
+  ASSERT_LT((pivoted.pivot - c).norm(), 1e-15);
+  const kinematics::HexapodGeometry p = plain.geometry(), g = pivoted.geometry();
+  // Home: C sits at the pivot above P's origin.
+  EXPECT_LT((g.homePose().head<3>() - (p.homePose().head<3>() + c)).norm(), 1e-15);
+  kinematics::Pose of_c = g.homePose();
+  of_c.tail<3>() << 0.3 * units::kDeg, -0.2 * units::kDeg, 0.5 * units::kDeg;  // rotations about the pivot
+  of_c[0] += 1e-3;
+  const kinematics::Transform X_BC = kinematics::transformFromPose(of_c);
+  kinematics::Pose of_p = of_c;
+  of_p.head<3>() = X_BC.p_BoPo_B - X_BC.R_BP * c;
+  const kinematics::InverseKinematics a = kinematics::solveInverseKinematics(g, of_c);
+  const kinematics::InverseKinematics b = kinematics::solveInverseKinematics(p, of_p);
+  for (std::size_t i = 0; i < a.legs.size(); ++i) EXPECT_NEAR(a.legs[i].length, b.legs[i].length, 1e-15);
+  // A pure rotation about the pivot leaves the pivot where it was.
+  kinematics::Pose turned = g.homePose();
+  turned[5] += 0.5 * units::kDeg;
+  const kinematics::InverseKinematics t = kinematics::solveInverseKinematics(g, turned);
+  EXPECT_GT(std::abs(t.legs[0].length - g.homeLength(0)), 1e-6);  // the legs did move
+  // The stiffness at one physical point is the same whichever frame the pose is in.
+  const kinematics::Vector6d k = kinematics::Vector6d::Constant(1.5e8);
+  const Eigen::Vector3d q_from_p(0.05, 0.02, 0.3);  // the point, from P's origin (axes of B at home)
+  const kinematics::StiffnessSummary at_p = kinematics::stiffnessAt(p, p.homePose(), k, q_from_p);
+  const kinematics::StiffnessSummary at_c = kinematics::stiffnessAt(g, g.homePose(), k, q_from_p - c);
+  EXPECT_NEAR(at_c.lateral_x / at_p.lateral_x, 1.0, 1e-12);
+  EXPECT_NEAR(at_c.lateral_y / at_p.lateral_y, 1.0, 1e-12);
+  EXPECT_NEAR(at_c.vertical / at_p.vertical, 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace hexbench::sim
