@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include "kinematics/stiffness.h"
 #include "sim/config/hexapod_reader.h"
 #include "sim/kinds/scenario.h"
+#include "sim/model/compliant_model.h"
 
 namespace hexbench::sim {
 namespace {
@@ -214,6 +217,91 @@ TEST(GeometryForms, APivotIsThePointWhosePoseIsCommanded) {
   EXPECT_NEAR(at_c.lateral_x / at_p.lateral_x, 1.0, 1e-12);
   EXPECT_NEAR(at_c.lateral_y / at_p.lateral_y, 1.0, 1e-12);
   EXPECT_NEAR(at_c.vertical / at_p.vertical, 1.0, 1e-12);
+}
+
+// Rodrigues: the rotation by the vector v (rad).
+Eigen::Matrix3d rotationOf(const Eigen::Vector3d& v) {
+  const double angle = v.norm();
+  if (angle == 0.0) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, v / angle).toRotationMatrix();
+}
+
+TEST(GeometryForms, TheAsymmetricExampleHasTheStiffnessOfVirtualWork) {
+  // An independent construction of K: the leg-length changes of small rigid displacements of the
+  // platform, by central differences of the inverse kinematics (not the analytic Jacobian), and
+  // K = Σ k·∇L·∇Lᵀ from the virtual work of six springs. Displacements are of the pivot C, in B,
+  // rotations about it as rotation vectors, which is how stiffnessMatrix defines K.
+  const HexapodConfig config = loadHexapodConfig((kScenarios / "examples" / "asymmetric_hexapod.yaml").string());
+  ASSERT_TRUE(config.joints.has_value());
+  const kinematics::HexapodGeometry g = config.geometry();
+  const kinematics::Pose home = g.homePose();
+  const kinematics::Transform X_home = kinematics::transformFromPose(home);
+  const double h = 1e-6;
+  Eigen::Matrix<double, 6, 6> dL;  // row i: ∂L_i/∂[δp; δθ]
+  for (int k = 0; k < 6; ++k) {
+    kinematics::Vector6d lengths[2];
+    for (int side = 0; side < 2; ++side) {
+      Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
+      d[k] = side == 0 ? h : -h;
+      kinematics::Transform X = X_home;
+      X.p_BoPo_B += d.head<3>();
+      X.R_BP = rotationOf(d.tail<3>()) * X_home.R_BP;
+      const kinematics::InverseKinematics ik = kinematics::solveInverseKinematics(g, kinematics::poseFromTransform(X));
+      for (int i = 0; i < 6; ++i) lengths[side][i] = ik.legs[std::size_t(i)].length;
+    }
+    dL.col(k) = (lengths[0] - lengths[1]) / (2.0 * h);
+  }
+  const double k_leg = kinematics::legAxialStiffness(config.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial));
+  const Eigen::Matrix<double, 6, 6> virtual_work = k_leg * dL.transpose() * dL;
+  const kinematics::Matrix6d analytic = kinematics::stiffnessMatrix(g, home, kinematics::Vector6d::Constant(k_leg));
+  const double relative = (virtual_work - analytic).norm() / analytic.norm();
+  // Measured 9.5e-11 (the differences' truncation and rounding at h = 1e-6); the issue expects
+  // 1e-6 against an independent model, and ten times the residual is asserted here.
+  EXPECT_LT(relative, 1e-9);
+  std::printf("asymmetric hexapod: |K_virtual_work - K| / |K| = %.3g\n", relative);
+  // Its layout is irregular: x and y differ, unlike the symmetric hexapod's.
+  const kinematics::StiffnessSummary s = kinematics::stiffnessAt(g, home, kinematics::Vector6d::Constant(k_leg), Eigen::Vector3d::Zero());
+  EXPECT_GT(std::abs(s.lateral_x / s.lateral_y - 1.0), 0.01);
+}
+
+TEST(GeometryForms, TheCompliantModelOfTheAsymmetricExampleFollowsTheAnalyticCompliance) {
+  // Bending near zero, no gravity: a force at the pivot moves it by C·F, with each leg its two
+  // hinges in series with the screw back-drive k_t/(2·pitch²), as for the symmetric hexapod
+  // (tests/sim/model/compliant_model_test.cc). Here x, y and z couple, so the whole
+  // displacement is compared.
+  HexapodConfig config = loadHexapodConfig((kScenarios / "examples" / "asymmetric_hexapod.yaml").string());
+  hinge::HingeModelParameters p = config.hinge.parameters();
+  hinge::Matrix6d K = p.stiffness.matrix();
+  K(hinge::kBendX, hinge::kBendX) *= 1e-9;
+  K(hinge::kBendY, hinge::kBendY) *= 1e-9;
+  p.stiffness = hinge::HingeStiffness::fromMatrix(K);
+  config.hinge = hinge::HingeModel(p);
+  ModelOptions options;
+  options.gravity = options.payload = false;
+  const CompliantModel model(config, options);
+  ModelWorkspace workspace(model);
+  const kinematics::Pose home = model.geometry().homePose();
+  const double pitch = model.geometry().actuator().screw_lead / (2.0 * units::kPi);
+  const double k_leg = kinematics::legAxialStiffness(K(hinge::kAxial, hinge::kAxial), K(hinge::kTorsion, hinge::kTorsion) / (2.0 * pitch * pitch));
+  const kinematics::Matrix6d C = kinematics::stiffnessMatrix(model.geometry(), home, kinematics::Vector6d::Constant(k_leg)).inverse();
+  double worst = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    f[axis] = 1000.0;
+    workspace.setExternalLoad(f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const StaticSolution s = workspace.solve(model.motorAngles(home, true), home);
+    ASSERT_TRUE(s.converged()) << s.message;
+    kinematics::Vector6d wrench = kinematics::Vector6d::Zero();
+    wrench.head<3>() = f;
+    const Eigen::Vector3d expected = (C * wrench).head<3>();
+    const Eigen::Vector3d moved = s.pose.head<3>() - home.head<3>();
+    worst = std::max(worst, (moved - expected).norm() / expected.norm());
+  }
+  // Measured 7.6e-5 (the hinges' leftover bending, shear and torsion, which K leaves out; 2.2e-6
+  // for the symmetric hexapod, whose hinges all bend alike); the issue expects a few 1e-4
+  // between the compliant model and an independent one. Ten times the residual is asserted.
+  EXPECT_LT(worst, 8e-4);
+  std::printf("asymmetric hexapod: compliant vs analytic displacement, worst relative %.3g\n", worst);
 }
 
 }  // namespace
