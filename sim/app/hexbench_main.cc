@@ -188,6 +188,8 @@ int runFk(const FkOptions& o) {
 
 struct RunCommandOptions {
   std::vector<std::string> paths;
+  std::string hexapod;
+  bool out_given = false;
   std::string out = "results";
   int jobs = 1;
   bool update_golden = false;
@@ -231,6 +233,12 @@ int runScenariosCommand(const RunCommandOptions& o) {
   options.progress = isatty(2) != 0;
   options.update_golden = o.update_golden;
   options.golden_dir = o.golden;
+  if (!o.hexapod.empty()) {
+    (void)hexbench::sim::loadHexapodConfig(o.hexapod);  // a bad file is said once, before any scenario
+    options.hexapod = o.hexapod;
+    // A suite on another hexapod goes to a folder of its own unless told otherwise.
+    if (!o.out_given) options.out_dir = "results-" + fs::path(o.hexapod).stem().string();
+  }
   const auto files = hexbench::sim::expandScenarioPaths(o.paths);
   // SIGINT and SIGTERM: no new scenario starts, no folder is replaced, staging is removed.
   struct sigaction stop {};
@@ -341,7 +349,11 @@ int main(int argc, char** argv) {
   RunCommandOptions run_options;
   CLI::App* run = app.add_subcommand("run", "Run scenarios and write their results (a folder means every scenario in it)");
   run->add_option("paths", run_options.paths, "scenario files or folders")->required();
-  run->add_option("--out", run_options.out, "results folder")->capture_default_str();
+  run->add_option("--out", run_options.out,
+                  "results folder (with --hexapod FILE the default is results-<FILE's name>, never the default suite's)")
+      ->capture_default_str();
+  run->add_option("--hexapod", run_options.hexapod,
+                  "run every scenario on this hexapod instead of its own (record.json says so)");
   run->add_option("--jobs", run_options.jobs, "scenarios run in parallel (1 to 256)")
       ->check(kWholeNumber)
       ->check(CLI::Range(1, 256))
@@ -383,6 +395,7 @@ int main(int argc, char** argv) {
                              CLI::ExitCodes::ExtrasError);
     }
     app.parse(argc, argv);
+    run_options.out_given = run->count("--out") > 0;
     if (fk->parsed() && fk_options.lengths_mm.empty() && fk_options.delta_mm.empty())
       throw CLI::RequiredError("--lengths-mm or --delta-mm");
   } catch (const CLI::ParseError& e) {

@@ -120,7 +120,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
       }
       const auto start = std::chrono::steady_clock::now();
       try {
-        const Scenario scenario = loadScenario(files[i]);
+        const Scenario scenario = loadScenario(files[i], options.hexapod);
         o.name = scenario.context.name;
         const ResultSet results = scenario.job->run();
         o.warnings = out.write({scenario.context.name, scenario.context.description, recordJson(scenario, results), &results},

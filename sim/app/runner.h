@@ -31,6 +31,7 @@ struct RunOptions {
   std::string out_dir = "results";
   int jobs = 1;
   bool progress = false;  // a progress line on stderr
+  std::string hexapod;  // when set, this hexapod file replaces every scenario's own (run --hexapod)
   bool update_golden = false;  // each scenario's tables become its new references in golden_dir
   std::string golden_dir;
 };

@@ -81,6 +81,8 @@ Json Scenario::record() const {
   const HexapodConfig& h = context.hexapod;
   Json hexapod;
   hexapod["source"] = h.source;
+  if (context.hexapod_replaced_by_run)
+    hexapod["replaces_the_scenarios"] = context.hexapod_replaced.empty() ? Json(nullptr) : Json(context.hexapod_replaced);
   hexapod["geometry"] = geometryJson(h);
   hexapod["screw_lead_mm"] = h.actuator.screw_lead / units::kMm;
   hexapod["hinge_rotation_limit_rad"] = h.hinge.parameters().stop.limit();
@@ -122,7 +124,17 @@ bool isScenarioFile(const std::string& path) {
 
 namespace {
 
-Scenario readScenario(YamlDocument& document, const std::string& path) {
+// The hexapod from a file, into `c`; says whether it read cleanly.
+bool readHexapodFile(YamlDocument& document, const std::string& file, ScenarioContext& c) {
+  YamlDocument hexapod_document = YamlDocument::load(file);
+  YamlMap hexapod_root = hexapod_document.root();
+  c.hexapod = readHexapodConfig(hexapod_document, hexapod_root);
+  document.addProblems(hexapod_document.problems());
+  for (const Assumption& a : hexapod_document.assumptions()) document.addAssumption(a);
+  return hexapod_document.problems().empty();
+}
+
+Scenario readScenario(YamlDocument& document, const std::string& path, const std::string& hexapod_override) {
   namespace fs = std::filesystem;
   YamlMap root = document.root();
   Scenario scenario;
@@ -148,19 +160,20 @@ Scenario readScenario(YamlDocument& document, const std::string& path) {
 
   // The hexapod: a file name, or an inline map (which may include a file and override it).
   bool hexapod_ok = false;
-  if (root.has("hexapod") && root.isScalar("hexapod")) {
+  if (!hexapod_override.empty()) {
+    // run --hexapod: this hexapod replaces the scenario's, which is not read (the record says so).
+    c.hexapod_replaced_by_run = true;
+    c.hexapod_replaced = root.has("hexapod") ? (root.isScalar("hexapod") ? root.text("hexapod") : "an inline hexapod") : "";
+    root.claim("hexapod");
+    hexapod_ok = readHexapodFile(document, hexapod_override, c);
+  } else if (root.has("hexapod") && root.isScalar("hexapod")) {
     const std::string file = (fs::path(path).parent_path() / root.text("hexapod")).lexically_normal().string();
     std::error_code missing;
     if (!fs::exists(file, missing)) {
       // Said where the scenario names it, so that the user sees which file asked for it.
       document.addProblem(root.valueMarkOf("hexapod"), "hexapod", root.text("hexapod"), "no such hexapod file: " + file);
     } else {
-      YamlDocument hexapod_document = YamlDocument::load(file);
-      YamlMap hexapod_root = hexapod_document.root();
-      c.hexapod = readHexapodConfig(hexapod_document, hexapod_root);
-      document.addProblems(hexapod_document.problems());
-      hexapod_ok = hexapod_document.problems().empty();
-      for (const Assumption& a : hexapod_document.assumptions()) document.addAssumption(a);
+      hexapod_ok = readHexapodFile(document, file, c);
     }
   } else {
     const std::size_t before = document.problems().size();
@@ -184,14 +197,14 @@ Scenario readScenario(YamlDocument& document, const std::string& path) {
 
 }  // namespace
 
-Scenario loadScenario(const std::string& path) {
+Scenario loadScenario(const std::string& path, const std::string& hexapod_override) {
   YamlDocument document = YamlDocument::load(path);
-  return readScenario(document, path);
+  return readScenario(document, path, hexapod_override);
 }
 
-Scenario parseScenario(const std::string& text, const std::string& name) {
+Scenario parseScenario(const std::string& text, const std::string& name, const std::string& hexapod_override) {
   YamlDocument document = YamlDocument::parse(text, name);
-  return readScenario(document, name);
+  return readScenario(document, name, hexapod_override);
 }
 
 }  // namespace hexbench::sim

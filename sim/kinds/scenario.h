@@ -36,6 +36,10 @@ struct ScenarioContext {
   std::string description;
   std::uint64_t seed = 1;
   HexapodConfig hexapod;
+  /// run --hexapod: the hexapod came from the run, not the scenario, whose `hexapod:` named
+  /// `hexapod_replaced` (a file name, or "an inline hexapod").
+  bool hexapod_replaced_by_run = false;
+  std::string hexapod_replaced;
   StaticOptions solver;  // the static solver's settings (`solver:` in the file, optional)
 };
 
@@ -98,9 +102,10 @@ struct Scenario {
 };
 
 /// Reads and validates a scenario file. Throws ConfigError with every problem found.
-Scenario loadScenario(const std::string& path);
+/// With `hexapod_override` (a hexapod file), that hexapod replaces the scenario's own.
+Scenario loadScenario(const std::string& path, const std::string& hexapod_override = "");
 /// The same for text that stands for the file `name` (relative includes resolve beside it).
-Scenario parseScenario(const std::string& text, const std::string& name);
+Scenario parseScenario(const std::string& text, const std::string& name, const std::string& hexapod_override = "");
 
 /// True when `path` looks like a scenario (a top-level `kind`, or `hexapod` or `parameters`
 /// without a `geometry`), so that a folder run skips hexapod descriptions and the fragments

@@ -449,6 +449,27 @@ TEST_F(Runner, GoldenReferencesGoWhereNoRunReplacesThem) {
   EXPECT_TRUE(fs::exists(dir_ / "out" / "golden" / "stiffness" / "stiffness.csv"));
 }
 
+TEST_F(Runner, OneHexapodForAWholeBatch) {
+  // run --hexapod FILE: every scenario on that hexapod, into results-<FILE's name> by default.
+  const std::string asymmetric = (kSource / "scenarios" / "examples" / "asymmetric_hexapod.yaml").string();
+  const testing::CommandRun run = testing::runHexbench(
+      {"run", scenario("stiffness.yaml"), scenario("ik_table3_poses.yaml"), "--hexapod", asymmetric}, dir_.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const fs::path out = dir_ / "results-asymmetric_hexapod";
+  const Json record = Json::parse(readText(out / "stiffness" / "record.json"));
+  EXPECT_EQ(record["inputs"]["hexapod"]["source"], asymmetric);
+  EXPECT_EQ(record["inputs"]["hexapod"]["replaces_the_scenarios"], "hexapod.yaml");
+  EXPECT_EQ(record["inputs"]["hexapod"]["geometry"]["form"], "joints");
+  EXPECT_NE(readText(out / "stiffness" / "stiffness.csv"),
+            readText(kSource / "results" / "golden" / "stiffness" / "stiffness.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "results"));  // not the default suite's folder
+  // A hexapod file that cannot be read is said once, before anything runs.
+  const testing::CommandRun bad =
+      testing::runHexbench({"run", scenario("stiffness.yaml"), "--hexapod", (dir_ / "none.yaml").string()}, dir_.string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("none.yaml: no such file"));
+}
+
 TEST_F(Runner, AKilledRunsLeftoversAreRemovedByTheNextAndOnlyThose) {
   const fs::path out = dir_ / "out";
   fs::create_directories(out / ".staging.stiffness.deadbeef");
