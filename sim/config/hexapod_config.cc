@@ -1,5 +1,10 @@
 #include "sim/config/hexapod_config.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "common/text.h"
+
 namespace hexbench::sim {
 
 kinematics::ExplicitParameters HexapodConfig::coordinates() const {
@@ -40,6 +45,23 @@ kinematics::HexapodGeometry HexapodConfig::geometry() const {
   a.hinge_angle_limit = hinge.parameters().stop.limit();  // the kinematic limit is the hinge's stop
   return kinematics::HexapodGeometry::fromCoordinates(coordinates(), a);
 }
+
+bool HexapodConfig::isDefaultHexapod() const {
+  using units::kDeg;
+  using units::kMm;
+  const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
+  const hinge::Matrix6d& k = hinge.parameters().stiffness.matrix();
+  // DESIGN.md's reference layout (Table 2 of the paper is not available).
+  return !joints && pivot.isZero() && same(symmetric.base_radius, 550 * kMm) && same(symmetric.platform_radius, 400 * kMm) &&
+         same(symmetric.base_pair_separation, 20 * kDeg) && same(symmetric.platform_pair_separation, 20 * kDeg) &&
+         same(symmetric.height, 541.3 * kMm) && symmetric.azimuth_offset == 0.0 &&
+         same(actuator.screw_lead, paper::kScrewLead.value * kMm) &&
+         same(k(hinge::kAxial, hinge::kAxial), paper::kHingeAxialStiffness.value) &&
+         same(k(hinge::kBendX, hinge::kBendX), paper::kHingeBendingStiffness.value) &&
+         same(payload.mass, paper::kPayloadMass.value * 1000.0) && !std::isfinite(actuator_stiffness);
+}
+
+std::string HexapodConfig::payloadLabel() const { return formatNumber(payload.mass / 1000.0, 4) + " t payload"; }
 
 RigidBodyConfig HexapodConfig::inPivotFrame(const RigidBodyConfig& body) const {
   RigidBodyConfig moved = body;

@@ -94,6 +94,12 @@ struct HexapodConfig {
   kinematics::HexapodGeometry geometry() const;
   /// A body given in P (platform, payload) in C.
   RigidBodyConfig inPivotFrame(const RigidBodyConfig& body) const;
+  /// Whether this is the default hexapod, the paper's as scenarios/hexapod.yaml models it: the
+  /// reference layout of DESIGN.md, no pivot, the paper's lead, hinge axial and bending stiffness
+  /// and payload, rigid actuators. Only then are the paper's figures this hexapod's own.
+  bool isDefaultHexapod() const;
+  /// "1.2 t payload", from the payload's mass.
+  std::string payloadLabel() const;
 };
 
 }  // namespace hexbench::sim

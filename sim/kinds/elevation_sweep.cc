@@ -23,7 +23,7 @@ class ElevationSweepJob : public ScenarioJob {
     ResultSet result;
     ResultTable t;
     t.name = "elevation_sweep";
-    t.title = "Home command against telescope elevation, 1.2 t payload";
+    t.title = "Home command against telescope elevation, " + config_.payloadLabel();
     const double tol = 1e-6;
     t.columns = {{"elevation_deg", 1, 1e-9}, {"decentre_x_um", 4, tol}, {"decentre_y_um", 4, tol},
                  {"piston_um", 4, tol},      {"tilt_alpha_arcsec", 4, tol}, {"tilt_beta_arcsec", 4, tol},

@@ -40,7 +40,7 @@ class HelixJob : public ScenarioJob {
       const Pose home = model.geometry().homePose();
       ResultTable t;
       t.name = loaded ? "helix_payload" : "helix_platform_alone";
-      t.title = std::string("Helix of eq. 14, ") + (loaded ? "1.2 t payload" : "platform alone");
+      t.title = std::string("Helix of eq. 14, ") + (loaded ? config_.payloadLabel() : "platform alone");
       const double tol = 1e-6;
       t.columns = {{"t", 3, 1e-12},          {"x_mm", 4, 1e-9},      {"y_mm", 4, 1e-9},       {"z_mm", 4, 1e-9},
                    {"ex_um", 4, tol},        {"ey_um", 4, tol},      {"ez_um", 4, tol},       {"position_error_um", 4, tol},
@@ -77,9 +77,9 @@ class HelixJob : public ScenarioJob {
     }
     orientation.data = position.data;
     position.script = "set xlabel 't'\nset ylabel 'position error (um)'\nset grid\n"
-                      "plot 'DATA' index 0 using 1:2 with lines title 'platform alone', 'DATA' index 1 using 1:2 with lines title '1.2 t payload'\n";
+                      "plot 'DATA' index 0 using 1:2 with lines title 'platform alone', 'DATA' index 1 using 1:2 with lines title '" + config_.payloadLabel() + "'\n";
     orientation.script = "set xlabel 't'\nset ylabel 'orientation error (arcsec)'\nset grid\n"
-                         "plot 'DATA' index 0 using 1:3 with lines title 'platform alone', 'DATA' index 1 using 1:3 with lines title '1.2 t payload'\n";
+                         "plot 'DATA' index 0 using 1:3 with lines title 'platform alone', 'DATA' index 1 using 1:3 with lines title '" + config_.payloadLabel() + "'\n";
     result.plots.push_back(std::move(position));
     result.plots.push_back(std::move(orientation));
     result.tables[0].notes = "Trajectory of eq. 14 commanded with the rigid IK and the passive-spiral correction; errors are "

@@ -25,7 +25,7 @@ class HingeSweepJob : public ScenarioJob {
     ResultSet result;
     ResultTable t;
     t.name = "hinge_sweep";
-    t.title = "Table 3 errors (1.2 t payload) and lateral stiffness against hinge stiffness";
+    t.title = "Table 3 errors (" + config_.payloadLabel() + ") and lateral stiffness against hinge stiffness";
     const double tol = 1e-6;
     t.columns = {{"stiffness", 0},
                  {"factor", 3, 1e-12},

@@ -114,7 +114,8 @@ class LateralStiffnessJob : public ScenarioJob {
     }
     summary.notes = std::string("Force along x or y at the platform origin, ") + (payload_ ? "with" : "without") +
                     " the payload, gravity at zenith, platform free to rotate; stiffness is the slope of a straight-line "
-                    "fit over the loading and unloading points. Paper: " + paper::kSimulatedLateralStiffness.printed +
+                    "fit over the loading and unloading points. " + paperFigures(config_.isDefaultHexapod()) +
+                    paper::kSimulatedLateralStiffness.printed +
                     " N/um simulated (section " + paper::kSimulatedLateralStiffness.section + "), " +
                     paper::kMeasuredLateralStiffnessX.printed + " (x) and " + paper::kMeasuredLateralStiffnessY.printed +
                     " (y) N/um measured (section " + paper::kMeasuredLateralStiffnessX.section +
@@ -123,7 +124,7 @@ class LateralStiffnessJob : public ScenarioJob {
     // payload on minus payload off.
     ResultTable sag;
     sag.name = "payload_sag";
-    sag.title = "Sag of the 1.2 t payload at zenith (home command)";
+    sag.title = "Sag of the " + config_.payloadLabel() + " at zenith (home command)";
     sag.columns = {{"quantity", 0}, {"hexbench_um", 3, 1e-6}, {"paper_um", 2}};
     {
       ModelOptions off;
@@ -137,11 +138,15 @@ class LateralStiffnessJob : public ScenarioJob {
       sag.addRow({Cell::of(std::string("piston under the payload")), Cell::of(ok ? (b.error[2] - a.error[2]) / kUm : nan),
                   Cell::of(-paper::kTranslationMoveErrorLoaded.value)},
                  ok ? "ok" : "a solve did not converge");
-      sag.notes = std::string("A prediction of the calibrated default hexapod (its platform height is set so that the "
-                              "lateral stiffness above is the paper's ") +
-                  paper::kSimulatedLateralStiffness.printed + " N/um), set beside the paper's bound of " +
-                  paper::kTranslationMoveErrorLoaded.printed + " um for the 1.2 t z error (section " +
-                  paper::kTranslationMoveErrorLoaded.section + ").";
+      sag.notes = config_.isDefaultHexapod()
+                      ? std::string("A prediction of the calibrated default hexapod (its platform height is set so that the "
+                                    "lateral stiffness above is the paper's ") +
+                            paper::kSimulatedLateralStiffness.printed + " N/um), set beside the paper's bound of " +
+                            paper::kTranslationMoveErrorLoaded.printed + " um for the 1.2 t z error (section " +
+                            paper::kTranslationMoveErrorLoaded.section + ")."
+                      : std::string("A prediction for this hexapod. The paper's bound of ") +
+                            paper::kTranslationMoveErrorLoaded.printed + " um for the 1.2 t z error (section " +
+                            paper::kTranslationMoveErrorLoaded.section + ") is its own hexapod's, shown for scale.";
     }
     tally(result, workspace);
     result.tables.push_back(std::move(summary));
@@ -160,7 +165,8 @@ class LateralStiffnessJob : public ScenarioJob {
       std::snprintf(text, sizeof text, "%.2f N/um", k);
       return std::string(text);
     };
-    result.summary = "x " + figure(stiffness[0]) + ", y " + figure(stiffness[1]) + " (paper: " +
+    result.summary = "x " + figure(stiffness[0]) + ", y " + figure(stiffness[1]) +
+                     (config_.isDefaultHexapod() ? " (paper: " : " (the paper's hexapod: ") +
                      paper::kSimulatedLateralStiffness.printed + " simulated, " + paper::kMeasuredLateralStiffnessX.printed +
                      " / " + paper::kMeasuredLateralStiffnessY.printed + " measured)";
     return result;

@@ -9,6 +9,10 @@
 
 namespace hexbench::sim {
 
+std::string paperFigures(bool default_hexapod) {
+  return default_hexapod ? "Paper: " : "For the paper's hexapod, which this one is not: ";
+}
+
 PaperBound paperBound(bool loaded, bool translation_move) {
   if (translation_move)
     return loaded ? PaperBound{paper::kTranslationMoveErrorLoaded.value, paper::kTranslationMoveParasiticLoaded.value}

@@ -19,6 +19,10 @@ struct PaperBound {
 };
 PaperBound paperBound(bool loaded, bool translation_move);
 
+/// How a note introduces the paper's figures: as this hexapod's ("Paper: ") when it is the
+/// default hexapod (HexapodConfig::isDefaultHexapod), else as another hexapod's.
+std::string paperFigures(bool default_hexapod);
+
 /// One commanded move on one axis, solved: the errors as the paper's Table 3 reports them.
 struct MoveResult {
   bool converged = false;

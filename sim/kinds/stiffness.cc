@@ -7,6 +7,7 @@
 #include "common/units.h"
 #include "kinematics/stiffness.h"
 #include "sim/kinds/kinds.h"
+#include "sim/kinds/moves.h"
 #include "sim/kinds/pose_input.h"
 
 namespace hexbench::sim {
@@ -19,6 +20,7 @@ class StiffnessJob : public ScenarioJob {
   StiffnessJob(const HexapodConfig& hexapod, NamedPose pose, Eigen::Vector3d point)
       : geometry_(hexapod.geometry()),
         hinge_axial_(hexapod.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial)),
+        default_hexapod_(hexapod.isDefaultHexapod()),
         actuator_(hexapod.actuator_stiffness), pose_(std::move(pose)), p_PoQ_P_(point) {}
 
   ResultSet run() const override {
@@ -48,7 +50,7 @@ class StiffnessJob : public ScenarioJob {
                     " N/m each) in series with the actuator. Left out: the hinges' bending, which stiffens the "
                     "hexapod, and the screws' back-drive through the hinges' torsion, which softens each leg; the "
                     "compliant model (lateral_stiffness) has both, and differs from this figure in either direction "
-                    "with the hinges. Paper: " +
+                    "with the hinges. " + paperFigures(default_hexapod_) +
                     paper::kSimulatedLateralStiffness.printed + " N/um simulated (section " + paper::kSimulatedLateralStiffness.section +
                     "), " + paper::kMeasuredLateralStiffnessX.printed + " (x) and " +
                     paper::kMeasuredLateralStiffnessY.printed + " (y) N/um measured (section " +
@@ -69,8 +71,9 @@ class StiffnessJob : public ScenarioJob {
     }
     result.tables.push_back(std::move(matrix));
     char line[160];
-    std::snprintf(line, sizeof line, "lateral %.2f / %.2f N/um, vertical %.1f N/um (paper simulated %s)",
-                  s.lateral_x / units::kNPerUm, s.lateral_y / units::kNPerUm, s.vertical / units::kNPerUm,
+    std::snprintf(line, sizeof line, "lateral %.2f / %.2f N/um, vertical %.1f N/um (%s %s)", s.lateral_x / units::kNPerUm,
+                  s.lateral_y / units::kNPerUm, s.vertical / units::kNPerUm,
+                  default_hexapod_ ? "paper simulated" : "the paper's hexapod, simulated:",
                   paper::kSimulatedLateralStiffness.printed);
     result.summary = line;
     return result;
@@ -84,7 +87,9 @@ class StiffnessJob : public ScenarioJob {
 
  private:
   kinematics::HexapodGeometry geometry_;
-  double hinge_axial_, actuator_;
+  double hinge_axial_;
+  bool default_hexapod_;
+  double actuator_;
   NamedPose pose_;
   Eigen::Vector3d p_PoQ_P_;
 };

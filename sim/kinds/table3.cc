@@ -33,8 +33,9 @@ class Table3Job : public ScenarioJob {
       met += corrected.rows[r].back().text == "yes" ? 1 : 0;
     }
     result.summary = converged == 0 ? std::string("no move converged (with the passive-spiral correction)")
-                                    : std::to_string(met) + " of " + std::to_string(converged) +
-                                          " converged moves within the paper's bounds (with the passive-spiral correction)";
+                                    : std::to_string(met) + " of " + std::to_string(converged) + " converged moves within " +
+                                          (config_.isDefaultHexapod() ? "the paper's bounds" : "the bounds the paper set its hexapod") +
+                                          " (with the passive-spiral correction)";
     return result;
   }
 
@@ -77,7 +78,7 @@ class Table3Job : public ScenarioJob {
         const MoveResult r = solveMove(workspace, axis, translation ? translation_ : rotation_, corrected);
         const std::string move = std::string(kinematics::kPoseAxisNames[std::size_t(axis)]) + " " +
                                  (translation ? formatNumber(translation_ / kMm) + " mm" : formatNumber(rotation_ / kDeg) + " deg");
-        const std::string load = loaded ? "1.2 t payload" : "platform alone";
+        const std::string load = loaded ? config_.payloadLabel() : "platform alone";
         const PaperBound bound = paperBound(loaded, translation);
         const bool meets = r.converged && (translation ? (r.error_um < bound.um && r.parasitic_arcsec < bound.arcsec)
                                                        : (r.parasitic_um < bound.um && r.error_arcsec < bound.arcsec));
@@ -97,8 +98,11 @@ class Table3Job : public ScenarioJob {
               (corrected ? " with the passive-spiral correction (eqs. 6-13)." : " WITHOUT the passive-spiral correction.") +
               " dx, dy, dz are in B; dalpha, dbeta, dgamma are the rotation vector log(R R_desired^T) about B's fixed "
               "axes (the error rotation itself, not a difference of angle triples). error is along the "
-              "commanded axis; parasitic is the largest of the other translations or rotations. The paper's Table 3 "
-              "values are not available; its bounds (section " + paper::kTranslationMoveError.section + ") are: " +
+              "commanded axis; parasitic is the largest of the other translations or rotations. " +
+              (config_.isDefaultHexapod() ? std::string("")
+                                          : std::string("This is not the paper's hexapod: its bounds below are the paper's "
+                                                        "hexapod's, for scale. ")) +
+              "The paper's Table 3 values are not available; its bounds (section " + paper::kTranslationMoveError.section + ") are: " +
               paper::kTable3Translation.printed + " mm moves, error < " + paper::kTranslationMoveError.printed +
               " um and parasitic rotation < " + paper::kTranslationMoveParasitic.printed + " arcsec without load, < " +
               paper::kTranslationMoveErrorLoaded.printed + " um and < " + paper::kTranslationMoveParasiticLoaded.printed +

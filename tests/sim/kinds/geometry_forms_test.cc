@@ -219,6 +219,27 @@ TEST(GeometryForms, APivotIsThePointWhosePoseIsCommanded) {
   EXPECT_NEAR(at_c.vertical / at_p.vertical, 1.0, 1e-12);
 }
 
+TEST(GeometryForms, ThePapersFiguresAreTheHexapodsOwnOnlyForTheDefaultHexapod) {
+  EXPECT_TRUE(loadHexapodConfig((kScenarios / "hexapod.yaml").string()).isDefaultHexapod());
+  const std::string asymmetric = (kScenarios / "examples" / "asymmetric_hexapod.yaml").string();
+  EXPECT_FALSE(loadHexapodConfig(asymmetric).isDefaultHexapod());
+  for (const char* name : {"stiffness.yaml", "lateral_stiffness.yaml", "table3.yaml"}) {
+    const fs::path file = kScenarios / name;
+    const ResultSet own = loadScenario(file.string()).job->run();
+    const ResultSet other = loadScenario(file.string(), asymmetric).job->run();
+    EXPECT_THAT(own.summary, ::testing::AnyOf(HasSubstr("(paper"), HasSubstr("the paper's bounds"))) << name;
+    EXPECT_THAT(other.summary, ::testing::AnyOf(HasSubstr("the paper's hexapod"), HasSubstr("the bounds the paper set its hexapod")))
+        << name;
+    EXPECT_THAT(other.summary, ::testing::Not(HasSubstr("(paper:"))) << name;
+    for (const ResultTable& t : other.tables) EXPECT_THAT(t.notes, ::testing::Not(HasSubstr("calibrated default hexapod"))) << name;
+  }
+  // Another payload is named by its own mass.
+  HexapodConfig heavier = loadHexapodConfig((kScenarios / "hexapod.yaml").string());
+  heavier.payload.mass = 1500.0;
+  EXPECT_FALSE(heavier.isDefaultHexapod());
+  EXPECT_EQ(heavier.payloadLabel(), "1.5 t payload");
+}
+
 // Rodrigues: the rotation by the vector v (rad).
 Eigen::Matrix3d rotationOf(const Eigen::Vector3d& v) {
   const double angle = v.norm();
