@@ -122,6 +122,7 @@ int runIk(const IkOptions& o) {
   const hexbench::kinematics::LimitReport limits = hexbench::kinematics::checkLimits(geometry, pose);
   if (o.common.format == "table") {
     std::cout << "hexapod: " << config.source << "\n"
+              << (config.pivot.isZero() ? "" : "poses are of the pivot C (geometry.pivot_mm), not P's origin\n")
               << "pose from home: x " << o.x_mm << " mm, y " << o.y_mm << " mm, z " << o.z_mm
               << " mm, alpha " << o.alpha_deg << " deg, beta " << o.beta_deg << " deg, gamma "
               << o.gamma_deg << " deg (R = Rz(gamma)*Ry(beta)*Rx(alpha), fixed axes of B)\n";
@@ -171,7 +172,9 @@ int runFk(const FkOptions& o) {
     return hexbench::sim::kExitBadInput;
   }
   if (o.common.format == "table")
-    std::cout << "hexapod: " << config.source << "\npose X_BP (R = Rz(gamma)*Ry(beta)*Rx(alpha), fixed axes of B):\n";
+    std::cout << "hexapod: " << config.source << "\n"
+              << (config.pivot.isZero() ? "pose X_BP" : "pose X_BC of the pivot (geometry.pivot_mm)")
+              << " (R = Rz(gamma)*Ry(beta)*Rx(alpha), fixed axes of B):\n";
   // The pose exists, but lengths beyond the stroke or bends past a hinge stop are not a command
   // the hexapod can take: the status says which, and the exit code is 2, as for ik.
   hexbench::sim::ResultTable table = hexbench::sim::forwardKinematicsTable(geometry, result);

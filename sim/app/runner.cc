@@ -11,6 +11,8 @@
 #include <thread>
 
 #include "common/config_error.h"
+#include "common/text.h"
+#include "common/units.h"
 #include "sim/app/build_info.h"
 #include "sim/app/result_folder.h"
 #include "sim/kinds/scenario.h"
@@ -32,6 +34,14 @@ std::string recordJson(const Scenario& scenario, const ResultSet& results) {
   record["tables"] = tablesJson(results.tables);
   record["summary"] = results.summary;
   return recordText(record);
+}
+
+// Which point of the platform the report's poses are of.
+std::string posePoint(const HexapodConfig& hexapod) {
+  if (hexapod.pivot.isZero()) return "Poses are those of the platform frame P (no pivot given).";
+  return "Poses are those of the pivot C, at [" + formatNumber(hexapod.pivot.x() / units::kMm) + ", " +
+         formatNumber(hexapod.pivot.y() / units::kMm) + ", " + formatNumber(hexapod.pivot.z() / units::kMm) +
+         "] mm in P, with P's axes; rotations turn about it.";
 }
 
 }  // namespace
@@ -123,7 +133,8 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
         const Scenario scenario = loadScenario(files[i], options.hexapod);
         o.name = scenario.context.name;
         const ResultSet results = scenario.job->run();
-        o.warnings = out.write({scenario.context.name, scenario.context.description, recordJson(scenario, results), &results},
+        o.warnings = out.write({scenario.context.name, scenario.context.description + "\n\n" + posePoint(scenario.context.hexapod),
+                                recordJson(scenario, results), &results},
                                [] { return stopSignal() != 0; });
         if (stopSignal() != 0) {
           o.interrupted = true;
