@@ -3,6 +3,7 @@
 // Exit codes: sim/app/exit_codes.h.
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -107,28 +108,61 @@ void print(const hexbench::sim::ResultTable& table, const CommonOptions& o) {
 struct IkOptions {
   CommonOptions common;
   double x_mm = 0, y_mm = 0, z_mm = 0, alpha_deg = 0, beta_deg = 0, gamma_deg = 0;
+  // The same offsets in the units a user of a micrometre-class hexapod types (exclusive per axis).
+  double x_um = 0, y_um = 0, z_um = 0, alpha_arcsec = 0, beta_arcsec = 0, gamma_arcsec = 0;
+  std::string length_unit = "mm";  // of the leg length column: mm or um
+  bool motor = false;              // add the motor angle and encoder counts of each leg
 };
+
+// The leg table with the lengths in um instead of mm, and with each leg's motor angle and
+// encoder counts from the drive parameters (motor = screw × harmonic ratio; the screw turns by
+// −active length / signed pitch, eqs. 6 and 13).
+void adaptLegTable(hexbench::sim::ResultTable& table, const hexbench::sim::HexapodConfig& config,
+                   const hexbench::kinematics::HexapodGeometry& geometry, const IkOptions& o) {
+  if (o.length_unit == "um") {
+    for (auto& c : table.columns)
+      if (c.name == "length_mm") {
+        c.name = "length_um";
+        c.digits = 3;
+      }
+    for (auto& row : table.rows) row[2].number *= 1000.0;
+  }
+  if (!o.motor) return;
+  const double pitch = hexbench::kinematics::signedPitch(geometry.actuator());
+  const int counts = config.drive.encoder_counts_per_rev;
+  table.columns.push_back({"motor_angle_deg", 4});
+  if (counts > 0) table.columns.push_back({"encoder_counts", 0});
+  for (auto& row : table.rows) {
+    const double active = row[4].number * units::kUm;  // active_length_um
+    const double motor = -active / pitch * config.drive.harmonic_ratio;
+    row.push_back(hexbench::sim::Cell::of(motor / units::kDeg));
+    if (counts > 0) row.push_back(hexbench::sim::Cell::of(std::round(motor / (2.0 * units::kPi) * counts)));
+  }
+}
 
 int runIk(const IkOptions& o) {
   const hexbench::sim::HexapodConfig config = hexbench::sim::loadHexapodConfig(hexapodPath(o.common.hexapod));
   const hexbench::kinematics::HexapodGeometry geometry = config.geometry();
   Pose pose = geometry.homePose();
-  pose[0] += o.x_mm * units::kMm;
-  pose[1] += o.y_mm * units::kMm;
-  pose[2] += o.z_mm * units::kMm;
-  pose[3] += o.alpha_deg * units::kDeg;
-  pose[4] += o.beta_deg * units::kDeg;
-  pose[5] += o.gamma_deg * units::kDeg;
+  pose[0] += o.x_mm * units::kMm + o.x_um * units::kUm;
+  pose[1] += o.y_mm * units::kMm + o.y_um * units::kUm;
+  pose[2] += o.z_mm * units::kMm + o.z_um * units::kUm;
+  pose[3] += o.alpha_deg * units::kDeg + o.alpha_arcsec * units::kArcsec;
+  pose[4] += o.beta_deg * units::kDeg + o.beta_arcsec * units::kArcsec;
+  pose[5] += o.gamma_deg * units::kDeg + o.gamma_arcsec * units::kArcsec;
   const hexbench::kinematics::LimitReport limits = hexbench::kinematics::checkLimits(geometry, pose);
   if (o.common.format == "table") {
     std::cout << "hexapod: " << config.source << "\n"
               << (config.pivot.isZero() ? "" : "poses are of the pivot C (geometry.pivot_mm), not P's origin\n")
-              << "pose from home: x " << o.x_mm << " mm, y " << o.y_mm << " mm, z " << o.z_mm
-              << " mm, alpha " << o.alpha_deg << " deg, beta " << o.beta_deg << " deg, gamma "
-              << o.gamma_deg << " deg (R = Rz(gamma)*Ry(beta)*Rx(alpha), fixed axes of B)\n";
+              << "pose from home: x " << (pose[0] - geometry.homePose()[0]) / units::kMm << " mm, y "
+              << (pose[1] - geometry.homePose()[1]) / units::kMm << " mm, z " << (pose[2] - geometry.homePose()[2]) / units::kMm
+              << " mm, alpha " << (pose[3] - geometry.homePose()[3]) / units::kDeg << " deg, beta "
+              << (pose[4] - geometry.homePose()[4]) / units::kDeg << " deg, gamma "
+              << (pose[5] - geometry.homePose()[5]) / units::kDeg << " deg (R = Rz(gamma)*Ry(beta)*Rx(alpha), fixed axes of B)\n";
   }
   hexbench::sim::ResultTable table = hexbench::sim::inverseKinematicsTable(geometry, "");
   hexbench::sim::appendInverseKinematicsRows(table, geometry, pose, "command");
+  adaptLegTable(table, config, geometry, o);
   print(table, o.common);
   if (o.common.format == "table") {
     const auto& act = geometry.actuator();
@@ -336,6 +370,27 @@ int main(int argc, char** argv) {
   ik->add_option("--alpha-deg", ik_options.alpha_deg, "rotation about the fixed x axis")->check(kFinite)->check(kRotationRange);
   ik->add_option("--beta-deg", ik_options.beta_deg, "rotation about the fixed y axis")->check(kFinite)->check(kRotationRange);
   ik->add_option("--gamma-deg", ik_options.gamma_deg, "rotation about the fixed z axis")->check(kFinite)->check(kRotationRange);
+  // The same in um and arcsec, one unit per axis.
+  const std::array<std::pair<const char*, double*>, 6> fine = {{{"x", &ik_options.x_um},
+                                                                {"y", &ik_options.y_um},
+                                                                {"z", &ik_options.z_um},
+                                                                {"alpha", &ik_options.alpha_arcsec},
+                                                                {"beta", &ik_options.beta_arcsec},
+                                                                {"gamma", &ik_options.gamma_arcsec}}};
+  for (std::size_t k = 0; k < fine.size(); ++k) {
+    const bool translation = k < 3;
+    const std::string coarse_name = std::string("--") + fine[k].first + (translation ? "-mm" : "-deg");
+    CLI::Option* option = ik->add_option(std::string("--") + fine[k].first + (translation ? "-um" : "-arcsec"), *fine[k].second,
+                                         std::string("as ") + coarse_name + ", in " + (translation ? "um" : "arcsec"))
+                              ->check(kFinite)
+                              ->check(translation ? withinMagnitude(1e8, "um (100 m)") : withinMagnitude(648000.0, "arcsec (180 deg)"));
+    option->excludes(ik->get_option(coarse_name));
+  }
+  ik->add_option("--length-unit", ik_options.length_unit, "unit of the leg length column")
+      ->check(CLI::IsMember({"mm", "um"}))
+      ->capture_default_str();
+  ik->add_flag("--motor", ik_options.motor,
+               "add each leg's motor angle (screw angle x harmonic ratio) and, with an encoder, its counts");
 
   FkOptions fk_options;
   CLI::App* fk = app.add_subcommand(

@@ -46,6 +46,24 @@ TEST(Cli, InverseKinematicsCsvHasUnitsInTheHeader) {
       << run.output;
 }
 
+TEST(Cli, InverseKinematicsInMicrometresArcsecondsMotorAnglesAndCounts) {
+  // um and arcsec are the same pose as mm and deg, and the leg table can say um and the motor.
+  EXPECT_EQ(hexbench("ik --x-um 6000 --gamma-arcsec 2160 --format csv").output,
+            hexbench("ik --x-mm 6 --gamma-deg 0.6 --format csv").output);
+  const CommandRun fine = hexbench("ik --z-um 1 --length-unit um --motor --format csv");
+  ASSERT_EQ(fine.exit_code, 0) << fine.output;
+  EXPECT_THAT(fine.output, HasSubstr("pose,leg,length_um,"));
+  EXPECT_THAT(fine.output, HasSubstr(",motor_angle_deg,encoder_counts,status"));
+  // 1 um of piston: each leg about 0.84 um longer; a 1 mm lead and a 100:1 drive turn the motor
+  // by -0.84e-3 turns x 100 x 360 deg = -30 deg (the motor turns against the nut's advance),
+  // 837 counts of a 10000-count encoder.
+  EXPECT_THAT(fine.output, HasSubstr(",0.83679363283,0.83679363283,"));
+  EXPECT_THAT(fine.output, HasSubstr(",-30.1245707819,-837,ok"));
+  const CommandRun both = hexbench("ik --x-um 1 --x-mm 1");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_THAT(both.output, HasSubstr("--x-mm excludes --x-um"));
+}
+
 TEST(Cli, PoseOutsideTheLimitsExitsWithTwoAndNamesTheLimit) {
   const CommandRun run = hexbench("ik --z-mm 13");
   EXPECT_EQ(run.exit_code, 2);
