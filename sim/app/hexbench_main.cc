@@ -183,6 +183,7 @@ struct FkOptions {
   CommonOptions common;
   std::vector<double> lengths_mm;
   std::vector<double> delta_mm;
+  std::vector<double> delta_um;
   int max_iterations = 30;
 };
 
@@ -192,7 +193,8 @@ int runFk(const FkOptions& o) {
   hexbench::kinematics::Vector6d lengths;
   for (int i = 0; i < kNumLegs; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    lengths[i] = o.lengths_mm.empty() ? geometry.homeLength(i) + o.delta_mm[k] * units::kMm
+    lengths[i] = !o.delta_um.empty()   ? geometry.homeLength(i) + o.delta_um[k] * units::kUm
+                 : o.lengths_mm.empty() ? geometry.homeLength(i) + o.delta_mm[k] * units::kMm
                                       : o.lengths_mm[k] * units::kMm;
   }
   hexbench::kinematics::ForwardKinematicsOptions options;
@@ -400,7 +402,11 @@ int main(int argc, char** argv) {
                       ->expected(kNumLegs)->delimiter(',')->check(kFinite);
   auto* delta = fk->add_option("--delta-mm", fk_options.delta_mm, "six leg length changes from home")
                     ->expected(kNumLegs)->delimiter(',')->check(kFinite);
+  auto* delta_um = fk->add_option("--delta-um", fk_options.delta_um, "six leg length changes from home, in um")
+                       ->expected(kNumLegs)->delimiter(',')->check(kFinite);
   lengths->excludes(delta);
+  delta_um->excludes(delta);
+  delta_um->excludes(lengths);
   fk->add_option("--max-iterations", fk_options.max_iterations, "Newton iteration limit")
       ->check(CLI::Range(1, 1000))->capture_default_str();
 
@@ -454,8 +460,8 @@ int main(int argc, char** argv) {
     }
     app.parse(argc, argv);
     run_options.out_given = run->count("--out") > 0;
-    if (fk->parsed() && fk_options.lengths_mm.empty() && fk_options.delta_mm.empty())
-      throw CLI::RequiredError("--lengths-mm or --delta-mm");
+    if (fk->parsed() && fk_options.lengths_mm.empty() && fk_options.delta_mm.empty() && fk_options.delta_um.empty())
+      throw CLI::RequiredError("--lengths-mm, --delta-mm or --delta-um");
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "hexbench: " << e.what() << "\nRun with --help for usage.\n";

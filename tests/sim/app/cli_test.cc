@@ -59,6 +59,8 @@ TEST(Cli, InverseKinematicsInMicrometresArcsecondsMotorAnglesAndCounts) {
   // 837 counts of a 10000-count encoder.
   EXPECT_THAT(fine.output, HasSubstr(",0.83679363283,0.83679363283,"));
   EXPECT_THAT(fine.output, HasSubstr(",-30.1245707819,-837,ok"));
+  EXPECT_EQ(hexbench("fk --delta-um 1000,1000,1000,1000,1000,1000 --format csv").output,
+            hexbench("fk --delta-mm 1,1,1,1,1,1 --format csv").output);
   const CommandRun both = hexbench("ik --x-um 1 --x-mm 1");
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_THAT(both.output, HasSubstr("--x-mm excludes --x-um"));
@@ -101,7 +103,7 @@ TEST(Cli, BadArgumentsExitWithTwo) {
                         Case{"ik --x-mm 1e200", "--x-mm: '1e200' is beyond +-100000 mm (100 m)"},
                         Case{"ik --gamma-deg -200", "--gamma-deg: '-200' is beyond +-180 deg"},
                         Case{"ik --hexapod /nonexistent.yaml", "File does not exist: /nonexistent.yaml"},
-                        Case{"fk", "--lengths-mm or --delta-mm is required"},
+                        Case{"fk", "--lengths-mm, --delta-mm or --delta-um is required"},
                         Case{"fk --delta-mm 1,2,3", "--delta-mm: At least 6 required but received 3"},
                         Case{"fk --delta-mm 1,1,1,1,1,1 --lengths-mm 1,1,1,1,1,1", "excludes"},
                         Case{"frobnicate", "unknown command 'frobnicate' (commands: ik, fk, run, check, list, compare)"},
