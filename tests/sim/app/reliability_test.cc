@@ -68,7 +68,7 @@ class Reliability : public ::testing::Test {
     for (const char* variant : {"A", "B"}) {
       fs::create_directories(dir_ / variant);
       for (const auto& entry : fs::directory_iterator(kSource / "scenarios"))
-        fs::copy_file(entry.path(), dir_ / variant / entry.path().filename());
+        if (entry.is_regular_file()) fs::copy_file(entry.path(), dir_ / variant / entry.path().filename());
     }
     std::string hexapod = readFile((dir_ / "B" / "hexapod.yaml").string()).value();
     const std::size_t at = hexapod.find("    value: 541.3\n");
