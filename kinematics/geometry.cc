@@ -193,20 +193,29 @@ HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e,
     L.R_PHp.col(1) = u0_P.cross(j);
     L.R_PHp.col(2) = u0_P;
   }
-  // Two base hinges, or two platform hinges, at one point: each hinge is named once, with the
-  // first one it coincides with.
-  const auto coincident = [&](const std::array<Eigen::Vector3d, kNumLegs>& centres, const std::string& which,
-                              const std::string& frame) {
+  // Two hinges at one point at home (two base hinges, two platform hinges, or a base hinge on
+  // another leg's platform hinge): each hinge is named once, with the first one it meets. The
+  // place is given in B at home, in mm, as the joints are written.
+  std::array<Eigen::Vector3d, 2 * kNumLegs> centres;
+  for (std::size_t i = 0; i < kNumLegs; ++i) {
+    centres[i] = e.p_BoBi_B[i];
+    centres[kNumLegs + i] = X_home.p_BoPo_B + X_home.R_BP * e.p_PoAi_P[i];
+  }
+  const auto name = [](std::size_t k) {
+    return std::string(k < kNumLegs ? "the base hinge of leg " : "the platform hinge of leg ") +
+           std::to_string(k % kNumLegs + 1);
+  };
+  const auto mm3 = [](const Eigen::Vector3d& p) {
+    return "(" + formatNumber(p.x() / kMm) + ", " + formatNumber(p.y() / kMm) + ", " + formatNumber(p.z() / kMm) + ") mm";
+  };
+  if (e.home_pose.allFinite())
     for (std::size_t b = 1; b < centres.size(); ++b)
       for (std::size_t a = 0; a < b; ++a)
-        if (finite(centres[a]) && (centres[a] - centres[b]).norm() < kCoincident) {
-          problems.push_back("the " + which + " hinges of legs " + std::to_string(a + 1) + " and " +
-                             std::to_string(b + 1) + " coincide at " + vec(centres[a]) + " m" + frame);
+        if (finite(centres[a]) && finite(centres[b]) && a % kNumLegs != b % kNumLegs &&
+            (centres[a] - centres[b]).norm() < kCoincident) {
+          problems.push_back(name(a) + " and " + name(b) + " coincide at " + mm3(centres[a]) + " in B at home");
           break;
         }
-  };
-  coincident(e.p_BoBi_B, "base", "");
-  coincident(e.p_PoAi_P, "platform", " (in P)");
   if (!problems.empty()) throw InvalidGeometry(problems);
 
   double sum = 0.0;

@@ -247,8 +247,29 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
     try {
       (void)c.geometry();
     } catch (const kinematics::InvalidGeometry& e) {
-      for (const std::string& problem : e.problems())
-        document.addProblem(geometry.mark(), "geometry", "", problem);
+      for (const std::string& problem : e.problems()) {
+        // At the key the problem is about, where there is one.
+        const auto has = [&](const char* text) { return problem.find(text) != std::string::npos; };
+        if (has("stroke_min")) {
+          document.addProblem(actuator.valueMarkOf("stroke_min_mm"), actuator.pathOf("stroke_min_mm"), "", problem);
+          continue;
+        }
+        std::string key;
+        if (c.joints) {
+          if (has("base hinge") && has(": axis")) key = c.joints->base_axes ? "base_axes" : "base_mm";
+          else if (has("platform hinge") && has(": axis")) key = c.joints->platform_axes ? "platform_axes" : "platform_mm";
+          else if (has("coincide") && has("the base hinge of leg")) key = "base_mm";
+          else if (has("coincide") || has("platform hinge")) key = "platform_mm";
+          else if (has("long at home")) key = "platform_mm";
+        }
+        if (key.empty()) {
+          document.addProblem(geometry.mark(), "geometry", "", problem);
+        } else {
+          YamlMap joints = geometry.map("joints");
+          joints.claimAll();
+          document.addProblem(joints.valueMarkOf(key), joints.pathOf(key), "", problem);
+        }
+      }
     }
   }
   c.assumptions = document.assumptions();

@@ -55,7 +55,7 @@ SimTK::MassProperties platformBody(const HexapodConfig& c, bool payload) {
 
 double lengthScale(const kinematics::HexapodGeometry& geometry) {
   double size = 1.0;
-  for (int i = 1; i <= kinematics::kNumLegs; ++i)
+  for (int i = 0; i < kinematics::kNumLegs; ++i)
     size = std::max({size, geometry.p_BoBi_B(i).norm(), geometry.p_PoAi_P(i).norm() + geometry.homePose().head<3>().norm()});
   return size;
 }

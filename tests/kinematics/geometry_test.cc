@@ -189,7 +189,7 @@ TEST(Geometry, PlatformHingesAtTheOriginAreRejected) {
   }
   const std::vector<std::string> problems = problemsOf(e, referenceActuator());
   ASSERT_EQ(problems.size(), 5u);  // legs 2 to 6, each with leg 1
-  EXPECT_EQ(problems[0], "the platform hinges of legs 1 and 2 coincide at (0, 0, 0) m (in P)");
+  EXPECT_EQ(problems[0], "the platform hinge of leg 1 and the platform hinge of leg 2 coincide at (0, 0, 550) mm in B at home");
 }
 
 TEST(Geometry, CoincidentHingesAndSingularLayoutsAreRejected) {

@@ -172,13 +172,18 @@ TEST(GeometryForms, EitherFormButNotBothAndTheJointsAreChecked) {
   text_value.replace(text_value.find("base_mm: [[") + 11, 0, "x");
   EXPECT_THAT(problem(text_value), HasSubstr("geometry.joints.base_mm[0][0]"));
   EXPECT_THAT(problem(defaultAsJoints("      base_axes: [[0, 0, 1], [1, 0, 0], [1, 0, 0], [1, 0, 0], [1, 0, 0], [1, 0, 0]]\n")),
-              HasSubstr("base hinge 1: axis n is not perpendicular to the leg at home"));
+              HasSubstr("geometry.joints.base_axes: base hinge 1: axis n is not perpendicular to the leg at home"));
   const HexapodConfig c = loadHexapodConfig((kScenarios / "hexapod.yaml").string());
   const kinematics::ExplicitParameters e = c.coordinates();
   std::string same = defaultAsJoints();
   const std::string first = point(e.p_BoBi_B[0], units::kMm), other = point(e.p_BoBi_B[1], units::kMm);
   same.replace(same.find(other), other.size(), first);
-  EXPECT_THAT(problem(same), HasSubstr("the base hinges of legs 1 and 2 coincide"));
+  EXPECT_THAT(problem(same), HasSubstr("geometry.joints.base_mm: the base hinge of leg 1 and the base hinge of leg 2 coincide at ("));
+  // A base hinge on another leg's platform hinge collides with it at home.
+  std::string crossed = defaultAsJoints();
+  const std::string platform_first = point(e.home_pose.head<3>() + e.p_PoAi_P[0], units::kMm);
+  crossed.replace(crossed.find(other), other.size(), platform_first);
+  EXPECT_THAT(problem(crossed), HasSubstr("joints.base_mm: the base hinge of leg 2 and the platform hinge of leg 1 coincide"));
 }
 
 TEST(GeometryForms, APivotIsThePointWhosePoseIsCommanded) {
