@@ -229,6 +229,7 @@ struct RunCommandOptions {
   std::vector<std::string> paths;
   std::string hexapod;
   bool out_given = false;
+  bool golden_given = false;
   std::string out = "results";
   int jobs = 1;
   bool update_golden = false;
@@ -275,8 +276,13 @@ int runScenariosCommand(const RunCommandOptions& o) {
   if (!o.hexapod.empty()) {
     (void)hexbench::sim::loadHexapodConfig(o.hexapod);  // a bad file is said once, before any scenario
     options.hexapod = o.hexapod;
-    // A suite on another hexapod goes to a folder of its own unless told otherwise.
+    // A suite on another hexapod goes to a folder of its own unless told otherwise, and never
+    // makes its tables the default suite's references unless a golden folder is named.
     if (!o.out_given) options.out_dir = "results-" + fs::path(o.hexapod).stem().string();
+    if (o.update_golden && !o.golden_given)
+      throw hexbench::ConfigError({{o.hexapod, 0, 0, "--update-golden", "",
+                                    "with --hexapod the references would replace the default suite's in " + o.golden +
+                                        "; name a folder for this hexapod's references with --golden DIR"}});
   }
   const auto files = hexbench::sim::expandScenarioPaths(o.paths);
   // SIGINT and SIGTERM: no new scenario starts, no folder is replaced, staging is removed.
@@ -460,6 +466,7 @@ int main(int argc, char** argv) {
     }
     app.parse(argc, argv);
     run_options.out_given = run->count("--out") > 0;
+    run_options.golden_given = run->count("--golden") > 0;
     if (fk->parsed() && fk_options.lengths_mm.empty() && fk_options.delta_mm.empty() && fk_options.delta_um.empty())
       throw CLI::RequiredError("--lengths-mm, --delta-mm or --delta-um");
   } catch (const CLI::ParseError& e) {

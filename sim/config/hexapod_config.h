@@ -100,6 +100,8 @@ struct HexapodConfig {
   bool isDefaultHexapod() const;
   /// "1.2 t payload", from the payload's mass.
   std::string payloadLabel() const;
+  /// The point poses and pushes are of: "the platform origin", or "the pivot".
+  std::string posePointName() const { return pivot.isZero() ? "the platform origin" : "the pivot"; }
 };
 
 }  // namespace hexbench::sim

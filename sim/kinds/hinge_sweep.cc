@@ -84,7 +84,7 @@ class HingeSweepJob : public ScenarioJob {
     }
     t.notes = "Each row scales one hinge stiffness of all twelve hinges by the factor (bending and shear scale both axes); "
               "the Table 3 moves are solved with the passive-spiral correction and the payload at zenith; the lateral "
-              "stiffness is a 1000 N push along x at the platform origin.";
+              "stiffness is a 1000 N push along x at " + config_.posePointName() + ".";
     result.tables.push_back(std::move(t));
     Plot plot;
     plot.name = "hinge_sweep";

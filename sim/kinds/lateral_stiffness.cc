@@ -58,11 +58,11 @@ class LateralStiffnessJob : public ScenarioJob {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     ResultTable points;
     points.name = "push_pull";
-    points.title = "Push-pull at the platform origin";
+    points.title = "Push-pull at " + config_.posePointName();
     points.columns = {{"axis", 0}, {"force_N", 1, 1e-9}, {"displacement_um", 5, 1e-6}};
     ResultTable summary;
     summary.name = "lateral_stiffness";
-    summary.title = "Lateral stiffness at the platform origin";
+    summary.title = "Lateral stiffness at " + config_.posePointName();
     summary.columns = {{"axis", 0}, {"hexbench_N_per_um", 3, 1e-6}, {"fit_r_squared", 9, 1e-9},
                        {"paper_simulated_N_per_um", 2}, {"paper_measured_N_per_um", 1},
                        {"analytic_ideal_hinges_N_per_um", 3, 1e-6}};
@@ -112,7 +112,7 @@ class LateralStiffnessJob : public ScenarioJob {
                       Cell::of((axis == 0 ? analytic.lateral_x : analytic.lateral_y) / units::kNPerUm)},
                      failed ? "a solve did not converge" : "ok");
     }
-    summary.notes = std::string("Force along x or y at the platform origin, ") + (payload_ ? "with" : "without") +
+    summary.notes = "Force along x or y at " + config_.posePointName() + ", " + (payload_ ? "with" : "without") +
                     " the payload, gravity at zenith, platform free to rotate; stiffness is the slope of a straight-line "
                     "fit over the loading and unloading points. " + paperFigures(config_.isDefaultHexapod()) +
                     paper::kSimulatedLateralStiffness.printed +

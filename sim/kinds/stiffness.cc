@@ -21,6 +21,7 @@ class StiffnessJob : public ScenarioJob {
       : geometry_(hexapod.geometry()),
         hinge_axial_(hexapod.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial)),
         default_hexapod_(hexapod.isDefaultHexapod()),
+        pivot_(!hexapod.pivot.isZero()),
         actuator_(hexapod.actuator_stiffness), pose_(std::move(pose)), p_PoQ_P_(point) {}
 
   ResultSet run() const override {
@@ -61,7 +62,8 @@ class StiffnessJob : public ScenarioJob {
     const kinematics::Matrix6d K = kinematics::stiffnessMatrix(geometry_, pose, k);
     ResultTable matrix;
     matrix.name = "stiffness_matrix";
-    matrix.title = "Stiffness matrix K about Po in B (rows/columns x, y, z [m], rx, ry, rz [rad]; N/m, N/rad, N*m/rad)";
+    matrix.title = std::string("Stiffness matrix K about ") + (pivot_ ? "the pivot" : "Po") +
+                   " in B (rows/columns x, y, z [m], rx, ry, rz [rad]; N/m, N/rad, N*m/rad)";
     matrix.columns = {{"row", 0}};
     for (const char* c : kinematics::kTwistAxisNames) matrix.columns.push_back({std::string("K_") + c + "_SI", 1, 1e-3, 1e-9});
     for (int r = 0; r < 6; ++r) {
@@ -89,6 +91,7 @@ class StiffnessJob : public ScenarioJob {
   kinematics::HexapodGeometry geometry_;
   double hinge_axial_;
   bool default_hexapod_;
+  bool pivot_;  // poses and the matrix are about the pivot, not P's origin
   double actuator_;
   NamedPose pose_;
   Eigen::Vector3d p_PoQ_P_;

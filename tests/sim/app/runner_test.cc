@@ -463,6 +463,11 @@ TEST_F(Runner, OneHexapodForAWholeBatch) {
   EXPECT_NE(readText(out / "stiffness" / "stiffness.csv"),
             readText(kSource / "results" / "golden" / "stiffness" / "stiffness.csv"));
   EXPECT_FALSE(fs::exists(dir_ / "results"));  // not the default suite's folder
+  // Its tables never become the default suite's references by default.
+  const testing::CommandRun golden = testing::runHexbench(
+      {"run", scenario("stiffness.yaml"), "--hexapod", asymmetric, "--update-golden"}, dir_.string());
+  EXPECT_EQ(golden.exit_code, 2);
+  EXPECT_THAT(golden.output, HasSubstr("name a folder for this hexapod's references with --golden DIR"));
   // A hexapod file that cannot be read is said once, before anything runs.
   const testing::CommandRun bad =
       testing::runHexbench({"run", scenario("stiffness.yaml"), "--hexapod", (dir_ / "none.yaml").string()}, dir_.string());
