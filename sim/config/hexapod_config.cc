@@ -58,7 +58,18 @@ bool HexapodConfig::isDefaultHexapod() const {
          same(actuator.screw_lead, paper::kScrewLead.value * kMm) &&
          same(k(hinge::kAxial, hinge::kAxial), paper::kHingeAxialStiffness.value) &&
          same(k(hinge::kBendX, hinge::kBendX), paper::kHingeBendingStiffness.value) &&
-         same(payload.mass, paper::kPayloadMass.value * 1000.0) && !std::isfinite(actuator_stiffness);
+         same(payload.mass, paper::kPayloadMass.value * 1000.0) &&
+         !std::isfinite(actuator_stiffness) &&
+         std::none_of(leg_actuator_stiffness.begin(), leg_actuator_stiffness.end(),
+                      [](const std::optional<double>& own) { return own.has_value(); });
+}
+
+kinematics::Vector6d HexapodConfig::legAxialStiffness() const {
+  const double hinge_axial = hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial);
+  kinematics::Vector6d k;
+  for (int i = 0; i < kinematics::kNumLegs; ++i)
+    k[i] = kinematics::legAxialStiffness(hinge_axial, legActuatorStiffness(i));
+  return k;
 }
 
 std::string HexapodConfig::payloadLabel() const { return formatNumber(payload.mass / 1000.0, 4) + " t payload"; }

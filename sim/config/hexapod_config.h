@@ -13,6 +13,7 @@
 #include "common/units.h"
 #include "hinge_model/hinge_model.h"
 #include "kinematics/geometry.h"
+#include "kinematics/stiffness.h"
 #include "sim/config/assumption.h"
 
 namespace hexbench::sim {
@@ -75,6 +76,12 @@ struct HexapodConfig {
   /// Actuator axial stiffness in series with the hinges, N/m; infinity = rigid (the paper's
   /// co-simulation).
   double actuator_stiffness = std::numeric_limits<double>::infinity();
+  /// A leg's own actuator stiffness (legs 1..6 in code order), N/m, where `legs:` in the
+  /// hexapod file gives one; the others have the shared value. See legActuatorStiffness().
+  std::array<std::optional<double>, kinematics::kNumLegs> leg_actuator_stiffness;
+  double legActuatorStiffness(int leg) const {
+    return leg_actuator_stiffness[std::size_t(leg)].value_or(actuator_stiffness);
+  }
   /// Every one of the twelve hinges.
   hinge::HingeModel hinge = hinge::HingeModel::paperDefault();
   RigidBodyConfig platform;  // frame P
@@ -98,6 +105,9 @@ struct HexapodConfig {
   /// reference layout of DESIGN.md, no pivot, the paper's lead, hinge axial and bending stiffness
   /// and payload, rigid actuators. Only then are the paper's figures this hexapod's own.
   bool isDefaultHexapod() const;
+  /// Each leg's axial stiffness for the analytic K: its two hinges' axial stiffness in series
+  /// with its actuator (kinematics::legAxialStiffness), N/m.
+  kinematics::Vector6d legAxialStiffness() const;
   /// "1.2 t payload", from the payload's mass.
   std::string payloadLabel() const;
   /// The point poses and pushes are of: "the platform origin", or "the pivot".

@@ -1,6 +1,7 @@
 #include "sim/config/hexapod_reader.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -239,6 +240,26 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   c.leg_bodies.screw_mass = legs.quantity("screw_mass_kg", Range::nonNegative(kMaxMass_kg));
   c.leg_bodies.nut_mass = legs.quantity("nut_mass_kg", Range::nonNegative(kMaxMass_kg));
   legs.finish();
+  // legs: values of single legs on top of the shared ones (optional), each leg at most once.
+  root.claim("legs");  // known, so that a misspelt key is told it exists
+  if (root.has("legs")) {
+    std::array<bool, kinematics::kNumLegs> seen{};
+    for (YamlMap leg : root.mapList("legs")) {
+      const int number = leg.integer("leg", Range::closed(1, kinematics::kNumLegs));
+      if (number >= 1 && number <= kinematics::kNumLegs) {
+        if (seen[std::size_t(number - 1)])
+          document.addProblem(leg.valueMarkOf("leg"), leg.pathOf("leg"), std::to_string(number),
+                              "this leg is already given above; give each leg once");
+        seen[std::size_t(number - 1)] = true;
+        if (const std::optional<double> k = leg.optionalQuantity("actuator_axial_stiffness_N_per_m",
+                                                                Range::positive(kMaxStiffness_N_per_m)))
+          c.leg_actuator_stiffness[std::size_t(number - 1)] = *k;
+      } else {
+        leg.claimAll();
+      }
+      leg.finish();
+    }
+  }
   root.finish();
 
   // Cross-field checks of the geometry, once every field read cleanly.

@@ -68,10 +68,7 @@ class LateralStiffnessJob : public ScenarioJob {
                        {"analytic_ideal_hinges_N_per_um", 3, 1e-6}};
     std::string data;
     const kinematics::StiffnessSummary analytic = kinematics::stiffnessAt(
-        model.geometry(), home,
-        kinematics::Vector6d::Constant(kinematics::legAxialStiffness(
-            config_.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial), config_.actuator_stiffness)),
-        Eigen::Vector3d::Zero());
+        model.geometry(), home, config_.legAxialStiffness(), Eigen::Vector3d::Zero());
     const Eigen::Vector3d none = Eigen::Vector3d::Zero();
     double stiffness[2] = {0, 0};
     for (int axis = 0; axis < 2; ++axis) {

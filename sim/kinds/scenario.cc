@@ -86,6 +86,9 @@ Json Scenario::record() const {
   hexapod["geometry"] = geometryJson(h);
   hexapod["screw_lead_mm"] = h.actuator.screw_lead / units::kMm;
   hexapod["hinge_rotation_limit_rad"] = h.hinge.parameters().stop.limit();
+  Json per_leg = Json::array();  // as used: a leg's own value or the shared one; null = rigid
+  for (int i = 0; i < kinematics::kNumLegs; ++i) per_leg.push_back(h.legActuatorStiffness(i));
+  hexapod["actuator_axial_stiffness_N_per_m"] = per_leg;
   Json stiffness = Json::array();
   for (int row = 0; row < 6; ++row) {
     Json values = Json::array();

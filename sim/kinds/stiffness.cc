@@ -22,11 +22,14 @@ class StiffnessJob : public ScenarioJob {
         hinge_axial_(hexapod.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial)),
         default_hexapod_(hexapod.isDefaultHexapod()),
         pivot_(!hexapod.pivot.isZero()),
-        actuator_(hexapod.actuator_stiffness), pose_(std::move(pose)), p_PoQ_P_(point) {}
+        k_leg_(hexapod.legAxialStiffness()), pose_(std::move(pose)),
+        p_PoQ_P_(point) {
+    for (int i = 0; i < kinematics::kNumLegs; ++i) actuator_[std::size_t(i)] = hexapod.legActuatorStiffness(i);
+  }
 
   ResultSet run() const override {
     const kinematics::Pose pose = geometry_.homePose() + pose_.offset;
-    const kinematics::Vector6d k = kinematics::Vector6d::Constant(kinematics::legAxialStiffness(hinge_axial_, actuator_));
+    const kinematics::Vector6d& k = k_leg_;
     const Eigen::Vector3d p_PoQ_B = kinematics::transformFromPose(pose).R_BP * p_PoQ_P_;
     const kinematics::StiffnessSummary s = kinematics::stiffnessAt(geometry_, pose, k, p_PoQ_B);
     ResultSet result;
@@ -92,7 +95,8 @@ class StiffnessJob : public ScenarioJob {
   double hinge_axial_;
   bool default_hexapod_;
   bool pivot_;  // poses and the matrix are about the pivot, not P's origin
-  double actuator_;
+  kinematics::Vector6d k_leg_;  // N/m, each leg's hinges and actuator in series
+  std::array<double, kinematics::kNumLegs> actuator_{};
   NamedPose pose_;
   Eigen::Vector3d p_PoQ_P_;
 };

@@ -91,7 +91,8 @@ struct CompliantModel::Impl {
       screws[leg] = MobilizedBody::Pin(housings[leg], Transform(),
                                      Body::Rigid(cylinder(c.leg_bodies.screw_mass, 0.5 * L0, kScrewRadius, kScrewLength)),
                                      Transform());
-      const bool compliant_actuator = std::isfinite(c.actuator_stiffness);
+      const double actuator_stiffness = c.legActuatorStiffness(i);
+      const bool compliant_actuator = std::isfinite(actuator_stiffness);
       const double nut_mass = compliant_actuator ? 0.5 * c.leg_bodies.nut_mass : c.leg_bodies.nut_mass;
       nuts[leg] = MobilizedBody::Screw(screws[leg], Transform(Vec3(0, 0, L0)),
                                        Body::Rigid(cylinder(nut_mass, kNutCom, kNutRadius, kNutLength)), Transform(),
@@ -103,7 +104,7 @@ struct CompliantModel::Impl {
         const Transform along_leg(Rotation(-Pi / 2, YAxis));
         rods[leg] = MobilizedBody::Slider(nuts[leg], along_leg,
                                           Body::Rigid(cylinder(nut_mass, kNutCom, kNutRadius, kNutLength)), along_leg);
-        Force::MobilityLinearSpring(forces, rods[leg], MobilizerQIndex(0), c.actuator_stiffness, 0.0);
+        Force::MobilityLinearSpring(forces, rods[leg], MobilizerQIndex(0), actuator_stiffness, 0.0);
         upper[leg] = rods[leg];
       }
       auto* base = new HingeForce(c.hinge, matter.Ground(), X_G_Hb, housings[leg], Transform());

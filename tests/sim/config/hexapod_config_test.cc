@@ -116,6 +116,25 @@ TEST(HexapodConfig, ActuatorStiffnessIsOptional) {
   EXPECT_DOUBLE_EQ(c.actuator_stiffness, 2.0e8);
 }
 
+TEST(HexapodConfig, ALegMayHaveItsOwnActuatorStiffness) {
+  const std::string legs = "legs:\n  - {leg: 3, actuator_axial_stiffness_N_per_m: 1.0e8}\n";
+  YamlDocument doc = YamlDocument::parse(edited("schema_version: 1\n", "schema_version: 1\n" + legs), "h.yaml");
+  YamlMap root = doc.root();
+  const HexapodConfig c = readHexapodConfig(doc, root);
+  ASSERT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
+  EXPECT_DOUBLE_EQ(c.legActuatorStiffness(2), 1.0e8);
+  EXPECT_FALSE(std::isfinite(c.legActuatorStiffness(0)));  // the shared value: rigid
+  EXPECT_FALSE(c.isDefaultHexapod());
+  // Strict like the rest: a leg that does not exist, a leg twice, a key no leg has.
+  const auto problems = [&](const std::string& text) {
+    return problemsOf(edited("schema_version: 1\n", "schema_version: 1\n" + text));
+  };
+  EXPECT_THAT(problems("legs:\n  - {leg: 7}\n"), ElementsAre(HasSubstr("legs[0].leg = 7: must be at least 1 and at most 6")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2}\n  - {leg: 2}\n"),
+              ElementsAre(HasSubstr("legs[1].leg = 2: this leg is already given above")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, stroke_mm: 3}\n"), ElementsAre(HasSubstr("legs[0].stroke_mm: unknown key")));
+}
+
 struct BadCase {
   const char* name;
   std::string from, to;
@@ -187,7 +206,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownKey", "  nut_mass_kg:", "  nut_mas_kg: 3\n  nut_mass_kg:",
                 "leg_bodies.nut_mas_kg: unknown key (known here: housing_mass_kg, nut_mass_kg, screw_mass_kg)"},
         BadCase{"UnknownSection", "schema_version: 1\n", "thermal: {}\nschema_version: 1\n",
-                "thermal: unknown key (known here: actuator, drive, geometry, hinge, leg_bodies, payload, platform, schema_version)"},
+                "thermal: unknown key (known here: actuator, drive, geometry, hinge, leg_bodies, legs, payload, platform, schema_version)"},
         BadCase{"SchemaVersion", "schema_version: 1\n", "schema_version: 2\n",
                 "schema_version = 2: this hexbench reads schema version 1"},
         BadCase{"EmptyAssumption", "    assumption: stroke not given; ±10 mm covers the 6 mm moves of Table 3 with margin\n  stroke_max_mm",

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/inverse_kinematics.h"
@@ -158,6 +159,51 @@ TEST(CompliantModel, ActuatorStiffnessActsInSeriesWithTheHinges) {
   const StaticSolution moved = workspace.solve(model.motorAngles(pose, true), pose);
   ASSERT_TRUE(moved.converged());
   EXPECT_LT((moved.pose - pose).cwiseAbs().maxCoeff(), 2e-14);  // measured 2.4e-15
+}
+
+TEST(CompliantModel, OneLegsOwnActuatorStiffnessActsOnThatLegOnly) {
+  // Leg 3 with an actuator of 1e8 N/m, the others rigid: the analytic K with that leg's k_leg
+  // (hexapod file `legs:`, HexapodConfig::legAxialStiffness) and the compliant model agree on
+  // the displacement under 1 kN along x, y and z, which now couple.
+  HexapodConfig config = withSoftHinges(1e-9);
+  config.leg_actuator_stiffness[2] = 1e8;
+  CompliantModel model(config, unloaded());
+  ModelWorkspace workspace(model);
+  const Pose home = model.geometry().homePose();
+  const Vector6d motors = model.motorAngles(home, true);
+  const double pitch = model.geometry().actuator().screw_lead / (2.0 * M_PI);
+  const double back_drive = config.hinge.parameters().stiffness(hinge::kTorsion, hinge::kTorsion) / (2.0 * pitch * pitch);
+  Vector6d k_leg = config.legAxialStiffness();
+  EXPECT_DOUBLE_EQ(k_leg[2], kinematics::legAxialStiffness(3.15e8, 1e8));
+  EXPECT_DOUBLE_EQ(k_leg[0], kinematics::legAxialStiffness(3.15e8));
+  for (int i = 0; i < 6; ++i) k_leg[i] = 1.0 / (1.0 / k_leg[i] + 1.0 / back_drive);  // and the screw back-drive
+  const kinematics::Matrix6d C = kinematics::stiffnessMatrix(model.geometry(), home, k_leg).inverse();
+  // The same with the override ignored (leg 3 as stiff as the others), to show what it changes.
+  Vector6d uniform = k_leg;
+  uniform[2] = k_leg[0];
+  const kinematics::Matrix6d C_uniform = kinematics::stiffnessMatrix(model.geometry(), home, uniform).inverse();
+  double worst = 0.0, best_uniform = 1e9;
+  for (int axis = 0; axis < 3; ++axis) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    f[axis] = 1000.0;
+    workspace.setExternalLoad(f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const StaticSolution s = workspace.solve(motors, home);
+    ASSERT_TRUE(s.converged()) << s.message;
+    kinematics::Vector6d wrench = kinematics::Vector6d::Zero();
+    wrench.head<3>() = f;
+    const Eigen::Vector3d expected = (C * wrench).head<3>();
+    worst = std::max(worst, (s.pose.head<3>() - home.head<3>() - expected).norm() / expected.norm());
+    const Eigen::Vector3d without = (C_uniform * wrench).head<3>();
+    best_uniform = std::min(best_uniform, (s.pose.head<3>() - home.head<3>() - without).norm() / without.norm());
+  }
+  // Measured 2.9e-4 (2.2e-6 with equal legs): the soft leg tilts the platform under a lateral
+  // force, the tilt twists the legs and the screws' passive spiral (eq. 13) moves the nuts, a
+  // coupling the analytic K leaves out; the issue expects a few 1e-4 between the compliant model
+  // and an independent one. Ten times the residual is asserted. Ignoring leg 3's own stiffness
+  // would miss by more than 1 %.
+  EXPECT_LT(worst, 3e-3);
+  EXPECT_GT(best_uniform, 1e-2);
+  std::printf("one soft actuator: compliant vs analytic, worst relative %.3g\n", worst);
 }
 
 TEST(CompliantModel, AFailedSolveIsReportedAndTheNextStartsAfresh) {
