@@ -3,16 +3,38 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <chrono>
 
 extern char** environ;
 
 namespace hexbench {
+
+namespace {
+
+// argv[0] as execve needs it: a path as given when it has a '/', else the first executable of
+// that name on PATH; empty when there is none.
+std::string findProgram(const std::string& name) {
+  if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
+  const char* path = std::getenv("PATH");
+  std::string folders = path != nullptr ? path : "/usr/local/bin:/usr/bin:/bin";
+  for (std::size_t start = 0; start <= folders.size();) {
+    const std::size_t end = std::min(folders.find(':', start), folders.size());
+    const std::string folder = folders.substr(start, end - start);
+    const std::string candidate = (folder.empty() ? "." : folder) + "/" + name;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return "";
+}
+
+}  // namespace
 
 ProgramResult runProgram(const std::vector<std::string>& argv, const std::string& working_directory, double timeout,
                          int timeout_signal, double grace) {
@@ -20,22 +42,29 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const std::string
   if (argv.empty()) return result;
   int pipe_fds[2];
   if (pipe2(pipe_fds, O_CLOEXEC) != 0) return result;
-  posix_spawn_file_actions_t actions;
-  bool prepared = posix_spawn_file_actions_init(&actions) == 0;
-  prepared = prepared && posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0) == 0 &&
-             posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO) == 0 &&
-             posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDERR_FILENO) == 0 &&
-             (working_directory.empty() ||
-              posix_spawn_file_actions_addchdir_np(&actions, working_directory.c_str()) == 0);
+  // The program is found on PATH here, in the parent, so that the child only calls what is
+  // safe between fork and exec in a process with threads.
+  const std::string program = findProgram(argv[0]);
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  pid_t pid = 0;
-  // A program that cannot be found or started is reported by posix_spawnp itself (glibc).
-  const int spawned = prepared ? posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ) : -1;
-  posix_spawn_file_actions_destroy(&actions);
+  const int null_fd = open("/dev/null", O_RDONLY | O_CLOEXEC);
+  const pid_t parent = getpid();
+  const pid_t pid = program.empty() || null_fd < 0 ? -1 : fork();
+  if (pid == 0) {
+    // The program dies with this process, even when it is killed with SIGKILL (a gnuplot left
+    // running would write into a result folder being removed). Only async-signal-safe calls
+    // until exec.
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(127);
+    if (dup2(null_fd, STDIN_FILENO) < 0 || dup2(pipe_fds[1], STDOUT_FILENO) < 0 || dup2(pipe_fds[1], STDERR_FILENO) < 0)
+      _exit(127);
+    if (!working_directory.empty() && chdir(working_directory.c_str()) != 0) _exit(127);
+    execve(program.c_str(), args.data(), environ);
+    _exit(127);
+  }
+  if (null_fd >= 0) close(null_fd);
   close(pipe_fds[1]);
-  if (spawned != 0) {
+  if (pid < 0) {
     close(pipe_fds[0]);
     return result;
   }

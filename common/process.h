@@ -1,5 +1,7 @@
 // Running an external program without a shell: the program and its arguments are passed as an
-// argument vector (posix_spawnp), so no character in a path or argument is ever interpreted.
+// argument vector (fork and execve, the program found on PATH first), so no character in a path
+// or argument is ever interpreted. The program is killed when the calling process dies, even by
+// SIGKILL, so that nothing it writes outlives the run that started it.
 #pragma once
 
 #include <csignal>

@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
+#include <sys/wait.h>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 
@@ -40,6 +43,42 @@ TEST(Process, AProgramThatHangsIsKilledAtItsTimeout) {
   EXPECT_LT(seconds, 10.0);  // not the 30 s it asked for
   EXPECT_EQ(r.end_signal, SIGKILL);
   EXPECT_EQ(r.exit_code, -1);
+}
+
+TEST(Process, TheProgramDiesWithItsCaller) {
+  // A child process runs `sleep 30` through runProgram and is killed with SIGKILL: the sleep goes
+  // with it (PR_SET_PDEATHSIG), instead of running on as an orphan.
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  const pid_t child = fork();
+  if (child == 0) {
+    close(fds[0]);
+    (void)runProgram({"sleep", "30"}, "", 60.0);  // the parent finds the sleep in /proc
+    _exit(0);
+  }
+  close(fds[1]);
+  close(fds[0]);
+  // Wait until the child's sleep is running, then kill the child.
+  pid_t sleeper = 0;
+  for (int attempt = 0; attempt < 200 && sleeper == 0; ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::ifstream children("/proc/" + std::to_string(child) + "/task/" + std::to_string(child) + "/children");
+    children >> sleeper;
+  }
+  ASSERT_GT(sleeper, 0) << "the sleep did not start";
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  bool gone = false;
+  for (int attempt = 0; attempt < 200 && !gone; ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::ifstream status("/proc/" + std::to_string(sleeper) + "/status");
+    std::string line;
+    gone = !status;
+    while (!gone && std::getline(status, line))
+      if (line.rfind("State:", 0) == 0) gone = line.find('Z') != std::string::npos;  // a zombie is dead
+  }
+  EXPECT_TRUE(gone) << "sleep " << sleeper << " outlived its caller";
+  if (!gone) kill(sleeper, SIGKILL);
 }
 
 TEST(Process, TheTimeoutSignalCanBeOneTheProgramMayHandle) {
