@@ -96,6 +96,23 @@ bool writtenByHexbench(const fs::path& folder, const std::string& scenario, std:
   return true;
 }
 
+// Removes a folder of hexbench's with its marker last, so that a run killed halfway leaves a
+// folder the next run still recognises (a folder of results without its marker would be
+// nobody's). Returns false, with `error` set, when something could not be removed.
+bool removeResultFolder(const fs::path& folder, std::error_code& error) {
+  error.clear();
+  for (const auto& entry : fs::directory_iterator(folder, error)) {
+    if (entry.path().filename() == kResultMarker) continue;
+    std::error_code entry_error;
+    if (fs::remove_all(entry.path(), entry_error) == static_cast<std::uintmax_t>(-1)) error = entry_error;
+  }
+  if (error) return false;
+  fs::remove(folder / kResultMarker, error);
+  if (error) return false;
+  fs::remove(folder, error);
+  return !error;
+}
+
 // A staging folder a run left: a marker of hexbench's, whichever scenario it names; or, for a
 // run killed between creating the folder and renaming its marker into place, nothing in it but
 // the marker's temporary file (common/files.h names it ".<name>.tmp<pid>").
@@ -158,7 +175,7 @@ OutputFolder::OutputFolder(std::string path) : path_(std::move(path)) {
     const std::string name = entry.path().filename().string();
     std::error_code remove_error;
     if (name.rfind(kStagingPrefix, 0) == 0 && stagingOfHexbench(entry.path()) &&
-        fs::remove_all(entry.path(), remove_error) == static_cast<std::uintmax_t>(-1))
+        !removeResultFolder(entry.path(), remove_error))
       std::cerr << "hexbench: cannot remove " << entry.path().string() << ", left by an earlier run: "
                 << remove_error.message() << "\n";
   }
@@ -250,7 +267,8 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
     }
     syncFolder(staging);
     if (cancelled != nullptr && cancelled()) {
-      fs::remove_all(staging);
+      std::error_code ignored;
+      removeResultFolder(staging, ignored);
       return notes;
     }
     // The old folder is checked again, just before it goes: something put into it while this
@@ -269,13 +287,13 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
     syncFolder(out);
   } catch (...) {
     std::error_code ignored;
-    fs::remove_all(staging, ignored);
+    removeResultFolder(staging, ignored);
     throw;
   }
   // The new folder is in place; the old one, now under the staging name, goes. If it cannot
   // (a folder the user made read-only), the results still stand and the run says what is left.
   std::error_code error;
-  if (fs::exists(fs::symlink_status(staging, error)) && fs::remove_all(staging, error) == static_cast<std::uintmax_t>(-1))
+  if (fs::exists(fs::symlink_status(staging, error)) && !removeResultFolder(staging, error))
     notes.push_back("the old folder could not be removed (" + error.message() + "); it is left as " +
                             staging.string());
   return notes;

@@ -96,7 +96,9 @@ class Reliability : public ::testing::Test {
       if (name == ".hexbench.lock") continue;
       if (name.rfind(kStaging, 0) == 0) {
         ++staging;
-        EXPECT_TRUE(staging_allowed) << "left behind: " << name;
+        std::string inside;
+        for (const auto& file : fs::directory_iterator(entry.path())) inside += " " + file.path().filename().string();
+        EXPECT_TRUE(staging_allowed) << "left behind: " << name << ", holding" << inside;
         continue;
       }
       EXPECT_EQ(names_.count(name), 1u) << "unexpected entry " << name;
