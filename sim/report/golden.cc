@@ -129,7 +129,6 @@ std::string readTable(const fs::path& path) {
   return *text;
 }
 
-std::string readText(const fs::path& path) { return readFile(path.string()).value_or(""); }
 
 }  // namespace
 
@@ -277,7 +276,7 @@ std::vector<std::string> updateGolden(const std::string& golden_dir, const std::
     if (!fs::exists(csv)) {
       changes.push_back(label + ": new reference (" + std::to_string(t.rows.size()) + " rows)");
     } else {
-      const std::string old = readText(csv);
+      const std::string old = readTable(csv);
       if (old == fresh) {
         changes.push_back(label + ": unchanged");
       } else {
