@@ -36,7 +36,9 @@ constexpr double kShortestLeg = 1e-3;
 // Hinge centres closer than this are the same point.
 constexpr double kCoincident = 1e-6;
 
-void checkActuator(const ActuatorParameters& a, std::vector<std::string>& problems) {
+// `prefix` names the leg ("leg 3: ") when the legs differ, and is empty otherwise.
+void checkActuator(const ActuatorParameters& a, const std::string& prefix, std::vector<std::string>& problems) {
+  const std::size_t first = problems.size();
   if (!(std::isfinite(a.screw_lead) && a.screw_lead > 0.0))
     problems.push_back("screw_lead = " + mm(a.screw_lead) + ": must be positive and finite");
   if (!std::isfinite(a.stroke_min) || a.stroke_min > 0.0)
@@ -52,6 +54,18 @@ void checkActuator(const ActuatorParameters& a, std::vector<std::string>& proble
         a.hinge_angle_limit < 90.0 * kDeg))
     problems.push_back("hinge_angle_limit = " + deg(a.hinge_angle_limit) +
                        ": must lie between 0 and 90 deg");
+  if (a.platform_hinge_angle_limit) {
+    const double p = *a.platform_hinge_angle_limit;
+    if (!(std::isfinite(p) && p > 0.0 && p < 90.0 * kDeg))
+      problems.push_back("platform_hinge_angle_limit = " + deg(p) + ": must lie between 0 and 90 deg");
+  }
+  for (std::size_t k = first; k < problems.size(); ++k) problems[k] = prefix + problems[k];
+}
+
+bool same(const ActuatorParameters& a, const ActuatorParameters& b) {
+  return a.screw_lead == b.screw_lead && a.screw_hand == b.screw_hand && a.stroke_min == b.stroke_min &&
+         a.stroke_max == b.stroke_max && a.hinge_angle_limit == b.hinge_angle_limit &&
+         a.platformHingeAngleLimit() == b.platformHingeAngleLimit();
 }
 
 // Signed angle from a to b about the unit axis u; a and b are perpendicular to u.
@@ -121,12 +135,26 @@ HexapodGeometry HexapodGeometry::fromSymmetric(const SymmetricParameters& s, con
 
 HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e,
                                                  const ActuatorParameters& actuator) {
+  LegActuators alike;
+  alike.fill(actuator);
+  return fromCoordinates(e, alike);
+}
+
+bool HexapodGeometry::legsAlike() const {
+  for (const ActuatorParameters& a : actuators_)
+    if (!same(a, actuators_[0])) return false;
+  return true;
+}
+
+HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e, const LegActuators& actuators) {
   std::vector<std::string> problems;
-  checkActuator(actuator, problems);
+  HexapodGeometry g;
+  g.actuators_ = actuators;
+  const bool alike = g.legsAlike();
+  for (std::size_t i = 0; i < kNumLegs; ++i)
+    if (i == 0 || !alike) checkActuator(actuators[i], alike ? "" : "leg " + std::to_string(i + 1) + ": ", problems);
   if (!e.home_pose.allFinite()) problems.push_back("home_pose: every component must be finite");
 
-  HexapodGeometry g;
-  g.actuator_ = actuator;
   g.home_pose_ = e.home_pose;
   const Transform X_home = transformFromPose(e.home_pose);
 
@@ -158,9 +186,10 @@ HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e,
       problems.push_back("leg " + leg + ": " + mm(L.home_length) + " long at home, shorter than " + mm(kShortestLeg));
       continue;
     }
-    if (std::isfinite(actuator.stroke_min) && !(L.home_length + actuator.stroke_min >= kShortestLeg))
+    const double stroke_min = actuators[idx].stroke_min;
+    if (std::isfinite(stroke_min) && !(L.home_length + stroke_min >= kShortestLeg))
       problems.push_back("leg " + leg + ": " + mm(L.home_length) + " long at home, so stroke_min " +
-                         mm(actuator.stroke_min) + " cannot be reached (the leg would be shorter than " +
+                         mm(stroke_min) + " cannot be reached (the leg would be shorter than " +
                          mm(kShortestLeg) + ")");
     const Eigen::Vector3d u0_B = l0_B / L.home_length;
     const Eigen::Vector3d u0_P = X_home.R_BP.transpose() * u0_B;

@@ -54,14 +54,18 @@ struct ExplicitParameters {
   Pose home_pose = Pose::Zero();                   // X_BP at home
 };
 
-/// Actuator and limit parameters shared by all legs.
+/// Actuator and limit parameters of one leg (or of every leg alike).
 struct ActuatorParameters {
   double screw_lead = 0.0;        // m per revolution
   ScrewHand screw_hand = ScrewHand::kRight;
   double stroke_min = 0.0;        // m, lowest δL = L − L0 (≤ 0)
   double stroke_max = 0.0;        // m, highest δL = L − L0 (≥ 0)
-  double hinge_angle_limit = 0.0; // rad, mechanical stop, per bending axis of each hinge
+  double hinge_angle_limit = 0.0; // rad, mechanical stop of the base hinge, per bending axis
+  /// rad, the platform hinge's stop; nothing = the base hinge's.
+  std::optional<double> platform_hinge_angle_limit;
+  double platformHingeAngleLimit() const { return platform_hinge_angle_limit.value_or(hinge_angle_limit); }
 };
+using LegActuators = std::array<ActuatorParameters, kNumLegs>;
 
 /// The symmetric layout as coordinates: P's origin at the centre of the platform hinge circle,
 /// home pose [0, 0, height, 0, 0, 0], hinge first axes by horizontalHingeAxis. Throws
@@ -92,6 +96,8 @@ class HexapodGeometry {
   /// Builds and validates a hexapod from explicit coordinates. Throws InvalidGeometry.
   static HexapodGeometry fromCoordinates(const ExplicitParameters& explicit_parameters,
                                          const ActuatorParameters& actuator);
+  /// As above, with each leg's own actuator and stops (legs 1..6 in code order).
+  static HexapodGeometry fromCoordinates(const ExplicitParameters& explicit_parameters, const LegActuators& actuators);
 
   const Eigen::Vector3d& p_BoBi_B(int i) const { return legs_[index(i)].p_BoBi_B; }
   const Eigen::Vector3d& p_PoAi_P(int i) const { return legs_[index(i)].p_PoAi_P; }
@@ -109,7 +115,10 @@ class HexapodGeometry {
   double homeTwist(int i) const { return legs_[index(i)].home_twist; }
 
   const Pose& homePose() const { return home_pose_; }
-  const ActuatorParameters& actuator() const { return actuator_; }
+  /// Leg i's actuator and hinge stops.
+  const ActuatorParameters& actuator(int i) const { return actuators_[index(i)]; }
+  /// Whether every leg has the same actuator and stops.
+  bool legsAlike() const;
   /// Mean distance of the platform hinges from Po: the length that makes rotations and
   /// translations comparable in the singularity measure.
   double characteristicLength() const { return characteristic_length_; }
@@ -126,7 +135,7 @@ class HexapodGeometry {
 
   std::array<Leg, kNumLegs> legs_{};
   Pose home_pose_ = Pose::Zero();
-  ActuatorParameters actuator_{};
+  LegActuators actuators_{};
   double characteristic_length_ = 0.0;
 };
 

@@ -64,7 +64,7 @@ InverseKinematics solveInverseKinematics(const HexapodGeometry& geometry, const 
     // (θ_i − θ_i0)·sign while the sign does not change, and stays correct when it does.
     const double theta = std::atan2(k.cross(m).dot(u), k.dot(m));
     leg.passive_rotation = wrapToPi(theta - geometry.homeTwist(i));
-    leg.passive_length = passiveLength(geometry.actuator(), leg.passive_rotation);  // eq. 13
+    leg.passive_length = passiveLength(geometry.actuator(i), leg.passive_rotation);  // eq. 13
     leg.active_length = leg.delta_length - leg.passive_length;                     // eq. 6
   }
   return ik;

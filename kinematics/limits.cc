@@ -37,17 +37,17 @@ std::string LimitCheck::describe() const {
 
 LimitReport checkLimits(const HexapodGeometry& geometry, const InverseKinematics& ik,
                         const std::array<LegHingeAngles, kNumLegs>& angles) {
-  const ActuatorParameters& a = geometry.actuator();
-  const double stop = a.hinge_angle_limit;
   LimitReport report;
   report.checks.reserve(5 * kNumLegs);
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     const int leg = static_cast<int>(i) + 1;
+    const ActuatorParameters& a = geometry.actuator(leg - 1);
+    const double base = a.hinge_angle_limit, top = a.platformHingeAngleLimit();
     report.checks.push_back({leg, LimitQuantity::kStroke, ik.legs[i].delta_length, a.stroke_min, a.stroke_max});
-    report.checks.push_back({leg, LimitQuantity::kBaseHingeFirstAxis, angles[i].base.about_first_axis, -stop, stop});
-    report.checks.push_back({leg, LimitQuantity::kBaseHingeSecondAxis, angles[i].base.about_second_axis, -stop, stop});
-    report.checks.push_back({leg, LimitQuantity::kPlatformHingeFirstAxis, angles[i].platform.about_first_axis, -stop, stop});
-    report.checks.push_back({leg, LimitQuantity::kPlatformHingeSecondAxis, angles[i].platform.about_second_axis, -stop, stop});
+    report.checks.push_back({leg, LimitQuantity::kBaseHingeFirstAxis, angles[i].base.about_first_axis, -base, base});
+    report.checks.push_back({leg, LimitQuantity::kBaseHingeSecondAxis, angles[i].base.about_second_axis, -base, base});
+    report.checks.push_back({leg, LimitQuantity::kPlatformHingeFirstAxis, angles[i].platform.about_first_axis, -top, top});
+    report.checks.push_back({leg, LimitQuantity::kPlatformHingeSecondAxis, angles[i].platform.about_second_axis, -top, top});
   }
   for (const LimitCheck& c : report.checks)
     if (!c.withinLimits()) report.violations.push_back(c);

@@ -18,7 +18,11 @@ Matrix6d pointShift(const Eigen::Vector3d& p_PoQ_B) {
 }  // namespace
 
 double legAxialStiffness(double hinge_axial, double actuator) {
-  return 1.0 / (2.0 / hinge_axial + 1.0 / actuator);
+  return legAxialStiffness(hinge_axial, hinge_axial, actuator);
+}
+
+double legAxialStiffness(double base_hinge_axial, double platform_hinge_axial, double actuator) {
+  return 1.0 / (1.0 / base_hinge_axial + 1.0 / platform_hinge_axial + 1.0 / actuator);
 }
 
 Matrix6d stiffnessMatrix(const HexapodGeometry& geometry, const Pose& pose, const Vector6d& k_leg) {

@@ -16,6 +16,8 @@ namespace hexbench::kinematics {
 /// `actuator` (N/m; infinity for a rigid actuator): 1/k = 2/k_h + 1/k_a.
 double legAxialStiffness(double hinge_axial,
                          double actuator = std::numeric_limits<double>::infinity());
+/// A base and a platform hinge that differ, in series with the actuator: 1/k = 1/k_b + 1/k_p + 1/k_a.
+double legAxialStiffness(double base_hinge_axial, double platform_hinge_axial, double actuator);
 
 /// K = J_tᵀ·diag(k_leg)·J_t at `pose`, about Po, in B.
 Matrix6d stiffnessMatrix(const HexapodGeometry& geometry, const Pose& pose, const Vector6d& k_leg);

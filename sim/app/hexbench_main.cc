@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "kinematics/forward_kinematics.h"
@@ -128,15 +129,21 @@ void adaptLegTable(hexbench::sim::ResultTable& table, const hexbench::sim::Hexap
     for (auto& row : table.rows) row[2].number *= 1000.0;
   }
   if (!o.motor) return;
-  const double pitch = hexbench::kinematics::signedPitch(geometry.actuator());
-  const int counts = config.drive.encoder_counts_per_rev;
+  bool counted = false;  // a column of encoder counts when some leg's encoder has counts
+  for (int i = 0; i < hexbench::kinematics::kNumLegs; ++i) counted = counted || config.legDrive(i).encoder_counts_per_rev > 0;
   table.columns.push_back({"motor_angle_deg", 4});
-  if (counts > 0) table.columns.push_back({"encoder_counts", 0});
+  if (counted) table.columns.push_back({"encoder_counts", 0});
   for (auto& row : table.rows) {
+    const int leg = int(row[1].number) - 1;  // the leg column, 1..6
+    const hexbench::sim::DriveTrainParameters& drive = config.legDrive(leg);
+    const double pitch = hexbench::kinematics::signedPitch(geometry.actuator(leg));
     const double active = row[4].number * units::kUm;  // active_length_um
-    const double motor = -active / pitch * config.drive.harmonic_ratio;
+    const double motor = -active / pitch * drive.harmonic_ratio;
     row.push_back(hexbench::sim::Cell::of(motor / units::kDeg));
-    if (counts > 0) row.push_back(hexbench::sim::Cell::of(std::round(motor / (2.0 * units::kPi) * counts)));
+    if (counted)
+      row.push_back(drive.encoder_counts_per_rev > 0
+                        ? hexbench::sim::Cell::of(std::round(motor / (2.0 * units::kPi) * drive.encoder_counts_per_rev))
+                        : hexbench::sim::Cell::of(std::numeric_limits<double>::quiet_NaN()));  // no encoder
   }
 }
 
@@ -165,11 +172,16 @@ int runIk(const IkOptions& o) {
   adaptLegTable(table, config, geometry, o);
   print(table, o.common);
   if (o.common.format == "table") {
-    const auto& act = geometry.actuator();
     std::cout << "delta = L - L0; active = what the motor must produce (dL1); passive = spiral (dL2, eq. 13); "
-                 "twist = screw relative to nut (eq. 12)\n"
-              << "limits: stroke [" << act.stroke_min / units::kMm << ", " << act.stroke_max / units::kMm
-              << "] mm, hinge stop +-" << act.hinge_angle_limit / units::kDeg << " deg per bending axis\n";
+                 "twist = screw relative to nut (eq. 12)\n";
+    for (int i = 0; i < hexbench::kinematics::kNumLegs; ++i) {
+      if (geometry.legsAlike() && i > 0) break;
+      const auto& act = geometry.actuator(i);
+      std::cout << (geometry.legsAlike() ? "limits" : "leg " + std::to_string(i + 1) + " limits") << ": stroke ["
+                << act.stroke_min / units::kMm << ", " << act.stroke_max / units::kMm << "] mm, hinge stop +-"
+                << act.hinge_angle_limit / units::kDeg << " deg (base), +-" << act.platformHingeAngleLimit() / units::kDeg
+                << " deg (platform) per bending axis\n";
+    }
   }
   if (!limits.withinLimits()) {
     std::cerr << "hexbench ik: the pose is outside the hexapod's limits:\n";

@@ -40,9 +40,26 @@ kinematics::ExplicitParameters HexapodConfig::coordinates() const {
   return e;
 }
 
-kinematics::HexapodGeometry HexapodConfig::geometry() const {
+kinematics::ActuatorParameters HexapodConfig::legActuator(int leg) const {
+  const LegOverrides& own = legs[std::size_t(leg)];
   kinematics::ActuatorParameters a = actuator;
-  a.hinge_angle_limit = hinge.parameters().stop.limit();  // the kinematic limit is the hinge's stop
+  a.screw_lead = own.screw_lead.value_or(a.screw_lead);
+  a.screw_hand = own.screw_hand.value_or(a.screw_hand);
+  a.stroke_min = own.stroke_min.value_or(a.stroke_min);
+  a.stroke_max = own.stroke_max.value_or(a.stroke_max);
+  // The kinematic limits are the hinges' stops.
+  a.hinge_angle_limit = baseHinge(leg).parameters().stop.limit();
+  a.platform_hinge_angle_limit = platformHinge(leg).parameters().stop.limit();
+  return a;
+}
+
+bool HexapodConfig::legsDiffer() const {
+  return std::any_of(legs.begin(), legs.end(), [](const LegOverrides& leg) { return leg.any(); });
+}
+
+kinematics::HexapodGeometry HexapodConfig::geometry() const {
+  kinematics::LegActuators a;
+  for (int i = 0; i < kinematics::kNumLegs; ++i) a[std::size_t(i)] = legActuator(i);
   return kinematics::HexapodGeometry::fromCoordinates(coordinates(), a);
 }
 
@@ -59,16 +76,14 @@ bool HexapodConfig::isDefaultHexapod() const {
          same(k(hinge::kAxial, hinge::kAxial), paper::kHingeAxialStiffness.value) &&
          same(k(hinge::kBendX, hinge::kBendX), paper::kHingeBendingStiffness.value) &&
          same(payload.mass, paper::kPayloadMass.value * 1000.0) &&
-         !std::isfinite(actuator_stiffness) &&
-         std::none_of(leg_actuator_stiffness.begin(), leg_actuator_stiffness.end(),
-                      [](const std::optional<double>& own) { return own.has_value(); });
+         !std::isfinite(actuator_stiffness) && !legsDiffer();
 }
 
 kinematics::Vector6d HexapodConfig::legAxialStiffness() const {
-  const double hinge_axial = hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial);
+  const auto axial = [](const hinge::HingeModel& h) { return h.parameters().stiffness(hinge::kAxial, hinge::kAxial); };
   kinematics::Vector6d k;
   for (int i = 0; i < kinematics::kNumLegs; ++i)
-    k[i] = kinematics::legAxialStiffness(hinge_axial, legActuatorStiffness(i));
+    k[i] = kinematics::legAxialStiffness(axial(baseHinge(i)), axial(platformHinge(i)), legActuatorStiffness(i));
   return k;
 }
 

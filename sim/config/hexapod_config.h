@@ -62,6 +62,21 @@ struct JointCoordinates {
   std::optional<std::array<Eigen::Vector3d, kinematics::kNumLegs>> base_axes, platform_axes;
 };
 
+/// What `legs:` in the hexapod file gives one leg on top of the shared values; nothing = the
+/// shared value. Drive and hinges are resolved when read: the shared section with the leg's keys.
+struct LegOverrides {
+  std::optional<double> screw_lead;  // m per revolution
+  std::optional<kinematics::ScrewHand> screw_hand;
+  std::optional<double> stroke_min, stroke_max;  // m
+  std::optional<double> actuator_stiffness;      // N/m
+  std::optional<DriveTrainParameters> drive;
+  std::optional<hinge::HingeModel> base_hinge, platform_hinge;
+  bool any() const {
+    return screw_lead || screw_hand || stroke_min || stroke_max || actuator_stiffness || drive || base_hinge ||
+           platform_hinge;
+  }
+};
+
 struct HexapodConfig {
   std::string source;  // file it came from
   /// The geometry in one of two forms: the symmetric 6-6 layout, or (when set) joints.
@@ -70,25 +85,49 @@ struct HexapodConfig {
   /// m, in P: the point whose pose is commanded and reported, and about which rotations turn.
   /// The platform frame every kind and the model use is C: origin at the pivot, P's axes.
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
-  /// Lead, hand and stroke. Its hinge_angle_limit is not used: geometry() takes the limit from
-  /// the hinge's stop, so that the two cannot disagree.
+  /// Lead, hand and stroke shared by the legs. Its hinge stops are not used: legActuator() takes
+  /// them from the hinges' stops, so that the two cannot disagree.
   kinematics::ActuatorParameters actuator;
   /// Actuator axial stiffness in series with the hinges, N/m; infinity = rigid (the paper's
   /// co-simulation).
   double actuator_stiffness = std::numeric_limits<double>::infinity();
-  /// A leg's own actuator stiffness (legs 1..6 in code order), N/m, where `legs:` in the
-  /// hexapod file gives one; the others have the shared value. See legActuatorStiffness().
-  std::array<std::optional<double>, kinematics::kNumLegs> leg_actuator_stiffness;
-  double legActuatorStiffness(int leg) const {
-    return leg_actuator_stiffness[std::size_t(leg)].value_or(actuator_stiffness);
-  }
-  /// Every one of the twelve hinges.
+  /// The hinge shared by the twelve (a leg's own in `legs` replaces it for that hinge).
   hinge::HingeModel hinge = hinge::HingeModel::paperDefault();
+  /// Per leg (legs 1..6 in code order): what the hexapod file's `legs:` gives it.
+  std::array<LegOverrides, kinematics::kNumLegs> legs;
+  /// Leg i's values as used: its own where `legs` gives one, the shared one otherwise.
+  kinematics::ActuatorParameters legActuator(int leg) const;
+  double legActuatorStiffness(int leg) const {
+    return legs[std::size_t(leg)].actuator_stiffness.value_or(actuator_stiffness);
+  }
+  const DriveTrainParameters& legDrive(int leg) const {
+    const std::optional<DriveTrainParameters>& own = legs[std::size_t(leg)].drive;
+    return own ? *own : drive;
+  }
+  const hinge::HingeModel& baseHinge(int leg) const {
+    const std::optional<hinge::HingeModel>& own = legs[std::size_t(leg)].base_hinge;
+    return own ? *own : hinge;
+  }
+  const hinge::HingeModel& platformHinge(int leg) const {
+    const std::optional<hinge::HingeModel>& own = legs[std::size_t(leg)].platform_hinge;
+    return own ? *own : hinge;
+  }
+  /// Whether some leg has a value of its own.
+  bool legsDiffer() const;
+  /// Replaces every hinge, the shared one and each leg's own, by `change` of it (a sweep).
+  template <typename Change>
+  void changeEveryHinge(const Change& change) {
+    hinge = change(hinge);
+    for (LegOverrides& leg : legs) {
+      if (leg.base_hinge) leg.base_hinge = change(*leg.base_hinge);
+      if (leg.platform_hinge) leg.platform_hinge = change(*leg.platform_hinge);
+    }
+  }
   RigidBodyConfig platform;  // frame P
   RigidBodyConfig payload;   // mirror and cell, in frame P
   LegBodiesConfig leg_bodies;
-  /// Drive train of every leg. Its pitch is not used: the rig takes it from the actuator's lead
-  /// and hand (kinematics::signedPitch), as the model does.
+  /// Drive train shared by the legs (see legDrive()). Its pitch is not used: the rig takes it
+  /// from each leg's lead and hand (kinematics::signedPitch), as the model does.
   DriveTrainParameters drive;
   double homing_repeatability = 0.0;  // m, 1σ of the hall-switch home position per leg
   /// m, resolution of the magnetic scale, an absolute leg-length reading; 0 = no scale.
@@ -106,7 +145,7 @@ struct HexapodConfig {
   /// and payload, rigid actuators. Only then are the paper's figures this hexapod's own.
   bool isDefaultHexapod() const;
   /// Each leg's axial stiffness for the analytic K: its two hinges' axial stiffness in series
-  /// with its actuator (kinematics::legAxialStiffness), N/m.
+  /// with its actuator (kinematics::legAxialStiffness), N/m, each value the leg's own.
   kinematics::Vector6d legAxialStiffness() const;
   /// "1.2 t payload", from the payload's mass.
   std::string payloadLabel() const;

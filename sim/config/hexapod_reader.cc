@@ -74,65 +74,129 @@ hinge::CircularNotch readNotch(YamlMap map) {
   return n;
 }
 
-// The hinge section: stiffness as four values, a full matrix, or a notch geometry; stop, stress
-// anchor and section (from the notch when one is given), pivot drift and damping. Nothing when
-// a value is bad (the problem is recorded).
-std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map) {
-  const std::size_t problems_before = document.problems().size();
+// What the hinge keys say: the stiffness in one of its three forms, and the rest.
+struct HingeInputs {
+  enum class Form { kValues, kMatrix, kNotch };
+  Form form = Form::kValues;
+  std::string material;
+  hinge::CircularNotch notch;
+  Eigen::Matrix<double, 6, 6> matrix = Eigen::Matrix<double, 6, 6>::Zero();
+  hinge::DiagonalStiffness k;
+  hinge::StressParameters stress;  // its anchor_stress, throat_area and torsion_section_modulus
+  double limit = 0.0, stop_stiffness = 0.0;
+  hinge::PivotDrift pivot;
+  double damping_ratio = 0.0, damping_frequency = 0.0;
+};
+
+// Reads the hinge keys of `map` into `in`. A leg's own hinge (`own`) starts from the shared
+// hinge's inputs and every key is optional: each key given replaces the shared one. A key of
+// another stiffness form replaces the shared form; leaving it, the new form's keys are all
+// required (four values, and the stress keys when the shared hinge was a notch).
+void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool own) {
+  using Form = HingeInputs::Form;
+  const auto take = [&](const std::string& key, const Range& range, double& target, bool required) {
+    if (required || map.has(key)) target = map.quantity(key, range);
+  };
   std::vector<std::string> material_names;
   for (const hinge::Material& m : hinge::knownMaterials()) material_names.push_back(m.name);
-  const std::string material_name = map.choice("material", material_names);
-  std::optional<hinge::CircularNotch> notch;
-  std::optional<Eigen::Matrix<double, 6, 6>> matrix;
-  hinge::DiagonalStiffness k;
-  hinge::StressParameters stress;
+  if (!own || map.has("material")) in.material = map.choice("material", material_names);
+  const Form before = in.form;
   if (map.has("notch")) {
-    notch = readNotch(map.map("notch"));
+    in.form = Form::kNotch;
+    in.notch = readNotch(map.map("notch"));
     const std::string message =
         "the notch geometry gives the hinge's stiffness and stress; give either notch or this key, not both";
     rejectKeys(document, map, {"stiffness_matrix_SI"}, message);
     rejectKeys(document, map, kStiffnessKeys, message);
     rejectKeys(document, map, kStressKeys, message);
   } else {
-    matrix = map.optionalMatrix6("stiffness_matrix_SI");
-    if (matrix) {
+    const bool values_given =
+        std::any_of(kStiffnessKeys.begin(), kStiffnessKeys.end(), [&](const std::string& key) { return map.has(key); });
+    if (const std::optional<Eigen::Matrix<double, 6, 6>> matrix = map.optionalMatrix6("stiffness_matrix_SI")) {
+      in.form = Form::kMatrix;
+      in.matrix = *matrix;
       rejectKeys(document, map, kStiffnessKeys, "give either stiffness_matrix_SI or the four stiffness values, not both");
-    } else {
-      k.axial = map.quantity(kStiffnessKeys[0], Range::positive(kMaxStiffness_N_per_m));
-      k.shear_x = k.shear_y = map.quantity(kStiffnessKeys[1], Range::positive(kMaxStiffness_N_per_m));
-      k.bending_x = k.bending_y = map.quantity(kStiffnessKeys[2], Range::positive(kMaxRotationalStiffness_Nm_per_rad));
-      k.torsion = map.quantity(kStiffnessKeys[3], Range::positive(kMaxRotationalStiffness_Nm_per_rad));
+    } else if (!own || values_given) {
+      const bool all = !own || before != Form::kValues;
+      in.form = Form::kValues;
+      take(kStiffnessKeys[0], Range::positive(kMaxStiffness_N_per_m), in.k.axial, all);
+      take(kStiffnessKeys[1], Range::positive(kMaxStiffness_N_per_m), in.k.shear_x, all);
+      take(kStiffnessKeys[2], Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.k.bending_x, all);
+      take(kStiffnessKeys[3], Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.k.torsion, all);
+      in.k.shear_y = in.k.shear_x;
+      in.k.bending_y = in.k.bending_x;
     }
-    stress.anchor_stress = map.quantity(kStressKeys[0], Range::positive(1e5));
-    stress.anchor_youngs_modulus = hinge::material17_4PH().youngs_modulus;  // the paper's FEA
-    stress.throat_area = map.quantity(kStressKeys[1], Range::positive(1e6));
-    stress.torsion_section_modulus = map.quantity(kStressKeys[2], Range::positive(1e9));
+    if (in.form == Form::kNotch) {
+      rejectKeys(document, map, kStressKeys,
+                 "the shared hinge's notch gives this hinge's stress; give the stiffness (four values or "
+                 "stiffness_matrix_SI) with it, or a notch of its own");
+    } else {
+      const bool all = !own || before == Form::kNotch;
+      take(kStressKeys[0], Range::positive(1e5), in.stress.anchor_stress, all);
+      take(kStressKeys[1], Range::positive(1e6), in.stress.throat_area, all);
+      take(kStressKeys[2], Range::positive(1e9), in.stress.torsion_section_modulus, all);
+    }
   }
-  const double limit = map.quantity("rotation_limit_deg", {0.0, 90.0, true, true});
-  const double stop_stiffness = map.quantity("stop_stiffness_Nm_per_rad", Range::positive(kMaxRotationalStiffness_Nm_per_rad));
-  stress.anchor_angle = limit;
-  hinge::PivotDrift pivot;
-  pivot.along = map.quantity("pivot_drift_along_m_per_rad", Range::closed(-1.0, 1.0));
-  pivot.across = map.quantity("pivot_drift_across_m_per_rad", Range::closed(-1.0, 1.0));
-  const double damping_ratio = map.quantity("damping_ratio", Range::closed(0.0, 10.0));
-  const double damping_frequency = map.quantity("damping_reference_frequency_Hz", Range::positive(1e6));
+  take("rotation_limit_deg", {0.0, 90.0, true, true}, in.limit, !own);
+  take("stop_stiffness_Nm_per_rad", Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.stop_stiffness, !own);
+  take("pivot_drift_along_m_per_rad", Range::closed(-1.0, 1.0), in.pivot.along, !own);
+  take("pivot_drift_across_m_per_rad", Range::closed(-1.0, 1.0), in.pivot.across, !own);
+  take("damping_ratio", Range::closed(0.0, 10.0), in.damping_ratio, !own);
+  take("damping_reference_frequency_Hz", Range::positive(1e6), in.damping_frequency, !own);
   map.finish();
-  if (!map.usable() || document.problems().size() != problems_before) return std::nullopt;
+}
+
+// The hinge the inputs describe; nothing when they cannot (the problem is recorded at `map`).
+std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMap& map, const HingeInputs& in) {
+  using Form = HingeInputs::Form;
   try {
-    const hinge::Material material = hinge::materialByName(material_name);
-    if (notch) {
-      k = hinge::notchHingeStiffness({*notch, *notch, material});
-      stress = hinge::notchStressParameters(*notch, material, limit);
+    const hinge::Material material = hinge::materialByName(in.material);
+    hinge::DiagonalStiffness k = in.k;
+    hinge::StressParameters stress = in.stress;
+    stress.anchor_youngs_modulus = hinge::material17_4PH().youngs_modulus;  // the paper's FEA
+    stress.anchor_angle = in.limit;
+    if (in.form == Form::kNotch) {
+      k = hinge::notchHingeStiffness({in.notch, in.notch, material});
+      stress = hinge::notchStressParameters(in.notch, material, in.limit);
     }
     const hinge::HingeStiffness stiffness =
-        matrix ? hinge::HingeStiffness::fromMatrix(*matrix) : hinge::HingeStiffness::diagonal(k);
-    return hinge::HingeModel({stiffness, hinge::HingeDamping::ratio(damping_ratio, damping_frequency),
-                              hinge::MechanicalStop(limit, stop_stiffness), hinge::StressModel(stress),
-                              material, pivot});
+        in.form == Form::kMatrix ? hinge::HingeStiffness::fromMatrix(in.matrix) : hinge::HingeStiffness::diagonal(k);
+    return hinge::HingeModel({stiffness, hinge::HingeDamping::ratio(in.damping_ratio, in.damping_frequency),
+                              hinge::MechanicalStop(in.limit, in.stop_stiffness), hinge::StressModel(stress), material,
+                              in.pivot});
   } catch (const hexbench::InvalidParameters& e) {
-    for (const std::string& problem : e.problems()) document.addProblem(map.mark(), "hinge", "", problem);
+    for (const std::string& problem : e.problems()) document.addProblem(map.mark(), map.path(), "", problem);
   }
   return std::nullopt;
+}
+
+// The hinge section: stiffness as four values, a full matrix, or a notch geometry; stop, stress
+// anchor and section (from the notch when one is given), pivot drift and damping. Nothing when
+// a value is bad (the problem is recorded). With `shared`, a leg's own hinge on top of it.
+std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map, HingeInputs& in, bool own) {
+  const std::size_t problems_before = document.problems().size();
+  readHingeInputs(document, map, in, own);
+  if (!map.usable() || document.problems().size() != problems_before) return std::nullopt;
+  return buildHinge(document, map, in);
+}
+
+// The drive keys of `map` into `d`; for a leg's own drive (`own`) every key is optional.
+void readDrive(YamlMap& map, DriveTrainParameters& d, bool own) {
+  const auto take = [&](const std::string& key, const Range& range, double& target) {
+    if (!own || map.has(key)) target = map.quantity(key, range);
+  };
+  const auto whole = [&](const std::string& key, const Range& range, int& target) {
+    if (!own || map.has(key)) target = map.integer(key, range);
+  };
+  take("harmonic_ratio", Range::positive(1e4), d.harmonic_ratio);
+  whole("encoder_counts_per_rev", Range::closed(0, 1e8), d.encoder_counts_per_rev);
+  whole("dead_band_counts", Range::closed(0, 1e6), d.dead_band_counts);
+  take("transmission_error_arcsec", Range::nonNegative(3600), d.transmission_error);
+  take("lost_motion_arcsec", Range::nonNegative(3600), d.lost_motion);
+  take("smallest_step_nm", Range::nonNegative(1e6), d.smallest_step);
+  take("lead_error_periodic_um", Range::nonNegative(1e3), d.lead_error_periodic);
+  take("lead_error_cumulative_ratio", Range::nonNegative(0.01), d.lead_error_cumulative);
+  take("thermal_expansion_um_per_K", Range::nonNegative(1e3), d.thermal_expansion);
 }
 
 // geometry: the symmetric keys or `joints`, exactly one of the two forms.
@@ -185,6 +249,66 @@ void readGeometry(YamlDocument& document, YamlMap& geometry, HexapodConfig& c) {
   c.symmetric.azimuth_offset = geometry.quantity("azimuth_offset_deg", Range::closed(-360.0, 360.0));
 }
 
+// Keys of the drive section that belong to the hexapod, not to a leg's drive train.
+const std::vector<std::string> kSharedDriveKeys = {"homing_repeatability_um", "magnetic_scale_resolution_um"};
+
+// `legs:` — a leg's own actuator, drive and hinges on top of the shared sections:
+//   legs: [{leg: 3, actuator: {stroke_max_mm: 8}, drive: {harmonic_ratio: 80},
+//           hinge_base: {bending_stiffness_Nm_per_rad: 1.3e3}, hinge_platform: {...}}]
+// Every key of a section is optional there; `leg` is 1..6, each leg once.
+void readLegs(YamlDocument& document, YamlMap& root, const HingeInputs& shared_hinge, bool hinge_read, HexapodConfig& c,
+              std::array<std::optional<YamlMap>, kinematics::kNumLegs>& leg_maps) {
+  std::array<bool, kinematics::kNumLegs> seen{};
+  for (YamlMap leg : root.mapList("legs")) {
+    const int number = leg.integer("leg", Range::closed(1, kinematics::kNumLegs));
+    if (!(number >= 1 && number <= kinematics::kNumLegs)) {
+      leg.claimAll();
+      leg.finish();
+      continue;
+    }
+    const std::size_t i = std::size_t(number - 1);
+    if (seen[i])
+      document.addProblem(leg.valueMarkOf("leg"), leg.pathOf("leg"), std::to_string(number),
+                          "this leg is already given above; give each leg once");
+    seen[i] = true;
+    leg_maps[i] = leg;
+    LegOverrides& own = c.legs[i];
+    if (leg.has("actuator")) {
+      YamlMap a = leg.map("actuator");
+      own.screw_lead = a.optionalQuantity("screw_lead_mm", Range::positive(1e3));
+      if (a.has("screw_hand"))
+        own.screw_hand = a.choice("screw_hand", {"right", "left"}) == "left" ? ScrewHand::kLeft : ScrewHand::kRight;
+      own.stroke_min = a.optionalQuantity("stroke_min_mm", Range::closed(-kMaxLength_mm, 0.0));
+      own.stroke_max = a.optionalQuantity("stroke_max_mm", Range::closed(0.0, kMaxLength_mm));
+      own.actuator_stiffness = a.optionalQuantity("axial_stiffness_N_per_m", Range::positive(kMaxStiffness_N_per_m));
+      if ((own.stroke_min || own.stroke_max) && own.stroke_min.value_or(c.actuator.stroke_min) == 0.0 &&
+          own.stroke_max.value_or(c.actuator.stroke_max) == 0.0)
+        document.addProblem(a.mark(), a.path(), "0", "this leg's stroke_min_mm and stroke_max_mm are both 0: it could not move");
+      a.finish();
+    }
+    if (leg.has("drive")) {
+      YamlMap d = leg.map("drive");
+      rejectKeys(document, d, kSharedDriveKeys, "shared by the legs: give it in the drive section");
+      DriveTrainParameters drive = c.drive;
+      readDrive(d, drive, true);
+      d.finish();
+      own.drive = drive;
+    }
+    for (const char* key : {"hinge_base", "hinge_platform"}) {
+      if (!leg.has(key)) continue;
+      YamlMap h = leg.map(key);
+      if (!hinge_read) {  // the shared hinge has problems of its own; this one builds on it
+        h.claimAll();
+        continue;
+      }
+      HingeInputs inputs = shared_hinge;
+      std::optional<hinge::HingeModel> model = readHinge(document, h, inputs, true);
+      (std::string(key) == "hinge_base" ? own.base_hinge : own.platform_hinge) = model;
+    }
+    leg.finish();
+  }
+}
+
 }  // namespace
 
 HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
@@ -216,21 +340,15 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   actuator.finish();
 
   YamlMap hinge = root.map("hinge");
-  std::optional<hinge::HingeModel> hinge_model = readHinge(document, hinge);
+  HingeInputs shared_hinge;
+  std::optional<hinge::HingeModel> hinge_model = readHinge(document, hinge, shared_hinge, false);
+  const bool hinge_read = hinge_model.has_value();
 
   c.platform = readBody(document, root.map("platform"));
   c.payload = readBody(document, root.map("payload"));
 
   YamlMap drive = root.map("drive");
-  c.drive.harmonic_ratio = drive.quantity("harmonic_ratio", Range::positive(1e4));
-  c.drive.encoder_counts_per_rev = drive.integer("encoder_counts_per_rev", Range::closed(0, 1e8));
-  c.drive.dead_band_counts = drive.integer("dead_band_counts", Range::closed(0, 1e6));
-  c.drive.transmission_error = drive.quantity("transmission_error_arcsec", Range::nonNegative(3600));
-  c.drive.lost_motion = drive.quantity("lost_motion_arcsec", Range::nonNegative(3600));
-  c.drive.smallest_step = drive.quantity("smallest_step_nm", Range::nonNegative(1e6));
-  c.drive.lead_error_periodic = drive.quantity("lead_error_periodic_um", Range::nonNegative(1e3));
-  c.drive.lead_error_cumulative = drive.quantity("lead_error_cumulative_ratio", Range::nonNegative(0.01));
-  c.drive.thermal_expansion = drive.quantity("thermal_expansion_um_per_K", Range::nonNegative(1e3));
+  readDrive(drive, c.drive, false);
   c.homing_repeatability = drive.quantity("homing_repeatability_um", Range::nonNegative(1e3));
   c.magnetic_scale_resolution = drive.quantity("magnetic_scale_resolution_um", Range::nonNegative(1e3));
   drive.finish();
@@ -242,24 +360,8 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   legs.finish();
   // legs: values of single legs on top of the shared ones (optional), each leg at most once.
   root.claim("legs");  // known, so that a misspelt key is told it exists
-  if (root.has("legs")) {
-    std::array<bool, kinematics::kNumLegs> seen{};
-    for (YamlMap leg : root.mapList("legs")) {
-      const int number = leg.integer("leg", Range::closed(1, kinematics::kNumLegs));
-      if (number >= 1 && number <= kinematics::kNumLegs) {
-        if (seen[std::size_t(number - 1)])
-          document.addProblem(leg.valueMarkOf("leg"), leg.pathOf("leg"), std::to_string(number),
-                              "this leg is already given above; give each leg once");
-        seen[std::size_t(number - 1)] = true;
-        if (const std::optional<double> k = leg.optionalQuantity("actuator_axial_stiffness_N_per_m",
-                                                                Range::positive(kMaxStiffness_N_per_m)))
-          c.leg_actuator_stiffness[std::size_t(number - 1)] = *k;
-      } else {
-        leg.claimAll();
-      }
-      leg.finish();
-    }
-  }
+  std::array<std::optional<YamlMap>, kinematics::kNumLegs> leg_maps;
+  if (root.has("legs")) readLegs(document, root, shared_hinge, hinge_read, c, leg_maps);
   root.finish();
 
   // Cross-field checks of the geometry, once every field read cleanly.
@@ -272,7 +374,14 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
         // At the key the problem is about, where there is one.
         const auto has = [&](const char* text) { return problem.find(text) != std::string::npos; };
         if (has("stroke_min")) {
-          document.addProblem(actuator.valueMarkOf("stroke_min_mm"), actuator.pathOf("stroke_min_mm"), "", problem);
+          // At the leg's own stroke_min_mm where it has one ("leg 3: ..."), else the shared one.
+          YamlMap at = actuator;
+          for (std::size_t i = 0; i < kinematics::kNumLegs; ++i)
+            if (c.legs[i].stroke_min && leg_maps[i] && problem.rfind("leg " + std::to_string(i + 1) + ":", 0) == 0) {
+              at = leg_maps[i]->map("actuator");
+              at.claimAll();
+            }
+          document.addProblem(at.valueMarkOf("stroke_min_mm"), at.pathOf("stroke_min_mm"), "", problem);
           continue;
         }
         std::string key;

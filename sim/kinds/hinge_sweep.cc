@@ -44,12 +44,15 @@ class HingeSweepJob : public ScenarioJob {
     for (int q = 0; q < kGroups; ++q) {
       for (const double factor : factors_) {
         HexapodConfig c = config_;
-        hinge::HingeModelParameters p = c.hinge.parameters();
         hinge::Vector6d scale = hinge::Vector6d::Ones();
         for (const int index : coordinates[q])
           if (index >= 0) scale[index] = factor;
-        p.stiffness = p.stiffness.scaledPerCoordinate(scale);  // couplings of a 6x6 hinge scale with it
-        c.hinge = hinge::HingeModel(p);
+        // Every hinge, a leg's own too; couplings of a 6x6 hinge scale with it.
+        c.changeEveryHinge([&](const hinge::HingeModel& h) {
+          hinge::HingeModelParameters p = h.parameters();
+          p.stiffness = p.stiffness.scaledPerCoordinate(scale);
+          return hinge::HingeModel(p);
+        });
         const CompliantModel model(c, ModelOptions{});
         ModelWorkspace workspace(model, solver_);
         double worst[4] = {0, 0, 0, 0};

@@ -66,6 +66,66 @@ Json geometryJson(const HexapodConfig& h) {
   return g;
 }
 
+Json matrixJson(const hinge::Matrix6d& m) {
+  Json rows = Json::array();
+  for (int row = 0; row < 6; ++row) {
+    Json values = Json::array();
+    for (int column = 0; column < 6; ++column) values.push_back(m(row, column));
+    rows.push_back(values);
+  }
+  return rows;
+}
+
+// One hinge as used, whatever form its file gave (values, matrix or notch).
+Json hingeJson(const hinge::HingeModel& model) {
+  const hinge::HingeModelParameters& p = model.parameters();
+  const hinge::StressParameters& stress = p.stress.parameters();
+  return {{"material", p.material.name},
+          {"stiffness_matrix_SI", matrixJson(p.stiffness.matrix())},
+          {"damping_matrix_SI", matrixJson(model.dampingMatrix())},
+          {"rotation_limit_deg", p.stop.limit() / units::kDeg},
+          {"stop_stiffness_Nm_per_rad", p.stop.stopStiffness()},
+          {"stress_anchor", {{"angle_deg", stress.anchor_angle / units::kDeg},
+                             {"stress_MPa", stress.anchor_stress / units::kMPa},
+                             {"youngs_modulus_GPa", stress.anchor_youngs_modulus / 1e9},
+                             {"throat_area_mm2", stress.throat_area / (units::kMm * units::kMm)},
+                             {"torsion_section_modulus_mm3", stress.torsion_section_modulus / (units::kMm * units::kMm * units::kMm)}}},
+          {"stress_at_limit_MPa", model.vonMisesAtStop() / units::kMPa},
+          {"pivot_drift_along_m_per_rad", p.pivot.along},
+          {"pivot_drift_across_m_per_rad", p.pivot.across}};
+}
+
+// Every leg's values as used: its own where `legs:` gives one, the shared ones otherwise; an
+// actuator stiffness of null is a rigid actuator.
+Json legsJson(const HexapodConfig& h) {
+  Json legs = Json::array();
+  for (int i = 0; i < kinematics::kNumLegs; ++i) {
+    const kinematics::ActuatorParameters a = h.legActuator(i);
+    const DriveTrainParameters& d = h.legDrive(i);
+    const double k = h.legActuatorStiffness(i);
+    legs.push_back(
+        {{"leg", i + 1},
+         {"own_values", h.legs[std::size_t(i)].any()},
+         {"actuator", {{"screw_lead_mm", a.screw_lead / units::kMm},
+                       {"screw_hand", a.screw_hand == kinematics::ScrewHand::kLeft ? "left" : "right"},
+                       {"stroke_min_mm", a.stroke_min / units::kMm},
+                       {"stroke_max_mm", a.stroke_max / units::kMm},
+                       {"axial_stiffness_N_per_m", std::isfinite(k) ? Json(k) : Json(nullptr)}}},
+         {"drive", {{"harmonic_ratio", d.harmonic_ratio},
+                    {"encoder_counts_per_rev", d.encoder_counts_per_rev},
+                    {"dead_band_counts", d.dead_band_counts},
+                    {"transmission_error_arcsec", d.transmission_error / units::kArcsec},
+                    {"lost_motion_arcsec", d.lost_motion / units::kArcsec},
+                    {"smallest_step_nm", d.smallest_step / units::kNm},
+                    {"lead_error_periodic_um", d.lead_error_periodic / units::kUm},
+                    {"lead_error_cumulative_ratio", d.lead_error_cumulative},
+                    {"thermal_expansion_um_per_K", d.thermal_expansion / units::kUm}}},
+         {"hinge_base", hingeJson(h.baseHinge(i))},
+         {"hinge_platform", hingeJson(h.platformHinge(i))}});
+  }
+  return legs;
+}
+
 }  // namespace
 
 Json Scenario::record() const {
@@ -84,20 +144,9 @@ Json Scenario::record() const {
   if (context.hexapod_replaced_by_run)
     hexapod["replaces_the_scenarios"] = context.hexapod_replaced.empty() ? Json(nullptr) : Json(context.hexapod_replaced);
   hexapod["geometry"] = geometryJson(h);
-  hexapod["screw_lead_mm"] = h.actuator.screw_lead / units::kMm;
-  hexapod["hinge_rotation_limit_rad"] = h.hinge.parameters().stop.limit();
-  Json per_leg = Json::array();  // as used: a leg's own value or the shared one; null = rigid
-  for (int i = 0; i < kinematics::kNumLegs; ++i) per_leg.push_back(h.legActuatorStiffness(i));
-  hexapod["actuator_axial_stiffness_N_per_m"] = per_leg;
-  Json stiffness = Json::array();
-  for (int row = 0; row < 6; ++row) {
-    Json values = Json::array();
-    for (int column = 0; column < 6; ++column) values.push_back(h.hinge.parameters().stiffness(row, column));
-    stiffness.push_back(values);
-  }
-  hexapod["hinge_stiffness_SI"] = stiffness;
-  hexapod["hinge_material"] = h.hinge.parameters().material.name;
-  hexapod["hinge_stress_at_limit_MPa"] = h.hinge.vonMisesAtStop() / units::kMPa;
+  hexapod["legs"] = legsJson(h);
+  hexapod["homing_repeatability_um"] = h.homing_repeatability / units::kUm;
+  hexapod["magnetic_scale_resolution_um"] = h.magnetic_scale_resolution / units::kUm;
   hexapod["payload_mass_kg"] = h.payload.mass;
   hexapod["platform_mass_kg"] = h.platform.mass;
   r["inputs"] = {{"hexapod", hexapod}, {"parameters", job->inputs()}};

@@ -19,7 +19,7 @@ class StiffnessJob : public ScenarioJob {
  public:
   StiffnessJob(const HexapodConfig& hexapod, NamedPose pose, Eigen::Vector3d point)
       : geometry_(hexapod.geometry()),
-        hinge_axial_(hexapod.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial)),
+        legs_(legsText(hexapod)),
         default_hexapod_(hexapod.isDefaultHexapod()),
         pivot_(!hexapod.pivot.isZero()),
         k_leg_(hexapod.legAxialStiffness()), pose_(std::move(pose)),
@@ -50,8 +50,7 @@ class StiffnessJob : public ScenarioJob {
     row("lateral x, rotation held", s.lateral_x_rotation_held, nan, nan);
     row("lateral y, rotation held", s.lateral_y_rotation_held, nan, nan);
     row("vertical, rotation held", s.vertical_rotation_held, nan, nan);
-    summary.notes = "K = J^T diag(k_leg) J (kinematics/stiffness.h): legs of two hinges (axial " + formatNumber(hinge_axial_) +
-                    " N/m each) in series with the actuator. Left out: the hinges' bending, which stiffens the "
+    summary.notes = "K = J^T diag(k_leg) J (kinematics/stiffness.h): " + legs_ + ". Left out: the hinges' bending, which stiffens the "
                     "hexapod, and the screws' back-drive through the hinges' torsion, which softens each leg; the "
                     "compliant model (lateral_stiffness) has both, and differs from this figure in either direction "
                     "with the hinges. " + paperFigures(default_hexapod_) +
@@ -86,13 +85,25 @@ class StiffnessJob : public ScenarioJob {
   Json inputs() const override {
     return {{"pose", poseJson(pose_)},
             {"point_mm", {p_PoQ_P_[0] / kMm, p_PoQ_P_[1] / kMm, p_PoQ_P_[2] / kMm}},
-            {"hinge_axial_stiffness_N_per_m", hinge_axial_},
+            {"leg_axial_stiffness_N_per_m", std::vector<double>(k_leg_.data(), k_leg_.data() + k_leg_.size())},
             {"actuator_stiffness_N_per_m", actuator_}};
   }
 
  private:
+  // What the legs are made of, for the note: "legs of two hinges (axial ... N/m each) in series
+  // with the actuator", or each leg's k_leg where the legs differ.
+  static std::string legsText(const HexapodConfig& h) {
+    const double shared = h.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial);
+    if (!h.legsDiffer())
+      return "legs of two hinges (axial " + formatNumber(shared) + " N/m each) in series with the actuator";
+    const kinematics::Vector6d k = h.legAxialStiffness();
+    std::string text = "each leg its two hinges in series with its actuator, with the legs' own values: k_leg = [";
+    for (int i = 0; i < kinematics::kNumLegs; ++i) text += (i ? ", " : "") + formatNumber(k[i], 4);
+    return text + "] N/m for legs 1-6";
+  }
+
   kinematics::HexapodGeometry geometry_;
-  double hinge_axial_;
+  std::string legs_;
   bool default_hexapod_;
   bool pivot_;  // poses and the matrix are about the pivot, not P's origin
   kinematics::Vector6d k_leg_;  // N/m, each leg's hinges and actuator in series

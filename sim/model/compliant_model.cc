@@ -53,6 +53,12 @@ SimTK::MassProperties platformBody(const HexapodConfig& c, bool payload) {
   return SimTK::MassProperties(mass, mass > 0.0 ? first_moment / mass : SimTK::Vec3(0), inertia);
 }
 
+std::array<double, 6> legPitches(const kinematics::HexapodGeometry& geometry) {
+  std::array<double, 6> pitch;
+  for (int i = 0; i < kinematics::kNumLegs; ++i) pitch[std::size_t(i)] = kinematics::signedPitch(geometry.actuator(i));
+  return pitch;
+}
+
 double lengthScale(const kinematics::HexapodGeometry& geometry) {
   double size = 1.0;
   for (int i = 0; i < kinematics::kNumLegs; ++i)
@@ -74,7 +80,7 @@ const char* toString(StaticStatus status) {
 
 struct CompliantModel::Impl {
   Impl(const HexapodConfig& c, const ModelOptions& o)
-      : config(c), options(o), geometry(c.geometry()), signed_pitch(kinematics::signedPitch(geometry.actuator())),
+      : config(c), options(o), geometry(c.geometry()), signed_pitch(legPitches(geometry)),
         length_scale(lengthScale(geometry)), matter(system), forces(system) {
     using namespace SimTK;
     const kinematics::Transform X_home = kinematics::transformFromPose(geometry.homePose());
@@ -96,7 +102,7 @@ struct CompliantModel::Impl {
       const double nut_mass = compliant_actuator ? 0.5 * c.leg_bodies.nut_mass : c.leg_bodies.nut_mass;
       nuts[leg] = MobilizedBody::Screw(screws[leg], Transform(Vec3(0, 0, L0)),
                                        Body::Rigid(cylinder(nut_mass, kNutCom, kNutRadius, kNutLength)), Transform(),
-                                       signed_pitch);
+                                       signed_pitch[leg]);
       upper[leg] = nuts[leg];
       if (compliant_actuator) {
         // The actuator's own axial stiffness in series: the rod slides along the leg on the nut
@@ -107,13 +113,13 @@ struct CompliantModel::Impl {
         Force::MobilityLinearSpring(forces, rods[leg], MobilizerQIndex(0), actuator_stiffness, 0.0);
         upper[leg] = rods[leg];
       }
-      auto* base = new HingeForce(c.hinge, matter.Ground(), X_G_Hb, housings[leg], Transform());
+      auto* base = new HingeForce(c.baseHinge(i), matter.Ground(), X_G_Hb, housings[leg], Transform());
       Force::Custom(forces, base);  // the force subsystem owns the implementation
       base_hinges[leg] = base;
       // The nut's frame at home is the housing's; the platform hinge frame M on the nut is turned
       // so that it coincides with the platform's hinge frame at home (no preload).
       const ::Eigen::Matrix3d R_nut_M = geometry.R_BHb(i).transpose() * X_home.R_BP * geometry.R_PHp(i);
-      auto* top = new HingeForce(c.hinge, platform, Transform(toRotation(geometry.R_PHp(i)), toVec3(geometry.p_PoAi_P(i))),
+      auto* top = new HingeForce(c.platformHinge(i), platform, Transform(toRotation(geometry.R_PHp(i)), toVec3(geometry.p_PoAi_P(i))),
                                  upper[leg], Transform(toRotation(R_nut_M)));
       Force::Custom(forces, top);
       platform_hinges[leg] = top;
@@ -155,9 +161,9 @@ struct CompliantModel::Impl {
   const HexapodConfig config;
   const ModelOptions options;
   const kinematics::HexapodGeometry geometry;
-  // Screw mobilizer pitch, m per rad of the nut relative to the screw: lead/2π, negative for a
-  // left-hand thread.
-  const double signed_pitch;
+  // Each leg's screw mobilizer pitch, m per rad of the nut relative to the screw: lead/2π,
+  // negative for a left-hand thread.
+  const std::array<double, 6> signed_pitch;
   // m: at least 1 m and at least the size of the hexapod; positions are rounded relative to it.
   const double length_scale;
   SimTK::MultibodySystem system;
@@ -193,7 +199,7 @@ kinematics::Vector6d CompliantModel::motorAngles(const kinematics::Pose& pose, b
     // The nut's advance is pitch × (its turn relative to the screw) = pitch × (twist − motor
     // angle): the motor supplies δL1 = −pitch·θ (eq. 6), the twist supplies δL2 (eq. 13).
     const double active = passive_spiral_correction ? leg.active_length : leg.delta_length;
-    angles[i] = -active / impl_->signed_pitch;
+    angles[i] = -active / impl_->signed_pitch[std::size_t(i)];
   }
   return angles;
 }
@@ -218,7 +224,7 @@ struct ModelWorkspace::Data {
                                    Rotation(angles[leg].base.about_second_axis, YAxis);
       m.housings[leg].setQToFitTransform(state, Transform(R_F_housing, Vec3(0)));
       m.screws[leg].setOneQ(state, 0, motor_angles[int(leg)]);
-      m.nuts[leg].setOneQ(state, 0, ik.legs[leg].delta_length / m.signed_pitch);
+      m.nuts[leg].setOneQ(state, 0, ik.legs[leg].delta_length / m.signed_pitch[leg]);
       if (m.rods[leg].isInSubsystem()) m.rods[leg].setOneQ(state, 0, 0.0);
     }
   }

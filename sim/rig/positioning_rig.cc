@@ -34,25 +34,28 @@ void ErrorSources::set(const std::string& name, bool on) {
 PositioningRig::PositioningRig(const HexapodConfig& config, const ErrorSources& sources, const SensorParameters& sensors,
                                std::uint64_t seed, const StaticOptions& solver)
     : model_(config), workspace_(model_, solver), sources_(sources), sensors_(sensors), rng_(seed) {
-  DriveTrainParameters p = config.drive;
-  p.pitch = kinematics::signedPitch(config.actuator);  // the model's pitch, from one place
-  if (!sources.quantisation) p.encoder_counts_per_rev = 0;
-  if (!sources.dead_band || !sources.quantisation) p.dead_band_counts = 0;
-  if (!sources.transmission_error) p.transmission_error = 0.0;
-  if (!sources.lost_motion) p.lost_motion = 0.0;
-  if (!sources.stick_slip) p.smallest_step = 0.0;
-  if (!sources.lead_error) p.lead_error_periodic = p.lead_error_cumulative = 0.0;
-  thermal_expansion_ = sources.thermal_drift ? p.thermal_expansion : 0.0;
-  p.thermal_expansion = thermal_expansion_;
-  pitch_ = p.pitch;
-  drives_.assign(6, DriveTrain(p));
+  // Each leg's drive, its pitch the model's (from one place), with the sources that are off removed.
+  std::array<double, 6> pitch{};
+  for (int i = 0; i < 6; ++i) {
+    DriveTrainParameters p = config.legDrive(i);
+    p.pitch = kinematics::signedPitch(model_.geometry().actuator(i));
+    if (!sources.quantisation) p.encoder_counts_per_rev = 0;
+    if (!sources.dead_band || !sources.quantisation) p.dead_band_counts = 0;
+    if (!sources.transmission_error) p.transmission_error = 0.0;
+    if (!sources.lost_motion) p.lost_motion = 0.0;
+    if (!sources.stick_slip) p.smallest_step = 0.0;
+    if (!sources.lead_error) p.lead_error_periodic = p.lead_error_cumulative = 0.0;
+    if (!sources.thermal_drift) p.thermal_expansion = 0.0;
+    pitch[std::size_t(i)] = p.pitch;
+    drives_.emplace_back(p);
+  }
   std::normal_distribution<double> normal(0.0, 1.0);
   scale_resolution_ = config.magnetic_scale_resolution;
   for (int i = 0; i < 6; ++i) {
     double offset = sources.homing ? config.homing_repeatability * normal(rng_) : 0.0;  // m of leg
     // With a magnetic scale the home is read absolutely and corrected to within its resolution.
     if (scale_resolution_ > 0.0) offset -= scale_resolution_ * std::round(offset / scale_resolution_);
-    home_offset_[i] = offset / pitch_;
+    home_offset_[i] = offset / pitch[std::size_t(i)];
   }
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   gain_error_ = sensors.linear_error * unit(rng_);

@@ -82,7 +82,7 @@ class PositioningRig {
   kinematics::Vector6d home_offset_ = kinematics::Vector6d::Zero();  // rad of screw, hall-switch homing
   ErrorSources sources_;
   SensorParameters sensors_;
-  double pitch_ = 0.0, thermal_expansion_ = 0.0, scale_resolution_ = 0.0;
+  double scale_resolution_ = 0.0;
   double time_ = 0.0, gain_error_ = 0.0;
   int out_of_range_ = 0;
   std::mt19937_64 rng_;

@@ -41,7 +41,7 @@ double passiveLengthFromJointChains(const HexapodGeometry& g, const Pose& pose, 
   const Eigen::Matrix3d R_lower_upper = R_B_lower.transpose() * R_B_upper;
   EXPECT_NEAR(R_lower_upper(2, 2), 1.0, 1e-14);  // both z axes lie on the leg; measured 6.7e-16 (rounding)
   const double psi = std::atan2(R_lower_upper(1, 0), R_lower_upper(0, 0));
-  return hand * psi / (2.0 * kPi) * g.actuator().screw_lead;
+  return hand * psi / (2.0 * kPi) * g.actuator(0).screw_lead;
 }
 
 TEST(InverseKinematics, HomeHasEqualLegsAndNoSpiral) {

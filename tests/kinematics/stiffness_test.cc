@@ -76,7 +76,7 @@ TEST(Stiffness, ComplianceAtAPointMatchesAJacobianAboutThatPoint) {
   }
   e.home_pose = g.homePose();
   e.home_pose.head<3>() += p_PoQ;
-  const HexapodGeometry shifted = HexapodGeometry::fromCoordinates(e, g.actuator());
+  const HexapodGeometry shifted = HexapodGeometry::fromCoordinates(e, g.actuator(0));
   const Matrix6d C_Q = complianceAt(stiffnessMatrix(g, g.homePose(), referenceLegs()), p_PoQ);
   const Matrix6d C_shifted = stiffnessMatrix(shifted, shifted.homePose(), referenceLegs()).inverse();
   // measured 1.5e-16 relative (rounding), about a tenth of the tolerance

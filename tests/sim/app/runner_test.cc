@@ -74,7 +74,8 @@ TEST_F(Runner, WritesCsvMarkdownJsonAndPng) {
   for (const char* dependency : {"eigen", "yaml_cpp", "simbody", "nlohmann_json", "gnuplot"})
     EXPECT_FALSE(record["versions"][dependency].get<std::string>().empty()) << dependency;
   EXPECT_EQ(record["inputs"]["parameters"]["point_mm"], Json({0.0, 0.0, 0.0}));
-  EXPECT_EQ(record["inputs"]["hexapod"]["hinge_stiffness_SI"].size(), 6u);
+  ASSERT_EQ(record["inputs"]["hexapod"]["legs"].size(), 6u);
+  EXPECT_EQ(record["inputs"]["hexapod"]["legs"][0]["hinge_base"]["stiffness_matrix_SI"].size(), 6u);
   EXPECT_FALSE(record["assumptions"].empty());
   ASSERT_EQ(record["tables"].size(), 2u);
   EXPECT_EQ(record["tables"][0]["name"], "stiffness");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -15,6 +16,7 @@ namespace hexbench::sim {
 namespace {
 
 using ::testing::AllOf;
+using ::testing::Contains;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
@@ -58,7 +60,7 @@ TEST(HexapodConfig, DefaultFileLoadsInSI) {
   EXPECT_DOUBLE_EQ(c.symmetric.base_pair_separation, 20 * units::kDeg);
   EXPECT_DOUBLE_EQ(c.actuator.screw_lead, 1e-3);
   EXPECT_EQ(c.actuator.screw_hand, kinematics::ScrewHand::kRight);
-  EXPECT_DOUBLE_EQ(c.geometry().actuator().hinge_angle_limit, 2.5 * units::kDeg);  // from the hinge's stop
+  EXPECT_DOUBLE_EQ(c.geometry().actuator(0).hinge_angle_limit, 2.5 * units::kDeg);  // from the hinge's stop
   EXPECT_EQ(c.actuator_stiffness, std::numeric_limits<double>::infinity());
   const hinge::HingeModelParameters& h = c.hinge.parameters();
   EXPECT_DOUBLE_EQ(h.stiffness(hinge::kAxial, hinge::kAxial), 3.15e8);
@@ -116,16 +118,45 @@ TEST(HexapodConfig, ActuatorStiffnessIsOptional) {
   EXPECT_DOUBLE_EQ(c.actuator_stiffness, 2.0e8);
 }
 
-TEST(HexapodConfig, ALegMayHaveItsOwnActuatorStiffness) {
-  const std::string legs = "legs:\n  - {leg: 3, actuator_axial_stiffness_N_per_m: 1.0e8}\n";
+TEST(HexapodConfig, ALegMayHaveItsOwnActuatorDriveAndHinges) {
+  const std::string legs =
+      "legs:\n"
+      "  - {leg: 3, actuator: {axial_stiffness_N_per_m: 1.0e8, screw_hand: left, stroke_max_mm: 8},\n"
+      "     drive: {harmonic_ratio: 80}, hinge_platform: {bending_stiffness_Nm_per_rad: 1.3e3, rotation_limit_deg: 2}}\n"
+      "  - {leg: 5, hinge_base: {stiffness_matrix_SI: [[1e3,0,0,0,0,0],[0,1e3,0,0,0,0],[0,0,700,0,0,0],"
+      "[0,0,0,1e8,0,0],[0,0,0,0,1e8,0],[0,0,0,0,0,3e8]]}}\n";
   YamlDocument doc = YamlDocument::parse(edited("schema_version: 1\n", "schema_version: 1\n" + legs), "h.yaml");
   YamlMap root = doc.root();
   const HexapodConfig c = readHexapodConfig(doc, root);
   ASSERT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
   EXPECT_DOUBLE_EQ(c.legActuatorStiffness(2), 1.0e8);
   EXPECT_FALSE(std::isfinite(c.legActuatorStiffness(0)));  // the shared value: rigid
+  EXPECT_EQ(c.legActuator(2).screw_hand, kinematics::ScrewHand::kLeft);
+  EXPECT_EQ(c.legActuator(1).screw_hand, kinematics::ScrewHand::kRight);
+  EXPECT_DOUBLE_EQ(c.legActuator(2).stroke_max, 8 * units::kMm);
+  EXPECT_DOUBLE_EQ(c.legActuator(2).stroke_min, -10 * units::kMm);  // the shared value
+  EXPECT_DOUBLE_EQ(c.legDrive(2).harmonic_ratio, 80.0);
+  EXPECT_EQ(c.legDrive(2).encoder_counts_per_rev, 10000);  // the rest of the drive is the shared one
+  EXPECT_DOUBLE_EQ(c.legDrive(0).harmonic_ratio, 100.0);
+  // The platform hinge of leg 3: bending and stop its own, the rest (axial, torsion) the shared hinge's.
+  const hinge::Matrix6d& k3 = c.platformHinge(2).parameters().stiffness.matrix();
+  EXPECT_DOUBLE_EQ(k3(hinge::kBendX, hinge::kBendX), 1.3e3);
+  EXPECT_DOUBLE_EQ(k3(hinge::kBendY, hinge::kBendY), 1.3e3);
+  EXPECT_DOUBLE_EQ(k3(hinge::kAxial, hinge::kAxial), 3.15e8);
+  EXPECT_DOUBLE_EQ(k3(hinge::kTorsion, hinge::kTorsion), 7.7e2);
+  EXPECT_DOUBLE_EQ(c.legActuator(2).platformHingeAngleLimit(), 2 * units::kDeg);
+  EXPECT_DOUBLE_EQ(c.legActuator(2).hinge_angle_limit, 2.5 * units::kDeg);
+  EXPECT_DOUBLE_EQ(c.baseHinge(2).parameters().stiffness(hinge::kBendX, hinge::kBendX), 1.17e3);
+  // Leg 5's base hinge: a matrix replaces the shared four values.
+  EXPECT_DOUBLE_EQ(c.baseHinge(4).parameters().stiffness(hinge::kAxial, hinge::kAxial), 3e8);
+  EXPECT_DOUBLE_EQ(c.baseHinge(4).parameters().stiffness(hinge::kTorsion, hinge::kTorsion), 700);
+  EXPECT_DOUBLE_EQ(c.legAxialStiffness()[4], kinematics::legAxialStiffness(3e8, 3.15e8, std::numeric_limits<double>::infinity()));
+  EXPECT_TRUE(c.legsDiffer());
   EXPECT_FALSE(c.isDefaultHexapod());
-  // Strict like the rest: a leg that does not exist, a leg twice, a key no leg has.
+  EXPECT_FALSE(c.geometry().legsAlike());
+  EXPECT_LT(kinematics::signedPitch(c.geometry().actuator(2)), 0.0);
+
+  // Strict like the rest, each problem at its key.
   const auto problems = [&](const std::string& text) {
     return problemsOf(edited("schema_version: 1\n", "schema_version: 1\n" + text));
   };
@@ -133,6 +164,19 @@ TEST(HexapodConfig, ALegMayHaveItsOwnActuatorStiffness) {
   EXPECT_THAT(problems("legs:\n  - {leg: 2}\n  - {leg: 2}\n"),
               ElementsAre(HasSubstr("legs[1].leg = 2: this leg is already given above")));
   EXPECT_THAT(problems("legs:\n  - {leg: 2, stroke_mm: 3}\n"), ElementsAre(HasSubstr("legs[0].stroke_mm: unknown key")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, actuator: {stroke_max_mm: -1}}\n"),
+              ElementsAre(HasSubstr("legs[0].actuator.stroke_max_mm = -1: must be at least 0 mm")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, drive: {homing_repeatability_um: 1}}\n"),
+              ElementsAre(HasSubstr("legs[0].drive.homing_repeatability_um: shared by the legs")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, hinge_base: {bending_stiffness_Nm_per_rad: -3}}\n"),
+              ElementsAre(HasSubstr("legs[0].hinge_base.bending_stiffness_Nm_per_rad = -3: must be greater than 0")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, hinge_base: {bending_stiffnes_Nm_per_rad: 3}}\n"),
+              ElementsAre(HasSubstr("legs[0].hinge_base.bending_stiffnes_Nm_per_rad: unknown key")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, hinge_base: {stiffness_matrix_SI: [[1]], axial_stiffness_N_per_m: 1}}\n"),
+              Contains(HasSubstr("legs[0].hinge_base.axial_stiffness_N_per_m: give either stiffness_matrix_SI")));
+  // A leg's stroke that the leg cannot reach is reported at the leg's key.
+  EXPECT_THAT(problems("legs:\n  - {leg: 4, actuator: {stroke_min_mm: -2000}}\n"),
+              ElementsAre(HasSubstr("legs[0].actuator.stroke_min_mm: leg 4:")));
 }
 
 struct BadCase {
@@ -267,6 +311,31 @@ std::string withNotch(const std::string& notch) {
   const auto stress_from = text.find("  stress_at_limit_MPa: 574");
   text.erase(stress_from, text.find("  pivot_drift_along_m_per_rad") - stress_from);
   return text.replace(text.find("  # stiffness_matrix_SI"), 0, notch);
+}
+
+TEST(HexapodConfig, ALegsHingeOnASharedNotch) {
+  // The shared hinge a notch. A leg's hinge may change its material (the notch's stiffness
+  // follows), may not give stress keys alone (the notch gives them), and leaving the notch for
+  // four values needs all four and the stress keys.
+  const std::string notch = "  notch: {radius_mm: 20, min_thickness_mm: 3.363, width_mm: 17.76}\n";
+  const auto with = [&](const std::string& legs) {
+    std::string text = withNotch(notch);
+    return text.replace(text.find("schema_version: 1\n"), 18, "schema_version: 1\n" + legs);
+  };
+  YamlDocument doc = YamlDocument::parse(with("legs:\n  - {leg: 1, hinge_base: {material: Ti-6Al-4V}}\n"), "h.yaml");
+  YamlMap root = doc.root();
+  const HexapodConfig c = readHexapodConfig(doc, root);
+  ASSERT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
+  const hinge::CircularNotch n{20e-3, 3.363e-3, 17.76e-3};
+  EXPECT_DOUBLE_EQ(c.baseHinge(0).parameters().stiffness(hinge::kAxial, hinge::kAxial),
+                   hinge::notchHingeStiffness({n, n, hinge::materialByName("Ti-6Al-4V")}).axial);
+  EXPECT_DOUBLE_EQ(c.platformHinge(0).parameters().stiffness(hinge::kAxial, hinge::kAxial),
+                   hinge::notchHingeStiffness({n, n, hinge::material17_4PH()}).axial);
+  EXPECT_THAT(problemsOf(with("legs:\n  - {leg: 1, hinge_base: {stress_at_limit_MPa: 500}}\n")),
+              ElementsAre(HasSubstr("legs[0].hinge_base.stress_at_limit_MPa: the shared hinge's notch gives")));
+  EXPECT_THAT(problemsOf(with("legs:\n  - {leg: 1, hinge_base: {bending_stiffness_Nm_per_rad: 1e3}}\n")),
+              AllOf(Contains(HasSubstr("legs[0].hinge_base.axial_stiffness_N_per_m: missing required key")),
+                    Contains(HasSubstr("legs[0].hinge_base.stress_at_limit_MPa: missing required key"))));
 }
 
 TEST(HexapodConfig, NotchGeometryGivesTheHingeStiffnessAndStress) {

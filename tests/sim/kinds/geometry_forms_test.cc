@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -307,7 +308,7 @@ TEST(GeometryForms, TheCompliantModelOfTheAsymmetricExampleFollowsTheAnalyticCom
   const CompliantModel model(config, options);
   ModelWorkspace workspace(model);
   const kinematics::Pose home = model.geometry().homePose();
-  const double pitch = model.geometry().actuator().screw_lead / (2.0 * units::kPi);
+  const double pitch = model.geometry().actuator(0).screw_lead / (2.0 * units::kPi);
   const double k_leg = kinematics::legAxialStiffness(K(hinge::kAxial, hinge::kAxial), K(hinge::kTorsion, hinge::kTorsion) / (2.0 * pitch * pitch));
   const kinematics::Matrix6d C = kinematics::stiffnessMatrix(model.geometry(), home, kinematics::Vector6d::Constant(k_leg)).inverse();
   double worst = 0.0;
@@ -328,6 +329,69 @@ TEST(GeometryForms, TheCompliantModelOfTheAsymmetricExampleFollowsTheAnalyticCom
   // between the compliant model and an independent one. Ten times the residual is asserted.
   EXPECT_LT(worst, 8e-4);
   std::printf("asymmetric hexapod: compliant vs analytic displacement, worst relative %.3g\n", worst);
+}
+
+Eigen::Vector3d vectorOf(const Json& j, double unit) { return Eigen::Vector3d(j[0], j[1], j[2]) * unit; }
+
+TEST(GeometryForms, TheRecordRebuildsTheHexapodWithEveryLegsOwnValues) {
+  // The hexapod of measured, unequal legs and hinges, as record.json gives it: geometry and each
+  // leg's actuator and hinge stops are rebuilt from the record alone and give the same inverse
+  // kinematics and limits; the analytic leg stiffness follows from the recorded hinges.
+  const Scenario scenario = loadScenario((kScenarios / "examples" / "measured_legs_table3.yaml").string());
+  const HexapodConfig& config = scenario.context.hexapod;
+  const Json record = Json::parse(scenario.record().dump());  // through text, as a reader of the file gets it
+  const Json& hexapod = record["inputs"]["hexapod"];
+  const Json& joints = hexapod["geometry"]["joints"];
+  kinematics::ExplicitParameters e;
+  const Eigen::Vector3d origin = vectorOf(joints["platform_origin_mm"], units::kMm);
+  const Eigen::Vector3d pivot = vectorOf(hexapod["geometry"]["pivot_mm"], units::kMm);
+  e.home_pose << origin + pivot, 0.0, 0.0, 0.0;  // C: P moved to the pivot, axes B's at home
+  kinematics::LegActuators actuators;
+  kinematics::Vector6d k_leg;
+  ASSERT_EQ(hexapod["legs"].size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    e.p_BoBi_B[i] = vectorOf(joints["base_mm"][i], units::kMm);
+    e.p_PoAi_P[i] = vectorOf(joints["platform_mm"][i], units::kMm) - origin - pivot;
+    e.n_B[i] = vectorOf(joints["base_axes"][i], 1.0);
+    e.j_P[i] = vectorOf(joints["platform_axes"][i], 1.0);
+    const Json& leg = hexapod["legs"][i];
+    EXPECT_EQ(leg["leg"], int(i) + 1);
+    kinematics::ActuatorParameters& a = actuators[i];
+    a.screw_lead = leg["actuator"]["screw_lead_mm"].get<double>() * units::kMm;
+    a.screw_hand = leg["actuator"]["screw_hand"] == "left" ? kinematics::ScrewHand::kLeft : kinematics::ScrewHand::kRight;
+    a.stroke_min = leg["actuator"]["stroke_min_mm"].get<double>() * units::kMm;
+    a.stroke_max = leg["actuator"]["stroke_max_mm"].get<double>() * units::kMm;
+    a.hinge_angle_limit = leg["hinge_base"]["rotation_limit_deg"].get<double>() * units::kDeg;
+    a.platform_hinge_angle_limit = leg["hinge_platform"]["rotation_limit_deg"].get<double>() * units::kDeg;
+    const double actuator = leg["actuator"]["axial_stiffness_N_per_m"].is_null()
+                                ? std::numeric_limits<double>::infinity() : leg["actuator"]["axial_stiffness_N_per_m"].get<double>();
+    k_leg[int(i)] = kinematics::legAxialStiffness(leg["hinge_base"]["stiffness_matrix_SI"][5][5].get<double>(),
+                                                  leg["hinge_platform"]["stiffness_matrix_SI"][5][5].get<double>(), actuator);
+  }
+  const kinematics::HexapodGeometry rebuilt = kinematics::HexapodGeometry::fromCoordinates(e, actuators);
+  const kinematics::HexapodGeometry geometry = config.geometry();
+  kinematics::Pose pose = geometry.homePose();
+  pose << pose.head<3>() + Eigen::Vector3d(3e-3, -2e-3, 1e-3), 0.2 * units::kDeg, -0.3 * units::kDeg, 0.4 * units::kDeg;
+  const kinematics::InverseKinematics a = kinematics::solveInverseKinematics(geometry, pose);
+  const kinematics::InverseKinematics b = kinematics::solveInverseKinematics(rebuilt, pose);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < 6; ++i) {
+    worst = std::max({worst, std::abs(a.legs[i].length - b.legs[i].length), std::abs(a.legs[i].passive_length - b.legs[i].passive_length)});
+    EXPECT_EQ(rebuilt.actuator(int(i)).stroke_max, geometry.actuator(int(i)).stroke_max);
+    EXPECT_EQ(rebuilt.actuator(int(i)).platformHingeAngleLimit(), geometry.actuator(int(i)).platformHingeAngleLimit());
+  }
+  // Measured 9.5e-21 m (the record writes numbers to round-trip); the issue asks 1e-9 m.
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT((k_leg - config.legAxialStiffness()).cwiseAbs().maxCoeff() / k_leg.maxCoeff(), 1e-15);
+  // The legs' own values as the example gives them, and the flag that says which legs have any.
+  EXPECT_EQ(hexapod["legs"][3]["actuator"]["stroke_max_mm"], 8.0);
+  EXPECT_EQ(hexapod["legs"][3]["actuator"]["screw_lead_mm"], 1.0004);
+  EXPECT_EQ(hexapod["legs"][4]["drive"]["encoder_counts_per_rev"], 5000);
+  EXPECT_EQ(hexapod["legs"][0]["drive"]["encoder_counts_per_rev"], 10000);
+  EXPECT_EQ(hexapod["legs"][1]["hinge_platform"]["stiffness_matrix_SI"][0][0], 0.98e3);
+  EXPECT_EQ(hexapod["legs"][1]["hinge_base"]["stiffness_matrix_SI"][0][0], 1.17e3);
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(hexapod["legs"][i]["own_values"], i == 1 || i == 3 || i == 4) << i;
+  std::printf("rebuilt from the record: IK differs by %.3g m\n", worst);
 }
 
 }  // namespace

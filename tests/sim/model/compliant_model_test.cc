@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/inverse_kinematics.h"
@@ -117,7 +118,7 @@ TEST(CompliantModel, SoftBendingGivesTheAnalyticStiffnessWithTheScrewBackDrive) 
     ASSERT_TRUE(s.converged()) << toString(s.status) << ": " << s.message;
     measured[axis] = push / (s.pose[axis] - model.geometry().homePose()[axis]);
   }
-  const double pitch = model.geometry().actuator().screw_lead / (2.0 * M_PI);
+  const double pitch = model.geometry().actuator(0).screw_lead / (2.0 * M_PI);
   const double torsion = config.hinge.parameters().stiffness(hinge::kTorsion, hinge::kTorsion);
   const double back_drive = torsion / (2.0 * pitch * pitch);
   const kinematics::StiffnessSummary analytic = kinematics::stiffnessAt(
@@ -145,7 +146,7 @@ TEST(CompliantModel, ActuatorStiffnessActsInSeriesWithTheHinges) {
   const StaticSolution s = workspace.solve(motors, home);
   ASSERT_TRUE(s.converged()) << s.message;
   const double measured = 1000.0 / (s.pose[0] - home[0]);
-  const double pitch = model.geometry().actuator().screw_lead / (2.0 * M_PI);
+  const double pitch = model.geometry().actuator(0).screw_lead / (2.0 * M_PI);
   const double back_drive = config.hinge.parameters().stiffness(hinge::kTorsion, hinge::kTorsion) / (2.0 * pitch * pitch);
   const double k_leg = 1.0 / (2.0 / 3.15e8 + 1.0 / 3.15e8 + 1.0 / back_drive);
   const kinematics::StiffnessSummary analytic =
@@ -161,49 +162,114 @@ TEST(CompliantModel, ActuatorStiffnessActsInSeriesWithTheHinges) {
   EXPECT_LT((moved.pose - pose).cwiseAbs().maxCoeff(), 2e-14);  // measured 2.4e-15
 }
 
-TEST(CompliantModel, OneLegsOwnActuatorStiffnessActsOnThatLegOnly) {
-  // Leg 3 with an actuator of 1e8 N/m, the others rigid: the analytic K with that leg's k_leg
-  // (hexapod file `legs:`, HexapodConfig::legAxialStiffness) and the compliant model agree on
-  // the displacement under 1 kN along x, y and z, which now couple.
-  HexapodConfig config = withSoftHinges(1e-9);
-  config.leg_actuator_stiffness[2] = 1e8;
+// A hexapod whose leg `leg` differs in axial stiffness from the others: the displacement of
+// the compliant model under 1 kN along x, y and z against the analytic compliance with each
+// leg's own k_leg (HexapodConfig::legAxialStiffness and the screws' back-drive), and against
+// the compliance with that leg as stiff as the others (what ignoring the leg's value gives).
+struct OneLegDiffers {
+  double worst = 0.0;         // relative, against the analytic compliance with the leg's value
+  double best_uniform = 1e9;  // relative, against the compliance ignoring it
+};
+
+OneLegDiffers compliantAgainstAnalytic(const HexapodConfig& config, int leg) {
   CompliantModel model(config, unloaded());
   ModelWorkspace workspace(model);
   const Pose home = model.geometry().homePose();
   const Vector6d motors = model.motorAngles(home, true);
-  const double pitch = model.geometry().actuator().screw_lead / (2.0 * M_PI);
+  const double pitch = model.geometry().actuator(0).screw_lead / (2.0 * M_PI);
   const double back_drive = config.hinge.parameters().stiffness(hinge::kTorsion, hinge::kTorsion) / (2.0 * pitch * pitch);
   Vector6d k_leg = config.legAxialStiffness();
-  EXPECT_DOUBLE_EQ(k_leg[2], kinematics::legAxialStiffness(3.15e8, 1e8));
-  EXPECT_DOUBLE_EQ(k_leg[0], kinematics::legAxialStiffness(3.15e8));
   for (int i = 0; i < 6; ++i) k_leg[i] = 1.0 / (1.0 / k_leg[i] + 1.0 / back_drive);  // and the screw back-drive
   const kinematics::Matrix6d C = kinematics::stiffnessMatrix(model.geometry(), home, k_leg).inverse();
-  // The same with the override ignored (leg 3 as stiff as the others), to show what it changes.
   Vector6d uniform = k_leg;
-  uniform[2] = k_leg[0];
+  uniform[leg] = k_leg[(leg + 1) % 6];
   const kinematics::Matrix6d C_uniform = kinematics::stiffnessMatrix(model.geometry(), home, uniform).inverse();
-  double worst = 0.0, best_uniform = 1e9;
+  OneLegDiffers r;
   for (int axis = 0; axis < 3; ++axis) {
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     f[axis] = 1000.0;
     workspace.setExternalLoad(f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     const StaticSolution s = workspace.solve(motors, home);
-    ASSERT_TRUE(s.converged()) << s.message;
+    EXPECT_TRUE(s.converged()) << s.message;
     kinematics::Vector6d wrench = kinematics::Vector6d::Zero();
     wrench.head<3>() = f;
     const Eigen::Vector3d expected = (C * wrench).head<3>();
-    worst = std::max(worst, (s.pose.head<3>() - home.head<3>() - expected).norm() / expected.norm());
+    r.worst = std::max(r.worst, (s.pose.head<3>() - home.head<3>() - expected).norm() / expected.norm());
     const Eigen::Vector3d without = (C_uniform * wrench).head<3>();
-    best_uniform = std::min(best_uniform, (s.pose.head<3>() - home.head<3>() - without).norm() / without.norm());
+    r.best_uniform = std::min(r.best_uniform, (s.pose.head<3>() - home.head<3>() - without).norm() / without.norm());
   }
+  return r;
+}
+
+TEST(CompliantModel, OneLegsOwnActuatorStiffnessActsOnThatLegOnly) {
+  // Leg 3 with an actuator of 1e8 N/m, the others rigid (hexapod file `legs:`).
+  HexapodConfig config = withSoftHinges(1e-9);
+  config.legs[2].actuator_stiffness = 1e8;
+  const Vector6d k_leg = config.legAxialStiffness();
+  EXPECT_DOUBLE_EQ(k_leg[2], kinematics::legAxialStiffness(3.15e8, 1e8));
+  EXPECT_DOUBLE_EQ(k_leg[0], kinematics::legAxialStiffness(3.15e8));
+  const OneLegDiffers r = compliantAgainstAnalytic(config, 2);
   // Measured 2.9e-4 (2.2e-6 with equal legs): the soft leg tilts the platform under a lateral
   // force, the tilt twists the legs and the screws' passive spiral (eq. 13) moves the nuts, a
   // coupling the analytic K leaves out; the issue expects a few 1e-4 between the compliant model
   // and an independent one. Ten times the residual is asserted. Ignoring leg 3's own stiffness
   // would miss by more than 1 %.
-  EXPECT_LT(worst, 3e-3);
-  EXPECT_GT(best_uniform, 1e-2);
-  std::printf("one soft actuator: compliant vs analytic, worst relative %.3g\n", worst);
+  EXPECT_LT(r.worst, 3e-3);
+  EXPECT_GT(r.best_uniform, 1e-2);
+  std::printf("one soft actuator: compliant vs analytic, worst relative %.3g\n", r.worst);
+}
+
+TEST(CompliantModel, OneHingesOwnStiffnessActsOnThatHingeOnly) {
+  // The platform hinge of leg 5 with a third of the shared axial stiffness and twice its
+  // bending (which K leaves out and the soft-bending limit makes negligible).
+  HexapodConfig config = withSoftHinges(1e-9);
+  hinge::HingeModelParameters p = config.hinge.parameters();
+  hinge::Matrix6d K = p.stiffness.matrix();
+  K(hinge::kAxial, hinge::kAxial) = 1.05e8;
+  K(hinge::kBendX, hinge::kBendX) *= 2.0;
+  p.stiffness = hinge::HingeStiffness::fromMatrix(K);
+  config.legs[4].platform_hinge = hinge::HingeModel(p);
+  EXPECT_DOUBLE_EQ(config.legAxialStiffness()[4], kinematics::legAxialStiffness(3.15e8, 1.05e8, std::numeric_limits<double>::infinity()));
+  EXPECT_DOUBLE_EQ(config.legAxialStiffness()[3], kinematics::legAxialStiffness(3.15e8));
+  const OneLegDiffers r = compliantAgainstAnalytic(config, 4);
+  // Measured 2.2e-4: the leg is half as stiff as the others (7.9e7 against 1.6e8 N/m with its
+  // hinges in series); as with the soft actuator above, the tilt it causes twists the legs and
+  // the passive spiral moves the nuts, which K leaves out. Ten times the residual is asserted;
+  // ignoring the hinge's own value misses by over 1 %.
+  EXPECT_LT(r.worst, 3e-3);
+  EXPECT_GT(r.best_uniform, 1e-2);
+  std::printf("one soft hinge: compliant vs analytic, worst relative %.3g\n", r.worst);
+}
+
+TEST(CompliantModel, EachLegsScrewIsItsOwn) {
+  // Legs 2 and 5 left-handed, leg 3 with a 2 mm lead: the model's screws (Simbody screw
+  // mobilizers of each leg's pitch) and the rigid IK's passive spiral per leg (eq. 13) agree,
+  // so commanding with the correction puts the platform where it was commanded; the spiral of
+  // the shared screw would not.
+  HexapodConfig config = withSoftHinges(1e-9);
+  config.legs[1].screw_hand = config.legs[4].screw_hand = kinematics::ScrewHand::kLeft;
+  config.legs[2].screw_lead = 2e-3;
+  CompliantModel model(config, unloaded());
+  ModelWorkspace workspace(model);
+  EXPECT_LT(kinematics::signedPitch(model.geometry().actuator(1)), 0.0);
+  EXPECT_DOUBLE_EQ(kinematics::signedPitch(model.geometry().actuator(2)), 2e-3 / (2.0 * M_PI));
+  Pose pose = model.geometry().homePose();
+  pose[5] += 0.6 * units::kDeg;  // yaw twists every leg
+  pose[0] += 2e-3;
+  const StaticSolution s = workspace.solve(model.motorAngles(pose, true), pose);
+  ASSERT_TRUE(s.converged()) << s.message;
+  // Motor angles from the shared screw's spiral, for comparison.
+  const CompliantModel shared(withSoftHinges(1e-9), unloaded());
+  Vector6d wrong = shared.motorAngles(pose, true);
+  for (int i = 0; i < 6; ++i)  // the same active length, turned by each leg's own pitch
+    wrong[i] *= kinematics::signedPitch(shared.geometry().actuator(i)) / kinematics::signedPitch(model.geometry().actuator(i));
+  const StaticSolution off = workspace.solve(wrong, pose);
+  ASSERT_TRUE(off.converged()) << off.message;
+  // Measured 1.6e-15 with each leg's spiral (ten times asserted), 3.1e-6 with the shared one.
+  EXPECT_LT((s.pose - pose).cwiseAbs().maxCoeff(), 2e-14);
+  EXPECT_GT((off.pose - pose).cwiseAbs().maxCoeff(), 1e-7);
+  std::printf("each leg's screw: %.3g, shared spiral: %.3g\n", (s.pose - pose).cwiseAbs().maxCoeff(),
+              (off.pose - pose).cwiseAbs().maxCoeff());
 }
 
 TEST(CompliantModel, AFailedSolveIsReportedAndTheNextStartsAfresh) {

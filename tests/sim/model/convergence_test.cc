@@ -125,7 +125,7 @@ TEST(Convergence, StiffHingesSagAsTheAnalyticStiffnessSays) {
     const Pose home = model.geometry().homePose();
     const StaticSolution s = workspace.solve(model.motorAngles(home, true), home);
     ASSERT_TRUE(s.converged()) << axial << " N/m: " << s.message;
-    const double pitch = model.geometry().actuator().screw_lead / (2.0 * M_PI);
+    const double pitch = model.geometry().actuator(0).screw_lead / (2.0 * M_PI);
     const double back_drive = config.hinge.parameters().stiffness(hinge::kTorsion, hinge::kTorsion) / (2.0 * pitch * pitch);
     const kinematics::Matrix6d K = kinematics::stiffnessMatrix(
         model.geometry(), home, Vector6d::Constant(kinematics::legAxialStiffness(axial, back_drive)));

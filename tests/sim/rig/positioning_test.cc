@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "kinematics/inverse_kinematics.h"
 #include "common/units.h"
@@ -35,6 +36,47 @@ StepEstimate stepTest(const ErrorSources& sources, double step, std::uint64_t se
     theoretical.push_back(j * step);
   }
   return estimateStep(segments, theoretical, step);
+}
+
+TEST(PositioningRig, EachLegHasItsOwnDrive) {
+  // Leg 5's encoder with 50 counts per motor turn (0.2 um of leg per count), the others the
+  // shared 10000; only quantisation on. The pose the rig reaches is the compliant model's for
+  // each leg's screw angle rounded to that leg's own count, computed here from the drive
+  // parameters (not by a DriveTrain).
+  HexapodConfig config = loadHexapodConfig(kHexapod);
+  DriveTrainParameters coarse = config.drive;
+  coarse.encoder_counts_per_rev = 50;
+  config.legs[4].drive = coarse;
+  ErrorSources sources = ErrorSources::none();
+  sources.quantisation = true;
+  PositioningRig rig(config, sources, SensorParameters{}, 1);
+  Pose target = rig.geometry().homePose();
+  target[0] += 3.3e-6;
+  target[5] += 2e-6;
+  const Pose reached = rig.command(target, 0.0);
+  const CompliantModel model(config);
+  ModelWorkspace workspace(model);
+  kinematics::Vector6d screws = model.motorAngles(target, true);
+  const double unrounded = screws[4];
+  for (int i = 0; i < 6; ++i) {
+    const DriveTrainParameters& d = config.legDrive(i);
+    const double per_count = 2.0 * units::kPi / d.encoder_counts_per_rev;
+    screws[i] = std::round(d.harmonic_ratio * screws[i] / per_count) * per_count / d.harmonic_ratio;
+  }
+  const StaticSolution expected = workspace.solve(screws, target);
+  ASSERT_TRUE(expected.converged()) << expected.message;
+  // Measured 0 (the same solve from the same angles); 1e-15 m or rad allows a different path.
+  EXPECT_LT((reached - expected.pose).cwiseAbs().maxCoeff(), 1e-15);
+  // Against the same rig with every leg's encoder fine, leg 5's rounding to its 0.2 um count
+  // moves the platform by the same order (the sag under the payload is the same in both):
+  // measured 4.4e-8 m of leg and 2.6e-8 m of platform.
+  const double leg_error = std::abs(screws[4] - unrounded) * kinematics::signedPitch(rig.geometry().actuator(4));
+  PositioningRig fine(loadHexapodConfig(kHexapod), sources, SensorParameters{}, 1);
+  const double moved = (reached - fine.command(target, 0.0)).head<3>().cwiseAbs().maxCoeff();
+  EXPECT_GT(leg_error, 2e-8);
+  EXPECT_GT(moved, 0.1 * leg_error);
+  std::printf("own drive: reached vs rounded by hand %.3g; leg 5 rounded by %.3g m, the platform moved %.3g m\n",
+              (reached - expected.pose).cwiseAbs().maxCoeff(), leg_error, moved);
 }
 
 TEST(PositioningRig, EverySourceOffResolvesTheStepWithinTheSensorResolution) {
