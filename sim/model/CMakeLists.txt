@@ -4,6 +4,7 @@
 add_library(hexbench_sim_model
   compliant_model.cc
   hinge_force.cc
+  modal.cc
   platform_load.cc)
 add_library(hexbench::sim_model ALIAS hexbench_sim_model)
 target_include_directories(hexbench_sim_model PUBLIC ${PROJECT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 
 #include <Simbody.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -305,6 +306,16 @@ struct ModelWorkspace::Data {
     return std::nullopt;
   }
 
+  // ∂q for a perturbation dx of the unknowns' generalized speeds: N·dx (the screws' speeds
+  // zero), N at the current configuration.
+  SimTK::Vector qPerturbation(const Eigen::VectorXd& dx) const {
+    SimTK::Vector u(state.getNU(), 0.0);
+    for (std::size_t k = 0; k < m.u_index.size(); ++k) u[m.u_index[k]] = dx[Eigen::Index(k)];
+    SimTK::Vector dq;
+    m.matter.multiplyByN(state, false, u, dq);
+    return dq;
+  }
+
   double scaledResidual(const Eigen::VectorXd& r) const { return r.cwiseAbs().cwiseQuotient(residual_tolerance).maxCoeff(); }
   bool stepWithinTolerance(const Eigen::VectorXd& step) const {
     return (step.cwiseAbs().array() <= step_tolerance.array()).all();
@@ -384,6 +395,104 @@ kinematics::Pose ModelWorkspace::settle(const kinematics::Vector6d& motor_angles
   d.state.updU() = 0.0;
   m.system.realize(d.state, SimTK::Stage::Position);
   return poseOf(m.platform, d.state);
+}
+
+Linearization ModelWorkspace::linearize(double step) {
+  Data& w = *data_;
+  const CompliantModel::Impl& m = w.m;
+  const Eigen::Index n = Eigen::Index(m.u_index.size());
+  m.system.realize(w.state, SimTK::Stage::Position);
+  const SimTK::Vector q0 = w.state.getQ();
+  Linearization lin;
+  Eigen::MatrixXd K(n, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::VectorXd dx = Eigen::VectorXd::Zero(n);
+    dx[k] = step;
+    const SimTK::Vector dq = w.qPerturbation(dx);  // N at the equilibrium
+    w.state.updQ() = q0 + dq;
+    const Eigen::VectorXd plus = w.residual();
+    w.state.updQ() = q0 - dq;
+    K.col(k) = -(plus - w.residual()) / (2.0 * step);
+  }
+  w.state.updQ() = q0;
+  m.system.realize(w.state, SimTK::Stage::Position);
+  const double largest = K.cwiseAbs().maxCoeff();
+  lin.asymmetry = largest > 0.0 ? (K - K.transpose()).cwiseAbs().maxCoeff() / largest : 0.0;
+  lin.stiffness = 0.5 * (K + K.transpose());
+  SimTK::Matrix M;
+  m.matter.calcM(w.state, M);
+  lin.mass.resize(n, n);
+  for (Eigen::Index r = 0; r < n; ++r)
+    for (Eigen::Index c = 0; c < n; ++c) lin.mass(r, c) = M(m.u_index[std::size_t(r)], m.u_index[std::size_t(c)]);
+  // Rigid motion with the base: each free body (platform, housings) turns with w and its origin
+  // moves with v + w × p; its speeds are those in its inboard frame F, fixed in Ground. The
+  // nuts and rods move with their housings (relative speeds zero).
+  lin.base_motion = Eigen::Matrix<double, Eigen::Dynamic, 6>::Zero(n, 6);
+  lin.leg_of.assign(std::size_t(n), -1);
+  std::size_t k = 0;
+  const auto freeBody = [&](const SimTK::MobilizedBody& body, int leg) {
+    const SimTK::Transform X_GF = body.getInboardFrame(w.state);  // F on Ground
+    const Eigen::Matrix3d R_FG = toEigen(X_GF.R()).transpose();
+    const Eigen::Vector3d p_GM = toEigen(body.getBodyOriginLocation(w.state));
+    for (int axis = 0; axis < 6; ++axis) {
+      Eigen::Vector3d v = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
+      (axis < 3 ? v : omega)[axis % 3] = 1.0;
+      const Eigen::Vector3d velocity = v + omega.cross(p_GM);
+      lin.base_motion.block<3, 1>(Eigen::Index(k), axis) = R_FG * omega;
+      lin.base_motion.block<3, 1>(Eigen::Index(k) + 3, axis) = R_FG * velocity;
+    }
+    for (int j = 0; j < 6; ++j) lin.leg_of[k + std::size_t(j)] = leg;
+    k += 6;
+  };
+  freeBody(m.platform, -1);
+  for (std::size_t leg = 0; leg < 6; ++leg) {
+    freeBody(m.housings[leg], int(leg));
+    lin.leg_of[k++] = int(leg);  // the nut
+    if (m.rods[leg].isInSubsystem()) lin.leg_of[k++] = int(leg);
+  }
+  // The platform's F is the home pose, its axes B's: [w; v] of the pivot, reordered.
+  lin.pivot_motion = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, n);
+  const Eigen::Matrix3d R_GF = toEigen(m.platform.getInboardFrame(w.state).R());
+  lin.pivot_motion.block<3, 3>(0, 3) = R_GF;
+  lin.pivot_motion.block<3, 3>(3, 0) = R_GF;
+  return lin;
+}
+
+std::vector<kinematics::Vector6d> ModelWorkspace::freeVibration(const Eigen::VectorXd& dx, double duration,
+                                                                double interval) {
+  Data& d = *data_;
+  const CompliantModel::Impl& m = d.m;
+  m.system.realize(d.state, SimTK::Stage::Position);
+  const SimTK::State equilibrium = d.state;
+  const kinematics::Pose start = poseOf(m.platform, d.state);
+  SimTK::State state = d.state;
+  state.updQ() += d.qPerturbation(dx);
+  for (std::size_t leg = 0; leg < 6; ++leg) m.screws[leg].lock(state);
+  state.updU() = 0.0;
+  state.setTime(0.0);
+  SimTK::RungeKuttaMersonIntegrator integrator(m.system);
+  integrator.setAccuracy(1e-9);
+  SimTK::TimeStepper stepper(m.system, integrator);
+  stepper.initialize(state);
+  std::vector<kinematics::Vector6d> samples;
+  const auto sample = [&](const SimTK::State& s) {
+    const kinematics::Pose p = poseOf(m.platform, s);
+    kinematics::Vector6d motion;
+    motion.head<3>() = p.head<3>() - start.head<3>();
+    const Eigen::Matrix3d R = kinematics::transformFromPose(p).R_BP * kinematics::transformFromPose(start).R_BP.transpose();
+    const Eigen::AngleAxisd turn(R);
+    motion.tail<3>() = turn.angle() * turn.axis();
+    samples.push_back(motion);
+  };
+  sample(integrator.getState());
+  for (int i = 1; i * interval <= duration + 1e-12; ++i) {
+    stepper.stepTo(i * interval);
+    sample(integrator.getState());
+  }
+  d.state = equilibrium;
+  d.state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);  // SIMBODY-NOTES trap 3
+  m.system.realize(d.state, SimTK::Stage::Position);
+  return samples;
 }
 
 StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,

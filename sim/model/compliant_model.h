@@ -24,6 +24,7 @@
 // This header is free of Simbody types (SIMBODY-NOTES.md, trap 2).
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <memory>
 #include <string>
@@ -100,6 +101,28 @@ class CompliantModel {
   std::unique_ptr<const Impl> impl_;
 };
 
+/// The linearized dynamics about a static equilibrium, the screws held at their angles (locked):
+/// M·δu̇ + K·δx = δf on the generalized speeds of every mobility but the screws, in the model's
+/// order: the platform first (its angular velocity, then its pivot's velocity, both in B), then
+/// per leg the housing (six, in the base hinge's frame), the nut on its screw, and the rod when
+/// the actuator is compliant. Positions are perturbed as q ← q + N·δx (N of the Euler angles),
+/// so that the rotations of the free bodies are handled as rotations.
+struct Linearization {
+  Eigen::MatrixXd stiffness;  // K = ∂(−f)/∂x, symmetrized (N/m, N, N·m/rad)
+  Eigen::MatrixXd mass;       // M, from Simbody (kg, kg·m, kg·m²)
+  /// max|K − Kᵀ| / max|K| before symmetrizing: the load's non-conservative part and the
+  /// differencing error, zero for an exact conservative system at equilibrium.
+  double asymmetry = 0.0;
+  /// Columns: the generalized speeds of every body moving rigidly with the base for a unit base
+  /// motion [x, y, z, rx, ry, rz] (m, rad, about B's origin): the influence vectors of base
+  /// excitation.
+  Eigen::Matrix<double, Eigen::Dynamic, 6> base_motion;
+  /// Rows: the pivot's motion [x, y, z, rx, ry, rz] in B from the generalized speeds.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> pivot_motion;
+  /// The leg (0..5) each coordinate belongs to, −1 for the platform's.
+  std::vector<int> leg_of;
+};
+
 /// Everything a solve changes, for one model. Keep the model alive as long as its workspaces.
 class ModelWorkspace {
  public:
@@ -138,6 +161,15 @@ class ModelWorkspace {
   /// locked, every other mobility damped near critically, integrated (Runge–Kutta–Merson,
   /// accuracy 1e-6) until the speeds fall below 1e-9 or `time_limit` seconds have passed.
   kinematics::Pose settle(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess, double time_limit);
+
+  /// The linearization about the configuration of the last solve (call it after a converged
+  /// one), by central differences of the generalized forces with `step` (m and rad).
+  Linearization linearize(double step = 1e-7);
+  /// For comparison only (tests): from the configuration of the last solve displaced by `dx`
+  /// (in Linearization's coordinates, q ← q + N·dx), released at rest with the screws locked
+  /// and no damping, the pivot's motion [x, y, z, rx, ry, rz] from that configuration sampled
+  /// every `interval` seconds for `duration` (Runge–Kutta–Merson at accuracy 1e-9).
+  std::vector<kinematics::Vector6d> freeVibration(const Eigen::VectorXd& dx, double duration, double interval);
 
   /// Work done in this workspace so far.
   struct Counters {

@@ -1,0 +1,138 @@
+#include "sim/model/modal.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/text.h"
+#include "common/units.h"
+
+namespace hexbench::sim {
+namespace {
+
+constexpr double kTwoPi = 2.0 * units::kPi;
+const char* const kDirectionNames[6] = {"x translation", "y translation", "z translation", "rx tilt", "ry tilt", "rz rotation"};
+
+// Unit rigid motion of the platform alone along each pivot direction, in generalized speeds: the
+// platform's speeds are [w; v] in its inboard frame F (pivot_motion maps them to the pivot in B).
+Eigen::Matrix<double, Eigen::Dynamic, 6> platformMotion(const Linearization& lin) {
+  const Eigen::Index n = lin.stiffness.rows();
+  Eigen::Matrix<double, Eigen::Dynamic, 6> r = Eigen::Matrix<double, Eigen::Dynamic, 6>::Zero(n, 6);
+  // pivot_motion's platform block P (6×6) is invertible (a rotation per half): r_d = P⁻¹·e_d.
+  const Eigen::Matrix<double, 6, 6> P = lin.pivot_motion.leftCols<6>();
+  r.topRows<6>() = P.inverse();
+  return r;
+}
+
+// "x translation with ry tilt": the dominant component of the pivot's motion (rotations weighed
+// by `length`), and the next one when it is at least a third of it.
+std::string nameOf(const kinematics::Vector6d& pivot, double length) {
+  kinematics::Vector6d weighed = pivot.cwiseAbs();
+  weighed.tail<3>() *= length;
+  Eigen::Index first = 0, second = 0;
+  weighed.maxCoeff(&first);
+  kinematics::Vector6d rest = weighed;
+  rest[first] = 0.0;
+  const double next = rest.maxCoeff(&second);
+  std::string name = kDirectionNames[first];
+  if (next >= weighed[first] / 3.0) {
+    std::string other = kDirectionNames[second];
+    other = other.substr(0, other.find(' ') + 1) + (second < 3 ? "shift" : other.substr(other.find(' ') + 1));
+    name += " with " + other;
+  }
+  return name;
+}
+
+}  // namespace
+
+ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
+  const Eigen::Index n = lin.stiffness.rows();
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(lin.stiffness, lin.mass,
+                                                                     Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
+  if (solver.info() != Eigen::Success) throw std::runtime_error("the modal eigenproblem did not converge");
+  const Eigen::VectorXd& lambda = solver.eigenvalues();
+  if (!(lambda.minCoeff() > 0.0))
+    throw std::runtime_error("the tangent stiffness is not positive definite (smallest eigenvalue " +
+                             formatNumber(lambda.minCoeff()) + "): the equilibrium is unstable");
+  ModalAnalysis a;
+  a.asymmetry = lin.asymmetry;
+  a.pivot_motion = lin.pivot_motion;
+  a.base_motion = lin.base_motion;
+  const Eigen::MatrixXd& Phi = solver.eigenvectors();
+  a.orthonormality_error = (Phi.transpose() * lin.mass * Phi - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff();
+  const Eigen::Matrix<double, Eigen::Dynamic, 6> r = platformMotion(lin);
+  const Eigen::Matrix<double, Eigen::Dynamic, 6> Mr = lin.mass * r;
+  a.total_mass = (r.transpose() * Mr).diagonal();
+  const Eigen::Matrix<double, Eigen::Dynamic, 6> M_base = lin.mass * lin.base_motion;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Mode mode;
+    mode.frequency = std::sqrt(lambda[i]) / kTwoPi;
+    mode.shape = Phi.col(i);
+    mode.pivot = lin.pivot_motion * mode.shape;
+    kinematics::Vector6d weighed = mode.pivot.cwiseAbs();
+    weighed.tail<3>() *= length;
+    Eigen::Index dominant = 0;
+    weighed.maxCoeff(&dominant);
+    if (mode.pivot[dominant] < 0.0) {
+      mode.shape = -mode.shape;
+      mode.pivot = -mode.pivot;
+    }
+    mode.effective_mass = (mode.shape.transpose() * Mr).transpose().cwiseAbs2();
+    mode.base_participation = mode.shape.transpose() * M_base;
+    // Kinetic energy ½φᵀMφ = ½; M is block diagonal between the platform's tree and the legs'.
+    const Eigen::VectorXd platform_part = mode.shape.head<6>();
+    mode.platform_energy = platform_part.dot(lin.mass.topLeftCorner<6, 6>() * platform_part);
+    mode.leg_local = mode.platform_energy < Mode::kLegLocal;
+    if (mode.leg_local) {
+      std::array<double, 6> energy{};
+      const Eigen::VectorXd Mphi = lin.mass * mode.shape;
+      for (Eigen::Index k = 6; k < n; ++k) energy[std::size_t(lin.leg_of[std::size_t(k)])] += mode.shape[k] * Mphi[k];
+      mode.leg = int(std::max_element(energy.begin(), energy.end()) - energy.begin());
+      mode.name = "leg " + std::to_string(mode.leg + 1) + " local";
+    } else {
+      mode.name = nameOf(mode.pivot, length);
+    }
+    a.modes.push_back(std::move(mode));
+  }
+  return a;
+}
+
+double ModalDamping::of(const Mode& mode) const {
+  return kind == Kind::kModal ? ratio : ratio * mode.frequency / reference_frequency;
+}
+
+Matrix6c complianceAt(const ModalAnalysis& modal, const ModalDamping& damping, double frequency,
+                      const Eigen::Vector3d& p_CQ_B) {
+  // By virtual power the wrench [F; M_C] at the pivot does the work [F; M_C]ᵀ·(pivot_motion·δx),
+  // so its generalized forces are pivot_motionᵀ·[F; M_C]; a force at Q adds the moment p_CQ × F.
+  Eigen::Matrix<double, 6, 6> to_pivot = Eigen::Matrix<double, 6, 6>::Identity();
+  to_pivot.block<3, 3>(3, 0) << 0, -p_CQ_B.z(), p_CQ_B.y(), p_CQ_B.z(), 0, -p_CQ_B.x(), -p_CQ_B.y(), p_CQ_B.x(), 0;
+  const Eigen::Matrix<double, Eigen::Dynamic, 6> G = modal.pivot_motion.transpose() * to_pivot;
+  const double w = kTwoPi * frequency;
+  Matrix6c H = Matrix6c::Zero();
+  for (const Mode& mode : modal.modes) {
+    const double wi = kTwoPi * mode.frequency;
+    const std::complex<double> denominator(wi * wi - w * w, 2.0 * damping.of(mode) * wi * w);
+    const Eigen::Matrix<double, 1, 6> in = mode.shape.transpose() * G;
+    H += (mode.pivot * in).cast<std::complex<double>>() / denominator;
+  }
+  return H;
+}
+
+Matrix6c transmissibility(const ModalAnalysis& modal, const ModalDamping& damping, double frequency) {
+  // Relative to the moving base, M·ẍ + C·ẋ + K·x = −M·r·ẍ_base (r: the base-motion influence
+  // vectors); at ω the relative motion is Σ φ_i·(φ_iᵀ·M·r)·ω² / (ω_i² − ω² + 2iζ_iω_iω) per unit
+  // base motion, and the absolute motion adds the rigid part r.
+  const double w = kTwoPi * frequency;
+  Matrix6c H = (modal.pivot_motion * modal.base_motion).cast<std::complex<double>>();
+  for (const Mode& mode : modal.modes) {
+    const double wi = kTwoPi * mode.frequency;
+    const std::complex<double> denominator(wi * wi - w * w, 2.0 * damping.of(mode) * wi * w);
+    H += (mode.pivot * mode.base_participation).cast<std::complex<double>>() * (w * w) / denominator;
+  }
+  return H;
+}
+
+}  // namespace hexbench::sim

@@ -1,0 +1,79 @@
+// Natural frequencies, mode shapes and frequency responses of the compliant hexapod, from its
+// linearization about a static equilibrium (compliant_model.h, ModelWorkspace::linearize).
+//
+// Modes solve K·φ = ω²·M·φ (Eigen's generalized self-adjoint solver), M-orthonormal. Each mode is
+// described by the pivot's motion in it, [x, y, z, rx, ry, rz] in B (m, rad), and by its
+// effective modal mass per pivot direction d: Γ_d² with Γ_d = φᵀ·M·r_d, r_d the unit rigid motion
+// of the platform alone along d. Over all modes these add up to r_dᵀ·M·r_d, the platform's and
+// payload's mass (translations) or their moment of inertia about the pivot (rotations).
+//
+// Frequency responses are sums over the modes with a damping ratio per mode (ModalDamping):
+// the compliance from a wrench at a platform point to the pivot's motion, and the
+// transmissibility from a rigid base motion to the pivot's absolute motion.
+#pragma once
+
+#include <Eigen/Core>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "kinematics/pose.h"
+#include "sim/model/compliant_model.h"
+
+namespace hexbench::sim {
+
+struct Mode {
+  double frequency = 0.0;          // Hz
+  Eigen::VectorXd shape;           // φ, M-orthonormal, sign such that the pivot's dominant component is positive
+  kinematics::Vector6d pivot = kinematics::Vector6d::Zero();  // the pivot's motion in φ (m, rad)
+  /// Γ_d² per pivot direction x, y, z (kg) and rx, ry, rz (kg·m²).
+  kinematics::Vector6d effective_mass = kinematics::Vector6d::Zero();
+  /// φᵀ·M·r for the base-motion influence vectors r (Linearization::base_motion).
+  Eigen::Matrix<double, 1, 6> base_participation = Eigen::Matrix<double, 1, 6>::Zero();
+  double platform_energy = 0.0;  // share of the mode's kinetic energy in the platform (0..1)
+  bool leg_local = false;        // the platform hardly moves (platform_energy below kLegLocal)
+  int leg = -1;                  // for a leg-local mode, the leg (0..5) with the most energy
+  std::string name;              // "x translation with ry tilt", "leg 3 local"
+  static constexpr double kLegLocal = 0.01;
+};
+
+struct ModalAnalysis {
+  std::vector<Mode> modes;  // ascending frequency
+  double asymmetry = 0.0;   // of the tangent stiffness before symmetrizing (Linearization)
+  /// max |ΦᵀMΦ − I|: how M-orthonormal the modes came out.
+  double orthonormality_error = 0.0;
+  /// r_dᵀ·M·r_d per pivot direction: what the effective masses of all modes add up to.
+  kinematics::Vector6d total_mass = kinematics::Vector6d::Zero();
+  /// Pivot motion from generalized speeds (Linearization::pivot_motion) and the base-motion
+  /// influence vectors, kept for the responses.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> pivot_motion;
+  Eigen::Matrix<double, Eigen::Dynamic, 6> base_motion;
+};
+
+/// The modes of a linearization. `length` (m) weighs rotations against translations when a mode
+/// is named (a rotation of θ moves points at `length` by θ·length). Throws std::runtime_error
+/// when the stiffness is not positive definite (the equilibrium is unstable).
+ModalAnalysis modalAnalysis(const Linearization& linearization, double length);
+
+/// The damping ratio of each mode: the same ratio for every mode, or stiffness-proportional
+/// damping C = (2ζ/ω_ref)·K, which gives mode i the ratio ζ·ω_i/ω_ref.
+struct ModalDamping {
+  enum class Kind { kModal, kStiffnessProportional };
+  Kind kind = Kind::kModal;
+  double ratio = 0.0;                // ζ
+  double reference_frequency = 0.0;  // Hz, for kStiffnessProportional
+  double of(const Mode& mode) const;
+};
+
+using Matrix6c = Eigen::Matrix<std::complex<double>, 6, 6>;
+
+/// Compliance at `frequency` (Hz): the pivot's motion [x, y, z, rx, ry, rz] (m, rad) per unit
+/// force [Fx, Fy, Fz] (N, in B) at the platform point p_CQ_B from the pivot (in B) and per unit
+/// moment [Mx, My, Mz] (N·m). At 0 Hz it is the static compliance K⁻¹ seen at the pivot.
+Matrix6c complianceAt(const ModalAnalysis& modal, const ModalDamping& damping, double frequency,
+                      const Eigen::Vector3d& p_CQ_B);
+/// Transmissibility at `frequency` (Hz): the pivot's absolute motion per unit rigid motion of the
+/// base [x, y, z, rx, ry, rz] about B's origin (m/m, rad/rad, m/rad, rad/m).
+Matrix6c transmissibility(const ModalAnalysis& modal, const ModalDamping& damping, double frequency);
+
+}  // namespace hexbench::sim
