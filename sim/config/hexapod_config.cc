@@ -53,8 +53,40 @@ kinematics::ActuatorParameters HexapodConfig::legActuator(int leg) const {
   return a;
 }
 
+namespace {
+
+bool sameDrive(const DriveTrainParameters& a, const DriveTrainParameters& b) {
+  return a.pitch == b.pitch && a.harmonic_ratio == b.harmonic_ratio && a.encoder_counts_per_rev == b.encoder_counts_per_rev &&
+         a.dead_band_counts == b.dead_band_counts && a.transmission_error == b.transmission_error &&
+         a.lost_motion == b.lost_motion && a.smallest_step == b.smallest_step &&
+         a.lead_error_periodic == b.lead_error_periodic && a.lead_error_cumulative == b.lead_error_cumulative &&
+         a.thermal_expansion == b.thermal_expansion;
+}
+
+bool sameHinge(const hinge::HingeModel& a, const hinge::HingeModel& b) {
+  const hinge::HingeModelParameters &p = a.parameters(), &q = b.parameters();
+  const hinge::StressParameters &s = p.stress.parameters(), &t = q.stress.parameters();
+  return p.stiffness.matrix() == q.stiffness.matrix() && a.dampingMatrix() == b.dampingMatrix() &&
+         p.stop.limit() == q.stop.limit() && p.stop.stopStiffness() == q.stop.stopStiffness() &&
+         s.anchor_angle == t.anchor_angle && s.anchor_stress == t.anchor_stress &&
+         s.anchor_youngs_modulus == t.anchor_youngs_modulus && s.throat_area == t.throat_area &&
+         s.torsion_section_modulus == t.torsion_section_modulus && p.material.name == q.material.name &&
+         p.pivot.along == q.pivot.along && p.pivot.across == q.pivot.across;
+}
+
+}  // namespace
+
+bool HexapodConfig::legDiffers(int leg) const {
+  const kinematics::ActuatorParameters a = legActuator(leg);
+  return a.screw_lead != actuator.screw_lead || a.screw_hand != actuator.screw_hand || a.stroke_min != actuator.stroke_min ||
+         a.stroke_max != actuator.stroke_max || legActuatorStiffness(leg) != actuator_stiffness ||
+         !sameDrive(legDrive(leg), drive) || !sameHinge(baseHinge(leg), hinge) || !sameHinge(platformHinge(leg), hinge);
+}
+
 bool HexapodConfig::legsDiffer() const {
-  return std::any_of(legs.begin(), legs.end(), [](const LegOverrides& leg) { return leg.any(); });
+  for (int i = 0; i < kinematics::kNumLegs; ++i)
+    if (legDiffers(i)) return true;
+  return false;
 }
 
 kinematics::HexapodGeometry HexapodConfig::geometry() const {
@@ -67,16 +99,23 @@ bool HexapodConfig::isDefaultHexapod() const {
   using units::kDeg;
   using units::kMm;
   const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
-  const hinge::Matrix6d& k = hinge.parameters().stiffness.matrix();
+  // The paper's figures: every leg's lead, every hinge's axial and bending stiffness, rigid
+  // actuators (each leg's own values where it has them).
+  bool legs_are_the_papers = true;
+  for (int i = 0; i < kinematics::kNumLegs; ++i) {
+    for (const hinge::HingeModel* h : {&baseHinge(i), &platformHinge(i)}) {
+      const hinge::Matrix6d& k = h->parameters().stiffness.matrix();
+      legs_are_the_papers = legs_are_the_papers && same(k(hinge::kAxial, hinge::kAxial), paper::kHingeAxialStiffness.value) &&
+                            same(k(hinge::kBendX, hinge::kBendX), paper::kHingeBendingStiffness.value);
+    }
+    legs_are_the_papers = legs_are_the_papers && same(legActuator(i).screw_lead, paper::kScrewLead.value * kMm) &&
+                          !std::isfinite(legActuatorStiffness(i));
+  }
   // DESIGN.md's reference layout (Table 2 of the paper is not available).
   return !joints && pivot.isZero() && same(symmetric.base_radius, 550 * kMm) && same(symmetric.platform_radius, 400 * kMm) &&
          same(symmetric.base_pair_separation, 20 * kDeg) && same(symmetric.platform_pair_separation, 20 * kDeg) &&
-         same(symmetric.height, 541.3 * kMm) && symmetric.azimuth_offset == 0.0 &&
-         same(actuator.screw_lead, paper::kScrewLead.value * kMm) &&
-         same(k(hinge::kAxial, hinge::kAxial), paper::kHingeAxialStiffness.value) &&
-         same(k(hinge::kBendX, hinge::kBendX), paper::kHingeBendingStiffness.value) &&
-         same(payload.mass, paper::kPayloadMass.value * 1000.0) &&
-         !std::isfinite(actuator_stiffness) && !legsDiffer();
+         same(symmetric.height, 541.3 * kMm) && symmetric.azimuth_offset == 0.0 && legs_are_the_papers &&
+         same(payload.mass, paper::kPayloadMass.value * 1000.0);
 }
 
 kinematics::Vector6d HexapodConfig::legAxialStiffness() const {

@@ -71,10 +71,6 @@ struct LegOverrides {
   std::optional<double> actuator_stiffness;      // N/m
   std::optional<DriveTrainParameters> drive;
   std::optional<hinge::HingeModel> base_hinge, platform_hinge;
-  bool any() const {
-    return screw_lead || screw_hand || stroke_min || stroke_max || actuator_stiffness || drive || base_hinge ||
-           platform_hinge;
-  }
 };
 
 struct HexapodConfig {
@@ -112,7 +108,10 @@ struct HexapodConfig {
     const std::optional<hinge::HingeModel>& own = legs[std::size_t(leg)].platform_hinge;
     return own ? *own : hinge;
   }
-  /// Whether some leg has a value of its own.
+  /// Whether leg i uses a value other than the shared one (a value given equal to the shared
+  /// one is not other).
+  bool legDiffers(int leg) const;
+  /// Whether some leg does.
   bool legsDiffer() const;
   /// Replaces every hinge, the shared one and each leg's own, by `change` of it (a sweep).
   template <typename Change>

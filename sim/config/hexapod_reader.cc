@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include "hinge_model/notch_flexure.h"
@@ -83,19 +84,54 @@ struct HingeInputs {
   Eigen::Matrix<double, 6, 6> matrix = Eigen::Matrix<double, 6, 6>::Zero();
   hinge::DiagonalStiffness k;
   hinge::StressParameters stress;  // its anchor_stress, throat_area and torsion_section_modulus
+  double anchor_angle = 0.0;       // rad: the stop the file's stress_at_limit_MPa was given at
   double limit = 0.0, stop_stiffness = 0.0;
   hinge::PivotDrift pivot;
   double damping_ratio = 0.0, damping_frequency = 0.0;
 };
 
+const std::vector<std::string> kHingeKeys = {
+    "material", "notch", "stiffness_matrix_SI", "axial_stiffness_N_per_m", "shear_stiffness_N_per_m",
+    "bending_stiffness_Nm_per_rad", "torsion_stiffness_Nm_per_rad", "stress_at_limit_MPa", "throat_area_mm2",
+    "torsion_section_modulus_mm3", "rotation_limit_deg", "stop_stiffness_Nm_per_rad", "pivot_drift_along_m_per_rad",
+    "pivot_drift_across_m_per_rad", "damping_ratio", "damping_reference_frequency_Hz"};
+
+// Marks the keys of `keys` that `map` does not have as known, so that a misspelt key is told
+// every key it could have meant (optional keys are otherwise known only once read).
+void knowKeys(YamlMap& map, const std::vector<std::string>& keys) {
+  for (const std::string& key : keys)
+    if (!map.has(key)) map.claim(key);
+}
+
+// Which keys of `required` `map` lacks, as "a, b and c".
+std::string missingKeys(const YamlMap& map, const std::vector<std::string>& required) {
+  std::vector<std::string> missing;
+  for (const std::string& key : required)
+    if (!map.has(key)) missing.push_back(key);
+  std::string text;
+  for (std::size_t i = 0; i < missing.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == missing.size() ? " and " : ", ") + missing[i];
+  return text;
+}
+
 // Reads the hinge keys of `map` into `in`. A leg's own hinge (`own`) starts from the shared
 // hinge's inputs and every key is optional: each key given replaces the shared one. A key of
-// another stiffness form replaces the shared form; leaving it, the new form's keys are all
-// required (four values, and the stress keys when the shared hinge was a notch).
+// another stiffness form replaces the shared form, and then gives it completely (four values,
+// and the stress keys when the shared hinge was a notch): a leg's notch or values are not
+// merged with a shared form they leave.
 void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool own) {
   using Form = HingeInputs::Form;
   const auto take = [&](const std::string& key, const Range& range, double& target, bool required) {
     if (required || map.has(key)) target = map.quantity(key, range);
+  };
+  // Keys a leg's hinge must give together because it leaves the shared form; reported once,
+  // with the reason, instead of one "missing" per key.
+  const auto complete = [&](const std::vector<std::string>& keys, const std::string& reason) {
+    const std::string missing = missingKeys(map, keys);
+    if (missing.empty()) return true;
+    document.addProblem(map.mark(), map.path(), "", reason + ": give " + missing + " as well");
+    for (const std::string& key : keys) map.claim(key);
+    return false;
   };
   std::vector<std::string> material_names;
   for (const hinge::Material& m : hinge::knownMaterials()) material_names.push_back(m.name);
@@ -103,7 +139,18 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
   const Form before = in.form;
   if (map.has("notch")) {
     in.form = Form::kNotch;
-    in.notch = readNotch(map.map("notch"));
+    YamlMap notch = map.map("notch");
+    const std::string missing =
+        own && notch.usable() ? missingKeys(notch, {"radius_mm", "min_thickness_mm", "width_mm"}) : "";
+    if (missing.empty()) {
+      in.notch = readNotch(notch);
+    } else {
+      document.addProblem(notch.mark(), notch.path(), "",
+                          "a leg's notch replaces the shared hinge's stiffness and is not merged with a shared notch: "
+                          "give " + missing + " as well");
+      notch.claimAll();
+      notch.finish();
+    }
     const std::string message =
         "the notch geometry gives the hinge's stiffness and stress; give either notch or this key, not both";
     rejectKeys(document, map, {"stiffness_matrix_SI"}, message);
@@ -118,31 +165,44 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
       rejectKeys(document, map, kStiffnessKeys, "give either stiffness_matrix_SI or the four stiffness values, not both");
     } else if (!own || values_given) {
       const bool all = !own || before != Form::kValues;
-      in.form = Form::kValues;
-      take(kStiffnessKeys[0], Range::positive(kMaxStiffness_N_per_m), in.k.axial, all);
-      take(kStiffnessKeys[1], Range::positive(kMaxStiffness_N_per_m), in.k.shear_x, all);
-      take(kStiffnessKeys[2], Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.k.bending_x, all);
-      take(kStiffnessKeys[3], Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.k.torsion, all);
-      in.k.shear_y = in.k.shear_x;
-      in.k.bending_y = in.k.bending_x;
+      if (!own || before == Form::kValues ||
+          complete(kStiffnessKeys, std::string("the shared hinge's stiffness is ") +
+                                       (before == Form::kNotch ? "a notch" : "a matrix") +
+                                       ", which a leg's stiffness values replace whole")) {
+        in.form = Form::kValues;
+        take(kStiffnessKeys[0], Range::positive(kMaxStiffness_N_per_m), in.k.axial, all);
+        take(kStiffnessKeys[1], Range::positive(kMaxStiffness_N_per_m), in.k.shear_x, all);
+        take(kStiffnessKeys[2], Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.k.bending_x, all);
+        take(kStiffnessKeys[3], Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.k.torsion, all);
+        in.k.shear_y = in.k.shear_x;
+        in.k.bending_y = in.k.bending_x;
+      }
     }
-    if (in.form == Form::kNotch) {
+    const bool leaves_notch = own && before == Form::kNotch && (values_given || map.has("stiffness_matrix_SI"));
+    if (in.form == Form::kNotch && !leaves_notch) {
       rejectKeys(document, map, kStressKeys,
                  "the shared hinge's notch gives this hinge's stress; give the stiffness (four values or "
                  "stiffness_matrix_SI) with it, or a notch of its own");
     } else {
       const bool all = !own || before == Form::kNotch;
-      take(kStressKeys[0], Range::positive(1e5), in.stress.anchor_stress, all);
-      take(kStressKeys[1], Range::positive(1e6), in.stress.throat_area, all);
-      take(kStressKeys[2], Range::positive(1e9), in.stress.torsion_section_modulus, all);
+      if (!own || before != Form::kNotch ||
+          complete(kStressKeys, "the shared hinge is a notch, whose stress model a leg's own stiffness leaves")) {
+        take(kStressKeys[0], Range::positive(1e5), in.stress.anchor_stress, all);
+        take(kStressKeys[1], Range::positive(1e6), in.stress.throat_area, all);
+        take(kStressKeys[2], Range::positive(1e9), in.stress.torsion_section_modulus, all);
+      }
     }
   }
   take("rotation_limit_deg", {0.0, 90.0, true, true}, in.limit, !own);
+  // The FEA stress is at the stop the file gives with it; a leg that moves only its stop keeps
+  // the shared anchor (its stresses at a given bend do not change).
+  if (!own || map.has(kStressKeys[0])) in.anchor_angle = in.limit;
   take("stop_stiffness_Nm_per_rad", Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.stop_stiffness, !own);
   take("pivot_drift_along_m_per_rad", Range::closed(-1.0, 1.0), in.pivot.along, !own);
   take("pivot_drift_across_m_per_rad", Range::closed(-1.0, 1.0), in.pivot.across, !own);
   take("damping_ratio", Range::closed(0.0, 10.0), in.damping_ratio, !own);
   take("damping_reference_frequency_Hz", Range::positive(1e6), in.damping_frequency, !own);
+  knowKeys(map, kHingeKeys);
   map.finish();
 }
 
@@ -154,7 +214,7 @@ std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMa
     hinge::DiagonalStiffness k = in.k;
     hinge::StressParameters stress = in.stress;
     stress.anchor_youngs_modulus = hinge::material17_4PH().youngs_modulus;  // the paper's FEA
-    stress.anchor_angle = in.limit;
+    stress.anchor_angle = in.anchor_angle;
     if (in.form == Form::kNotch) {
       k = hinge::notchHingeStiffness({in.notch, in.notch, material});
       stress = hinge::notchStressParameters(in.notch, material, in.limit);
@@ -197,6 +257,10 @@ void readDrive(YamlMap& map, DriveTrainParameters& d, bool own) {
   take("lead_error_periodic_um", Range::nonNegative(1e3), d.lead_error_periodic);
   take("lead_error_cumulative_ratio", Range::nonNegative(0.01), d.lead_error_cumulative);
   take("thermal_expansion_um_per_K", Range::nonNegative(1e3), d.thermal_expansion);
+  if (own)
+    knowKeys(map, {"harmonic_ratio", "encoder_counts_per_rev", "dead_band_counts", "transmission_error_arcsec",
+                   "lost_motion_arcsec", "smallest_step_nm", "lead_error_periodic_um", "lead_error_cumulative_ratio",
+                   "thermal_expansion_um_per_K"});
 }
 
 // geometry: the symmetric keys or `joints`, exactly one of the two forms.
@@ -255,56 +319,100 @@ const std::vector<std::string> kSharedDriveKeys = {"homing_repeatability_um", "m
 // `legs:` — a leg's own actuator, drive and hinges on top of the shared sections:
 //   legs: [{leg: 3, actuator: {stroke_max_mm: 8}, drive: {harmonic_ratio: 80},
 //           hinge_base: {bending_stiffness_Nm_per_rad: 1.3e3}, hinge_platform: {...}}]
-// Every key of a section is optional there; `leg` is 1..6, each leg once.
+// Every key of a section is optional there; `leg` is 1..6, each leg once. `replaced` counts, per
+// shared key ("actuator.screw_hand", "hinge.notch"), the legs (or hinges) that give their own,
+// so that an assumption no leg uses any more can be dropped.
 void readLegs(YamlDocument& document, YamlMap& root, const HingeInputs& shared_hinge, bool hinge_read, HexapodConfig& c,
-              std::array<std::optional<YamlMap>, kinematics::kNumLegs>& leg_maps) {
+              std::array<std::optional<YamlMap>, kinematics::kNumLegs>& leg_maps, std::map<std::string, int>& replaced) {
   std::array<bool, kinematics::kNumLegs> seen{};
+  const auto section = [&](YamlMap& leg, const char* key) -> std::optional<YamlMap> {
+    if (!leg.has(key)) return std::nullopt;
+    YamlMap map = leg.map(key);
+    if (map.usable() && map.empty())
+      document.addProblem(leg.markOf(key), leg.pathOf(key), "{}", "is empty: give a key of this leg's own, or leave it out");
+    return map;
+  };
+  const auto count = [&](const YamlMap& map, const std::string& prefix, const std::vector<std::string>& keys) {
+    for (const std::string& key : keys)
+      if (map.has(key)) ++replaced[prefix + key];
+  };
   for (YamlMap leg : root.mapList("legs")) {
     const int number = leg.integer("leg", Range::closed(1, kinematics::kNumLegs));
-    if (!(number >= 1 && number <= kinematics::kNumLegs)) {
-      leg.claimAll();
-      leg.finish();
-      continue;
+    const bool valid = number >= 1 && number <= kinematics::kNumLegs;
+    const std::size_t i = valid ? std::size_t(number - 1) : 0;
+    LegOverrides scratch;  // an entry of a leg that does not exist is still checked
+    LegOverrides& own = valid ? c.legs[i] : scratch;
+    if (valid) {
+      if (seen[i])
+        document.addProblem(leg.valueMarkOf("leg"), leg.pathOf("leg"), std::to_string(number),
+                            "this leg is already given above; give each leg once");
+      seen[i] = true;
+      leg_maps[i] = leg;
     }
-    const std::size_t i = std::size_t(number - 1);
-    if (seen[i])
-      document.addProblem(leg.valueMarkOf("leg"), leg.pathOf("leg"), std::to_string(number),
-                          "this leg is already given above; give each leg once");
-    seen[i] = true;
-    leg_maps[i] = leg;
-    LegOverrides& own = c.legs[i];
-    if (leg.has("actuator")) {
-      YamlMap a = leg.map("actuator");
-      own.screw_lead = a.optionalQuantity("screw_lead_mm", Range::positive(1e3));
-      if (a.has("screw_hand"))
-        own.screw_hand = a.choice("screw_hand", {"right", "left"}) == "left" ? ScrewHand::kLeft : ScrewHand::kRight;
-      own.stroke_min = a.optionalQuantity("stroke_min_mm", Range::closed(-kMaxLength_mm, 0.0));
-      own.stroke_max = a.optionalQuantity("stroke_max_mm", Range::closed(0.0, kMaxLength_mm));
-      own.actuator_stiffness = a.optionalQuantity("axial_stiffness_N_per_m", Range::positive(kMaxStiffness_N_per_m));
+    if (!leg.has("actuator") && !leg.has("drive") && !leg.has("hinge_base") && !leg.has("hinge_platform") && valid)
+      document.addProblem(leg.mark(), leg.path(), "",
+                          "gives leg " + std::to_string(number) +
+                              " nothing of its own: add actuator, drive, hinge_base or hinge_platform, or leave the entry out");
+    if (std::optional<YamlMap> a = section(leg, "actuator")) {
+      own.screw_lead = a->optionalQuantity("screw_lead_mm", Range::positive(1e3));
+      if (a->has("screw_hand"))
+        own.screw_hand = a->choice("screw_hand", {"right", "left"}) == "left" ? ScrewHand::kLeft : ScrewHand::kRight;
+      own.stroke_min = a->optionalQuantity("stroke_min_mm", Range::closed(-kMaxLength_mm, 0.0));
+      own.stroke_max = a->optionalQuantity("stroke_max_mm", Range::closed(0.0, kMaxLength_mm));
+      own.actuator_stiffness = a->optionalQuantity("axial_stiffness_N_per_m", Range::positive(kMaxStiffness_N_per_m));
       if ((own.stroke_min || own.stroke_max) && own.stroke_min.value_or(c.actuator.stroke_min) == 0.0 &&
-          own.stroke_max.value_or(c.actuator.stroke_max) == 0.0)
-        document.addProblem(a.mark(), a.path(), "0", "this leg's stroke_min_mm and stroke_max_mm are both 0: it could not move");
-      a.finish();
+          own.stroke_max.value_or(c.actuator.stroke_max) == 0.0) {
+        const char* key = own.stroke_min ? "stroke_min_mm" : "stroke_max_mm";
+        document.addProblem(a->valueMarkOf(key), a->pathOf(key), "0 mm",
+                            "this leg's stroke_min_mm and stroke_max_mm are both 0 mm: the leg could not move");
+      }
+      const std::vector<std::string> keys = {"screw_lead_mm", "screw_hand", "stroke_min_mm", "stroke_max_mm",
+                                             "axial_stiffness_N_per_m"};
+      if (valid) count(*a, "actuator.", keys);
+      knowKeys(*a, keys);
+      a->finish();
     }
-    if (leg.has("drive")) {
-      YamlMap d = leg.map("drive");
-      rejectKeys(document, d, kSharedDriveKeys, "shared by the legs: give it in the drive section");
+    if (std::optional<YamlMap> d = section(leg, "drive")) {
+      rejectKeys(document, *d, kSharedDriveKeys, "shared by the legs: give it in the drive section");
       DriveTrainParameters drive = c.drive;
-      readDrive(d, drive, true);
-      d.finish();
+      readDrive(*d, drive, true);
+      if (valid)
+        count(*d, "drive.", {"harmonic_ratio", "encoder_counts_per_rev", "dead_band_counts", "transmission_error_arcsec",
+                             "lost_motion_arcsec", "smallest_step_nm", "lead_error_periodic_um",
+                             "lead_error_cumulative_ratio", "thermal_expansion_um_per_K"});
+      d->finish();
       own.drive = drive;
     }
     for (const char* key : {"hinge_base", "hinge_platform"}) {
-      if (!leg.has(key)) continue;
-      YamlMap h = leg.map(key);
-      if (!hinge_read) {  // the shared hinge has problems of its own; this one builds on it
-        h.claimAll();
-        continue;
-      }
+      std::optional<YamlMap> h = section(leg, key);
+      if (!h) continue;
       HingeInputs inputs = shared_hinge;
-      std::optional<hinge::HingeModel> model = readHinge(document, h, inputs, true);
+      const std::size_t before = document.problems().size();
+      readHingeInputs(document, *h, inputs, true);
+      // A hinge on a shared hinge with problems of its own is checked, not built.
+      std::optional<hinge::HingeModel> model;
+      if (hinge_read && h->usable() && document.problems().size() == before) model = buildHinge(document, *h, inputs);
       (std::string(key) == "hinge_base" ? own.base_hinge : own.platform_hinge) = model;
+      if (!valid) continue;
+      count(*h, "hinge.", kHingeKeys);
+      // A form of its own replaces the shared form's keys.
+      const bool own_values =
+          std::any_of(kStiffnessKeys.begin(), kStiffnessKeys.end(), [&](const std::string& k) { return h->has(k); });
+      std::vector<std::string> gone;
+      if (h->has("notch")) {
+        gone = kStiffnessKeys;
+        gone.push_back("stiffness_matrix_SI");
+        gone.insert(gone.end(), kStressKeys.begin(), kStressKeys.end());
+      } else if (h->has("stiffness_matrix_SI")) {
+        gone = kStiffnessKeys;
+        gone.push_back("notch");
+      } else if (own_values && shared_hinge.form != HingeInputs::Form::kValues) {
+        gone = {"stiffness_matrix_SI", "notch"};
+      }
+      for (const std::string& k : gone)
+        if (!h->has(k)) ++replaced["hinge." + k];
     }
+    knowKeys(leg, {"leg", "actuator", "drive", "hinge_base", "hinge_platform"});
     leg.finish();
   }
 }
@@ -361,7 +469,8 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   // legs: values of single legs on top of the shared ones (optional), each leg at most once.
   root.claim("legs");  // known, so that a misspelt key is told it exists
   std::array<std::optional<YamlMap>, kinematics::kNumLegs> leg_maps;
-  if (root.has("legs")) readLegs(document, root, shared_hinge, hinge_read, c, leg_maps);
+  std::map<std::string, int> replaced;
+  if (root.has("legs")) readLegs(document, root, shared_hinge, hinge_read, c, leg_maps, replaced);
   root.finish();
 
   // Cross-field checks of the geometry, once every field read cleanly.
@@ -402,7 +511,14 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
       }
     }
   }
-  c.assumptions = document.assumptions();
+  // An assumption of a shared value that every leg (every hinge, for the hinge's keys) replaces
+  // is not used, and is not carried into the results.
+  for (const Assumption& a : document.assumptions()) {
+    bool unused = false;
+    for (const auto& [key, users] : replaced)
+      if ((a.key == key || a.key.rfind(key + ".", 0) == 0) && users >= (key.rfind("hinge.", 0) == 0 ? 12 : 6)) unused = true;
+    if (!unused) c.assumptions.push_back(a);
+  }
   return c;
 }
 

@@ -147,6 +147,8 @@ class YamlMap {
   bool has(const std::string& key) const;
   /// False for the stand-in of a missing or malformed section.
   bool usable() const { return node_.IsMap(); }
+  /// True for a map without keys (and for a stand-in).
+  bool empty() const { return !node_.IsMap() || node_.size() == 0; }
   /// Marks `key` as known without reading it (for a key already reported otherwise).
   void claim(const std::string& key) { known_.insert(key); }
   /// Reports keys that were never asked for, and duplicated keys.

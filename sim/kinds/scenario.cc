@@ -105,7 +105,7 @@ Json legsJson(const HexapodConfig& h) {
     const double k = h.legActuatorStiffness(i);
     legs.push_back(
         {{"leg", i + 1},
-         {"own_values", h.legs[std::size_t(i)].any()},
+         {"differs_from_shared", h.legDiffers(i)},
          {"actuator", {{"screw_lead_mm", a.screw_lead / units::kMm},
                        {"screw_hand", a.screw_hand == kinematics::ScrewHand::kLeft ? "left" : "right"},
                        {"stroke_min_mm", a.stroke_min / units::kMm},

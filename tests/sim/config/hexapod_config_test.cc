@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -161,9 +162,24 @@ TEST(HexapodConfig, ALegMayHaveItsOwnActuatorDriveAndHinges) {
     return problemsOf(edited("schema_version: 1\n", "schema_version: 1\n" + text));
   };
   EXPECT_THAT(problems("legs:\n  - {leg: 7}\n"), ElementsAre(HasSubstr("legs[0].leg = 7: must be at least 1 and at most 6")));
-  EXPECT_THAT(problems("legs:\n  - {leg: 2}\n  - {leg: 2}\n"),
+  const std::string stroke = "actuator: {stroke_max_mm: 5}";
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, " + stroke + "}\n  - {leg: 2, " + stroke + "}\n"),
               ElementsAre(HasSubstr("legs[1].leg = 2: this leg is already given above")));
-  EXPECT_THAT(problems("legs:\n  - {leg: 2, stroke_mm: 3}\n"), ElementsAre(HasSubstr("legs[0].stroke_mm: unknown key")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, " + stroke + ", stroke_mm: 3}\n"),
+              ElementsAre(HasSubstr("legs[0].stroke_mm: unknown key (known here: actuator, drive, hinge_base, hinge_platform, leg)")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2}\n"), ElementsAre(HasSubstr("legs[0]: gives leg 2 nothing of its own")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, drive: {}}\n"), ElementsAre(HasSubstr("legs[0].drive = {}: is empty")));
+  // A misspelt key is told every key of its section, the optional ones too.
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, actuator: {hand: left}}\n"),
+              ElementsAre(HasSubstr("legs[0].actuator.hand: unknown key (known here: axial_stiffness_N_per_m, screw_hand, "
+                                    "screw_lead_mm, stroke_max_mm, stroke_min_mm)")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, drive: {encoder_count_per_rev: 5}}\n"),
+              ElementsAre(HasSubstr("known here: dead_band_counts, encoder_counts_per_rev")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, actuator: {stroke_min_mm: 0, stroke_max_mm: 0}}\n"),
+              ElementsAre(HasSubstr("legs[0].actuator.stroke_min_mm = 0 mm: this leg's stroke_min_mm and stroke_max_mm are both 0 mm")));
+  // An entry of a leg that does not exist is still checked.
+  EXPECT_THAT(problems("legs:\n  - {leg: 7, actuator: {stroke_max_mm: -5}}\n"),
+              ElementsAre(HasSubstr("legs[0].leg = 7"), HasSubstr("legs[0].actuator.stroke_max_mm = -5")));
   EXPECT_THAT(problems("legs:\n  - {leg: 2, actuator: {stroke_max_mm: -1}}\n"),
               ElementsAre(HasSubstr("legs[0].actuator.stroke_max_mm = -1: must be at least 0 mm")));
   EXPECT_THAT(problems("legs:\n  - {leg: 2, drive: {homing_repeatability_um: 1}}\n"),
@@ -313,6 +329,62 @@ std::string withNotch(const std::string& notch) {
   return text.replace(text.find("  # stiffness_matrix_SI"), 0, notch);
 }
 
+HexapodConfig withLegs(const std::string& legs) {
+  YamlDocument doc = YamlDocument::parse(edited("schema_version: 1\n", "schema_version: 1\n" + legs), "h.yaml");
+  YamlMap root = doc.root();
+  HexapodConfig c = readHexapodConfig(doc, root);
+  EXPECT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
+  return c;
+}
+
+TEST(HexapodConfig, ALegsValueEqualToTheSharedOneChangesNothing) {
+  const HexapodConfig c = withLegs(
+      "legs:\n  - {leg: 3, actuator: {stroke_max_mm: 10, screw_lead_mm: 1.0}, drive: {encoder_counts_per_rev: 10000},\n"
+      "     hinge_base: {bending_stiffness_Nm_per_rad: 1.17e3}}\n");
+  EXPECT_FALSE(c.legDiffers(2));
+  EXPECT_TRUE(c.isDefaultHexapod());  // the paper's texts stay
+  EXPECT_FALSE(withLegs("legs:\n  - {leg: 3, drive: {encoder_counts_per_rev: 5000}}\n").legDiffers(1));
+  EXPECT_TRUE(withLegs("legs:\n  - {leg: 3, drive: {encoder_counts_per_rev: 5000}}\n").legDiffers(2));
+  // The paper's figures are judged on each leg's values as on the shared ones: another encoder
+  // is still the paper's hexapod, another hinge bending is not.
+  EXPECT_TRUE(withLegs("legs:\n  - {leg: 3, drive: {encoder_counts_per_rev: 5000}}\n").isDefaultHexapod());
+  EXPECT_FALSE(withLegs("legs:\n  - {leg: 3, hinge_base: {bending_stiffness_Nm_per_rad: 1.3e3}}\n").isDefaultHexapod());
+}
+
+TEST(HexapodConfig, ALegsOwnStopKeepsTheSharedStressAnchor) {
+  // The 574 MPa of the FEA are at the shared 2.5 deg stop; a leg that only moves its stop to 5
+  // deg has the same stress at a given bend, not 574 MPa at 5 deg.
+  const HexapodConfig c = withLegs("legs:\n  - {leg: 1, hinge_base: {rotation_limit_deg: 5}}\n");
+  EXPECT_DOUBLE_EQ(c.baseHinge(0).parameters().stop.limit(), 5 * units::kDeg);
+  EXPECT_EQ(c.baseHinge(0).parameters().stress.parameters().anchor_angle, c.hinge.parameters().stress.parameters().anchor_angle);
+  EXPECT_DOUBLE_EQ(c.baseHinge(0).parameters().stress.vonMises(1e-2, 0, 0, 0, c.hinge.parameters().material),
+                   c.hinge.parameters().stress.vonMises(1e-2, 0, 0, 0, c.hinge.parameters().material));
+  // Given with its own stress, the anchor is the leg's stop.
+  const HexapodConfig d = withLegs("legs:\n  - {leg: 1, hinge_base: {rotation_limit_deg: 5, stress_at_limit_MPa: 900}}\n");
+  EXPECT_DOUBLE_EQ(d.baseHinge(0).parameters().stress.parameters().anchor_angle, 5 * units::kDeg);
+}
+
+TEST(HexapodConfig, AnAssumptionEveryLegReplacesIsNotCarried) {
+  std::string six = "legs:\n";
+  for (int leg = 1; leg <= 6; ++leg) six += "  - {leg: " + std::to_string(leg) + ", actuator: {screw_hand: left}}\n";
+  const auto has = [](const HexapodConfig& c, const std::string& key) {
+    return std::any_of(c.assumptions.begin(), c.assumptions.end(), [&](const Assumption& a) { return a.key == key; });
+  };
+  EXPECT_FALSE(has(withLegs(six), "actuator.screw_hand"));
+  EXPECT_TRUE(has(withLegs(six), "actuator.stroke_min_mm"));
+  EXPECT_TRUE(has(withLegs("legs:\n  - {leg: 2, actuator: {screw_hand: left}}\n"), "actuator.screw_hand"));
+  // The hinge's: all twelve hinges must replace it (here by matrices of their own).
+  std::string matrices = "legs:\n";
+  const std::string m = "{stiffness_matrix_SI: [[1e3,0,0,0,0,0],[0,1e3,0,0,0,0],[0,0,700,0,0,0],[0,0,0,1e8,0,0],"
+                        "[0,0,0,0,1e8,0],[0,0,0,0,0,3e8]]}";
+  for (int leg = 1; leg <= 6; ++leg)
+    matrices += "  - {leg: " + std::to_string(leg) + ", hinge_base: " + m + (leg < 6 ? ", hinge_platform: " + m : "") + "}\n";
+  EXPECT_TRUE(has(withLegs(matrices), "hinge.torsion_stiffness_Nm_per_rad"));  // leg 6's platform hinge still uses it
+  matrices.replace(matrices.rfind("}"), 1, ", hinge_platform: " + m + "}");
+  EXPECT_FALSE(has(withLegs(matrices), "hinge.torsion_stiffness_Nm_per_rad"));
+  EXPECT_TRUE(has(withLegs(matrices), "hinge.stop_stiffness_Nm_per_rad"));
+}
+
 TEST(HexapodConfig, ALegsHingeOnASharedNotch) {
   // The shared hinge a notch. A leg's hinge may change its material (the notch's stiffness
   // follows), may not give stress keys alone (the notch gives them), and leaving the notch for
@@ -334,8 +406,15 @@ TEST(HexapodConfig, ALegsHingeOnASharedNotch) {
   EXPECT_THAT(problemsOf(with("legs:\n  - {leg: 1, hinge_base: {stress_at_limit_MPa: 500}}\n")),
               ElementsAre(HasSubstr("legs[0].hinge_base.stress_at_limit_MPa: the shared hinge's notch gives")));
   EXPECT_THAT(problemsOf(with("legs:\n  - {leg: 1, hinge_base: {bending_stiffness_Nm_per_rad: 1e3}}\n")),
-              AllOf(Contains(HasSubstr("legs[0].hinge_base.axial_stiffness_N_per_m: missing required key")),
-                    Contains(HasSubstr("legs[0].hinge_base.stress_at_limit_MPa: missing required key"))));
+              ElementsAre(HasSubstr("legs[0].hinge_base: the shared hinge's stiffness is a notch, which a leg's stiffness "
+                                    "values replace whole: give axial_stiffness_N_per_m, shear_stiffness_N_per_m and "
+                                    "torsion_stiffness_Nm_per_rad as well"),
+                          HasSubstr("legs[0].hinge_base: the shared hinge is a notch, whose stress model a leg's own "
+                                    "stiffness leaves: give stress_at_limit_MPa, throat_area_mm2 and "
+                                    "torsion_section_modulus_mm3 as well")));
+  EXPECT_THAT(problemsOf(with("legs:\n  - {leg: 1, hinge_base: {notch: {min_thickness_mm: 3}}}\n")),
+              ElementsAre(HasSubstr("legs[0].hinge_base.notch: a leg's notch replaces the shared hinge's stiffness and is "
+                                    "not merged with a shared notch: give radius_mm and width_mm as well")));
 }
 
 TEST(HexapodConfig, NotchGeometryGivesTheHingeStiffnessAndStress) {

@@ -390,7 +390,7 @@ TEST(GeometryForms, TheRecordRebuildsTheHexapodWithEveryLegsOwnValues) {
   EXPECT_EQ(hexapod["legs"][0]["drive"]["encoder_counts_per_rev"], 10000);
   EXPECT_EQ(hexapod["legs"][1]["hinge_platform"]["stiffness_matrix_SI"][0][0], 0.98e3);
   EXPECT_EQ(hexapod["legs"][1]["hinge_base"]["stiffness_matrix_SI"][0][0], 1.17e3);
-  for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(hexapod["legs"][i]["own_values"], i == 1 || i == 3 || i == 4) << i;
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(hexapod["legs"][i]["differs_from_shared"], i == 1 || i == 3 || i == 4) << i;
   std::printf("rebuilt from the record: IK differs by %.3g m\n", worst);
 }
 
