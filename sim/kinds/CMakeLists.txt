@@ -7,6 +7,7 @@ add_library(hexbench_sim_kinds
   ik_table.cc
   kinematics_report.cc
   lateral_stiffness.cc
+  modes.cc
   moves.cc
   notch_design.cc
   pose_input.cc

@@ -15,6 +15,7 @@ ScenarioKind lateralStiffnessKind();   // lateral_stiffness.cc
 ScenarioKind helixKind();              // helix.cc
 ScenarioKind elevationSweepKind();     // elevation_sweep.cc
 ScenarioKind hingeSweepKind();         // hinge_sweep.cc
+ScenarioKind modesKind();              // modes.cc
 // The virtual test rig of the paper's section 6.
 ScenarioKind resolutionKind();     // positioning.cc
 ScenarioKind repeatabilityKind();  // positioning.cc

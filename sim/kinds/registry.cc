@@ -7,7 +7,7 @@ const std::vector<ScenarioKind>& scenarioKinds() {
   static const std::vector<ScenarioKind> kinds = {ikTableKind(),     stiffnessKind(),        workspaceKind(),
                                                   table3Kind(),      lateralStiffnessKind(), helixKind(),
                                                   elevationSweepKind(), hingeSweepKind(),    resolutionKind(),
-                                                  repeatabilityKind(), notchDesignKind()};
+                                                  repeatabilityKind(), notchDesignKind(),  modesKind()};
   return kinds;
 }
 

@@ -66,15 +66,35 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
   const Eigen::Matrix<double, Eigen::Dynamic, 6> Mr = lin.mass * r;
   a.total_mass = (r.transpose() * Mr).diagonal();
   const Eigen::Matrix<double, Eigen::Dynamic, 6> M_base = lin.mass * lin.base_motion;
+  const auto weighed = [&](const Eigen::VectorXd& shape) {
+    kinematics::Vector6d w = (lin.pivot_motion * shape).cwiseAbs();
+    w.tail<3>() *= length;
+    return w;
+  };
+  Eigen::MatrixXd shapes = Phi;
+  // A pair of equal frequencies (a symmetric layout's x and y) has no preferred basis: turn it so
+  // that the first mode carries all of the pair's dominant pivot component and the second none,
+  // which keeps both M-orthonormal and names them by their own directions.
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    // Equal to the differencing error of the tangent stiffness (about 1e-8 relative).
+    if (!(lambda[i + 1] - lambda[i] <= 1e-6 * lambda[i + 1])) continue;
+    Eigen::Index d = 0;
+    (weighed(shapes.col(i)) + weighed(shapes.col(i + 1))).maxCoeff(&d);
+    const double a_d = (lin.pivot_motion * shapes.col(i))[d], b_d = (lin.pivot_motion * shapes.col(i + 1))[d];
+    const double theta = std::atan2(b_d, a_d);
+    const Eigen::VectorXd first = std::cos(theta) * shapes.col(i) + std::sin(theta) * shapes.col(i + 1);
+    const Eigen::VectorXd second = -std::sin(theta) * shapes.col(i) + std::cos(theta) * shapes.col(i + 1);
+    shapes.col(i) = first;
+    shapes.col(i + 1) = second;
+    ++i;
+  }
   for (Eigen::Index i = 0; i < n; ++i) {
     Mode mode;
     mode.frequency = std::sqrt(lambda[i]) / kTwoPi;
-    mode.shape = Phi.col(i);
+    mode.shape = shapes.col(i);
     mode.pivot = lin.pivot_motion * mode.shape;
-    kinematics::Vector6d weighed = mode.pivot.cwiseAbs();
-    weighed.tail<3>() *= length;
     Eigen::Index dominant = 0;
-    weighed.maxCoeff(&dominant);
+    weighed(mode.shape).maxCoeff(&dominant);
     if (mode.pivot[dominant] < 0.0) {
       mode.shape = -mode.shape;
       mode.pivot = -mode.pivot;
@@ -90,7 +110,7 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
       const Eigen::VectorXd Mphi = lin.mass * mode.shape;
       for (Eigen::Index k = 6; k < n; ++k) energy[std::size_t(lin.leg_of[std::size_t(k)])] += mode.shape[k] * Mphi[k];
       mode.leg = int(std::max_element(energy.begin(), energy.end()) - energy.begin());
-      mode.name = "leg " + std::to_string(mode.leg + 1) + " local";
+      mode.name = "leg-local, mostly leg " + std::to_string(mode.leg + 1);
     } else {
       mode.name = nameOf(mode.pivot, length);
     }

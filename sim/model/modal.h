@@ -33,7 +33,7 @@ struct Mode {
   double platform_energy = 0.0;  // share of the mode's kinetic energy in the platform (0..1)
   bool leg_local = false;        // the platform hardly moves (platform_energy below kLegLocal)
   int leg = -1;                  // for a leg-local mode, the leg (0..5) with the most energy
-  std::string name;              // "x translation with ry tilt", "leg 3 local"
+  std::string name;              // "x translation with ry tilt", "leg-local, mostly leg 3"
   static constexpr double kLegLocal = 0.01;
 };
 

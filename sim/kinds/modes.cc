@@ -1,0 +1,317 @@
+// modes: natural frequencies, mode shapes and frequency responses of the hexapod at the
+// equilibrium of a command (sim/model/modal.h).
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include "common/text.h"
+#include "common/units.h"
+#include "sim/kinds/kinds.h"
+#include "sim/kinds/moves.h"
+#include "sim/kinds/pose_input.h"
+#include "sim/model/modal.h"
+
+namespace hexbench::sim {
+namespace {
+
+using units::kDeg;
+using units::kMm;
+
+constexpr const char* kAxes[6] = {"x", "y", "z", "rx", "ry", "rz"};
+
+struct ModesParameters {
+  NamedPose pose;
+  double elevation = 90.0 * kDeg;
+  bool payload = true;
+  int count = 12;                 // modes tabulated
+  ModalDamping::Kind damping = ModalDamping::Kind::kModal;
+  Eigen::Vector3d force_point = Eigen::Vector3d::Zero();  // m, in P from the pivot
+  double min_frequency = 1.0, max_frequency = 1000.0;     // Hz
+  int points = 500;
+};
+
+double phaseDeg(std::complex<double> z) { return std::arg(z) / kDeg; }
+
+class ModesJob : public ScenarioJob {
+ public:
+  ModesJob(HexapodConfig config, StaticOptions solver, ModesParameters p)
+      : config_(std::move(config)), solver_(solver), p_(std::move(p)) {}
+
+  ResultSet run() const override {
+    ModelOptions options;
+    options.elevation = p_.elevation;
+    options.payload = p_.payload;
+    const CompliantModel model(config_, options);
+    ModelWorkspace workspace(model, solver_);
+    const kinematics::Pose pose = model.geometry().homePose() + p_.pose.offset;
+    const StaticSolution s = workspace.solve(model.motorAngles(pose, true), pose);
+    ResultSet result;
+    tally(result, workspace);
+    if (!s.converged()) {
+      // No equilibrium, no modes: every table says so and has no numbers.
+      ResultTable t = modeTable();
+      t.addRow({Cell::of(1), Cell::of(std::nan("")), Cell::of(std::string("-"))},
+               std::string("the equilibrium did not converge: ") + s.message);
+      for (std::size_t k = t.rows.back().size(); k < t.columns.size(); ++k) t.rows.back().push_back(Cell::of(std::nan("")));
+      result.tables.push_back(std::move(t));
+      result.summary = "no modes: the equilibrium did not converge";
+      return result;
+    }
+    const double length = model.geometry().characteristicLength();
+    const ModalAnalysis modal = modalAnalysis(workspace.linearize(), length);
+    ModalDamping damping;
+    const hinge::HingeDamping& hinge = config_.hinge.parameters().damping;
+    damping.kind = p_.damping;
+    damping.ratio = hinge.dampingRatio();
+    damping.reference_frequency = hinge.referenceFrequency();
+
+    // The modes.
+    ResultTable t = modeTable();
+    std::string mass_data;
+    const int shown = std::min<int>(p_.count, int(modal.modes.size()));
+    kinematics::Vector6d shown_mass = kinematics::Vector6d::Zero();
+    for (int i = 0; i < shown; ++i) {
+      const Mode& m = modal.modes[std::size_t(i)];
+      // The pivot's motion scaled so that its largest component (rotations times L) is 1 um.
+      kinematics::Vector6d weighed = m.pivot.cwiseAbs();
+      weighed.tail<3>() *= length;
+      const double scale = weighed.maxCoeff() > 0.0 ? 1e-6 / weighed.maxCoeff() : 0.0;
+      std::vector<Cell> cells{Cell::of(i + 1), Cell::of(m.frequency), Cell::of(m.name), Cell::of(m.platform_energy),
+                              Cell::of(std::string(m.leg_local ? "yes" : "no"))};
+      for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(scale * m.pivot[k] / (k < 3 ? units::kUm : 1e-6)));
+      for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(m.effective_mass[k]));
+      t.addRow(std::move(cells));
+      shown_mass += m.effective_mass;
+      char line[200];
+      std::snprintf(line, sizeof line, "%d %.9g %.9g %.9g %.9g %.9g\n", i + 1, m.frequency,
+                    m.effective_mass[0] / modal.total_mass[0], m.effective_mass[1] / modal.total_mass[1],
+                    m.effective_mass[2] / modal.total_mass[2], m.effective_mass[5] / modal.total_mass[5]);
+      mass_data += line;
+    }
+    t.notes = "Modes of the linearized structure about the static equilibrium of the command (pose of " +
+              config_.posePointName() + ", elevation " + formatNumber(p_.elevation / kDeg) + " deg, " +
+              (p_.payload ? config_.payloadLabel() : std::string("platform alone")) +
+              "), screws held at their commanded angles. Shape: the pivot's motion in B when its largest component "
+              "is 1 um (rotations in urad, weighed by L = " + formatNumber(length / kMm, 4) +
+              " mm, the platform hinges' mean distance from the pivot). meff: effective modal mass per pivot "
+              "direction, (phi^T M r)^2 with r the unit rigid motion of the platform alone; over all " +
+              std::to_string(modal.modes.size()) + " modes it adds up to the platform's mass and inertia about the "
+              "pivot. platform_energy: the share of the mode's kinetic energy in the platform; below " +
+              formatNumber(Mode::kLegLocal) + " the mode is the legs' own (leg_local).";
+    result.tables.push_back(std::move(t));
+
+    // How much of each direction's mass the shown modes carry, and the checks of the analysis.
+    ResultTable checks;
+    checks.name = "modal_mass";
+    checks.title = "Effective mass of the first " + std::to_string(shown) + " modes and the checks of the analysis";
+    checks.columns = {{"quantity", 0}, {"value", 6, 1e-6, 1e-6}, {"unit", 0}};
+    for (int k = 0; k < 6; ++k) {
+      const char* unit = k < 3 ? "kg" : "kg*m^2";
+      checks.addRow({Cell::of(std::string("meff ") + kAxes[k] + ", first " + std::to_string(shown) + " modes"),
+                     Cell::of(shown_mass[k]), Cell::of(std::string(unit))});
+      checks.addRow({Cell::of(std::string("platform mass/inertia ") + kAxes[k] + " about the pivot"), Cell::of(modal.total_mass[k]),
+                     Cell::of(std::string(unit))});
+    }
+    checks.notes = "Over all " + std::to_string(modal.modes.size()) +
+                   " modes the effective masses add up to the platform's. The tangent stiffness comes from central "
+                   "differences of the generalized forces (q <- q + N dx); before it was symmetrized its asymmetry "
+                   "max|K - K^T| / max|K| was " + formatNumber(modal.asymmetry, 3) +
+                   " (the differencing error and any non-conservative part of the load), and the modes are "
+                   "M-orthonormal to max|Phi^T M Phi - I| = " + formatNumber(modal.orthonormality_error, 3) + ".";
+    // The frequency responses.
+    ResultTable response;
+    response.name = "frequency_response";
+    response.title = "Compliance at the pivot and base transmissibility";
+    response.in_report = false;
+    response.columns = {{"frequency_Hz", 6, 0.0, 1e-9}};
+    for (const char* a : {"x", "y", "z"}) {
+      response.columns.push_back({std::string("compliance_") + a + "_um_per_N", 6, 0.0, 1e-6});
+      response.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
+    }
+    for (const char* a : {"x", "y", "z"}) {
+      response.columns.push_back({std::string("transmissibility_") + a, 6, 0.0, 1e-6});
+      response.columns.push_back({std::string("transmissibility_") + a + "_phase_deg", 3, 1e-3});
+    }
+    const Eigen::Vector3d p_CQ_B = kinematics::transformFromPose(pose).R_BP * p_.force_point;
+    std::string bode;
+    // Phases unwrapped along the frequencies, so that a curve has no jumps of 360 deg.
+    std::array<double, 6> last_phase{};
+    const auto unwrapped = [&](int k, std::complex<double> z, int j) {
+      double phase = phaseDeg(z);
+      if (j > 0) phase -= 360.0 * std::round((phase - last_phase[std::size_t(k)]) / 360.0);
+      last_phase[std::size_t(k)] = phase;
+      return phase;
+    };
+    for (int j = 0; j < p_.points; ++j) {
+      const double f = p_.min_frequency *
+                       std::pow(p_.max_frequency / p_.min_frequency, p_.points > 1 ? double(j) / (p_.points - 1) : 0.0);
+      const Matrix6c C = complianceAt(modal, damping, f, p_CQ_B);
+      const Matrix6c T = transmissibility(modal, damping, f);
+      std::vector<Cell> cells{Cell::of(f)};
+      char line[400];
+      int at = std::snprintf(line, sizeof line, "%.9g", f);
+      for (int k = 0; k < 6; ++k) {
+        const std::complex<double> z = k < 3 ? C(k, k) / units::kUm : T(k - 3, k - 3);
+        const double phase = unwrapped(k, z, j);
+        cells.push_back(Cell::of(std::abs(z)));
+        cells.push_back(Cell::of(phase));
+        at += std::snprintf(line + at, sizeof line - std::size_t(at), " %.9g %.9g", std::abs(z), phase);
+      }
+      response.addRow(std::move(cells));
+      bode += std::string(line) + "\n";
+    }
+    const std::string damping_text =
+        p_.damping == ModalDamping::Kind::kModal
+            ? "every mode damped at the hinges' damping_ratio " + formatNumber(damping.ratio)
+            : "stiffness-proportional damping C = (2 zeta/omega_ref) K (zeta " + formatNumber(damping.ratio) +
+                  ", f_ref " + formatNumber(damping.reference_frequency) + " Hz), so mode i has zeta f_i/f_ref";
+    response.notes = "Compliance: the pivot's motion along x, y, z per unit force along the same axis at " +
+                     formatNumber(p_.force_point.x() / kMm) + ", " + formatNumber(p_.force_point.y() / kMm) + ", " +
+                     formatNumber(p_.force_point.z() / kMm) + " mm from the pivot (in P). Transmissibility: the pivot's "
+                     "absolute motion along an axis per unit rigid base motion along it. Sums over all " +
+                     std::to_string(modal.modes.size()) + " modes, " + damping_text + ".";
+    checks.notes += " " + response.notes;
+    result.tables.push_back(std::move(checks));
+    result.tables.push_back(std::move(response));
+
+    // Plots: effective mass per mode, and Bode plots of compliance and transmissibility with the
+    // platform modes marked.
+    std::string marks;
+    int marked = 0;
+    for (const Mode& m : modal.modes) {
+      if (m.leg_local || m.frequency > p_.max_frequency || m.frequency < p_.min_frequency || marked == 8) continue;
+      ++marked;
+      marks += "set arrow from " + formatNumber(m.frequency, 6) + ", graph 0 to " + formatNumber(m.frequency, 6) +
+               ", graph 1 nohead dashtype 3 lc rgb '#888888'\n";
+    }
+    const std::string title = scenarioTitle();
+    Plot mass;
+    mass.name = "modal_mass";
+    mass.title = "Effective modal mass";
+    mass.data = mass_data;
+    mass.script = "set title \"" + title + "\\neffective modal mass per mode, over the platform's mass or inertia\"\nset xlabel 'mode'\n"
+                  "set ylabel 'effective mass / platform (-)'\nset yrange [0:1.05]\nset grid\nset key top left\n"
+                  "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
+                  "set boxwidth 0.9\nset xtics 1\n"
+                  "plot 'DATA' using 3:xtic(1) title 'x' lc rgb '#0072B2', '' using 4 title 'y' lc rgb '#E69F00', "
+                  "'' using 5 title 'z' lc rgb '#009E73', '' using 6 title 'rz' lc rgb '#CC79A7'\n";
+    result.plots.push_back(std::move(mass));
+    const std::string bode_style = "set logscale x\nset grid\nset xlabel 'frequency (Hz)'\nset xrange [" +
+                                   formatNumber(p_.min_frequency, 9) + ":" + formatNumber(p_.max_frequency, 9) +
+                                   "]\nset format y '%g'\nset lmargin 12\nset multiplot layout 2,1\n" + marks;
+    Plot compliance;
+    compliance.name = "compliance";
+    compliance.title = "Compliance";
+    compliance.data = bode;
+    const std::string lines = "with lines lw 2 lc rgb '#0072B2' title 'x', '' using 1:COL_Y with lines lw 2 dt 2 "
+                              "lc rgb '#E69F00' title 'y', '' using 1:COL_Z with lines lw 2 lc rgb '#009E73' title 'z'\n";
+    const auto panel = [&](int column) {  // one panel's plot command, x, y and z from `column` on
+      std::string text = "plot 'DATA' using 1:" + std::to_string(column) + " " + lines;
+      text.replace(text.find("COL_Y"), 5, std::to_string(column + 2));
+      text.replace(text.find("COL_Z"), 5, std::to_string(column + 4));
+      return text;
+    };
+    compliance.script = bode_style + "set title \"" + title + "\\ncompliance at the pivot, force at the point (platform modes dotted)\"\n"
+                        "set logscale y\nset ylabel 'magnitude (um/N)'\nset key top right\n" + panel(2) +
+                        "unset logscale y\nunset title\nset ylabel 'phase (deg)'\nset format y '%g'\n" + panel(3) +
+                        "unset multiplot\n";
+    result.plots.push_back(std::move(compliance));
+    Plot transmit;
+    transmit.name = "transmissibility";
+    transmit.title = "Transmissibility";
+    transmit.data = bode;
+    transmit.script = bode_style + "set title \"" + title + "\\ntransmissibility from the base, each axis from the same axis (platform modes dotted)\"\n"
+                      "set logscale y\nset ylabel 'magnitude (-)'\nset key bottom left\n" + panel(8) +
+                      "unset logscale y\nunset title\nset ylabel 'phase (deg)'\n" + panel(9) + "unset multiplot\n";
+    result.plots.push_back(std::move(transmit));
+
+    const Mode& first = modal.modes.front();
+    const Mode* platform = nullptr;
+    for (const Mode& m : modal.modes)
+      if (!m.leg_local) {
+        platform = &m;
+        break;
+      }
+    char line[200];
+    std::snprintf(line, sizeof line, "first mode %.2f Hz (%s); first platform mode %.2f Hz (%s)", first.frequency,
+                  first.name.c_str(), platform ? platform->frequency : std::nan(""), platform ? platform->name.c_str() : "none");
+    result.summary = line;
+    return result;
+  }
+
+  Json inputs() const override {
+    return {{"pose", poseJson(p_.pose)},
+            {"elevation_deg", p_.elevation / kDeg},
+            {"payload", p_.payload},
+            {"modes", p_.count},
+            {"damping", p_.damping == ModalDamping::Kind::kModal ? "modal" : "stiffness_proportional"},
+            {"force_point_mm", {p_.force_point.x() / kMm, p_.force_point.y() / kMm, p_.force_point.z() / kMm}},
+            {"min_frequency_Hz", p_.min_frequency},
+            {"max_frequency_Hz", p_.max_frequency},
+            {"points", p_.points}};
+  }
+
+ private:
+  ResultTable modeTable() const {
+    ResultTable t;
+    t.name = "modes";
+    t.title = "Natural frequencies and mode shapes, " + (p_.payload ? config_.payloadLabel() : std::string("platform alone"));
+    const double tol = 1e-6;
+    t.columns = {{"mode", 0}, {"frequency_Hz", 4, tol, 1e-6}, {"name", 0}, {"platform_energy", 4, 1e-6}, {"leg_local", 0}};
+    for (int k = 0; k < 6; ++k) t.columns.push_back({std::string("shape_") + kAxes[k] + (k < 3 ? "_um" : "_urad"), 4, 1e-4});
+    for (int k = 0; k < 6; ++k) t.columns.push_back({std::string("meff_") + kAxes[k] + (k < 3 ? "_kg" : "_kg_m2"), 3, 1e-3, 1e-6});
+    return t;
+  }
+  // The hexapod and the conditions, for plot titles: the file's name with nothing but letters,
+  // digits and . _ - (a title is inside a gnuplot string).
+  std::string scenarioTitle() const {
+    std::string name = std::filesystem::path(config_.source).filename().string();
+    for (char& ch : name)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-')) ch = '_';
+    return (config_.isDefaultHexapod() ? std::string("default hexapod") : "hexapod " + name) + ", " +
+           (p_.payload ? config_.payloadLabel() : std::string("platform alone")) + ", elevation " +
+           formatNumber(p_.elevation / kDeg) + " deg";
+  }
+
+  HexapodConfig config_;
+  StaticOptions solver_;
+  ModesParameters p_;
+};
+
+}  // namespace
+
+ScenarioKind modesKind() {
+  return {"modes",
+          "natural frequencies, mode shapes, effective masses and frequency responses at the equilibrium of a command",
+          [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
+            ModesParameters p;
+            const kinematics::HexapodGeometry geometry = in.context.hexapod.geometry();
+            if (in.parameters.has("pose")) {
+              YamlMap pose_map = in.parameters.map("pose");
+              p.pose = readPose(pose_map, false);
+              if (in.clean()) requireReachable(in, pose_map, geometry, geometry.homePose() + p.pose.offset);
+            }
+            p.elevation = in.parameters.quantity("elevation_deg", Range::closed(0, 90));
+            p.payload = in.parameters.choice("payload", {"on", "off"}) == "on";
+            p.count = in.parameters.integer("modes", Range::closed(1, 1000));
+            p.damping = in.parameters.choice("damping", {"modal", "stiffness_proportional"}) == "modal"
+                            ? ModalDamping::Kind::kModal
+                            : ModalDamping::Kind::kStiffnessProportional;
+            YamlMap response = in.parameters.map("response");
+            p.force_point = response.vector3("force_point_mm", Range::closed(-1e4, 1e4));
+            p.min_frequency = response.quantity("min_frequency_Hz", Range::positive(1e6));
+            p.max_frequency = response.quantity("max_frequency_Hz", Range::positive(1e6));
+            p.points = response.integer("points", Range::closed(2, 100000));
+            if (in.clean() && !(p.max_frequency > p.min_frequency))
+              in.problem(response, "max_frequency_Hz", formatNumber(p.max_frequency) + " Hz",
+                         "must be above min_frequency_Hz (" + formatNumber(p.min_frequency) + " Hz)");
+            response.finish();
+            return std::make_unique<ModesJob>(in.context.hexapod, in.context.solver, p);
+          }};
+}
+
+}  // namespace hexbench::sim
