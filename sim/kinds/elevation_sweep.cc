@@ -27,7 +27,9 @@ class ElevationSweepJob : public ScenarioJob {
     const double tol = 1e-6;
     t.columns = {{"elevation_deg", 1, 1e-9}, {"decentre_x_um", 4, tol}, {"decentre_y_um", 4, tol},
                  {"piston_um", 4, tol},      {"tilt_alpha_arcsec", 4, tol}, {"tilt_beta_arcsec", 4, tol},
-                 {"max_hinge_stress_MPa", 3, 1e-6}, {"min_safety_factor", 3, 1e-6}};
+                 {"max_hinge_stress_MPa", 3, 1e-6}, {"min_safety_factor", 3, 1e-6},
+                 {"first_mode_Hz", 3, 1e-6, 1e-6}, {"first_mode", 0},
+                 {"first_platform_mode_Hz", 3, 1e-6, 1e-6}, {"first_platform_mode", 0}};
     std::string data;
     const int count = int(std::floor(90.0 * kDeg / step_ + 1e-9));
     for (int k = 0; k <= count; ++k) {
@@ -37,12 +39,15 @@ class ElevationSweepJob : public ScenarioJob {
       const CompliantModel model(config_, options);
       ModelWorkspace workspace(model, solver_);
       const MoveResult r = solveMove(workspace, -1, 0.0, true);
+      const FirstModes modes = r.converged ? firstModesAtHome(workspace) : FirstModes{};
       tally(result, workspace);
       // A solve that did not converge has no offsets: its cells stay empty.
       const kinematics::Vector6d e = r.converged ? r.error : kinematics::Vector6d::Constant(std::nan(""));
       t.addRow({Cell::of(elevation / kDeg), Cell::of(e[0] / kUm), Cell::of(e[1] / kUm), Cell::of(e[2] / kUm),
                 Cell::of(e[3] / kArcsec), Cell::of(e[4] / kArcsec), Cell::of(r.max_stress / units::kMPa),
-                Cell::of(r.min_safety_factor)},
+                Cell::of(r.min_safety_factor), Cell::of(modes.frequency), Cell::of(modes.name.empty() ? std::string("-") : modes.name),
+                Cell::of(modes.platform_frequency),
+                Cell::of(modes.platform_name.empty() ? std::string("-") : modes.platform_name)},
                r.status);
       char line[160];
       std::snprintf(line, sizeof line, "%.6g %.9g %.9g %.9g %.9g\n", elevation / kDeg, e[0] / kUm, e[2] / kUm,
@@ -51,7 +56,8 @@ class ElevationSweepJob : public ScenarioJob {
     }
     t.notes = "Gravity turns about the base's y axis with elevation (90 deg = zenith, gravity along -z of the base); "
               "decentre, piston and tilt are the platform's offsets from home under the home command (the tilts as "
-              "components of the rotation vector).";
+              "components of the rotation vector). The first mode and the first platform mode (one that is not the "
+              "legs' own) are those at the equilibrium of each row (kind modes).";
     result.tables.push_back(std::move(t));
     Plot plot;
     plot.name = "elevation_sweep";

@@ -33,7 +33,11 @@ class HingeSweepJob : public ScenarioJob {
                  {"max_parasitic_rotation_arcsec", 4, tol},
                  {"max_rotation_error_arcsec", 4, tol},
                  {"max_parasitic_translation_um", 4, tol},
-                 {"lateral_stiffness_N_per_um", 3, tol}};
+                 {"lateral_stiffness_N_per_um", 3, tol},
+                 {"first_mode_Hz", 3, 1e-6, 1e-6},
+                 {"first_mode", 0},
+                 {"first_platform_mode_Hz", 3, 1e-6, 1e-6},
+                 {"first_platform_mode", 0}};
     // Torsion and shear are assumed values (not in the paper), so they are swept beside the two
     // the paper's FEA gives.
     constexpr int kGroups = 4;
@@ -72,12 +76,16 @@ class HingeSweepJob : public ScenarioJob {
           }
         }
         const double lateral = pushStiffness(workspace, 0, 1000.0);
+        const FirstModes modes = firstModesAtHome(workspace);
         tally(result, workspace);
         // The largest errors over the six moves exist only when every move converged.
         if (status != "ok") std::fill(std::begin(worst), std::end(worst), std::nan(""));
         if (status == "ok" && !std::isfinite(lateral)) status = "the lateral push did not converge";
+        if (status == "ok" && !std::isfinite(modes.frequency)) status = "the home equilibrium for the modes did not converge";
         t.addRow({Cell::of(std::string(names[q])), Cell::of(factor), Cell::of(worst[0]), Cell::of(worst[1]),
-                  Cell::of(worst[2]), Cell::of(worst[3]), Cell::of(lateral)},
+                  Cell::of(worst[2]), Cell::of(worst[3]), Cell::of(lateral), Cell::of(modes.frequency),
+                  Cell::of(modes.name.empty() ? std::string("-") : modes.name), Cell::of(modes.platform_frequency),
+                  Cell::of(modes.platform_name.empty() ? std::string("-") : modes.platform_name)},
                  status);
         char line[160];
         std::snprintf(line, sizeof line, "%.6g %.9g %.9g %.9g\n", factor, lateral, worst[0], worst[2]);
@@ -87,7 +95,8 @@ class HingeSweepJob : public ScenarioJob {
     }
     t.notes = "Each row scales one hinge stiffness of all twelve hinges by the factor (bending and shear scale both axes); "
               "the Table 3 moves are solved with the passive-spiral correction and the payload at zenith; the lateral "
-              "stiffness is a 1000 N push along x at " + config_.posePointName() + ".";
+              "stiffness is a 1000 N push along x at " + config_.posePointName() + ". The first mode and the first "
+              "platform mode (one that is not the legs' own) are those at the home command's equilibrium (kind modes).";
     result.tables.push_back(std::move(t));
     Plot plot;
     plot.name = "hinge_sweep";

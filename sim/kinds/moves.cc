@@ -1,5 +1,7 @@
 #include "sim/kinds/moves.h"
 
+#include "sim/model/modal.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -51,6 +53,21 @@ MoveResult solveMove(ModelWorkspace& workspace, int axis, double amount, bool co
   kinematics::Pose desired = model.geometry().homePose();
   if (axis >= 0) desired[axis] += amount;
   return summarize(workspace.solve(model.motorAngles(desired, corrected), desired), desired, axis);
+}
+
+FirstModes firstModesAtHome(ModelWorkspace& workspace) {
+  FirstModes first;
+  if (!solveMove(workspace, -1, 0.0, true).converged) return first;
+  const ModalAnalysis modal = modalAnalysis(workspace.linearize(), workspace.model().geometry().characteristicLength());
+  first.frequency = modal.modes.front().frequency;
+  first.name = modal.modes.front().name;
+  for (const Mode& m : modal.modes)
+    if (!m.leg_local) {
+      first.platform_frequency = m.frequency;
+      first.platform_name = m.name;
+      break;
+    }
+  return first;
 }
 
 void tally(ResultSet& result, const ModelWorkspace::Counters& counters) {

@@ -277,8 +277,12 @@ std::vector<std::string> updateGolden(const std::string& golden_dir, const std::
       changes.push_back(label + ": new reference (" + std::to_string(t.rows.size()) + " rows)");
     } else {
       const std::string old = readTable(csv);
+      const auto header = [](const std::string& text) { return text.substr(0, text.find('\n')); };
       if (old == fresh) {
         changes.push_back(label + ": unchanged");
+      } else if (header(old) != header(fresh)) {
+        // New or removed columns: the cells cannot be set against each other.
+        changes.push_back(label + ": the columns changed, from " + header(old) + " to " + header(fresh));
       } else {
         const std::vector<std::string> beyond = compareTable(fresh, old, tolerances, label);
         const std::size_t changed = compareTable(fresh, old, std::nullopt, label).size();
