@@ -74,14 +74,15 @@ hinge:      # every one of the twelve flexure hinges (hinge_model/); frame: x, y
   # the base toward the platform); the compliant model moves the centre by it.
   pivot_drift_along_m_per_rad: 0         # the paper fixes the shaft at the geometric centre (Fig. 5)
   pivot_drift_across_m_per_rad: 0
-  # The two damping keys are read and checked but not used by any kind yet: the static kinds
-  # have no damping; modal analysis and frequency responses will use them.
+  # Damping: the static kinds have none; the modes kind's frequency responses use the ratio for
+  # every mode (damping: modal) or as stiffness-proportional damping at the reference frequency
+  # (damping: stiffness_proportional).
   damping_ratio:
     value: 0.02
-    assumption: not in the paper; a typical structural damping ratio for steel flexures; not used by any kind yet
+    assumption: not in the paper; a typical structural damping ratio for steel flexures
   damping_reference_frequency_Hz:
     value: 50
-    assumption: not in the paper; near the first modes of the loaded platform (47-113 Hz in DESIGN.md); not used by any kind yet
+    assumption: not in the paper; near the first modes of the loaded platform (47-113 Hz in DESIGN.md)
 
 platform:   # the moving platform alone, in frame P (origin at the centre of its hinge plane)
   mass_kg:
@@ -92,7 +93,7 @@ platform:   # the moving platform alone, in frame P (origin at the centre of its
     assumption: not in the paper; a plate a few centimetres thick above the hinge plane
   principal_inertia_kg_m2:
     value: [12, 12, 24]
-    assumption: not in the paper; a 100 kg plate of 0.7 m radius (I_zz = m·r²/2, I_xx = I_yy = m·r²/4); in the Simbody body, but not used by any kind yet (statics do not depend on inertia)
+    assumption: not in the paper; a 100 kg plate of 0.7 m radius (I_zz = m·r²/2, I_xx = I_yy = m·r²/4); the statics do not depend on it, the modes do
 
 payload:    # mirror and cell, in frame P
   mass_kg: 1200                          # 1.2 t optical load (sections 2 and 5)
@@ -101,7 +102,7 @@ payload:    # mirror and cell, in frame P
     assumption: not in the paper; mirror and cell centroid 0.3 m above the platform hinge plane
   principal_inertia_kg_m2:
     value: [133, 133, 254]
-    assumption: not in the paper; a uniform disc of 1.3 m diameter and 0.25 m thickness; in the Simbody body, but not used by any kind yet (statics do not depend on inertia)
+    assumption: not in the paper; a uniform disc of 1.3 m diameter and 0.25 m thickness; the statics do not depend on it, the modes do
 
 drive:      # per leg: torque motor -> harmonic drive -> roller screw, incremental motor encoder (Fig. 2)
   harmonic_ratio:
@@ -135,6 +136,8 @@ drive:      # per leg: torque motor -> harmonic drive -> roller screw, increment
     value: 1.0
     assumption: not in the paper; 1-sigma repeatability of a hall switch, before the encoder takes over
   magnetic_scale_resolution_um: 0    # the magnetic grid of Fig. 2 as an absolute leg reading; 0 = not used
+  # servo_stiffness_Nm_per_rad: the position loop's stiffness at the motor, for the modes (leave
+  #   out and the screws are held, as in the statics); rotor_inertia_kg_m2 with it: the rotor's inertia
 
 leg_bodies:
   housing_mass_kg:

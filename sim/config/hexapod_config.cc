@@ -60,7 +60,8 @@ bool sameDrive(const DriveTrainParameters& a, const DriveTrainParameters& b) {
          a.dead_band_counts == b.dead_band_counts && a.transmission_error == b.transmission_error &&
          a.lost_motion == b.lost_motion && a.smallest_step == b.smallest_step &&
          a.lead_error_periodic == b.lead_error_periodic && a.lead_error_cumulative == b.lead_error_cumulative &&
-         a.thermal_expansion == b.thermal_expansion;
+         a.thermal_expansion == b.thermal_expansion && a.servo_stiffness == b.servo_stiffness &&
+         a.rotor_inertia == b.rotor_inertia;
 }
 
 bool sameHinge(const hinge::HingeModel& a, const hinge::HingeModel& b) {

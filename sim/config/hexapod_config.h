@@ -35,6 +35,10 @@ struct DriveTrainParameters {
   double lead_error_periodic = 0.0;    // m, amplitude of a once-per-screw-turn length error
   double lead_error_cumulative = 0.0;  // relative error of the lead (m per m of travel)
   double thermal_expansion = 0.0;   // m of leg per K of leg temperature above its reference
+  /// N·m/rad at the motor: the position loop's stiffness about the commanded angle, for the
+  /// modes (ModelWorkspace::linearize); infinity = the screw held rigidly (locked).
+  double servo_stiffness = std::numeric_limits<double>::infinity();
+  double rotor_inertia = 0.0;       // kg·m² of the motor's rotor, at the motor (with a servo stiffness)
 };
 
 struct RigidBodyConfig {

@@ -257,10 +257,15 @@ void readDrive(YamlMap& map, DriveTrainParameters& d, bool own) {
   take("lead_error_periodic_um", Range::nonNegative(1e3), d.lead_error_periodic);
   take("lead_error_cumulative_ratio", Range::nonNegative(0.01), d.lead_error_cumulative);
   take("thermal_expansion_um_per_K", Range::nonNegative(1e3), d.thermal_expansion);
+  // Optional everywhere: without them the screws are held (the paper's statics).
+  if (map.has("servo_stiffness_Nm_per_rad"))
+    d.servo_stiffness = map.quantity("servo_stiffness_Nm_per_rad", Range::positive(kMaxRotationalStiffness_Nm_per_rad));
+  if (map.has("rotor_inertia_kg_m2")) d.rotor_inertia = map.quantity("rotor_inertia_kg_m2", Range::nonNegative(1e3));
   if (own)
     knowKeys(map, {"harmonic_ratio", "encoder_counts_per_rev", "dead_band_counts", "transmission_error_arcsec",
                    "lost_motion_arcsec", "smallest_step_nm", "lead_error_periodic_um", "lead_error_cumulative_ratio",
                    "thermal_expansion_um_per_K"});
+  knowKeys(map, {"servo_stiffness_Nm_per_rad", "rotor_inertia_kg_m2"});
 }
 
 // geometry: the symmetric keys or `joints`, exactly one of the two forms.
@@ -379,7 +384,8 @@ void readLegs(YamlDocument& document, YamlMap& root, const HingeInputs& shared_h
       if (valid)
         count(*d, "drive.", {"harmonic_ratio", "encoder_counts_per_rev", "dead_band_counts", "transmission_error_arcsec",
                              "lost_motion_arcsec", "smallest_step_nm", "lead_error_periodic_um",
-                             "lead_error_cumulative_ratio", "thermal_expansion_um_per_K"});
+                             "lead_error_cumulative_ratio", "thermal_expansion_um_per_K", "servo_stiffness_Nm_per_rad",
+                             "rotor_inertia_kg_m2"});
       d->finish();
       own.drive = drive;
     }

@@ -132,6 +132,10 @@ class ModesJob : public ScenarioJob {
       response.columns.push_back({std::string("compliance_") + a + "_um_per_N", 6, 0.0, 1e-6});
       response.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
     }
+    for (const char* a : {"rx", "ry", "rz"}) {
+      response.columns.push_back({std::string("compliance_") + a + "_urad_per_Nm", 6, 0.0, 1e-6});
+      response.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
+    }
     for (const char* a : {"x", "y", "z"}) {
       response.columns.push_back({std::string("transmissibility_") + a, 6, 0.0, 1e-6});
       response.columns.push_back({std::string("transmissibility_") + a + "_phase_deg", 3, 1e-3});
@@ -139,7 +143,7 @@ class ModesJob : public ScenarioJob {
     const Eigen::Vector3d p_CQ_B = kinematics::transformFromPose(pose).R_BP * p_.force_point;
     std::string bode;
     // Phases unwrapped along the frequencies, so that a curve has no jumps of 360 deg.
-    std::array<double, 6> last_phase{};
+    std::array<double, 9> last_phase{};
     const auto unwrapped = [&](int k, std::complex<double> z, int j) {
       double phase = phaseDeg(z);
       if (j > 0) phase -= 360.0 * std::round((phase - last_phase[std::size_t(k)]) / 360.0);
@@ -151,16 +155,23 @@ class ModesJob : public ScenarioJob {
                        std::pow(p_.max_frequency / p_.min_frequency, p_.points > 1 ? double(j) / (p_.points - 1) : 0.0);
       const Matrix6c C = complianceAt(modal, damping, f, p_CQ_B);
       const Matrix6c T = transmissibility(modal, damping, f);
-      std::vector<Cell> cells{Cell::of(f)};
+      std::vector<Cell> cells{Cell::of(f)}, rotations;
       char line[400];
       int at = std::snprintf(line, sizeof line, "%.9g", f);
-      for (int k = 0; k < 6; ++k) {
-        const std::complex<double> z = k < 3 ? C(k, k) / units::kUm : T(k - 3, k - 3);
+      for (int k = 0; k < 9; ++k) {
+        // x, y, z from forces (um/N), rx, ry, rz from moments (urad/(N*m)), then the base's x, y, z.
+        const std::complex<double> z = k < 3 ? C(k, k) / units::kUm : k < 6 ? C(k, k) / 1e-6 : T(k - 6, k - 6);
         const double phase = unwrapped(k, z, j);
-        cells.push_back(Cell::of(std::abs(z)));
-        cells.push_back(Cell::of(phase));
-        at += std::snprintf(line + at, sizeof line - std::size_t(at), " %.9g %.9g", std::abs(z), phase);
+        if (k < 3 || k >= 6) {  // the plots' data: translations
+          cells.push_back(Cell::of(std::abs(z)));
+          cells.push_back(Cell::of(phase));
+          at += std::snprintf(line + at, sizeof line - std::size_t(at), " %.9g %.9g", std::abs(z), phase);
+        } else {
+          rotations.push_back(Cell::of(std::abs(z)));
+          rotations.push_back(Cell::of(phase));
+        }
       }
+      cells.insert(cells.begin() + 7, rotations.begin(), rotations.end());
       response.addRow(std::move(cells));
       bode += std::string(line) + "\n";
     }
@@ -169,7 +180,8 @@ class ModesJob : public ScenarioJob {
             ? "every mode damped at the hinges' damping_ratio " + formatNumber(damping.ratio)
             : "stiffness-proportional damping C = (2 zeta/omega_ref) K (zeta " + formatNumber(damping.ratio) +
                   ", f_ref " + formatNumber(damping.reference_frequency) + " Hz), so mode i has zeta f_i/f_ref";
-    response.notes = "Compliance: the pivot's motion along x, y, z per unit force along the same axis at " +
+    response.notes = "Compliance: the pivot's motion along x, y, z per unit force along the same axis, and its rotation "
+                     "about x, y, z per unit moment about the same axis, at " +
                      formatNumber(p_.force_point.x() / kMm) + ", " + formatNumber(p_.force_point.y() / kMm) + ", " +
                      formatNumber(p_.force_point.z() / kMm) + " mm from the pivot (in P). Transmissibility: the pivot's "
                      "absolute motion along an axis per unit rigid base motion along it. Sums over all " +

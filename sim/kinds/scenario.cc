@@ -119,7 +119,9 @@ Json legsJson(const HexapodConfig& h) {
                     {"smallest_step_nm", d.smallest_step / units::kNm},
                     {"lead_error_periodic_um", d.lead_error_periodic / units::kUm},
                     {"lead_error_cumulative_ratio", d.lead_error_cumulative},
-                    {"thermal_expansion_um_per_K", d.thermal_expansion / units::kUm}}},
+                    {"thermal_expansion_um_per_K", d.thermal_expansion / units::kUm},
+                    {"servo_stiffness_Nm_per_rad", std::isfinite(d.servo_stiffness) ? Json(d.servo_stiffness) : Json(nullptr)},
+                    {"rotor_inertia_kg_m2", d.rotor_inertia}}},
          {"hinge_base", hingeJson(h.baseHinge(i))},
          {"hinge_platform", hingeJson(h.platformHinge(i))}});
   }

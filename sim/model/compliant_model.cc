@@ -400,22 +400,45 @@ kinematics::Pose ModelWorkspace::settle(const kinematics::Vector6d& motor_angles
 Linearization ModelWorkspace::linearize(double step) {
   Data& w = *data_;
   const CompliantModel::Impl& m = w.m;
-  const Eigen::Index n = Eigen::Index(m.u_index.size());
   m.system.realize(w.state, SimTK::Stage::Position);
+  // The coordinates: every unknown of the statics, and the screw of each leg whose drive has a
+  // servo stiffness (a held screw has none).
+  std::vector<int> coords = m.u_index;
+  std::vector<int> servo_legs;
+  for (int leg = 0; leg < kinematics::kNumLegs; ++leg)
+    if (std::isfinite(m.config.legDrive(leg).servo_stiffness)) {
+      coords.push_back(int(m.screws[std::size_t(leg)].getFirstUIndex(w.state)));
+      servo_legs.push_back(leg);
+    }
+  const Eigen::Index n = Eigen::Index(coords.size());
   const SimTK::Vector q0 = w.state.getQ();
+  const auto forces = [&]() {
+    const SimTK::Vector f = w.generalizedForces();
+    Eigen::VectorXd r(n);
+    for (Eigen::Index k = 0; k < n; ++k) r[k] = f[coords[std::size_t(k)]];
+    return r;
+  };
   Linearization lin;
   Eigen::MatrixXd K(n, n);
   for (Eigen::Index k = 0; k < n; ++k) {
-    Eigen::VectorXd dx = Eigen::VectorXd::Zero(n);
-    dx[k] = step;
-    const SimTK::Vector dq = w.qPerturbation(dx);  // N at the equilibrium
+    SimTK::Vector u(w.state.getNU(), 0.0);
+    u[coords[std::size_t(k)]] = step;
+    SimTK::Vector dq;
+    m.matter.multiplyByN(w.state, false, u, dq);  // q ← q + N·δx, N at the equilibrium
     w.state.updQ() = q0 + dq;
-    const Eigen::VectorXd plus = w.residual();
+    const Eigen::VectorXd plus = forces();
     w.state.updQ() = q0 - dq;
-    K.col(k) = -(plus - w.residual()) / (2.0 * step);
+    K.col(k) = -(plus - forces()) / (2.0 * step);
   }
   w.state.updQ() = q0;
   m.system.realize(w.state, SimTK::Stage::Position);
+  // The position loop holds each servo screw about its commanded angle: k at the motor is
+  // ratio²·k at the screw, and the rotor's inertia likewise.
+  const Eigen::Index first_servo = Eigen::Index(m.u_index.size());
+  for (std::size_t j = 0; j < servo_legs.size(); ++j) {
+    const DriveTrainParameters& d = m.config.legDrive(servo_legs[j]);
+    K(first_servo + Eigen::Index(j), first_servo + Eigen::Index(j)) += d.harmonic_ratio * d.harmonic_ratio * d.servo_stiffness;
+  }
   const double largest = K.cwiseAbs().maxCoeff();
   lin.asymmetry = largest > 0.0 ? (K - K.transpose()).cwiseAbs().maxCoeff() / largest : 0.0;
   lin.stiffness = 0.5 * (K + K.transpose());
@@ -423,10 +446,14 @@ Linearization ModelWorkspace::linearize(double step) {
   m.matter.calcM(w.state, M);
   lin.mass.resize(n, n);
   for (Eigen::Index r = 0; r < n; ++r)
-    for (Eigen::Index c = 0; c < n; ++c) lin.mass(r, c) = M(m.u_index[std::size_t(r)], m.u_index[std::size_t(c)]);
+    for (Eigen::Index c = 0; c < n; ++c) lin.mass(r, c) = M(coords[std::size_t(r)], coords[std::size_t(c)]);
+  for (std::size_t j = 0; j < servo_legs.size(); ++j) {
+    const DriveTrainParameters& d = m.config.legDrive(servo_legs[j]);
+    lin.mass(first_servo + Eigen::Index(j), first_servo + Eigen::Index(j)) += d.harmonic_ratio * d.harmonic_ratio * d.rotor_inertia;
+  }
   // Rigid motion with the base: each free body (platform, housings) turns with w and its origin
   // moves with v + w × p; its speeds are those in its inboard frame F, fixed in Ground. The
-  // nuts and rods move with their housings (relative speeds zero).
+  // nuts, rods and screws move with their housings (relative speeds zero).
   lin.base_motion = Eigen::Matrix<double, Eigen::Dynamic, 6>::Zero(n, 6);
   lin.leg_of.assign(std::size_t(n), -1);
   std::size_t k = 0;
@@ -450,6 +477,7 @@ Linearization ModelWorkspace::linearize(double step) {
     lin.leg_of[k++] = int(leg);  // the nut
     if (m.rods[leg].isInSubsystem()) lin.leg_of[k++] = int(leg);
   }
+  for (const int leg : servo_legs) lin.leg_of[k++] = leg;  // the servo screws
   // The platform's F is the home pose, its axes B's: [w; v] of the pivot, reordered.
   lin.pivot_motion = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, n);
   const Eigen::Matrix3d R_GF = toEigen(m.platform.getInboardFrame(w.state).R());

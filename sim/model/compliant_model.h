@@ -105,8 +105,10 @@ class CompliantModel {
 /// M·δu̇ + K·δx = δf on the generalized speeds of every mobility but the screws, in the model's
 /// order: the platform first (its angular velocity, then its pivot's velocity, both in B), then
 /// per leg the housing (six, in the base hinge's frame), the nut on its screw, and the rod when
-/// the actuator is compliant. Positions are perturbed as q ← q + N·δx (N of the Euler angles),
-/// so that the rotations of the free bodies are handled as rotations.
+/// the actuator is compliant; last the screw of each leg whose drive has a servo stiffness
+/// (drive.servo_stiffness_Nm_per_rad, reflected to the screw by the harmonic ratio squared,
+/// with the rotor's inertia likewise). Positions are perturbed as q ← q + N·δx (N of the Euler
+/// angles), so that the rotations of the free bodies are handled as rotations.
 struct Linearization {
   Eigen::MatrixXd stiffness;  // K = ∂(−f)/∂x, symmetrized (N/m, N, N·m/rad)
   Eigen::MatrixXd mass;       // M, from Simbody (kg, kg·m, kg·m²)

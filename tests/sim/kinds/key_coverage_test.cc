@@ -108,6 +108,11 @@ class KeyCoverage : public ::testing::Test {
         head + "kind: ik_table\nparameters: {poses: [{name: p, x_mm: 3, z_mm: 1, gamma_deg: 0.3}]}\n",
         head + "kind: workspace\nparameters: {grid: {z_mm: {from: -14, to: 14, steps: 29}, gamma_deg: {from: -4, to: 4, steps: 17}}}\n",
         head + "kind: table3\nparameters: {translation_mm: 6, rotation_deg: 0.6, elevation_deg: 60}\n",
+        // Inertia and damping: every mode, and both dampings of the responses.
+        head + "kind: modes\nparameters: {elevation_deg: 60, payload: on, modes: 48, damping: modal, response: "
+               "{force_point_mm: [0, 0, 300], min_frequency_Hz: 10, max_frequency_Hz: 500, points: 20}}\n",
+        head + "kind: modes\nparameters: {elevation_deg: 60, payload: on, modes: 1, damping: stiffness_proportional, "
+               "response: {force_point_mm: [0, 0, 300], min_frequency_Hz: 10, max_frequency_Hz: 500, points: 20}}\n",
     };
     for (const char* kind : {"resolution", "repeatability"}) {
       YAML::Node s = YAML::LoadFile((kScenarios / (std::string(kind) + ".yaml")).string());
@@ -197,12 +202,9 @@ TEST_F(KeyCoverage, EveryNumericKeyOfTheDefaultHexapodChangesAnOutputOrSaysItIsN
     if (differs == says_unused) unused.push_back(key.path + (says_unused ? " (documented as unused, yet it changed an output)" : ""));
   }
   EXPECT_THAT(unused, ::testing::IsEmpty());
-  // The keys the file documents as not used by any kind yet, as of this test.
-  EXPECT_THAT(documented, ::testing::UnorderedElementsAre(
-                              "hinge.damping_ratio", "hinge.damping_reference_frequency_Hz",
-                              "platform.principal_inertia_kg_m2[0]", "platform.principal_inertia_kg_m2[1]",
-                              "platform.principal_inertia_kg_m2[2]", "payload.principal_inertia_kg_m2[0]",
-                              "payload.principal_inertia_kg_m2[1]", "payload.principal_inertia_kg_m2[2]"));
+  // The keys the file documents as not used by any kind yet, as of this test: none since the
+  // modes kind uses the inertias and the damping.
+  EXPECT_THAT(documented, ::testing::IsEmpty());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "common/units.h"
 #include "kinematics/stiffness.h"
@@ -51,14 +52,18 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   return S;
 }
 
-TEST(Modes, RigidLegLimitIsTheRigidPlatformOnTheAnalyticStiffness) {
-  // Gravity off, legs almost massless, bending 1e-9 of the paper's, torsion and shear kept: the
-  // six platform modes are those of the platform and payload as one rigid body on
-  // K = Jᵀ·diag(k_leg)·J, each leg's k its two hinges in series with the screw back-drive through
-  // their torsion (compliant_model_test). The rigid body's mass matrix is built here from the
-  // hexapod file's masses, centres of mass and principal inertias, not taken from Simbody.
+// The six platform modes of the rigid-leg limit against the rigid platform on the analytic K:
+// gravity off, legs almost massless, bending 1e-9 of the paper's, torsion and shear kept. Each
+// leg's k is its two hinges in series with the screw back-drive: an axial force F turns the nut
+// against the hinges' torsion (2/K_t per N·m, compliant_model_test) and, with a servo of
+// stiffness k_s at the motor, the screw against the loop (1/(ratio²·k_s)), so
+// δ = p²·F·(2/K_t + 1/(ratio²·k_s)). The rigid body's mass matrix is built from the hexapod
+// file's masses, centres of mass and principal inertias, not taken from Simbody. Returns the
+// largest relative difference.
+double rigidLegLimit(double servo_stiffness) {
   HexapodConfig config = withBending(1e-9);
   config.leg_bodies = {1e-6, 1e-6, 1e-6};
+  config.drive.servo_stiffness = servo_stiffness;
   ModelOptions o;
   o.gravity = false;
   const ModalAnalysis a = homeModes(config, o);
@@ -66,7 +71,9 @@ TEST(Modes, RigidLegLimitIsTheRigidPlatformOnTheAnalyticStiffness) {
   const kinematics::HexapodGeometry& g = model.geometry();
   const double pitch = g.actuator(0).screw_lead / (2.0 * units::kPi);
   const hinge::Matrix6d& Kh = config.hinge.parameters().stiffness.matrix();
-  const double back_drive = Kh(hinge::kTorsion, hinge::kTorsion) / (2.0 * pitch * pitch);
+  const double ratio = config.drive.harmonic_ratio;
+  const double back_drive = 1.0 / (pitch * pitch * (2.0 / Kh(hinge::kTorsion, hinge::kTorsion) +
+                                                    1.0 / (ratio * ratio * servo_stiffness)));
   const double k_leg = 1.0 / (2.0 / Kh(hinge::kAxial, hinge::kAxial) + 1.0 / back_drive);
   const kinematics::Matrix6d K = kinematics::stiffnessMatrix(g, g.homePose(), Vector6d::Constant(k_leg));
   // Kinetic energy ½m|v + ω×c|² + ½ωᵀI_cω about the pivot, in [x, y, z, rx, ry, rz].
@@ -82,18 +89,31 @@ TEST(Modes, RigidLegLimitIsTheRigidPlatformOnTheAnalyticStiffness) {
   std::vector<double> platform;
   for (const Mode& m : a.modes)
     if (!m.leg_local && platform.size() < 6) platform.push_back(m.frequency);
-  ASSERT_EQ(platform.size(), 6u);
+  EXPECT_EQ(platform.size(), 6u);
   double worst = 0.0;
-  for (int i = 0; i < 6; ++i) {
-    const double expected = std::sqrt(rigid.eigenvalues()[i]) / (2.0 * units::kPi);
-    worst = std::max(worst, std::abs(platform[std::size_t(i)] / expected - 1.0));
-    std::printf("rigid-leg limit: mode %d %.4f Hz, rigid body on K %.4f Hz\n", i + 1, platform[std::size_t(i)], expected);
+  for (std::size_t i = 0; i < 6 && i < platform.size(); ++i) {
+    const double expected = std::sqrt(rigid.eigenvalues()[Eigen::Index(i)]) / (2.0 * units::kPi);
+    worst = std::max(worst, std::abs(platform[i] / expected - 1.0));
+    std::printf("rigid-leg limit, servo %g: mode %zu %.4f Hz, rigid body on K %.4f Hz\n", servo_stiffness, i + 1,
+                platform[i], expected);
   }
+  return worst;
+}
+
+TEST(Modes, RigidLegLimitIsTheRigidPlatformOnTheAnalyticStiffness) {
+  const double held = rigidLegLimit(std::numeric_limits<double>::infinity());
   // Measured 1.4e-7 (the issue asks 1e-4): what is left is the bending kept at 1e-9, the legs'
   // 1e-6 kg and the moment the screw reaction puts on the platform, which J leaves out. Ten
   // times the residual is asserted.
-  EXPECT_LT(worst, 1.5e-6);
-  std::printf("rigid-leg limit: worst relative %.3g\n", worst);
+  EXPECT_LT(held, 1.5e-6);
+  // A position loop softens each leg by the screw's back-drive against it. Through a 1 mm lead
+  // and a 100:1 harmonic drive a loop of 1e-3 N·m/rad at the motor is already 4e8 N/m of leg,
+  // as stiff as the hinges, so a much softer loop than any real one is taken to make the path
+  // matter (the z mode drops from 113 to 96 Hz). Measured 9.1e-7 against K with it; ten times
+  // is asserted.
+  const double servo = rigidLegLimit(1e-3);
+  EXPECT_LT(servo, 1e-5);
+  std::printf("rigid-leg limit: worst relative %.3g held, %.3g with a servo\n", held, servo);
 }
 
 TEST(Modes, AreMOrthonormalAndTheirEffectiveMassesAddUpToThePlatforms) {
@@ -114,6 +134,66 @@ TEST(Modes, AreMOrthonormalAndTheirEffectiveMassesAddUpToThePlatforms) {
     // The tangent stiffness is symmetric to its differencing error (measured 1.05e-8).
     EXPECT_LT(a.asymmetry, 1e-7);
   }
+}
+
+TEST(Modes, AServoScrewCarriesItsRotorsInertia) {
+  // With a position loop each screw is a coordinate of its own, held by the loop through the
+  // harmonic drive; the rotor's inertia, reflected by the ratio squared, lowers the screws' own
+  // modes and leaves the platform's (which hardly turn the screws) nearly where they are.
+  HexapodConfig config = loadHexapodConfig(kHexapod);
+  config.drive.servo_stiffness = 50.0;  // N·m/rad at the motor
+  const ModalAnalysis light = homeModes(config, ModelOptions{});
+  config.drive.rotor_inertia = 1e-4;  // kg·m² at the motor
+  const ModalAnalysis heavy = homeModes(config, ModelOptions{});
+  const ModalAnalysis held = homeModes(loadHexapodConfig(kHexapod), ModelOptions{});
+  ASSERT_EQ(light.modes.size(), held.modes.size() + 6);  // six screws more
+  // The highest mode (a screw spinning on the loop) against the loop and the reflected rotor:
+  // f = sqrt(k / J) / 2π at the motor, the screw's own inertia small beside 1 kg·m².
+  const double expected = std::sqrt(50.0 / 1e-4) / (2.0 * units::kPi);
+  double nearest = 0.0;
+  for (const Mode& m : heavy.modes)
+    if (std::abs(m.frequency - expected) < std::abs(nearest - expected)) nearest = m.frequency;
+  std::printf("servo screws: highest mode %.1f Hz light, %.1f Hz with the rotor (loop and rotor alone %.1f Hz)\n",
+              light.modes.back().frequency, nearest, expected);
+  // Measured 9e-4 (the screw's own inertia and its coupling to the nut and the hinges); ten times
+  // is asserted.
+  EXPECT_NEAR(nearest / expected, 1.0, 1e-2);
+  EXPECT_GT(light.modes.back().frequency, 10.0 * nearest);
+}
+
+TEST(Modes, TheComplianceAtZeroFrequencyIsTheStaticSolversCompliance) {
+  // The modal sum at 0 Hz against finite differences of whole static solves: ±10 N along each
+  // axis (and ±10 N·m about each) at the payload's centre of mass, the pivot's displacement.
+  const HexapodConfig config = loadHexapodConfig(kHexapod);
+  const CompliantModel model(config);
+  ModelWorkspace workspace(model);
+  const Pose home = model.geometry().homePose();
+  const kinematics::Vector6d motors = model.motorAngles(home, true);
+  ASSERT_TRUE(workspace.solve(motors, home).converged());
+  const ModalAnalysis modal = modalAnalysis(workspace.linearize(), model.geometry().characteristicLength());
+  const Eigen::Vector3d p_CQ = config.payload.center_of_mass;  // the pivot is P's origin, R_BP = I at home
+  const Matrix6c C = complianceAt(modal, ModalDamping{}, 0.0, p_CQ);
+  double worst = 0.0;
+  for (int input = 0; input < 6; ++input) {
+    kinematics::Vector6d motion[2];
+    for (int side = 0; side < 2; ++side) {
+      Eigen::Vector3d f = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+      (input < 3 ? f : moment)[input % 3] = side == 0 ? 10.0 : -10.0;
+      workspace.setExternalLoad(f, moment, p_CQ);
+      const StaticSolution s = workspace.solve(motors, home);
+      ASSERT_TRUE(s.converged()) << s.message;
+      motion[side] = kinematics::poseError(s.pose, home);
+    }
+    const kinematics::Vector6d column = (motion[0] - motion[1]) / 20.0;
+    const double scale = C.col(input).cwiseAbs().maxCoeff();
+    worst = std::max(worst, (C.col(input).real() - column).cwiseAbs().maxCoeff() / scale);
+    EXPECT_LT(C.col(input).imag().cwiseAbs().maxCoeff(), 1e-12 * scale);
+  }
+  workspace.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  // Measured 6.7e-8, relative to each column's largest entry: the differencing of the tangent
+  // stiffness and the solves' own convergence. Ten times is asserted.
+  EXPECT_LT(worst, 7e-7);
+  std::printf("compliance at 0 Hz vs static solves: worst relative %.3g\n", worst);
 }
 
 // The frequency of a sampled oscillation from its zero crossings (linear interpolation between
