@@ -2,6 +2,7 @@
 # constant model, its workspace and the static solver. Simbody stays private: the public
 # header compliant_model.h holds no Simbody type (SIMBODY-NOTES.md, trap 2).
 add_library(hexbench_sim_model
+  compensation.cc
   compliant_model.cc
   hinge_force.cc
   modal.cc

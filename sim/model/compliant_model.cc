@@ -486,6 +486,44 @@ Linearization ModelWorkspace::linearize(double step) {
   return lin;
 }
 
+kinematics::Matrix6d ModelWorkspace::poseSensitivity(bool rebuild, double step) {
+  Data& w = *data_;
+  const CompliantModel::Impl& m = w.m;
+  if (rebuild || !w.have_jacobian) {  // the last solve failed, or the Jacobian was forgotten: build it here
+    if (const std::optional<std::string> problem = w.buildJacobian(w.unknowns(), w.options))
+      throw std::runtime_error("no pose sensitivity: " + *problem);
+  }
+  m.system.realize(w.state, SimTK::Stage::Position);
+  const SimTK::Vector q0 = w.state.getQ();
+  const kinematics::Pose pose0 = poseOf(m.platform, w.state);
+  kinematics::Matrix6d S;
+  for (int j = 0; j < kinematics::kNumLegs; ++j) {
+    const int screw_q = int(m.screws[std::size_t(j)].getFirstQIndex(w.state));
+    w.state.updQ()[screw_q] = q0[screw_q] + step;
+    const Eigen::VectorXd plus = w.residual();
+    w.state.updQ()[screw_q] = q0[screw_q] - step;
+    const Eigen::VectorXd minus = w.residual();
+    w.state.updQ() = q0;
+    const Eigen::VectorXd dr = (plus - minus) / (2.0 * step);
+    const Eigen::VectorXd dq = -w.lu.solve(dr);  // the unknowns' change per rad of screw j
+    // The pivot's pose along that direction, by central differences of the kinematics with a
+    // step of 1e-6 m (rad) along it: the poses are rounded at 1e-16 m, so a step of the size of
+    // the residual's (dq is about 1e-4 m per rad) would leave only a few digits.
+    const double along = 1e-6 / std::max(dq.cwiseAbs().maxCoeff(), 1e-300);
+    const auto poseAt = [&](double sign) {
+      SimTK::Vector q = q0;
+      for (std::size_t k = 0; k < m.q_index.size(); ++k) q[m.q_index[k]] += sign * along * dq[Eigen::Index(k)];
+      w.state.updQ() = q;
+      m.system.realize(w.state, SimTK::Stage::Position);
+      return kinematics::poseError(poseOf(m.platform, w.state), pose0);
+    };
+    S.col(j) = (poseAt(1.0) - poseAt(-1.0)) / (2.0 * along);
+  }
+  w.state.updQ() = q0;
+  m.system.realize(w.state, SimTK::Stage::Position);
+  return S;
+}
+
 std::vector<kinematics::Vector6d> ModelWorkspace::freeVibration(const Eigen::VectorXd& dx, double duration,
                                                                 double interval) {
   Data& d = *data_;

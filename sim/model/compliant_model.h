@@ -167,6 +167,14 @@ class ModelWorkspace {
   /// The linearization about the configuration of the last solve (call it after a converged
   /// one), by central differences of the generalized forces with `step` (m and rad).
   Linearization linearize(double step = 1e-7);
+  /// The sensitivity of the pivot's pose to the six screw angles at the equilibrium of the last
+  /// solve (call it after a converged one): column j is d(poseError(pose, pose_0))/dθ_j (m/rad,
+  /// rad/rad), by the implicit function theorem, dq/dθ = −J⁻¹·∂r/∂θ with the solver's factored
+  /// Jacobian J and ∂r/∂θ from central differences of the residual, not from whole solves. The
+  /// kept J may be from an earlier point of the chord iteration (accurate enough for a Newton
+  /// direction); `rebuild` builds it at the equilibrium first.
+  kinematics::Matrix6d poseSensitivity(bool rebuild = false, double step = 1e-7);
+
   /// For comparison only (tests): from the configuration of the last solve displaced by `dx`
   /// (in Linearization's coordinates, q ← q + N·dx), released at rest with the screws locked
   /// and no damping, the pivot's motion [x, y, z, rx, ry, rz] from that configuration sampled

@@ -5,4 +5,5 @@ hexbench_add_test(sim_model_test
     convergence_test.cc
     hinge_force_test.cc
     modal_test.cc
+    compensation_test.cc
   LIBS hexbench::sim_model hexbench::sim_config SimTKsimbody GTest::gmock)

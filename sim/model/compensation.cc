@@ -1,0 +1,73 @@
+#include "sim/model/compensation.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/text.h"
+#include "kinematics/geometry.h"
+
+namespace hexbench::sim {
+
+kinematics::Vector6d thermalScrewAngles(const CompliantModel& model, double temperature_offset) {
+  kinematics::Vector6d angles;
+  for (int i = 0; i < kinematics::kNumLegs; ++i)
+    angles[i] = model.config().legDrive(i).thermal_expansion * temperature_offset /
+                kinematics::signedPitch(model.geometry().actuator(i));
+  return angles;
+}
+
+CompensatedCommand compensate(ModelWorkspace& workspace, const kinematics::Pose& desired,
+                              const CompensationOptions& options) {
+  const CompliantModel& model = workspace.model();
+  CompensatedCommand c;
+  c.rigid_motor_angles = model.motorAngles(desired, true);
+  c.motor_angles = c.rigid_motor_angles;
+  const kinematics::Vector6d thermal = thermalScrewAngles(model, options.temperature_offset);
+  const auto within = [&](const kinematics::Vector6d& e) {
+    return e.head<3>().cwiseAbs().maxCoeff() <= options.position_tolerance &&
+           e.tail<3>().cwiseAbs().maxCoeff() <= options.rotation_tolerance;
+  };
+  // A weighted size of the error, to see that a step helps: rotations by the hexapod's size.
+  const double length = model.geometry().characteristicLength();
+  const auto size = [&](const kinematics::Vector6d& e) {
+    return std::max(e.head<3>().cwiseAbs().maxCoeff(), length * e.tail<3>().cwiseAbs().maxCoeff());
+  };
+  Eigen::PartialPivLU<kinematics::Matrix6d> sensitivity;
+  bool have_sensitivity = false;
+  double previous = std::numeric_limits<double>::infinity();
+  for (c.iterations = 0;; ++c.iterations) {
+    c.solution = workspace.solve(c.motor_angles + thermal, desired);
+    if (!c.solution.converged()) {
+      c.message = "the equilibrium of a trial command did not converge (" + std::string(toString(c.solution.status)) +
+                  ": " + c.solution.message + ")";
+      return c;
+    }
+    c.residual = kinematics::poseError(c.solution.pose, desired);
+    if (within(c.residual)) {
+      c.converged = true;
+      return c;
+    }
+    if (c.iterations == options.max_iterations) {
+      c.message = "no convergence in " + std::to_string(options.max_iterations) + " iterations: pose residual " +
+                  formatNumber(c.residual.head<3>().cwiseAbs().maxCoeff()) + " m, " +
+                  formatNumber(c.residual.tail<3>().cwiseAbs().maxCoeff()) + " rad";
+      return c;
+    }
+    // A kept sensitivity that no longer halves the error is rebuilt at the current command.
+    const double now = size(c.residual);
+    if (!have_sensitivity || now > 0.5 * previous) {
+      sensitivity.compute(workspace.poseSensitivity(have_sensitivity));
+      have_sensitivity = true;
+      if (!(std::abs(sensitivity.determinant()) > 0.0)) {
+        c.message = "the pose does not depend on the screw angles (singular sensitivity)";
+        return c;
+      }
+    }
+    previous = now;
+    c.motor_angles -= sensitivity.solve(c.residual);
+  }
+}
+
+}  // namespace hexbench::sim

@@ -1,0 +1,46 @@
+// Compensated commands: the six screw angles whose static equilibrium in the compliant model is
+// the desired pose of the pivot (issue 13).
+//
+// Newton on the screw angles θ: the pose error e(θ) = poseError(reached, desired) (m, and the
+// rotation vector in B, rad) is driven to zero with the sensitivity S = ∂e/∂θ from the implicit
+// function theorem (ModelWorkspace::poseSensitivity), kept across iterations while it converges
+// (chord Newton). It starts from the rigid inverse kinematics with the passive-spiral correction.
+// A command is handed out only when it converged.
+#pragma once
+
+#include <string>
+
+#include "kinematics/pose.h"
+#include "sim/model/compliant_model.h"
+
+namespace hexbench::sim {
+
+struct CompensationOptions {
+  double position_tolerance = 1e-9;        // m: the reached pivot within this of the desired
+  double rotation_tolerance = 4.84813681109536e-9;  // rad (0.001 arcsec)
+  int max_iterations = 20;
+  /// K of leg temperature above its reference: each leg's drive.thermal_expansion lengthens it,
+  /// which the command must take back.
+  double temperature_offset = 0.0;
+};
+
+struct CompensatedCommand {
+  bool converged = false;
+  std::string message;  // why not, when it did not converge
+  int iterations = 0;   // Newton steps on the screw angles
+  kinematics::Vector6d motor_angles = kinematics::Vector6d::Zero();  // screw angles to command (rad)
+  kinematics::Vector6d rigid_motor_angles = kinematics::Vector6d::Zero();  // the rigid IK's, for comparison
+  kinematics::Vector6d residual = kinematics::Vector6d::Zero();  // poseError(reached, desired): m, rad
+  StaticSolution solution;  // the equilibrium of the compensated command
+};
+
+/// The compensated command for `desired` (absolute pose of the pivot) under the workspace's
+/// model options (elevation, payload) and external load.
+CompensatedCommand compensate(ModelWorkspace& workspace, const kinematics::Pose& desired,
+                              const CompensationOptions& options = {});
+
+/// The screw-angle equivalent of each leg's thermal lengthening at `temperature_offset` K (what
+/// the drive train adds to the model's screw angle, sim/rig/drive_train.cc).
+kinematics::Vector6d thermalScrewAngles(const CompliantModel& model, double temperature_offset);
+
+}  // namespace hexbench::sim
