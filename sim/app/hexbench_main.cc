@@ -26,6 +26,7 @@
 #include "sim/app/result_folder.h"
 #include "sim/app/runner.h"
 #include "sim/kinds/scenario.h"
+#include "sim/model/compensation.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -113,7 +114,72 @@ struct IkOptions {
   double x_um = 0, y_um = 0, z_um = 0, alpha_arcsec = 0, beta_arcsec = 0, gamma_arcsec = 0;
   std::string length_unit = "mm";  // of the leg length column: mm or um
   bool motor = false;              // add the motor angle and encoder counts of each leg
+  // Compensated for the compliant structure's deflection (sim/model/compensation.h).
+  bool compensate = false;
+  double elevation_deg = 90.0;
+  std::string payload = "on";
+  double temperature_K = 0.0;
 };
+
+// The compensated command beside the rigid one, per leg: the active length the motor produces
+// (−pitch × screw angle, eqs. 6 and 13), the motor angle and the encoder counts; then the pose
+// the compensated command reaches, against the desired one.
+int printCompensation(const hexbench::sim::HexapodConfig& config, const Pose& pose, const IkOptions& o) {
+  using hexbench::sim::Cell;
+  hexbench::sim::ModelOptions options;
+  options.elevation = o.elevation_deg * units::kDeg;
+  options.payload = o.payload == "on";
+  const hexbench::sim::CompliantModel model(config, options);
+  hexbench::sim::ModelWorkspace workspace(model);
+  hexbench::sim::CompensationOptions compensation;
+  compensation.temperature_offset = o.temperature_K;
+  const hexbench::sim::CompensatedCommand c = hexbench::sim::compensate(workspace, pose, compensation);
+  if (!c.converged) {
+    std::cerr << "hexbench ik: the compensated command did not converge: " << c.message
+              << "\n  no compensated command is given; the rigid one above is uncompensated\n";
+    return hexbench::sim::kExitFailedSolves;
+  }
+  hexbench::sim::ResultTable t;
+  t.name = "compensated";
+  t.columns = {{"leg", 0},
+               {"rigid_active_um", 4},
+               {"compensated_active_um", 4},
+               {"correction_um", 4},
+               {"rigid_motor_deg", 4},
+               {"compensated_motor_deg", 4},
+               {"rigid_counts", 0},
+               {"compensated_counts", 0}};
+  for (int i = 0; i < hexbench::kinematics::kNumLegs; ++i) {
+    const hexbench::sim::DriveTrainParameters& drive = config.legDrive(i);
+    const double pitch = hexbench::kinematics::signedPitch(model.geometry().actuator(i));
+    const double rigid = c.rigid_motor_angles[i], compensated = c.motor_angles[i];  // screw angles
+    const auto counts = [&](double screw) {
+      if (drive.encoder_counts_per_rev <= 0) return Cell::of(std::numeric_limits<double>::quiet_NaN());
+      return Cell::of(std::round(screw * drive.harmonic_ratio / (2.0 * units::kPi) * drive.encoder_counts_per_rev));
+    };
+    t.addRow({Cell::of(i + 1), Cell::of(-pitch * rigid / units::kUm), Cell::of(-pitch * compensated / units::kUm),
+              Cell::of(-pitch * (compensated - rigid) / units::kUm), Cell::of(rigid * drive.harmonic_ratio / units::kDeg),
+              Cell::of(compensated * drive.harmonic_ratio / units::kDeg), counts(rigid), counts(compensated)});
+  }
+  if (o.common.format == "table")
+    std::cout << "\ncompensated for the compliant model at elevation " << o.elevation_deg << " deg, payload " << o.payload
+              << (o.temperature_K != 0.0 ? ", legs " + hexbench::formatNumber(o.temperature_K) + " K above reference" : "")
+              << " (" << c.iterations << " Newton steps on the screw angles):\n";
+  print(t, o.common);
+  if (o.common.format == "table") {
+    const hexbench::kinematics::Vector6d rigid_error =
+        hexbench::kinematics::poseError(workspace.solve(c.rigid_motor_angles + hexbench::sim::thermalScrewAngles(model, o.temperature_K), pose).pose, pose);
+    const auto line = [](const char* what, const hexbench::kinematics::Vector6d& e) {
+      std::cout << what << ": x " << e[0] / units::kUm << " um, y " << e[1] / units::kUm << " um, z " << e[2] / units::kUm
+                << " um, rx " << e[3] / units::kArcsec << " arcsec, ry " << e[4] / units::kArcsec << " arcsec, rz "
+                << e[5] / units::kArcsec << " arcsec\n";
+    };
+    line("reached minus desired, rigid command      ", rigid_error);
+    line("reached minus desired, compensated command", c.residual);
+    std::cout << "(the residual's tolerance: 1 nm and 0.001 arcsec; rotations as the rotation vector in B)\n";
+  }
+  return 0;
+}
 
 // The leg table with the lengths in um instead of mm, and with each leg's motor angle and
 // encoder counts from the drive parameters (motor = screw × harmonic ratio; the screw turns by
@@ -188,6 +254,7 @@ int runIk(const IkOptions& o) {
     for (const auto& v : limits.violations) std::cerr << "  " << v.describe() << "\n";
     return hexbench::sim::kExitBadInput;
   }
+  if (o.compensate) return printCompensation(config, pose, o);
   return 0;
 }
 
@@ -411,6 +478,25 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   ik->add_flag("--motor", ik_options.motor,
                "add each leg's motor angle (screw angle x harmonic ratio) and, with an encoder, its counts");
+  CLI::Option* compensate = ik->add_flag(
+      "--compensate", ik_options.compensate,
+      "also the command compensated for the compliant structure's deflection: the screw angles whose static "
+      "equilibrium is the pose");
+  ik->add_option("--elevation-deg", ik_options.elevation_deg, "telescope elevation for --compensate (90 = zenith)")
+      ->check(kFinite)
+      ->check(CLI::Range(0.0, 90.0))
+      ->needs(compensate)
+      ->capture_default_str();
+  ik->add_option("--payload", ik_options.payload, "the payload on the platform for --compensate")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->needs(compensate)
+      ->capture_default_str();
+  ik->add_option("--temperature-K", ik_options.temperature_K,
+                 "leg temperature above its reference for --compensate (each leg's thermal expansion)")
+      ->check(kFinite)
+      ->check(CLI::Range(-100.0, 100.0))
+      ->needs(compensate)
+      ->capture_default_str();
 
   FkOptions fk_options;
   CLI::App* fk = app.add_subcommand(

@@ -66,6 +66,24 @@ TEST(Cli, InverseKinematicsInMicrometresArcsecondsMotorAnglesAndCounts) {
   EXPECT_THAT(both.output, HasSubstr("--x-mm excludes --x-um"));
 }
 
+TEST(Cli, InverseKinematicsCompensatedForTheStructure) {
+  const CommandRun run = hexbench("ik --x-mm 3 --beta-deg 0.3 --compensate --elevation-deg 30");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("compensated for the compliant model at elevation 30 deg, payload on"));
+  EXPECT_THAT(run.output, HasSubstr("leg  rigid_active_um  compensated_active_um  correction_um"));
+  // The rigid command misses by the sag and decentre under the tilted gravity (79 um in x); the
+  // compensated one reaches the pose to the nanometre.
+  EXPECT_THAT(run.output, HasSubstr("reached minus desired, rigid command      : x -78.96"));
+  EXPECT_THAT(run.output, ::testing::MatchesRegex("(.|\n)*compensated command: x -?[0-9.]+e-0[7-9] um(.|\n)*"));
+  const CommandRun csv = hexbench("ik --z-mm 1 --compensate --payload off --format csv");
+  ASSERT_EQ(csv.exit_code, 0) << csv.output;
+  EXPECT_THAT(csv.output, HasSubstr("leg,rigid_active_um,compensated_active_um,correction_um,rigid_motor_deg,"
+                                    "compensated_motor_deg,rigid_counts,compensated_counts,status\n"));
+  const CommandRun alone = hexbench("ik --elevation-deg 30");
+  EXPECT_EQ(alone.exit_code, 2);
+  EXPECT_THAT(alone.output, HasSubstr("--elevation-deg requires --compensate"));
+}
+
 TEST(Cli, PoseOutsideTheLimitsExitsWithTwoAndNamesTheLimit) {
   const CommandRun run = hexbench("ik --z-mm 13");
   EXPECT_EQ(run.exit_code, 2);
