@@ -1,11 +1,16 @@
 // table3: the paper's Table 3 moves in the compliant model, with and without the passive-spiral
-// correction.
+// correction, and compensated for the structure's compliance.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "common/paper.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "kinematics/limits.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/moves.h"
+#include "sim/model/compensation.h"
 #include "sim/kinds/pose_input.h"
 
 namespace hexbench::sim {
@@ -23,7 +28,8 @@ class Table3Job : public ScenarioJob {
 
   ResultSet run() const override {
     ResultSet result;
-    for (const bool corrected : {true, false}) result.tables.push_back(table(corrected, result));
+    for (const Variant v : {Variant::kSpiral, Variant::kNoSpiral, Variant::kCompensated})
+      result.tables.push_back(table(v, result));
     // Over the moves whose solve converged (a failed one is neither within nor beyond a bound).
     int met = 0, converged = 0;
     const ResultTable& corrected = result.tables[0];
@@ -36,6 +42,20 @@ class Table3Job : public ScenarioJob {
                                     : std::to_string(met) + " of " + std::to_string(converged) + " converged moves within " +
                                           (config_.isDefaultHexapod() ? "the paper's bounds" : "the bounds the paper set its hexapod") +
                                           " (with the passive-spiral correction)";
+    // What compensation leaves: the largest residual over the compensated moves that converged.
+    const ResultTable& compensated = result.tables[2];
+    double worst_um = 0.0, worst_arcsec = 0.0;
+    int done = 0;
+    for (std::size_t r = 0; r < compensated.rows.size(); ++r) {
+      if (compensated.status[r].rfind("not converged", 0) == 0) continue;
+      ++done;
+      for (int k = 0; k < 6; ++k) (k < 3 ? worst_um : worst_arcsec) =
+          std::max(k < 3 ? worst_um : worst_arcsec, std::abs(compensated.rows[r][std::size_t(2 + k)].number));
+    }
+    char line[160];
+    std::snprintf(line, sizeof line, "; compensated: %d of 12 converged, largest residual %.2g um and %.2g arcsec", done,
+                  worst_um, worst_arcsec);
+    result.summary += line;
     return result;
   }
 
@@ -44,13 +64,22 @@ class Table3Job : public ScenarioJob {
   }
 
  private:
-  ResultTable table(bool corrected, ResultSet& result) const {
+  // How the moves are commanded: the rigid IK with or without the passive-spiral correction, or
+  // compensated for the structure's compliance (sim/model/compensation.h).
+  enum class Variant { kSpiral, kNoSpiral, kCompensated };
+
+  ResultTable table(Variant variant, ResultSet& result) const {
+    const bool corrected = variant != Variant::kNoSpiral;
     ResultTable t;
-    t.name = corrected ? "table3" : "table3_without_spiral_correction";
-    t.title = corrected ? "Table 3: commanded moves with the passive-spiral correction"
-                        : "The same moves commanded without the passive-spiral correction";
+    t.name = variant == Variant::kSpiral ? "table3" : variant == Variant::kNoSpiral ? "table3_without_spiral_correction"
+                                                                                   : "table3_compensated";
+    t.title = variant == Variant::kSpiral     ? "Table 3: commanded moves with the passive-spiral correction"
+              : variant == Variant::kNoSpiral ? "The same moves commanded without the passive-spiral correction"
+                                              : "The same moves compensated for the structure's compliance";
     // Deterministic to the solver's tolerance (1e-12 m and rad): 1e-6 µm and arcsec, far above it.
-    const double tol = 1e-6;
+    // A compensated residual is only known to be within the compensation's tolerance (1 nm and
+    // 0.001 arcsec): its digits below that depend on the Newton path.
+    const double tol = variant == Variant::kCompensated ? 1e-3 : 1e-6;
     t.columns = {{"move", 0},
                  {"load", 0},
                  {"dx_um", 4, tol},
@@ -75,7 +104,19 @@ class Table3Job : public ScenarioJob {
       ModelWorkspace workspace(model, solver_);
       for (int axis = 0; axis < 6; ++axis) {
         const bool translation = axis < 3;
-        const MoveResult r = solveMove(workspace, axis, translation ? translation_ : rotation_, corrected);
+        MoveResult r;
+        if (variant == Variant::kCompensated) {
+          kinematics::Pose desired = model.geometry().homePose();
+          desired[axis] += translation ? translation_ : rotation_;
+          const CompensatedCommand c = compensate(workspace, desired);
+          r = summarize(c.solution, desired, axis);
+          if (!c.converged) {
+            r = MoveResult{};
+            r.status = "not converged (compensation): " + c.message;
+          }
+        } else {
+          r = solveMove(workspace, axis, translation ? translation_ : rotation_, corrected);
+        }
         const std::string move = std::string(kinematics::kPoseAxisNames[std::size_t(axis)]) + " " +
                                  (translation ? formatNumber(translation_ / kMm) + " mm" : formatNumber(rotation_ / kDeg) + " deg");
         const std::string load = loaded ? config_.payloadLabel() : "platform alone";
@@ -93,9 +134,14 @@ class Table3Job : public ScenarioJob {
       }
       tally(result, workspace);
     }
+    const std::string commanded =
+        variant == Variant::kSpiral     ? "motor angles from the rigid inverse kinematics with the passive-spiral correction (eqs. 6-13)."
+        : variant == Variant::kNoSpiral ? "motor angles from the rigid inverse kinematics WITHOUT the passive-spiral correction."
+                                        : "motor angles compensated for the compliant structure at the same elevation and load "
+                                          "(Newton on the screw angles until the equilibrium is the desired pose to 1 nm and "
+                                          "0.001 arcsec): what remains of the errors above once the model is used to command.";
     t.notes = std::string("Output minus desired pose at static equilibrium under gravity (elevation ") +
-              formatNumber(elevation_ / kDeg) + " deg), motor angles from the rigid inverse kinematics" +
-              (corrected ? " with the passive-spiral correction (eqs. 6-13)." : " WITHOUT the passive-spiral correction.") +
+              formatNumber(elevation_ / kDeg) + " deg), " + commanded +
               " dx, dy, dz are in B; dalpha, dbeta, dgamma are the rotation vector log(R R_desired^T) about B's fixed "
               "axes (the error rotation itself, not a difference of angle triples). error is along the "
               "commanded axis; parasitic is the largest of the other translations or rotations. " +
