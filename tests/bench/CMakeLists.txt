@@ -13,3 +13,8 @@ add_executable(modal_benchmark modal_benchmark.cc)
 target_link_libraries(modal_benchmark PRIVATE hexbench::sim_model hexbench::sim_config benchmark::benchmark hexbench_warnings)
 target_include_directories(modal_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(modal_benchmark PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(compensation_benchmark compensation_benchmark.cc)
+target_link_libraries(compensation_benchmark PRIVATE hexbench::sim_model hexbench::sim_config benchmark::benchmark hexbench_warnings)
+target_include_directories(compensation_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(compensation_benchmark PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
