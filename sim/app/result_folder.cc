@@ -246,7 +246,9 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
     std::string marker = kMarkerHeader + files.scenario + "\nreport.md\nrecord.json\n";
     for (const ResultTable& t : files.results->tables) marker += t.name + ".csv\n";
     for (const Plot& p : files.results->plots) marker += p.name + ".png\n";
+    for (const TextFile& f : files.results->files) marker += f.name + "\n";
     writeFileAtomically((staging / kResultMarker).string(), marker);
+    for (const TextFile& f : files.results->files) writeFileAtomically((staging / f.name).string(), f.text);
     for (const ResultTable& t : files.results->tables) writeFileAtomically((staging / (t.name + ".csv")).string(), toCsv(t));
     writeFileAtomically((staging / "report.md").string(), toMarkdown(files.scenario, files.description, files.results->tables));
     writeFileAtomically((staging / "record.json").string(), files.record_json);

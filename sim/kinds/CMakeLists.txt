@@ -1,6 +1,7 @@
 # hexbench::sim_kinds — scenario files, the kinds of scenario (one unit each, or one per small
 # family) and their registry.
 add_library(hexbench_sim_kinds
+  compensation_table.cc
   elevation_sweep.cc
   helix.cc
   hinge_sweep.cc

@@ -16,6 +16,7 @@ ScenarioKind helixKind();              // helix.cc
 ScenarioKind elevationSweepKind();     // elevation_sweep.cc
 ScenarioKind hingeSweepKind();         // hinge_sweep.cc
 ScenarioKind modesKind();              // modes.cc
+ScenarioKind compensationTableKind();  // compensation_table.cc
 // The virtual test rig of the paper's section 6.
 ScenarioKind resolutionKind();     // positioning.cc
 ScenarioKind repeatabilityKind();  // positioning.cc

@@ -7,7 +7,8 @@ const std::vector<ScenarioKind>& scenarioKinds() {
   static const std::vector<ScenarioKind> kinds = {ikTableKind(),     stiffnessKind(),        workspaceKind(),
                                                   table3Kind(),      lateralStiffnessKind(), helixKind(),
                                                   elevationSweepKind(), hingeSweepKind(),    resolutionKind(),
-                                                  repeatabilityKind(), notchDesignKind(),  modesKind()};
+                                                  repeatabilityKind(), notchDesignKind(),  modesKind(),
+                                                  compensationTableKind()};
   return kinds;
 }
 

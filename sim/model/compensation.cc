@@ -1,6 +1,7 @@
 #include "sim/model/compensation.h"
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +10,61 @@
 #include "kinematics/geometry.h"
 
 namespace hexbench::sim {
+
+kinematics::Pose rigidPoseOf(const CompliantModel& model, const kinematics::Vector6d& motor_angles,
+                             const kinematics::Pose& guess) {
+  kinematics::Pose pose = guess;
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    const kinematics::Vector6d r = model.motorAngles(pose, true) - motor_angles;
+    kinematics::Matrix6d J;
+    for (int k = 0; k < 6; ++k) {
+      constexpr double h = 1e-7;  // m and rad
+      kinematics::Pose a = pose, b = pose;
+      a[k] += h;
+      b[k] -= h;
+      J.col(k) = (model.motorAngles(a, true) - model.motorAngles(b, true)) / (2.0 * h);
+    }
+    const kinematics::Vector6d step = J.partialPivLu().solve(r);
+    pose -= step;
+    if (step.cwiseAbs().maxCoeff() < 1e-14) break;
+  }
+  return pose;
+}
+
+Eigen::VectorXd fitPolynomial(const std::vector<double>& x, const std::vector<double>& y, int order) {
+  const Eigen::Index n = Eigen::Index(x.size());
+  double lo = x.front(), hi = x.front();
+  for (double v : x) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  const double mid = 0.5 * (lo + hi), half = hi > lo ? 0.5 * (hi - lo) : 1.0;
+  Eigen::MatrixXd A(n, order + 1);
+  Eigen::VectorXd b(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double t = (x[std::size_t(i)] - mid) / half;
+    double power = 1.0;
+    for (int j = 0; j <= order; ++j, power *= t) A(i, j) = power;
+    b[i] = y[std::size_t(i)];
+  }
+  const Eigen::VectorXd a = A.colPivHouseholderQr().solve(b);  // in t = (x − mid)/half
+  // Σ a_j·((x − mid)/half)^j expanded in powers of x: binomials.
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(order + 1);
+  for (int j = 0; j <= order; ++j) {
+    double binomial = 1.0;  // C(j, i)
+    for (int i = 0; i <= j; ++i) {
+      c[i] += a[j] * binomial * std::pow(-mid, j - i) / std::pow(half, j);
+      binomial = binomial * double(j - i) / double(i + 1);
+    }
+  }
+  return c;
+}
+
+double evaluatePolynomial(const Eigen::VectorXd& c, double x) {
+  double y = 0.0;
+  for (Eigen::Index i = c.size() - 1; i >= 0; --i) y = y * x + c[i];
+  return y;
+}
 
 kinematics::Vector6d thermalScrewAngles(const CompliantModel& model, double temperature_offset) {
   kinematics::Vector6d angles;

@@ -8,7 +8,9 @@
 // A command is handed out only when it converged.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "kinematics/pose.h"
 #include "sim/model/compliant_model.h"
@@ -38,6 +40,16 @@ struct CompensatedCommand {
 /// model options (elevation, payload) and external load.
 CompensatedCommand compensate(ModelWorkspace& workspace, const kinematics::Pose& desired,
                               const CompensationOptions& options = {});
+
+/// The pose whose rigid inverse kinematics with the passive-spiral correction gives
+/// `motor_angles` (Newton from `guess` on the rigid kinematics alone): how a compensated command
+/// reads as an offset to the commanded pose.
+kinematics::Pose rigidPoseOf(const CompliantModel& model, const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess);
+
+/// Least-squares polynomial y ≈ Σ c_i·x^i, i = 0..order (Eigen's QR, on x scaled to [−1, 1] and
+/// the coefficients scaled back). Needs more points than the order.
+Eigen::VectorXd fitPolynomial(const std::vector<double>& x, const std::vector<double>& y, int order);
+double evaluatePolynomial(const Eigen::VectorXd& c, double x);
 
 /// The screw-angle equivalent of each leg's thermal lengthening at `temperature_offset` K (what
 /// the drive train adds to the model's screw angle, sim/rig/drive_train.cc).

@@ -46,9 +46,16 @@ struct Plot {
   std::string script;  // gnuplot commands after terminal/output are set; the data file is 'DATA'
 };
 
+/// A text file a kind writes beside its tables (a table for another program to load).
+struct TextFile {
+  std::string name;  // file name in the scenario's folder, fixed by the kind
+  std::string text;
+};
+
 struct ResultSet {
   std::vector<ResultTable> tables;
   std::vector<Plot> plots;
+  std::vector<TextFile> files;
   std::string summary;  // one line for the end-of-run summary
   int solves = 0;         // static equilibria the scenario asked for
   int failed_solves = 0;  // of which did not converge (their outputs are empty, never numbers)

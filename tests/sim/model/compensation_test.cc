@@ -133,5 +133,32 @@ TEST(Compensation, ATemperatureOffsetIsTakenBack) {
   EXPECT_LT((back - thermal).cwiseAbs().maxCoeff() / thermal.cwiseAbs().maxCoeff(), 1e-3);
 }
 
+TEST(Compensation, AFitReproducesAKnownPolynomial) {
+  // A cubic in elevation (deg) with coefficients of the sizes of a real table, sampled every 5
+  // deg from 0 to 90: the cubic fit gives it back, and a quartic fit adds nothing.
+  const std::vector<double> c = {91.1, 0.0518, -0.0168, 5.5e-5};
+  const auto cubicOf = [&](double e) { return c[0] + c[1] * e + c[2] * e * e + c[3] * e * e * e; };
+  std::vector<double> x, y;
+  for (int k = 0; k <= 18; ++k) {
+    x.push_back(5.0 * k);
+    y.push_back(cubicOf(x.back()));
+  }
+  const Eigen::VectorXd cubic = fitPolynomial(x, y, 3), quartic = fitPolynomial(x, y, 4);
+  for (int i = 0; i < 4; ++i) {
+    // Measured within 2e-13 relative (rounding of the scaled fit and its expansion).
+    EXPECT_NEAR(cubic[i], c[std::size_t(i)], 2e-12 * std::abs(c[std::size_t(i)])) << i;
+    EXPECT_NEAR(quartic[i], c[std::size_t(i)], 2e-11 * std::abs(c[std::size_t(i)])) << i;
+  }
+  EXPECT_LT(std::abs(quartic[4]), 1e-15);
+  for (double e : {2.5, 47.5, 88.0}) EXPECT_NEAR(evaluatePolynomial(cubic, e), cubicOf(e), 1e-10);
+}
+
+TEST(Compensation, RigidPoseOfTheRigidCommandIsThePose) {
+  const CompliantModel model(loadHexapodConfig(kHexapod));
+  const Pose p = aPose(model);
+  const Pose back = rigidPoseOf(model, model.motorAngles(p, true), model.geometry().homePose());
+  EXPECT_LT((back - p).cwiseAbs().maxCoeff(), 1e-13);  // Newton on the rigid kinematics, to rounding
+}
+
 }  // namespace
 }  // namespace hexbench::sim
