@@ -139,6 +139,19 @@ int printCompensation(const hexbench::sim::HexapodConfig& config, const Pose& po
               << "\n  no compensated command is given; the rigid one above is uncompensated\n";
     return hexbench::sim::kExitFailedSolves;
   }
+  if (!c.limit_violations.empty()) {
+    std::cerr << "hexbench ik: the compensated command is outside the hexapod's limits:\n";
+    for (const std::string& v : c.limit_violations) std::cerr << "  " << v << "\n";
+    return hexbench::sim::kExitBadInput;
+  }
+  // What the rigid command reaches, from where the rigid kinematics put it for its own angles.
+  const hexbench::kinematics::Vector6d thermal = hexbench::sim::thermalScrewAngles(model, o.temperature_K);
+  const hexbench::sim::StaticSolution rigid_solution = workspace.solve(
+      c.rigid_motor_angles + thermal, hexbench::sim::rigidPoseOf(model, c.rigid_motor_angles + thermal, pose));
+  const hexbench::kinematics::Vector6d rigid_error =
+      rigid_solution.converged() ? hexbench::kinematics::poseError(rigid_solution.pose, pose)
+                                 : hexbench::kinematics::Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
+  const bool csv = o.common.format == "csv";
   hexbench::sim::ResultTable t;
   t.name = "compensated";
   t.columns = {{"leg", 0},
@@ -149,26 +162,42 @@ int printCompensation(const hexbench::sim::HexapodConfig& config, const Pose& po
                {"compensated_motor_deg", 4},
                {"rigid_counts", 0},
                {"compensated_counts", 0}};
+  // As CSV, one table a program can load: the conditions and the poses reached on every row.
+  if (csv) {
+    for (const char* name : {"elevation_deg", "payload", "temperature_K"}) t.columns.push_back({name, 3});
+    for (const char* which : {"rigid", "compensated"})
+      for (int k = 0; k < 6; ++k)
+        t.columns.push_back({std::string(which) + "_error_" + hexbench::kinematics::kPoseAxisNames[std::size_t(k)] +
+                                 (k < 3 ? "_um" : "_arcsec"),
+                             6});
+  }
+  const auto plain = [](double v) { return Cell::of(v + 0.0); };  // no "-0"
   for (int i = 0; i < hexbench::kinematics::kNumLegs; ++i) {
     const hexbench::sim::DriveTrainParameters& drive = config.legDrive(i);
     const double pitch = hexbench::kinematics::signedPitch(model.geometry().actuator(i));
     const double rigid = c.rigid_motor_angles[i], compensated = c.motor_angles[i];  // screw angles
     const auto counts = [&](double screw) {
       if (drive.encoder_counts_per_rev <= 0) return Cell::of(std::numeric_limits<double>::quiet_NaN());
-      return Cell::of(std::round(screw * drive.harmonic_ratio / (2.0 * units::kPi) * drive.encoder_counts_per_rev));
+      return Cell::of(std::round(screw * drive.harmonic_ratio / (2.0 * units::kPi) * drive.encoder_counts_per_rev) + 0.0);
     };
-    t.addRow({Cell::of(i + 1), Cell::of(-pitch * rigid / units::kUm), Cell::of(-pitch * compensated / units::kUm),
-              Cell::of(-pitch * (compensated - rigid) / units::kUm), Cell::of(rigid * drive.harmonic_ratio / units::kDeg),
-              Cell::of(compensated * drive.harmonic_ratio / units::kDeg), counts(rigid), counts(compensated)});
+    std::vector<Cell> cells{Cell::of(i + 1), plain(-pitch * rigid / units::kUm), plain(-pitch * compensated / units::kUm),
+                            plain(-pitch * (compensated - rigid) / units::kUm), plain(rigid * drive.harmonic_ratio / units::kDeg),
+                            plain(compensated * drive.harmonic_ratio / units::kDeg), counts(rigid), counts(compensated)};
+    if (csv) {
+      cells.push_back(Cell::of(o.elevation_deg));
+      cells.push_back(Cell::of(o.payload));
+      cells.push_back(Cell::of(o.temperature_K));
+      for (const hexbench::kinematics::Vector6d* e : {&rigid_error, &c.residual})
+        for (int k = 0; k < 6; ++k) cells.push_back(Cell::of((*e)[k] / (k < 3 ? units::kUm : units::kArcsec)));
+    }
+    t.addRow(std::move(cells));
   }
-  if (o.common.format == "table")
+  if (!csv)
     std::cout << "\ncompensated for the compliant model at elevation " << o.elevation_deg << " deg, payload " << o.payload
               << (o.temperature_K != 0.0 ? ", legs " + hexbench::formatNumber(o.temperature_K) + " K above reference" : "")
               << " (" << c.iterations << " Newton steps on the screw angles):\n";
   print(t, o.common);
-  if (o.common.format == "table") {
-    const hexbench::kinematics::Vector6d rigid_error =
-        hexbench::kinematics::poseError(workspace.solve(c.rigid_motor_angles + hexbench::sim::thermalScrewAngles(model, o.temperature_K), pose).pose, pose);
+  if (!csv) {
     const auto line = [](const char* what, const hexbench::kinematics::Vector6d& e) {
       std::cout << what << ": x " << e[0] / units::kUm << " um, y " << e[1] / units::kUm << " um, z " << e[2] / units::kUm
                 << " um, rx " << e[3] / units::kArcsec << " arcsec, ry " << e[4] / units::kArcsec << " arcsec, rz "
@@ -236,7 +265,9 @@ int runIk(const IkOptions& o) {
   hexbench::sim::ResultTable table = hexbench::sim::inverseKinematicsTable(geometry, "");
   hexbench::sim::appendInverseKinematicsRows(table, geometry, pose, "command");
   adaptLegTable(table, config, geometry, o);
-  print(table, o.common);
+  // As CSV with --compensate only the compensated table is printed (it holds the rigid values
+  // too), so that the output is one table.
+  if (!(o.compensate && o.common.format == "csv")) print(table, o.common);
   if (o.common.format == "table") {
     std::cout << "delta = L - L0; active = what the motor must produce (dL1); passive = spiral (dL2, eq. 13); "
                  "twist = screw relative to nut (eq. 12)\n";

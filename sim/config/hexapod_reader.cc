@@ -241,7 +241,7 @@ std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map,
 }
 
 // The drive keys of `map` into `d`; for a leg's own drive (`own`) every key is optional.
-void readDrive(YamlMap& map, DriveTrainParameters& d, bool own) {
+void readDrive(YamlDocument& document, YamlMap& map, DriveTrainParameters& d, bool own) {
   const auto take = [&](const std::string& key, const Range& range, double& target) {
     if (!own || map.has(key)) target = map.quantity(key, range);
   };
@@ -260,7 +260,14 @@ void readDrive(YamlMap& map, DriveTrainParameters& d, bool own) {
   // Optional everywhere: without them the screws are held (the paper's statics).
   if (map.has("servo_stiffness_Nm_per_rad"))
     d.servo_stiffness = map.quantity("servo_stiffness_Nm_per_rad", Range::positive(kMaxRotationalStiffness_Nm_per_rad));
-  if (map.has("rotor_inertia_kg_m2")) d.rotor_inertia = map.quantity("rotor_inertia_kg_m2", Range::nonNegative(1e3));
+  if (map.has("rotor_inertia_kg_m2")) {
+    d.rotor_inertia = map.quantity("rotor_inertia_kg_m2", Range::nonNegative(1e3));
+    // A held screw has no rotor dynamics: the inertia would change nothing.
+    if (!std::isfinite(d.servo_stiffness))
+      document.addProblem(map.markOf("rotor_inertia_kg_m2"), map.pathOf("rotor_inertia_kg_m2"), "",
+                          "needs servo_stiffness_Nm_per_rad (without a position loop the screw is held and its rotor "
+                          "does not move)");
+  }
   if (own)
     knowKeys(map, {"harmonic_ratio", "encoder_counts_per_rev", "dead_band_counts", "transmission_error_arcsec",
                    "lost_motion_arcsec", "smallest_step_nm", "lead_error_periodic_um", "lead_error_cumulative_ratio",
@@ -380,7 +387,7 @@ void readLegs(YamlDocument& document, YamlMap& root, const HingeInputs& shared_h
     if (std::optional<YamlMap> d = section(leg, "drive")) {
       rejectKeys(document, *d, kSharedDriveKeys, "shared by the legs: give it in the drive section");
       DriveTrainParameters drive = c.drive;
-      readDrive(*d, drive, true);
+      readDrive(document, *d, drive, true);
       if (valid)
         count(*d, "drive.", {"harmonic_ratio", "encoder_counts_per_rev", "dead_band_counts", "transmission_error_arcsec",
                              "lost_motion_arcsec", "smallest_step_nm", "lead_error_periodic_um",
@@ -462,7 +469,7 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   c.payload = readBody(document, root.map("payload"));
 
   YamlMap drive = root.map("drive");
-  readDrive(drive, c.drive, false);
+  readDrive(document, drive, c.drive, false);
   c.homing_repeatability = drive.quantity("homing_repeatability_um", Range::nonNegative(1e3));
   c.magnetic_scale_resolution = drive.quantity("magnetic_scale_resolution_um", Range::nonNegative(1e3));
   drive.finish();

@@ -42,6 +42,8 @@ class CompensationTableJob : public ScenarioJob {
     ResultSet result;
     std::vector<double> elevations;
     for (int k = 0; p_.from + k * p_.step <= p_.to + 1e-9; ++k) elevations.push_back(std::min(p_.to, p_.from + k * p_.step));
+    // The range's end is always computed, when the step does not reach it exactly.
+    if (elevations.back() < p_.to - 1e-9) elevations.push_back(p_.to);
     // The offsets that cancel the deflection at each elevation: the compensated command read as
     // a pose for the rigid kinematics, minus the desired pose.
     std::vector<kinematics::Vector6d> offsets;
@@ -223,6 +225,17 @@ class CompensationTableJob : public ScenarioJob {
     std::vector<Case> cases;
     for (const double sign : {1.0, -1.0}) {
       const std::string pm = sign > 0 ? "+" : "-";
+      HexapodConfig stiff = config_;
+      const double factor = 1.0 + sign * p_.stiffness_percent / 100.0;
+      stiff.changeEveryHinge([&](const hinge::HingeModel& h) {
+        hinge::HingeModelParameters q = h.parameters();
+        q.stiffness = q.stiffness.scaledPerCoordinate(hinge::Vector6d::Constant(factor));
+        return hinge::HingeModel(q);
+      });
+      if (!p_.payload) {  // no payload to perturb
+        cases.push_back({"hinge stiffness (all six terms) " + pm + formatNumber(p_.stiffness_percent) + " %", stiff});
+        continue;
+      }
       HexapodConfig mass = config_;
       mass.payload.mass *= 1.0 + sign * p_.mass_percent / 100.0;
       cases.push_back({"payload mass " + pm + formatNumber(p_.mass_percent) + " %", mass});
@@ -231,13 +244,6 @@ class CompensationTableJob : public ScenarioJob {
         com.payload.center_of_mass[axis] += sign * p_.com_mm * units::kMm;
         cases.push_back({std::string("payload centre of mass ") + (axis == 0 ? "x " : "z ") + pm + formatNumber(p_.com_mm) + " mm", com});
       }
-      HexapodConfig stiff = config_;
-      const double factor = 1.0 + sign * p_.stiffness_percent / 100.0;
-      stiff.changeEveryHinge([&](const hinge::HingeModel& h) {
-        hinge::HingeModelParameters q = h.parameters();
-        q.stiffness = q.stiffness.scaledPerCoordinate(hinge::Vector6d::Constant(factor));
-        return hinge::HingeModel(q);
-      });
       cases.push_back({"hinge stiffness (all six terms) " + pm + formatNumber(p_.stiffness_percent) + " %", stiff});
     }
     for (const Case& c : cases) {
@@ -266,6 +272,16 @@ class CompensationTableJob : public ScenarioJob {
     return t;
   }
 
+  // A string for a double-quoted YAML scalar.
+  static std::string yamlEscaped(const std::string& text) {
+    std::string out;
+    for (const char ch : text) {
+      if (ch == '"' || ch == '\\') out += '\\';
+      if (static_cast<unsigned char>(ch) >= 0x20) out += ch;
+    }
+    return out;
+  }
+
   std::string tableYaml(const std::array<Eigen::VectorXd, 6>& table, std::size_t points) const {
     std::string text =
         "# Elevation look-up table of pose offsets from hexbench (kind compensation_table), order " + std::to_string(p_.order) +
@@ -275,6 +291,14 @@ class CompensationTableJob : public ScenarioJob {
         "# The offset is added to the commanded pose of " + config_.posePointName() +
         " before the rigid inverse kinematics: u, v, w to hexbench's alpha, beta, gamma, the angles of\n"
         "# R = Rz(gamma) Ry(beta) Rx(alpha) about the base's fixed x, y, z axes (eq. 4 of the paper).\n"
+        "hexapod: \"" + yamlEscaped(config_.source) + "\"\n" +
+        "pose_from_home: {x_mm: " + formatNumber(p_.pose.offset[0] / units::kMm, 17) + ", y_mm: " +
+        formatNumber(p_.pose.offset[1] / units::kMm, 17) + ", z_mm: " + formatNumber(p_.pose.offset[2] / units::kMm, 17) +
+        ", alpha_deg: " + formatNumber(p_.pose.offset[3] / kDeg, 17) + ", beta_deg: " + formatNumber(p_.pose.offset[4] / kDeg, 17) +
+        ", gamma_deg: " + formatNumber(p_.pose.offset[5] / kDeg, 17) + "}\n" +
+        "payload: " + (p_.payload ? "on" : "off") + "\n" + "order: " + std::to_string(p_.order) + "\n" +
+        "elevation_range_deg: [" + formatNumber(p_.from / kDeg) + ", " + formatNumber(p_.to / kDeg) + "]\n" +
+        "units: {elevation: deg, x: um, y: um, z: um, u: deg, v: deg, w: deg}\n"
         "elevation_coeffs:\n";
     for (int k = 0; k < 6; ++k) {
       text += std::string("  ") + kTableAxes[k] + ": [";
@@ -292,7 +316,7 @@ class CompensationTableJob : public ScenarioJob {
     p.data = data;
     std::string script = "set multiplot layout 2,1\nset grid\nset xlabel 'elevation (deg)'\nset key inside top right\n"
                          "set lmargin 12\nset xrange [" + formatNumber(p_.from / kDeg) + ":" + formatNumber(p_.to / kDeg) +
-                         "]\nset title \"" + (config_.isDefaultHexapod() ? std::string("default hexapod") : std::string("this hexapod")) +
+                         "]\nset title \"" + hexapodTitle(config_) +
                          ", " + payloadText() + "\\noffsets that cancel the deflection: computed (points) and the order-" +
                          std::to_string(p_.order) + " fit (lines)\"\nset ylabel 'offset (um)'\nplot ";
     const char* colours[6] = {"#0072B2", "#E69F00", "#009E73", "#0072B2", "#E69F00", "#009E73"};
@@ -341,13 +365,24 @@ ScenarioKind compensationTableKind() {
             p.order = in.parameters.integer("order", Range::closed(1, 8));
             if (in.clean() && p.order > p.max_order)
               in.problem(in.parameters, "order", std::to_string(p.order), "must be at most max_order (" + std::to_string(p.max_order) + ")");
-            const int points = in.clean() ? int(std::floor((p.to - p.from) / p.step + 1e-9)) + 1 : 0;
+            int points = in.clean() ? int(std::floor((p.to - p.from) / p.step + 1e-9)) + 1 : 0;
+            if (in.clean() && p.from + (points - 1) * p.step < p.to - 1e-9) ++points;  // the end is added
             if (in.clean() && points <= p.max_order)
               in.problem(in.parameters, "max_order", std::to_string(p.max_order),
                          "needs more elevations than its order: the range gives " + std::to_string(points));
             YamlMap perturbations = in.parameters.map("perturbations");
-            p.mass_percent = perturbations.quantity("payload_mass_percent", Range::positive(50));
-            p.com_mm = perturbations.quantity("payload_com_mm", Range::positive(1000)) / units::kMm;
+            // The payload's perturbations need the payload on; without it they would change nothing.
+            if (p.payload) {
+              p.mass_percent = perturbations.quantity("payload_mass_percent", Range::positive(50));
+              p.com_mm = perturbations.quantity("payload_com_mm", Range::positive(1000)) / units::kMm;
+            } else {
+              p.mass_percent = p.com_mm = 0.0;
+              for (const char* key : {"payload_mass_percent", "payload_com_mm"})
+                if (perturbations.has(key)) {
+                  perturbations.claim(key);
+                  in.problem(perturbations, key, "", "the payload is off (payload: off): leave this out");
+                }
+            }
             p.stiffness_percent = perturbations.quantity("hinge_stiffness_percent", Range::positive(50));
             perturbations.finish();
             return std::make_unique<CompensationTableJob>(in.context.hexapod, in.context.solver, p);

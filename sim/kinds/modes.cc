@@ -3,9 +3,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
-#include <cctype>
 #include <cstdio>
-#include <filesystem>
 #include <limits>
 
 #include "common/text.h"
@@ -53,14 +51,21 @@ class ModesJob : public ScenarioJob {
     tally(result, workspace);
     if (!s.converged()) {
       // No equilibrium, no modes: every table says so and has no numbers.
-      ResultTable t = modeTable();
-      t.addRow({Cell::of(1), Cell::of(std::nan("")), Cell::of(std::string("-"))},
-               std::string("the equilibrium did not converge: ") + s.message);
-      for (std::size_t k = t.rows.back().size(); k < t.columns.size(); ++k) t.rows.back().push_back(Cell::of(std::nan("")));
-      result.tables.push_back(std::move(t));
+      const std::string why = std::string("the equilibrium did not converge: ") + s.message;
+      for (ResultTable t : {modeTable(), massTable(), responseTable()}) {
+        std::vector<Cell> cells;
+        for (const Column& c : t.columns)
+          cells.push_back(c.digits == 0 && c.name != "mode" ? Cell::of(std::string("-")) : Cell::of(std::nan("")));
+        t.addRow(std::move(cells), why);
+        result.tables.push_back(std::move(t));
+      }
       result.summary = "no modes: the equilibrium did not converge";
       return result;
     }
+    // A hinge on its stop: the modes are those of the stop's stiffness, not of the flexures.
+    bool on_stop = false;
+    for (const auto& h : s.hinges) on_stop = on_stop || h.stop_engaged;
+    const std::string row_status = on_stop ? "a hinge is on its mechanical stop at this equilibrium" : "ok";
     const double length = model.geometry().characteristicLength();
     const ModalAnalysis modal = modalAnalysis(workspace.linearize(), length);
     ModalDamping damping;
@@ -81,16 +86,19 @@ class ModesJob : public ScenarioJob {
       weighed.tail<3>() *= length;
       const double scale = weighed.maxCoeff() > 0.0 ? 1e-6 / weighed.maxCoeff() : 0.0;
       std::vector<Cell> cells{Cell::of(i + 1), Cell::of(m.frequency), Cell::of(m.name), Cell::of(m.platform_energy),
-                              Cell::of(std::string(m.leg_local ? "yes" : "no"))};
+                              Cell::of(std::string(m.character()))};
       for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(scale * m.pivot[k] / (k < 3 ? units::kUm : 1e-6)));
       for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(m.effective_mass[k]));
-      t.addRow(std::move(cells));
+      t.addRow(std::move(cells), row_status);
       shown_mass += m.effective_mass;
       char line[200];
-      std::snprintf(line, sizeof line, "%d %.9g %.9g %.9g %.9g %.9g\n", i + 1, m.frequency,
-                    m.effective_mass[0] / modal.total_mass[0], m.effective_mass[1] / modal.total_mass[1],
-                    m.effective_mass[2] / modal.total_mass[2], m.effective_mass[5] / modal.total_mass[5]);
-      mass_data += line;
+      if (i < 24) {  // the plot shows the first 24, labelled with their frequencies
+        std::snprintf(line, sizeof line, "%d %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", i + 1, m.frequency,
+                      m.effective_mass[0] / modal.total_mass[0], m.effective_mass[1] / modal.total_mass[1],
+                      m.effective_mass[2] / modal.total_mass[2], m.effective_mass[3] / modal.total_mass[3],
+                      m.effective_mass[4] / modal.total_mass[4], m.effective_mass[5] / modal.total_mass[5]);
+        mass_data += line;
+      }
     }
     t.notes = "Modes of the linearized structure about the static equilibrium of the command (pose of " +
               config_.posePointName() + ", elevation " + formatNumber(p_.elevation / kDeg) + " deg, " +
@@ -100,15 +108,14 @@ class ModesJob : public ScenarioJob {
               " mm, the platform hinges' mean distance from the pivot). meff: effective modal mass per pivot "
               "direction, (phi^T M r)^2 with r the unit rigid motion of the platform alone; over all " +
               std::to_string(modal.modes.size()) + " modes it adds up to the platform's mass and inertia about the "
-              "pivot. platform_energy: the share of the mode's kinetic energy in the platform; below " +
-              formatNumber(Mode::kLegLocal) + " the mode is the legs' own (leg_local).";
+              "pivot. platform_energy: the share of the mode's kinetic energy in the platform; character: platform "
+              "at " + formatNumber(Mode::kPlatformMode) + " or more, leg-local below " + formatNumber(Mode::kLegLocal) +
+              ", coupled between (the legs' motion carrying some of the platform's).";
     result.tables.push_back(std::move(t));
 
     // How much of each direction's mass the shown modes carry, and the checks of the analysis.
-    ResultTable checks;
-    checks.name = "modal_mass";
+    ResultTable checks = massTable();
     checks.title = "Effective mass of the first " + std::to_string(shown) + " modes and the checks of the analysis";
-    checks.columns = {{"quantity", 0}, {"value", 6, 1e-6, 1e-6}, {"unit", 0}};
     for (int k = 0; k < 6; ++k) {
       const char* unit = k < 3 ? "kg" : "kg*m^2";
       checks.addRow({Cell::of(std::string("meff ") + kAxes[k] + ", first " + std::to_string(shown) + " modes"),
@@ -123,23 +130,7 @@ class ModesJob : public ScenarioJob {
                    " (the differencing error and any non-conservative part of the load), and the modes are "
                    "M-orthonormal to max|Phi^T M Phi - I| = " + formatNumber(modal.orthonormality_error, 3) + ".";
     // The frequency responses.
-    ResultTable response;
-    response.name = "frequency_response";
-    response.title = "Compliance at the pivot and base transmissibility";
-    response.in_report = false;
-    response.columns = {{"frequency_Hz", 6, 0.0, 1e-9}};
-    for (const char* a : {"x", "y", "z"}) {
-      response.columns.push_back({std::string("compliance_") + a + "_um_per_N", 6, 0.0, 1e-6});
-      response.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
-    }
-    for (const char* a : {"rx", "ry", "rz"}) {
-      response.columns.push_back({std::string("compliance_") + a + "_urad_per_Nm", 6, 0.0, 1e-6});
-      response.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
-    }
-    for (const char* a : {"x", "y", "z"}) {
-      response.columns.push_back({std::string("transmissibility_") + a, 6, 0.0, 1e-6});
-      response.columns.push_back({std::string("transmissibility_") + a + "_phase_deg", 3, 1e-3});
-    }
+    ResultTable response = responseTable();
     const Eigen::Vector3d p_CQ_B = kinematics::transformFromPose(pose).R_BP * p_.force_point;
     std::string bode;
     // Phases unwrapped along the frequencies, so that a curve has no jumps of 360 deg.
@@ -172,7 +163,7 @@ class ModesJob : public ScenarioJob {
         }
       }
       cells.insert(cells.begin() + 7, rotations.begin(), rotations.end());
-      response.addRow(std::move(cells));
+      response.addRow(std::move(cells), row_status);
       bode += std::string(line) + "\n";
     }
     const std::string damping_text =
@@ -195,7 +186,7 @@ class ModesJob : public ScenarioJob {
     std::string marks;
     int marked = 0;
     for (const Mode& m : modal.modes) {
-      if (m.leg_local || m.frequency > p_.max_frequency || m.frequency < p_.min_frequency || marked == 8) continue;
+      if (!m.platformMode() || m.frequency > p_.max_frequency || m.frequency < p_.min_frequency || marked == 8) continue;
       ++marked;
       marks += "set arrow from " + formatNumber(m.frequency, 6) + ", graph 0 to " + formatNumber(m.frequency, 6) +
                ", graph 1 nohead dashtype 3 lc rgb '#888888'\n";
@@ -205,12 +196,14 @@ class ModesJob : public ScenarioJob {
     mass.name = "modal_mass";
     mass.title = "Effective modal mass";
     mass.data = mass_data;
-    mass.script = "set title \"" + title + "\\neffective modal mass per mode, over the platform's mass or inertia\"\nset xlabel 'mode'\n"
+    mass.script = "set title \"" + title + "\\neffective modal mass of the first modes, over the platform's mass or inertia\"\nset xlabel 'mode: frequency'\n"
                   "set ylabel 'effective mass / platform (-)'\nset yrange [0:1.05]\nset grid\nset key top left\n"
                   "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-                  "set boxwidth 0.9\nset xtics 1\n"
-                  "plot 'DATA' using 3:xtic(1) title 'x' lc rgb '#0072B2', '' using 4 title 'y' lc rgb '#E69F00', "
-                  "'' using 5 title 'z' lc rgb '#009E73', '' using 6 title 'rz' lc rgb '#CC79A7'\n";
+                  "set boxwidth 0.9\nset xtics rotate by -45\nset bmargin 6\n"
+                  "plot 'DATA' using 3:xtic(sprintf('%d: %.1f Hz', int($1), $2)) title 'x' lc rgb '#0072B2', "
+                  "'' using 4 title 'y' lc rgb '#E69F00', '' using 5 title 'z' lc rgb '#009E73', "
+                  "'' using 6 title 'rx' lc rgb '#56B4E9', '' using 7 title 'ry' lc rgb '#D55E00', "
+                  "'' using 8 title 'rz' lc rgb '#CC79A7'\n";
     result.plots.push_back(std::move(mass));
     const std::string bode_style = "set logscale x\nset grid\nset xlabel 'frequency (Hz)'\nset xrange [" +
                                    formatNumber(p_.min_frequency, 9) + ":" + formatNumber(p_.max_frequency, 9) +
@@ -227,7 +220,9 @@ class ModesJob : public ScenarioJob {
       text.replace(text.find("COL_Z"), 5, std::to_string(column + 4));
       return text;
     };
-    compliance.script = bode_style + "set title \"" + title + "\\ncompliance at the pivot, force at the point (platform modes dotted)\"\n"
+    compliance.script = bode_style + "set title \"" + title + "\\ncompliance at the pivot, force at (" +
+                        formatNumber(p_.force_point.x() / kMm) + ", " + formatNumber(p_.force_point.y() / kMm) + ", " +
+                        formatNumber(p_.force_point.z() / kMm) + ") mm from it in P (platform modes dotted)\"\n"
                         "set logscale y\nset ylabel 'magnitude (um/N)'\nset key top right\n" + panel(2) +
                         "unset logscale y\nunset title\nset ylabel 'phase (deg)'\nset format y '%g'\n" + panel(3) +
                         "unset multiplot\n";
@@ -244,14 +239,15 @@ class ModesJob : public ScenarioJob {
     const Mode& first = modal.modes.front();
     const Mode* platform = nullptr;
     for (const Mode& m : modal.modes)
-      if (!m.leg_local) {
+      if (m.platformMode()) {
         platform = &m;
         break;
       }
     char line[200];
     std::snprintf(line, sizeof line, "first mode %.2f Hz (%s); first platform mode %.2f Hz (%s)", first.frequency,
                   first.name.c_str(), platform ? platform->frequency : std::nan(""), platform ? platform->name.c_str() : "none");
-    result.summary = line;
+    result.summary = std::string(line) + (on_stop ? " (a hinge is on its stop)" : "") +
+                     (p_.count > int(modal.modes.size()) ? "; " + std::to_string(modal.modes.size()) + " modes exist, all shown" : "");
     return result;
   }
 
@@ -268,25 +264,47 @@ class ModesJob : public ScenarioJob {
   }
 
  private:
+  static ResultTable massTable() {
+    ResultTable t;
+    t.name = "modal_mass";
+    t.title = "Effective mass of the modes and the checks of the analysis";
+    t.columns = {{"quantity", 0}, {"value", 6, 1e-6, 1e-6}, {"unit", 0}};
+    return t;
+  }
+  static ResultTable responseTable() {
+    ResultTable t;
+    t.name = "frequency_response";
+    t.title = "Compliance at the pivot and base transmissibility";
+    t.in_report = false;
+    t.columns = {{"frequency_Hz", 6, 0.0, 1e-9}};
+    for (const char* a : {"x", "y", "z"}) {
+      t.columns.push_back({std::string("compliance_") + a + "_um_per_N", 6, 0.0, 1e-6});
+      t.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
+    }
+    for (const char* a : {"rx", "ry", "rz"}) {
+      t.columns.push_back({std::string("compliance_") + a + "_urad_per_Nm", 6, 0.0, 1e-6});
+      t.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
+    }
+    for (const char* a : {"x", "y", "z"}) {
+      t.columns.push_back({std::string("transmissibility_") + a, 6, 0.0, 1e-6});
+      t.columns.push_back({std::string("transmissibility_") + a + "_phase_deg", 3, 1e-3});
+    }
+    return t;
+  }
   ResultTable modeTable() const {
     ResultTable t;
     t.name = "modes";
     t.title = "Natural frequencies and mode shapes, " + (p_.payload ? config_.payloadLabel() : std::string("platform alone"));
     const double tol = 1e-6;
-    t.columns = {{"mode", 0}, {"frequency_Hz", 4, tol, 1e-6}, {"name", 0}, {"platform_energy", 4, 1e-6}, {"leg_local", 0}};
+    t.columns = {{"mode", 0}, {"frequency_Hz", 4, tol, 1e-6}, {"name", 0}, {"platform_energy", 4, 1e-6}, {"character", 0}};
     for (int k = 0; k < 6; ++k) t.columns.push_back({std::string("shape_") + kAxes[k] + (k < 3 ? "_um" : "_urad"), 4, 1e-4});
     for (int k = 0; k < 6; ++k) t.columns.push_back({std::string("meff_") + kAxes[k] + (k < 3 ? "_kg" : "_kg_m2"), 3, 1e-3, 1e-6});
     return t;
   }
-  // The hexapod and the conditions, for plot titles: the file's name with nothing but letters,
-  // digits and . _ - (a title is inside a gnuplot string).
+  // The hexapod and the conditions, for plot titles.
   std::string scenarioTitle() const {
-    std::string name = std::filesystem::path(config_.source).filename().string();
-    for (char& ch : name)
-      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-')) ch = '_';
-    return (config_.isDefaultHexapod() ? std::string("default hexapod") : "hexapod " + name) + ", " +
-           (p_.payload ? config_.payloadLabel() : std::string("platform alone")) + ", elevation " +
-           formatNumber(p_.elevation / kDeg) + " deg";
+    return hexapodTitle(config_) + ", " + (p_.payload ? config_.payloadLabel() : std::string("platform alone")) +
+           ", elevation " + formatNumber(p_.elevation / kDeg) + " deg";
   }
 
   HexapodConfig config_;

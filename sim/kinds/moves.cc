@@ -1,5 +1,8 @@
 #include "sim/kinds/moves.h"
 
+#include <cctype>
+#include <filesystem>
+
 #include "sim/model/modal.h"
 
 #include <algorithm>
@@ -55,6 +58,14 @@ MoveResult solveMove(ModelWorkspace& workspace, int axis, double amount, bool co
   return summarize(workspace.solve(model.motorAngles(desired, corrected), desired), desired, axis);
 }
 
+std::string hexapodTitle(const HexapodConfig& config) {
+  if (config.isDefaultHexapod()) return "default hexapod";
+  std::string name = std::filesystem::path(config.source).filename().string();
+  for (char& ch : name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-')) ch = '_';
+  return "hexapod " + name;
+}
+
 FirstModes firstModesAtHome(ModelWorkspace& workspace) {
   FirstModes first;
   if (!solveMove(workspace, -1, 0.0, true).converged) return first;
@@ -62,7 +73,7 @@ FirstModes firstModesAtHome(ModelWorkspace& workspace) {
   first.frequency = modal.modes.front().frequency;
   first.name = modal.modes.front().name;
   for (const Mode& m : modal.modes)
-    if (!m.leg_local) {
+    if (m.platformMode()) {
       first.platform_frequency = m.frequency;
       first.platform_name = m.name;
       break;

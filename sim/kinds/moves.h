@@ -48,7 +48,8 @@ MoveResult solveMove(ModelWorkspace& workspace, int axis, double amount, bool co
 void tally(ResultSet& result, const ModelWorkspace::Counters& counters);
 inline void tally(ResultSet& result, const ModelWorkspace& workspace) { tally(result, workspace.counters()); }
 
-/// The lowest mode and the lowest platform mode (not leg-local) at the equilibrium of the home
+/// The lowest mode and the lowest platform mode (half its energy or more in the platform,
+/// Mode::platformMode) at the equilibrium of the home
 /// command (sim/model/modal.h), for the studies' tables; NaN and "" when it did not converge.
 struct FirstModes {
   double frequency = std::numeric_limits<double>::quiet_NaN();           // Hz
@@ -57,6 +58,10 @@ struct FirstModes {
   std::string platform_name;
 };
 FirstModes firstModesAtHome(ModelWorkspace& workspace);
+
+/// "default hexapod", or "hexapod FILE" with the file's name reduced to letters, digits and
+/// . _ - (plot titles are gnuplot strings).
+std::string hexapodTitle(const HexapodConfig& config);
 
 /// Lateral stiffness along x (axis 0) or y (1) at the platform origin from one push of `force`
 /// (N), in N/µm; NaN when a solve fails. Leaves the workspace without external load.

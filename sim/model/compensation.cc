@@ -8,6 +8,7 @@
 
 #include "common/text.h"
 #include "kinematics/geometry.h"
+#include "kinematics/limits.h"
 
 namespace hexbench::sim {
 
@@ -69,8 +70,8 @@ double evaluatePolynomial(const Eigen::VectorXd& c, double x) {
 kinematics::Vector6d thermalScrewAngles(const CompliantModel& model, double temperature_offset) {
   kinematics::Vector6d angles;
   for (int i = 0; i < kinematics::kNumLegs; ++i)
-    angles[i] = model.config().legDrive(i).thermal_expansion * temperature_offset /
-                kinematics::signedPitch(model.geometry().actuator(i));
+    angles[i] = -model.config().legDrive(i).thermal_expansion * temperature_offset /
+                kinematics::signedPitch(model.geometry().actuator(i));  // lengthens: active length = −pitch·θ
   return angles;
 }
 
@@ -93,8 +94,13 @@ CompensatedCommand compensate(ModelWorkspace& workspace, const kinematics::Pose&
   Eigen::PartialPivLU<kinematics::Matrix6d> sensitivity;
   bool have_sensitivity = false;
   double previous = std::numeric_limits<double>::infinity();
+  kinematics::Pose guess = desired;
   for (c.iterations = 0;; ++c.iterations) {
-    c.solution = workspace.solve(c.motor_angles + thermal, desired);
+    // Started where the rigid kinematics put the platform for these screw angles: each nut then
+    // sits on its screw's own turn, so that a correction of more than half a lead cannot land on
+    // an equilibrium a whole turn away (the hinges' torsion is periodic).
+    guess = rigidPoseOf(model, c.motor_angles + thermal, guess);
+    c.solution = workspace.solve(c.motor_angles + thermal, guess);
     if (!c.solution.converged()) {
       c.message = "the equilibrium of a trial command did not converge (" + std::string(toString(c.solution.status)) +
                   ": " + c.solution.message + ")";
@@ -103,6 +109,11 @@ CompensatedCommand compensate(ModelWorkspace& workspace, const kinematics::Pose&
     c.residual = kinematics::poseError(c.solution.pose, desired);
     if (within(c.residual)) {
       c.converged = true;
+      // The command's screw angles as leg lengths and hinge angles of the rigid kinematics: a
+      // command beyond a stroke or a stop is not one to hand out.
+      const kinematics::Pose commanded = rigidPoseOf(model, c.motor_angles, desired);
+      for (const kinematics::LimitCheck& v : kinematics::checkLimits(model.geometry(), commanded).violations)
+        c.limit_violations.push_back(v.describe());
       return c;
     }
     if (c.iterations == options.max_iterations) {

@@ -34,6 +34,10 @@ struct CompensatedCommand {
   kinematics::Vector6d rigid_motor_angles = kinematics::Vector6d::Zero();  // the rigid IK's, for comparison
   kinematics::Vector6d residual = kinematics::Vector6d::Zero();  // poseError(reached, desired): m, rad
   StaticSolution solution;  // the equilibrium of the compensated command
+  /// Strokes and hinge stops the compensated command (read through the rigid kinematics) goes
+  /// beyond: a converged command with any is not one to send.
+  std::vector<std::string> limit_violations;
+  bool usable() const { return converged && limit_violations.empty(); }
 };
 
 /// The compensated command for `desired` (absolute pose of the pivot) under the workspace's

@@ -112,7 +112,7 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
       mode.leg = int(std::max_element(energy.begin(), energy.end()) - energy.begin());
       mode.name = "leg-local, mostly leg " + std::to_string(mode.leg + 1);
     } else {
-      mode.name = nameOf(mode.pivot, length);
+      mode.name = (mode.platformMode() ? "" : "legs, with ") + nameOf(mode.pivot, length);
     }
     a.modes.push_back(std::move(mode));
   }

@@ -32,9 +32,14 @@ struct Mode {
   Eigen::Matrix<double, 1, 6> base_participation = Eigen::Matrix<double, 1, 6>::Zero();
   double platform_energy = 0.0;  // share of the mode's kinetic energy in the platform (0..1)
   bool leg_local = false;        // the platform hardly moves (platform_energy below kLegLocal)
+  /// A platform mode: at least half of its kinetic energy in the platform (kPlatformMode).
+  bool platformMode() const { return platform_energy >= kPlatformMode; }
+  /// "platform", "coupled" (the legs' motion carrying some platform motion) or "leg-local".
+  const char* character() const { return platformMode() ? "platform" : leg_local ? "leg-local" : "coupled"; }
   int leg = -1;                  // for a leg-local mode, the leg (0..5) with the most energy
-  std::string name;              // "x translation with ry tilt", "leg-local, mostly leg 3"
+  std::string name;              // "x translation with ry tilt", "legs, with x translation", "leg-local, mostly leg 3"
   static constexpr double kLegLocal = 0.01;
+  static constexpr double kPlatformMode = 0.5;
 };
 
 struct ModalAnalysis {

@@ -59,11 +59,14 @@ const DriveState& DriveTrain::move(double wanted, double temperature_offset) {
   }
   state_.screw = screw;
   // Lead error and thermal expansion change the leg length for this screw angle; the model takes
-  // them as the equivalent extra screw angle.
+  // them as the equivalent extra screw angle. A lead error scales the screw's own travel
+  // (screw·pitch), whichever way it turns. Thermal expansion lengthens the leg, and the model's
+  // leg lengthens by −pitch per rad of screw (active length = −pitch·θ, eqs. 6 and 13), so it is
+  // a smaller angle.
   const double travel_length = screw * p_.pitch;
-  const double length_error = p_.lead_error_periodic * std::sin(screw) + p_.lead_error_cumulative * travel_length +
-                              p_.thermal_expansion * temperature_offset;
-  state_.model_angle = screw + length_error / p_.pitch;
+  const double lead_error = p_.lead_error_periodic * std::sin(screw) + p_.lead_error_cumulative * travel_length;
+  const double thermal = p_.thermal_expansion * temperature_offset;
+  state_.model_angle = screw + lead_error / p_.pitch - thermal / p_.pitch;
   return state_;
 }
 

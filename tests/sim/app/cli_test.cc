@@ -2,6 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -75,10 +77,27 @@ TEST(Cli, InverseKinematicsCompensatedForTheStructure) {
   // compensated one reaches the pose to the nanometre.
   EXPECT_THAT(run.output, HasSubstr("reached minus desired, rigid command      : x -78.96"));
   EXPECT_THAT(run.output, ::testing::MatchesRegex("(.|\n)*compensated command: x -?[0-9.]+e-0[7-9] um(.|\n)*"));
+  // As CSV, one table: the legs with the conditions and both reached poses on each row.
   const CommandRun csv = hexbench("ik --z-mm 1 --compensate --payload off --format csv");
   ASSERT_EQ(csv.exit_code, 0) << csv.output;
-  EXPECT_THAT(csv.output, HasSubstr("leg,rigid_active_um,compensated_active_um,correction_um,rigid_motor_deg,"
-                                    "compensated_motor_deg,rigid_counts,compensated_counts,status\n"));
+  EXPECT_EQ(csv.output.rfind("leg,rigid_active_um,compensated_active_um,correction_um,rigid_motor_deg,"
+                             "compensated_motor_deg,rigid_counts,compensated_counts,elevation_deg,payload,temperature_K,"
+                             "rigid_error_x_um,",
+                             0),
+            0u);
+  EXPECT_EQ(std::count(csv.output.begin(), csv.output.end(), '\n'), 7);  // a header and six legs
+  // Warm legs lift the platform, and the compensation shortens them by about 7.2 um/K (the
+  // default thermal expansion, mapped through the legs' tilt); 70 K is 0.5 mm, more than half a
+  // lead, which used to land on an equilibrium a whole screw turn away.
+  const CommandRun warm = hexbench("ik --compensate --payload off --temperature-K 70");
+  ASSERT_EQ(warm.exit_code, 0) << warm.output;
+  EXPECT_THAT(warm.output, HasSubstr("reached minus desired, rigid command      : x "));
+  EXPECT_THAT(warm.output, ::testing::MatchesRegex("(.|\n)*rigid command      : x [^,]*, y [^,]*, z 6[0-9][0-9]\\.[0-9]+ um(.|\n)*"));
+  EXPECT_THAT(warm.output, ::testing::MatchesRegex("(.|\n)*\n  1 +-?[0-9.]+ +-?[0-9.]+ +-50[0-9]\\.[0-9]+ (.|\n)*"));
+  // A compensated command beyond the stroke is not handed out.
+  const CommandRun far = hexbench("ik --x-mm 19.4 --compensate --elevation-deg 0");
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_THAT(far.output, HasSubstr("the compensated command is outside the hexapod's limits"));
   const CommandRun alone = hexbench("ik --elevation-deg 30");
   EXPECT_EQ(alone.exit_code, 2);
   EXPECT_THAT(alone.output, HasSubstr("--elevation-deg requires --compensate"));

@@ -177,6 +177,11 @@ TEST(HexapodConfig, ALegMayHaveItsOwnActuatorDriveAndHinges) {
               ElementsAre(HasSubstr("known here: dead_band_counts, encoder_counts_per_rev")));
   EXPECT_THAT(problems("legs:\n  - {leg: 2, actuator: {stroke_min_mm: 0, stroke_max_mm: 0}}\n"),
               ElementsAre(HasSubstr("legs[0].actuator.stroke_min_mm = 0 mm: this leg's stroke_min_mm and stroke_max_mm are both 0 mm")));
+  // A rotor without a position loop would change nothing.
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, drive: {rotor_inertia_kg_m2: 1e-4}}\n"),
+              ElementsAre(HasSubstr("legs[0].drive.rotor_inertia_kg_m2: needs servo_stiffness_Nm_per_rad")));
+  EXPECT_THAT(problems("legs:\n  - {leg: 2, drive: {rotor_inertia_kg_m2: 1e-4, servo_stiffness_Nm_per_rad: 50}}\n"),
+              ::testing::IsEmpty());
   // An entry of a leg that does not exist is still checked.
   EXPECT_THAT(problems("legs:\n  - {leg: 7, actuator: {stroke_max_mm: -5}}\n"),
               ElementsAre(HasSubstr("legs[0].leg = 7"), HasSubstr("legs[0].actuator.stroke_max_mm = -5")));

@@ -88,7 +88,7 @@ double rigidLegLimit(double servo_stiffness) {
   Eigen::GeneralizedSelfAdjointEigenSolver<kinematics::Matrix6d> rigid(K, M);
   std::vector<double> platform;
   for (const Mode& m : a.modes)
-    if (!m.leg_local && platform.size() < 6) platform.push_back(m.frequency);
+    if (m.platformMode() && platform.size() < 6) platform.push_back(m.frequency);
   EXPECT_EQ(platform.size(), 6u);
   double worst = 0.0;
   for (std::size_t i = 0; i < 6 && i < platform.size(); ++i) {
@@ -225,7 +225,7 @@ TEST(Modes, TheSimbodyModelStartedInAModeOscillatesAtItsFrequency) {
   int checked = 0;
   for (std::size_t i = 0; i < a.modes.size() && checked < 2; ++i) {
     const Mode& mode = a.modes[i];
-    if (mode.leg_local || mode.platform_energy < 0.5) continue;
+    if (!mode.platformMode()) continue;
     if (checked == 1 && mode.frequency < a.modes[i - 1].frequency * 1.01) continue;  // not its pair's twin
     Eigen::Index dominant = 0;
     kinematics::Vector6d weighed = mode.pivot.cwiseAbs();

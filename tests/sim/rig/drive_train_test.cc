@@ -79,8 +79,10 @@ TEST(DriveTrain, LeadErrorAndThermalExpansionChangeTheLengthNotTheTurn) {
   DriveTrain d(p);
   const DriveState& s = d.move(angle(p, 5e-3), 2.0);
   EXPECT_DOUBLE_EQ(s.screw, angle(p, 5e-3));
-  // measured 6.6e-19 (rounding), about a tenth of the tolerance
-  EXPECT_NEAR(length(p, s.model_angle) - 5e-3, 1e-4 * 5e-3 + 7.4e-6 * 2.0, 7e-18);
+  // The lead error scales the screw's travel; the thermal growth lengthens the leg, which in the
+  // model is a smaller screw angle (active length = −pitch·θ). measured 6.6e-19 (rounding),
+  // about a tenth of the tolerance
+  EXPECT_NEAR(length(p, s.model_angle) - 5e-3, 1e-4 * 5e-3 - 7.4e-6 * 2.0, 7e-18);
 }
 
 TEST(DriveTrain, InvalidParametersAreRejected) {
