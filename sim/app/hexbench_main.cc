@@ -85,6 +85,17 @@ CLI::Validator withinMagnitude(double limit, const std::string& unit) {
       },
       "");
 }
+// A value within [lower, upper], said in its unit.
+CLI::Validator withinRange(double lower, double upper, const std::string& unit) {
+  return CLI::Validator(
+      [lower, upper, unit](const std::string& text) {
+        const double value = std::strtod(text.c_str(), nullptr);
+        if (value >= lower && value <= upper) return std::string();
+        return "'" + text + "' " + unit + " is outside [" + hexbench::formatNumber(lower) + ", " +
+               hexbench::formatNumber(upper) + "] " + unit;
+      },
+      "");
+}
 const CLI::Validator kTranslationRange = withinMagnitude(1e5, "mm (100 m)");
 const CLI::Validator kRotationRange = withinMagnitude(180.0, "deg");
 
@@ -515,7 +526,7 @@ int main(int argc, char** argv) {
       "equilibrium is the pose");
   ik->add_option("--elevation-deg", ik_options.elevation_deg, "telescope elevation for --compensate (90 = zenith)")
       ->check(kFinite)
-      ->check(CLI::Range(0.0, 90.0))
+      ->check(withinRange(0.0, 90.0, "deg"))
       ->needs(compensate)
       ->capture_default_str();
   ik->add_option("--payload", ik_options.payload, "the payload on the platform for --compensate")
@@ -525,7 +536,7 @@ int main(int argc, char** argv) {
   ik->add_option("--temperature-K", ik_options.temperature_K,
                  "leg temperature above its reference for --compensate (each leg's thermal expansion)")
       ->check(kFinite)
-      ->check(CLI::Range(-100.0, 100.0))
+      ->check(withinRange(-100.0, 100.0, "K"))
       ->needs(compensate)
       ->capture_default_str();
 

@@ -98,6 +98,9 @@ TEST(Cli, InverseKinematicsCompensatedForTheStructure) {
   const CommandRun far = hexbench("ik --x-mm 19.4 --compensate --elevation-deg 0");
   EXPECT_EQ(far.exit_code, 2);
   EXPECT_THAT(far.output, HasSubstr("the compensated command is outside the hexapod's limits"));
+  const CommandRun hot = hexbench("ik --compensate --temperature-K 101");
+  EXPECT_EQ(hot.exit_code, 2);
+  EXPECT_THAT(hot.output, HasSubstr("'101' K is outside [-100, 100] K"));
   const CommandRun alone = hexbench("ik --elevation-deg 30");
   EXPECT_EQ(alone.exit_code, 2);
   EXPECT_THAT(alone.output, HasSubstr("--elevation-deg requires --compensate"));
