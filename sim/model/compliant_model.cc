@@ -306,11 +306,11 @@ struct ModelWorkspace::Data {
     return std::nullopt;
   }
 
-  // ∂q for a perturbation dx of the unknowns' generalized speeds: N·dx (the screws' speeds
-  // zero), N at the current configuration.
-  SimTK::Vector qPerturbation(const Eigen::VectorXd& dx) const {
+  // ∂q for a perturbation dx of the generalized speeds `coords` (indices into u; the others
+  // zero): N·dx, N at the current configuration.
+  SimTK::Vector qPerturbation(const std::vector<int>& coords, const Eigen::VectorXd& dx) const {
     SimTK::Vector u(state.getNU(), 0.0);
-    for (std::size_t k = 0; k < m.u_index.size(); ++k) u[m.u_index[k]] = dx[Eigen::Index(k)];
+    for (std::size_t k = 0; k < coords.size(); ++k) u[coords[k]] = dx[Eigen::Index(k)];
     SimTK::Vector dq;
     m.matter.multiplyByN(state, false, u, dq);
     return dq;
@@ -420,11 +420,11 @@ Linearization ModelWorkspace::linearize(double step) {
   };
   Linearization lin;
   Eigen::MatrixXd K(n, n);
+  // q ← q + N·δx with N at the equilibrium: every column's δq before any perturbation.
+  std::vector<SimTK::Vector> dqs;
+  for (Eigen::Index k = 0; k < n; ++k) dqs.push_back(w.qPerturbation(coords, step * Eigen::VectorXd::Unit(n, k)));
   for (Eigen::Index k = 0; k < n; ++k) {
-    SimTK::Vector u(w.state.getNU(), 0.0);
-    u[coords[std::size_t(k)]] = step;
-    SimTK::Vector dq;
-    m.matter.multiplyByN(w.state, false, u, dq);  // q ← q + N·δx, N at the equilibrium
+    const SimTK::Vector& dq = dqs[std::size_t(k)];
     w.state.updQ() = q0 + dq;
     const Eigen::VectorXd plus = forces();
     w.state.updQ() = q0 - dq;
@@ -532,7 +532,7 @@ std::vector<kinematics::Vector6d> ModelWorkspace::freeVibration(const Eigen::Vec
   const SimTK::State equilibrium = d.state;
   const kinematics::Pose start = poseOf(m.platform, d.state);
   SimTK::State state = d.state;
-  state.updQ() += d.qPerturbation(dx);
+  state.updQ() += d.qPerturbation(m.u_index, dx);
   for (std::size_t leg = 0; leg < 6; ++leg) m.screws[leg].lock(state);
   state.updU() = 0.0;
   state.setTime(0.0);

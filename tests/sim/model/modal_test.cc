@@ -102,14 +102,14 @@ double rigidLegLimit(double servo_stiffness) {
 
 TEST(Modes, RigidLegLimitIsTheRigidPlatformOnTheAnalyticStiffness) {
   const double held = rigidLegLimit(std::numeric_limits<double>::infinity());
-  // Measured 1.4e-7 (the issue asks 1e-4): what is left is the bending kept at 1e-9, the legs'
+  // Measured 1.9e-7 (the issue asks 1e-4): what is left is the bending kept at 1e-9, the legs'
   // 1e-6 kg and the moment the screw reaction puts on the platform, which J leaves out. Ten
   // times the residual is asserted.
   EXPECT_LT(held, 1.5e-6);
   // A position loop softens each leg by the screw's back-drive against it. Through a 1 mm lead
   // and a 100:1 harmonic drive a loop of 1e-3 N·m/rad at the motor is already 4e8 N/m of leg,
   // as stiff as the hinges, so a much softer loop than any real one is taken to make the path
-  // matter (the z mode drops from 113 to 96 Hz). Measured 9.1e-7 against K with it; ten times
+  // matter (the z mode drops from 113 to 96 Hz). Measured 8.8e-7 against K with it; ten times
   // is asserted.
   const double servo = rigidLegLimit(1e-3);
   EXPECT_LT(servo, 1e-5);
@@ -190,7 +190,7 @@ TEST(Modes, TheComplianceAtZeroFrequencyIsTheStaticSolversCompliance) {
     EXPECT_LT(C.col(input).imag().cwiseAbs().maxCoeff(), 1e-12 * scale);
   }
   workspace.setExternalLoad(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  // Measured 6.7e-8, relative to each column's largest entry: the differencing of the tangent
+  // Measured 6.5e-8, relative to each column's largest entry: the differencing of the tangent
   // stiffness and the solves' own convergence. Ten times is asserted.
   EXPECT_LT(worst, 7e-7);
   std::printf("compliance at 0 Hz vs static solves: worst relative %.3g\n", worst);
