@@ -71,6 +71,11 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
     w.tail<3>() *= length;
     return w;
   };
+  // The share of a shape's kinetic energy in the platform (the shapes are M-normalised).
+  const auto platformEnergy = [&](const Eigen::VectorXd& shape) {
+    const Eigen::VectorXd p = shape.head<6>();
+    return p.dot(lin.mass.topLeftCorner<6, 6>() * p);
+  };
   Eigen::MatrixXd shapes = Phi;
   // A pair of equal frequencies (a symmetric layout's x and y) has no preferred basis: turn it so
   // that the first mode carries all of the pair's dominant pivot component and the second none,
@@ -78,8 +83,14 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
   for (Eigen::Index i = 0; i + 1 < n; ++i) {
     // Equal to the differencing error of the tangent stiffness (about 1e-8 relative).
     if (!(lambda[i + 1] - lambda[i] <= 1e-6 * lambda[i + 1])) continue;
+    // The dominant component, the lowest-numbered of those within 1e-3 of the largest: x and y
+    // of a symmetric pair are equal to rounding, and the tie must not decide the order.
+    const kinematics::Vector6d sum = weighed(shapes.col(i)) + weighed(shapes.col(i + 1));
+    // A pair of the legs' own modes hardly moves the pivot: its components are rounding, so it
+    // is left as the solver gives it.
+    if (platformEnergy(shapes.col(i)) + platformEnergy(shapes.col(i + 1)) < 2.0 * Mode::kLegLocal) continue;
     Eigen::Index d = 0;
-    (weighed(shapes.col(i)) + weighed(shapes.col(i + 1))).maxCoeff(&d);
+    while (sum[d] < (1.0 - 1e-3) * sum.maxCoeff()) ++d;
     const double a_d = (lin.pivot_motion * shapes.col(i))[d], b_d = (lin.pivot_motion * shapes.col(i + 1))[d];
     const double theta = std::atan2(b_d, a_d);
     const Eigen::VectorXd first = std::cos(theta) * shapes.col(i) + std::sin(theta) * shapes.col(i + 1);
@@ -102,15 +113,21 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
     mode.effective_mass = (mode.shape.transpose() * Mr).transpose().cwiseAbs2();
     mode.base_participation = mode.shape.transpose() * M_base;
     // Kinetic energy ½φᵀMφ = ½; M is block diagonal between the platform's tree and the legs'.
-    const Eigen::VectorXd platform_part = mode.shape.head<6>();
-    mode.platform_energy = platform_part.dot(lin.mass.topLeftCorner<6, 6>() * platform_part);
+    mode.platform_energy = platformEnergy(mode.shape);
     mode.leg_local = mode.platform_energy < Mode::kLegLocal;
     if (mode.leg_local) {
       std::array<double, 6> energy{};
       const Eigen::VectorXd Mphi = lin.mass * mode.shape;
       for (Eigen::Index k = 6; k < n; ++k) energy[std::size_t(lin.leg_of[std::size_t(k)])] += mode.shape[k] * Mphi[k];
       mode.leg = int(std::max_element(energy.begin(), energy.end()) - energy.begin());
-      mode.name = "leg-local, mostly leg " + std::to_string(mode.leg + 1);
+      // A leg is named only when it has most of the energy and the mode is not one of equal
+      // frequencies, whose basis (and so which leg carries most) is the solver's choice.
+      double legs = 0.0;
+      for (const double e : energy) legs += e;
+      const bool alone = (i == 0 || lambda[i] - lambda[i - 1] > 1e-6 * lambda[i]) &&
+                         (i + 1 == n || lambda[i + 1] - lambda[i] > 1e-6 * lambda[i + 1]);
+      mode.name = alone && energy[std::size_t(mode.leg)] > 0.5 * legs ? "leg-local, mostly leg " + std::to_string(mode.leg + 1)
+                                                                      : std::string("leg-local, several legs");
     } else {
       mode.name = (mode.platformMode() ? "" : "legs, with ") + nameOf(mode.pivot, length);
     }

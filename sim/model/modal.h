@@ -37,7 +37,7 @@ struct Mode {
   /// "platform", "coupled" (the legs' motion carrying some platform motion) or "leg-local".
   const char* character() const { return platformMode() ? "platform" : leg_local ? "leg-local" : "coupled"; }
   int leg = -1;                  // for a leg-local mode, the leg (0..5) with the most energy
-  std::string name;              // "x translation with ry tilt", "legs, with x translation", "leg-local, mostly leg 3"
+  std::string name;              // "x translation with ry tilt", "legs, with x translation", "leg-local, mostly leg 3", "leg-local, several legs"
   static constexpr double kLegLocal = 0.01;
   static constexpr double kPlatformMode = 0.5;
 };
