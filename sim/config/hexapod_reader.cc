@@ -240,6 +240,13 @@ std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map,
   return buildHinge(document, map, in);
 }
 
+// The drive keys a leg may give its own (all but homing_repeatability_um and
+// magnetic_scale_resolution_um, which belong to the hexapod).
+const std::vector<std::string> kLegDriveKeys = {
+    "harmonic_ratio",         "encoder_counts_per_rev",      "dead_band_counts",           "transmission_error_arcsec",
+    "lost_motion_arcsec",     "smallest_step_nm",            "lead_error_periodic_um",     "lead_error_cumulative_ratio",
+    "thermal_expansion_um_per_K", "servo_stiffness_Nm_per_rad", "rotor_inertia_kg_m2"};
+
 // The drive keys of `map` into `d`; for a leg's own drive (`own`) every key is optional.
 void readDrive(YamlDocument& document, YamlMap& map, DriveTrainParameters& d, bool own) {
   const auto take = [&](const std::string& key, const Range& range, double& target) {
@@ -268,11 +275,7 @@ void readDrive(YamlDocument& document, YamlMap& map, DriveTrainParameters& d, bo
                           "needs servo_stiffness_Nm_per_rad (without a position loop the screw is held and its rotor "
                           "does not move)");
   }
-  if (own)
-    knowKeys(map, {"harmonic_ratio", "encoder_counts_per_rev", "dead_band_counts", "transmission_error_arcsec",
-                   "lost_motion_arcsec", "smallest_step_nm", "lead_error_periodic_um", "lead_error_cumulative_ratio",
-                   "thermal_expansion_um_per_K"});
-  knowKeys(map, {"servo_stiffness_Nm_per_rad", "rotor_inertia_kg_m2"});
+  knowKeys(map, kLegDriveKeys);
 }
 
 // geometry: the symmetric keys or `joints`, exactly one of the two forms.
@@ -389,10 +392,7 @@ void readLegs(YamlDocument& document, YamlMap& root, const HingeInputs& shared_h
       DriveTrainParameters drive = c.drive;
       readDrive(document, *d, drive, true);
       if (valid)
-        count(*d, "drive.", {"harmonic_ratio", "encoder_counts_per_rev", "dead_band_counts", "transmission_error_arcsec",
-                             "lost_motion_arcsec", "smallest_step_nm", "lead_error_periodic_um",
-                             "lead_error_cumulative_ratio", "thermal_expansion_um_per_K", "servo_stiffness_Nm_per_rad",
-                             "rotor_inertia_kg_m2"});
+        count(*d, "drive.", kLegDriveKeys);
       d->finish();
       own.drive = drive;
     }

@@ -346,12 +346,7 @@ ScenarioKind compensationTableKind() {
           "the compliant model, and the nominal table on perturbed hexapods",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
             TableParameters p;
-            const kinematics::HexapodGeometry geometry = in.context.hexapod.geometry();
-            if (in.parameters.has("pose")) {
-              YamlMap pose_map = in.parameters.map("pose");
-              p.pose = readPose(pose_map, false);
-              if (in.clean()) requireReachable(in, pose_map, geometry, geometry.homePose() + p.pose.offset);
-            }
+            p.pose = readOptionalPose(in);
             YamlMap elevation = in.parameters.map("elevation");
             p.from = elevation.quantity("from_deg", Range::closed(0, 90));
             p.to = elevation.quantity("to_deg", Range::closed(0, 90));

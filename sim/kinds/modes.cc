@@ -319,12 +319,7 @@ ScenarioKind modesKind() {
           "natural frequencies, mode shapes, effective masses and frequency responses at the equilibrium of a command",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
             ModesParameters p;
-            const kinematics::HexapodGeometry geometry = in.context.hexapod.geometry();
-            if (in.parameters.has("pose")) {
-              YamlMap pose_map = in.parameters.map("pose");
-              p.pose = readPose(pose_map, false);
-              if (in.clean()) requireReachable(in, pose_map, geometry, geometry.homePose() + p.pose.offset);
-            }
+            p.pose = readOptionalPose(in);
             p.elevation = in.parameters.quantity("elevation_deg", Range::closed(0, 90));
             p.payload = in.parameters.choice("payload", {"on", "off"}) == "on";
             p.count = in.parameters.integer("modes", Range::closed(1, 1000));

@@ -20,6 +20,18 @@ NamedPose readPose(YamlMap& map, bool named) {
   return pose;
 }
 
+NamedPose readOptionalPose(KindInput& input) {
+  NamedPose pose;
+  if (!input.parameters.has("pose")) return pose;
+  YamlMap map = input.parameters.map("pose");
+  pose = readPose(map, false);
+  if (input.clean()) {
+    const kinematics::HexapodGeometry geometry = input.context.hexapod.geometry();
+    requireReachable(input, map, geometry, geometry.homePose() + pose.offset);
+  }
+  return pose;
+}
+
 Json poseJson(const NamedPose& pose) {
   Json json = Json::object();
   if (!pose.name.empty()) json["name"] = pose.name;

@@ -28,6 +28,10 @@ struct NamedPose {
 /// the map also holds a `name`. Finishes the map.
 NamedPose readPose(YamlMap& map, bool named);
 
+/// A kind's optional `pose` parameter (a displacement from home, checked to be reachable); home
+/// when it is absent.
+NamedPose readOptionalPose(KindInput& input);
+
 /// The pose as the record writes it (the keys of readPose).
 Json poseJson(const NamedPose& pose);
 

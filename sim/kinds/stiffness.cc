@@ -117,13 +117,7 @@ class StiffnessJob : public ScenarioJob {
 ScenarioKind stiffnessKind() {
   return {"stiffness", "analytic stiffness K = J^T diag(k_leg) J, lateral and vertical stiffness and compliance at a point",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
-            const kinematics::HexapodGeometry geometry = in.context.hexapod.geometry();
-            NamedPose pose;
-            if (in.parameters.has("pose")) {
-              YamlMap pose_map = in.parameters.map("pose");
-              pose = readPose(pose_map, false);
-              if (in.clean()) requireReachable(in, pose_map, geometry, geometry.homePose() + pose.offset);
-            }
+            const NamedPose pose = readOptionalPose(in);
             const Eigen::Vector3d point = in.parameters.vector3("point_mm", Range::closed(-1e4, 1e4));
             return std::make_unique<StiffnessJob>(in.context.hexapod, pose, point);
           }};
