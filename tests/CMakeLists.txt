@@ -12,6 +12,7 @@ endfunction()
 hexbench_add_test(common_test
   SOURCES
     common/process_test.cc
+    common/random_test.cc
     common/text_test.cc
   LIBS hexbench::common)
 

@@ -33,7 +33,7 @@ void ErrorSources::set(const std::string& name, bool on) {
 
 PositioningRig::PositioningRig(const HexapodConfig& config, const ErrorSources& sources, const SensorParameters& sensors,
                                std::uint64_t seed, const StaticOptions& solver)
-    : model_(config), workspace_(model_, solver), sources_(sources), sensors_(sensors), rng_(seed) {
+    : model_(config), workspace_(model_, solver), sources_(sources), sensors_(sensors), rng_(seed, 0) {
   // Each leg's drive, its pitch the model's (from one place), with the sources that are off removed.
   std::array<double, 6> pitch{};
   for (int i = 0; i < 6; ++i) {
@@ -49,16 +49,14 @@ PositioningRig::PositioningRig(const HexapodConfig& config, const ErrorSources& 
     pitch[std::size_t(i)] = p.pitch;
     drives_.emplace_back(p);
   }
-  std::normal_distribution<double> normal(0.0, 1.0);
   scale_resolution_ = config.magnetic_scale_resolution;
   for (int i = 0; i < 6; ++i) {
-    double offset = sources.homing ? config.homing_repeatability * normal(rng_) : 0.0;  // m of leg
+    double offset = sources.homing ? config.homing_repeatability * rng_.normal() : 0.0;  // m of leg
     // With a magnetic scale the home is read absolutely and corrected to within its resolution.
     if (scale_resolution_ > 0.0) offset -= scale_resolution_ * std::round(offset / scale_resolution_);
     home_offset_[i] = offset / pitch[std::size_t(i)];
   }
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  gain_error_ = sensors.linear_error * unit(rng_);
+  gain_error_ = sensors.linear_error * rng_.uniform(-1.0, 1.0);
 }
 
 kinematics::Pose PositioningRig::command(const kinematics::Pose& desired, double dwell) {
@@ -89,13 +87,11 @@ std::vector<double> PositioningRig::readScales(const kinematics::Pose& pose) con
 
 double PositioningRig::readOnce(double true_value) {
   if (std::abs(true_value) > 0.5 * sensors_.range) ++out_of_range_;
-  std::normal_distribution<double> normal(0.0, 1.0);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   double v = true_value * (1.0 + gain_error_);
-  if (sources_.vibration) v += sensors_.vibration * normal(rng_);
-  if (sources_.sensor_noise) v += sensors_.noise * normal(rng_);
-  if (sources_.gross_errors && unit(rng_) < sensors_.gross_error_probability)
-    v += (unit(rng_) < 0.5 ? -1.0 : 1.0) * sensors_.gross_error_magnitude;
+  if (sources_.vibration) v += sensors_.vibration * rng_.normal();
+  if (sources_.sensor_noise) v += sensors_.noise * rng_.normal();
+  if (sources_.gross_errors && rng_.uniform() < sensors_.gross_error_probability)
+    v += (rng_.uniform() < 0.5 ? -1.0 : 1.0) * sensors_.gross_error_magnitude;
   return sensors_.resolution > 0.0 ? sensors_.resolution * std::round(v / sensors_.resolution) : v;
 }
 

@@ -4,11 +4,11 @@
 #pragma once
 
 #include <cstdint>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "common/random.h"
 #include "sim/model/compliant_model.h"
 #include "sim/rig/drive_train.h"
 
@@ -85,7 +85,7 @@ class PositioningRig {
   double scale_resolution_ = 0.0;
   double time_ = 0.0, gain_error_ = 0.0;
   int out_of_range_ = 0;
-  std::mt19937_64 rng_;
+  RandomStream rng_;  // stream 0 of the seed (common/random.h)
 };
 
 }  // namespace hexbench::sim
