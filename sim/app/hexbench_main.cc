@@ -456,11 +456,17 @@ int checkScenariosCommand(const std::vector<std::string>& paths, const std::stri
   return reportOutcomes(outcomes, false);
 }
 
-int compareCommand(const std::string& results, const std::string& golden) {
+int compareCommand(const std::string& results, const std::string& golden, bool present_only, bool cells) {
   std::vector<std::string> notes;
-  const std::vector<std::string> differences = hexbench::sim::compareWithGolden(results, golden, &notes);
+  std::vector<hexbench::sim::TableComparison> summary;
+  const std::vector<std::string> differences =
+      hexbench::sim::compareWithGolden(results, golden, &notes, &summary, present_only);
   for (const std::string& n : notes) std::cout << n << "\n";
-  for (const std::string& d : differences) std::cout << d << "\n";
+  std::cout << hexbench::sim::comparisonSummary(summary);
+  // Each cell beyond tolerance with --cells; otherwise the per-table summary says where they
+  // are, and only what is not a cell (a missing table, one without a reference) is listed.
+  for (const std::string& d : differences)
+    if (cells || d.find(" row ") == std::string::npos) std::cout << d << "\n";
   if (differences.empty()) {
     std::cout << "no differences beyond tolerance between " << results << " and " << golden << "\n";
     return 0;
@@ -586,6 +592,10 @@ int main(int argc, char** argv) {
       "compare", "Compare result tables with golden references, column by column, within their declared tolerances");
   compare->add_option("results", compare_results, "results folder")->required();
   compare->add_option("golden", compare_golden, "golden reference folder")->required();
+  bool compare_present = false, compare_cells = false;
+  compare->add_flag("--present", compare_present,
+                    "compare only the scenarios that have a folder in the results folder (a run of a few scenarios)");
+  compare->add_flag("--cells", compare_cells, "list every cell beyond tolerance, not only the per-table summary");
 
   try {
     const std::vector<CLI::App*> commands_list = app.get_subcommands([](CLI::App*) { return true; });
@@ -621,7 +631,7 @@ int main(int argc, char** argv) {
     if (fk->parsed()) return runFk(fk_options);
     if (run->parsed()) return runScenariosCommand(run_options);
     if (check->parsed()) return checkScenariosCommand(check_paths, check_out);
-    if (compare->parsed()) return compareCommand(compare_results, compare_golden);
+    if (compare->parsed()) return compareCommand(compare_results, compare_golden, compare_present, compare_cells);
     if (list->parsed()) {
       for (const hexbench::sim::ScenarioKind& kind : hexbench::sim::scenarioKinds())
         std::printf("%-18s %s\n", kind.name().c_str(), kind.summary().c_str());

@@ -132,7 +132,8 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
       try {
         const Scenario scenario = loadScenario(files[i], options.hexapod);
         o.name = scenario.context.name;
-        const ResultSet results = scenario.job->run();
+        ResultSet results = scenario.job->run();
+        applyDeclaredTolerances(scenario.context, results);
         o.warnings = out.write({scenario.context.name, scenario.context.description + "\n\n" + posePoint(scenario.context.hexapod),
                                 recordJson(scenario, results), &results},
                                [] { return stopSignal() != 0; });
@@ -143,7 +144,10 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
         }
         if (options.update_golden) {
           try {
-            o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables);
+            // The residual of every column: the same scenario solved again, tighter.
+            const Scenario tighter = loadScenario(files[i], LoadOptions{options.hexapod, true});
+            const ResultSet resolved = tighter.job->run();
+            o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables, &resolved.tables);
           } catch (const std::exception& e) {
             o.summary = files[i] + ": the results were written, but the golden references in " + options.golden_dir +
                         " could not be updated: " + e.what();

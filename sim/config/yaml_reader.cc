@@ -490,6 +490,14 @@ bool YamlMap::isScalar(const std::string& key) const {
   return false;
 }
 
+std::vector<std::string> YamlMap::keys() const {
+  std::vector<std::string> names;
+  if (!node_.IsMap()) return names;
+  for (const auto& entry : node_)
+    if (entry.first.IsScalar()) names.push_back(entry.first.Scalar());
+  return names;
+}
+
 void YamlMap::claimAll() {
   if (!node_.IsMap()) return;
   for (const auto& entry : node_)

@@ -145,6 +145,8 @@ class YamlMap {
   /// A required, non-empty list of maps, paths "key[i]".
   std::vector<YamlMap> mapList(const std::string& key);
   bool has(const std::string& key) const;
+  /// The keys of this map in file order (for sections whose keys are names: tables, columns).
+  std::vector<std::string> keys() const;
   /// False for the stand-in of a missing or malformed section.
   bool usable() const { return node_.IsMap(); }
   /// True for a map without keys (and for a stand-in).

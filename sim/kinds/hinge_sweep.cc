@@ -33,10 +33,12 @@ class HingeSweepJob : public ScenarioJob {
                  {"max_parasitic_rotation_arcsec", 4, tol},
                  {"max_rotation_error_arcsec", 4, tol},
                  {"max_parasitic_translation_um", 4, tol},
-                 {"lateral_stiffness_N_per_um", 3, tol},
-                 {"first_mode_Hz", 3, 1e-6, 1e-6},
+                 // Residuals of a tighter re-solve (--update-golden): lateral stiffness 1.1e-6 N/um
+                 // (8e-9 relative), the first modes 1.8e-5 Hz (1.8e-7 relative); about ten times that.
+                 {"lateral_stiffness_N_per_um", 3, 0.0, 1e-7},
+                 {"first_mode_Hz", 3, 1e-6, 2e-6},
                  {"first_mode", 0},
-                 {"first_platform_mode_Hz", 3, 1e-6, 1e-6},
+                 {"first_platform_mode_Hz", 3, 1e-6, 2e-6},
                  {"first_platform_mode", 0}};
     // Torsion and shear are assumed values (not in the paper), so they are swept beside the two
     // the paper's FEA gives.

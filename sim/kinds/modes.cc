@@ -277,16 +277,19 @@ class ModesJob : public ScenarioJob {
     t.title = "Compliance at the pivot and base transmissibility";
     t.in_report = false;
     t.columns = {{"frequency_Hz", 6, 0.0, 1e-9}};
+    // Magnitudes: a tighter re-solve (--update-golden) moves them by up to 2.1e-7 relative, at
+    // the resonances; 3e-6 is about fifteen times that. Phases: 2.3e-5 deg against 1e-3.
+    constexpr double kMagnitude = 3e-6;
     for (const char* a : {"x", "y", "z"}) {
-      t.columns.push_back({std::string("compliance_") + a + "_um_per_N", 6, 0.0, 1e-6});
+      t.columns.push_back({std::string("compliance_") + a + "_um_per_N", 6, 0.0, kMagnitude});
       t.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
     }
     for (const char* a : {"rx", "ry", "rz"}) {
-      t.columns.push_back({std::string("compliance_") + a + "_urad_per_Nm", 6, 0.0, 1e-6});
+      t.columns.push_back({std::string("compliance_") + a + "_urad_per_Nm", 6, 0.0, kMagnitude});
       t.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
     }
     for (const char* a : {"x", "y", "z"}) {
-      t.columns.push_back({std::string("transmissibility_") + a, 6, 0.0, 1e-6});
+      t.columns.push_back({std::string("transmissibility_") + a, 6, 0.0, kMagnitude});
       t.columns.push_back({std::string("transmissibility_") + a + "_phase_deg", 3, 1e-3});
     }
     return t;
@@ -297,7 +300,9 @@ class ModesJob : public ScenarioJob {
     t.title = "Natural frequencies and mode shapes, " + (p_.payload ? config_.payloadLabel() : std::string("platform alone"));
     const double tol = 1e-6;
     t.columns = {{"mode", 0}, {"frequency_Hz", 4, tol, 1e-6}, {"name", 0}, {"platform_energy", 4, 1e-6}, {"character", 0}};
-    for (int k = 0; k < 6; ++k) t.columns.push_back({std::string("shape_") + kAxes[k] + (k < 3 ? "_um" : "_urad"), 4, 1e-4});
+    // Shapes are normalised to their largest component: a tighter re-solve moves them by up to
+    // 1.3e-5; 2e-4 is about fifteen times that.
+    for (int k = 0; k < 6; ++k) t.columns.push_back({std::string("shape_") + kAxes[k] + (k < 3 ? "_um" : "_urad"), 4, 2e-4});
     for (int k = 0; k < 6; ++k) t.columns.push_back({std::string("meff_") + kAxes[k] + (k < 3 ? "_kg" : "_kg_m2"), 3, 1e-3, 1e-6});
     return t;
   }

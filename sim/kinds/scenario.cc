@@ -1,5 +1,6 @@
 #include "sim/kinds/scenario.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "common/units.h"
@@ -188,7 +189,8 @@ bool readHexapodFile(YamlDocument& document, const std::string& file, ScenarioCo
   return hexapod_document.problems().empty();
 }
 
-Scenario readScenario(YamlDocument& document, const std::string& path, const std::string& hexapod_override) {
+Scenario readScenario(YamlDocument& document, const std::string& path, const LoadOptions& options) {
+  const std::string& hexapod_override = options.hexapod_override;
   namespace fs = std::filesystem;
   YamlMap root = document.root();
   Scenario scenario;
@@ -208,8 +210,44 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const std
   c.seed = static_cast<std::uint64_t>(root.has("seed") ? root.integer("seed", Range::closed(0, 2147483647)) : 1);
   if (root.has("solver")) {
     YamlMap solver = root.map("solver");
-    c.solver.max_iterations = solver.integer("max_iterations", Range::closed(1, 1000));
+    if (solver.has("max_iterations")) c.solver.max_iterations = solver.integer("max_iterations", Range::closed(1, 1000));
+    // Tolerances looser than these would report solves that are not equilibria as converged;
+    // tighter ones than the rounding floor are met by the floor rule (the README says so).
+    if (const auto step = solver.optionalQuantity("step_tolerance_m", Range::positive(1e-9)))
+      c.solver.step_tolerance = *step;
+    if (const auto residual = solver.optionalQuantity("residual_tolerance_N", Range::positive(1e-3)))
+      c.solver.residual_tolerance = *residual;
+    if (solver.empty()) document.addProblem(solver.mark(), "solver", "{}", "an empty section: give max_iterations, "
+                                                                           "step_tolerance_m or residual_tolerance_N, or leave it out");
     solver.finish();
+  }
+  if (options.tighter_solver) {
+    c.solver.step_tolerance /= 100.0;
+    c.solver.residual_tolerance /= 100.0;
+    c.solver.jacobian_step *= 2.0;
+  }
+  if (root.has("tolerances")) {
+    YamlMap tables = root.map("tolerances");
+    if (tables.usable() && tables.empty())
+      document.addProblem(tables.mark(), "tolerances", "{}", "an empty section: name a table, or leave it out");
+    for (const std::string& table : tables.keys()) {
+      YamlMap columns = tables.map(table);
+      if (columns.usable() && columns.empty())
+        document.addProblem(columns.mark(), columns.path(), "{}", "an empty table: name a column with its tolerance");
+      for (const std::string& column : columns.keys()) {
+        YamlMap t = columns.map(column);
+        ScenarioContext::Tolerance tolerance{table, column, 0.0, 0.0, path + ":" + std::to_string(t.mark().line + 1)};
+        // abs in the column's unit (its name's suffix), rel a fraction of the reference value.
+        tolerance.abs = t.optionalQuantity("abs", Range::nonNegative()).value_or(0.0);
+        tolerance.rel = t.optionalQuantity("rel", Range::nonNegative(1.0)).value_or(0.0);
+        if (t.usable() && !t.has("abs") && !t.has("rel"))
+          document.addProblem(t.mark(), t.path(), "{}", "give abs (in the column's unit), rel (a fraction), or both");
+        t.finish();
+        c.tolerances.push_back(tolerance);
+      }
+      columns.finish();
+    }
+    tables.finish();
   }
 
   // The hexapod: a file name, or an inline map (which may include a file and override it).
@@ -252,13 +290,51 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const std
 }  // namespace
 
 Scenario loadScenario(const std::string& path, const std::string& hexapod_override) {
+  return loadScenario(path, LoadOptions{hexapod_override, false});
+}
+
+Scenario loadScenario(const std::string& path, const LoadOptions& options) {
   YamlDocument document = YamlDocument::load(path);
-  return readScenario(document, path, hexapod_override);
+  return readScenario(document, path, options);
 }
 
 Scenario parseScenario(const std::string& text, const std::string& name, const std::string& hexapod_override) {
   YamlDocument document = YamlDocument::parse(text, name);
-  return readScenario(document, name, hexapod_override);
+  return readScenario(document, name, LoadOptions{hexapod_override, false});
+}
+
+void applyDeclaredTolerances(const ScenarioContext& context, ResultSet& results) {
+  std::vector<ConfigProblem> problems;
+  for (const ScenarioContext::Tolerance& t : context.tolerances) {
+    const std::string file = t.where.substr(0, t.where.rfind(':'));
+    const int line = std::stoi(t.where.substr(t.where.rfind(':') + 1));
+    const std::string key = "tolerances." + t.table + "." + t.column;
+    const auto table = std::find_if(results.tables.begin(), results.tables.end(),
+                                    [&](const ResultTable& r) { return r.name == t.table; });
+    if (table == results.tables.end()) {
+      std::string names;
+      for (const ResultTable& r : results.tables) names += (names.empty() ? "" : ", ") + r.name;
+      problems.push_back({file, line, 1, key, t.table, "this scenario writes no such table; its tables: " + names});
+      continue;
+    }
+    const auto column = std::find_if(table->columns.begin(), table->columns.end(),
+                                     [&](const Column& c) { return c.name == t.column; });
+    if (column == table->columns.end()) {
+      std::string names;
+      for (const Column& c : table->columns) names += (names.empty() ? "" : ", ") + c.name;
+      problems.push_back({file, line, 1, key, t.column, "table " + t.table + " has no such column; its columns: " + names});
+      continue;
+    }
+    const std::size_t k = std::size_t(column - table->columns.begin());
+    if (std::any_of(table->rows.begin(), table->rows.end(), [&](const std::vector<Cell>& row) { return row[k].is_text; })) {
+      problems.push_back({file, line, 1, key, t.column, "a column of text is compared exactly; a tolerance does not apply"});
+      continue;
+    }
+    column->abs_tolerance = t.abs;
+    column->rel_tolerance = t.rel;
+    column->tolerance_source = "scenario " + t.where;
+  }
+  if (!problems.empty()) throw ConfigError(problems);
 }
 
 }  // namespace hexbench::sim

@@ -8,7 +8,10 @@
 //                                  # includes one and overrides keys, e.g.
 //                                  # {include: hexapod.yaml, hinge: {bending_stiffness_Nm_per_rad: 2.34e3}}
 //   seed: 1                        # optional, for kinds that draw random numbers
-//   solver: {max_iterations: 40}   # optional, the compliant model's Newton iteration limit
+//   solver: {max_iterations: 40}   # optional: the compliant model's Newton iteration limit and
+//                                  # its step_tolerance_m and residual_tolerance_N
+//   tolerances:                    # optional: golden tolerances, per table and column, in the
+//     table3: {dx_um: {abs: 1e-4}} # column's unit (abs) and relative (rel)
 //   parameters: {...}              # the kind's own keys
 // Every scenario passes through loadScenario (strict: every problem in the file together) and
 // its kind's reader, which validates the parameters and returns a job to run.
@@ -41,6 +44,13 @@ struct ScenarioContext {
   bool hexapod_replaced_by_run = false;
   std::string hexapod_replaced;
   StaticOptions solver;  // the static solver's settings (`solver:` in the file, optional)
+  /// A golden tolerance the file declares (`tolerances:`), in the column's unit.
+  struct Tolerance {
+    std::string table, column;
+    double abs = 0.0, rel = 0.0;
+    std::string where;  // FILE:LINE
+  };
+  std::vector<Tolerance> tolerances;
 };
 
 /// A validated scenario ready to run. run() is deterministic for a given seed, and each job
@@ -101,9 +111,23 @@ struct Scenario {
   Json record() const;
 };
 
+/// How a scenario is read beyond its file.
+struct LoadOptions {
+  std::string hexapod_override;  // a hexapod file that replaces the scenario's own (run --hexapod)
+  /// The solver's step and residual tolerances 100 times tighter and its Jacobian step twice as
+  /// large: a second solve whose difference from the first is the results' numerical residual
+  /// (measured by --update-golden).
+  bool tighter_solver = false;
+};
+
 /// Reads and validates a scenario file. Throws ConfigError with every problem found.
 /// With `hexapod_override` (a hexapod file), that hexapod replaces the scenario's own.
 Scenario loadScenario(const std::string& path, const std::string& hexapod_override = "");
+Scenario loadScenario(const std::string& path, const LoadOptions& options);
+
+/// Gives the tables of `results` the tolerances the scenario declares. Throws ConfigError
+/// (file, line, key) for a table or column the results do not have, or a column of text.
+void applyDeclaredTolerances(const ScenarioContext& context, ResultSet& results);
 /// The same for text that stands for the file `name` (relative includes resolve beside it).
 Scenario parseScenario(const std::string& text, const std::string& name, const std::string& hexapod_override = "");
 

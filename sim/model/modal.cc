@@ -86,9 +86,10 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
     // The dominant component, the lowest-numbered of those within 1e-3 of the largest: x and y
     // of a symmetric pair are equal to rounding, and the tie must not decide the order.
     const kinematics::Vector6d sum = weighed(shapes.col(i)) + weighed(shapes.col(i + 1));
-    // A pair of the legs' own modes hardly moves the pivot: its components are rounding, so it
-    // is left as the solver gives it.
-    if (platformEnergy(shapes.col(i)) + platformEnergy(shapes.col(i + 1)) < 2.0 * Mode::kLegLocal) continue;
+    // A pair of the legs' own modes moves the pivot little, but above rounding (a 1e-3 share of
+    // platform energy in the symmetric hexapod): turned the same way, its shape columns no longer
+    // depend on the solver's basis (measured by --update-golden's tighter re-solve: 0.3 in a
+    // normalised shape component when left as solved).
     Eigen::Index d = 0;
     while (sum[d] < (1.0 - 1e-3) * sum.maxCoeff()) ++d;
     const double a_d = (lin.pivot_motion * shapes.col(i))[d], b_d = (lin.pivot_motion * shapes.col(i + 1))[d];

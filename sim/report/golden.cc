@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
+#include <tuple>
 
 #include "common/config_error.h"
 #include "common/files.h"
@@ -130,67 +132,113 @@ std::string readTable(const fs::path& path) {
 }
 
 
+// One line of a tolerance file.
+struct ToleranceLine {
+  std::string column;
+  double abs = 0.0, rel = 0.0;
+  std::string residual;  // as written; empty when not measured
+  std::string source;    // empty in files of the first form (column,abs,rel)
+};
+
+const Row kToleranceHeader{"column", "abs", "rel", "residual", "source"};
+const Row kOldToleranceHeader{"column", "abs", "rel"};
+
+// The lines of a tolerance file, checked against the reference's header `columns`.
+std::vector<ToleranceLine> parseTolerances(const std::string& text, const std::string& file, const Row& columns) {
+  const std::vector<Row> rows = parseCsv(text, file);
+  if (rows[0] != kToleranceHeader && rows[0] != kOldToleranceHeader)
+    throw ConfigError({{file, 1, 1, "", "", "the header must be column,abs,rel,residual,source (or column,abs,rel)"}});
+  std::vector<ToleranceLine> lines;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    ToleranceLine t;
+    t.column = rows[r][0];
+    // Each tolerance a finite number at least 0: a negative, NaN or text tolerance would make
+    // every comparison pass or fail for no reason.
+    if (!parseNumber(rows[r][1], t.abs) || !parseNumber(rows[r][2], t.rel) || t.abs < 0.0 || t.rel < 0.0)
+      throw ConfigError({{file, int(r + 1), 1, rows[r][0], rows[r][1] + "," + rows[r][2],
+                          "tolerances must be finite numbers at least 0"}});
+    if (rows[r].size() > 3) {
+      double ignored = 0.0;
+      t.residual = rows[r][3];
+      if (!t.residual.empty() && (!parseNumber(t.residual, ignored) || ignored < 0.0))
+        throw ConfigError({{file, int(r + 1), 4, rows[r][0], t.residual, "a residual is empty or a number at least 0"}});
+      t.source = rows[r][4];
+    }
+    // A second line for a column would loosen (or tighten) the first without saying so, and a
+    // line for a column the table does not have checks nothing.
+    for (const ToleranceLine& earlier : lines)
+      if (earlier.column == t.column)
+        throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "a second tolerance for this column"}});
+    if (std::find(columns.begin(), columns.end(), t.column) == columns.end())
+      throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "the reference table has no such column"}});
+    lines.push_back(std::move(t));
+  }
+  return lines;
+}
+
 }  // namespace
 
 std::vector<std::string> compareTable(const std::string& result_csv, const std::string& golden_csv,
                                       const std::optional<std::string>& tolerances_csv, const std::string& label,
-                                      const std::string& tolerances_label) {
+                                      const std::string& tolerances_label, TableComparison* summary) {
   std::vector<std::string> differences;
   const std::vector<Row> result = parseCsv(result_csv, label), golden = parseCsv(golden_csv, label + " (reference)");
   std::map<std::string, std::pair<double, double>> tolerance;
   if (tolerances_csv) {
     const std::string file = tolerances_label.empty() ? label + " (tolerances)" : tolerances_label;
-    const std::vector<Row> rows = parseCsv(*tolerances_csv, file);
-    if (rows[0] != Row{"column", "abs", "rel"}) throw ConfigError({{file, 1, 1, "", "", "the header must be column,abs,rel"}});
-    for (std::size_t r = 1; r < rows.size(); ++r) {
-      double abs = 0.0, rel = 0.0;
-      // Each tolerance a finite number at least 0: a negative, NaN or text tolerance would make
-      // every comparison pass or fail for no reason.
-      if (!parseNumber(rows[r][1], abs) || !parseNumber(rows[r][2], rel) || abs < 0.0 || rel < 0.0)
-        throw ConfigError({{file, int(r + 1), 1, rows[r][0], rows[r][1] + "," + rows[r][2],
-                            "tolerances must be finite numbers at least 0"}});
-      // A second line for a column would loosen (or tighten) the first without saying so, and a
-      // line for a column the table does not have checks nothing.
-      if (tolerance.count(rows[r][0]) > 0)
-        throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "a second tolerance for this column"}});
-      if (std::find(golden[0].begin(), golden[0].end(), rows[r][0]) == golden[0].end())
-        throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "the reference table has no such column"}});
-      tolerance[rows[r][0]] = {abs, rel};
-    }
+    for (const ToleranceLine& t : parseTolerances(*tolerances_csv, file, golden[0])) tolerance[t.column] = {t.abs, t.rel};
   }
-  if (result[0] != golden[0]) {
-    differences.push_back(label + ": the columns differ from the reference");
+  if (summary != nullptr) *summary = TableComparison{label, "", {}};
+  const auto fail = [&](const std::string& why) {
+    differences.push_back(label + ": " + why);
+    if (summary != nullptr) summary->problem = why;
     return differences;
-  }
-  if (result.size() != golden.size()) {
-    differences.push_back(label + ": " + std::to_string(result.size() - 1) + " rows, the reference has " +
-                          std::to_string(golden.size() - 1));
-    return differences;
-  }
+  };
+  if (result[0] != golden[0]) return fail("the columns differ from the reference");
+  if (result.size() != golden.size())
+    return fail(std::to_string(result.size() - 1) + " rows, the reference has " + std::to_string(golden.size() - 1));
   const Row& header = golden[0];
+  std::vector<ColumnComparison> columns(header.size());
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    columns[c].column = header[c];
+    const auto tol = tolerance.find(header[c]);
+    columns[c].has_tolerance = tol != tolerance.end();
+    if (columns[c].has_tolerance) std::tie(columns[c].abs_tolerance, columns[c].rel_tolerance) = tol->second;
+  }
   for (std::size_t r = 1; r < golden.size(); ++r) {
     for (std::size_t c = 0; c < header.size(); ++c) {
-      const std::string got = c < result[r].size() ? result[r][c] : "";
-      const std::string want = c < golden[r].size() ? golden[r][c] : "";
+      ColumnComparison& column = columns[c];
+      const std::string& got = result[r][c];
+      const std::string& want = golden[r][c];
+      ++column.cells;
       double a = 0.0, b = 0.0;
-      const auto tol = tolerance.find(header[c]);
       bool same = got == want;
       std::string allowed;
-      if (!same && tol != tolerance.end() && parseNumber(got, a) && parseNumber(want, b)) {
-        const double limit = tol->second.first + tol->second.second * std::abs(b);
-        same = std::abs(a - b) <= limit;
-        allowed = " (difference " + formatNumber(a - b, 3) + ", tolerance " + formatNumber(limit, 3) + ")";
+      if (parseNumber(got, a) && parseNumber(want, b)) {
+        const double difference = std::abs(a - b);
+        column.max_abs = std::max(column.max_abs, difference);
+        if (b != 0.0) column.max_rel = std::max(column.max_rel, difference / std::abs(b));
+        if (!same && column.has_tolerance) {
+          const double limit = column.abs_tolerance + column.rel_tolerance * std::abs(b);
+          same = difference <= limit;
+          column.max_fraction = std::max(column.max_fraction, limit > 0.0 ? difference / limit : 1e300);
+          allowed = " (difference " + formatNumber(a - b, 3) + ", tolerance " + formatNumber(limit, 3) + ")";
+        }
       }
-      if (!same)
+      if (!same) {
+        ++column.beyond;
         differences.push_back(label + " row " + std::to_string(r) + " column " + header[c] + ": " + got +
                               ", reference " + want + allowed);
+      }
     }
   }
+  if (summary != nullptr) summary->columns = std::move(columns);
   return differences;
 }
 
 std::vector<std::string> compareWithGolden(const std::string& results_dir, const std::string& golden_dir,
-                                           std::vector<std::string>* notes) {
+                                           std::vector<std::string>* notes, std::vector<TableComparison>* summary,
+                                           bool present_only) {
   std::vector<ConfigProblem> problems;
   for (const std::string& d : {results_dir, golden_dir})
     if (!fs::is_directory(d)) problems.push_back({d, 0, 0, "", "", "no such folder"});
@@ -210,12 +258,21 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
   if (error) throw ConfigError({{golden_dir, 0, 0, "", "", "cannot read the folder: " + error.message()}});
   std::sort(tables.begin(), tables.end());
   if (tables.empty()) differences.push_back(golden_dir + ": holds no reference tables");
+  std::set<std::string> skipped;  // scenarios not in the results folder (present_only)
+  std::size_t compared = 0;
   for (const fs::path& g : tables) {
     const fs::path relative = fs::relative(g, golden_dir);
     const fs::path r = fs::path(results_dir) / relative;
     std::error_code status_error;
+    const fs::path scenario = fs::path(results_dir) / *relative.begin();
+    if (present_only && !fs::is_directory(fs::symlink_status(scenario, status_error))) {
+      skipped.insert(relative.begin()->string());
+      continue;
+    }
+    ++compared;
     if (!fs::exists(fs::symlink_status(r, status_error))) {
       differences.push_back(relative.string() + ": missing from " + results_dir);
+      if (summary != nullptr) summary->push_back({relative.string(), "missing from " + results_dir, {}});
       continue;
     }
     fs::path tolerances = g;
@@ -223,10 +280,17 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
     std::optional<std::string> tolerance_text;
     if (fs::exists(fs::symlink_status(tolerances, status_error))) tolerance_text = readTable(tolerances);
     else if (notes != nullptr) notes->push_back(relative.string() + ": no tolerance file, compared exactly");
+    TableComparison table;
     const std::vector<std::string> d =
-        compareTable(readTable(r), readTable(g), tolerance_text, relative.string(), tolerances.string());
+        compareTable(readTable(r), readTable(g), tolerance_text, relative.string(), tolerances.string(), &table);
     differences.insert(differences.end(), d.begin(), d.end());
+    if (summary != nullptr) summary->push_back(std::move(table));
   }
+  if (present_only && compared == 0 && !tables.empty())
+    differences.push_back(results_dir + ": holds no scenario that " + golden_dir + " has references for");
+  if (notes != nullptr && !skipped.empty())
+    notes->push_back(std::to_string(skipped.size()) + " scenarios of " + golden_dir + " not in " + results_dir +
+                     ", not compared (--present)");
   // A result table without a reference would never be checked: say so. The references
   // themselves (results/golden inside results/) and staging folders are not result tables.
   std::vector<fs::path> unreferenced;
@@ -253,26 +317,175 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
   return differences;
 }
 
-std::string tolerancesCsv(const ResultTable& table) {
-  std::string out = "column,abs,rel\n";
-  for (const Column& c : table.columns) {
-    if (c.abs_tolerance == 0.0 && c.rel_tolerance == 0.0) continue;
-    char line[160];
-    std::snprintf(line, sizeof line, "%s,%.6g,%.6g\n", c.name.c_str(), c.abs_tolerance, c.rel_tolerance);
-    out += line;
+std::string comparisonSummary(const std::vector<TableComparison>& summary) {
+  std::string out;
+  for (const TableComparison& t : summary) {
+    if (!t.problem.empty()) {
+      out += t.table + ": " + t.problem + "\n";
+      continue;
+    }
+    int identical = 0;
+    std::string lines;
+    for (const ColumnComparison& c : t.columns) {
+      if (c.max_abs == 0.0 && c.beyond == 0) {
+        ++identical;
+        continue;
+      }
+      const std::string tolerance = c.has_tolerance ? "abs " + formatNumber(c.abs_tolerance, 3) + " + rel " +
+                                                          formatNumber(c.rel_tolerance, 3)
+                                                    : "exact";
+      char line[400];
+      std::snprintf(line, sizeof line, "  %-28s max abs %-10s max rel %-10s tolerance %-22s %s\n", c.column.c_str(),
+                    formatNumber(c.max_abs, 3).c_str(), formatNumber(c.max_rel, 3).c_str(), tolerance.c_str(),
+                    c.beyond > 0 ? (std::to_string(c.beyond) + " of " + std::to_string(c.cells) + " cells beyond").c_str()
+                    : c.has_tolerance ? (formatNumber(100.0 * c.max_fraction, 2) + " % of it").c_str()
+                                      : "");
+      lines += line;
+    }
+    out += t.table + ": " + (lines.empty() ? "identical" : "") +
+           (lines.empty() ? "" : std::to_string(identical) + " of " + std::to_string(t.columns.size()) +
+                                     " columns identical; the others:") +
+           "\n" + lines;
   }
   return out;
 }
 
+namespace {
+
+bool ownedByHexbench(const ToleranceLine& t) { return t.source == "kind" || t.source.rfind("scenario ", 0) == 0; }
+
+std::string toleranceLine(const std::string& column, double abs, double rel, const std::string& residual,
+                          const std::string& source) {
+  char numbers[80];
+  std::snprintf(numbers, sizeof numbers, "%.6g,%.6g", abs, rel);
+  return csvText(column) + "," + numbers + "," + residual + "," + csvText(source) + "\n";
+}
+
+// The residual of a column as the tolerance file writes it.
+std::string residualText(const std::vector<ColumnComparison>& residuals, const std::string& column) {
+  for (const ColumnComparison& c : residuals)
+    if (c.column == column) return formatNumber(c.max_abs, 3);
+  return "";
+}
+
+}  // namespace
+
+std::string tolerancesCsv(const ResultTable& table, const std::vector<ColumnComparison>& residuals) {
+  std::string out = "column,abs,rel,residual,source\n";
+  for (const Column& c : table.columns) {
+    if (c.abs_tolerance == 0.0 && c.rel_tolerance == 0.0) continue;
+    out += toleranceLine(c.name, c.abs_tolerance, c.rel_tolerance, residualText(residuals, c.name),
+                         c.tolerance_source.empty() ? "kind" : c.tolerance_source);
+  }
+  return out;
+}
+
+namespace {
+
+// The tolerance file a table gets at an update: the declared tolerances (tolerancesCsv), except
+// where `old` (the file there before) has a line a person set, which stays. `changes` receives
+// a line for each tolerance kept, set, changed or dropped.
+std::string mergedTolerances(const ResultTable& table, const std::vector<ColumnComparison>& residuals,
+                             const std::optional<std::string>& old, const std::string& label,
+                             std::vector<std::string>& changes) {
+  std::vector<ToleranceLine> previous;
+  if (old) {
+    Row header;
+    for (const Column& c : table.columns) header.push_back(c.name);
+    header.push_back("status");
+    try {
+      previous = parseTolerances(*old, label, header);
+    } catch (const ConfigError& e) {
+      // A line for a column that the table no longer has: the file is rewritten from the declared
+      // tolerances, saying so (the reference table it belonged to is being replaced too).
+      changes.push_back("  tolerances: the old file is not valid for the new table (" + std::string(e.what()) +
+                        "); written from the declared tolerances");
+      previous.clear();
+    }
+  }
+  std::string out = "column,abs,rel,residual,source\n";
+  for (const Column& c : table.columns) {
+    const std::string residual = residualText(residuals, c.name);
+    const std::string source = c.tolerance_source.empty() ? "kind" : c.tolerance_source;
+    const bool declared = c.abs_tolerance != 0.0 || c.rel_tolerance != 0.0;
+    const auto was = std::find_if(previous.begin(), previous.end(), [&](const ToleranceLine& t) { return t.column == c.name; });
+    const bool same_numbers = was != previous.end() && was->abs == std::stod(formatNumber(c.abs_tolerance, 6)) &&
+                              was->rel == std::stod(formatNumber(c.rel_tolerance, 6));
+    // A person's line: one whose source is not hexbench's, or whose numbers differ from the kind's
+    // default although it says `kind` (edited by hand), or (in the first form, without a source)
+    // whose numbers differ from the declared ones.
+    const bool personal = was != previous.end() && !(ownedByHexbench(*was) && (was->source != "kind" || same_numbers)) &&
+                          !(was->source.empty() && same_numbers);
+    if (personal) {
+      changes.push_back("  tolerances: kept " + c.name + " abs " + formatNumber(was->abs) + " rel " + formatNumber(was->rel) +
+                        " (set by " + (was->source.empty() || was->source == "kind" ? "hand" : was->source) +
+                        (declared ? "; declared: abs " + formatNumber(c.abs_tolerance) + " rel " + formatNumber(c.rel_tolerance) +
+                                        " from " + source
+                                  : "") +
+                        "; delete the line to take the declared one)");
+      out += toleranceLine(c.name, was->abs, was->rel, residual, was->source.empty() ? "by hand" : was->source);
+      continue;
+    }
+    if (!declared) {
+      if (was != previous.end()) changes.push_back("  tolerances: " + c.name + " is now compared exactly (no tolerance declared)");
+      continue;
+    }
+    if (old && was == previous.end())
+      changes.push_back("  tolerances: " + c.name + " abs " + formatNumber(c.abs_tolerance) + " rel " +
+                        formatNumber(c.rel_tolerance) + " (" + source + ")");
+    else if (old && (!same_numbers || (!was->source.empty() && was->source != source)))
+      changes.push_back("  tolerances: " + c.name + " abs " + formatNumber(was->abs) + " rel " + formatNumber(was->rel) +
+                        " -> abs " + formatNumber(c.abs_tolerance) + " rel " + formatNumber(c.rel_tolerance) + " (" + source + ")");
+    out += toleranceLine(c.name, c.abs_tolerance, c.rel_tolerance, residual, source);
+  }
+  return out;
+}
+
+// What the second, tighter solve says about the tolerances: a tolerance within ten times the
+// residual, a column compared exactly that the second solve moves.
+void reportResiduals(const std::vector<ColumnComparison>& residuals, const std::string& label,
+                     std::vector<std::string>& changes) {
+  for (const ColumnComparison& c : residuals) {
+    if (c.has_tolerance && c.max_fraction > 0.1)
+      changes.push_back("  residual: " + c.column + " moves by " + formatNumber(c.max_abs, 3) + " in a tighter solve, " +
+                        formatNumber(100.0 * c.max_fraction, 3) + " % of its tolerance (less than ten times the residual)");
+    else if (!c.has_tolerance && c.beyond > 0)
+      changes.push_back("  residual: " + c.column + " is compared exactly but a tighter solve changes " +
+                        std::to_string(c.beyond) + " of its " + std::to_string(c.cells) + " cells" +
+                        (c.max_abs > 0.0 ? " (by up to " + formatNumber(c.max_abs, 3) + ")" : ""));
+  }
+  (void)label;
+}
+
+}  // namespace
+
 std::vector<std::string> updateGolden(const std::string& golden_dir, const std::string& scenario,
-                                      const std::vector<ResultTable>& tables) {
+                                      const std::vector<ResultTable>& tables, const std::vector<ResultTable>* resolved) {
   std::vector<std::string> changes;
   const fs::path folder = fs::path(golden_dir) / scenario;
   fs::create_directories(folder);
   for (const ResultTable& t : tables) {
-    const fs::path csv = folder / (t.name + ".csv");
+    const fs::path csv = folder / (t.name + ".csv"), tolerance_file = folder / (t.name + ".tolerances.csv");
     const std::string label = (fs::path(scenario) / (t.name + ".csv")).string();
-    const std::string fresh = toCsv(t), tolerances = tolerancesCsv(t);
+    const std::string fresh = toCsv(t), declared = tolerancesCsv(t);
+    std::vector<std::string> notes;
+    // The residual: this table against the same table of the tighter solve, within the declared
+    // tolerances.
+    std::vector<ColumnComparison> residuals;
+    if (resolved != nullptr) {
+      const auto twin = std::find_if(resolved->begin(), resolved->end(), [&](const ResultTable& r) { return r.name == t.name; });
+      TableComparison comparison;
+      if (twin != resolved->end()) compareTable(toCsv(*twin), fresh, declared, label, "", &comparison);
+      if (twin == resolved->end() || !comparison.problem.empty())
+        notes.push_back("  residual: not measured, the tighter solve's table " +
+                        (twin == resolved->end() ? std::string("is missing") : "differs in shape: " + comparison.problem));
+      residuals = comparison.columns;
+      reportResiduals(residuals, label, notes);
+    }
+    std::error_code error;
+    const std::optional<std::string> old_tolerances =
+        fs::exists(fs::symlink_status(tolerance_file, error)) ? std::optional<std::string>(readTable(tolerance_file)) : std::nullopt;
+    const std::string tolerances = mergedTolerances(t, residuals, old_tolerances, tolerance_file.string(), notes);
     if (!fs::exists(csv)) {
       changes.push_back(label + ": new reference (" + std::to_string(t.rows.size()) + " rows)");
     } else {
@@ -292,8 +505,9 @@ std::vector<std::string> updateGolden(const std::string& golden_dir, const std::
         if (beyond.size() > 20) changes.push_back("  ... and " + std::to_string(beyond.size() - 20) + " more");
       }
     }
+    changes.insert(changes.end(), notes.begin(), notes.end());
     writeFileAtomically(csv.string(), fresh);
-    writeFileAtomically((folder / (t.name + ".tolerances.csv")).string(), tolerances);
+    writeFileAtomically(tolerance_file.string(), tolerances);
   }
   return changes;
 }

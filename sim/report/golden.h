@@ -2,8 +2,13 @@
 //
 // results/golden/<scenario>/<table>.csv is a reference table; beside it
 // <table>.tolerances.csv declares, per column, the absolute and relative tolerance
-// (`column,abs,rel`): a number passes when |result − golden| ≤ abs + rel·|golden|. Columns
-// without a tolerance line, and text columns, must match exactly.
+// (`column,abs,rel,residual,source`): a number passes when |result - golden| <= abs + rel*|golden|.
+// Columns without a tolerance line, and text columns, must match exactly. `residual` is the
+// largest change of the column that --update-golden measured by solving the scenario a second
+// time with 100x tighter solver tolerances and another Jacobian step (empty when not measured);
+// `source` says who set the line: `kind` (the kind's calibrated default), `scenario FILE:LINE`
+// (the scenario's `tolerances:` section), anything else a person (kept by --update-golden).
+// Files of the first form, `column,abs,rel`, are still read.
 #pragma once
 
 #include <optional>
@@ -21,24 +26,57 @@ namespace hexbench::sim {
 /// writes) or a tolerance file that is not (another header, a tolerance that is negative, not
 /// finite or not a number, two lines for one column, a column the reference does not have) is a
 /// ConfigError naming the file (`tolerances_label` for the tolerance file) and line.
+/// How one column compared: its largest differences and the tolerance they were held to.
+struct ColumnComparison {
+  std::string column;
+  int cells = 0;         // cells compared
+  int beyond = 0;        // of which differ beyond tolerance (text: differ at all)
+  double max_abs = 0.0;  // largest |result - reference| of the numbers
+  double max_rel = 0.0;  // largest |result - reference| / |reference|, over references != 0
+  double max_fraction = 0.0;  // largest |result - reference| / its tolerance (numbers with one)
+  bool has_tolerance = false;  // false: compared exactly
+  double abs_tolerance = 0.0, rel_tolerance = 0.0;
+};
+
+struct TableComparison {
+  std::string table;    // path relative to the golden folder
+  std::string problem;  // set when the cells could not be compared (columns or rows differ, missing)
+  std::vector<ColumnComparison> columns;
+};
+
 std::vector<std::string> compareTable(const std::string& result_csv, const std::string& golden_csv,
                                       const std::optional<std::string>& tolerances_csv, const std::string& label,
-                                      const std::string& tolerances_label = "");
+                                      const std::string& tolerances_label = "", TableComparison* summary = nullptr);
 
 /// Compares every reference table under `golden_dir` with the same table under `results_dir`.
 /// A missing result table is a difference, and so is a result table with no reference (the
 /// references themselves are skipped when `golden_dir` lies inside `results_dir`, and so are
 /// staging folders). Tables compared exactly for want of a tolerance file are listed in `notes`.
 /// Throws ConfigError when a folder does not exist, or a table or tolerance file is malformed.
+/// With `present_only`, only the scenarios that have a folder in `results_dir` are compared
+/// (a run of one scenario against the whole suite's references), and the skipped ones are
+/// counted in `notes`. `summary`, when given, receives one entry per reference table.
 std::vector<std::string> compareWithGolden(const std::string& results_dir, const std::string& golden_dir,
-                                           std::vector<std::string>* notes = nullptr);
+                                           std::vector<std::string>* notes = nullptr,
+                                           std::vector<TableComparison>* summary = nullptr, bool present_only = false);
 
-/// The tolerance file of a table, from its columns' declared tolerances.
-std::string tolerancesCsv(const ResultTable& table);
+/// The summary as text: per table, the columns that differ with their largest absolute and
+/// relative differences against their tolerance, and a count of the identical ones.
+std::string comparisonSummary(const std::vector<TableComparison>& summary);
+
+/// The tolerance file of a table, from its columns' declared tolerances, with each column's
+/// measured residual when `residuals` has one.
+std::string tolerancesCsv(const ResultTable& table, const std::vector<ColumnComparison>& residuals = {});
 
 /// Writes the scenario's tables as its new references and returns what changed (one line per
-/// table: new, unchanged, or the differences).
+/// table: new, unchanged, or the differences; then what changed in its tolerance file).
+/// Tolerance lines a person set (a source other than `kind` or `scenario ...`, or numbers that
+/// differ from the kind's default under source `kind`) are kept and said to be kept. With
+/// `resolved` (the same tables from a second solve with tighter solver settings) each column's
+/// residual is measured and written, and a tolerance less than ten times its residual, or a
+/// column compared exactly that the second solve changes, is reported.
 std::vector<std::string> updateGolden(const std::string& golden_dir, const std::string& scenario,
-                                      const std::vector<ResultTable>& tables);
+                                      const std::vector<ResultTable>& tables,
+                                      const std::vector<ResultTable>* resolved = nullptr);
 
 }  // namespace hexbench::sim

@@ -15,14 +15,14 @@ std::string csvNumber(double value) {
   return buffer;
 }
 
+}  // namespace
+
 std::string csvText(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
   std::string out = "\"";
   for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
-
-}  // namespace
 
 void ResultTable::addRow(std::vector<Cell> cells, std::string row_status) {
   rows.push_back(std::move(cells));

@@ -16,6 +16,9 @@ struct Column {
   int digits = 6;          // decimals in the Markdown table
   double abs_tolerance = 0.0;  // for golden comparison, in the column's unit
   double rel_tolerance = 0.0;
+  // Who set the tolerance: empty for the kind's default, "scenario FILE:LINE" for a tolerance
+  // declared by the scenario file (its `tolerances:` section).
+  std::string tolerance_source = "";
 };
 
 struct Cell {
@@ -64,6 +67,8 @@ struct ResultSet {
 };
 
 std::string toCsv(const ResultTable& table);
+/// A CSV cell: quoted when it holds a comma, a quote or a newline.
+std::string csvText(const std::string& text);
 /// Plain text with aligned columns, for a terminal.
 std::string toText(const ResultTable& table);
 std::string toMarkdown(const std::string& scenario, const std::string& description,

@@ -310,6 +310,81 @@ TEST_F(Runner, CompareReportsDifferencesBeyondTheDeclaredTolerance) {
               ::testing::Contains(HasSubstr("stiffness/extra.csv: no reference in " + golden)));
 }
 
+// A scenario's `tolerances:` reach the golden tolerance file with their file and line; a table
+// or column the scenario does not write is an error there, and nothing is written.
+TEST_F(Runner, AScenarioDeclaresItsOwnTolerances) {
+  const std::string hexapod = (kSource / "scenarios/hexapod.yaml").string();
+  const std::string file = write("stiff.yaml", "schema_version: 1\nkind: stiffness\nhexapod: " + hexapod +
+                                                   "\ntolerances:\n  stiffness:\n    hexbench_N_per_um: {abs: 0.01, rel: 1e-4}\n"
+                                                   "solver: {step_tolerance_m: 1e-13}\nparameters: {point_mm: [0, 0, 0]}\n");
+  const Scenario s = loadScenario(file);
+  EXPECT_EQ(s.context.solver.step_tolerance, 1e-13);
+  ASSERT_EQ(s.context.tolerances.size(), 1u);
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  options.update_golden = true;
+  options.golden_dir = (dir_ / "golden").string();
+  const auto outcomes = runScenarios({file}, options);
+  ASSERT_TRUE(outcomes[0].ok) << outcomes[0].summary;
+  const std::string tolerances = readText(dir_ / "golden" / "stiff" / "stiffness.tolerances.csv");
+  EXPECT_THAT(tolerances, HasSubstr("hexbench_N_per_um,0.01,0.0001,"));
+  EXPECT_THAT(tolerances, HasSubstr(",scenario " + file + ":6\n"));
+  // The residual was measured by the second, tighter solve.
+  EXPECT_THAT(tolerances, ::testing::Not(HasSubstr(",,scenario")));
+
+  const std::string bad = write("bad.yaml", "schema_version: 1\nkind: stiffness\nhexapod: " + hexapod +
+                                                "\ntolerances:\n  stifness:\n    hexbench_N_per_um: {abs: 0.01}\n"
+                                                "  stiffness:\n    hexbench_N_per_m: {rel: 1e-4}\n    quantity: {abs: 1}\n"
+                                                "parameters: {point_mm: [0, 0, 0]}\n");
+  options.update_golden = false;
+  const auto failed = runScenarios({bad}, options);
+  ASSERT_FALSE(failed[0].ok);
+  EXPECT_TRUE(failed[0].user_error);
+  EXPECT_THAT(failed[0].summary, HasSubstr("tolerances.stifness.hexbench_N_per_um"));
+  EXPECT_THAT(failed[0].summary, HasSubstr("this scenario writes no such table; its tables: stiffness, stiffness_matrix"));
+  EXPECT_THAT(failed[0].summary, HasSubstr(":9"));
+  EXPECT_THAT(failed[0].summary, HasSubstr("table stiffness has no such column"));
+  EXPECT_THAT(failed[0].summary, HasSubstr("a column of text is compared exactly"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "bad"));
+  // Strict keys: a tolerance without abs or rel, an unknown key, a negative value.
+  const std::string keys = write("keys.yaml", "schema_version: 1\nkind: stiffness\nhexapod: " + hexapod +
+                                                  "\ntolerances:\n  stiffness:\n    hexbench_N_per_um: {}\n"
+                                                  "    analytic_ideal_hinges_N_per_um: {absolute: 1}\n    x: {rel: -1}\n"
+                                                  "parameters: {point_mm: [0, 0, 0]}\n");
+  try {
+    loadScenario(keys);
+    FAIL();
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_THAT(what, HasSubstr("give abs (in the column's unit), rel (a fraction), or both"));
+    EXPECT_THAT(what, HasSubstr("absolute"));
+    EXPECT_THAT(what, HasSubstr("tolerances.stiffness.x.rel"));
+  }
+}
+
+// compare --present: a run of some scenarios against the whole suite's references compares
+// those and says how many it left out; the summary has a line per table.
+TEST_F(Runner, CompareJustTheScenariosPresent) {
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  runScenarios({scenario("stiffness.yaml")}, options);
+  const std::string golden = (kSource / "results" / "golden").string();
+  EXPECT_THAT(compareWithGolden(options.out_dir, golden), ::testing::Contains(HasSubstr("table3/table3.csv: missing from")));
+  std::vector<std::string> notes;
+  std::vector<TableComparison> summary;
+  EXPECT_TRUE(compareWithGolden(options.out_dir, golden, &notes, &summary, true).empty());
+  EXPECT_THAT(notes, ::testing::Contains("13 scenarios of " + golden + " not in " + options.out_dir + ", not compared (--present)"));
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[0].table, "stiffness/stiffness.csv");
+  const auto run = testing::runHexbench("compare --present " + options.out_dir + " " + golden, kSource.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("stiffness/stiffness_matrix.csv: "));
+  fs::remove_all(dir_ / "out" / "stiffness");
+  std::ofstream(dir_ / "out" / "note.txt") << "x";
+  EXPECT_THAT(compareWithGolden(options.out_dir, golden, nullptr, nullptr, true),
+              ::testing::Contains(HasSubstr("holds no scenario that " + golden + " has references for")));
+}
+
 TEST_F(Runner, CommandLineExitCodes) {
   auto exitCode = [&](const std::string& arguments) {
     return testing::runHexbench(arguments, kSource.string()).exit_code;

@@ -71,8 +71,81 @@ TEST(Results, AtomicWriteLeavesOnlyTheFinalFile) {
 }
 
 TEST(Results, TolerancesAreDeclaredPerColumn) {
-  EXPECT_EQ(tolerancesCsv(sample()), "column,abs,rel\nlength_mm,1e-06,0\n");
+  EXPECT_EQ(tolerancesCsv(sample()), "column,abs,rel,residual,source\nlength_mm,1e-06,0,,kind\n");
   EXPECT_TRUE(compareTable(toCsv(sample()), toCsv(sample()), tolerancesCsv(sample()), "s").empty());
+  // The first form of the file is still read.
+  EXPECT_TRUE(compareTable(toCsv(sample()), toCsv(sample()), std::string("column,abs,rel\nlength_mm,1e-06,0\n"), "s").empty());
+  EXPECT_THROW(compareTable(toCsv(sample()), toCsv(sample()), std::string("column,abs,rel,residual,source\nlength_mm,1e-6,0,-1,kind\n"), "s"),
+               ConfigError);
+}
+
+// The per-column summary: largest absolute and relative difference, against the tolerance.
+TEST(Results, ComparisonSummaryGivesTheLargestDifferencePerColumn) {
+  const std::string golden = "label,length_mm,angle_deg,status\na,2,10,ok\nb,4,20,ok\n";
+  const std::string result = "label,length_mm,angle_deg,status\na,2.0000005,10,ok\nb,4.000001,20,ok\n";
+  TableComparison summary;
+  const auto d = compareTable(result, golden, std::string("column,abs,rel\nlength_mm,0,1e-6\n"), "t.csv", "", &summary);
+  EXPECT_TRUE(d.empty());
+  ASSERT_EQ(summary.columns.size(), 4u);
+  EXPECT_NEAR(summary.columns[1].max_abs, 1e-6, 1e-12);
+  EXPECT_NEAR(summary.columns[1].max_rel, 2.5e-7, 1e-12);
+  EXPECT_NEAR(summary.columns[1].max_fraction, 0.25, 1e-6);  // 1e-6 against 4e-6
+  EXPECT_EQ(summary.columns[2].max_abs, 0.0);
+  const std::string text = comparisonSummary({summary});
+  EXPECT_THAT(text, HasSubstr("t.csv: 3 of 4 columns identical; the others:"));
+  EXPECT_THAT(text, HasSubstr("length_mm"));
+  EXPECT_THAT(text, HasSubstr("max rel 2.5e-07"));
+  EXPECT_THAT(text, HasSubstr("25 % of it"));
+  TableComparison same;
+  compareTable(golden, golden, std::nullopt, "u.csv", "", &same);
+  EXPECT_EQ(comparisonSummary({same}), "u.csv: identical\n");
+}
+
+// --update-golden: the declared tolerances are written with their source and the residual of a
+// second solve; a line a person set is kept (and said to be kept) however the declaration
+// changes; a scenario's line follows the scenario.
+TEST(Results, UpdateGoldenKeepsTolerancesAPersonSet) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("hexbench_tolerances_test_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  ResultTable t;
+  t.name = "t";
+  t.columns = {{"length_mm", 3, 1e-6, 0}, {"angle_deg", 3, 1e-3, 0}, {"count", 0}};
+  t.addRow({Cell::of(2.0), Cell::of(10.0), Cell::of(3)});
+  ResultTable resolved = t;
+  resolved.rows[0][0].number += 5e-7;  // half the tolerance: fewer than ten times the residual
+  resolved.rows[0][2].number = 4;      // a column compared exactly that the second solve changes
+  std::vector<ResultTable> twin{resolved};
+  auto changes = updateGolden(dir.string(), "s", {t}, &twin);
+  const fs::path file = dir / "s" / "t.tolerances.csv";
+  EXPECT_EQ(readFile(file.string()).value_or(""),
+            "column,abs,rel,residual,source\nlength_mm,1e-06,0,5e-07,kind\nangle_deg,0.001,0,0,kind\n");
+  EXPECT_THAT(changes, ::testing::Contains(HasSubstr("residual: length_mm moves by 5e-07 in a tighter solve, 50 %")));
+  EXPECT_THAT(changes, ::testing::Contains(HasSubstr("residual: count is compared exactly but a tighter solve changes 1 of its 1 cells")));
+  // A person loosens angle_deg (keeping the source `kind`) and sets length_mm with a source of
+  // their own; the kind then declares other tolerances.
+  writeFileAtomically(file.string(), "column,abs,rel,residual,source\nlength_mm,1e-05,0,,J. Smith: fixture drift\n"
+                                     "angle_deg,0.01,0,,kind\n");
+  t.columns[0].abs_tolerance = 2e-6;
+  t.columns[1].abs_tolerance = 2e-3;
+  changes = updateGolden(dir.string(), "s", {t});
+  EXPECT_EQ(readFile(file.string()).value_or(""), "column,abs,rel,residual,source\nlength_mm,1e-05,0,,J. Smith: fixture drift\n"
+                                                   "angle_deg,0.01,0,,kind\n");
+  EXPECT_THAT(changes, ::testing::Contains(HasSubstr("tolerances: kept length_mm abs 1e-05 rel 0 (set by J. Smith: fixture drift")));
+  EXPECT_THAT(changes, ::testing::Contains(HasSubstr("tolerances: kept angle_deg abs 0.01 rel 0 (set by hand")));
+  // Deleting a line takes the declared one, and a scenario's declaration replaces a kind's.
+  writeFileAtomically(file.string(), "column,abs,rel,residual,source\nlength_mm,1e-05,0,,J. Smith: fixture drift\n");
+  t.columns[1].tolerance_source = "scenario s.yaml:7";
+  changes = updateGolden(dir.string(), "s", {t});
+  EXPECT_THAT(readFile(file.string()).value_or(""), HasSubstr("angle_deg,0.002,0,,scenario s.yaml:7\n"));
+  EXPECT_THAT(changes, ::testing::Contains(HasSubstr("tolerances: angle_deg abs 0.002 rel 0 (scenario s.yaml:7)")));
+  t.columns[1].abs_tolerance = 5e-3;
+  t.columns[1].tolerance_source = "scenario s.yaml:8";
+  changes = updateGolden(dir.string(), "s", {t});
+  EXPECT_THAT(readFile(file.string()).value_or(""), HasSubstr("angle_deg,0.005,0,,scenario s.yaml:8\n"));
+  EXPECT_THAT(changes, ::testing::Contains(HasSubstr("angle_deg abs 0.002 rel 0 -> abs 0.005 rel 0 (scenario s.yaml:8)")));
+  EXPECT_THAT(updateGolden(dir.string(), "s", {t}), ::testing::Not(::testing::Contains(HasSubstr("angle_deg"))));
+  fs::remove_all(dir);
 }
 
 TEST(Results, GoldenDifferencesArePrintedWithDigitsThatShowThem) {
