@@ -354,10 +354,12 @@ struct RunCommandOptions {
   std::string out = "results";
   int jobs = 1;
   bool update_golden = false;
+  bool quiet = false;
   std::string golden = "results/golden";
 };
 
-int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, bool ran) {
+// One line per scenario (with `quiet`, only those that are not ok), then the count.
+int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, bool ran, bool quiet = false) {
   int failed_user = 0, failed_internal = 0, partial = 0, stopped = 0;
   for (const auto& o : outcomes) {
     if (o.ok) {
@@ -365,6 +367,7 @@ int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, 
       std::snprintf(seconds, sizeof seconds, "%.2f s", o.seconds);
       // A scenario some of whose solves did not converge ran, but is not ok.
       partial += o.failed_solves > 0 ? 1 : 0;
+      if (quiet && o.failed_solves == 0 && o.warnings.empty()) continue;
       std::cout << (o.failed_solves > 0 ? "PARTIAL " : "ok      ") << o.name
                 << (ran ? " (" + std::string(seconds) + "): " : ": ") << o.summary << "\n";
       for (const std::string& change : o.golden_changes) std::cout << "        golden " << change << "\n";
@@ -391,7 +394,8 @@ int runScenariosCommand(const RunCommandOptions& o) {
   hexbench::sim::RunOptions options;
   options.out_dir = o.out;
   options.jobs = o.jobs;
-  options.progress = isatty(2) != 0;
+  // The progress line only on a terminal, and not with --quiet.
+  options.progress = isatty(2) != 0 && !o.quiet;
   options.update_golden = o.update_golden;
   options.golden_dir = o.golden;
   if (!o.hexapod.empty()) {
@@ -415,7 +419,7 @@ int runScenariosCommand(const RunCommandOptions& o) {
   // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk,
   // instead of killing the run between two files.
   signal(SIGXFSZ, SIG_IGN);
-  const int code = reportOutcomes(hexbench::sim::runScenarios(files, options), true);
+  const int code = reportOutcomes(hexbench::sim::runScenarios(files, options), true, o.quiet);
   if (const int signal_number = hexbench::sim::stopSignal(); signal_number != 0) {
     std::cerr << "hexbench: stopped by signal " << signal_number << "; results of unfinished scenarios not written\n";
     return 128 + signal_number;
@@ -577,6 +581,8 @@ int main(int argc, char** argv) {
   run->add_flag("--update-golden", run_options.update_golden,
                 "make this run's tables the new golden references (and say what changed)");
   run->add_option("--golden", run_options.golden, "golden reference folder")->capture_default_str();
+  run->add_flag("--quiet", run_options.quiet,
+                "no progress line, and no line for a scenario that ran cleanly (failures, warnings and the count stay)");
 
   std::vector<std::string> check_paths;
   std::string check_out = "results";

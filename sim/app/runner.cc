@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -18,6 +19,7 @@
 #include "sim/kinds/scenario.h"
 #include "sim/report/golden.h"
 #include "sim/report/plot.h"
+#include "sim/report/progress.h"
 #include "sim/report/record.h"
 
 namespace hexbench::sim {
@@ -43,6 +45,86 @@ std::string posePoint(const HexapodConfig& hexapod) {
          formatNumber(hexapod.pivot.y() / units::kMm) + ", " + formatNumber(hexapod.pivot.z() / units::kMm) +
          "] mm in P, with P's axes; rotations turn about it.";
 }
+
+// The progress line on stderr: scenarios finished of all, and each running scenario's share done
+// with an estimate of its time left. Redrawn at most five times a second.
+class ProgressLine {
+ public:
+  ProgressLine(bool enabled, std::size_t total, int workers) : enabled_(enabled), total_(total), slots_(std::size_t(workers)) {}
+
+  // What one worker reports for the scenario it runs.
+  class Slot : public ProgressSink {
+   public:
+    Slot(ProgressLine& line, std::size_t index) : line_(line), index_(index) {}
+    void update(double fraction) override { line_.set(index_, fraction); }
+
+   private:
+    ProgressLine& line_;
+    std::size_t index_;
+  };
+
+  void start(std::size_t slot, std::string name) {
+    if (!enabled_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    slots_[slot] = {std::move(name), std::chrono::steady_clock::now(), 0.0, true};
+    draw(true);
+  }
+  void set(std::size_t slot, double fraction) {
+    if (!enabled_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    slots_[slot].fraction = fraction;
+    draw(false);
+  }
+  void finish(std::size_t slot) {
+    if (!enabled_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    slots_[slot].running = false;
+    ++finished_;
+    draw(true);
+  }
+  void clear() {
+    if (!enabled_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::cerr << "\r" << std::string(width_, ' ') << "\r" << std::flush;
+  }
+
+ private:
+  struct State {
+    std::string name;
+    std::chrono::steady_clock::time_point start;
+    double fraction = 0.0;
+    bool running = false;
+  };
+
+  void draw(bool force) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    std::string line = "[" + std::to_string(finished_) + " of " + std::to_string(total_) + " done]";
+    for (const State& s : slots_) {
+      if (!s.running) continue;
+      line += " " + s.name;
+      const double elapsed = std::chrono::duration<double>(now - s.start).count();
+      if (s.fraction > 0.0) line += " " + std::to_string(int(100.0 * s.fraction)) + " %";
+      // An estimate only once there is something to go on.
+      if (s.fraction >= 0.02 && s.fraction < 1.0 && elapsed >= 1.0)
+        line += ", about " + formatNumber(std::ceil(elapsed * (1.0 - s.fraction) / s.fraction), 3) + " s left";
+      line += ";";
+    }
+    if (line.back() == ';') line.pop_back();
+    if (line.size() > 118) line = line.substr(0, 115) + "...";
+    const std::size_t previous = width_;
+    width_ = line.size();
+    std::cerr << "\r" << line << std::string(previous > line.size() ? previous - line.size() : 0, ' ') << std::flush;
+  }
+
+  bool enabled_;
+  std::size_t total_;
+  std::size_t finished_ = 0, width_ = 0;
+  std::vector<State> slots_;
+  std::chrono::steady_clock::time_point last_{};
+  std::mutex mutex_;
+};
 
 }  // namespace
 
@@ -114,12 +196,21 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
   if (options.update_golden) checkGoldenFolder(options.golden_dir, out.path(), names);
   std::vector<ScenarioOutcome> outcomes(files.size());
   std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  std::mutex progress_mutex;
   // gnuplot is probed once, before the workers start, and said once when it is missing.
   if (!gnuplotAvailable()) std::cerr << "hexbench: gnuplot not found; writing every result but the plots\n";
-  auto worker = [&] {
+  const int workers = std::max(1, std::min<int>(options.jobs, static_cast<int>(files.size())));
+  ProgressLine progress(options.progress, files.size(), workers);
+  auto worker = [&](std::size_t slot) {
+    ProgressLine::Slot sink(progress, slot);
+    const ProgressScope scope(&sink);
     for (std::size_t i = next++; i < files.size(); i = next++) {
+      progress.start(slot, fs::path(files[i]).stem().string());
+      // Finished on every way out of this scenario, the early ones included.
+      const struct Finished {
+        ProgressLine& line;
+        std::size_t slot;
+        ~Finished() { line.finish(slot); }
+      } finished{progress, slot};
       ScenarioOutcome& o = outcomes[i];
       o.file = files[i];
       o.name = names[i];
@@ -167,20 +258,13 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
         o.summary = files[i] + ": internal error (an exception of unknown type)";
       }
       o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const std::size_t finished = ++done;
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        std::cerr << "\r[" << finished << "/" << files.size() << "] " << fs::path(files[i]).stem().string()
-                  << "                    " << std::flush;
-      }
     }
   };
-  const int workers = std::max(1, std::min<int>(options.jobs, static_cast<int>(files.size())));
   std::vector<std::thread> threads;
-  for (int k = 1; k < workers; ++k) threads.emplace_back(worker);
-  worker();
+  for (int k = 1; k < workers; ++k) threads.emplace_back(worker, std::size_t(k));
+  worker(0);
   for (std::thread& t : threads) t.join();
-  if (options.progress) std::cerr << "\r" << std::string(60, ' ') << "\r";
+  progress.clear();
   return outcomes;
 }
 

@@ -8,6 +8,7 @@
 
 #include "common/text.h"
 #include "common/units.h"
+#include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/moves.h"
 #include "sim/kinds/pose_input.h"
@@ -60,7 +61,9 @@ class CompensationTableJob : public ScenarioJob {
       deflection.columns.push_back({std::string("offset_") + kTableAxes[k] + (k < 3 ? "_um" : "_deg"), k < 3 ? 5 : 9,
                                     k < 3 ? 1e-3 : 3e-7});
     bool all = true;
-    for (const double e : elevations) {
+    for (std::size_t i = 0; i < elevations.size(); ++i) {
+      const double e = elevations[i];
+      reportProgress(i, elevations.size());
       const CompliantModel model(config_, options(e));
       ModelWorkspace workspace(model, solver_);
       const kinematics::Pose desired = model.geometry().homePose() + p_.pose.offset;

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "common/units.h"
+#include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/moves.h"
 
@@ -33,6 +34,7 @@ class ElevationSweepJob : public ScenarioJob {
     std::string data;
     const int count = int(std::floor(90.0 * kDeg / step_ + 1e-9));
     for (int k = 0; k <= count; ++k) {
+      reportProgress(std::size_t(k), std::size_t(count + 1));
       const double elevation = std::min(90.0 * kDeg, k * step_);
       ModelOptions options;
       options.elevation = elevation;

@@ -5,6 +5,7 @@
 
 #include "common/text.h"
 #include "common/units.h"
+#include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/moves.h"
 
@@ -48,7 +49,9 @@ class HingeSweepJob : public ScenarioJob {
         {hinge::kBendX, hinge::kBendY}, {hinge::kTorsion, -1}, {hinge::kAxial, -1}, {hinge::kShearX, hinge::kShearY}};
     std::string data;
     for (int q = 0; q < kGroups; ++q) {
-      for (const double factor : factors_) {
+      for (std::size_t f = 0; f < factors_.size(); ++f) {
+        const double factor = factors_[f];
+        reportProgress(std::size_t(q) * factors_.size() + f, kGroups * factors_.size());
         HexapodConfig c = config_;
         hinge::Vector6d scale = hinge::Vector6d::Ones();
         for (const int index : coordinates[q])

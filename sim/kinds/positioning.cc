@@ -6,6 +6,7 @@
 #include "common/paper.h"
 #include "common/text.h"
 #include "common/units.h"
+#include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/moves.h"
 #include "sim/kinds/pose_input.h"
@@ -115,8 +116,11 @@ class ExperimentJob : public ScenarioJob {
   // reason instead. The rigs' solves are counted in `result`.
   template <class F, class G>
   void forEachRun(ResultSet& result, F&& f, G&& failed) const {
-    for (const auto& [label, sources] : configurations())
+    const auto runs = configurations();
+    std::size_t done = 0;
+    for (const auto& [label, sources] : runs)
       for (const int axis : {setup_.translation_axis, setup_.rotation_axis}) {
+        reportProgress(done++, 2 * runs.size());
         PositioningRig rig(config_, sources, setup_.sensors, seed_, solver_);
         const ExperimentRun run{label, axis, axis < 3 ? translation_step_ : rotation_step_, rig};
         try {

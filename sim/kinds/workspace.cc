@@ -5,6 +5,7 @@
 
 #include "common/units.h"
 #include "kinematics/limits.h"
+#include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/pose_input.h"
 
@@ -41,6 +42,7 @@ class WorkspaceJob : public ScenarioJob {
     std::string data;
     int reachable = 0;
     for (int i = 0; i < a_.steps; ++i) {
+      reportProgress(std::size_t(i), std::size_t(a_.steps));
       for (int j = 0; j < b_.steps; ++j) {
         Pose pose = geometry_.homePose() + fixed_.offset;
         pose[a_.coordinate] += a_.at(i);

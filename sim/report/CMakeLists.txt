@@ -1,8 +1,9 @@
 # hexbench::sim_report — what a run writes: result tables (CSV, text, Markdown), the JSON record,
-# golden comparison and update, plots. No Simbody and no yaml-cpp.
+# golden comparison and update, plots, progress. No Simbody and no yaml-cpp.
 add_library(hexbench_sim_report
   golden.cc
   plot.cc
+  progress.cc
   record.cc
   results.cc)
 add_library(hexbench::sim_report ALIAS hexbench_sim_report)

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "sim/kinds/scenario.h"
 #include "sim/report/golden.h"
 #include "sim/report/plot.h"
+#include "sim/report/progress.h"
 #include "sim/report/record.h"
 #include "tests/sim/app/run_command.h"
 
@@ -383,6 +385,38 @@ TEST_F(Runner, CompareJustTheScenariosPresent) {
   std::ofstream(dir_ / "out" / "note.txt") << "x";
   EXPECT_THAT(compareWithGolden(options.out_dir, golden, nullptr, nullptr, true),
               ::testing::Contains(HasSubstr("holds no scenario that " + golden + " has references for")));
+}
+
+// A long kind reports how far it is to the thread's sink: rising fractions below one, nothing
+// without a sink; a run whose output is not a terminal draws no progress line, and --quiet
+// prints only the count for scenarios that ran cleanly.
+TEST_F(Runner, LongKindsReportProgressOnlyWhereSomeoneListens) {
+  struct Recorder : ProgressSink {
+    std::vector<double> fractions;
+    void update(double fraction) override { fractions.push_back(fraction); }
+  } recorder;
+  const Scenario s = loadScenario(scenario("hinge_sweep.yaml"));
+  {
+    const ProgressScope scope(&recorder);
+    s.job->run();
+  }
+  ASSERT_GE(recorder.fractions.size(), 20u);
+  EXPECT_EQ(recorder.fractions.front(), 0.0);
+  EXPECT_LT(recorder.fractions.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(recorder.fractions.begin(), recorder.fractions.end()));
+  const std::size_t seen = recorder.fractions.size();
+  s.job->run();  // no sink now
+  EXPECT_EQ(recorder.fractions.size(), seen);
+
+  const std::string out = (dir_ / "out").string();
+  const auto run = testing::runHexbench("run " + scenario("stiffness.yaml") + " --out " + out, kSource.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, ::testing::Not(HasSubstr("done]")));
+  EXPECT_THAT(run.output, HasSubstr("ok      stiffness"));
+  const auto quiet = testing::runHexbench("run " + scenario("stiffness.yaml") + " --quiet --out " + out, kSource.string());
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_THAT(quiet.output, ::testing::Not(HasSubstr("ok      stiffness")));
+  EXPECT_THAT(quiet.output, HasSubstr("1 of 1 scenarios ran"));
 }
 
 TEST_F(Runner, CommandLineExitCodes) {

@@ -1,0 +1,34 @@
+// How far a running job is, for a progress line on a terminal.
+//
+// The runner gives each worker thread a sink for the scenario it runs (ProgressScope); a kind's
+// long loop calls reportProgress(done, total) as it goes, which costs nothing when no sink is set
+// (a test, a run whose output is not a terminal, --quiet).
+#pragma once
+
+#include <cstddef>
+
+namespace hexbench::sim {
+
+class ProgressSink {
+ public:
+  virtual ~ProgressSink() = default;
+  /// The current job has done `fraction` (0 to 1) of its work.
+  virtual void update(double fraction) = 0;
+};
+
+/// Makes `sink` this thread's sink while the scope lives (nullptr: none).
+class ProgressScope {
+ public:
+  explicit ProgressScope(ProgressSink* sink);
+  ~ProgressScope();
+  ProgressScope(const ProgressScope&) = delete;
+  ProgressScope& operator=(const ProgressScope&) = delete;
+
+ private:
+  ProgressSink* previous_;
+};
+
+/// `done` of `total` units of this thread's current job are done.
+void reportProgress(std::size_t done, std::size_t total);
+
+}  // namespace hexbench::sim
