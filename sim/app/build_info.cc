@@ -1,11 +1,25 @@
 #include "sim/app/build_info.h"
 
 #include <Eigen/Core>
+#include <string>
 
 #include "hexbench_revision.h"  // generated at build time: HEXBENCH_VERSION, HEXBENCH_GIT_REVISION
 #include "sim/report/plot.h"
 
 namespace hexbench::sim {
+namespace {
+
+std::string cxxLibrary() {
+#if defined(_LIBCPP_VERSION)
+  return "libc++ " + std::to_string(_LIBCPP_VERSION);
+#elif defined(_GLIBCXX_RELEASE)
+  return "libstdc++ " + std::to_string(_GLIBCXX_RELEASE) + " (" + std::to_string(__GLIBCXX__) + ")";
+#else
+  return "unknown";
+#endif
+}
+
+}  // namespace
 
 std::string hexbenchVersion() { return HEXBENCH_VERSION; }
 std::string gitRevision() { return HEXBENCH_GIT_REVISION; }
@@ -13,6 +27,9 @@ std::string gitRevision() { return HEXBENCH_GIT_REVISION; }
 Json versionsJson() {
   return {{"hexbench", hexbenchVersion()},
           {"git_revision", gitRevision()},
+          {"dirty", gitRevision().size() > 6 && gitRevision().compare(gitRevision().size() - 6, 6, "-dirty") == 0},
+          {"compiler", __VERSION__},
+          {"cxx_standard_library", cxxLibrary()},
           {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                         std::to_string(EIGEN_MINOR_VERSION)},
           {"yaml_cpp", HEXBENCH_YAML_CPP_VERSION},

@@ -12,7 +12,8 @@ std::string hexbenchVersion();
 /// The git revision of the source tree at build time, "-dirty" when it had uncommitted
 /// changes, "unknown" outside a git checkout.
 std::string gitRevision();
-/// hexbench, git_revision and the dependency versions, as the record's "versions" object.
+/// hexbench, git_revision (with "dirty" as a flag of its own), the compiler, the C++ library and
+/// the dependency versions, as the record's "versions" object.
 Json versionsJson();
 
 }  // namespace hexbench::sim

@@ -356,6 +356,7 @@ struct RunCommandOptions {
   bool update_golden = false;
   bool quiet = false;
   std::string golden = "results/golden";
+  std::vector<std::string> command_line;
 };
 
 // One line per scenario (with `quiet`, only those that are not ok), then the count.
@@ -398,6 +399,7 @@ int runScenariosCommand(const RunCommandOptions& o) {
   options.progress = isatty(2) != 0 && !o.quiet;
   options.update_golden = o.update_golden;
   options.golden_dir = o.golden;
+  options.command_line = o.command_line;
   if (!o.hexapod.empty()) {
     (void)hexbench::sim::loadHexapodConfig(o.hexapod);  // a bad file is said once, before any scenario
     options.hexapod = o.hexapod;
@@ -431,7 +433,7 @@ int runScenariosCommand(const RunCommandOptions& o) {
 int checkScenariosCommand(const std::vector<std::string>& paths, const std::string& out) {
   const std::vector<std::string> files = hexbench::sim::expandScenarioPaths(paths);
   std::vector<std::string> names;
-  for (const std::string& file : files) names.push_back(fs::path(file).stem().string());
+  for (const std::string& file : files) names.push_back(hexbench::sim::scenarioNameOf(file));
   std::vector<hexbench::ConfigProblem> name_problems;
   try {
     hexbench::sim::checkResultNames(out, names, files);
@@ -494,6 +496,7 @@ int checkedOutput(int code) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const std::vector<std::string> command_line(argv, argv + argc);
   CLI::App app{"hexbench: simulation testbench for the flexure-jointed M2 hexapod"};
   app.require_subcommand(1);
   app.footer(hexbench::sim::kExitCodeHelp);
@@ -635,7 +638,10 @@ int main(int argc, char** argv) {
   try {
     if (ik->parsed()) return runIk(ik_options);
     if (fk->parsed()) return runFk(fk_options);
-    if (run->parsed()) return runScenariosCommand(run_options);
+    if (run->parsed()) {
+      run_options.command_line = command_line;
+      return runScenariosCommand(run_options);
+    }
     if (check->parsed()) return checkScenariosCommand(check_paths, check_out);
     if (compare->parsed()) return compareCommand(compare_results, compare_golden, compare_present, compare_cells);
     if (list->parsed()) {

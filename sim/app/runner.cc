@@ -29,9 +29,13 @@ namespace fs = std::filesystem;
 
 std::atomic<int> stop_signal{0};
 
-// record.json: what the scenario ran (Scenario::record), the versions, every table, the summary.
-std::string recordJson(const Scenario& scenario, const ResultSet& results) {
+// record.json: what the scenario ran (Scenario::record), how hexbench was run and which build
+// it was, every table, the summary.
+std::string recordJson(const Scenario& scenario, const ResultSet& results, const RunOptions& options) {
   Json record = scenario.record();
+  std::error_code error;
+  record["command_line"] = options.command_line;
+  record["working_directory"] = fs::current_path(error).string();
   record["versions"] = versionsJson();
   record["tables"] = tablesJson(results.tables);
   record["summary"] = results.summary;
@@ -191,7 +195,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
   // The folder first (its lock, a killed run's leftovers), then every name it will receive.
   const OutputFolder out(options.out_dir);
   std::vector<std::string> names;
-  for (const std::string& file : files) names.push_back(fs::path(file).stem().string());
+  for (const std::string& file : files) names.push_back(scenarioNameOf(file));
   out.checkNames(names, files);
   if (options.update_golden) checkGoldenFolder(options.golden_dir, out.path(), names);
   std::vector<ScenarioOutcome> outcomes(files.size());
@@ -226,7 +230,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
         ResultSet results = scenario.job->run();
         applyDeclaredTolerances(scenario.context, results);
         o.warnings = out.write({scenario.context.name, scenario.context.description + "\n\n" + posePoint(scenario.context.hexapod),
-                                recordJson(scenario, results), &results},
+                                recordJson(scenario, results, options), &results},
                                [] { return stopSignal() != 0; });
         if (stopSignal() != 0) {
           o.interrupted = true;

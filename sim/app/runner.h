@@ -34,6 +34,7 @@ struct RunOptions {
   std::string hexapod;  // when set, this hexapod file replaces every scenario's own (run --hexapod)
   bool update_golden = false;  // each scenario's tables become its new references in golden_dir
   std::string golden_dir;
+  std::vector<std::string> command_line;  // argv, for the records
 };
 
 /// Refuses (ConfigError) a golden folder for --update-golden that is empty, a file, the output

@@ -70,6 +70,8 @@ class YamlDocument {
 
   /// The root map. Reading from it when the root is unusable yields nothing and adds nothing.
   YamlMap root();
+  /// The document as read, its includes resolved (null when it could not be parsed).
+  const YAML::Node& resolved() const { return root_; }
 
   const std::string& file() const { return file_; }
   const std::vector<ConfigProblem>& problems() const { return problems_; }

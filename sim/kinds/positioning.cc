@@ -163,7 +163,18 @@ class ExperimentJob : public ScenarioJob {
     return {{"translation_axis", axisName(setup_.translation_axis)},
             {"rotation_axis", axisName(setup_.rotation_axis)},
             {"sample_time_s", setup_.sample_time},
-            {"settle_time_s", setup_.settle_time}};
+            {"settle_time_s", setup_.settle_time},
+            {"sensors", {{"resolution_um", setup_.sensors.resolution / units::kUm},
+                         {"linear_error_ratio", setup_.sensors.linear_error},
+                         {"range_mm", setup_.sensors.range / units::kMm},
+                         {"noise_um", setup_.sensors.noise / units::kUm},
+                         {"sample_rate_Hz", setup_.sensors.sample_rate},
+                         {"gross_error_probability", setup_.sensors.gross_error_probability},
+                         {"gross_error_um", setup_.sensors.gross_error_magnitude / units::kUm},
+                         {"rotation_lever_mm", setup_.sensors.lever / units::kMm},
+                         {"vibration_um", setup_.sensors.vibration / units::kUm},
+                         {"thermal_drift_K_per_s", setup_.sensors.thermal_drift_rate},
+                         {"thermal_gradient_ratio", setup_.sensors.thermal_gradient}}}};
   }
 
   HexapodConfig config_;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
+#include "common/files.h"
 #include "common/units.h"
 #include "sim/config/hexapod_reader.h"
 
@@ -65,6 +67,12 @@ Json geometryJson(const HexapodConfig& h) {
   g["joints"] = joints;
   g["pivot_mm"] = pointJson(h.pivot, units::kMm);
   return g;
+}
+
+Json bodyJson(const RigidBodyConfig& b) {
+  return {{"mass_kg", b.mass},
+          {"center_of_mass_mm", pointJson(b.center_of_mass, units::kMm)},
+          {"principal_inertia_kg_m2", pointJson(b.principal_inertia, 1.0)}};
 }
 
 Json matrixJson(const hinge::Matrix6d& m) {
@@ -150,9 +158,14 @@ Json Scenario::record() const {
   hexapod["legs"] = legsJson(h);
   hexapod["homing_repeatability_um"] = h.homing_repeatability / units::kUm;
   hexapod["magnetic_scale_resolution_um"] = h.magnetic_scale_resolution / units::kUm;
-  hexapod["payload_mass_kg"] = h.payload.mass;
-  hexapod["platform_mass_kg"] = h.platform.mass;
+  hexapod["platform"] = bodyJson(h.platform);
+  hexapod["payload"] = bodyJson(h.payload);
+  hexapod["leg_bodies"] = {{"housing_mass_kg", h.leg_bodies.housing_mass},
+                           {"screw_mass_kg", h.leg_bodies.screw_mass},
+                           {"nut_mass_kg", h.leg_bodies.nut_mass}};
   r["inputs"] = {{"hexapod", hexapod}, {"parameters", job->inputs()}};
+  // What the run can be rebuilt from: `hexbench run record.json` reads this and nothing else.
+  r["input"] = {{"format", "yaml"}, {"document", context.resolved_document}};
   Json list = Json::array();
   for (const Assumption& a : assumptions) list.push_back({{"key", a.key}, {"reason", a.reason}});
   r["assumptions"] = list;
@@ -179,9 +192,11 @@ bool isScenarioFile(const std::string& path) {
 
 namespace {
 
-// The hexapod from a file, into `c`; says whether it read cleanly.
-bool readHexapodFile(YamlDocument& document, const std::string& file, ScenarioContext& c) {
+// The hexapod from a file, into `c`; says whether it read cleanly. `tree` receives the file's
+// resolved tree (for the record's document).
+bool readHexapodFile(YamlDocument& document, const std::string& file, ScenarioContext& c, YAML::Node& tree) {
   YamlDocument hexapod_document = YamlDocument::load(file);
+  tree = YAML::Clone(hexapod_document.resolved());
   YamlMap hexapod_root = hexapod_document.root();
   c.hexapod = readHexapodConfig(hexapod_document, hexapod_root);
   document.addProblems(hexapod_document.problems());
@@ -252,12 +267,13 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
 
   // The hexapod: a file name, or an inline map (which may include a file and override it).
   bool hexapod_ok = false;
+  YAML::Node hexapod_tree;  // a hexapod read from its own file, for the record's document
   if (!hexapod_override.empty()) {
     // run --hexapod: this hexapod replaces the scenario's, which is not read (the record says so).
     c.hexapod_replaced_by_run = true;
     c.hexapod_replaced = root.has("hexapod") ? (root.isScalar("hexapod") ? root.text("hexapod") : "an inline hexapod") : "";
     root.claim("hexapod");
-    hexapod_ok = readHexapodFile(document, hexapod_override, c);
+    hexapod_ok = readHexapodFile(document, hexapod_override, c, hexapod_tree);
   } else if (root.has("hexapod") && root.isScalar("hexapod")) {
     const std::string file = (fs::path(path).parent_path() / root.text("hexapod")).lexically_normal().string();
     std::error_code missing;
@@ -265,7 +281,7 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
       // Said where the scenario names it, so that the user sees which file asked for it.
       document.addProblem(root.valueMarkOf("hexapod"), "hexapod", root.text("hexapod"), "no such hexapod file: " + file);
     } else {
-      hexapod_ok = readHexapodFile(document, file, c);
+      hexapod_ok = readHexapodFile(document, file, c, hexapod_tree);
     }
   } else {
     const std::size_t before = document.problems().size();
@@ -283,6 +299,9 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
   root.finish();
   scenario.assumptions = document.assumptions();
   document.throwIfProblems();
+  YAML::Node tree = YAML::Clone(document.resolved());
+  if (hexapod_tree.IsMap()) tree["hexapod"] = hexapod_tree;
+  c.resolved_document = YAML::Dump(tree) + "\n";
   if (!scenario.job) throw ConfigError({{path, 0, 0, "", "", "the scenario could not be prepared"}});
   return scenario;
 }
@@ -293,7 +312,49 @@ Scenario loadScenario(const std::string& path, const std::string& hexapod_overri
   return loadScenario(path, LoadOptions{hexapod_override, false});
 }
 
+namespace {
+
+// The record of `path`, or a ConfigError saying why it is not one.
+Json loadRecord(const std::string& path) {
+  std::string problem;
+  const std::optional<std::string> text = readRegularFile(path, kMaxConfigFileSize, "a record", problem);
+  if (!text) throw ConfigError({{path, 0, 0, "", "", problem}});
+  Json record = Json::parse(*text, nullptr, false);
+  if (record.is_discarded() || !record.is_object())
+    throw ConfigError({{path, 0, 0, "", "", "is not JSON: a .json scenario must be a record.json that hexbench wrote"}});
+  const auto text_at = [&](const Json& object, const char* key) -> std::string {
+    if (!object.is_object() || !object.contains(key) || !object[key].is_string())
+      throw ConfigError({{path, 0, 0, key, "", "is not a record.json hexbench wrote: no text '" + std::string(key) + "'"}});
+    return object[key].get<std::string>();
+  };
+  text_at(record, "scenario");
+  if (!record.contains("input") || text_at(record["input"], "format") != "yaml")
+    throw ConfigError({{path, 0, 0, "input", "", "the record has no scenario document to rebuild the run from (written by an "
+                                                 "older hexbench?)"}});
+  text_at(record["input"], "document");
+  return record;
+}
+
+bool isRecordPath(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
+
+}  // namespace
+
+std::string scenarioNameOf(const std::string& path) {
+  if (!isRecordPath(path)) return std::filesystem::path(path).stem().string();
+  return loadRecord(path)["scenario"].get<std::string>();
+}
+
 Scenario loadScenario(const std::string& path, const LoadOptions& options) {
+  if (isRecordPath(path)) {
+    // The document stands for a file beside the record named after the scenario: its includes
+    // are resolved and its hexapod is inline, so nothing else is read.
+    const Json record = loadRecord(path);
+    const std::string name = (std::filesystem::path(path).parent_path() / (record["scenario"].get<std::string>() + ".yaml")).string();
+    YamlDocument document = YamlDocument::parse(record["input"]["document"].get<std::string>(), name);
+    Scenario scenario = readScenario(document, name, options);
+    scenario.context.source = path;
+    return scenario;
+  }
   YamlDocument document = YamlDocument::load(path);
   return readScenario(document, path, options);
 }

@@ -51,6 +51,9 @@ struct ScenarioContext {
     std::string where;  // FILE:LINE
   };
   std::vector<Tolerance> tolerances;
+  /// The scenario as read, includes resolved and its hexapod inline (the run's --hexapod when
+  /// given), as YAML text: what a record rebuilds the run from.
+  std::string resolved_document;
 };
 
 /// A validated scenario ready to run. run() is deterministic for a given seed, and each job
@@ -121,9 +124,14 @@ struct LoadOptions {
 };
 
 /// Reads and validates a scenario file. Throws ConfigError with every problem found.
-/// With `hexapod_override` (a hexapod file), that hexapod replaces the scenario's own.
+/// With `hexapod_override` (a hexapod file), that hexapod replaces the scenario's own. A .json
+/// file is a record.json: the scenario it records is rebuilt from its `input.document` alone.
 Scenario loadScenario(const std::string& path, const std::string& hexapod_override = "");
 Scenario loadScenario(const std::string& path, const LoadOptions& options);
+
+/// The name of the results folder of a scenario file: its stem, or for a record (a .json
+/// file) the scenario it records. Throws ConfigError for a .json file that is not a record.
+std::string scenarioNameOf(const std::string& path);
 
 /// Gives the tables of `results` the tolerances the scenario declares. Throws ConfigError
 /// (file, line, key) for a table or column the results do not have, or a column of text.

@@ -1,4 +1,5 @@
 // stiffness: the analytic stiffness K = Jᵀ·diag(k_leg)·J at a pose and a point.
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -62,18 +63,35 @@ class StiffnessJob : public ScenarioJob {
     result.tables.push_back(std::move(summary));
 
     const kinematics::Matrix6d K = kinematics::stiffnessMatrix(geometry_, pose, k);
-    ResultTable matrix;
-    matrix.name = "stiffness_matrix";
-    matrix.title = std::string("Stiffness matrix K about ") + (pivot_ ? "the pivot" : "Po") +
-                   " in B (rows/columns x, y, z [m], rx, ry, rz [rad]; N/m, N/rad, N*m/rad)";
-    matrix.columns = {{"row", 0}};
-    for (const char* c : kinematics::kTwistAxisNames) matrix.columns.push_back({std::string("K_") + c + "_SI", 1, 1e-3, 1e-9});
-    for (int r = 0; r < 6; ++r) {
-      std::vector<Cell> cells{Cell::of(std::string(kinematics::kTwistAxisNames[std::size_t(r)]))};
-      for (int c = 0; c < 6; ++c) cells.push_back(Cell::of(K(r, c)));
-      matrix.addRow(std::move(cells));
-    }
-    result.tables.push_back(std::move(matrix));
+    // K in two tables, one unit per column: the forces (rows x, y, z) and the moments (rows rx,
+    // ry, rz) per unit translation (um) and rotation (urad). An entry below 1e-12 of
+    // sqrt(K_ii K_jj) is the rounding of the sum over the legs (about 1e-16 of it; the layout
+    // makes it zero, e.g. x-y at a symmetric home) and is written as an exact 0.
+    const auto block = [&](bool moments) {
+      ResultTable t;
+      t.name = moments ? "stiffness_matrix_moments" : "stiffness_matrix_forces";
+      t.title = std::string("Stiffness matrix K about ") + (pivot_ ? "the pivot" : "Po") + " in B: the " +
+                (moments ? "moments" : "forces") + " per translation and per rotation";
+      const char* unit = moments ? "Nm" : "N";
+      t.columns = {{"row", 0}};
+      for (int c = 0; c < 6; ++c)
+        t.columns.push_back({std::string("K_") + kinematics::kTwistAxisNames[std::size_t(c)] + "_" + unit +
+                                 (c < 3 ? "_per_um" : "_per_urad"),
+                             moments ? 6 : 4, 1e-9, 1e-9});
+      for (int r = moments ? 3 : 0; r < (moments ? 6 : 3); ++r) {
+        std::vector<Cell> cells{Cell::of(std::string(kinematics::kTwistAxisNames[std::size_t(r)]))};
+        for (int c = 0; c < 6; ++c) {
+          const double scale = std::sqrt(std::abs(K(r, r) * K(c, c)));
+          const double value = std::abs(K(r, c)) <= 1e-12 * scale ? 0.0 : K(r, c);
+          cells.push_back(Cell::of(value * (c < 3 ? units::kUm : 1e-6)));
+        }
+        t.addRow(std::move(cells));
+      }
+      t.notes = "Entries below 1e-12 of sqrt(K_ii K_jj) are rounding of the sum over the legs and are written as 0.";
+      return t;
+    };
+    result.tables.push_back(block(false));
+    result.tables.push_back(block(true));
     char line[160];
     std::snprintf(line, sizeof line, "lateral %.2f / %.2f N/um, vertical %.1f N/um (%s %s)", s.lateral_x / units::kNPerUm,
                   s.lateral_y / units::kNPerUm, s.vertical / units::kNPerUm,

@@ -79,7 +79,7 @@ TEST_F(Runner, WritesCsvMarkdownJsonAndPng) {
   ASSERT_EQ(record["inputs"]["hexapod"]["legs"].size(), 6u);
   EXPECT_EQ(record["inputs"]["hexapod"]["legs"][0]["hinge_base"]["stiffness_matrix_SI"].size(), 6u);
   EXPECT_FALSE(record["assumptions"].empty());
-  ASSERT_EQ(record["tables"].size(), 2u);
+  ASSERT_EQ(record["tables"].size(), 3u);
   EXPECT_EQ(record["tables"][0]["name"], "stiffness");
   EXPECT_EQ(record["tables"][0]["rows"][0][0], "lateral x, platform free to rotate");
   ASSERT_TRUE(gnuplotAvailable()) << "dev.sh installs gnuplot-nox";
@@ -304,8 +304,8 @@ TEST_F(Runner, CompareReportsDifferencesBeyondTheDeclaredTolerance) {
   ASSERT_EQ(d.size(), 1u);
   EXPECT_THAT(d[0], HasSubstr("stiffness/stiffness.csv row 1 column hexbench_N_per_um: 141.13"));
   EXPECT_THAT(d[0], HasSubstr("reference 139.71"));
-  fs::remove(dir_ / "out" / "stiffness" / "stiffness_matrix.csv");
-  EXPECT_THAT(compareWithGolden(options.out_dir, golden), ::testing::Contains(HasSubstr("stiffness_matrix.csv: missing from")));
+  fs::remove(dir_ / "out" / "stiffness" / "stiffness_matrix_forces.csv");
+  EXPECT_THAT(compareWithGolden(options.out_dir, golden), ::testing::Contains(HasSubstr("stiffness_matrix_forces.csv: missing from")));
   // A result table that has no reference is reported, not silently left unchecked.
   std::ofstream(dir_ / "out" / "stiffness" / "extra.csv") << "a,status\n1,ok\n";
   EXPECT_THAT(compareWithGolden(options.out_dir, golden),
@@ -343,7 +343,7 @@ TEST_F(Runner, AScenarioDeclaresItsOwnTolerances) {
   ASSERT_FALSE(failed[0].ok);
   EXPECT_TRUE(failed[0].user_error);
   EXPECT_THAT(failed[0].summary, HasSubstr("tolerances.stifness.hexbench_N_per_um"));
-  EXPECT_THAT(failed[0].summary, HasSubstr("this scenario writes no such table; its tables: stiffness, stiffness_matrix"));
+  EXPECT_THAT(failed[0].summary, HasSubstr("this scenario writes no such table; its tables: stiffness, stiffness_matrix_forces, stiffness_matrix_moments"));
   EXPECT_THAT(failed[0].summary, HasSubstr(":9"));
   EXPECT_THAT(failed[0].summary, HasSubstr("table stiffness has no such column"));
   EXPECT_THAT(failed[0].summary, HasSubstr("a column of text is compared exactly"));
@@ -376,11 +376,11 @@ TEST_F(Runner, CompareJustTheScenariosPresent) {
   std::vector<TableComparison> summary;
   EXPECT_TRUE(compareWithGolden(options.out_dir, golden, &notes, &summary, true).empty());
   EXPECT_THAT(notes, ::testing::Contains("13 scenarios of " + golden + " not in " + options.out_dir + ", not compared (--present)"));
-  ASSERT_EQ(summary.size(), 2u);
+  ASSERT_EQ(summary.size(), 3u);
   EXPECT_EQ(summary[0].table, "stiffness/stiffness.csv");
   const auto run = testing::runHexbench("compare --present " + options.out_dir + " " + golden, kSource.string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("stiffness/stiffness_matrix.csv: "));
+  EXPECT_THAT(run.output, HasSubstr("stiffness/stiffness_matrix_forces.csv: "));
   fs::remove_all(dir_ / "out" / "stiffness");
   std::ofstream(dir_ / "out" / "note.txt") << "x";
   EXPECT_THAT(compareWithGolden(options.out_dir, golden, nullptr, nullptr, true),
@@ -417,6 +417,59 @@ TEST_F(Runner, LongKindsReportProgressOnlyWhereSomeoneListens) {
   EXPECT_EQ(quiet.exit_code, 0) << quiet.output;
   EXPECT_THAT(quiet.output, ::testing::Not(HasSubstr("ok      stiffness")));
   EXPECT_THAT(quiet.output, HasSubstr("1 of 1 scenarios ran"));
+}
+
+// A record rebuilds its run: record.json copied alone into another folder (no scenario, no
+// hexapod, no included file beside it) runs again to byte-identical tables, for a scenario that
+// includes a hexapod and overrides per-leg values, one with random draws and one run with
+// --hexapod; the record holds the command line, the build and every hexapod input.
+TEST_F(Runner, ARecordAloneRebuildsTheRunByteForByte) {
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {(kSource / "scenarios/examples/measured_legs_table3.yaml").string(), ""},
+      {scenario("repeatability.yaml"), ""},
+      {scenario("lateral_stiffness.yaml"), (kSource / "scenarios/examples/asymmetric_hexapod.yaml").string()}};
+  for (const auto& [file, hexapod] : runs) {
+    RunOptions options;
+    options.out_dir = (dir_ / "first").string();
+    options.hexapod = hexapod;
+    options.command_line = {"hexbench", "run", file};
+    const auto first = runScenarios({file}, options);
+    ASSERT_TRUE(first[0].ok) << first[0].summary;
+    const fs::path folder = dir_ / "first" / first[0].name;
+    const Json record = Json::parse(readText(folder / "record.json"));
+    EXPECT_EQ(record["command_line"], Json::array({"hexbench", "run", file}));
+    EXPECT_TRUE(record["versions"]["dirty"].is_boolean());
+    EXPECT_TRUE(record["versions"].contains("cxx_standard_library"));
+    EXPECT_TRUE(record["inputs"]["hexapod"]["payload"].contains("principal_inertia_kg_m2"));
+    EXPECT_EQ(record["inputs"]["hexapod"]["legs"].size(), 6u);
+    fs::create_directories(dir_ / "alone");
+    const fs::path copy = dir_ / "alone" / "record.json";
+    fs::copy_file(folder / "record.json", copy, fs::copy_options::overwrite_existing);
+    RunOptions again;
+    again.out_dir = (dir_ / "second").string();
+    const auto second = runScenarios({copy.string()}, again);
+    ASSERT_TRUE(second[0].ok) << second[0].summary;
+    EXPECT_EQ(second[0].name, first[0].name);
+    int tables = 0;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      if (entry.path().extension() != ".csv") continue;
+      ++tables;
+      EXPECT_EQ(readText(entry.path()), readText(dir_ / "second" / first[0].name / entry.path().filename()))
+          << first[0].name << "/" << entry.path().filename().string();
+    }
+    EXPECT_GE(tables, 1);
+  }
+  // A .json that is not a record is bad input, said before anything runs.
+  const std::string not_record = write("other.json", "{\"scenario\": \"x\"}");
+  RunOptions options;
+  options.out_dir = (dir_ / "third").string();
+  try {
+    runScenarios({not_record}, options);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no scenario document to rebuild the run from"));
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "third" / "x"));
 }
 
 TEST_F(Runner, CommandLineExitCodes) {
@@ -474,7 +527,7 @@ TEST_F(Runner, TheOutputFolderBelongsToTheUser) {
   // lists are the only ones the folder may hold.
   const fs::path marker = dir_ / "out" / "stiffness" / kResultMarker;
   EXPECT_THAT(readText(marker), ::testing::StartsWith("written by hexbench: scenario stiffness\n"));
-  EXPECT_THAT(readText(marker), HasSubstr("\nstiffness_matrix.csv\n"));
+  EXPECT_THAT(readText(marker), HasSubstr("\nstiffness_matrix_forces.csv\n"));
   std::ofstream(dir_ / "out" / "stiffness" / "stiffness.yaml") << "the scenario, kept beside its results";
   EXPECT_THROW(runScenarios({scenario("stiffness.yaml")}, options), ConfigError);
   fs::remove(dir_ / "out" / "stiffness" / "stiffness.yaml");
