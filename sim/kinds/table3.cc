@@ -1,6 +1,7 @@
 // table3: the paper's Table 3 moves in the compliant model, with and without the passive-spiral
 // correction, and compensated for the structure's compliance.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -28,8 +29,12 @@ class Table3Job : public ScenarioJob {
 
   ResultSet run() const override {
     ResultSet result;
-    for (const Variant v : {Variant::kSpiral, Variant::kNoSpiral, Variant::kCompensated})
-      result.tables.push_back(table(v, result));
+    Solved solved;
+    result.tables.push_back(table(Variant::kSpiral, result, &solved));
+    for (const Variant v : {Variant::kNoSpiral, Variant::kCompensated}) result.tables.push_back(table(v, result));
+    result.tables.push_back(explained(solved, result));
+    int from_home = 0;  // rows within the bounds from the sagged home (column within_from_sagged_home)
+    for (const auto& row : result.tables.back().rows) from_home += row[17].text == "yes" ? 1 : 0;
     // Over the moves whose solve converged (a failed one is neither within nor beyond a bound).
     int met = 0, converged = 0;
     const ResultTable& corrected = result.tables[0];
@@ -56,6 +61,7 @@ class Table3Job : public ScenarioJob {
     std::snprintf(line, sizeof line, "; compensated: %d of 12 converged, largest residual %.2g um and %.2g arcsec", done,
                   worst_um, worst_arcsec);
     result.summary += line;
+    result.summary += "; " + std::to_string(from_home) + " of 12 within the bounds measured from the sagged home";
     return result;
   }
 
@@ -68,7 +74,15 @@ class Table3Job : public ScenarioJob {
   // compensated for the structure's compliance (sim/model/compensation.h).
   enum class Variant { kSpiral, kNoSpiral, kCompensated };
 
-  ResultTable table(Variant variant, ResultSet& result) const {
+  // The solves behind the explanation: per load (alone, loaded), the six moves and the home
+  // command, and the unloaded hexapod's lateral stiffness along x and y.
+  struct Solved {
+    std::array<std::array<MoveResult, 6>, 2> moves;
+    std::array<MoveResult, 2> home;
+    double lateral_x = std::numeric_limits<double>::quiet_NaN(), lateral_y = std::numeric_limits<double>::quiet_NaN();  // N/um
+  };
+
+  ResultTable table(Variant variant, ResultSet& result, Solved* solved = nullptr) const {
     const bool corrected = variant != Variant::kNoSpiral;
     ResultTable t;
     t.name = variant == Variant::kSpiral ? "table3" : variant == Variant::kNoSpiral ? "table3_without_spiral_correction"
@@ -131,6 +145,15 @@ class Table3Job : public ScenarioJob {
           cells.push_back(Cell::of(v));
         cells.push_back(Cell::of(std::string(r.converged ? (meets ? "yes" : "no") : "-")));
         t.addRow(std::move(cells), r.status);
+        if (solved != nullptr) solved->moves[loaded ? 1 : 0][std::size_t(axis)] = r;
+      }
+      if (solved != nullptr) {
+        // After the moves, so that the moves' warm starts are those of table3 alone.
+        solved->home[loaded ? 1 : 0] = solveMove(workspace, -1, 0.0, true);
+        if (!loaded) {
+          solved->lateral_x = pushStiffness(workspace, 0, kLateralPush);  // N/um
+          solved->lateral_y = pushStiffness(workspace, 1, kLateralPush);  // N/um
+        }
       }
       tally(result, workspace);
     }
@@ -158,6 +181,163 @@ class Table3Job : public ScenarioJob {
               " arcsec and < " + paper::kRotationMoveParasiticLoaded.printed +
               " um with 1.2 t. The z errors include the sag of the structure under its weight, as the paper's do.";
     return t;
+  }
+
+  static constexpr double kLateralPush = 1000.0;  // N, within the linear range (lateral_stiffness: 2 kN)
+
+  // Table 3 explained: each bounded quantity split into what the structure's sag at home already
+  // is and what the move adds (its error relative to the sagged home pose, to first order: the
+  // difference of the two error vectors), with the reason for every row outside a bound; the
+  // note gives the sag no geometry can beat with these hinges.
+  ResultTable explained(const Solved& solved, ResultSet& result) const {
+    ResultTable t;
+    t.name = "table3_explained";
+    t.title = "Table 3 explained: the sag at home and what each move adds";
+    const double tol = 1e-6;  // as table3 (the same solves)
+    t.columns = {{"move", 0},
+                 {"load", 0},
+                 {"error_um", 4, tol},
+                 {"home_error_um", 4, tol},
+                 {"move_error_um", 4, tol},
+                 {"parasitic_arcsec", 4, tol},
+                 {"home_parasitic_arcsec", 4, tol},
+                 {"move_parasitic_arcsec", 4, tol},
+                 {"error_arcsec", 4, tol},
+                 {"home_error_arcsec", 4, tol},
+                 {"move_error_arcsec", 4, tol},
+                 {"parasitic_um", 4, tol},
+                 {"home_parasitic_um", 4, tol},
+                 {"move_parasitic_um", 4, tol},
+                 {"paper_bound_um", 2},
+                 {"paper_bound_arcsec", 2},
+                 {"within_paper_bounds", 0},
+                 {"within_from_sagged_home", 0},
+                 {"why", 0}};
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const bool loaded : {false, true}) {
+      const MoveResult& home = solved.home[loaded ? 1 : 0];
+      for (int axis = 0; axis < 6; ++axis) {
+        const MoveResult& r = solved.moves[loaded ? 1 : 0][std::size_t(axis)];
+        const bool translation = axis < 3;
+        const PaperBound bound = paperBound(loaded, translation);
+        const std::string move = std::string(kinematics::kPoseAxisNames[std::size_t(axis)]) + " " +
+                                 (translation ? formatNumber(translation_ / kMm) + " mm" : formatNumber(rotation_ / kDeg) + " deg");
+        const std::string load = loaded ? config_.payloadLabel() : "platform alone";
+        std::vector<Cell> cells{Cell::of(move), Cell::of(load)};
+        if (!r.converged || !home.converged) {
+          for (int k = 0; k < 14; ++k) cells.push_back(Cell::of(k == 12 ? bound.um : k == 13 ? bound.arcsec : nan));
+          for (int k = 0; k < 3; ++k) cells.push_back(Cell::of(std::string("-")));
+          t.addRow(std::move(cells), !r.converged ? r.status : "not converged (home): " + home.status);
+          continue;
+        }
+        // Along the commanded axis, and the largest of the other kind (rotations for a
+        // translation move, translations for a rotation move), each whole, at home and added.
+        const kinematics::Vector6d added = r.error - home.error;
+        const double along = std::abs(r.error[axis]) / reportUnit(axis), along_home = std::abs(home.error[axis]) / reportUnit(axis),
+                     along_added = std::abs(added[axis]) / reportUnit(axis);
+        double other = 0, other_home = 0, other_added = 0;
+        int other_axis = translation ? 3 : 0, other_home_axis = other_axis;
+        for (int k = translation ? 3 : 0; k < (translation ? 6 : 3); ++k) {
+          if (std::abs(r.error[k]) / reportUnit(k) > other) other = std::abs(r.error[k]) / reportUnit(k), other_axis = k;
+          if (std::abs(home.error[k]) / reportUnit(k) > other_home)
+            other_home = std::abs(home.error[k]) / reportUnit(k), other_home_axis = k;
+          other_added = std::max(other_added, std::abs(added[k]) / reportUnit(k));
+        }
+        const double error_bound = translation ? bound.um : bound.arcsec, other_bound = translation ? bound.arcsec : bound.um;
+        const char* error_unit = translation ? "um" : "arcsec";
+        const char* other_unit = translation ? "arcsec" : "um";
+        const bool meets = along < error_bound && other < other_bound;
+        const bool meets_from_home = along_added < error_bound && other_added < other_bound;
+        const std::array<double, 6> triple{along, along_home, along_added, other, other_home, other_added};
+        for (int k = 0; k < 12; ++k) {
+          // Columns: translation-move error (um) and parasitic (arcsec), then rotation-move error
+          // (arcsec) and parasitic (um); the other move kind's columns stay empty.
+          const bool mine = translation ? k < 6 : k >= 6;
+          cells.push_back(Cell::of(mine ? triple[std::size_t(k % 6)] : nan));
+        }
+        cells.push_back(Cell::of(bound.um));
+        cells.push_back(Cell::of(bound.arcsec));
+        cells.push_back(Cell::of(std::string(meets ? "yes" : "no")));
+        cells.push_back(Cell::of(std::string(meets_from_home ? "yes" : "no")));
+        // Why a row is outside a bound: whichever quantity exceeds it, split into the sag at home
+        // and what the move adds.
+        std::string why;
+        const auto explain = [&](const char* what, double whole, double at_home, double by_move, double limit,
+                                 const char* unit, int home_axis) {
+          if (whole < limit) return;
+          if (!why.empty()) why += "; ";
+          why += std::string(what) + " " + formatNumber(whole, 3) + " " + unit + " > " + formatNumber(limit, 4) + " " + unit +
+                 ": at home the structure already " + (home_axis < 3 ? "sags " : "tilts ") + formatNumber(at_home, 3) + " " +
+                 unit + " (" + kinematics::kPoseAxisNames[std::size_t(home_axis)] + ", under " +
+                 (loaded ? "the payload and its own weight" : "its own weight") + "), the move adds " + formatNumber(by_move, 3) +
+                 " " + unit + (by_move < limit ? ", within the bound" : ", itself beyond the bound");
+        };
+        explain("error", along, along_home, along_added, error_bound, error_unit, axis);
+        explain(translation ? "parasitic rotation" : "parasitic translation", other, other_home, other_added, other_bound,
+                other_unit, other_home_axis);
+        (void)other_axis;
+        cells.push_back(Cell::of(why));
+        t.addRow(std::move(cells));
+      }
+    }
+    t.notes = sagFloorNote(solved);
+    (void)result;
+    return t;
+  }
+
+  // The sag no geometry can beat (DESIGN.md, "What the paper's figures imply"): the translational
+  // block of K = J^T diag(k) J has trace sum(k_i) whatever the layout, and the lateral stiffness
+  // with the platform free to rotate is at most the block's, so K_z <= sum(k_i) - K_x - K_y and
+  // a vertical load F sags at least F / (sum(k_i) - K_x - K_y). Each leg's k_i: its two hinges'
+  // axial stiffness and its actuator in series, and the screw-torsion coupling, which adds
+  // (lead/2 pi)^2 (1/k_t,base + 1/k_t,platform) to its compliance (the passive spiral, eq. 13).
+  std::string sagFloorNote(const Solved& solved) const {
+    double sum_k = 0.0;
+    for (int i = 0; i < kinematics::kNumLegs; ++i) {
+      const double lead = config_.legActuator(i).screw_lead / (2.0 * units::kPi);
+      const auto& base = config_.baseHinge(i).parameters().stiffness;
+      const auto& platform = config_.platformHinge(i).parameters().stiffness;
+      const double compliance = 1.0 / base(hinge::kAxial, hinge::kAxial) + 1.0 / platform(hinge::kAxial, hinge::kAxial) +
+                                1.0 / config_.legActuatorStiffness(i) +
+                                lead * lead * (1.0 / base(hinge::kTorsion, hinge::kTorsion) + 1.0 / platform(hinge::kTorsion, hinge::kTorsion));
+      sum_k += 1.0 / compliance;
+    }
+    const double load = config_.payload.mass * 9.80665 * std::sin(elevation_);
+    const auto floor = [&](double lateral_sum) { return load / (sum_k - lateral_sum) / units::kUm; };
+    const MoveResult& alone = solved.home[0];
+    const MoveResult& loaded = solved.home[1];
+    std::string note = "Each bounded quantity is split into the structure's sag at home (its weight, and the payload's) and "
+                       "what the move adds: the move's error relative to the sagged home pose (the difference of the two "
+                       "error vectors, to first order). The bounds apply to the whole, as the paper's do. ";
+    note += "The sag no geometry can beat with these legs: the translational block of K has trace sum(k_leg) = " +
+            formatNumber(sum_k / units::kNPerUm, 4) +
+            " N/um for any layout (each leg its two hinges and actuator in series, plus the screw-torsion coupling "
+            "(lead/2 pi)^2 (1/k_t,base + 1/k_t,platform)), so K_z <= sum(k_leg) - K_x - K_y. ";
+    if (std::isfinite(solved.lateral_x) && std::isfinite(solved.lateral_y))
+      note += "With this model's lateral stiffness (" + formatNumber(solved.lateral_x, 5) + " / " + formatNumber(solved.lateral_y, 5) +
+              " N/um) the " + config_.payloadLabel() + " sags at least " +
+              formatNumber(floor((solved.lateral_x + solved.lateral_y) * units::kNPerUm), 4) + " um";
+    if (config_.isDefaultHexapod())
+      note += "; with the paper's " + std::string(paper::kSimulatedLateralStiffness.printed) + " N/um, at least " +
+              formatNumber(floor(2.0 * paper::kSimulatedLateralStiffness.value * units::kNPerUm), 4) + " um, against the paper's < " +
+              paper::kTranslationMoveErrorLoaded.printed + " um, which therefore cannot hold together with its lateral "
+              "stiffness and hinge stiffness";
+    if (alone.converged && loaded.converged) {
+      const double sag_payload = std::abs(loaded.error[2] - alone.error[2]) / units::kUm;
+      note += ". This model's payload sag at home: " + formatNumber(sag_payload, 4) + " um (the loaded home minus the unloaded)";
+      // The platform's mass is assumed: at what mass would the unloaded rotation moves' 1.3 um
+      // parasitic-translation bound hold? The sag is linear in the load: the payload's sag per kg.
+      const double per_kg = sag_payload / config_.payload.mass;
+      const double own = std::abs(alone.error[2]) / units::kUm;
+      const double limit = paper::kRotationMoveParasitic.value;
+      if (own >= limit && per_kg > 0.0)
+        note += ". The structure's own sag (" + formatNumber(own, 3) + " um, platform " + formatNumber(config_.platform.mass, 4) +
+                " kg with its legs) alone exceeds the " + paper::kRotationMoveParasitic.printed +
+                " um parasitic-translation bound of the unloaded rotation moves; at the payload's sag per kg it would hold with "
+                "a platform of at most " + formatNumber(std::max(0.0, config_.platform.mass - (own - limit) / per_kg), 3) +
+                " kg (the platform mass is an assumption)";
+    }
+    return note + ".";
   }
 
   HexapodConfig config_;

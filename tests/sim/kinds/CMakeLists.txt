@@ -5,4 +5,5 @@ hexbench_add_test(sim_kinds_test
     key_coverage_test.cc
     geometry_forms_test.cc
     scenario_test.cc
+    table3_test.cc
   LIBS hexbench::sim_kinds yaml-cpp GTest::gmock)
