@@ -37,7 +37,8 @@ constexpr const char* kMarkerHeader = "written by hexbench: scenario ";
 // What hexbench writes into a result folder, for one written before its marker listed them.
 bool legacyResultFile(const std::string& name) {
   const std::string extension = fs::path(name).extension().string();
-  return name == kResultMarker || name == "record.json" || name == "report.md" || extension == ".csv" || extension == ".png";
+  return name == kResultMarker || name == "record.json" || name == "report.md" || extension == ".csv" || extension == ".png" ||
+         extension == ".svg";
 }
 
 // The first line of a marker and the files it lists; nothing when `marker` is not a regular
@@ -245,7 +246,7 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
     // The marker first, with every file the folder will hold: what is not listed is not ours.
     std::string marker = kMarkerHeader + files.scenario + "\nreport.md\nrecord.json\n";
     for (const ResultTable& t : files.results->tables) marker += t.name + ".csv\n";
-    for (const Plot& p : files.results->plots) marker += p.name + ".png\n";
+    for (const Plot& p : files.results->plots) marker += p.name + ".png\n" + p.name + ".svg\n";
     for (const TextFile& f : files.results->files) marker += f.name + "\n";
     writeFileAtomically((staging / kResultMarker).string(), marker);
     for (const TextFile& f : files.results->files) writeFileAtomically((staging / f.name).string(), f.text);

@@ -629,6 +629,32 @@ std::string YamlMap::choice(const std::string& key, const std::vector<std::strin
   return "";
 }
 
+std::vector<std::string> YamlMap::choiceList(const std::string& key, const std::vector<std::string>& options) {
+  std::vector<std::string> chosen;
+  const std::optional<YAML::Node> found = valueOf(key, true);
+  if (!found) return chosen;
+  std::string list;
+  for (const std::string& o : options) list += (list.empty() ? "" : ", ") + o;
+  if (!found->IsSequence() || found->size() == 0) {
+    document_->addProblem(found->Mark(), pathOf(key), asWritten(*found),
+                          "expected one of " + list + ", or a non-empty list of them, found " + kindOf(*found));
+    return chosen;
+  }
+  for (std::size_t i = 0; i < found->size(); ++i) {
+    const YAML::Node item = (*found)[i];
+    const std::string path = pathOf(key) + "[" + std::to_string(i) + "]";
+    const auto match = std::find(options.begin(), options.end(), item.IsScalar() ? item.Scalar() : std::string());
+    if (!item.IsScalar() || match == options.end()) {
+      document_->addProblem(item.Mark(), path, asWritten(item), "must be one of " + list);
+    } else if (std::find(chosen.begin(), chosen.end(), *match) != chosen.end()) {
+      document_->addProblem(item.Mark(), path, item.Scalar(), "is named twice");
+    } else {
+      chosen.push_back(*match);
+    }
+  }
+  return chosen;
+}
+
 YamlMap YamlMap::map(const std::string& key) {
   known_.insert(key);
   if (node_.IsMap()) {

@@ -1,13 +1,19 @@
-// hinge_sweep: Table 3 errors and lateral stiffness against each hinge stiffness.
+// hinge_sweep: the hinge study. The stiffnesses a user names (bending, axial, torsion, shear,
+// alone or together) swept in absolute units or as factors, linear or log spaced, with the
+// payload on, off or both: Table 3's largest errors and parasitics, the smallest hinge safety
+// factor, the lateral stiffness, the payload sag and the first modes against the swept value,
+// and where each bound is crossed, found by bisection between the grid points that bracket it.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
+#include "common/paper.h"
 #include "common/text.h"
 #include "common/units.h"
-#include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/moves.h"
+#include "sim/report/progress.h"
 
 namespace hexbench::sim {
 namespace {
@@ -15,138 +21,509 @@ namespace {
 using units::kDeg;
 using units::kMm;
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A hinge stiffness that can be swept, the coordinates it sets and the unit of its absolute value.
+struct StiffnessKind {
+  const char* name;
+  int coordinates[2];  // hinge coordinates (−1: none)
+  bool rotational;     // N·m/rad (bending, torsion) or N/m (axial, shear)
+};
+constexpr StiffnessKind kStiffnesses[] = {{"bending", {hinge::kBendX, hinge::kBendY}, true},
+                                          {"torsion", {hinge::kTorsion, -1}, true},
+                                          {"axial", {hinge::kAxial, -1}, false},
+                                          {"shear", {hinge::kShearX, hinge::kShearY}, false}};
+
+// One swept set: which stiffnesses, and the values (absolute, in SI, or factors on each hinge's own).
+struct Sweep {
+  std::vector<int> stiffnesses;  // indices into kStiffnesses
+  bool absolute = false;
+  std::vector<double> values;
+  std::string label() const {
+    std::string s;
+    for (const int k : stiffnesses) s += (s.empty() ? "" : "+") + std::string(kStiffnesses[k].name);
+    return s;
+  }
+  bool rotational() const { return kStiffnesses[stiffnesses.front()].rotational; }
+};
+
+// What one hinge variant gives at one load.
+struct Metrics {
+  bool ok = false;
+  std::string status = "ok";
+  double translation_error = kNaN, parasitic_rotation = kNaN, rotation_error = kNaN, parasitic_translation = kNaN;  // um, arcsec
+  double safety = kNaN, lateral = kNaN, sag = kNaN;  // -, N/um, um
+  FirstModes modes;
+};
+
+// The quantities with a bound, in the order of the crossings table.
+struct Bounded {
+  const char* what;
+  const char* unit;
+  double Metrics::*value;
+  bool upper;  // the bound is an upper one (errors) or a lower one (stiffness, safety)
+};
+const Bounded kBounded[] = {{"translation error", "um", &Metrics::translation_error, true},
+                            {"parasitic rotation", "arcsec", &Metrics::parasitic_rotation, true},
+                            {"rotation error", "arcsec", &Metrics::rotation_error, true},
+                            {"parasitic translation", "um", &Metrics::parasitic_translation, true},
+                            {"lateral stiffness", "N/um", &Metrics::lateral, false},
+                            {"smallest hinge safety factor", "", &Metrics::safety, false}};
+
+double boundOf(int b, bool loaded) {
+  const PaperBound t = paperBound(loaded, true), r = paperBound(loaded, false);
+  switch (b) {
+    case 0: return t.um;
+    case 1: return t.arcsec;
+    case 2: return r.arcsec;
+    case 3: return r.um;
+    case 4: return paper::kRequiredLateralStiffness.value;
+    default: return paper::kRequiredSafetyFactor.value;
+  }
+}
+
+// Okabe–Ito colours (colour-blind safe).
+constexpr const char* kBlue = "#0072B2";
+constexpr const char* kOrange = "#E69F00";
+constexpr const char* kGreen = "#009E73";
+constexpr const char* kVermillion = "#D55E00";
+constexpr const char* kPurple = "#CC79A7";
+
 class HingeSweepJob : public ScenarioJob {
  public:
-  HingeSweepJob(HexapodConfig config, StaticOptions solver, std::vector<double> factors, double translation,
-                double rotation)
-      : config_(std::move(config)), solver_(solver), factors_(std::move(factors)), translation_(translation),
-        rotation_(rotation) {}
+  HingeSweepJob(HexapodConfig config, StaticOptions solver, std::vector<Sweep> sweeps, std::vector<bool> loads,
+                bool log_spacing, double translation, double rotation, std::string scenario)
+      : config_(std::move(config)), solver_(solver), sweeps_(std::move(sweeps)), loads_(std::move(loads)),
+        log_(log_spacing), translation_(translation), rotation_(rotation), scenario_(std::move(scenario)) {}
 
   ResultSet run() const override {
     ResultSet result;
     ResultTable t;
     t.name = "hinge_sweep";
-    t.title = "Table 3 errors (" + config_.payloadLabel() + ") and lateral stiffness against hinge stiffness";
+    t.title = "Table 3 errors, safety, lateral stiffness, sag and first modes against hinge stiffness";
+    // Residuals of a tighter re-solve (--update-golden): errors 1e-10 um and arcsec, lateral
+    // stiffness 1.1e-6 N/um (8e-9 relative), the first modes 1.8e-5 Hz (1.8e-7 relative); the
+    // tolerances are ten times those or more.
     const double tol = 1e-6;
-    t.columns = {{"stiffness", 0},
-                 {"factor", 3, 1e-12},
+    t.columns = {{"sweep", 0},
+                 {"factor", 6, 1e-12, 1e-12},
+                 {"value_Nm_per_rad", 6, 1e-9, 1e-12},
+                 {"value_N_per_m", 6, 1e-3, 1e-12},
+                 {"load", 0},
                  {"max_translation_error_um", 4, tol},
                  {"max_parasitic_rotation_arcsec", 4, tol},
                  {"max_rotation_error_arcsec", 4, tol},
                  {"max_parasitic_translation_um", 4, tol},
-                 // Residuals of a tighter re-solve (--update-golden): lateral stiffness 1.1e-6 N/um
-                 // (8e-9 relative), the first modes 1.8e-5 Hz (1.8e-7 relative); about ten times that.
+                 {"min_safety_factor", 4, 1e-6, 1e-6},
                  {"lateral_stiffness_N_per_um", 3, 0.0, 1e-7},
+                 {"payload_sag_um", 4, tol},
                  {"first_mode_Hz", 3, 1e-6, 2e-6},
                  {"first_mode", 0},
                  {"first_platform_mode_Hz", 3, 1e-6, 2e-6},
                  {"first_platform_mode", 0}};
-    // Torsion and shear are assumed values (not in the paper), so they are swept beside the two
-    // the paper's FEA gives.
-    constexpr int kGroups = 4;
-    const char* names[kGroups] = {"bending", "torsion", "axial", "shear"};
-    const int coordinates[kGroups][2] = {
-        {hinge::kBendX, hinge::kBendY}, {hinge::kTorsion, -1}, {hinge::kAxial, -1}, {hinge::kShearX, hinge::kShearY}};
+    ResultTable crossings;
+    crossings.name = "hinge_sweep_crossings";
+    crossings.title = "Where each bound is crossed (bisection between the bracketing grid points)";
+    crossings.columns = {{"sweep", 0},         {"load", 0},
+                         {"quantity", 0},      {"bound", 4},
+                         {"at_factor", 6, 0.0, 1e-3},
+                         {"at_Nm_per_rad", 6, 0.0, 1e-3},
+                         {"at_N_per_m", 6, 0.0, 1e-3},
+                         {"crossing", 0}};
+    const std::size_t total = [&] {
+      std::size_t n = 0;
+      for (const Sweep& s : sweeps_) n += s.values.size();
+      return n;
+    }();
+    std::size_t done = 0;
+    for (std::size_t w = 0; w < sweeps_.size(); ++w) {
+      const Sweep& sweep = sweeps_[w];
+      // grid[l][k]: the metrics of value k at load l.
+      std::vector<std::vector<Metrics>> grid(loads_.size());
+      for (std::size_t k = 0; k < sweep.values.size(); ++k) {
+        reportProgress(done++, total);
+        const std::vector<Metrics> at = evaluate(sweep, sweep.values[k], result);
+        for (std::size_t l = 0; l < loads_.size(); ++l) grid[l].push_back(at[l]);
+      }
+      for (std::size_t l = 0; l < loads_.size(); ++l)
+        for (std::size_t k = 0; k < sweep.values.size(); ++k) addRow(t, sweep, sweep.values[k], loads_[l], grid[l][k]);
+      for (std::size_t l = 0; l < loads_.size(); ++l) findCrossings(crossings, sweep, l, grid[l], result);
+      result.plots.push_back(plot(sweep, w, grid, crossings));
+    }
+    t.notes = "Each row sets the named stiffness of all twelve hinges (a leg's own hinges too): an absolute value "
+              "replaces each hinge's (bending and shear set both axes), a factor multiplies each hinge's own. The "
+              "Table 3 moves (" + formatNumber(translation_ / kMm) + " mm, " + formatNumber(rotation_ / kDeg) +
+              " deg) are commanded with the passive-spiral correction at zenith; errors and parasitics are the largest "
+              "over the moves, the safety factor the smallest over the hinges and moves (eq. 2). The lateral stiffness "
+              "is a 1000 N push along x at " + config_.posePointName() + "; the payload sag is the home equilibrium "
+              "with the payload minus without it; the first mode and first platform mode are those at the home "
+              "command's equilibrium at that load (kind modes).";
+    crossings.notes = "A crossing is searched wherever two neighbouring grid points lie on either side of a bound, and "
+                      "located by bisection on the swept value (in log space for log spacing) to 1e-4 of it; a failed "
+                      "solve at a grid point leaves its two intervals unsearched. Bounds: the paper's Table 3 bounds at "
+                      "each load, the lateral stiffness requirement of " + std::string(paper::kRequiredLateralStiffness.printed) +
+                      " N/um and the hinge safety factor of " + paper::kRequiredSafetyFactor.printed + ".";
+    if (crossings.rows.empty()) crossings.notes = "No bound is crossed within the swept ranges. " + crossings.notes;
+    result.tables.push_back(std::move(t));
+    result.tables.push_back(std::move(crossings));
+    result.summary = std::to_string(total) + " hinge variants, " + std::to_string(result.tables[1].rows.size()) +
+                     " bound crossings" + (result.tables[1].rows.empty() ? "" : ": " + result.tables[1].rows[0].back().text);
+    return result;
+  }
+
+  Json inputs() const override {
+    Json sweeps = Json::array();
+    for (const Sweep& s : sweeps_) sweeps.push_back({{"stiffness", s.label()}, {"absolute", s.absolute}, {"values_SI_or_factor", s.values}});
+    Json loads = Json::array();
+    for (const bool l : loads_) loads.push_back(l ? "on" : "off");
+    return {{"sweep", sweeps}, {"spacing", log_ ? "log" : "linear"}, {"payload", loads},
+            {"translation_mm", translation_ / kMm}, {"rotation_deg", rotation_ / kDeg}};
+  }
+
+ private:
+  // The hexapod with the swept stiffnesses at `value` (absolute SI, or a factor).
+  HexapodConfig variant(const Sweep& sweep, double value) const {
+    HexapodConfig c = config_;
+    c.changeEveryHinge([&](const hinge::HingeModel& h) {
+      hinge::HingeModelParameters p = h.parameters();
+      hinge::Vector6d scale = hinge::Vector6d::Ones();
+      for (const int s : sweep.stiffnesses)
+        for (const int index : kStiffnesses[s].coordinates)
+          if (index >= 0) scale[index] = sweep.absolute ? value / p.stiffness(index, index) : value;
+      p.stiffness = p.stiffness.scaledPerCoordinate(scale);
+      return hinge::HingeModel(p);
+    });
+    return c;
+  }
+
+  // The metrics of one value at every load of the study; with `only`, at that index of loads_
+  // alone and without the payload sag (for the bisection of a bound the sag does not enter).
+  std::vector<Metrics> evaluate(const Sweep& sweep, double value, ResultSet& result, int only = -1) const {
+    const HexapodConfig c = variant(sweep, value);
+    std::vector<Metrics> out;
+    if (only >= 0) {
+      ModelOptions options;
+      options.payload = loads_[std::size_t(only)];
+      const CompliantModel model(c, options);
+      ModelWorkspace workspace(model, solver_);
+      out.assign(loads_.size(), Metrics{});
+      out[std::size_t(only)] = moves(workspace);
+      tally(result, workspace);
+      return out;
+    }
+    double home_z[2] = {kNaN, kNaN};  // the home equilibrium's z error, without and with the payload
+    std::string home_status[2];
+    for (const bool loaded : {false, true}) {
+      const bool wanted = std::find(loads_.begin(), loads_.end(), loaded) != loads_.end();
+      ModelOptions options;
+      options.payload = loaded;
+      const CompliantModel model(c, options);
+      ModelWorkspace workspace(model, solver_);
+      if (wanted) {
+        Metrics m = moves(workspace);
+        out.push_back(m);
+      }
+      const MoveResult home = solveMove(workspace, -1, 0.0, true);
+      if (home.converged) home_z[loaded ? 1 : 0] = home.error[2];
+      else home_status[loaded ? 1 : 0] = home.status;
+      tally(result, workspace);
+    }
+    // In the order of loads_: off before on when both, as the loop above.
+    const double sag = std::abs(home_z[1] - home_z[0]) / units::kUm;
+    for (Metrics& m : out) {
+      m.sag = sag;
+      if (m.ok && !std::isfinite(sag)) {
+        m.ok = false;
+        m.status = "the home equilibrium for the payload sag did not converge: " + home_status[0] + home_status[1];
+      }
+    }
+    return out;
+  }
+
+  Metrics moves(ModelWorkspace& workspace) const {
+    Metrics m;
+    double worst[4] = {0, 0, 0, 0};
+    double safety = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 6; ++axis) {
+      const MoveResult r = solveMove(workspace, axis, axis < 3 ? translation_ : rotation_, true);
+      if (!r.converged) {
+        m.status = r.status;
+        continue;
+      }
+      if (axis < 3) {
+        worst[0] = std::max(worst[0], r.error_um);
+        worst[1] = std::max(worst[1], r.parasitic_arcsec);
+      } else {
+        worst[2] = std::max(worst[2], r.error_arcsec);
+        worst[3] = std::max(worst[3], r.parasitic_um);
+      }
+      safety = std::min(safety, r.min_safety_factor);
+    }
+    m.lateral = pushStiffness(workspace, 0, 1000.0);
+    m.modes = firstModesAtHome(workspace);
+    if (m.status == "ok" && !std::isfinite(m.lateral)) m.status = "the lateral push did not converge";
+    if (m.status == "ok" && !std::isfinite(m.modes.frequency)) m.status = "the home equilibrium for the modes did not converge";
+    m.ok = m.status == "ok";
+    // The largest errors over the six moves exist only when every move converged.
+    if (m.ok) {
+      m.translation_error = worst[0], m.parasitic_rotation = worst[1], m.rotation_error = worst[2];
+      m.parasitic_translation = worst[3], m.safety = safety;
+    } else {
+      m.lateral = kNaN;
+    }
+    return m;
+  }
+
+  // The swept value as the table writes it: factor, N·m/rad, N/m (the absolute one that applies).
+  std::array<double, 3> valueCells(const Sweep& sweep, double value) const {
+    const auto& shared = config_.hinge.parameters().stiffness;
+    const int index = kStiffnesses[sweep.stiffnesses.front()].coordinates[0];
+    const double factor = sweep.absolute ? value / shared(index, index) : value;
+    const double si = sweep.absolute ? value : value * shared(index, index);
+    // An absolute sweep has one unit; factors on several stiffnesses have none in common.
+    const bool one = sweep.absolute || sweep.stiffnesses.size() == 1;
+    return {factor, one && sweep.rotational() ? si : kNaN, one && !sweep.rotational() ? si : kNaN};
+  }
+
+  void addRow(ResultTable& t, const Sweep& sweep, double value, bool loaded, const Metrics& m) const {
+    const std::array<double, 3> v = valueCells(sweep, value);
+    t.addRow({Cell::of(sweep.label()), Cell::of(v[0]), Cell::of(v[1]), Cell::of(v[2]),
+              Cell::of(loaded ? config_.payloadLabel() : std::string("platform alone")), Cell::of(m.translation_error),
+              Cell::of(m.parasitic_rotation), Cell::of(m.rotation_error), Cell::of(m.parasitic_translation), Cell::of(m.safety),
+              Cell::of(m.lateral), Cell::of(m.ok ? m.sag : kNaN), Cell::of(m.modes.frequency),
+              Cell::of(m.modes.name.empty() ? std::string("-") : m.modes.name), Cell::of(m.modes.platform_frequency),
+              Cell::of(m.modes.platform_name.empty() ? std::string("-") : m.modes.platform_name)},
+             m.status);
+  }
+
+  // Bisection on [a, b] (a's side of the bound is below iff `below_a`), in log space for log
+  // spacing, to 1e-4 of the value; NaN when a solve inside fails.
+  double bisect(const Sweep& sweep, std::size_t load, int b, double a, double c, bool below_a, ResultSet& result) const {
+    const double bound = boundOf(b, loads_[load]);
+    for (int iteration = 0; iteration < 60 && std::abs(c - a) > 1e-4 * std::abs(c); ++iteration) {
+      const double mid = log_ ? std::sqrt(a * c) : 0.5 * (a + c);
+      const Metrics m = evaluate(sweep, mid, result, int(load))[load];
+      if (!m.ok) return kNaN;
+      ((m.*kBounded[b].value < bound) == below_a ? a : c) = mid;
+    }
+    return log_ ? std::sqrt(a * c) : 0.5 * (a + c);
+  }
+
+  void findCrossings(ResultTable& crossings, const Sweep& sweep, std::size_t load, const std::vector<Metrics>& grid,
+                     ResultSet& result) const {
+    const bool loaded = loads_[load];
+    for (int b = 0; b < int(std::size(kBounded)); ++b) {
+      const double bound = boundOf(b, loaded);
+      // A bound outside which the quantity stays over the whole range: no stiffness in it helps.
+      bool outside = true;
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const Metrics& m : grid) {
+        const double v = m.*kBounded[b].value;
+        outside = outside && m.ok && (kBounded[b].upper ? v >= bound : v < bound);
+        lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+      if (outside) {
+        const std::string unit = kBounded[b].unit[0] != '\0' ? std::string(" ") + kBounded[b].unit : "";
+        crossings.addRow({Cell::of(sweep.label()), Cell::of(loaded ? config_.payloadLabel() : std::string("platform alone")),
+                          Cell::of(std::string(kBounded[b].what)), Cell::of(bound), Cell::of(kNaN), Cell::of(kNaN), Cell::of(kNaN),
+                          Cell::of(std::string(kBounded[b].what) + " is outside " + formatNumber(bound, 4) + unit +
+                                   " over the whole range (" + formatNumber(lo, 4) + " to " + formatNumber(hi, 4) + unit + ")")});
+        continue;
+      }
+      for (std::size_t k = 0; k + 1 < grid.size(); ++k) {
+        if (!grid[k].ok || !grid[k + 1].ok) continue;
+        const bool below0 = grid[k].*kBounded[b].value < bound, below1 = grid[k + 1].*kBounded[b].value < bound;
+        if (below0 == below1) continue;
+        const double at = bisect(sweep, load, b, sweep.values[k], sweep.values[k + 1], below0, result);
+        const std::array<double, 3> v = valueCells(sweep, at);
+        // "passes" when the quantity leaves the side the bound allows as the stiffness rises,
+        // "comes within" when it reaches it.
+        const bool leaves = kBounded[b].upper ? below0 : !below0;
+        const std::string unit = kBounded[b].unit;
+        const std::string where =
+            sweep.absolute ? sweep.label() + " stiffness " + formatNumber(at, 3) + (sweep.rotational() ? " N·m/rad" : " N/m")
+                : sweep.label() + " stiffness " + formatNumber(v[0], 3) + " times the hexapod's";
+        std::string text = std::isfinite(at) ? std::string(kBounded[b].what) + (leaves ? " passes " : " comes within ") +
+                                                   formatNumber(bound, 4) + (unit.empty() ? "" : " " + unit) + " at " + where +
+                                                   " (" + (loaded ? config_.payloadLabel() : std::string("platform alone")) +
+                                                   (leaves ? "; within it below" : "; within it above") + ")"
+                                             : "a solve failed inside the bracket";
+        crossings.addRow({Cell::of(sweep.label()), Cell::of(loaded ? config_.payloadLabel() : std::string("platform alone")),
+                          Cell::of(std::string(kBounded[b].what)), Cell::of(bound), Cell::of(v[0]), Cell::of(v[1]), Cell::of(v[2]),
+                          Cell::of(text)},
+                         std::isfinite(at) ? "ok" : "not converged: a solve inside the bracket failed");
+      }
+    }
+  }
+
+  // Four panels against the swept value: errors in um, errors in arcsec, lateral stiffness
+  // (N/um) with the payload sag (um) on its own axis, the smallest safety factor; each bound a
+  // dashed line of the same colour, each crossing a point on it.
+  Plot plot(const Sweep& sweep, std::size_t index, const std::vector<std::vector<Metrics>>& grid,
+            const ResultTable& crossings) const {
+    Plot p;
+    p.name = sweeps_.size() == 1 ? "hinge_sweep" : "hinge_sweep_" + std::to_string(index + 1);
+    p.title = scenario_ + ": " + sweep.label() + " stiffness study, " + hexapodTitle(config_);
     std::string data;
-    for (int q = 0; q < kGroups; ++q) {
-      for (std::size_t f = 0; f < factors_.size(); ++f) {
-        const double factor = factors_[f];
-        reportProgress(std::size_t(q) * factors_.size() + f, kGroups * factors_.size());
-        HexapodConfig c = config_;
-        hinge::Vector6d scale = hinge::Vector6d::Ones();
-        for (const int index : coordinates[q])
-          if (index >= 0) scale[index] = factor;
-        // Every hinge, a leg's own too; couplings of a 6x6 hinge scale with it.
-        c.changeEveryHinge([&](const hinge::HingeModel& h) {
-          hinge::HingeModelParameters p = h.parameters();
-          p.stiffness = p.stiffness.scaledPerCoordinate(scale);
-          return hinge::HingeModel(p);
-        });
-        const CompliantModel model(c, ModelOptions{});
-        ModelWorkspace workspace(model, solver_);
-        double worst[4] = {0, 0, 0, 0};
-        std::string status = "ok";
-        for (int axis = 0; axis < 6; ++axis) {
-          const MoveResult r = solveMove(workspace, axis, axis < 3 ? translation_ : rotation_, true);
-          if (!r.converged) {
-            status = r.status;
-            continue;
-          }
-          if (axis < 3) {
-            worst[0] = std::max(worst[0], r.error_um);
-            worst[1] = std::max(worst[1], r.parasitic_arcsec);
-          } else {
-            worst[2] = std::max(worst[2], r.error_arcsec);
-            worst[3] = std::max(worst[3], r.parasitic_um);
-          }
-        }
-        const double lateral = pushStiffness(workspace, 0, 1000.0);
-        const FirstModes modes = firstModesAtHome(workspace);
-        tally(result, workspace);
-        // The largest errors over the six moves exist only when every move converged.
-        if (status != "ok") std::fill(std::begin(worst), std::end(worst), std::nan(""));
-        if (status == "ok" && !std::isfinite(lateral)) status = "the lateral push did not converge";
-        if (status == "ok" && !std::isfinite(modes.frequency)) status = "the home equilibrium for the modes did not converge";
-        t.addRow({Cell::of(std::string(names[q])), Cell::of(factor), Cell::of(worst[0]), Cell::of(worst[1]),
-                  Cell::of(worst[2]), Cell::of(worst[3]), Cell::of(lateral), Cell::of(modes.frequency),
-                  Cell::of(modes.name.empty() ? std::string("-") : modes.name), Cell::of(modes.platform_frequency),
-                  Cell::of(modes.platform_name.empty() ? std::string("-") : modes.platform_name)},
-                 status);
-        char line[160];
-        std::snprintf(line, sizeof line, "%.6g %.9g %.9g %.9g\n", factor, lateral, worst[0], worst[2]);
+    for (std::size_t l = 0; l < loads_.size(); ++l) {
+      for (std::size_t k = 0; k < sweep.values.size(); ++k) {
+        const Metrics& m = grid[l][k];
+        const double x = sweep.values[k];  // absolute SI or factor, as the x axis says
+        char line[320];
+        std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", x, m.translation_error, m.parasitic_translation,
+                      m.rotation_error, m.parasitic_rotation, m.lateral, m.sag, m.safety);
         data += line;
       }
       data += "\n\n";
     }
-    t.notes = "Each row scales one hinge stiffness of all twelve hinges by the factor (bending and shear scale both axes); "
-              "the Table 3 moves are solved with the passive-spiral correction and the payload at zenith; the lateral "
-              "stiffness is a 1000 N push along x at " + config_.posePointName() + ". The first mode and the first "
-              "platform mode (one that is not the legs' own) are those at the home command's equilibrium (kind modes).";
-    result.tables.push_back(std::move(t));
-    Plot plot;
-    plot.name = "hinge_sweep";
-    plot.title = "Hinge stiffness sweep";
-    plot.data = data;
-    plot.script = "set logscale x\nset xlabel 'stiffness factor'\nset ylabel 'lateral stiffness (N/um)'\nset grid\n"
-                  "plot 'DATA' index 0 using 1:2 with linespoints title 'bending', 'DATA' index 1 using 1:2 with linespoints "
-                  "title 'torsion', 'DATA' index 2 using 1:2 with linespoints title 'axial', 'DATA' index 3 using 1:2 with "
-                  "linespoints title 'shear'\n";
-    result.plots.push_back(std::move(plot));
-    result.summary = std::to_string(kGroups * factors_.size()) + " hinge variants";
-    return result;
-  }
-  Json inputs() const override {
-    return {{"factors", factors_}, {"translation_mm", translation_ / kMm}, {"rotation_deg", rotation_ / kDeg}};
+    // Crossings: one block per panel quantity (x, bound).
+    std::string marks[6];
+    const std::string label = sweep.label();
+    for (std::size_t r = 0; r < crossings.rows.size(); ++r) {
+      if (crossings.rows[r][0].text != label || crossings.status[r] != "ok") continue;
+      const double x = sweep.absolute ? (sweep.rotational() ? crossings.rows[r][5].number : crossings.rows[r][6].number)
+                                      : crossings.rows[r][4].number;
+      for (int b = 0; b < 6; ++b)
+        if (crossings.rows[r][2].text == kBounded[b].what) marks[b] += formatNumber(x, 9) + " " + formatNumber(crossings.rows[r][3].number, 9) + "\n";
+    }
+    for (const std::string& m : marks) data += (m.empty() ? "nan nan\n" : m) + "\n\n";
+    const std::size_t marks_at = loads_.size();
+    const std::string xlabel =
+        sweep.absolute
+            ? sweep.label() + " stiffness of every hinge (" + (sweep.rotational() ? "N m/rad" : "N/m") + ")"
+            : sweep.label() + " stiffness, factor on each hinge value";
+    p.width = 1500;
+    p.height = 1150;
+    std::string s = "set multiplot layout 2,2 title \"" + p.title + "\" font ',14'\nset grid\n"
+                    "set key outside below left Left reverse maxrows 4 font ',9' samplen 2\n"
+                    "set xrange [" + formatNumber(sweep.values.front(), 9) + ":" + formatNumber(sweep.values.back(), 9) + "]\n"
+                    "set yrange [0:*]\n";  // from zero, so that every bound line shows
+    if (log_) s += "set logscale x\n";
+    s += "set xlabel '" + xlabel + "'\n";
+    const auto dash = [](const char* colour) { return std::string(" lc rgb '") + colour + "' dt 2 lw 1.5"; };
+    const auto solid = [](const char* colour) { return std::string(" lc rgb '") + colour + "' lw 2 pt 7 ps 0.6"; };
+    const auto loadName = [&](std::size_t l) { return loads_[l] ? std::string("with payload") : std::string("platform alone"); };
+    const auto block = [](std::size_t i) { return "'DATA' index " + std::to_string(i); };
+    // Panel 1: um.
+    s += "set title 'Table 3: largest translation error and parasitic translation'\nset ylabel 'um'\nplot ";
+    for (std::size_t l = 0; l < loads_.size(); ++l) {
+      const char* c1 = l == 0 ? kBlue : kVermillion;
+      const char* c2 = l == 0 ? kOrange : kPurple;
+      s += std::string(l ? ", " : "") + block(l) + " using 1:2 with linespoints" + solid(c1) + " title 'translation error, " +
+           loadName(l) + "', " + block(l) + " using 1:3 with linespoints" + solid(c2) + " title 'parasitic translation, " +
+           loadName(l) + "', " + formatNumber(boundOf(0, loads_[l])) + dash(c1) + " title 'bound " +
+           formatNumber(boundOf(0, loads_[l])) + " um', " + formatNumber(boundOf(3, loads_[l])) + dash(c2) + " title 'bound " +
+           formatNumber(boundOf(3, loads_[l])) + " um'";
+    }
+    s += ", " + block(marks_at + 0) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing', " + block(marks_at + 3) +
+         " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' notitle\n";
+    // Panel 2: arcsec.
+    s += "set title 'Table 3: largest rotation error and parasitic rotation'\nset ylabel 'arcsec'\nplot ";
+    for (std::size_t l = 0; l < loads_.size(); ++l) {
+      const char* c1 = l == 0 ? kBlue : kVermillion;
+      const char* c2 = l == 0 ? kOrange : kPurple;
+      s += std::string(l ? ", " : "") + block(l) + " using 1:4 with linespoints" + solid(c1) + " title 'rotation error, " +
+           loadName(l) + "', " + block(l) + " using 1:5 with linespoints" + solid(c2) + " title 'parasitic rotation, " +
+           loadName(l) + "', " + formatNumber(boundOf(2, loads_[l])) + dash(c1) + " title 'bound " +
+           formatNumber(boundOf(2, loads_[l])) + " arcsec', " + formatNumber(boundOf(1, loads_[l])) + dash(c2) + " title 'bound " +
+           formatNumber(boundOf(1, loads_[l])) + " arcsec'";
+    }
+    s += ", " + block(marks_at + 1) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing', " + block(marks_at + 2) +
+         " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' notitle\n";
+    // Panel 3: lateral stiffness (left) and payload sag (right).
+    s += "set title 'lateral stiffness (left axis) and payload sag (right axis)'\nset ylabel 'lateral stiffness (N/um)'\n"
+         "set y2label 'payload sag (um)'\nset y2tics\nset ytics nomirror\nset y2range [*:*]\nplot ";
+    for (std::size_t l = 0; l < loads_.size(); ++l)
+      s += std::string(l ? ", " : "") + block(l) + " using 1:6 with linespoints" + solid(l == 0 ? kBlue : kVermillion) +
+           " title 'lateral stiffness, " + loadName(l) + "'";
+    s += ", " + formatNumber(boundOf(4, false)) + dash(kBlue) + " title 'required " + formatNumber(boundOf(4, false)) + " N/um', " +
+         block(0) + " using 1:7 axes x1y2 with linespoints" + solid(kGreen) + " title 'payload sag', " + block(marks_at + 4) +
+         " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing'\n";
+    s += "unset y2label\nunset y2tics\nset ytics mirror\n";
+    // Panel 4: safety factor.
+    s += "set title 'smallest hinge safety factor over the moves (eq. 2)'\nset ylabel 'safety factor'\nplot ";
+    for (std::size_t l = 0; l < loads_.size(); ++l)
+      s += std::string(l ? ", " : "") + block(l) + " using 1:8 with linespoints" + solid(l == 0 ? kBlue : kVermillion) + " title '" +
+           loadName(l) + "'";
+    s += ", " + formatNumber(boundOf(5, false)) + dash(kBlue) + " title 'required " + formatNumber(boundOf(5, false)) + "', " +
+         block(marks_at + 5) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing'\nunset multiplot\n";
+    p.data = data;
+    p.script = s;
+    return p;
   }
 
- private:
   HexapodConfig config_;
   StaticOptions solver_;
-  std::vector<double> factors_;
+  std::vector<Sweep> sweeps_;
+  std::vector<bool> loads_;
+  bool log_;
   double translation_, rotation_;
+  std::string scenario_;
 };
 
 }  // namespace
 
 ScenarioKind hingeSweepKind() {
   return {"hinge_sweep",
-          "bending, torsion, axial and shear hinge stiffness scaled 0.1x to 10x: Table 3 errors and lateral stiffness",
+          "the hinge study: named hinge stiffnesses swept (absolute or factors, linear or log, payload on/off/both) "
+          "against Table 3 errors, safety, lateral stiffness, sag and first modes, with each bound's crossing",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
             YamlMap& parameters = in.parameters;
-            const double low = parameters.quantity("lowest_factor", Range::positive(1e3));
-            const double high = parameters.quantity("highest_factor", Range::positive(1e3));
-            const int points = parameters.integer("points", Range::closed(2, 100));
+            const int points = parameters.integer("points", Range::closed(2, 200));
+            const std::string spacing = parameters.choice("spacing", {"linear", "log"});
+            const std::string payload = parameters.choice("payload", {"on", "off", "both"});
             const double translation = parameters.quantity("translation_mm", Range::positive(1e3));
             const double rotation = parameters.quantity("rotation_deg", Range::positive(45));
-            if (!in.clean()) return nullptr;
-            if (!(high > low)) {
-              in.problem(parameters, "highest_factor", formatNumber(high),
-                         "must be above lowest_factor (" + formatNumber(low) + ")");
-              return nullptr;
+            std::vector<Sweep> sweeps;
+            for (YamlMap& entry : parameters.mapList("sweep")) {
+              Sweep sweep;
+              std::vector<std::string> names;
+              std::vector<std::string> options;
+              for (const StiffnessKind& k : kStiffnesses) options.push_back(k.name);
+              // One name, or a list of names.
+              if (entry.isScalar("stiffness")) {
+                names.push_back(entry.choice("stiffness", options));
+              } else {
+                names = entry.choiceList("stiffness", options);
+              }
+              for (const std::string& n : names)
+                for (int k = 0; k < int(std::size(kStiffnesses)); ++k)
+                  if (n == kStiffnesses[k].name && std::find(sweep.stiffnesses.begin(), sweep.stiffnesses.end(), k) == sweep.stiffnesses.end())
+                    sweep.stiffnesses.push_back(k);
+              // The range: factors, or absolute in the stiffness's unit (one stiffness, or several of one unit).
+              const bool factors = entry.has("from_factor") || entry.has("to_factor");
+              double from = kNaN, to = kNaN;
+              std::string to_key = "to_factor";
+              if (factors) {
+                from = entry.quantity("from_factor", Range::positive(1e3));
+                to = entry.quantity("to_factor", Range::positive(1e3));
+              } else if (!sweep.stiffnesses.empty()) {
+                const bool rotational = kStiffnesses[sweep.stiffnesses.front()].rotational;
+                for (const int k : sweep.stiffnesses)
+                  if (kStiffnesses[k].rotational != rotational)
+                    in.problem(entry, "stiffness", "[...]",
+                               "stiffnesses of different units (N*m/rad and N/m) can be swept together only as factors "
+                               "(from_factor, to_factor)");
+                const std::string unit = rotational ? "_Nm_per_rad" : "_N_per_m";
+                to_key = "to" + unit;
+                from = entry.quantity("from" + unit, Range::positive(1e15));
+                to = entry.quantity("to" + unit, Range::positive(1e15));
+                sweep.absolute = true;
+              }
+              entry.finish();
+              if (std::isfinite(from) && std::isfinite(to) && !(to > from))
+                in.problem(entry, to_key, formatNumber(to), "the range must rise: to above from (" + formatNumber(from) + ")");
+              else if (std::isfinite(from) && std::isfinite(to))
+                for (int k = 0; k < points; ++k) {
+                  const double s = double(k) / (points - 1);
+                  sweep.values.push_back(spacing == "log" ? from * std::pow(to / from, s) : from + (to - from) * s);
+                }
+              sweeps.push_back(std::move(sweep));
             }
-            std::vector<double> factors;
-            for (int k = 0; k < points; ++k) factors.push_back(low * std::pow(high / low, double(k) / (points - 1)));
-            return std::make_unique<HingeSweepJob>(in.context.hexapod, in.context.solver, factors, translation, rotation);
+            if (!in.clean()) return nullptr;
+            std::vector<bool> loads = payload == "both" ? std::vector<bool>{false, true} : std::vector<bool>{payload == "on"};
+            return std::make_unique<HingeSweepJob>(in.context.hexapod, in.context.solver, sweeps, loads, spacing == "log",
+                                                   translation, rotation, in.context.name);
           }};
 }
 

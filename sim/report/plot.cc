@@ -14,6 +14,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A complete SVG: gnuplot ends it with the closing tag.
+bool isCompleteSvg(const fs::path& path) {
+  std::string content = readFile(path.string()).value_or("");
+  while (!content.empty() && (content.back() == '\n' || content.back() == ' ')) content.pop_back();
+  return content.size() > 6 && content.compare(content.size() - 6, 6, "</svg>") == 0;
+}
+
 // A complete PNG: the signature first and the IEND chunk last (a file cut short by a full disk
 // has the first and not the second).
 bool isCompletePng(const fs::path& path) {
@@ -62,7 +69,7 @@ bool hasFinitePoint(const std::string& data) {
 }
 
 PlotOutcome renderPlot(const Plot& plot, const std::string& folder) {
-  const std::string data = plot.name + ".dat", script = plot.name + ".gp", png = plot.name + ".png";
+  const std::string data = plot.name + ".dat", script = plot.name + ".gp", png = plot.name + ".png", svg = plot.name + ".svg";
   if (!hasFinitePoint(plot.data))
     return {PlotOutcome::Status::kNoData, png + " not drawn: its data has no point (no solve of it converged)"};
   const fs::path dir(folder);
@@ -70,19 +77,28 @@ PlotOutcome renderPlot(const Plot& plot, const std::string& folder) {
   for (std::size_t at = body.find("'DATA'"); at != std::string::npos; at = body.find("'DATA'", at))
     body.replace(at, 6, "'" + data + "'");
   writeFileAtomically((dir / data).string(), plot.data);
-  writeFileAtomically((dir / script).string(),
-                      "set terminal pngcairo noenhanced size 900,650\nset output '" + png + "'\n" + body);
-  const ProgramResult run = runProgram({"gnuplot", script}, folder);
+  // The same script twice: a PNG to look at and an SVG (vector) for reports. Each run resets
+  // gnuplot's state, which a multiplot's replot would not.
+  const std::string size = std::to_string(plot.width) + "," + std::to_string(plot.height);
+  const std::string terminals[2] = {"set terminal pngcairo noenhanced size " + size + " font 'sans,11'\nset output '" + png + "'\n",
+                                    "set terminal svg noenhanced size " + size + " font 'sans,11'\nset output '" + svg + "'\n"};
+  ProgramResult run;
+  for (const std::string& terminal : terminals) {
+    writeFileAtomically((dir / script).string(), terminal + body);
+    run = runProgram({"gnuplot", script}, folder);
+    if (!run.succeeded()) break;
+  }
   fs::remove(dir / data);
   fs::remove(dir / script);
-  if (!run.succeeded() || !isCompletePng(dir / png)) {
+  if (!run.succeeded() || !isCompletePng(dir / png) || !isCompleteSvg(dir / svg)) {
     fs::remove(dir / png);
+    fs::remove(dir / svg);
     std::string output = run.output;
     while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
     std::string why = !run.started ? "gnuplot could not be started"
                       : run.timed_out ? "gnuplot ran out of time"
                       : run.exit_code != 0 ? "gnuplot exited with status " + std::to_string(run.exit_code)
-                                          : "gnuplot's PNG is incomplete (is the disk full?)";
+                                          : "gnuplot's PNG or SVG is incomplete (is the disk full?)";
     return {PlotOutcome::Status::kFailed, "cannot draw " + png + ": " + why + (output.empty() ? "" : ": " + output)};
   }
   return {PlotOutcome::Status::kDrawn, ""};

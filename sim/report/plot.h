@@ -14,7 +14,7 @@ const std::string& gnuplotVersion();
 
 struct PlotOutcome {
   enum class Status {
-    kDrawn,   // <name>.png is complete
+    kDrawn,   // <name>.png and <name>.svg are complete
     kNoData,  // nothing to draw: no line of the data has only finite numbers (every solve failed)
     kFailed,  // gnuplot failed or its PNG is incomplete (a full disk, a bug in the script)
   };
@@ -22,9 +22,10 @@ struct PlotOutcome {
   std::string message;  // why not drawn; empty when drawn
 };
 
-/// Renders `plot` into `folder` as <name>.png. gnuplot runs in `folder` on files of fixed names
-/// (<name>.dat, <name>.gp), so no path reaches its script; both are removed afterwards, and so
-/// is a PNG that is not complete. Throws when the data or script cannot be written.
+/// Renders `plot` into `folder` as <name>.png and <name>.svg. gnuplot runs in `folder` on files of
+/// fixed names (<name>.dat, <name>.gp), so no path reaches its script; both are removed
+/// afterwards, and so are a PNG and SVG that are not both complete. Throws when the data or
+/// script cannot be written.
 PlotOutcome renderPlot(const Plot& plot, const std::string& folder);
 
 /// Whether some line of plot data is a point: at least two fields, each a finite number.

@@ -43,10 +43,11 @@ struct ResultTable {
 };
 
 struct Plot {
-  std::string name;    // file stem: <scenario>/<name>.png
-  std::string title;
+  std::string name;    // file stem: <scenario>/<name>.png and <name>.svg
+  std::string title;   // the plot's title (the script draws it: `set title` or a multiplot title)
   std::string data;    // whitespace-separated columns, one point per line, blank lines split blocks
   std::string script;  // gnuplot commands after terminal/output are set; the data file is 'DATA'
+  int width = 1000, height = 700;  // pixels of the PNG (the SVG has the same size in points)
 };
 
 /// A text file a kind writes beside its tables (a table for another program to load).

@@ -4,6 +4,7 @@ hexbench_add_test(sim_kinds_test
     failed_solves_test.cc
     key_coverage_test.cc
     geometry_forms_test.cc
+    hinge_sweep_test.cc
     scenario_test.cc
     table3_test.cc
   LIBS hexbench::sim_kinds yaml-cpp GTest::gmock)

@@ -62,8 +62,10 @@ INSTANTIATE_TEST_SUITE_P(
               "paper_um"}},
         Case{"helix", "{steps: 100}", {"t", "x_mm", "y_mm", "z_mm"}},
         Case{"elevation_sweep", "{step_deg: 45}", {"elevation_deg"}},
-        Case{"hinge_sweep", "{lowest_factor: 0.5, highest_factor: 2, points: 2, translation_mm: 6, rotation_deg: 0.6}",
-             {"factor"}},
+        Case{"hinge_sweep",
+             "{sweep: [{stiffness: bending, from_factor: 0.5, to_factor: 2}], points: 2, spacing: log, payload: both, "
+             "translation_mm: 6, rotation_deg: 0.6}",
+             {"factor", "value_Nm_per_rad", "value_N_per_m"}},
         Case{"resolution",
              "{translation_axis: x, rotation_axis: gamma, translation_step_um: 0.3, rotation_step_arcsec: 0.5, "
              "segments: 2, sample_time_s: 0.1, settle_time_s: 1, sensors: {resolution_um: 0.03, linear_error_ratio: 3e-4, "

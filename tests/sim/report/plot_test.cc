@@ -47,13 +47,16 @@ Plot line(const std::string& data, const std::string& script = "plot 'DATA' usin
   return {"curve", "A curve", data, script};
 }
 
-TEST_F(PlotRendering, DrawsACompletePngAndLeavesOnlyIt) {
+TEST_F(PlotRendering, DrawsACompletePngAndSvgAndLeavesOnlyThem) {
   const PlotOutcome outcome = renderPlot(line("0 0\n1 1\n2 4\n"), dir_.string());
   EXPECT_EQ(outcome.status, PlotOutcome::Status::kDrawn) << outcome.message;
-  EXPECT_EQ(files(), std::vector<std::string>{"curve.png"});
+  EXPECT_EQ(files(), (std::vector<std::string>{"curve.png", "curve.svg"}));
   const std::string png = readFile((dir_ / "curve.png").string()).value_or("");
   ASSERT_GT(png.size(), 100u);
   EXPECT_EQ(png.substr(png.size() - 8, 4), "IEND");
+  const std::string svg = readFile((dir_ / "curve.svg").string()).value_or("");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
 }
 
 TEST_F(PlotRendering, DataWithoutAPointIsNotDrawnAndSaysWhy) {

@@ -1,0 +1,78 @@
+// The hinge study (issue 15): its bound crossings checked through another kind, and its input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "common/config_error.h"
+#include "sim/kinds/scenario.h"
+
+namespace hexbench::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kScenarios = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/";
+
+const ResultTable& tableNamed(const ResultSet& r, const std::string& name) {
+  for (const ResultTable& t : r.tables)
+    if (t.name == name) return t;
+  throw std::runtime_error("no table " + name);
+}
+
+// The engineer's question, "how stiff may the bending be before the parasitic rotation passes
+// 0.65 arcsec with the payload?", answered by bisection; then checked by the table3 kind on the
+// hexapod with that bending stiffness written into its YAML, 0.5 % below and above the crossing:
+// the largest parasitic rotation of the translation moves with the payload must lie on either
+// side of 0.65 arcsec. (The bisection stops at 1e-4 of the value; measured: 3190 N m/rad.)
+TEST(HingeSweep, ACrossingIsWhereTheTable3KindSeesTheBoundCrossed) {
+  const std::string study = "schema_version: 1\nkind: hinge_sweep\nhexapod: " + kScenarios +
+                            "hexapod.yaml\nparameters:\n  sweep: [{stiffness: bending, from_Nm_per_rad: 1000, "
+                            "to_Nm_per_rad: 10000}]\n  points: 4\n  spacing: log\n  payload: on\n  translation_mm: 6\n"
+                            "  rotation_deg: 0.6\n";
+  const ResultSet r = parseScenario(study, kScenarios + "probe.yaml").job->run();
+  const ResultTable& crossings = tableNamed(r, "hinge_sweep_crossings");
+  double at = std::nan("");
+  for (std::size_t k = 0; k < crossings.rows.size(); ++k)
+    if (crossings.rows[k][2].text == "parasitic rotation") at = crossings.rows[k][5].number;
+  ASSERT_TRUE(std::isfinite(at));
+  EXPECT_NEAR(at, 3190.0, 30.0);  // the default suite's figure, to the grid's independence
+  for (const double side : {0.995, 1.005}) {
+    const std::string table3 = "schema_version: 1\nkind: table3\nhexapod:\n  include: " + kScenarios +
+                               "hexapod.yaml\n  hinge: {bending_stiffness_Nm_per_rad: " + std::to_string(at * side) +
+                               "}\nparameters: {translation_mm: 6, rotation_deg: 0.6}\n";
+    const ResultSet t = parseScenario(table3, kScenarios + "probe.yaml").job->run();
+    const ResultTable& moves = tableNamed(t, "table3");
+    double worst = 0.0;
+    for (std::size_t row = 6; row < 9; ++row) worst = std::max(worst, moves.rows[row][11].number);  // loaded x, y, z
+    EXPECT_EQ(moves.columns[11].name, "parasitic_arcsec");
+    if (side < 1.0) EXPECT_LT(worst, 0.65) << at * side;
+    else EXPECT_GT(worst, 0.65) << at * side;
+  }
+}
+
+TEST(HingeSweep, BadInputIsSaidWithItsKey) {
+  const auto problems = [](const std::string& parameters) {
+    try {
+      parseScenario("schema_version: 1\nkind: hinge_sweep\nhexapod: " + kScenarios + "hexapod.yaml\nparameters:\n" + parameters +
+                        "  points: 3\n  spacing: log\n  payload: both\n  translation_mm: 6\n  rotation_deg: 0.6\n",
+                    kScenarios + "probe.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_THAT(problems("  sweep: [{stiffness: [bending, axial], from_Nm_per_rad: 1, to_Nm_per_rad: 2}]\n"),
+              HasSubstr("can be swept together only as factors"));
+  EXPECT_THAT(problems("  sweep: [{stiffness: bending, from_Nm_per_rad: 2000, to_Nm_per_rad: 1000}]\n"),
+              HasSubstr("parameters.sweep[0].to_Nm_per_rad = 1000: the range must rise"));
+  EXPECT_THAT(problems("  sweep: [{stiffness: bend, from_factor: 1, to_factor: 2}]\n"),
+              HasSubstr("must be one of bending, torsion, axial, shear"));
+  EXPECT_THAT(problems("  sweep: [{stiffness: [torsion, torsion], from_factor: 1, to_factor: 2}]\n"), HasSubstr("is named twice"));
+  EXPECT_THAT(problems("  sweep: [{stiffness: axial, from_Nm_per_rad: 1, to_Nm_per_rad: 2}]\n"), HasSubstr("from_N_per_m"));
+  EXPECT_EQ(problems("  sweep: [{stiffness: [torsion, bending], from_Nm_per_rad: 100, to_Nm_per_rad: 2000}]\n"), "");
+}
+
+}  // namespace
+}  // namespace hexbench::sim
