@@ -261,9 +261,9 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
         // gnuplot instances started at the same moment can trip over each other (font cache);
         // a second attempt nearly always succeeds. A plot that still fails fails the scenario
         // (its folder is not put in place); one with nothing to draw is only noted.
-        PlotOutcome plot = renderPlot(p, staging.string());
+        PlotOutcome plot = renderPlot(p, staging.string(), files.plot_heading);
         for (int attempt = 1; attempt < 3 && plot.status == PlotOutcome::Status::kFailed; ++attempt)
-          plot = renderPlot(p, staging.string());
+          plot = renderPlot(p, staging.string(), files.plot_heading);
         if (plot.status == PlotOutcome::Status::kFailed) throw std::runtime_error(plot.message);
         if (plot.status == PlotOutcome::Status::kNoData) notes.push_back(plot.message);
       }

@@ -30,6 +30,7 @@ struct ResultFiles {
   std::string description;  // for report.md
   std::string record_json;  // record.json, complete
   const ResultSet* results = nullptr;
+  std::string plot_heading;  // second line of every plot's title: the scenario and the hexapod
 };
 
 class OutputFolder {

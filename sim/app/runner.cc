@@ -16,6 +16,7 @@
 #include "common/units.h"
 #include "sim/app/build_info.h"
 #include "sim/app/result_folder.h"
+#include "sim/kinds/moves.h"
 #include "sim/kinds/scenario.h"
 #include "sim/report/golden.h"
 #include "sim/report/plot.h"
@@ -230,7 +231,8 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
         ResultSet results = scenario.job->run();
         applyDeclaredTolerances(scenario.context, results);
         o.warnings = out.write({scenario.context.name, scenario.context.description + "\n\n" + posePoint(scenario.context.hexapod),
-                                recordJson(scenario, results, options), &results},
+                                recordJson(scenario, results, options), &results,
+                                "scenario " + scenario.context.name + ", " + hexapodTitle(scenario.context.hexapod)},
                                [] { return stopSignal() != 0; });
         if (stopSignal() != 0) {
           o.interrupted = true;

@@ -26,9 +26,11 @@ class HelixJob : public ScenarioJob {
     ResultSet result;
     Plot position, orientation;
     position.name = "helix_position_error";
-    position.title = "Position error along the helix";
+    position.title = "Position error along the helix of eq. 14 (Fig. 9)";
     orientation.name = "helix_orientation_error";
-    orientation.title = "Orientation error along the helix";
+    orientation.title = "Orientation error along the helix of eq. 14 (Fig. 9)";
+    std::string data;
+    kinematics::Vector6d sag[2];  // the home command's error at each load: the structure's sag
     const double nan = std::numeric_limits<double>::quiet_NaN();
     // The largest error over the solves that converged; none when no solve did.
     std::optional<double> worst[2];
@@ -47,6 +49,7 @@ class HelixJob : public ScenarioJob {
                    {"ealpha_arcsec", 4, tol}, {"ebeta_arcsec", 4, tol}, {"egamma_arcsec", 4, tol},
                    {"orientation_error_arcsec", 4, tol}};
       t.in_report = false;
+      std::vector<kinematics::Vector6d> errors;
       for (int k = 0; k <= steps_; ++k) {
         const double s = double(k) / steps_;
         // eq. 14: x = −2cos(2πt), y = 2sin(2πt), z = 20t/7 (mm), no rotation.
@@ -67,24 +70,60 @@ class HelixJob : public ScenarioJob {
         for (int i = 3; i < 6; ++i) cells.push_back(Cell::of(e[i] / kArcsec));
         cells.push_back(Cell::of(rot));
         t.addRow(std::move(cells), r.status);
-        char line[96];
-        std::snprintf(line, sizeof line, "%.6g %.9g %.9g\n", s, pos, rot);
-        position.data += line;
+        errors.push_back(e);
       }
-      position.data += "\n\n";
+      // The sag at home, solved after the path so that the path's warm starts are unchanged.
+      const MoveResult at_home = solveMove(workspace, -1, 0.0, true);
+      sag[loaded] = at_home.converged ? at_home.error : kinematics::Vector6d::Constant(nan);
+      // Per point: t, then the motion's error (the error minus the sag at home) x, y, z in um and
+      // alpha, beta, gamma in arcsec, then the whole error's size in um and arcsec.
+      for (std::size_t k = 0; k < errors.size(); ++k) {
+        const kinematics::Vector6d m = errors[k] - sag[loaded];
+        char line[256];
+        std::snprintf(line, sizeof line, "%.6g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", double(k) / steps_, m[0] / kUm,
+                      m[1] / kUm, m[2] / kUm, m[3] / kArcsec, m[4] / kArcsec, m[5] / kArcsec, errors[k].head<3>().norm() / kUm,
+                      errors[k].tail<3>().norm() / kArcsec);
+        data += line;
+      }
+      data += "\n\n";
       result.tables.push_back(std::move(t));
       tally(result, workspace);
     }
-    orientation.data = position.data;
-    position.script = "set xlabel 't'\nset ylabel 'position error (um)'\nset grid\n"
-                      "plot 'DATA' index 0 using 1:2 with lines title 'platform alone', 'DATA' index 1 using 1:2 with lines title '" + config_.payloadLabel() + "'\n";
-    orientation.script = "set xlabel 't'\nset ylabel 'orientation error (arcsec)'\nset grid\n"
-                         "plot 'DATA' index 0 using 1:3 with lines title 'platform alone', 'DATA' index 1 using 1:3 with lines title '" + config_.payloadLabel() + "'\n";
+    // Two panels each: the motion's error per component (relative to the sagged home, the part
+    // the path itself causes), and the size of the whole error with the sag at home beside it.
+    const std::string payload = config_.payloadLabel();
+    const auto panels = [&](bool translation) {
+      const char* unit = translation ? "um" : "arcsec";
+      const int first = translation ? 2 : 5, whole = translation ? 8 : 9;
+      const char* names[3] = {translation ? "x" : "alpha", translation ? "y" : "beta", translation ? "z" : "gamma"};
+      const double sag_alone = (translation ? sag[0].head<3>().norm() / kUm : sag[0].tail<3>().norm() / kArcsec);
+      const double sag_loaded = (translation ? sag[1].head<3>().norm() / kUm : sag[1].tail<3>().norm() / kArcsec);
+      std::string s = "set multiplot layout 2,1 title TITLE\nset grid\nset xlabel 'path parameter t of eq. 14'\n"
+                      "set key below font ',9' maxrows 2\n";
+      s += std::string("set title 'error of the motion: each component relative to the sagged home pose'\n") +
+           "set ylabel '" + (translation ? "position" : "orientation") + " error (" + unit + ")'\nplot ";
+      for (int c = 0; c < 3; ++c)
+        s += std::string(c ? ", " : "") + "'DATA' index 0 using 1:" + std::to_string(first + c) + " with lines lt " +
+             std::to_string(c + 1) + " title '" + names[c] + ", platform alone', 'DATA' index 1 using 1:" +
+             std::to_string(first + c) + " with lines lt " + std::to_string(c + 1) + " dt 2 title '" + names[c] + ", " + payload + "'";
+      s += "\nset title 'the whole error (output minus desired) and the sag at home'\nset yrange [0:*]\nplot ";
+      s += "'DATA' index 0 using 1:" + std::to_string(whole) + " with lines lt 1 title 'whole, platform alone', 'DATA' index 1 using 1:" +
+           std::to_string(whole) + " with lines lt 4 title 'whole, " + payload + "'";
+      if (std::isfinite(sag_alone)) s += ", " + formatNumber(sag_alone, 9) + " with lines lt 1 dt 2 title 'sag at home, platform alone: " + formatNumber(sag_alone, 3) + " " + unit + "'";
+      if (std::isfinite(sag_loaded)) s += ", " + formatNumber(sag_loaded, 9) + " with lines lt 4 dt 2 title 'sag at home, " + payload + ": " + formatNumber(sag_loaded, 3) + " " + unit + "'";
+      return s + "\nunset multiplot\n";
+    };
+    position.data = orientation.data = data;
+    position.script = panels(true);
+    orientation.script = panels(false);
+    position.height = orientation.height = 900;
     result.plots.push_back(std::move(position));
     result.plots.push_back(std::move(orientation));
     result.tables[0].notes = "Trajectory of eq. 14 commanded with the rigid IK and the passive-spiral correction; errors are "
                              "output minus desired under gravity at zenith (so they include the sag), the rotation as "
-                             "the vector log(R R_desired^T) about B's axes. See the PNG plots (like the paper's Fig. 9) and the CSV files.";
+                             "the vector log(R R_desired^T) about B's axes. See the PNG plots (like the paper's Fig. 9: each component "
+                             "of the motion's own error, relative to the sagged home pose, and the whole error beside the "
+                             "sag at home) and the CSV files.";
     const auto largest = [](const std::optional<double>& um) {
       if (!um) return std::string("none (no solve converged)");
       char text[32];

@@ -92,9 +92,9 @@ constexpr const char* kPurple = "#CC79A7";
 class HingeSweepJob : public ScenarioJob {
  public:
   HingeSweepJob(HexapodConfig config, StaticOptions solver, std::vector<Sweep> sweeps, std::vector<bool> loads,
-                bool log_spacing, double translation, double rotation, std::string scenario)
+                bool log_spacing, double translation, double rotation)
       : config_(std::move(config)), solver_(solver), sweeps_(std::move(sweeps)), loads_(std::move(loads)),
-        log_(log_spacing), translation_(translation), rotation_(rotation), scenario_(std::move(scenario)) {}
+        log_(log_spacing), translation_(translation), rotation_(rotation) {}
 
   ResultSet run() const override {
     ResultSet result;
@@ -363,7 +363,7 @@ class HingeSweepJob : public ScenarioJob {
             const ResultTable& crossings) const {
     Plot p;
     p.name = sweeps_.size() == 1 ? "hinge_sweep" : "hinge_sweep_" + std::to_string(index + 1);
-    p.title = scenario_ + ": " + sweep.label() + " stiffness study, " + hexapodTitle(config_);
+    p.title = "Hinge study: " + sweep.label() + " stiffness against Table 3, safety, lateral stiffness and sag";
     std::string data;
     for (std::size_t l = 0; l < loads_.size(); ++l) {
       for (std::size_t k = 0; k < sweep.values.size(); ++k) {
@@ -394,7 +394,7 @@ class HingeSweepJob : public ScenarioJob {
             : sweep.label() + " stiffness, factor on each hinge value";
     p.width = 1500;
     p.height = 1150;
-    std::string s = "set multiplot layout 2,2 title \"" + p.title + "\" font ',14'\nset grid\n"
+    std::string s = "set multiplot layout 2,2 title TITLE font ',14'\nset grid\n"
                     "set key outside below left Left reverse maxrows 4 font ',9' samplen 2\n"
                     "set xrange [" + formatNumber(sweep.values.front(), 9) + ":" + formatNumber(sweep.values.back(), 9) + "]\n"
                     "set yrange [0:*]\n";  // from zero, so that every bound line shows
@@ -458,7 +458,6 @@ class HingeSweepJob : public ScenarioJob {
   std::vector<bool> loads_;
   bool log_;
   double translation_, rotation_;
-  std::string scenario_;
 };
 
 }  // namespace
@@ -523,7 +522,7 @@ ScenarioKind hingeSweepKind() {
             if (!in.clean()) return nullptr;
             std::vector<bool> loads = payload == "both" ? std::vector<bool>{false, true} : std::vector<bool>{payload == "on"};
             return std::make_unique<HingeSweepJob>(in.context.hexapod, in.context.solver, sweeps, loads, spacing == "log",
-                                                   translation, rotation, in.context.name);
+                                                   translation, rotation);
           }};
 }
 

@@ -71,6 +71,7 @@ class LateralStiffnessJob : public ScenarioJob {
         model.geometry(), home, config_.legAxialStiffness(), Eigen::Vector3d::Zero());
     const Eigen::Vector3d none = Eigen::Vector3d::Zero();
     double stiffness[2] = {0, 0};
+    LineFit fits[2];
     for (int axis = 0; axis < 2; ++axis) {
       const std::string axis_name = kinematics::kPoseAxisNames[std::size_t(axis)];
       // 0 → max → 0 in `steps` equal steps each way, as the paper's push-pull gauge (Fig. 14).
@@ -103,6 +104,7 @@ class LateralStiffnessJob : public ScenarioJob {
       workspace.setExternalLoad(none, none, none);
       const LineFit fit = fitLine(displacements, forces);
       stiffness[axis] = failed ? nan : fit.slope;
+      fits[axis] = fit;
       const paper::Figure& measured = axis == 0 ? paper::kMeasuredLateralStiffnessX : paper::kMeasuredLateralStiffnessY;
       summary.addRow({Cell::of(axis_name), Cell::of(failed ? nan : fit.slope), Cell::of(failed ? nan : fit.r_squared),
                       Cell::of(paper::kSimulatedLateralStiffness.value), Cell::of(measured.value),
@@ -149,19 +151,38 @@ class LateralStiffnessJob : public ScenarioJob {
     result.tables.push_back(std::move(summary));
     result.tables.push_back(std::move(sag));
     result.tables.push_back(std::move(points));
-    Plot plot;
-    plot.name = "lateral_stiffness";
-    plot.title = "Lateral stiffness";
-    plot.data = data;
-    plot.script = "set xlabel 'displacement (um)'\nset ylabel 'force (N)'\nset key left top\nset grid\n"
-                  "plot 'DATA' index 0 using 1:2 with linespoints title 'x', 'DATA' index 1 using 1:2 with linespoints title 'y'\n";
-    result.plots.push_back(std::move(plot));
     auto figure = [](double k) {
       if (!std::isfinite(k)) return std::string("not converged");
       char text[32];
       std::snprintf(text, sizeof text, "%.2f N/um", k);
       return std::string(text);
     };
+    // The push-pull points of x and y, each axis's fitted line with its slope, and lines of the
+    // paper's slopes through the origin (simulated 139.71, measured 131.6 along x and 133.0 along y).
+    Plot plot;
+    plot.name = "lateral_stiffness";
+    plot.title = "Lateral stiffness: push-pull at " + config_.posePointName() + (payload_ ? ", with the payload" : ", platform alone");
+    plot.data = data;
+    std::string script = "set xlabel 'displacement along the push (um)'\nset ylabel 'force (N)'\nset key left top\nset grid\n"
+                         "set xrange [0:*]\nset yrange [0:*]\n";
+    for (int axis = 0; axis < 2; ++axis)
+      if (std::isfinite(stiffness[axis]))
+        script += "fit" + std::to_string(axis) + "(d) = " + formatNumber(fits[axis].slope, 12) + " * d + " +
+                  formatNumber(fits[axis].intercept, 12) + "\n";
+    script += "plot 'DATA' index 0 using 1:2 with points pt 6 ps 1.4 lt 1 title 'x, push and release', "
+              "'DATA' index 1 using 1:2 with points pt 2 ps 1.2 lt 2 title 'y, push and release'";
+    for (int axis = 0; axis < 2; ++axis)
+      if (std::isfinite(stiffness[axis]))
+        script += ", fit" + std::to_string(axis) + "(x) with lines lt " + std::to_string(axis + 1) + " title '" +
+                  (axis == 0 ? "x" : "y") + " fit: " + figure(stiffness[axis]) + "'";
+    const std::string who = config_.isDefaultHexapod() ? "paper" : "paper (its hexapod)";
+    script += ", " + formatNumber(paper::kSimulatedLateralStiffness.value) + " * x with lines lt 3 dt 2 title '" + who +
+              " simulated: " + paper::kSimulatedLateralStiffness.printed + " N/um', " +
+              formatNumber(paper::kMeasuredLateralStiffnessX.value) + " * x with lines lt 4 dt 3 title '" + who + " measured x: " +
+              paper::kMeasuredLateralStiffnessX.printed + " N/um', " + formatNumber(paper::kMeasuredLateralStiffnessY.value) +
+              " * x with lines lt 5 dt 4 title '" + who + " measured y: " + paper::kMeasuredLateralStiffnessY.printed + " N/um'\n";
+    plot.script = script;
+    result.plots.push_back(std::move(plot));
     result.summary = "x " + figure(stiffness[0]) + ", y " + figure(stiffness[1]) +
                      (config_.isDefaultHexapod() ? " (paper: " : " (the paper's hexapod: ") +
                      paper::kSimulatedLateralStiffness.printed + " simulated, " + paper::kMeasuredLateralStiffnessX.printed +

@@ -1,6 +1,8 @@
 // The paper's resolution and repeatability experiments (sections 6.3, 6.4) on the virtual rig.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "common/paper.h"
@@ -41,12 +43,17 @@ std::vector<std::pair<std::string, ErrorSources>> configurations() {
 }
 
 // The gnuplot script of a plot with one data block per tested axis (translation first, then
-// rotation), both drawn with `style`.
-std::string twoAxisPlotScript(const std::string& xlabel, const std::string& ylabel, const std::string& style,
-                              int translation_axis, int rotation_axis) {
-  return "set xlabel '" + xlabel + "'\nset ylabel '" + ylabel + "'\nset grid\nplot 'DATA' index 0 using 1:2 with " +
-         style + " title '" + axisName(translation_axis) + " (um)', 'DATA' index 1 using 1:2 with " + style + " title '" +
-         axisName(rotation_axis) + " (arcsec)'\n";
+// rotation): two panels, one per axis and unit; `plot` gives the plot command of a panel from its
+// block index, unit and axis name.
+std::string twoAxisPlotScript(const std::string& xlabel, const std::string& quantity, int translation_axis, int rotation_axis,
+                              const std::function<std::string(int, const std::string&, const std::string&)>& plot) {
+  std::string s = "set multiplot layout 2,1 title TITLE\nset grid\nset key below font ',9' maxrows 3\nset xlabel '" +
+                  xlabel + "'\n";
+  for (int block = 0; block < 2; ++block) {
+    const std::string axis = axisName(block == 0 ? translation_axis : rotation_axis), unit = block == 0 ? "um" : "arcsec";
+    s += "set title '" + axis + " axis'\nset ylabel '" + quantity + " (" + unit + ")'\n" + plot(block, unit, axis) + "\n";
+  }
+  return s + "unset multiplot\n";
 }
 
 // The measurement chain and the lab, from the scenario's `sensors` map (units in the keys).
@@ -148,8 +155,9 @@ class ExperimentJob : public ScenarioJob {
   }
 
   // The plot script: one data block per tested axis (translation first), drawn with `style`.
-  std::string plotScript(const std::string& xlabel, const std::string& ylabel, const std::string& style) const {
-    return twoAxisPlotScript(xlabel, ylabel, style, setup_.translation_axis, setup_.rotation_axis);
+  std::string plotScript(const std::string& xlabel, const std::string& quantity,
+                         const std::function<std::string(int, const std::string&, const std::string&)>& plot) const {
+    return twoAxisPlotScript(xlabel, quantity, setup_.translation_axis, setup_.rotation_axis, plot);
   }
 
   ResultSet result(ResultSet r, ResultTable table, std::vector<Plot> plots, const std::string& experiment) const {
@@ -228,8 +236,8 @@ class ResolutionJob : public ExperimentJob {
         for (double& r : readings) r -= baseline;
         if (run.plotted()) {
           for (const double r : readings) {
-            char line[64];
-            std::snprintf(line, sizeof line, "%.6g %.9g\n", time, r / unit);
+            char line[96];
+            std::snprintf(line, sizeof line, "%.6g %.9g %.9g\n", time, r / unit, j * step / unit);
             steps.data += line;
             time += 1.0 / setup_.sensors.sample_rate;
           }
@@ -262,8 +270,18 @@ class ResolutionJob : public ExperimentJob {
               "within half a step of the command. Paper (section " + paper::kTranslationResolution.section + ", Table 4): " +
               paper::kTranslationResolution.printed + " um and " + paper::kRotationResolution.printed +
               " arcsec resolved. The rows with one source off show which source limits the resolution.";
-    steps.script = plotScript("time (s)", "reading", "lines");
-    errors.script = plotScript("segment", "error", "points pt 7 ps 0.3");
+    steps.script = plotScript("time (s)", "reading from the start", [](int block, const std::string& unit, const std::string&) {
+      const std::string b = "'DATA' index " + std::to_string(block);
+      return "plot " + b + " using 1:2 with points pt 7 ps 0.25 lt 1 title 'sensor readings', " + b +
+             " using 1:3 with steps lt 4 lw 2 title 'commanded (" + unit + ")'";
+    });
+    errors.script = plotScript("segment (one commanded step each)", "reading minus commanded",
+                               [](int block, const std::string&, const std::string&) {
+                                 return "plot 'DATA' index " + std::to_string(block) +
+                                        " using 1:2 with points pt 7 ps 0.25 lt 1 title 'readings', 0 with lines lt 7 dt 2 "
+                                        "title 'commanded'";
+                               });
+    steps.height = errors.height = 900;
     return result(std::move(out), std::move(t), {std::move(steps), std::move(errors)}, "resolution");
   }
   Json inputs() const override {
@@ -298,7 +316,8 @@ class RepeatabilityJob : public ExperimentJob {
                  {"paper_plus_minus", 2}, {"within_paper", 0}};
     Plot plot;
     plot.name = "repeatability";
-    plot.title = "Readings at the four positions of each cycle (all sources)";
+    plot.title = "Repeatability like Fig. 17: each visit's reading about the mean at its target (all sources)";
+    std::array<std::array<double, 3>, 2> mean_offsets{};  // per axis: the mean reading minus the command at -S, 0, +S
     ResultSet out;
     forEachRun(out, [&](const ExperimentRun& run) {
       const int axis = run.axis;
@@ -315,18 +334,27 @@ class RepeatabilityJob : public ExperimentJob {
           target[axis] += offsets[k];
           const double reading = mean(rig.read(rig.command(target, setup_.settle_time), axis, setup_.sample_time));
           at[k].push_back(reading);
-          if (run.plotted()) {
-            char line[64];
-            std::snprintf(line, sizeof line, "%d %.9g\n", 4 * c + k, (reading - offsets[k]) / unit);
-            plot.data += line;
-          }
         }
       }
-      if (run.plotted()) plot.data += "\n\n";
       // Zero is reached from both sides in every cycle, so its spread is the bidirectional one
       // (lost motion shows there); ±S are reached from one side each.
       std::vector<double> zero = at[1];
       zero.insert(zero.end(), at[3].begin(), at[3].end());
+      if (run.plotted()) {
+        // Each visit's deviation from the mean reading at its target (0 from both sides pooled,
+        // as the repeatability is), and the target's mean offset from the command for the key.
+        const double means[4] = {mean(at[0]), mean(zero), mean(at[2]), mean(zero)};
+        for (int c = 0; c < cycles_; ++c)
+          for (int k = 0; k < 4; ++k) {
+            char line[128];
+            std::snprintf(line, sizeof line, "%d %.9g %d %.9g\n", 4 * c + k, (at[k][std::size_t(c)] - means[k]) / unit, k,
+                          (means[k] - offsets[k]) / unit);
+            plot.data += line;
+          }
+        plot.data += "\n\n";
+        mean_offsets[axis < 3 ? 0 : 1] = {(means[0] - offsets[0]) / unit, (means[1] - offsets[1]) / unit,
+                                          (means[2] - offsets[2]) / unit};
+      }
       double worst = 0.0;
       for (const std::vector<double>* readings : {&at[0], &zero, &at[2]}) {
         const auto [lo, hi] = std::minmax_element(readings->begin(), readings->end());
@@ -342,7 +370,27 @@ class RepeatabilityJob : public ExperimentJob {
               paper::kTranslationRepeatability.printed + " um and +-" + paper::kRotationRepeatability.printed +
               " arcsec with steps of " + paper::kRepeatabilityTranslationStep.printed + " mm and " +
               paper::kRepeatabilityRotationStep.printed + " arcsec.";
-    plot.script = plotScript("visit", "reading minus target", "linespoints");
+    // Fig. 17's panels: each visit's mean reading about the mean at its target, coloured by the
+    // target (-S, 0 from below, +S, 0 from above; the commanded targets and each one's mean
+    // offset from the command in the key), and the paper's repeatability bound as a band.
+    plot.script = plotScript("visit (four per cycle: -S, 0, +S, 0)", "reading minus the mean at its target",
+                             [&](int block, const std::string& unit, const std::string&) {
+                               const double S = block == 0 ? translation_step_ / kUm : rotation_step_ / kArcsec;
+                               const double b = bound(block == 0 ? setup_.translation_axis : setup_.rotation_axis);
+                               const std::string d = "'DATA' index " + std::to_string(block);
+                               const char* names[4] = {"-S", "0 from below", "+S", "0 from above"};
+                               const double targets[4] = {-S, 0.0, S, 0.0};
+                               const std::array<double, 3>& offset = mean_offsets[std::size_t(block)];
+                               std::string s = "plot ";
+                               for (int k = 0; k < 4; ++k)
+                                 s += d + " using 1:($3 == " + std::to_string(k) + " ? $2 : 1/0) with points pt 7 ps 1 lt " +
+                                      std::to_string(k + 1) + " title 'at " + names[k] + ": command " +
+                                      formatNumber(targets[k], 4) + " " + unit + ", mean offset " +
+                                      formatNumber(offset[std::size_t(k == 3 ? 1 : k)], 3) + " " + unit + "', ";
+                               return s + formatNumber(b) + " with lines lt 7 dt 2 title 'paper +-" + formatNumber(b) + " " + unit +
+                                      "', " + formatNumber(-b) + " with lines lt 7 dt 2 notitle";
+                             });
+    plot.height = 900;
     return result(std::move(out), std::move(t), {std::move(plot)}, "repeatability");
   }
   Json inputs() const override {

@@ -39,7 +39,7 @@ class WorkspaceJob : public ScenarioJob {
     points.columns = {{a_.key(), 4, 1e-9, 0}, {b_.key(), 4, 1e-9, 0},
                       {"reachable", 0}, {"limiting_leg", 0}, {"limiting_quantity", 0},
                       {"stroke_margin_mm", 4, 1e-9, 1e-9}, {"hinge_margin_deg", 4, 1e-9, 1e-9}};
-    std::string data;
+    std::vector<int> category;  // per grid point: 0 reachable, else 1 + 6*kind + leg (the binding limit)
     int reachable = 0;
     for (int i = 0; i < a_.steps; ++i) {
       reportProgress(std::size_t(i), std::size_t(a_.steps));
@@ -61,15 +61,31 @@ class WorkspaceJob : public ScenarioJob {
                        Cell::of(std::string(binding != nullptr ? kinematics::toString(binding->quantity) : "-")),
                        Cell::of(stroke_margin / kMm), Cell::of(hinge_margin / kDeg)},
                       ok ? "ok" : "limit: " + limits.violations[0].describe());
-        char line[96];
-        std::snprintf(line, sizeof line, "%.9g %.9g %d\n", a_.at(i) / unit_a, b_.at(j) / unit_b, ok ? 1 : 0);
-        data += line;
+        // The binding limit of a point outside: the most violated check (stroke, base hinge stop or
+        // platform hinge stop, either bending axis, of one leg).
+        // Legs that a symmetric layout makes equal tie to rounding; the lowest-numbered of those
+        // within 1e-9 of the range of the most violated names the point, so that the map does not
+        // speckle with the rounding.
+        if (!ok && binding != nullptr) {
+          const double worst = binding->margin() / (binding->upper - binding->lower);
+          for (const kinematics::LimitCheck& c : limits.checks)
+            if (c.leg < binding->leg && c.margin() / (c.upper - c.lower) <= worst + 1e-9) binding = &c;
+        }
+        int kind = 0;
+        if (!ok && binding != nullptr)
+          kind = binding->quantity == kinematics::LimitQuantity::kStroke ? 0
+                 : binding->quantity == kinematics::LimitQuantity::kBaseHingeFirstAxis ||
+                         binding->quantity == kinematics::LimitQuantity::kBaseHingeSecondAxis
+                     ? 1
+                     : 2;
+        category.push_back(ok || binding == nullptr ? 0 : 1 + 6 * kind + (binding->leg - 1));
       }
-      data += "\n";
     }
     const int total = a_.steps * b_.steps;
     points.notes = "Rows marked 'limit' are outside the stroke or the hinge stop; the limiting leg and quantity "
-                   "are those with the smallest margin relative to their range. Margins are negative when violated.";
+                   "are those with the smallest margin relative to their range. Margins are negative when violated. The map "
+                   "(workspace.png) colours each point by its binding limit; where legs tie (a symmetric layout), it "
+                   "names the lowest-numbered of them.";
     points.in_report = false;
     ResultSet result;
     ResultTable summary;
@@ -96,17 +112,58 @@ class WorkspaceJob : public ScenarioJob {
     summary.notes = "Each axis alone, the other grid coordinate at zero (plus the fixed offsets).";
     result.tables.push_back(std::move(summary));
     result.tables.push_back(std::move(points));
-    Plot plot;
-    plot.name = "workspace";
-    plot.title = "Reachable poses";
-    plot.data = data;
-    plot.script = std::string("set xlabel '") + a_.key() + "'\nset ylabel '" + b_.key() +
-                  "'\nset title 'Reachable (1) and outside the limits (0)'\nset cbrange [0:1]\nset palette defined (0 '#d73027', 1 '#1a9850')\n"
-                  "plot 'DATA' using 1:2:3 with image notitle\n";
-    result.plots.push_back(std::move(plot));
+    result.plots.push_back(plot(category));
     result.summary = std::to_string(reachable) + " of " + std::to_string(total) + " grid points reachable";
     return result;
   }
+  // The map: one discrete colour per binding limit that occurs (reachable, the stroke of leg i,
+  // the base or platform hinge stop of leg i), named on the colour bar.
+  Plot plot(const std::vector<int>& category) const {
+    static const char* kColours[] = {"#009E73", "#0072B2", "#E69F00", "#D55E00", "#CC79A7", "#56B4E9", "#332288",
+                                     "#88CCEE", "#117733", "#999933", "#DDCC77", "#CC6677", "#882255", "#AA4499",
+                                     "#44AA99", "#000000", "#777777", "#BBBBBB", "#F0E442"};
+    std::vector<int> present(19, -1);  // category -> its index among those present
+    int count = 0;
+    for (int c = 0; c < 19; ++c)
+      if (std::find(category.begin(), category.end(), c) != category.end()) present[std::size_t(c)] = count++;
+    const auto name = [](int c) {
+      if (c == 0) return std::string("reachable");
+      const int kind = (c - 1) / 6, leg = (c - 1) % 6 + 1;
+      return std::string(kind == 0 ? "stroke" : kind == 1 ? "base hinge stop" : "platform hinge stop") + ", leg " + std::to_string(leg);
+    };
+    Plot p;
+    p.name = "workspace";
+    p.title = "Reachable poses and the limit that binds outside them";
+    const double unit_a = inputUnit(a_.coordinate), unit_b = inputUnit(b_.coordinate);
+    std::size_t k = 0;
+    for (int i = 0; i < a_.steps; ++i) {
+      for (int j = 0; j < b_.steps; ++j, ++k) {
+        char line[96];
+        std::snprintf(line, sizeof line, "%.9g %.9g %.1f\n", a_.at(i) / unit_a, b_.at(j) / unit_b,
+                      present[std::size_t(category[k])] + 0.5);
+        p.data += line;
+      }
+      p.data += "\n";
+    }
+    std::string palette = "set palette defined (", tics = "set cbtics (";
+    int index = 0;
+    for (int c = 0; c < 19; ++c) {
+      if (present[std::size_t(c)] < 0) continue;
+      const std::string colour = std::string("'") + kColours[c] + "'";
+      palette += std::string(index ? ", " : "") + std::to_string(index) + " " + colour + ", " + std::to_string(index + 1) + " " + colour;
+      tics += std::string(index ? ", " : "") + "'" + name(c) + "' " + formatNumber(index + 0.5);
+      ++index;
+    }
+    p.script = std::string("set xlabel '") + a_.key() + "'\nset ylabel '" + b_.key() + "'\nset cbrange [0:" +
+               std::to_string(count) + "]\n" + palette + ")\nset palette maxcolors " + std::to_string(std::max(count, 1)) + "\n" +
+               tics + ")\nset cbtics scale 0\nset rmargin 26\n" +
+               // Equal scales when both axes are translations or both rotations.
+               ((a_.coordinate < 3) == (b_.coordinate < 3) ? "set size ratio -1\n" : "") +
+               "plot 'DATA' using 1:2:3 with image notitle\n";
+    p.width = 1100;
+    return p;
+  }
+
   Json inputs() const override {
     Json grid = Json::object();
     for (const GridAxis* axis : {&a_, &b_}) {

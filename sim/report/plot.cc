@@ -68,7 +68,20 @@ bool hasFinitePoint(const std::string& data) {
   return false;
 }
 
-PlotOutcome renderPlot(const Plot& plot, const std::string& folder) {
+std::string gnuplotString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+PlotOutcome renderPlot(const Plot& plot, const std::string& folder, const std::string& heading) {
   const std::string data = plot.name + ".dat", script = plot.name + ".gp", png = plot.name + ".png", svg = plot.name + ".svg";
   if (!hasFinitePoint(plot.data))
     return {PlotOutcome::Status::kNoData, png + " not drawn: its data has no point (no solve of it converged)"};
@@ -76,6 +89,14 @@ PlotOutcome renderPlot(const Plot& plot, const std::string& folder) {
   std::string body = plot.script;
   for (std::size_t at = body.find("'DATA'"); at != std::string::npos; at = body.find("'DATA'", at))
     body.replace(at, 6, "'" + data + "'");
+  // Every plot names what it shows, the scenario and the hexapod; the colours cycle through the
+  // colour-blind-safe palette.
+  std::string style = "TITLE = " + gnuplotString(plot.title + (heading.empty() ? "" : "\n" + heading)) + "\n";
+  for (std::size_t k = 0; k < std::size(kPlotColours); ++k)
+    style += "set linetype " + std::to_string(k + 1) + " lc rgb '" + kPlotColours[k] + "' lw 2 pt 7 ps 0.7\n";
+  style += "set linetype cycle " + std::to_string(std::size(kPlotColours)) + "\n";
+  if (body.find("multiplot") == std::string::npos) style += "set title TITLE\n";
+  body = style + body;
   writeFileAtomically((dir / data).string(), plot.data);
   // The same script twice: a PNG to look at and an SVG (vector) for reports. Each run resets
   // gnuplot's state, which a multiplot's replot would not.

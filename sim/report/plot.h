@@ -26,7 +26,17 @@ struct PlotOutcome {
 /// fixed names (<name>.dat, <name>.gp), so no path reaches its script; both are removed
 /// afterwards, and so are a PNG and SVG that are not both complete. Throws when the data or
 /// script cannot be written.
-PlotOutcome renderPlot(const Plot& plot, const std::string& folder);
+///
+/// The script may use the gnuplot string TITLE: the plot's title, with `heading` (the scenario
+/// and the hexapod) on a second line. A script without a multiplot is given it as its title.
+PlotOutcome renderPlot(const Plot& plot, const std::string& folder, const std::string& heading = "");
+
+/// Okabe–Ito colours, distinguishable with every common colour-vision deficiency: blue, orange,
+/// bluish green, vermillion, reddish purple, sky blue, black (yellow left out: too light on white).
+inline constexpr const char* kPlotColours[] = {"#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#000000"};
+
+/// `text` as a gnuplot double-quoted string.
+std::string gnuplotString(const std::string& text);
 
 /// Whether some line of plot data is a point: at least two fields, each a finite number.
 bool hasFinitePoint(const std::string& data);
