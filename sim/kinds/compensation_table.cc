@@ -315,19 +315,19 @@ class CompensationTableJob : public ScenarioJob {
   Plot plot(const std::string& data) const {
     Plot p;
     p.name = "elevation_table";
-    p.title = "Elevation table";
+    p.title = "Elevation table, " + payloadText() + ": offsets that cancel the deflection, computed (points) and the order-" +
+              std::to_string(p_.order) + " fit (lines)";
     p.data = data;
-    std::string script = "set multiplot layout 2,1\nset grid\nset xlabel 'elevation (deg)'\nset key inside top right\n"
+    p.height = 900;
+    std::string script = "set multiplot layout 2,1 title TITLE\nset grid\nset xlabel 'elevation (deg)'\nset key inside top right\n"
                          "set lmargin 12\nset xrange [" + formatNumber(p_.from / kDeg) + ":" + formatNumber(p_.to / kDeg) +
-                         "]\nset title \"" + hexapodTitle(config_) +
-                         ", " + payloadText() + "\\noffsets that cancel the deflection: computed (points) and the order-" +
-                         std::to_string(p_.order) + " fit (lines)\"\nset ylabel 'offset (um)'\nplot ";
+                         "]\nset title 'translations'\nset ylabel 'offset (um)'\nplot ";
     const char* colours[6] = {"#0072B2", "#E69F00", "#009E73", "#0072B2", "#E69F00", "#009E73"};
     for (int k = 0; k < 3; ++k)
       script += std::string(k ? ", " : "") + "'DATA' using 1:" + std::to_string(2 + 2 * k) + " with points pt 7 lc rgb '" +
                 colours[k] + "' title '" + kTableAxes[k] + "', '' using 1:" + std::to_string(3 + 2 * k) +
                 " with lines lc rgb '" + colours[k] + "' notitle";
-    script += "\nunset title\nset ylabel 'offset (arcsec)'\nplot ";
+    script += "\nset title 'rotations'\nset ylabel 'offset (arcsec)'\nplot ";
     for (int k = 3; k < 6; ++k)
       script += std::string(k > 3 ? ", " : "") + "'DATA' using 1:($" + std::to_string(2 + 2 * k) + "*3600) with points pt 7 lc rgb '" +
                 colours[k] + "' title '" + kTableAxes[k] + " (" + kinematics::kPoseAxisNames[std::size_t(k)] + ")', '' using 1:($" + std::to_string(3 + 2 * k) +

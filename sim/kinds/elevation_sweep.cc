@@ -52,8 +52,8 @@ class ElevationSweepJob : public ScenarioJob {
                 Cell::of(modes.platform_name.empty() ? std::string("-") : modes.platform_name)},
                r.status);
       char line[160];
-      std::snprintf(line, sizeof line, "%.6g %.9g %.9g %.9g %.9g\n", elevation / kDeg, e[0] / kUm, e[2] / kUm,
-                    e[4] / kArcsec, r.max_stress / units::kMPa);
+      std::snprintf(line, sizeof line, "%.6g %.9g %.9g %.9g %.9g %.9g\n", elevation / kDeg, e[0] / kUm, e[1] / kUm, e[2] / kUm,
+                    e[3] / kArcsec, e[4] / kArcsec);
       data += line;
     }
     t.notes = "Gravity turns about the base's y axis with elevation (90 deg = zenith, gravity along -z of the base); "
@@ -63,11 +63,18 @@ class ElevationSweepJob : public ScenarioJob {
     result.tables.push_back(std::move(t));
     Plot plot;
     plot.name = "elevation_sweep";
-    plot.title = "Elevation sweep";
+    plot.title = "The platform's offsets from home under the home command against elevation, " + config_.payloadLabel();
     plot.data = data;
-    plot.script = "set xlabel 'elevation (deg)'\nset ylabel 'um'\nset y2label 'arcsec'\nset y2tics\nset grid\n"
-                  "plot 'DATA' using 1:2 with linespoints title 'decentre x (um)', 'DATA' using 1:3 with linespoints title "
-                  "'piston (um)', 'DATA' using 1:4 axes x1y2 with linespoints title 'tilt beta (arcsec)'\n";
+    plot.height = 900;
+    // One panel per unit: decentres and piston in um, tilts in arcsec.
+    plot.script = "set multiplot layout 2,1 title TITLE\nset grid\nset key below font ',9'\n"
+                  "set xlabel 'telescope elevation (deg; 90 = zenith)'\nset xrange [0:90]\n"
+                  "set title 'decentre and piston'\nset ylabel 'um'\n"
+                  "plot 'DATA' using 1:2 with linespoints lt 1 title 'decentre x', 'DATA' using 1:3 with linespoints lt 2 "
+                  "title 'decentre y', 'DATA' using 1:4 with linespoints lt 3 title 'piston z'\n"
+                  "set title 'tilt'\nset ylabel 'arcsec'\n"
+                  "plot 'DATA' using 1:5 with linespoints lt 4 title 'tilt alpha (about x)', 'DATA' using 1:6 with linespoints "
+                  "lt 5 title 'tilt beta (about y)'\nunset multiplot\n";
     result.plots.push_back(std::move(plot));
     result.summary = std::to_string(count + 1) + " elevations from 0 to 90 deg";
     return result;

@@ -191,15 +191,15 @@ class ModesJob : public ScenarioJob {
       marks += "set arrow from " + formatNumber(m.frequency, 6) + ", graph 0 to " + formatNumber(m.frequency, 6) +
                ", graph 1 nohead dashtype 3 lc rgb '#888888'\n";
     }
-    const std::string title = scenarioTitle();
+    const std::string title = conditionsTitle();
     Plot mass;
     mass.name = "modal_mass";
-    mass.title = "Effective modal mass";
+    mass.title = title + ": effective modal mass of the first modes, over the platform's mass or inertia";
     mass.data = mass_data;
-    mass.script = "set title \"" + title + "\\neffective modal mass of the first modes, over the platform's mass or inertia\"\nset xlabel 'mode: frequency'\n"
+    mass.script = "set xlabel 'mode: frequency'\n"
                   "set ylabel 'effective mass / platform (-)'\nset yrange [0:1.05]\nset grid\nset key top left\n"
                   "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-                  "set boxwidth 0.9\nset xtics rotate by -45\nset bmargin 6\n"
+                  "set boxwidth 0.9\nset xtics rotate by -45\nset bmargin 8\n"
                   "plot 'DATA' using 3:xtic(sprintf('%d: %.1f Hz', int($1), $2)) title 'x' lc rgb '#0072B2', "
                   "'' using 4 title 'y' lc rgb '#E69F00', '' using 5 title 'z' lc rgb '#009E73', "
                   "'' using 6 title 'rx' lc rgb '#56B4E9', '' using 7 title 'ry' lc rgb '#D55E00', "
@@ -207,10 +207,12 @@ class ModesJob : public ScenarioJob {
     result.plots.push_back(std::move(mass));
     const std::string bode_style = "set logscale x\nset grid\nset xlabel 'frequency (Hz)'\nset xrange [" +
                                    formatNumber(p_.min_frequency, 9) + ":" + formatNumber(p_.max_frequency, 9) +
-                                   "]\nset format y '%g'\nset lmargin 12\nset multiplot layout 2,1\n" + marks;
+                                   "]\nset format y '%g'\nset lmargin 12\nset multiplot layout 2,1 title TITLE\n" + marks;
     Plot compliance;
     compliance.name = "compliance";
-    compliance.title = "Compliance";
+    compliance.title = title + ": compliance at the pivot, force at (" + formatNumber(p_.force_point.x() / kMm) + ", " +
+                       formatNumber(p_.force_point.y() / kMm) + ", " + formatNumber(p_.force_point.z() / kMm) +
+                       ") mm from it in P (platform modes dotted)";
     compliance.data = bode;
     const std::string lines = "with lines lw 2 lc rgb '#0072B2' title 'x', '' using 1:COL_Y with lines lw 2 dt 2 "
                               "lc rgb '#E69F00' title 'y', '' using 1:COL_Z with lines lw 2 lc rgb '#009E73' title 'z'\n";
@@ -220,20 +222,16 @@ class ModesJob : public ScenarioJob {
       text.replace(text.find("COL_Z"), 5, std::to_string(column + 4));
       return text;
     };
-    compliance.script = bode_style + "set title \"" + title + "\\ncompliance at the pivot, force at (" +
-                        formatNumber(p_.force_point.x() / kMm) + ", " + formatNumber(p_.force_point.y() / kMm) + ", " +
-                        formatNumber(p_.force_point.z() / kMm) + ") mm from it in P (platform modes dotted)\"\n"
-                        "set logscale y\nset ylabel 'magnitude (um/N)'\nset key top right\n" + panel(2) +
-                        "unset logscale y\nunset title\nset ylabel 'phase (deg)'\nset format y '%g'\n" + panel(3) +
+    compliance.script = bode_style + "set title 'magnitude'\nset logscale y\nset ylabel 'magnitude (um/N)'\nset key top right\n" +
+                        panel(2) + "unset logscale y\nset title 'phase'\nset ylabel 'phase (deg)'\nset format y '%g'\n" + panel(3) +
                         "unset multiplot\n";
     result.plots.push_back(std::move(compliance));
     Plot transmit;
     transmit.name = "transmissibility";
-    transmit.title = "Transmissibility";
+    transmit.title = title + ": transmissibility from the base, each axis from the same axis (platform modes dotted)";
     transmit.data = bode;
-    transmit.script = bode_style + "set title \"" + title + "\\ntransmissibility from the base, each axis from the same axis (platform modes dotted)\"\n"
-                      "set logscale y\nset ylabel 'magnitude (-)'\nset key bottom left\n" + panel(8) +
-                      "unset logscale y\nunset title\nset ylabel 'phase (deg)'\n" + panel(9) + "unset multiplot\n";
+    transmit.script = bode_style + "set title 'magnitude'\nset logscale y\nset ylabel 'magnitude (-)'\nset key bottom left\n" +
+                      panel(8) + "unset logscale y\nset title 'phase'\nset ylabel 'phase (deg)'\n" + panel(9) + "unset multiplot\n";
     result.plots.push_back(std::move(transmit));
 
     const Mode& first = modal.modes.front();
@@ -307,9 +305,10 @@ class ModesJob : public ScenarioJob {
     return t;
   }
   // The hexapod and the conditions, for plot titles.
-  std::string scenarioTitle() const {
-    return hexapodTitle(config_) + ", " + (p_.payload ? config_.payloadLabel() : std::string("platform alone")) +
-           ", elevation " + formatNumber(p_.elevation / kDeg) + " deg";
+  // The conditions of the analysis, for the plot titles (their second line names the hexapod).
+  std::string conditionsTitle() const {
+    return std::string(p_.payload ? config_.payloadLabel() : std::string("platform alone")) + ", elevation " +
+           formatNumber(p_.elevation / kDeg) + " deg";
   }
 
   HexapodConfig config_;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "common/paper.h"
 #include "common/text.h"
@@ -33,6 +34,7 @@ class Table3Job : public ScenarioJob {
     result.tables.push_back(table(Variant::kSpiral, result, &solved));
     for (const Variant v : {Variant::kNoSpiral, Variant::kCompensated}) result.tables.push_back(table(v, result));
     result.tables.push_back(explained(solved, result));
+    result.plots.push_back(plot(result.tables.back()));
     int from_home = 0;  // rows within the bounds from the sagged home (column within_from_sagged_home)
     for (const auto& row : result.tables.back().rows) from_home += row[17].text == "yes" ? 1 : 0;
     // Over the moves whose solve converged (a failed one is neither within nor beyond a bound).
@@ -283,6 +285,59 @@ class Table3Job : public ScenarioJob {
     t.notes = sagFloorNote(solved);
     (void)result;
     return t;
+  }
+
+  // Table 3 as bars against the paper's bounds: one panel per unit (um, arcsec) and load, each
+  // move's bounded quantity in it (the error along a commanded axis of that unit, the parasitic
+  // of that unit for the others), the sag at home drawn inside each bar, the bound as a dash.
+  Plot plot(const ResultTable& t) const {
+    Plot p;
+    p.name = "table3";
+    p.title = "Table 3 with the passive-spiral correction: each move's error and parasitic against the paper's bounds";
+    p.width = 1300;
+    p.height = 950;
+    const auto column = [&](const std::string& name) {
+      for (std::size_t c = 0; c < t.columns.size(); ++c)
+        if (t.columns[c].name == name) return c;
+      throw std::logic_error("table3_explained has no column " + name);
+    };
+    // Blocks: um alone, um loaded, arcsec alone, arcsec loaded.
+    for (const bool micrometres : {true, false}) {
+      for (const bool loaded : {false, true}) {
+        for (int axis = 0; axis < 6; ++axis) {
+          const std::vector<Cell>& row = t.rows[std::size_t((loaded ? 6 : 0) + axis)];
+          const bool translation = axis < 3;
+          const bool error = translation == micrometres;  // the error is in this panel's unit
+          const std::string unit = micrometres ? "_um" : "_arcsec";
+          const double whole = row[column((error ? "error" : "parasitic") + unit)].number;
+          const double home = row[column((error ? "home_error" : "home_parasitic") + unit)].number;
+          const double bound = row[column(micrometres ? "paper_bound_um" : "paper_bound_arcsec")].number;
+          char line[200];
+          std::snprintf(line, sizeof line, "%d \"%s %s\" %.9g %.9g %.9g %d\n", axis,
+                        kinematics::kPoseAxisNames[std::size_t(axis)], error ? "error" : "parasitic", whole,
+                        std::min(home, whole), bound, whole < bound ? 1 : 0);
+          p.data += line;
+        }
+        p.data += "\n\n";
+      }
+    }
+    std::string s = "set multiplot layout 2,2 title TITLE\nset grid ytics\nset style fill solid 0.85 border -1\n"
+                    "set boxwidth 0.6\nset xrange [-0.6:5.6]\nset yrange [0:*]\nset offsets 0, 0, graph 0.12, 0\n"
+                    "set key below horizontal font ',9'\n"
+                    "set xtics rotate by -30 font ',9'\n";
+    const char* loads[2] = {"platform alone", "with the payload"};
+    for (int panel = 0; panel < 4; ++panel) {
+      const bool micrometres = panel < 2;
+      const std::string b = "'DATA' index " + std::to_string(panel);
+      s += std::string("set title '") + (micrometres ? "translations (um)" : "rotations (arcsec)") + ", " + loads[panel % 2] +
+           "'\nset ylabel '" + (micrometres ? "um" : "arcsec") + "'\nplot " + b +
+           " using 1:($6 == 1 ? $3 : 1/0):xtic(2) with boxes lc rgb '#0072B2' title 'within the bound', " + b +
+           " using 1:($6 == 0 ? $3 : 1/0):xtic(2) with boxes lc rgb '#D55E00' title 'outside the bound', " + b +
+           " using 1:4 with boxes lc rgb '#555555' fs transparent pattern 4 title 'of which: sag at home', " + b +
+           " using 1:5:(0.4) with xerrorbars lc rgb 'black' lw 2 pt 0 title 'paper bound'\n";
+    }
+    p.script = s + "unset multiplot\n";
+    return p;
   }
 
   // The sag no geometry can beat (DESIGN.md, "What the paper's figures imply"): the translational

@@ -55,13 +55,25 @@ const std::string& gnuplotVersion() {
 bool hasFinitePoint(const std::string& data) {
   std::istringstream lines(data);
   for (std::string line; std::getline(lines, line);) {
-    std::istringstream fields(line);
     int count = 0;
     bool finite = true;
-    for (std::string field; finite && fields >> field; ++count) {
+    for (std::size_t i = 0; finite && i < line.size();) {
+      if (line[i] == ' ' || line[i] == '\t') {
+        ++i;
+        continue;
+      }
+      if (line[i] == '"') {  // a label ("x error"), not a number
+        const std::size_t close = line.find('"', i + 1);
+        i = close == std::string::npos ? line.size() : close + 1;
+        continue;
+      }
+      const std::size_t end_of_field = line.find_first_of(" \t", i);
+      const std::string field = line.substr(i, end_of_field == std::string::npos ? std::string::npos : end_of_field - i);
+      i = end_of_field == std::string::npos ? line.size() : end_of_field;
       char* end = nullptr;
       const double value = std::strtod(field.c_str(), &end);
       finite = *end == '\0' && std::isfinite(value);
+      ++count;
     }
     if (finite && count >= 2) return true;
   }

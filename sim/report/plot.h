@@ -38,7 +38,8 @@ inline constexpr const char* kPlotColours[] = {"#0072B2", "#E69F00", "#009E73", 
 /// `text` as a gnuplot double-quoted string.
 std::string gnuplotString(const std::string& text);
 
-/// Whether some line of plot data is a point: at least two fields, each a finite number.
+/// Whether some line of plot data is a point: at least two numeric fields, each finite (fields in
+/// double quotes are labels and are skipped).
 bool hasFinitePoint(const std::string& data);
 
 }  // namespace hexbench::sim
