@@ -471,8 +471,13 @@ int compareCommand(const std::string& results, const std::string& golden, bool p
   std::cout << hexbench::sim::comparisonSummary(summary);
   // Each cell beyond tolerance with --cells; otherwise the per-table summary says where they
   // are, and only what is not a cell (a missing table, one without a reference) is listed.
+  const auto isCell = [&](const std::string& d) {  // "<table> row <r> column <c>: ..." of a compared table
+    for (const hexbench::sim::TableComparison& t : summary)
+      if (t.problem.empty() && d.rfind(t.table + " row ", 0) == 0) return true;
+    return false;
+  };
   for (const std::string& d : differences)
-    if (cells || d.find(" row ") == std::string::npos) std::cout << d << "\n";
+    if (cells || !isCell(d)) std::cout << d << "\n";
   if (differences.empty()) {
     std::cout << "no differences beyond tolerance between " << results << " and " << golden << "\n";
     return 0;

@@ -209,7 +209,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
     ProgressLine::Slot sink(progress, slot);
     const ProgressScope scope(&sink);
     for (std::size_t i = next++; i < files.size(); i = next++) {
-      progress.start(slot, fs::path(files[i]).stem().string());
+      progress.start(slot, names[i]);
       // Finished on every way out of this scenario, the early ones included.
       const struct Finished {
         ProgressLine& line;
@@ -241,10 +241,29 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
         }
         if (options.update_golden) {
           try {
-            // The residual of every column: the same scenario solved again, tighter.
-            const Scenario tighter = loadScenario(files[i], LoadOptions{options.hexapod, true});
-            const ResultSet resolved = tighter.job->run();
-            o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables, &resolved.tables);
+            // The residual of every column: the same scenario solved again, tighter, from the
+            // document this run read (not the files again, which may have changed since).
+            Scenario tighter = parseScenario(scenario.context.resolved_document, files[i], LoadOptions{"", true});
+            tighter.context.hexapod.source = scenario.context.hexapod.source;
+            ResultSet resolved = tighter.job->run();
+            applyDeclaredTolerances(tighter.context, resolved);
+            if (stopSignal() != 0) {
+              o.interrupted = true;
+              o.summary = "written, but the golden references were not updated: the run was stopped";
+              continue;
+            }
+            // A failed solve in the second run leaves cells empty: residuals would be measured on
+            // the rest only, so they are not measured at all.
+            const bool measured = resolved.failed_solves == 0;
+            o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables, measured ? &resolved.tables : nullptr);
+            if (!measured)
+              o.golden_changes.push_back("residuals not measured: " + std::to_string(resolved.failed_solves) + " of " +
+                                         std::to_string(resolved.solves) + " solves of the tighter re-solve did not converge");
+          } catch (const ConfigError& e) {
+            o.user_error = true;
+            o.summary = files[i] + ": the results were written, but the golden references in " + options.golden_dir +
+                        " could not be updated: " + e.what();
+            continue;
           } catch (const std::exception& e) {
             o.summary = files[i] + ": the results were written, but the golden references in " + options.golden_dir +
                         " could not be updated: " + e.what();

@@ -74,6 +74,8 @@ class YamlDocument {
   const YAML::Node& resolved() const { return root_; }
 
   const std::string& file() const { return file_; }
+  /// The file a dotted key path was written in (an included one, or this document's).
+  std::string fileOf(const std::string& key) const;
   const std::vector<ConfigProblem>& problems() const { return problems_; }
   const std::vector<Assumption>& assumptions() const { return assumptions_; }
   bool usable() const { return usable_; }
@@ -99,8 +101,6 @@ class YamlDocument {
                              std::vector<std::string>& stack);
   YAML::Node merge(const YAML::Node& base, const std::string& base_file, const YAML::Node& overlay,
                    const std::string& overlay_file, const std::string& path);
-  std::string fileOf(const std::string& key) const;
-
   std::string file_;
   std::map<std::string, std::string> origin_;  // dotted key path → file it came from
   YAML::Node root_;

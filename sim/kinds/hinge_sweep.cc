@@ -51,8 +51,10 @@ struct Sweep {
 struct Metrics {
   bool ok = false;
   std::string status = "ok";
-  double translation_error = kNaN, parasitic_rotation = kNaN, rotation_error = kNaN, parasitic_translation = kNaN;  // um, arcsec
-  double safety = kNaN, lateral = kNaN, sag = kNaN;  // -, N/um, um
+  // Report units, as the table's columns (the metrics are for the table and plot only).
+  double translation_error_um = kNaN, parasitic_rotation_arcsec = kNaN, rotation_error_arcsec = kNaN,
+         parasitic_translation_um = kNaN;
+  double safety = kNaN, lateral_N_per_um = kNaN, sag_um = kNaN;
   FirstModes modes;
 };
 
@@ -63,11 +65,11 @@ struct Bounded {
   double Metrics::*value;
   bool upper;  // the bound is an upper one (errors) or a lower one (stiffness, safety)
 };
-const Bounded kBounded[] = {{"translation error", "um", &Metrics::translation_error, true},
-                            {"parasitic rotation", "arcsec", &Metrics::parasitic_rotation, true},
-                            {"rotation error", "arcsec", &Metrics::rotation_error, true},
-                            {"parasitic translation", "um", &Metrics::parasitic_translation, true},
-                            {"lateral stiffness", "N/um", &Metrics::lateral, false},
+const Bounded kBounded[] = {{"translation error", "um", &Metrics::translation_error_um, true},
+                            {"parasitic rotation", "arcsec", &Metrics::parasitic_rotation_arcsec, true},
+                            {"rotation error", "arcsec", &Metrics::rotation_error_arcsec, true},
+                            {"parasitic translation", "um", &Metrics::parasitic_translation_um, true},
+                            {"lateral stiffness", "N/um", &Metrics::lateral_N_per_um, false},
                             {"smallest hinge safety factor", "", &Metrics::safety, false}};
 
 double boundOf(int b, bool loaded) {
@@ -102,8 +104,8 @@ class HingeSweepJob : public ScenarioJob {
     t.name = "hinge_sweep";
     t.title = "Table 3 errors, safety, lateral stiffness, sag and first modes against hinge stiffness";
     // Residuals of a tighter re-solve (--update-golden): errors 1e-10 um and arcsec, lateral
-    // stiffness 1.1e-6 N/um (8e-9 relative), the first modes 1.8e-5 Hz (1.8e-7 relative); the
-    // tolerances are ten times those or more.
+    // stiffness 7.4e-6 N/um at its largest (axial 10x, 1400 N/um: 5e-9 relative), the first
+    // modes 1.8e-5 Hz (1.8e-7 relative); the tolerances are ten times those or more.
     const double tol = 1e-6;
     t.columns = {{"sweep", 0},
                  {"factor", 6, 1e-12, 1e-12},
@@ -152,6 +154,8 @@ class HingeSweepJob : public ScenarioJob {
     }
     t.notes = "Each row sets the named stiffness of all twelve hinges (a leg's own hinges too): an absolute value "
               "replaces each hinge's (bending and shear set both axes), a factor multiplies each hinge's own. The "
+              "factor and value columns are given against the hexapod's shared hinge and the first stiffness named "
+              "(where legs have hinges of their own, their factor on them is the one applied). The "
               "Table 3 moves (" + formatNumber(translation_ / kMm) + " mm, " + formatNumber(rotation_ / kDeg) +
               " deg) are commanded with the passive-spiral correction at zenith; errors and parasitics are the largest "
               "over the moves, the safety factor the smallest over the hinges and moves (eq. 2). The lateral stiffness "
@@ -166,8 +170,16 @@ class HingeSweepJob : public ScenarioJob {
     if (crossings.rows.empty()) crossings.notes = "No bound is crossed within the swept ranges. " + crossings.notes;
     result.tables.push_back(std::move(t));
     result.tables.push_back(std::move(crossings));
-    result.summary = std::to_string(total) + " hinge variants, " + std::to_string(result.tables[1].rows.size()) +
-                     " bound crossings" + (result.tables[1].rows.empty() ? "" : ": " + result.tables[1].rows[0].back().text);
+    // Only the crossings found count as crossings (not the rows of a bound outside over the whole
+    // range or undetermined).
+    int found = 0;
+    std::string first;
+    for (std::size_t r = 0; r < result.tables[1].rows.size(); ++r)
+      if (std::isfinite(result.tables[1].rows[r][4].number)) {
+        if (found++ == 0) first = result.tables[1].rows[r].back().text;
+      }
+    result.summary = std::to_string(total) + " hinge variants, " + std::to_string(found) + " bound crossings" +
+                     (first.empty() ? "" : ": " + first);
     return result;
   }
 
@@ -231,7 +243,7 @@ class HingeSweepJob : public ScenarioJob {
     // In the order of loads_: off before on when both, as the loop above.
     const double sag = std::abs(home_z[1] - home_z[0]) / units::kUm;
     for (Metrics& m : out) {
-      m.sag = sag;
+      m.sag_um = sag;
       if (m.ok && !std::isfinite(sag)) {
         m.ok = false;
         m.status = "the home equilibrium for the payload sag did not converge: " + home_status[0] + home_status[1];
@@ -259,17 +271,17 @@ class HingeSweepJob : public ScenarioJob {
       }
       safety = std::min(safety, r.min_safety_factor);
     }
-    m.lateral = pushStiffness(workspace, 0, 1000.0);
+    m.lateral_N_per_um = pushStiffness(workspace, 0, 1000.0);
     m.modes = firstModesAtHome(workspace);
-    if (m.status == "ok" && !std::isfinite(m.lateral)) m.status = "the lateral push did not converge";
+    if (m.status == "ok" && !std::isfinite(m.lateral_N_per_um)) m.status = "the lateral push did not converge";
     if (m.status == "ok" && !std::isfinite(m.modes.frequency)) m.status = "the home equilibrium for the modes did not converge";
     m.ok = m.status == "ok";
     // The largest errors over the six moves exist only when every move converged.
     if (m.ok) {
-      m.translation_error = worst[0], m.parasitic_rotation = worst[1], m.rotation_error = worst[2];
-      m.parasitic_translation = worst[3], m.safety = safety;
+      m.translation_error_um = worst[0], m.parasitic_rotation_arcsec = worst[1], m.rotation_error_arcsec = worst[2];
+      m.parasitic_translation_um = worst[3], m.safety = safety;
     } else {
-      m.lateral = kNaN;
+      m.lateral_N_per_um = kNaN;
     }
     return m;
   }
@@ -288,9 +300,9 @@ class HingeSweepJob : public ScenarioJob {
   void addRow(ResultTable& t, const Sweep& sweep, double value, bool loaded, const Metrics& m) const {
     const std::array<double, 3> v = valueCells(sweep, value);
     t.addRow({Cell::of(sweep.label()), Cell::of(v[0]), Cell::of(v[1]), Cell::of(v[2]),
-              Cell::of(loaded ? config_.payloadLabel() : std::string("platform alone")), Cell::of(m.translation_error),
-              Cell::of(m.parasitic_rotation), Cell::of(m.rotation_error), Cell::of(m.parasitic_translation), Cell::of(m.safety),
-              Cell::of(m.lateral), Cell::of(m.ok ? m.sag : kNaN), Cell::of(m.modes.frequency),
+              Cell::of(loaded ? config_.payloadLabel() : std::string("platform alone")), Cell::of(m.translation_error_um),
+              Cell::of(m.parasitic_rotation_arcsec), Cell::of(m.rotation_error_arcsec), Cell::of(m.parasitic_translation_um), Cell::of(m.safety),
+              Cell::of(m.lateral_N_per_um), Cell::of(m.ok ? m.sag_um : kNaN), Cell::of(m.modes.frequency),
               Cell::of(m.modes.name.empty() ? std::string("-") : m.modes.name), Cell::of(m.modes.platform_frequency),
               Cell::of(m.modes.platform_name.empty() ? std::string("-") : m.modes.platform_name)},
              m.status);
@@ -321,6 +333,16 @@ class HingeSweepJob : public ScenarioJob {
         const double v = m.*kBounded[b].value;
         outside = outside && m.ok && (kBounded[b].upper ? v >= bound : v < bound);
         lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+      const int failed = int(std::count_if(grid.begin(), grid.end(), [](const Metrics& m) { return !m.ok; }));
+      const std::string load_name = loaded ? config_.payloadLabel() : std::string("platform alone");
+      if (failed > 0 && !outside) {
+        // A crossing may hide next to a point that failed: the table says what was not searched.
+        crossings.addRow({Cell::of(sweep.label()), Cell::of(load_name), Cell::of(std::string(kBounded[b].what)), Cell::of(bound),
+                          Cell::of(kNaN), Cell::of(kNaN), Cell::of(kNaN),
+                          Cell::of(std::to_string(failed) + " of " + std::to_string(grid.size()) +
+                                   " grid points did not converge; the intervals beside them were not searched")},
+                         "not converged: " + std::to_string(failed) + " grid points");
       }
       if (outside) {
         const std::string unit = kBounded[b].unit[0] != '\0' ? std::string(" ") + kBounded[b].unit : "";
@@ -370,8 +392,8 @@ class HingeSweepJob : public ScenarioJob {
         const Metrics& m = grid[l][k];
         const double x = sweep.values[k];  // absolute SI or factor, as the x axis says
         char line[320];
-        std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", x, m.translation_error, m.parasitic_translation,
-                      m.rotation_error, m.parasitic_rotation, m.lateral, m.sag, m.safety);
+        std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", x, m.translation_error_um, m.parasitic_translation_um,
+                      m.rotation_error_arcsec, m.parasitic_rotation_arcsec, m.lateral_N_per_um, m.sag_um, m.safety);
         data += line;
       }
       data += "\n\n";

@@ -214,7 +214,12 @@ class ResolutionJob : public ExperimentJob {
     errors.title = "Reading minus theoretical value per segment (all sources), like Fig. 16";
     ResultSet out;
     const double nan = std::numeric_limits<double>::quiet_NaN();
+    // Where the plotted run's data began: a run that fails takes its readings out again and
+    // leaves an empty block, so that the other axis's block keeps its index.
+    std::size_t steps_mark = 0, errors_mark = 0;
     forEachRun(out, [&](const ExperimentRun& run) {
+      steps_mark = steps.data.size();
+      errors_mark = errors.data.size();
       const int axis = run.axis;
       const double step = run.step, unit = reportUnit(axis);
       PositioningRig& rig = run.rig;
@@ -260,6 +265,12 @@ class ResolutionJob : public ExperimentJob {
       addRow(t, run, {e.step / unit, e.lower() / unit, e.upper() / unit, double(e.rejected)}, {}, resolved);
     }, [&](const ExperimentRun& run, const std::string& why) {
       addRow(t, run, {nan, nan, nan, nan}, {}, false, why);
+      if (run.plotted()) {
+        steps.data.resize(steps_mark);
+        errors.data.resize(errors_mark);
+        steps.data += "nan nan nan\n\n\n";
+        errors.data += "nan nan\n\n\n";
+      }
     });
     const SensorParameters& sensor = setup_.sensors;
     t.notes = "Segments of one step each, read by a laser sensor (" + formatNumber(sensor.resolution / kUm) +
@@ -363,6 +374,11 @@ class RepeatabilityJob : public ExperimentJob {
       addRow(t, run, {worst / unit}, {bound(axis)}, worst / unit <= bound(axis));
     }, [&](const ExperimentRun& run, const std::string& why) {
       addRow(t, run, {std::numeric_limits<double>::quiet_NaN()}, {bound(run.axis)}, false, why);
+      if (run.plotted()) {  // an empty block (the other axis keeps its index) and no offsets
+        plot.data += "nan nan nan nan\n\n\n";
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        mean_offsets[run.axis < 3 ? 0 : 1] = {nan, nan, nan};
+      }
     });
     t.notes = "Each cycle visits -S, 0, +S and 0; the repeatability is half the largest spread, over the cycles, of "
               "the mean reading at -S, at +S, or at 0 reached from either side. Paper (section " +
@@ -385,8 +401,11 @@ class RepeatabilityJob : public ExperimentJob {
                                for (int k = 0; k < 4; ++k)
                                  s += d + " using 1:($3 == " + std::to_string(k) + " ? $2 : 1/0) with points pt 7 ps 1 lt " +
                                       std::to_string(k + 1) + " title 'at " + names[k] + ": command " +
-                                      formatNumber(targets[k], 4) + " " + unit + ", mean offset " +
-                                      formatNumber(offset[std::size_t(k == 3 ? 1 : k)], 3) + " " + unit + "', ";
+                                      formatNumber(targets[k], 4) + " " + unit +
+                                      (std::isfinite(offset[std::size_t(k == 3 ? 1 : k)])
+                                           ? ", mean offset " + formatNumber(offset[std::size_t(k == 3 ? 1 : k)], 3) + " " + unit
+                                           : std::string(", not converged")) +
+                                      "', ";
                                return s + formatNumber(b) + " with lines lt 7 dt 2 title 'paper +-" + formatNumber(b) + " " + unit +
                                       "', " + formatNumber(-b) + " with lines lt 7 dt 2 notitle";
                              });

@@ -251,7 +251,9 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
         document.addProblem(columns.mark(), columns.path(), "{}", "an empty table: name a column with its tolerance");
       for (const std::string& column : columns.keys()) {
         YamlMap t = columns.map(column);
-        ScenarioContext::Tolerance tolerance{table, column, 0.0, 0.0, path + ":" + std::to_string(t.mark().line + 1)};
+        // Where it is written: its own file (an included one, perhaps) and line.
+        ScenarioContext::Tolerance tolerance{table, column, 0.0, 0.0,
+                                             document.fileOf(t.path()) + ":" + std::to_string(t.mark().line + 1)};
         // abs in the column's unit (its name's suffix), rel a fraction of the reference value.
         tolerance.abs = t.optionalQuantity("abs", Range::nonNegative()).value_or(0.0);
         tolerance.rel = t.optionalQuantity("rel", Range::nonNegative(1.0)).value_or(0.0);
@@ -353,6 +355,9 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options) {
     YamlDocument document = YamlDocument::parse(record["input"]["document"].get<std::string>(), name);
     Scenario scenario = readScenario(document, name, options);
     scenario.context.source = path;
+    // The hexapod's name as the recorded run had it (plot titles name it).
+    const Json& source = record["inputs"]["hexapod"]["source"];
+    if (source.is_string() && options.hexapod_override.empty()) scenario.context.hexapod.source = source.get<std::string>();
     return scenario;
   }
   YamlDocument document = YamlDocument::load(path);
@@ -360,8 +365,12 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options) {
 }
 
 Scenario parseScenario(const std::string& text, const std::string& name, const std::string& hexapod_override) {
+  return parseScenario(text, name, LoadOptions{hexapod_override, false});
+}
+
+Scenario parseScenario(const std::string& text, const std::string& name, const LoadOptions& options) {
   YamlDocument document = YamlDocument::parse(text, name);
-  return readScenario(document, name, LoadOptions{hexapod_override, false});
+  return readScenario(document, name, options);
 }
 
 void applyDeclaredTolerances(const ScenarioContext& context, ResultSet& results) {

@@ -138,6 +138,7 @@ std::string scenarioNameOf(const std::string& path);
 void applyDeclaredTolerances(const ScenarioContext& context, ResultSet& results);
 /// The same for text that stands for the file `name` (relative includes resolve beside it).
 Scenario parseScenario(const std::string& text, const std::string& name, const std::string& hexapod_override = "");
+Scenario parseScenario(const std::string& text, const std::string& name, const LoadOptions& options);
 
 /// True when `path` looks like a scenario (a top-level `kind`, or `hexapod` or `parameters`
 /// without a `geometry`), so that a folder run skips hexapod descriptions and the fragments

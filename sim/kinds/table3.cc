@@ -364,10 +364,12 @@ class Table3Job : public ScenarioJob {
     std::string note = "Each bounded quantity is split into the structure's sag at home (its weight, and the payload's) and "
                        "what the move adds: the move's error relative to the sagged home pose (the difference of the two "
                        "error vectors, to first order). The bounds apply to the whole, as the paper's do. ";
-    note += "The sag no geometry can beat with these legs: the translational block of K has trace sum(k_leg) = " +
-            formatNumber(sum_k / units::kNPerUm, 4) +
+    note += "The sag no layout can beat with these legs acting along their axes: the translational block of their K "
+            "has trace sum(k_leg) = " + formatNumber(sum_k / units::kNPerUm, 4) +
             " N/um for any layout (each leg its two hinges and actuator in series, plus the screw-torsion coupling "
-            "(lead/2 pi)^2 (1/k_t,base + 1/k_t,platform)), so K_z <= sum(k_leg) - K_x - K_y. ";
+            "(lead/2 pi)^2 (1/k_t,base + 1/k_t,platform)), so K_z <= sum(k_leg) - K_x - K_y. The hinges' bending and "
+            "shear stiffness, which this leaves out, add a little to K_x and K_y (hinge_sweep: bending from 300 to "
+            "30000 N m/rad moves the lateral stiffness by 0.4 %), so the floor holds to about that. ";
     if (std::isfinite(solved.lateral_x) && std::isfinite(solved.lateral_y))
       note += "With this model's lateral stiffness (" + formatNumber(solved.lateral_x, 5) + " / " + formatNumber(solved.lateral_y, 5) +
               " N/um) the " + config_.payloadLabel() + " sags at least " +
@@ -375,8 +377,8 @@ class Table3Job : public ScenarioJob {
     if (config_.isDefaultHexapod())
       note += "; with the paper's " + std::string(paper::kSimulatedLateralStiffness.printed) + " N/um, at least " +
               formatNumber(floor(2.0 * paper::kSimulatedLateralStiffness.value * units::kNPerUm), 4) + " um, against the paper's < " +
-              paper::kTranslationMoveErrorLoaded.printed + " um, which therefore cannot hold together with its lateral "
-              "stiffness and hinge stiffness";
+              paper::kTranslationMoveErrorLoaded.printed + " um, which its lateral stiffness and hinge stiffness "
+              "therefore do not allow (but for the little the hinges' bending and shear add)";
     if (alone.converged && loaded.converged) {
       const double sag_payload = std::abs(loaded.error[2] - alone.error[2]) / units::kUm;
       note += ". This model's payload sag at home: " + formatNumber(sag_payload, 4) + " um (the loaded home minus the unloaded)";

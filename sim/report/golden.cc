@@ -138,16 +138,24 @@ struct ToleranceLine {
   double abs = 0.0, rel = 0.0;
   std::string residual;  // as written; empty when not measured
   std::string source;    // empty in files of the first form (column,abs,rel)
+  // The tolerance hexbench declared when it wrote the line (empty in older forms): a line whose
+  // abs and rel differ from these was edited by a person.
+  std::optional<std::pair<double, double>> declared;
 };
 
-const Row kToleranceHeader{"column", "abs", "rel", "residual", "source"};
+const Row kToleranceHeader{"column", "abs", "rel", "residual", "source", "declared_abs", "declared_rel"};
+const Row kFiveColumnHeader{"column", "abs", "rel", "residual", "source"};
 const Row kOldToleranceHeader{"column", "abs", "rel"};
 
-// The lines of a tolerance file, checked against the reference's header `columns`.
-std::vector<ToleranceLine> parseTolerances(const std::string& text, const std::string& file, const Row& columns) {
+// The lines of a tolerance file, checked against the reference's header `columns`. With
+// `dropped`, a line for a column the table does not have is left out and its column named there
+// (an update whose table lost the column), instead of being an error.
+std::vector<ToleranceLine> parseTolerances(const std::string& text, const std::string& file, const Row& columns,
+                                           std::vector<std::string>* dropped = nullptr) {
   const std::vector<Row> rows = parseCsv(text, file);
-  if (rows[0] != kToleranceHeader && rows[0] != kOldToleranceHeader)
-    throw ConfigError({{file, 1, 1, "", "", "the header must be column,abs,rel,residual,source (or column,abs,rel)"}});
+  if (rows[0] != kToleranceHeader && rows[0] != kFiveColumnHeader && rows[0] != kOldToleranceHeader)
+    throw ConfigError({{file, 1, 1, "", "", "the header must be column,abs,rel,residual,source,declared_abs,declared_rel "
+                                            "(or an older form: column,abs,rel,residual,source or column,abs,rel)"}});
   std::vector<ToleranceLine> lines;
   for (std::size_t r = 1; r < rows.size(); ++r) {
     ToleranceLine t;
@@ -164,13 +172,23 @@ std::vector<ToleranceLine> parseTolerances(const std::string& text, const std::s
         throw ConfigError({{file, int(r + 1), 4, rows[r][0], t.residual, "a residual is empty or a number at least 0"}});
       t.source = rows[r][4];
     }
+    if (rows[r].size() > 5) {
+      double abs = 0.0, rel = 0.0;
+      if (!parseNumber(rows[r][5], abs) || !parseNumber(rows[r][6], rel))
+        throw ConfigError({{file, int(r + 1), 6, rows[r][0], rows[r][5] + "," + rows[r][6],
+                            "declared_abs and declared_rel are the numbers hexbench wrote; restore them (edit abs and rel)"}});
+      t.declared = std::make_pair(abs, rel);
+    }
     // A second line for a column would loosen (or tighten) the first without saying so, and a
     // line for a column the table does not have checks nothing.
     for (const ToleranceLine& earlier : lines)
       if (earlier.column == t.column)
         throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "a second tolerance for this column"}});
-    if (std::find(columns.begin(), columns.end(), t.column) == columns.end())
-      throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "the reference table has no such column"}});
+    if (std::find(columns.begin(), columns.end(), t.column) == columns.end()) {
+      if (dropped == nullptr) throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "the reference table has no such column"}});
+      dropped->push_back(t.column);
+      continue;
+    }
     lines.push_back(std::move(t));
   }
   return lines;
@@ -354,12 +372,18 @@ namespace {
 
 bool ownedByHexbench(const ToleranceLine& t) { return t.source == "kind" || t.source.rfind("scenario ", 0) == 0; }
 
+// A line of the tolerance file: the tolerance in force, and the one hexbench declared for the
+// column (equal to it unless a person set the line).
 std::string toleranceLine(const std::string& column, double abs, double rel, const std::string& residual,
-                          const std::string& source) {
-  char numbers[80];
+                          const std::string& source, double declared_abs, double declared_rel) {
+  char numbers[80], declared[80];
   std::snprintf(numbers, sizeof numbers, "%.6g,%.6g", abs, rel);
-  return csvText(column) + "," + numbers + "," + residual + "," + csvText(source) + "\n";
+  std::snprintf(declared, sizeof declared, "%.6g,%.6g", declared_abs, declared_rel);
+  return csvText(column) + "," + numbers + "," + residual + "," + csvText(source) + "," + declared + "\n";
 }
+
+// A number as the tolerance file writes it, read back (six significant digits).
+double asWritten(double value) { return std::stod(formatNumber(value, 6)); }
 
 // The residual of a column as the tolerance file writes it.
 std::string residualText(const std::vector<ColumnComparison>& residuals, const std::string& column) {
@@ -371,11 +395,11 @@ std::string residualText(const std::vector<ColumnComparison>& residuals, const s
 }  // namespace
 
 std::string tolerancesCsv(const ResultTable& table, const std::vector<ColumnComparison>& residuals) {
-  std::string out = "column,abs,rel,residual,source\n";
+  std::string out = "column,abs,rel,residual,source,declared_abs,declared_rel\n";
   for (const Column& c : table.columns) {
     if (c.abs_tolerance == 0.0 && c.rel_tolerance == 0.0) continue;
     out += toleranceLine(c.name, c.abs_tolerance, c.rel_tolerance, residualText(residuals, c.name),
-                         c.tolerance_source.empty() ? "kind" : c.tolerance_source);
+                         c.tolerance_source.empty() ? "kind" : c.tolerance_source, c.abs_tolerance, c.rel_tolerance);
   }
   return out;
 }
@@ -383,8 +407,12 @@ std::string tolerancesCsv(const ResultTable& table, const std::vector<ColumnComp
 namespace {
 
 // The tolerance file a table gets at an update: the declared tolerances (tolerancesCsv), except
-// where `old` (the file there before) has a line a person set, which stays. `changes` receives
-// a line for each tolerance kept, set, changed or dropped.
+// where `old` (the file there before) has a line a person set, which stays. A line is a person's
+// when its source is not hexbench's (`kind`, `scenario ...`), or when its abs and rel differ from
+// the declared numbers hexbench wrote beside them (edited by hand); in files of the first form,
+// which have neither, when its numbers differ from today's declaration. `changes` receives a
+// line for each tolerance kept, set, changed or dropped. A malformed old file is a ConfigError
+// naming its line: nothing a person wrote is thrown away.
 std::string mergedTolerances(const ResultTable& table, const std::vector<ColumnComparison>& residuals,
                              const std::optional<std::string>& old, const std::string& label,
                              std::vector<std::string>& changes) {
@@ -393,37 +421,35 @@ std::string mergedTolerances(const ResultTable& table, const std::vector<ColumnC
     Row header;
     for (const Column& c : table.columns) header.push_back(c.name);
     header.push_back("status");
-    try {
-      previous = parseTolerances(*old, label, header);
-    } catch (const ConfigError& e) {
-      // A line for a column that the table no longer has: the file is rewritten from the declared
-      // tolerances, saying so (the reference table it belonged to is being replaced too).
-      changes.push_back("  tolerances: the old file is not valid for the new table (" + std::string(e.what()) +
-                        "); written from the declared tolerances");
-      previous.clear();
-    }
+    std::vector<std::string> dropped;
+    previous = parseTolerances(*old, label, header, &dropped);
+    for (const std::string& column : dropped)
+      changes.push_back("  tolerances: dropped the line for " + column + ", a column the table no longer has");
   }
-  std::string out = "column,abs,rel,residual,source\n";
+  std::string out = "column,abs,rel,residual,source,declared_abs,declared_rel\n";
   for (const Column& c : table.columns) {
     const std::string residual = residualText(residuals, c.name);
     const std::string source = c.tolerance_source.empty() ? "kind" : c.tolerance_source;
     const bool declared = c.abs_tolerance != 0.0 || c.rel_tolerance != 0.0;
     const auto was = std::find_if(previous.begin(), previous.end(), [&](const ToleranceLine& t) { return t.column == c.name; });
-    const bool same_numbers = was != previous.end() && was->abs == std::stod(formatNumber(c.abs_tolerance, 6)) &&
-                              was->rel == std::stod(formatNumber(c.rel_tolerance, 6));
-    // A person's line: one whose source is not hexbench's, or whose numbers differ from the kind's
-    // default although it says `kind` (edited by hand), or (in the first form, without a source)
-    // whose numbers differ from the declared ones.
-    const bool personal = was != previous.end() && !(ownedByHexbench(*was) && (was->source != "kind" || same_numbers)) &&
-                          !(was->source.empty() && same_numbers);
+    const bool same_as_declared = was != previous.end() && was->abs == asWritten(c.abs_tolerance) &&
+                                  was->rel == asWritten(c.rel_tolerance);
+    bool personal = false;
+    if (was != previous.end()) {
+      if (!was->source.empty() && !ownedByHexbench(*was)) personal = true;  // a source of a person's
+      else if (was->declared) personal = was->abs != was->declared->first || was->rel != was->declared->second;
+      else if (was->source.empty()) personal = !same_as_declared;  // the first form: no way to tell but the numbers
+    }
     if (personal) {
       changes.push_back("  tolerances: kept " + c.name + " abs " + formatNumber(was->abs) + " rel " + formatNumber(was->rel) +
-                        " (set by " + (was->source.empty() || was->source == "kind" ? "hand" : was->source) +
+                        " (set by " + (was->source.empty() || ownedByHexbench(*was) ? "hand" : was->source) +
                         (declared ? "; declared: abs " + formatNumber(c.abs_tolerance) + " rel " + formatNumber(c.rel_tolerance) +
                                         " from " + source
                                   : "") +
                         "; delete the line to take the declared one)");
-      out += toleranceLine(c.name, was->abs, was->rel, residual, was->source.empty() ? "by hand" : was->source);
+      out += toleranceLine(c.name, was->abs, was->rel, residual,
+                           was->source.empty() || ownedByHexbench(*was) ? "by hand" : was->source, c.abs_tolerance,
+                           c.rel_tolerance);
       continue;
     }
     if (!declared) {
@@ -433,10 +459,10 @@ std::string mergedTolerances(const ResultTable& table, const std::vector<ColumnC
     if (old && was == previous.end())
       changes.push_back("  tolerances: " + c.name + " abs " + formatNumber(c.abs_tolerance) + " rel " +
                         formatNumber(c.rel_tolerance) + " (" + source + ")");
-    else if (old && (!same_numbers || (!was->source.empty() && was->source != source)))
+    else if (old && (!same_as_declared || (!was->source.empty() && was->source != source)))
       changes.push_back("  tolerances: " + c.name + " abs " + formatNumber(was->abs) + " rel " + formatNumber(was->rel) +
                         " -> abs " + formatNumber(c.abs_tolerance) + " rel " + formatNumber(c.rel_tolerance) + " (" + source + ")");
-    out += toleranceLine(c.name, c.abs_tolerance, c.rel_tolerance, residual, source);
+    out += toleranceLine(c.name, c.abs_tolerance, c.rel_tolerance, residual, source, c.abs_tolerance, c.rel_tolerance);
   }
   return out;
 }

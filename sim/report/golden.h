@@ -2,13 +2,16 @@
 //
 // results/golden/<scenario>/<table>.csv is a reference table; beside it
 // <table>.tolerances.csv declares, per column, the absolute and relative tolerance
-// (`column,abs,rel,residual,source`): a number passes when |result - golden| <= abs + rel*|golden|.
+// (`column,abs,rel,residual,source,declared_abs,declared_rel`): a number passes when
+// |result - golden| <= abs + rel*|golden|.
 // Columns without a tolerance line, and text columns, must match exactly. `residual` is the
 // largest change of the column that --update-golden measured by solving the scenario a second
 // time with 100x tighter solver tolerances and another Jacobian step (empty when not measured);
 // `source` says who set the line: `kind` (the kind's calibrated default), `scenario FILE:LINE`
 // (the scenario's `tolerances:` section), anything else a person (kept by --update-golden).
-// Files of the first form, `column,abs,rel`, are still read.
+// `declared_abs` and `declared_rel` are what hexbench declared when it wrote the line: abs and rel
+// edited away from them mark a line a person set, whatever its source. Older forms
+// (`column,abs,rel`, and without the declared columns) are still read.
 #pragma once
 
 #include <optional>

@@ -1,8 +1,8 @@
 // How far a running job is, for a progress line on a terminal.
 //
-// The runner gives each worker thread a sink for the scenario it runs (ProgressScope); a kind's
-// long loop calls reportProgress(done, total) as it goes, which costs nothing when no sink is set
-// (a test, a run whose output is not a terminal, --quiet).
+// The runner gives each worker thread a sink for the scenario it runs (ProgressScope), which draws
+// nothing when the line is off (output not a terminal, --quiet); a kind's long loop calls
+// reportProgress(done, total) as it goes, which costs nothing when no sink is set (a test).
 #pragma once
 
 #include <cstddef>

@@ -5,7 +5,8 @@
 //
 // Old and new differ: variant A is the default suite, variant B the same with the hexapod 0.3 mm
 // lower (every table changes), so a folder can be told to be A's or B's. Runs are deterministic
-// (record.json and PNGs included), so a complete folder equals its reference run exactly.
+// (record.json but for its command line and working folder, PNGs and SVGs included), so a
+// complete folder equals its reference run exactly.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/mount.h>
@@ -39,8 +40,18 @@ using ::testing::HasSubstr;
 const fs::path kSource = HEXBENCH_SOURCE_DIR;
 constexpr const char* kStaging = ".staging.";
 
-// Every result folder of an output folder: name → file → bytes (the marker included).
+// Every result folder of an output folder: name → file → bytes (the marker included), except the
+// two parts of record.json that name how this run was started (its command line, with its own
+// --out, and its working folder), which differ between a run and its reference by design.
 using Snapshot = std::map<std::string, std::map<std::string, std::string>>;
+
+std::string withoutInvocation(const std::string& record) {
+  hexbench::sim::Json json = hexbench::sim::Json::parse(record, nullptr, false);
+  if (json.is_discarded() || !json.is_object()) return record;  // a torn file stays as it is, and differs
+  json.erase("command_line");
+  json.erase("working_directory");
+  return hexbench::sim::recordText(json);
+}
 
 Snapshot snapshot(const fs::path& out) {
   Snapshot s;
@@ -48,7 +59,9 @@ Snapshot snapshot(const fs::path& out) {
     const std::string name = entry.path().filename().string();
     if (name[0] == '.' || !entry.is_directory()) continue;
     for (const auto& file : fs::directory_iterator(entry.path()))
-      s[name][file.path().filename().string()] = readFile(file.path().string()).value_or("<unreadable>");
+      s[name][file.path().filename().string()] = file.path().filename() == "record.json"
+                                                     ? withoutInvocation(readFile(file.path().string()).value_or("<unreadable>"))
+                                                     : readFile(file.path().string()).value_or("<unreadable>");
   }
   return s;
 }
@@ -201,9 +214,10 @@ TEST_F(Reliability, AFullDiskKeepsTheOldResultsAndExitsNonZero) {
   const fs::path disk = dir_ / "disk";
   fs::create_directories(disk);
   // A small tmpfs when this runs as root (CI does), else a file-size limit (ulimit -f), which
-  // makes every file larger than it fail to write as a full disk would.
+  // makes every file larger than it fail to write as a full disk would. 32 MB: room for the
+  // suite's 6.6 MB (PNG and SVG plots) twice over while a folder is swapped in.
   struct Tmpfs {
-    explicit Tmpfs(const fs::path& at) : path(at), mounted(geteuid() == 0 && mount("tmpfs", at.c_str(), "tmpfs", 0, "size=8m") == 0) {}
+    explicit Tmpfs(const fs::path& at) : path(at), mounted(geteuid() == 0 && mount("tmpfs", at.c_str(), "tmpfs", 0, "size=32m") == 0) {}
     ~Tmpfs() {
       if (mounted) umount2(path.c_str(), MNT_DETACH);  // also when an assertion ends the test early
     }
@@ -215,7 +229,7 @@ TEST_F(Reliability, AFullDiskKeepsTheOldResultsAndExitsNonZero) {
   ASSERT_EQ(run("A", out).exit_code, 0);
   ProgramResult full;
   if (tmpfs) {
-    // Room for a few small folders, not for the large ones (the suite writes 1.5 MB).
+    // Room for a few small folders, not for the large ones (the suite writes 6.6 MB).
     fillDisk(disk / "filler", 200 * 1024);
     full = run("B", out);
   } else {
@@ -234,7 +248,7 @@ TEST_F(Reliability, AFullDiskKeepsTheOldResultsAndExitsNonZero) {
   int new_folders = 0;
   checkOldOrNew(out, false, &new_folders);  // no staging folder left, each folder complete
   EXPECT_LT(new_folders, int(names_.size()));  // some were kept old...
-  std::printf("%s: %d of %zu folders replaced, the others kept\n", tmpfs ? "tmpfs of 8 MB, 200 kB free" : "RLIMIT_FSIZE 64 kB",
+  std::printf("%s: %d of %zu folders replaced, the others kept\n", tmpfs ? "tmpfs of 32 MB, 200 kB free" : "RLIMIT_FSIZE 64 kB",
               new_folders, names_.size());
   // ...and with room again the same run completes.
   if (tmpfs) fs::remove(disk / "filler");

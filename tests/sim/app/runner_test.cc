@@ -330,7 +330,7 @@ TEST_F(Runner, AScenarioDeclaresItsOwnTolerances) {
   ASSERT_TRUE(outcomes[0].ok) << outcomes[0].summary;
   const std::string tolerances = readText(dir_ / "golden" / "stiff" / "stiffness.tolerances.csv");
   EXPECT_THAT(tolerances, HasSubstr("hexbench_N_per_um,0.01,0.0001,"));
-  EXPECT_THAT(tolerances, HasSubstr(",scenario " + file + ":6\n"));
+  EXPECT_THAT(tolerances, HasSubstr(",scenario " + file + ":6,0.01,0.0001\n"));
   // The residual was measured by the second, tighter solve.
   EXPECT_THAT(tolerances, ::testing::Not(HasSubstr(",,scenario")));
 

@@ -65,7 +65,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"hinge_sweep",
              "{sweep: [{stiffness: bending, from_factor: 0.5, to_factor: 2}], points: 2, spacing: log, payload: both, "
              "translation_mm: 6, rotation_deg: 0.6}",
-             {"factor", "value_Nm_per_rad", "value_N_per_m"}},
+             {"factor", "value_Nm_per_rad", "value_N_per_m", "bound"}},
         Case{"resolution",
              "{translation_axis: x, rotation_axis: gamma, translation_step_um: 0.3, rotation_step_arcsec: 0.5, "
              "segments: 2, sample_time_s: 0.1, settle_time_s: 1, sensors: {resolution_um: 0.03, linear_error_ratio: 3e-4, "

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/text.h"
 #include "common/units.h"
 #include "kinematics/stiffness.h"
 #include "sim/kinds/moves.h"
@@ -104,7 +105,8 @@ TEST(Table3Explained, NoGeometryBeatsTheSagFloor) {
     const int home = columnOf(t, "home_error_um");
     const double sag = t.rows[8][std::size_t(home)].number - t.rows[2][std::size_t(home)].number;  // z move, loaded - alone
     EXPECT_GT(sag, floor_um) << hexapod;
-    EXPECT_THAT(t.notes, HasSubstr("sags at least"));
+    // The note prints the floor the test computed (the same push, the same legs).
+    EXPECT_THAT(t.notes, HasSubstr("sags at least " + formatNumber(floor_um, 4) + " um"));
     if (h.isDefaultHexapod()) {
       EXPECT_LT(sag, 1.01 * floor_um);  // the default hexapod is near the floor (0.17 % above)
       EXPECT_THAT(t.notes, HasSubstr("against the paper's < 17.20 um"));

@@ -71,7 +71,7 @@ TEST(Results, AtomicWriteLeavesOnlyTheFinalFile) {
 }
 
 TEST(Results, TolerancesAreDeclaredPerColumn) {
-  EXPECT_EQ(tolerancesCsv(sample()), "column,abs,rel,residual,source\nlength_mm,1e-06,0,,kind\n");
+  EXPECT_EQ(tolerancesCsv(sample()), "column,abs,rel,residual,source,declared_abs,declared_rel\nlength_mm,1e-06,0,,kind,1e-06,0\n");
   EXPECT_TRUE(compareTable(toCsv(sample()), toCsv(sample()), tolerancesCsv(sample()), "s").empty());
   // The first form of the file is still read.
   EXPECT_TRUE(compareTable(toCsv(sample()), toCsv(sample()), std::string("column,abs,rel\nlength_mm,1e-06,0\n"), "s").empty());
@@ -118,33 +118,49 @@ TEST(Results, UpdateGoldenKeepsTolerancesAPersonSet) {
   std::vector<ResultTable> twin{resolved};
   auto changes = updateGolden(dir.string(), "s", {t}, &twin);
   const fs::path file = dir / "s" / "t.tolerances.csv";
+  const std::string header = "column,abs,rel,residual,source,declared_abs,declared_rel\n";
   EXPECT_EQ(readFile(file.string()).value_or(""),
-            "column,abs,rel,residual,source\nlength_mm,1e-06,0,5e-07,kind\nangle_deg,0.001,0,0,kind\n");
+            header + "length_mm,1e-06,0,5e-07,kind,1e-06,0\nangle_deg,0.001,0,0,kind,0.001,0\n");
   EXPECT_THAT(changes, ::testing::Contains(HasSubstr("residual: length_mm moves by 5e-07 in a tighter solve, 50 %")));
   EXPECT_THAT(changes, ::testing::Contains(HasSubstr("residual: count is compared exactly but a tighter solve changes 1 of its 1 cells")));
-  // A person loosens angle_deg (keeping the source `kind`) and sets length_mm with a source of
-  // their own; the kind then declares other tolerances.
-  writeFileAtomically(file.string(), "column,abs,rel,residual,source\nlength_mm,1e-05,0,,J. Smith: fixture drift\n"
-                                     "angle_deg,0.01,0,,kind\n");
+  // A person loosens angle_deg (its source left at `kind`, its declared numbers as hexbench wrote
+  // them) and sets length_mm with a source of their own; the kind then declares other tolerances.
+  writeFileAtomically(file.string(), header + "length_mm,1e-05,0,,J. Smith: fixture drift,1e-06,0\n"
+                                              "angle_deg,0.01,0,,kind,0.001,0\n");
   t.columns[0].abs_tolerance = 2e-6;
   t.columns[1].abs_tolerance = 2e-3;
   changes = updateGolden(dir.string(), "s", {t});
-  EXPECT_EQ(readFile(file.string()).value_or(""), "column,abs,rel,residual,source\nlength_mm,1e-05,0,,J. Smith: fixture drift\n"
-                                                   "angle_deg,0.01,0,,kind\n");
+  EXPECT_EQ(readFile(file.string()).value_or(""), header + "length_mm,1e-05,0,,J. Smith: fixture drift,2e-06,0\n"
+                                                           "angle_deg,0.01,0,,by hand,0.002,0\n");
   EXPECT_THAT(changes, ::testing::Contains(HasSubstr("tolerances: kept length_mm abs 1e-05 rel 0 (set by J. Smith: fixture drift")));
   EXPECT_THAT(changes, ::testing::Contains(HasSubstr("tolerances: kept angle_deg abs 0.01 rel 0 (set by hand")));
-  // Deleting a line takes the declared one, and a scenario's declaration replaces a kind's.
-  writeFileAtomically(file.string(), "column,abs,rel,residual,source\nlength_mm,1e-05,0,,J. Smith: fixture drift\n");
+  // A line hexbench wrote follows the kind's declaration when that changes (a developer's new
+  // default), also in the five-column form, which had no declared numbers.
+  writeFileAtomically(file.string(), "column,abs,rel,residual,source\nangle_deg,0.001,0,,kind\n");
+  changes = updateGolden(dir.string(), "s", {t});
+  EXPECT_THAT(readFile(file.string()).value_or(""), HasSubstr("angle_deg,0.002,0,,kind,0.002,0\n"));
+  EXPECT_THAT(changes, ::testing::Contains(HasSubstr("angle_deg abs 0.001 rel 0 -> abs 0.002 rel 0 (kind)")));
+  // A scenario's declaration replaces a kind's, and follows the scenario; a scenario's line edited
+  // by hand is a person's.
   t.columns[1].tolerance_source = "scenario s.yaml:7";
   changes = updateGolden(dir.string(), "s", {t});
-  EXPECT_THAT(readFile(file.string()).value_or(""), HasSubstr("angle_deg,0.002,0,,scenario s.yaml:7\n"));
-  EXPECT_THAT(changes, ::testing::Contains(HasSubstr("tolerances: angle_deg abs 0.002 rel 0 (scenario s.yaml:7)")));
+  EXPECT_THAT(readFile(file.string()).value_or(""), HasSubstr("angle_deg,0.002,0,,scenario s.yaml:7,0.002,0\n"));
   t.columns[1].abs_tolerance = 5e-3;
   t.columns[1].tolerance_source = "scenario s.yaml:8";
   changes = updateGolden(dir.string(), "s", {t});
-  EXPECT_THAT(readFile(file.string()).value_or(""), HasSubstr("angle_deg,0.005,0,,scenario s.yaml:8\n"));
+  EXPECT_THAT(readFile(file.string()).value_or(""), HasSubstr("angle_deg,0.005,0,,scenario s.yaml:8,0.005,0\n"));
   EXPECT_THAT(changes, ::testing::Contains(HasSubstr("angle_deg abs 0.002 rel 0 -> abs 0.005 rel 0 (scenario s.yaml:8)")));
   EXPECT_THAT(updateGolden(dir.string(), "s", {t}), ::testing::Not(::testing::Contains(HasSubstr("angle_deg"))));
+  writeFileAtomically(file.string(), header + "angle_deg,0.05,0,,scenario s.yaml:8,0.005,0\n");
+  EXPECT_THAT(updateGolden(dir.string(), "s", {t}), ::testing::Contains(HasSubstr("tolerances: kept angle_deg abs 0.05")));
+  // A line for a column the table no longer has is dropped and said; a malformed file is an
+  // error naming its line, and nothing of it is lost.
+  writeFileAtomically(file.string(), header + "gone_mm,1,0,,kind,1,0\n");
+  EXPECT_THAT(updateGolden(dir.string(), "s", {t}), ::testing::Contains(HasSubstr("dropped the line for gone_mm")));
+  const std::string broken = header + "angle_deg,0.05,x,,by hand,0.005,0\n";
+  writeFileAtomically(file.string(), broken);
+  EXPECT_THROW(updateGolden(dir.string(), "s", {t}), ConfigError);
+  EXPECT_EQ(readFile(file.string()).value_or(""), broken);
   fs::remove_all(dir);
 }
 
