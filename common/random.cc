@@ -1,6 +1,7 @@
 #include "common/random.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace hexbench {
 namespace {
@@ -38,6 +39,15 @@ double RandomStream::normal() {
   spare_ = r * std::sin(kTwoPi * u2);
   has_spare_ = true;
   return r * std::cos(kTwoPi * u2);
+}
+
+double RandomStream::truncatedNormal(double lower, double upper) {
+  if (!(lower < upper) || std::erfc(-upper / std::sqrt(2.0)) - std::erfc(-lower / std::sqrt(2.0)) < 2e-6)
+    throw std::invalid_argument("a truncated normal needs an interval that holds at least 1e-6 of the distribution");
+  for (;;) {
+    const double z = normal();
+    if (z >= lower && z <= upper) return z;
+  }
 }
 
 }  // namespace hexbench

@@ -12,7 +12,8 @@
 //    mix(index + golden ratio), so stream i depends only on (seed, i), whichever streams were
 //    drawn before it or on another thread or machine.
 //  * Uniform numbers are the top 53 bits over 2^53; normal numbers come from Box–Muller on two
-//    uniform numbers, both outputs used (cosine first).
+//    uniform numbers, both outputs used (cosine first); truncated normal numbers are the first
+//    normal draw inside the interval.
 //
 // The only library functions in these values are the C library's log, sqrt, cos and sin, which
 // are correctly rounded or within an ulp on every platform hexbench builds on; the test pins the
@@ -39,6 +40,11 @@ class RandomStream {
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
   /// Standard normal (Box–Muller).
   double normal();
+  /// Standard normal truncated to [lower, upper] (in standard deviations; lower < upper, and the
+  /// interval not so far in a tail that it holds less than 1e-6 of the distribution): normal
+  /// draws until one falls inside (rejection), so the stream's later draws depend on how many it
+  /// took, the same on every platform.
+  double truncatedNormal(double lower, double upper);
 
  private:
   std::uint64_t state_;

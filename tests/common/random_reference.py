@@ -4,7 +4,8 @@ Python's integers and math module, independently of any C++ library.
 
 Run:  python3 tests/common/random_reference.py > tests/common/random_reference.txt
 Each line: seed stream kind index value, with the value as a C99 hex float (exact) for bits and
-uniform numbers and as a repr decimal for normal ones.
+uniform numbers and as a repr decimal for normal ones; "truncated" draws are normal ones
+truncated to [-0.5, 1] standard deviations.
 """
 import math
 
@@ -41,6 +42,13 @@ class Stream:
         return r * math.cos(2.0 * math.pi * u2)
 
 
+    def truncated_normal(self, lower, upper):
+        while True:
+            z = self.normal()
+            if lower <= z <= upper:
+                return z
+
+
 def main():
     for seed, stream in [(0, 0), (1, 0), (20261214, 7), (2**64 - 1, 2**63)]:
         s = Stream(seed, stream)
@@ -52,6 +60,9 @@ def main():
         s = Stream(seed, stream)
         for k in range(6):
             print(seed, stream, "normal", k, repr(s.normal()))
+        s = Stream(seed, stream)
+        for k in range(4):
+            print(seed, stream, "truncated", k, repr(s.truncated_normal(-0.5, 1.0)))
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 
@@ -24,9 +25,10 @@ TEST(RandomTest, SplitMix64MatchesTheReferenceImplementation) {
 // beside this test as random_reference.txt), computed from the formulas with Python's integers
 // and math module. Bits and uniform numbers are integer arithmetic and must match exactly. Normal
 // numbers go through the C library's log, sqrt, cos and sin; measured difference from Python's
-// here: 0. They are allowed 4 ulp (1e-15 relative), the most a correctly-rounded-within-an-ulp
-// libm can add over Box–Muller's four calls, so a different libm passes but another transform or
-// generator (differences of order 1) cannot.
+// here: 0 (Python calls the same libm, so this pins the formulas, not the libm). They are allowed
+// 1e-15 relative (several ulp, what a libm within an ulp per call can add over Box–Muller's four
+// calls), so a different libm passes but another transform or generator (differences of order
+// 1) cannot.
 TEST(RandomTest, FirstDrawsMatchTheIndependentReference) {
   std::ifstream file(std::string(HEXBENCH_SOURCE_DIR) + "/tests/common/random_reference.txt");
   ASSERT_TRUE(file) << "tests/common/random_reference.txt is missing";
@@ -49,12 +51,13 @@ TEST(RandomTest, FirstDrawsMatchTheIndependentReference) {
     } else if (kind == "uniform") {
       EXPECT_EQ(stream.uniform(), std::strtod(value.c_str(), nullptr)) << line;
     } else {
-      ASSERT_EQ(kind, "normal") << line;
+      ASSERT_TRUE(kind == "normal" || kind == "truncated") << line;
       const double want = std::strtod(value.c_str(), nullptr);
-      EXPECT_NEAR(stream.normal(), want, 1e-15 * std::abs(want) + 1e-300) << line;
+      const double got = kind == "normal" ? stream.normal() : stream.truncatedNormal(-0.5, 1.0);
+      EXPECT_NEAR(got, want, 1e-15 * std::abs(want) + 1e-300) << line;
     }
   }
-  EXPECT_EQ(lines, 56);
+  EXPECT_EQ(lines, 72);
 }
 
 // Stream i depends on (seed, i) alone: drawing other streams first, or many of them, changes
@@ -90,6 +93,28 @@ TEST(RandomTest, MomentsAreThoseOfTheDistributions) {
   EXPECT_NEAR(sn / n, 0.0, 8e-3);
   EXPECT_NEAR(sn2 / n, 1.0, 1.1e-2);
   EXPECT_NEAR(sn4 / n, 3.0, 0.12);
+}
+
+// The truncated normal: every draw inside its interval, with the truncated distribution's mean
+// (for [-0.5, 1]: (phi(-0.5) - phi(1)) / (Phi(1) - Phi(-0.5)) = 0.1950...; standard error of
+// 100,000 draws 1.4e-3, asserted at 7e-3), and an interval too far in a tail is refused.
+TEST(RandomTest, TruncatedNormalStaysInsideWithTheRightMean) {
+  RandomStream s(5, 9);
+  const double pi = 3.141592653589793;
+  const auto phi = [&](double x) { return std::exp(-0.5 * x * x) / std::sqrt(2 * pi); };
+  const auto Phi = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
+  const double mean = (phi(-0.5) - phi(1.0)) / (Phi(1.0) - Phi(-0.5));
+  double sum = 0;
+  const int n = 100000;
+  for (int k = 0; k < n; ++k) {
+    const double z = s.truncatedNormal(-0.5, 1.0);
+    ASSERT_GE(z, -0.5);
+    ASSERT_LE(z, 1.0);
+    sum += z;
+  }
+  EXPECT_NEAR(sum / n, mean, 7e-3);
+  EXPECT_THROW(s.truncatedNormal(8.0, 9.0), std::invalid_argument);
+  EXPECT_THROW(s.truncatedNormal(1.0, 1.0), std::invalid_argument);
 }
 
 }  // namespace
