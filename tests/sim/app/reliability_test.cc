@@ -167,9 +167,11 @@ TEST_F(Reliability, RunsKilledAtRandomMomentsLeaveOldOrNewFoldersAndTheNextRunCl
                  " s of a run of " + variant);
     const bool completed = r.exit_code == 0 && r.output.find(std::to_string(names_.size()) + " of " +
                                                              std::to_string(names_.size()) + " scenarios ran") != std::string::npos;
-    if (!r.timed_out || (signal == SIGINT && completed)) {
+    if (!r.timed_out || (signal == SIGINT && completed) || (signal == SIGKILL && r.end_signal == 0)) {
       // It was done before the signal, or the signal came after its last check (while the
-      // process was exiting: under a sanitizer the leak check at exit takes a while).
+      // process was exiting: under a sanitizer the leak check at exit takes a while), or a
+      // SIGKILL reached a process that had already exited by itself (the timer and the exit
+      // race): then it must have completed, and its output says why not.
       ++finished;
       EXPECT_TRUE(completed) << r.output;
     } else if (signal == SIGINT) {
