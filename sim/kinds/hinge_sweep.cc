@@ -426,32 +426,30 @@ class HingeSweepJob : public ScenarioJob {
     const auto solid = [](const char* colour) { return std::string(" lc rgb '") + colour + "' lw 2 pt 7 ps 0.6"; };
     const auto loadName = [&](std::size_t l) { return loads_[l] ? std::string("with payload") : std::string("platform alone"); };
     const auto block = [](std::size_t i) { return "'DATA' index " + std::to_string(i); };
-    // Panel 1: um.
-    s += "set title 'Table 3: largest translation error and parasitic translation'\nset ylabel 'um'\nplot ";
-    for (std::size_t l = 0; l < loads_.size(); ++l) {
-      const char* c1 = l == 0 ? kBlue : kVermillion;
-      const char* c2 = l == 0 ? kOrange : kPurple;
-      s += std::string(l ? ", " : "") + block(l) + " using 1:2 with linespoints" + solid(c1) + " title 'translation error, " +
-           loadName(l) + "', " + block(l) + " using 1:3 with linespoints" + solid(c2) + " title 'parasitic translation, " +
-           loadName(l) + "', " + formatNumber(boundOf(0, loads_[l])) + dash(c1) + " title 'bound " +
-           formatNumber(boundOf(0, loads_[l])) + " um', " + formatNumber(boundOf(3, loads_[l])) + dash(c2) + " title 'bound " +
-           formatNumber(boundOf(3, loads_[l])) + " um'";
-    }
-    s += ", " + block(marks_at + 0) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing', " + block(marks_at + 3) +
-         " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' notitle\n";
-    // Panel 2: arcsec.
-    s += "set title 'Table 3: largest rotation error and parasitic rotation'\nset ylabel 'arcsec'\nplot ";
-    for (std::size_t l = 0; l < loads_.size(); ++l) {
-      const char* c1 = l == 0 ? kBlue : kVermillion;
-      const char* c2 = l == 0 ? kOrange : kPurple;
-      s += std::string(l ? ", " : "") + block(l) + " using 1:4 with linespoints" + solid(c1) + " title 'rotation error, " +
-           loadName(l) + "', " + block(l) + " using 1:5 with linespoints" + solid(c2) + " title 'parasitic rotation, " +
-           loadName(l) + "', " + formatNumber(boundOf(2, loads_[l])) + dash(c1) + " title 'bound " +
-           formatNumber(boundOf(2, loads_[l])) + " arcsec', " + formatNumber(boundOf(1, loads_[l])) + dash(c2) + " title 'bound " +
-           formatNumber(boundOf(1, loads_[l])) + " arcsec'";
-    }
-    s += ", " + block(marks_at + 1) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing', " + block(marks_at + 2) +
-         " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' notitle\n";
+    // Panels 1 and 2: a unit's error along the commanded axes and the parasitic of that unit,
+    // each load's pair of lines with its bounds (kBounded indices), and the crossings of both.
+    const auto errorPanel = [&](const std::string& title, const char* unit, int error_column, const char* error_name,
+                                int error_bound, const char* parasitic_name, int parasitic_bound) {
+      std::string panel = "set title '" + title + "'\nset ylabel '" + unit + "'\nplot ";
+      for (std::size_t l = 0; l < loads_.size(); ++l) {
+        const char* c1 = l == 0 ? kBlue : kVermillion;
+        const char* c2 = l == 0 ? kOrange : kPurple;
+        const double b1 = boundOf(error_bound, loads_[l]), b2 = boundOf(parasitic_bound, loads_[l]);
+        panel += std::string(l ? ", " : "") + block(l) + " using 1:" + std::to_string(error_column) + " with linespoints" +
+                 solid(c1) + " title '" + error_name + ", " + loadName(l) + "', " + block(l) + " using 1:" +
+                 std::to_string(error_column + 1) + " with linespoints" + solid(c2) + " title '" + parasitic_name + ", " +
+                 loadName(l) + "', " + formatNumber(b1) + dash(c1) + " title 'bound " + formatNumber(b1) + " " + unit + "', " +
+                 formatNumber(b2) + dash(c2) + " title 'bound " + formatNumber(b2) + " " + unit + "'";
+      }
+      const std::size_t first = std::size_t(std::min(error_bound, parasitic_bound)),
+                        second = std::size_t(std::max(error_bound, parasitic_bound));
+      return panel + ", " + block(marks_at + first) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing', " +
+             block(marks_at + second) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' notitle\n";
+    };
+    s += errorPanel("Table 3: largest translation error and parasitic translation", "um", 2, "translation error", 0,
+                    "parasitic translation", 3);
+    s += errorPanel("Table 3: largest rotation error and parasitic rotation", "arcsec", 4, "rotation error", 2,
+                    "parasitic rotation", 1);
     // Panel 3: lateral stiffness (left) and payload sag (right).
     s += "set title 'lateral stiffness (left axis) and payload sag (right axis)'\nset ylabel 'lateral stiffness (N/um)'\n"
          "set y2label 'payload sag (um)'\nset y2tics\nset ytics nomirror\nset y2range [*:*]\nplot ";
