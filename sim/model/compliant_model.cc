@@ -153,9 +153,11 @@ struct CompliantModel::Impl {
     };
     add(platform);
     for (std::size_t leg = 0; leg < 6; ++leg) {
+      leg_first[leg] = q_index.size();
       add(housings[leg]);
       add(nuts[leg]);
       if (rods[leg].isInSubsystem()) add(rods[leg]);
+      leg_count[leg] = q_index.size() - leg_first[leg];
     }
   }
 
@@ -181,6 +183,8 @@ struct CompliantModel::Impl {
   std::vector<SimTK::Force::MobilityLinearDamper> dampers;  // in the order of u_index
   SimTK::State default_state;  // realized to Model, Euler angles on; copied into each workspace
   std::vector<int> q_index, u_index;  // the unknowns: every mobility but the screw pins
+  // Where each leg's unknowns are among them (the platform's six come first) and how many.
+  std::array<std::size_t, 6> leg_first{}, leg_count{};
 };
 
 CompliantModel::CompliantModel(const HexapodConfig& config, const ModelOptions& options)
@@ -260,7 +264,9 @@ struct ModelWorkspace::Data {
     for (std::size_t k = 0; k < m.q_index.size(); ++k) q[m.q_index[k]] = x[Eigen::Index(k)];
   }
 
-  Eigen::MatrixXd jacobian(double h) {
+  // ∂r/∂x by central differences, one column at a time (2n residual evaluations): for
+  // comparison with jacobian() only.
+  Eigen::MatrixXd denseJacobian(double h) {
     const Eigen::VectorXd x0 = unknowns();
     const Eigen::Index n = x0.size();
     Eigen::MatrixXd J(n, n);
@@ -272,6 +278,80 @@ struct ModelWorkspace::Data {
       x[k] = x0[k] - h;
       setUnknowns(x);
       J.col(k) = (plus - residual()) / (2.0 * h);
+    }
+    setUnknowns(x0);
+    return J;
+  }
+
+  // The spatial force (moment about the platform's origin, force; in Ground) each leg's platform
+  // hinge applies to the platform, at the current configuration (realized to Position).
+  std::array<SimTK::SpatialVec, 6> platformHingeForces() {
+    std::array<SimTK::SpatialVec, 6> on_platform;
+    for (std::size_t leg = 0; leg < 6; ++leg) {
+      scratch_body_forces = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+      m.platform_hinges[leg]->calcForce(state, scratch_body_forces, scratch_particle_forces, scratch_mobility_forces);
+      on_platform[leg] = scratch_body_forces[m.platform.getMobilizedBodyIndex()];
+    }
+    return on_platform;
+  }
+
+  // ∂r/∂x by central differences in 6 + 2·max(n_leg) residual evaluations instead of 2n (26
+  // instead of 96 for rigid actuators), grouping columns Curtis–Powell–Reid style. The structure:
+  // leg i's residual depends on the platform's unknowns and its own only, the platform's on
+  // everything. So the platform's six columns are differenced one by one, and the j-th unknown of
+  // every leg together: each leg's rows see only its own perturbation. The platform's rows of a
+  // grouped column would mix the legs, but they are a sum over the legs' platform hinges, each
+  // depending on the platform (not perturbed then) and its own leg only: each hinge's force on the
+  // platform is differenced on its own and mapped to the platform's rows by the platform
+  // mobilizer's Jacobian transpose (constant while the platform is not perturbed).
+  Eigen::MatrixXd jacobian(double h) {
+    const Eigen::VectorXd x0 = unknowns();
+    const Eigen::Index n = x0.size();
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd x = x0;
+    for (Eigen::Index k = 0; k < 6; ++k) {
+      x[k] = x0[k] + h;
+      setUnknowns(x);
+      const Eigen::VectorXd plus = residual();
+      x[k] = x0[k] - h;
+      setUnknowns(x);
+      J.col(k) = (plus - residual()) / (2.0 * h);
+      x[k] = x0[k];
+    }
+    setUnknowns(x0);
+    m.system.realize(state, SimTK::Stage::Position);
+    // Column c of `to_rows`: the platform's generalized forces for a unit spatial force c.
+    Eigen::Matrix<double, 6, 6> to_rows;
+    SimTK::Vector_<SimTK::SpatialVec> unit(m.matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+    for (int c = 0; c < 6; ++c) {
+      unit[m.platform.getMobilizedBodyIndex()][c / 3][c % 3] = 1.0;
+      SimTK::Vector f;
+      m.matter.multiplyBySystemJacobianTranspose(state, unit, f);
+      for (int r = 0; r < 6; ++r) to_rows(r, c) = f[m.u_index[std::size_t(r)]];
+      unit[m.platform.getMobilizedBodyIndex()][c / 3][c % 3] = 0.0;
+    }
+    const std::size_t groups = *std::max_element(m.leg_count.begin(), m.leg_count.end());
+    for (std::size_t j = 0; j < groups; ++j) {
+      const auto perturbed = [&](double sign) {
+        for (std::size_t leg = 0; leg < 6; ++leg)
+          if (j < m.leg_count[leg]) x[Eigen::Index(m.leg_first[leg] + j)] = x0[Eigen::Index(m.leg_first[leg] + j)] + sign * h;
+        setUnknowns(x);
+        std::pair<Eigen::VectorXd, std::array<SimTK::SpatialVec, 6>> out;
+        out.first = residual();
+        out.second = platformHingeForces();
+        return out;
+      };
+      const auto plus = perturbed(1.0), minus = perturbed(-1.0);
+      x = x0;
+      for (std::size_t leg = 0; leg < 6; ++leg) {
+        if (j >= m.leg_count[leg]) continue;
+        const Eigen::Index column = Eigen::Index(m.leg_first[leg] + j), first = Eigen::Index(m.leg_first[leg]),
+                           count = Eigen::Index(m.leg_count[leg]);
+        J.block(first, column, count, 1) = (plus.first.segment(first, count) - minus.first.segment(first, count)) / (2.0 * h);
+        Eigen::Matrix<double, 6, 1> dF;
+        for (int c = 0; c < 6; ++c) dF[c] = (plus.second[leg][c / 3][c % 3] - minus.second[leg][c / 3][c % 3]) / (2.0 * h);
+        J.block<6, 1>(0, column) = to_rows * dF;
+      }
     }
     setUnknowns(x0);
     return J;
@@ -329,6 +409,10 @@ struct ModelWorkspace::Data {
   bool have_jacobian = false;
   Eigen::VectorXd residual_tolerance, step_tolerance;  // per unknown, set with the Jacobian
   Counters counters;
+  // Scratch for platformHingeForces().
+  SimTK::Vector_<SimTK::SpatialVec> scratch_body_forces{m.matter.getNumBodies()};
+  SimTK::Vector_<SimTK::Vec3> scratch_particle_forces;
+  SimTK::Vector scratch_mobility_forces;
 };
 
 ModelWorkspace::ModelWorkspace(const CompliantModel& model, const StaticOptions& options)
@@ -344,6 +428,10 @@ const ModelWorkspace::Counters& ModelWorkspace::counters() const { return data_-
 const CompliantModel& ModelWorkspace::model() const { return data_->model; }
 
 void ModelWorkspace::forgetJacobian() { data_->have_jacobian = false; }
+
+Eigen::MatrixXd ModelWorkspace::equilibriumJacobian(bool grouped, double step) {
+  return grouped ? data_->jacobian(step) : data_->denseJacobian(step);
+}
 
 void ModelWorkspace::setExternalLoad(const Eigen::Vector3d& force_B, const Eigen::Vector3d& moment_B,
                                      const Eigen::Vector3d& p_PoQ_P) {

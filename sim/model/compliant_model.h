@@ -181,6 +181,10 @@ class ModelWorkspace {
   /// every `interval` seconds for `duration` (Runge–Kutta–Merson at accuracy 1e-9).
   std::vector<kinematics::Vector6d> freeVibration(const Eigen::VectorXd& dx, double duration, double interval);
 
+  /// For comparison only (tests): the equilibrium Jacobian ∂r/∂x of the solver at the current
+  /// configuration, as the solver builds it (columns grouped, `grouped`) or column by column.
+  Eigen::MatrixXd equilibriumJacobian(bool grouped, double step = 1e-7);
+
   /// Work done in this workspace so far.
   struct Counters {
     long solves = 0;

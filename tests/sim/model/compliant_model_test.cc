@@ -383,5 +383,34 @@ TEST(CompliantModel, PivotDriftMovesTheHingeCentresOfTheWholeModel) {
   EXPECT_GT((s_drift.pose - s_ideal.pose).head<3>().norm(), 10e-9);
 }
 
+// The solver's grouped Jacobian (6 + 2·max(n_leg) residual evaluations) against the one built
+// column by column, at a solved loaded equilibrium away from home, with one leg carrying an
+// extra unknown (a compliant actuator) so that the groups are of unequal legs.
+TEST(ModelWorkspace, GroupedJacobianEqualsTheColumnByColumnOne) {
+  HexapodConfig config = loadHexapodConfig(kHexapod);
+  config.legs[4].actuator_stiffness = 2e8;
+  CompliantModel model(config);
+  ModelWorkspace workspace(model);
+  Pose pose = model.geometry().homePose();
+  pose[0] += 3e-3;
+  pose[4] += 0.3 * units::kDeg;
+  ASSERT_TRUE(workspace.solve(model.motorAngles(pose, true), pose).converged());
+  const ModelWorkspace::Counters before = workspace.counters();
+  const Eigen::MatrixXd grouped = workspace.equilibriumJacobian(true);
+  const long evaluations = workspace.counters().residual_evaluations - before.residual_evaluations;
+  const Eigen::MatrixXd dense = workspace.equilibriumJacobian(false);
+  ASSERT_EQ(grouped.rows(), 6 + 6 * 7 + 1);
+  EXPECT_EQ(evaluations, 6 * 2 + 8 * 2);  // the platform's 6 columns, then 8 groups (leg 5 has 8 unknowns)
+  const double scale = dense.cwiseAbs().maxCoeff();
+  const double difference = (grouped - dense).cwiseAbs().maxCoeff() / scale;
+  // Measured 6.1e-15 of the largest entry: only rounding, the perturbations being the same (the
+  // leg blocks are differenced alike, the platform rows summed differently); ten times that.
+  EXPECT_LT(difference, 1e-13);
+  // The blocks coupling two different legs are zero in both.
+  EXPECT_EQ(grouped.block(6, 6 + 7, 7, 7).cwiseAbs().maxCoeff(), 0.0);
+  std::printf("grouped vs column-by-column Jacobian: %.3g of the largest entry, %ld residual evaluations\n", difference,
+              evaluations);
+}
+
 }  // namespace
 }  // namespace hexbench::sim
