@@ -1,11 +1,12 @@
 # hexbench::common — the standard library only: units (the one conversion table), number
 # formatting and parameter errors, configuration errors, whole-file I/O, running a program
-# without a shell, random numbers that do not depend on the C++ library, the paper's figures. Shared by every other target.
+# without a shell, random numbers that do not depend on the C++ library, summary statistics, the paper's figures. Shared by every other target.
 add_library(hexbench_common
   config_error.cc
   files.cc
   process.cc
   random.cc
+  statistics.cc
   text.cc)
 add_library(hexbench::common ALIAS hexbench_common)
 target_include_directories(hexbench_common PUBLIC ${PROJECT_SOURCE_DIR})

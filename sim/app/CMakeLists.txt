@@ -11,7 +11,8 @@ add_custom_target(hexbench_build_info
 add_library(hexbench_sim_app
   build_info.cc
   result_folder.cc
-  runner.cc)
+  runner.cc
+  shards.cc)
 add_library(hexbench::sim_app ALIAS hexbench_sim_app)
 add_dependencies(hexbench_sim_app hexbench_build_info)
 target_include_directories(hexbench_sim_app PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/geometry.h"
@@ -25,6 +26,7 @@
 #include "sim/app/exit_codes.h"
 #include "sim/app/result_folder.h"
 #include "sim/app/runner.h"
+#include "sim/app/shards.h"
 #include "sim/kinds/scenario.h"
 #include "sim/model/compensation.h"
 
@@ -356,8 +358,26 @@ struct RunCommandOptions {
   bool update_golden = false;
   bool quiet = false;
   std::string golden = "results/golden";
+  std::string shard;  // "K/N"
   std::vector<std::string> command_line;
 };
+
+// --shard K/N: 1 <= K <= N. Throws ConfigError naming the value.
+std::pair<int, int> parseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  const auto whole = [](const std::string& part) {
+    if (part.empty() || part.size() > 6 || part.find_first_not_of("0123456789") != std::string::npos) return -1;
+    return std::stoi(part);
+  };
+  const int k = slash == std::string::npos ? -1 : whole(text.substr(0, slash));
+  const int n = slash == std::string::npos ? -1 : whole(text.substr(slash + 1));
+  if (k < 1 || n < 1)
+    throw hexbench::ConfigError({{"--shard", 0, 0, "--shard", text, "give the shard as K/N, whole numbers, e.g. 2/4 (shard 2 of 4)"}});
+  if (k > n)
+    throw hexbench::ConfigError({{"--shard", 0, 0, "--shard", text,
+                                  "shard " + std::to_string(k) + " is out of range: there are shards 1 to " + std::to_string(n)}});
+  return {k, n};
+}
 
 // One line per scenario (with `quiet`, only those that are not ok), then the count.
 int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, bool ran, bool quiet = false) {
@@ -400,6 +420,14 @@ int runScenariosCommand(const RunCommandOptions& o) {
   options.update_golden = o.update_golden;
   options.golden_dir = o.golden;
   options.command_line = o.command_line;
+  if (!o.shard.empty()) {
+    std::tie(options.shard, options.shards) = parseShard(o.shard);
+    if (o.paths.size() != 1)
+      throw hexbench::ConfigError({{"--shard", 0, 0, "--shard", o.shard, "a shard is of one scenario: name one scenario file"}});
+    if (o.update_golden)
+      throw hexbench::ConfigError({{"--shard", 0, 0, "--update-golden", "",
+                                    "a shard is not a result: update the golden references from a whole run or a merge"}});
+  }
   if (!o.hexapod.empty()) {
     (void)hexbench::sim::loadHexapodConfig(o.hexapod);  // a bad file is said once, before any scenario
     options.hexapod = o.hexapod;
@@ -592,6 +620,38 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", run_options.quiet,
                 "no progress line, and no line for a scenario that ran cleanly (failures, warnings and the count stay)");
 
+  run->add_option("--shard", run_options.shard,
+                  "K/N: only shard K of N of a monte_carlo scenario's samples, into <out>/<scenario>.shard-K-of-N "
+                  "(hexbench merge puts the shards together)");
+
+  std::vector<std::string> merge_paths;
+  std::string merge_out = "results";
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Merge the shards of a monte_carlo scenario (run --shard K/N) into the results one unsharded run writes");
+  merge->add_option("shards", merge_paths, "shard folders (<scenario>.shard-K-of-N), every one of the run")->required();
+  merge->add_option("--out", merge_out, "results folder")->capture_default_str();
+
+  hexbench::sim::SlurmOptions slurm_options;
+  slurm_options.out = "results";
+  CLI::App* slurm = app.add_subcommand(
+      "slurm", "Write (and with --submit submit) a Slurm job array that runs a monte_carlo scenario in shards, and its merge");
+  slurm->add_option("scenario", slurm_options.scenario, "the monte_carlo scenario file")->required();
+  slurm->add_option("--shards", slurm_options.shards, "array tasks, one shard each (1 to 10000)")
+      ->required()
+      ->check(kWholeNumber)
+      ->check(CLI::Range(1, 10000));
+  slurm->add_option("--out", slurm_options.out,
+                    "results folder: the scripts go to <out>/<scenario>.slurm, the shards to <out>/<scenario>.shards, the "
+                    "merged result to <out>/<scenario>")
+      ->capture_default_str();
+  slurm->add_option("--partition", slurm_options.partition, "Slurm partition (default: the cluster's default)");
+  slurm->add_option("--time", slurm_options.time, "time limit per task, in Slurm's format (e.g. 00:30:00)");
+  slurm->add_option("--cpus-per-task", slurm_options.cpus_per_task, "CPUs per array task, used as --jobs (1 to 256)")
+      ->check(kWholeNumber)
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  slurm->add_flag("--submit", slurm_options.submit, "submit the array and the merge (afterok) with sbatch");
+
   std::vector<std::string> check_paths;
   std::string check_out = "results";
   CLI::App* check = app.add_subcommand("check", "Validate scenario files without running them");
@@ -646,6 +706,34 @@ int main(int argc, char** argv) {
     if (run->parsed()) {
       run_options.command_line = command_line;
       return runScenariosCommand(run_options);
+    }
+    if (merge->parsed()) {
+      hexbench::sim::RunOptions options;
+      options.out_dir = merge_out;
+      options.command_line = command_line;
+      std::vector<hexbench::sim::ScenarioOutcome> outcomes;
+      try {
+        outcomes.push_back(hexbench::sim::mergeShards(merge_paths, options));
+      } catch (const hexbench::ConfigError& e) {
+        std::cerr << "hexbench merge: " << e.what() << "\n";
+        return hexbench::sim::kExitBadInput;
+      }
+      return reportOutcomes(outcomes, true);
+    }
+    if (slurm->parsed()) {
+      std::error_code error;
+      slurm_options.hexbench = fs::read_symlink("/proc/self/exe", error).string();
+      if (error) slurm_options.hexbench = fs::absolute(argv[0]).string();
+      const hexbench::sim::SlurmJobs jobs = hexbench::sim::writeSlurmJobs(slurm_options);
+      std::cout << "wrote " << jobs.folder << "/array.sbatch (" << slurm_options.shards << " tasks) and " << jobs.folder
+                << "/merge.sbatch\n";
+      if (slurm_options.submit)
+        std::cout << "submitted: array job " << jobs.array_job << ", merge job " << jobs.merge_job << " (afterok:" << jobs.array_job
+                  << ")\n";
+      else
+        std::cout << "submit with: sbatch " << jobs.folder << "/array.sbatch, then sbatch --dependency=afterok:<its job id> "
+                  << jobs.folder << "/merge.sbatch (or run hexbench slurm again with --submit)\n";
+      return 0;
     }
     if (check->parsed()) return checkScenariosCommand(check_paths, check_out);
     if (compare->parsed()) return compareCommand(compare_results, compare_golden, compare_present, compare_cells);

@@ -24,32 +24,55 @@
 #include "sim/report/record.h"
 
 namespace hexbench::sim {
-namespace {
 
 namespace fs = std::filesystem;
 
-std::atomic<int> stop_signal{0};
-
-// record.json: what the scenario ran (Scenario::record), how hexbench was run and which build
-// it was, every table, the summary.
-std::string recordJson(const Scenario& scenario, const ResultSet& results, const RunOptions& options) {
+std::string recordJson(const Scenario& scenario, const ResultSet& results, const std::vector<std::string>& command_line,
+                       const Json& extra) {
   Json record = scenario.record();
   std::error_code error;
-  record["command_line"] = options.command_line;
+  record["command_line"] = command_line;
   record["working_directory"] = fs::current_path(error).string();
   record["versions"] = versionsJson();
   record["tables"] = tablesJson(results.tables);
   record["summary"] = results.summary;
+  for (const auto& [key, value] : extra.items()) record[key] = value;
   return recordText(record);
 }
 
-// Which point of the platform the report's poses are of.
-std::string posePoint(const HexapodConfig& hexapod) {
-  if (hexapod.pivot.isZero()) return "Poses are those of the platform frame P (no pivot given).";
-  return "Poses are those of the pivot C, at [" + formatNumber(hexapod.pivot.x() / units::kMm) + ", " +
-         formatNumber(hexapod.pivot.y() / units::kMm) + ", " + formatNumber(hexapod.pivot.z() / units::kMm) +
-         "] mm in P, with P's axes; rotations turn about it.";
+std::string reportDescription(const Scenario& scenario) {
+  const HexapodConfig& hexapod = scenario.context.hexapod;
+  const std::string point =
+      hexapod.pivot.isZero()
+          ? std::string("Poses are those of the platform frame P (no pivot given).")
+          : "Poses are those of the pivot C, at [" + formatNumber(hexapod.pivot.x() / units::kMm) + ", " +
+                formatNumber(hexapod.pivot.y() / units::kMm) + ", " + formatNumber(hexapod.pivot.z() / units::kMm) +
+                "] mm in P, with P's axes; rotations turn about it.";
+  return scenario.context.description + "\n\n" + point;
 }
+
+std::string plotHeading(const Scenario& scenario) {
+  return "scenario " + scenario.context.name + ", " + hexapodTitle(scenario.context.hexapod);
+}
+
+std::string shardFolderName(const std::string& scenario, int shard, int shards) {
+  return scenario + ".shard-" + std::to_string(shard) + "-of-" + std::to_string(shards);
+}
+
+std::pair<std::size_t, std::size_t> shardRange(int shard, int shards, std::size_t samples) {
+  const auto edge = [&](int k) { return std::size_t(samples * std::size_t(k) / std::size_t(shards)); };
+  return {edge(shard - 1), edge(shard)};
+}
+
+Json buildIdentity() {
+  Json build = versionsJson();
+  build.erase("gnuplot");  // plots are drawn by the merge, not by the shards
+  return build;
+}
+
+namespace {
+
+std::atomic<int> stop_signal{0};
 
 // The progress line on stderr: scenarios finished of all, and each running scenario's share done
 // with an estimate of its time left. Redrawn at most five times a second.
@@ -131,6 +154,61 @@ class ProgressLine {
   std::mutex mutex_;
 };
 
+// run --shard K/N: samples [b, e) of the scenario's, their rows in <out>/<scenario>.shard-K-of-N/
+// shard.json beside the scenario's record, for hexbench merge.
+void runShard(const Scenario& scenario, const SampledJob* sampled, const std::string& file, const std::string& folder,
+              int threads, const RunOptions& options, const OutputFolder& out, ScenarioOutcome& o) {
+  if (sampled == nullptr)
+    throw ConfigError({{file, 0, 0, "--shard", std::to_string(options.shard) + "/" + std::to_string(options.shards),
+                        "is a " + scenario.kind->name() + " scenario: only a scenario of samples (monte_carlo) runs in shards"}});
+  const std::size_t samples = sampled->sampleCount();
+  if (std::size_t(options.shards) > samples)
+    throw ConfigError({{file, 0, 0, "--shard", std::to_string(options.shard) + "/" + std::to_string(options.shards),
+                        "more shards (" + std::to_string(options.shards) + ") than samples (" + std::to_string(samples) +
+                            "): each shard needs a sample at least"}});
+  const auto [begin, end] = shardRange(options.shard, options.shards, samples);
+  ResultSet shard;
+  const Json rows = sampled->sampleRows(begin, end, threads);
+  for (const Json& row : rows) {
+    shard.solves += row["solves"].get<int>();
+    shard.failed_solves += row["failed_solves"].get<int>();
+  }
+  if (stopSignal() != 0) {
+    o.interrupted = true;
+    o.summary = "not written: the run was stopped";
+    return;
+  }
+  const Json identity = {{"format", kShardFormat},
+                         {"scenario", scenario.context.name},
+                         {"document", scenario.context.resolved_document},
+                         {"build", buildIdentity()},
+                         {"shard", options.shard},
+                         {"shards", options.shards},
+                         {"samples", samples},
+                         {"first_sample", begin},
+                         {"end_sample", end}};
+  Json file_json = identity;
+  file_json["rows"] = rows;
+  shard.files.push_back({"shard.json", file_json.dump() + "\n"});
+  shard.summary = "shard " + std::to_string(options.shard) + " of " + std::to_string(options.shards) + ": samples " +
+                  std::to_string(begin) + " to " + std::to_string(end - 1) + " of " + std::to_string(samples);
+  Json extra = {{"shard", identity}};
+  extra["shard"].erase("document");
+  o.warnings = out.write({folder, reportDescription(scenario) + "\n\n" + shard.summary + " (merge the shards with hexbench merge).",
+                          recordJson(scenario, shard, options.command_line, extra), &shard, plotHeading(scenario)},
+                         [] { return stopSignal() != 0; });
+  if (stopSignal() != 0) {
+    o.interrupted = true;
+    o.summary = "not written: the run was stopped";
+    return;
+  }
+  o.name = folder;
+  o.ok = true;
+  o.summary = shard.summary;
+  o.solves = shard.solves;
+  o.failed_solves = shard.failed_solves;
+}
+
 }  // namespace
 
 std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& arguments) {
@@ -196,7 +274,8 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
   // The folder first (its lock, a killed run's leftovers), then every name it will receive.
   const OutputFolder out(options.out_dir);
   std::vector<std::string> names;
-  for (const std::string& file : files) names.push_back(scenarioNameOf(file));
+  for (const std::string& file : files)
+    names.push_back(options.shards > 0 ? shardFolderName(scenarioNameOf(file), options.shard, options.shards) : scenarioNameOf(file));
   out.checkNames(names, files);
   if (options.update_golden) checkGoldenFolder(options.golden_dir, out.path(), names);
   std::vector<ScenarioOutcome> outcomes(files.size());
@@ -228,11 +307,18 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
       try {
         const Scenario scenario = loadScenario(files[i], options.hexapod);
         o.name = scenario.context.name;
-        ResultSet results = scenario.job->run();
+        // A sampled job spreads its samples over the threads this worker may use.
+        const auto* sampled = dynamic_cast<const SampledJob*>(scenario.job.get());
+        const int threads = std::max(1, options.jobs / workers);
+        if (options.shards > 0) {
+          runShard(scenario, sampled, files[i], names[i], threads, options, out, o);
+          o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          continue;
+        }
+        ResultSet results = sampled ? sampled->assemble(sampled->sampleRows(0, sampled->sampleCount(), threads)) : scenario.job->run();
         applyDeclaredTolerances(scenario.context, results);
-        o.warnings = out.write({scenario.context.name, scenario.context.description + "\n\n" + posePoint(scenario.context.hexapod),
-                                recordJson(scenario, results, options), &results,
-                                "scenario " + scenario.context.name + ", " + hexapodTitle(scenario.context.hexapod)},
+        o.warnings = out.write({scenario.context.name, reportDescription(scenario), recordJson(scenario, results, options.command_line),
+                                &results, plotHeading(scenario)},
                                [] { return stopSignal() != 0; });
         if (stopSignal() != 0) {
           o.interrupted = true;

@@ -10,7 +10,11 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "sim/kinds/scenario.h"
+#include "sim/report/record.h"
 
 namespace hexbench::sim {
 
@@ -35,7 +39,27 @@ struct RunOptions {
   bool update_golden = false;  // each scenario's tables become its new references in golden_dir
   std::string golden_dir;
   std::vector<std::string> command_line;  // argv, for the records
+  /// run --shard K/N (shards > 0): only shard K's samples, written to <scenario>.shard-K-of-N.
+  int shard = 0, shards = 0;
 };
+
+/// The "format" of a shard.json.
+inline constexpr const char* kShardFormat = "hexbench shard 1";
+
+/// record.json: what the scenario ran (Scenario::record), how hexbench was run and which build it
+/// was, every table, the summary, and `extra`'s keys.
+std::string recordJson(const Scenario& scenario, const ResultSet& results, const std::vector<std::string>& command_line,
+                       const Json& extra = Json::object());
+/// The report's description: the scenario's, and which point of the platform the poses are of.
+std::string reportDescription(const Scenario& scenario);
+/// The second line of every plot title: the scenario and the hexapod.
+std::string plotHeading(const Scenario& scenario);
+/// <scenario>.shard-K-of-N.
+std::string shardFolderName(const std::string& scenario, int shard, int shards);
+/// The samples [begin, end) of shard K (1..N) of N: consecutive blocks, sizes within one.
+std::pair<std::size_t, std::size_t> shardRange(int shard, int shards, std::size_t samples);
+/// The build a shard was computed by: versionsJson() without gnuplot (the merge draws the plots).
+Json buildIdentity();
 
 /// Refuses (ConfigError) a golden folder for --update-golden that is empty, a file, the output
 /// folder itself, or inside one of the result folders `names` of that output folder.

@@ -10,6 +10,7 @@ target_link_libraries(hexbench_sim_hexapod PUBLIC hexbench::kinematics hexbench:
 
 add_library(hexbench_sim_config
   hexapod_reader.cc
+  hexapod_variation.cc
   yaml_reader.cc)
 add_library(hexbench::sim_config ALIAS hexbench_sim_config)
 target_include_directories(hexbench_sim_config PUBLIC ${PROJECT_SOURCE_DIR})

@@ -123,6 +123,15 @@ YamlDocument YamlDocument::parse(const std::string& text, const std::string& nam
   return doc;
 }
 
+YamlDocument YamlDocument::fromTree(const YAML::Node& root, const std::string& name) {
+  YamlDocument doc;
+  doc.file_ = name;
+  doc.root_ = root;
+  doc.usable_ = root.IsMap();
+  if (!doc.usable_) doc.addProblem(root.Mark(), "", "", "the document is not a map of keys");
+  return doc;
+}
+
 namespace {
 
 // Whether `node` can be walked: no node inside is its own ancestor (an alias to a map or list

@@ -67,6 +67,9 @@ class YamlDocument {
   static YamlDocument load(const std::string& path);
   /// Parses `text` as if it were the file `name` (for tests and inline documents).
   static YamlDocument parse(const std::string& text, const std::string& name);
+  /// A document of a tree already parsed and resolved (no includes are followed), as if it were
+  /// the file `name` (a Monte Carlo sample's hexapod, built from a scenario's).
+  static YamlDocument fromTree(const YAML::Node& root, const std::string& name);
 
   /// The root map. Reading from it when the root is unusable yields nothing and adds nothing.
   YamlMap root();

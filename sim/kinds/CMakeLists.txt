@@ -9,6 +9,7 @@ add_library(hexbench_sim_kinds
   kinematics_report.cc
   lateral_stiffness.cc
   modes.cc
+  monte_carlo.cc
   moves.cc
   notch_design.cc
   pose_input.cc

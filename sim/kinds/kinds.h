@@ -17,6 +17,7 @@ ScenarioKind elevationSweepKind();     // elevation_sweep.cc
 ScenarioKind hingeSweepKind();         // hinge_sweep.cc
 ScenarioKind modesKind();              // modes.cc
 ScenarioKind compensationTableKind();  // compensation_table.cc
+ScenarioKind monteCarloKind();         // monte_carlo.cc
 // The virtual test rig of the paper's section 6.
 ScenarioKind resolutionKind();     // positioning.cc
 ScenarioKind repeatabilityKind();  // positioning.cc

@@ -8,7 +8,7 @@ const std::vector<ScenarioKind>& scenarioKinds() {
                                                   table3Kind(),      lateralStiffnessKind(), helixKind(),
                                                   elevationSweepKind(), hingeSweepKind(),    resolutionKind(),
                                                   repeatabilityKind(), notchDesignKind(),  modesKind(),
-                                                  compensationTableKind()};
+                                                  compensationTableKind(), monteCarloKind()};
   return kinds;
 }
 

@@ -292,6 +292,10 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
     hexapod_ok = hexapod.usable() && document.problems().size() == before;
   }
 
+  c.hexapod_tree = hexapod_tree.IsMap() ? YAML::Clone(hexapod_tree)
+                  : document.resolved().IsMap() && document.resolved()["hexapod"].IsMap()
+                      ? YAML::Clone(document.resolved()["hexapod"])
+                      : YAML::Node();
   YamlMap parameters = root.map("parameters");
   if (scenario.kind != nullptr && hexapod_ok && parameters.usable()) {
     scenario.job = scenario.kind->prepare(c, document, parameters);

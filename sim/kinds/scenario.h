@@ -54,6 +54,8 @@ struct ScenarioContext {
   /// The scenario as read, includes resolved and its hexapod inline (the run's --hexapod when
   /// given), as YAML text: what a record rebuilds the run from.
   std::string resolved_document;
+  /// The hexapod description as read (includes resolved), for kinds that vary its keys.
+  YAML::Node hexapod_tree;
 };
 
 /// A validated scenario ready to run. run() is deterministic for a given seed, and each job
@@ -64,6 +66,21 @@ class ScenarioJob {
   virtual ResultSet run() const = 0;
   /// The kind's inputs after defaults, for the JSON record (an object).
   virtual Json inputs() const = 0;
+};
+
+/// A job of independent samples (monte_carlo) that can run in shards: every table and plot is
+/// computed from the rows of the samples alone, so rows computed in any order, on any number of
+/// threads or machines, merge into exactly the results of one run.
+class SampledJob : public ScenarioJob {
+ public:
+  virtual std::size_t sampleCount() const = 0;
+  /// The rows of samples [begin, end) in index order, computed on `threads` threads:
+  /// [{"index": i, "values": [...], "status": "...", "solves": n, "failed_solves": n}], the values
+  /// as JSON numbers (exact) or null.
+  virtual Json sampleRows(std::size_t begin, std::size_t end, int threads) const = 0;
+  /// The results of the rows of every sample, in index order.
+  virtual ResultSet assemble(const Json& rows) const = 0;
+  ResultSet run() const override { return assemble(sampleRows(0, sampleCount(), 1)); }
 };
 
 /// What a kind's reader gets: the scenario, its `parameters` map, and the document that collects

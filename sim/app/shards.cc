@@ -1,0 +1,191 @@
+#include "sim/app/shards.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <optional>
+
+#include "common/config_error.h"
+#include "common/files.h"
+#include "common/process.h"
+#include "sim/app/result_folder.h"
+#include "sim/config/yaml_reader.h"
+
+namespace hexbench::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The largest shard.json read: rows of 1e6 samples of about a hundred numbers.
+constexpr std::uintmax_t kMaxShardSize = std::uintmax_t(4) << 30;
+
+struct Shard {
+  std::string folder;
+  Json json;
+};
+
+[[noreturn]] void refuse(const std::string& where, const std::string& key, const std::string& value, const std::string& why) {
+  throw ConfigError({{where, 0, 0, key, value, why}});
+}
+
+Shard readShard(const std::string& folder) {
+  const std::string path = (fs::path(folder) / "shard.json").string();
+  std::string problem;
+  const std::optional<std::string> text = readRegularFile(path, kMaxShardSize, "a shard", problem);
+  if (!text) refuse(folder, "", "", "is not a shard folder of hexbench's: " + problem);
+  Json json = Json::parse(*text, nullptr, false);
+  const auto field = [&](const char* key) { return json.is_object() && json.contains(key) ? json[key] : Json(); };
+  if (json.is_discarded() || field("format") != Json(kShardFormat))
+    refuse(path, "format", "", std::string("is not a shard hexbench wrote (format '") + kShardFormat + "')");
+  for (const char* key : {"scenario", "document", "build", "shard", "shards", "samples", "first_sample", "end_sample", "rows"})
+    if (!json.contains(key)) refuse(path, key, "", "is not a complete shard: it has no '" + std::string(key) + "'");
+  return {folder, std::move(json)};
+}
+
+std::string describe(const Json& j) { return j.is_string() ? j.get<std::string>() : j.dump(); }
+
+}  // namespace
+
+ScenarioOutcome mergeShards(const std::vector<std::string>& folders, const RunOptions& options) {
+  if (folders.empty()) refuse("merge", "SHARD", "", "name the shard folders to merge");
+  std::vector<Shard> shards;
+  for (const std::string& f : folders) shards.push_back(readShard(f));
+  const Json& first = shards.front().json;
+  const std::string& first_folder = shards.front().folder;
+  // One scenario, one build, one way of sharding.
+  for (const Shard& s : shards) {
+    for (const char* key : {"scenario", "build", "shards", "samples"})
+      if (s.json[key] != first[key])
+        refuse(s.folder, key, describe(s.json[key]),
+               "does not belong with " + first_folder + ": its " + key + " is " + describe(s.json[key]) + ", that one's " +
+                   describe(first[key]) + (std::string(key) == "build" ? " (shards must come from one hexbench build)" : ""));
+    if (s.json["document"] != first["document"])
+      refuse(s.folder, "document", "",
+             "was computed from another version of scenario " + describe(first["scenario"]) + " than " + first_folder +
+                 " (the scenario documents they record differ)");
+  }
+  const int count = first["shards"].get<int>();
+  std::map<int, const Shard*> by_index;
+  for (const Shard& s : shards) {
+    const int k = s.json["shard"].get<int>();
+    if (by_index.count(k))
+      refuse(s.folder, "shard", std::to_string(k),
+             "shard " + std::to_string(k) + " of " + std::to_string(count) + " is given twice (also " + by_index[k]->folder + ")");
+    by_index[k] = &s;
+  }
+  std::string missing;
+  for (int k = 1; k <= count; ++k)
+    if (!by_index.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+  if (!missing.empty())
+    refuse(first_folder, "shard", missing,
+           "shard(s) " + missing + " of " + std::to_string(count) + " are missing: merge every shard of the run");
+  // The rows, in sample order, each shard's range complete.
+  const std::size_t samples = first["samples"].get<std::size_t>();
+  Json rows = Json::array();
+  for (const auto& [k, s] : by_index) {
+    const auto [begin, end] = shardRange(k, count, samples);
+    const Json& r = s->json["rows"];
+    if (s->json["first_sample"].get<std::size_t>() != begin || s->json["end_sample"].get<std::size_t>() != end ||
+        !r.is_array() || r.size() != end - begin)
+      refuse(s->folder, "rows", "", "does not hold the samples of shard " + std::to_string(k) + " (" + std::to_string(begin) +
+                                        " to " + std::to_string(end - 1) + "): the shard is damaged");
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (!r[i].is_object() || !r[i].contains("index") || r[i]["index"] != Json(begin + i) || !r[i].contains("values") ||
+          !r[i].contains("status") || !r[i].contains("solves") || !r[i].contains("failed_solves"))
+        refuse(s->folder, "rows", std::to_string(i), "row " + std::to_string(i) + " is not sample " + std::to_string(begin + i));
+      rows.push_back(r[i]);
+    }
+  }
+  // The scenario, rebuilt from the record of the first shard (its document, which every shard shares).
+  const Scenario scenario = loadScenario((fs::path(first_folder) / "record.json").string());
+  if (scenario.context.resolved_document != first["document"].get<std::string>() || scenario.context.name != describe(first["scenario"]))
+    refuse(first_folder, "record.json", "", "its record.json does not record the scenario of its shard.json");
+  const auto* sampled = dynamic_cast<const SampledJob*>(scenario.job.get());
+  if (sampled == nullptr || sampled->sampleCount() != samples)
+    refuse(first_folder, "record.json", "", "its record is not of the sampled scenario its shard.json holds");
+  const auto start = std::chrono::steady_clock::now();
+  ScenarioOutcome o;
+  o.file = first_folder;
+  o.name = scenario.context.name;
+  const OutputFolder out(options.out_dir);
+  out.checkNames({o.name}, {first_folder});
+  ResultSet results = sampled->assemble(rows);
+  applyDeclaredTolerances(scenario.context, results);
+  Json merged = Json::array();
+  for (const auto& [k, s] : by_index) merged.push_back(s->folder);
+  o.warnings = out.write({o.name, reportDescription(scenario), recordJson(scenario, results, options.command_line, {{"merged_from", merged}}),
+                          &results, plotHeading(scenario)});
+  o.ok = true;
+  o.summary = results.fullSummary() + " (merged from " + std::to_string(count) + " shards)";
+  o.solves = results.solves;
+  o.failed_solves = results.failed_solves;
+  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return o;
+}
+
+SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
+  const Scenario scenario = loadScenario(options.scenario);
+  const auto* sampled = dynamic_cast<const SampledJob*>(scenario.job.get());
+  if (sampled == nullptr)
+    refuse(options.scenario, "kind", scenario.kind->name(),
+           "is a " + scenario.kind->name() + " scenario: only a scenario of samples (monte_carlo) runs as a job array");
+  if (std::size_t(options.shards) > sampled->sampleCount())
+    refuse(options.scenario, "--shards", std::to_string(options.shards),
+           "more shards than samples (" + std::to_string(sampled->sampleCount()) + "): each shard needs a sample at least");
+  // Every path absolute: the tasks start in Slurm's working directory, on any node.
+  std::error_code error;
+  const fs::path out = fs::absolute(options.out, error);
+  const fs::path scenario_file = fs::absolute(options.scenario, error);
+  const std::string name = scenario.context.name;
+  const OutputFolder folder(out.string());
+  const std::string scripts = name + ".slurm";
+  folder.checkNames({scripts, name}, {options.scenario, options.scenario});
+  const std::string shards_dir = (out / (name + ".shards")).string();
+  const auto quote = [](const std::string& s) {  // one word for the script's shell
+    std::string q = "'";
+    for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+  };
+  const std::string n = std::to_string(options.shards);
+  std::string header = "#!/bin/bash\n";
+  if (!options.partition.empty()) header += "#SBATCH --partition=" + options.partition + "\n";
+  if (!options.time.empty()) header += "#SBATCH --time=" + options.time + "\n";
+  SlurmJobs jobs;
+  jobs.folder = (out / scripts).string();
+  jobs.array_script = header + "#SBATCH --job-name=" + name + "-shards\n#SBATCH --array=1-" + n +
+                      "\n#SBATCH --cpus-per-task=" + std::to_string(options.cpus_per_task) + "\n#SBATCH --output=" +
+                      (out / scripts / "shard-%a.log").string() +
+                      "\n# Shard K of " + n + " of " + name + ", K from the array task.\nset -eu\nexec " + quote(options.hexbench) +
+                      " run " + quote(scenario_file.string()) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\" --out " +
+                      quote(shards_dir) + " --jobs " + std::to_string(options.cpus_per_task) + " --quiet\n";
+  std::string shard_list;
+  for (int k = 1; k <= options.shards; ++k)
+    shard_list += " " + quote((fs::path(shards_dir) / shardFolderName(name, k, options.shards)).string());
+  jobs.merge_script = header + "#SBATCH --job-name=" + name + "-merge\n#SBATCH --output=" + (out / scripts / "merge.log").string() +
+                      "\n# The shards of " + name + " merged into " + (out / name).string() + ".\nset -eu\nexec " +
+                      quote(options.hexbench) + " merge" + shard_list + " --out " + quote(out.string()) + "\n";
+  ResultSet files;
+  files.files.push_back({"array.sbatch", jobs.array_script});
+  files.files.push_back({"merge.sbatch", jobs.merge_script});
+  files.summary = "Slurm job array of " + n + " shards and its merge";
+  Json record = {{"slurm", {{"shards", options.shards}, {"partition", options.partition}, {"time", options.time}}}};
+  (void)folder.write({scripts, "The Slurm scripts of " + name + ": sbatch array.sbatch, then sbatch --dependency=afterok:<array job> merge.sbatch.",
+                      recordJson(scenario, files, {}, record), &files, plotHeading(scenario)});
+  // The log files Slurm writes go beside the scripts: the folder is hexbench's, the logs are
+  // Slurm's (a later run that finds them there refuses to replace the folder, as it should).
+  if (!options.submit) return jobs;
+  const auto sbatch = [&](const std::vector<std::string>& argv) {
+    const ProgramResult r = runProgram(argv, jobs.folder, 60.0);
+    if (!r.started) throw std::runtime_error("sbatch could not be started: is Slurm installed (sbatch on PATH)?");
+    if (!r.succeeded()) throw std::runtime_error("sbatch failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
+    std::string id = r.output.substr(0, r.output.find_first_of(";\n"));
+    return id;
+  };
+  jobs.array_job = sbatch({"sbatch", "--parsable", (fs::path(jobs.folder) / "array.sbatch").string()});
+  jobs.merge_job = sbatch({"sbatch", "--parsable", "--dependency=afterok:" + jobs.array_job,
+                           (fs::path(jobs.folder) / "merge.sbatch").string()});
+  return jobs;
+}
+
+}  // namespace hexbench::sim
