@@ -11,10 +11,12 @@ cd "$(dirname "$0")"
 
 PACKAGES=(cmake make g++ libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev
           libbenchmark-dev libcli11-dev nlohmann-json3-dev gnuplot-nox)
+# The tests also start a one-node Slurm cluster (tests/slurm/cluster.sh).
+TEST_PACKAGES=(slurm-wlm munge)
 
-install_missing() {
+install_missing() {  # install_missing [extra packages...]
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "${PACKAGES[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -44,7 +46,7 @@ case "$command" in
     ./build/sim/hexbench run scenarios --out results --jobs "$(nproc)"
     ;;
   test)
-    install_missing
+    install_missing "${TEST_PACKAGES[@]}"
     if [ "${1:-}" = "--sanitize" ]; then
       build build-sanitize -DHEXBENCH_SANITIZE=ON -DHEXBENCH_BUILD_BENCHMARKS=OFF
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -13,6 +13,7 @@ hexbench_add_test(common_test
   SOURCES
     common/process_test.cc
     common/random_test.cc
+    common/statistics_test.cc
     common/text_test.cc
   LIBS hexbench::common)
 

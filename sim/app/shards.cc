@@ -158,10 +158,13 @@ SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
                       (out / scripts / "shard-%a.log").string() +
                       "\n# Shard K of " + n + " of " + name + ", K from the array task.\nset -eu\nexec " + quote(options.hexbench) +
                       " run " + quote(scenario_file.string()) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\" --out " +
-                      quote(shards_dir) + " --jobs " + std::to_string(options.cpus_per_task) + " --quiet\n";
+                      quote(shards_dir) + "/\"${SLURM_ARRAY_TASK_ID}\" --jobs " + std::to_string(options.cpus_per_task) +
+                      " --quiet\n";
+  // Each task has an output folder of its own: a run holds its output folder's lock while it
+  // computes, so tasks sharing one would run one after the other.
   std::string shard_list;
   for (int k = 1; k <= options.shards; ++k)
-    shard_list += " " + quote((fs::path(shards_dir) / shardFolderName(name, k, options.shards)).string());
+    shard_list += " " + quote((fs::path(shards_dir) / std::to_string(k) / shardFolderName(name, k, options.shards)).string());
   jobs.merge_script = header + "#SBATCH --job-name=" + name + "-merge\n#SBATCH --output=" + (out / scripts / "merge.log").string() +
                       "\n# The shards of " + name + " merged into " + (out / name).string() + ".\nset -eu\nexec " +
                       quote(options.hexbench) + " merge" + shard_list + " --out " + quote(out.string()) + "\n";

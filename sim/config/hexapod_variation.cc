@@ -88,7 +88,7 @@ bool isNumberList(const YAML::Node& node) {
 }
 
 std::string positionText(const YAML::Node& list, int position) {
-  if (list.size() == 3 && isNumberList(list)) return std::string("[") + char('x' + position) + "]";
+  if (list.size() == 3 && isNumberList(list) && position < 3) return std::string("[") + char('x' + position) + "]";
   return "[" + std::to_string(position + 1) + "]";
 }
 
@@ -114,8 +114,9 @@ void walk(const YAML::Node& node, const std::vector<Step>& steps, std::size_t k,
   if (k == steps.size()) {
     const std::optional<double> v = numberOf(node);
     if (!v) {
+      const bool list = node.IsSequence() || (node.IsMap() && node["value"] && node["value"].IsSequence());
       out.problem = "'" + prefix + "' is " +
-                    (node.IsSequence() ? "a list: give a position ([1], [x] or [*])"
+                    (list ? "a list: give a position ([1], [x] or [*])"
                                        : node.IsMap() ? "a section: give one of its keys (" + keysOf(node) + ")"
                                                       : "not a number");
       return;

@@ -606,6 +606,13 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
   top.title = "The three inputs each metric depends on most";
   top.columns = {{"metric", 0}, {"rank", 0}, {"input", 0}, {"spearman_rho", 4, 1e-6}};
   const double noise = ok > 0 ? 2.0 / std::sqrt(double(ok)) : kNaN;
+  // The summary line speaks of the loaded translation error when it is computed, else of the
+  // first metric with a bound, else of the first.
+  std::size_t headline_metric = 0;
+  for (std::size_t m = n_m; m-- > 0;)
+    if (std::isfinite(s_.metrics[m].bound) || s_.metrics[m].name == "loaded_max_translation_error_um") headline_metric = m;
+  for (std::size_t m = 0; m < n_m; ++m)
+    if (s_.metrics[m].name == "loaded_max_translation_error_um") headline_metric = m;
   std::string headline;
   for (std::size_t m = 0; m < n_m; ++m) {
     std::vector<std::size_t> order(n_in);
@@ -618,7 +625,7 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
       sensitivity.addRow({Cell::of(s_.metrics[m].name), Cell::of(s_.inputs[k].path), Cell::of(rho[k][m]), Cell::of(double(r + 1))}, status);
       if (r < 3) top.addRow({Cell::of(s_.metrics[m].name), Cell::of(double(r + 1)), Cell::of(s_.inputs[k].path), Cell::of(rho[k][m])}, status);
     }
-    if (m == 0 && n_in > 0 && std::isfinite(rho[order[0]][m]))
+    if (m == headline_metric && n_in > 0 && std::isfinite(rho[order[0]][m]))
       headline = "; " + s_.metrics[m].name + " depends most on " + s_.inputs[order[0]].path + " (rho " +
                  formatNumber(rho[order[0]][m], 2) + ")";
   }
@@ -636,12 +643,12 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
   for (const auto& [why, count] : reasons) line += (line.back() == 'k' ? " (" : ", ") + std::to_string(count) + " " + why;
   if (!reasons.empty()) line += ")";
   const ResultTable& summary = result.tables[0];
-  for (std::size_t m = 0; m < n_m; ++m)
-    if (std::isfinite(s_.metrics[m].bound) && summary.status[m] == "ok") {
-      line += "; " + s_.metrics[m].name + " P95 " + formatNumber(summary.rows[m][6].number, 4) + " (bound " +
-              formatNumber(s_.metrics[m].bound, 4) + ", " + formatNumber(summary.rows[m][10].number, 3) + " % within)";
-      break;
-    }
+  if (n_m > 0 && summary.status[headline_metric] == "ok") {
+    const std::size_t m = headline_metric;
+    line += "; " + s_.metrics[m].name + " P95 " + formatNumber(summary.rows[m][6].number, 4);
+    if (std::isfinite(s_.metrics[m].bound))
+      line += " (bound " + formatNumber(s_.metrics[m].bound, 4) + ", " + formatNumber(summary.rows[m][10].number, 3) + " % within)";
+  }
   result.summary = line + headline;
   return result;
 }
@@ -671,8 +678,8 @@ std::optional<double> spreadKey(KindInput& in, YamlMap& entry, const std::string
   }
   const std::string own = unitSymbol(name), keys = unitSymbol(key);
   if (own.empty() || dimensionOf(own) != dimensionOf(keys)) {
-    entry.claim(name);
-    in.problem(entry, name, "",
+    const std::string value = entry.isScalar(name) ? entry.text(name) : "";
+    in.problem(entry, name, value,
                "is not in a unit of " + key + (keys.empty() ? " (a number without unit): give " + prefix + "percent"
                                                             : " (" + keys + "): give " + prefix + "<unit> in " + keys +
                                                                   " or a unit of the same kind, or " + prefix + "percent"));

@@ -10,6 +10,12 @@ add_test(NAME golden_regression
   COMMAND ${CMAKE_COMMAND} -DHEXBENCH=$<TARGET_FILE:hexbench> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/regression_results -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_regression.cmake)
 
+hexbench_add_test(shards_test
+  SOURCES shards_test.cc
+  LIBS hexbench::common GTest::gmock)
+target_compile_definitions(shards_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
+add_dependencies(shards_test hexbench)
+
 hexbench_add_test(bad_scenarios_test
   SOURCES bad_scenarios_test.cc
   LIBS hexbench::common GTest::gmock)
@@ -31,3 +37,9 @@ target_compile_definitions(reliability_test PRIVATE HEXBENCH_SOURCE_DIR="${PROJE
                                                     HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
 add_dependencies(reliability_test hexbench)
 gtest_discover_tests(reliability_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reliability TIMEOUT 600)
+
+# Slurm for real: a one-node cluster on localhost, a 4-shard job array and its merge, compared
+# with one run (tests/slurm/slurm_test.sh; skipped, exit 77, without root or slurm-wlm and munge).
+# Serial: it holds Slurm's ports and both cores.
+add_test(NAME slurm_cluster COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/slurm_test.sh $<TARGET_FILE:hexbench>)
+set_tests_properties(slurm_cluster PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

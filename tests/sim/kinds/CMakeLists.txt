@@ -3,6 +3,7 @@ hexbench_add_test(sim_kinds_test
     compensation_table_test.cc
     failed_solves_test.cc
     key_coverage_test.cc
+    monte_carlo_test.cc
     geometry_forms_test.cc
     hinge_sweep_test.cc
     scenario_test.cc

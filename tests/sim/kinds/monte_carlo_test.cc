@@ -1,0 +1,212 @@
+// The monte_carlo kind (issue 14): draws that depend on (seed, sample) alone, the nominal against
+// the table3 kind, one drawn value against a hexapod built without YAML, failed samples kept, and
+// bad input said before any sampling.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "common/config_error.h"
+#include "common/units.h"
+#include "sim/config/hexapod_reader.h"
+#include "sim/kinds/moves.h"
+#include "sim/kinds/scenario.h"
+
+namespace hexbench::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kScenarios = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/";
+
+std::string study(const std::string& parameters, int seed = 3) {
+  return "schema_version: 1\nkind: monte_carlo\nhexapod: " + kScenarios + "hexapod.yaml\nseed: " + std::to_string(seed) +
+         "\nparameters:\n" + parameters;
+}
+
+Scenario load(const std::string& text) { return parseScenario(text, kScenarios + "probe.yaml"); }
+
+const SampledJob& sampled(const Scenario& s) { return dynamic_cast<const SampledJob&>(*s.job); }
+
+const ResultTable& tableNamed(const ResultSet& r, const std::string& name) {
+  for (const ResultTable& t : r.tables)
+    if (t.name == name) return t;
+  throw std::runtime_error("no table " + name);
+}
+
+std::size_t column(const ResultTable& t, const std::string& name) {
+  for (std::size_t c = 0; c < t.columns.size(); ++c)
+    if (t.columns[c].name == name) return c;
+  throw std::runtime_error("no column " + name);
+}
+
+const std::string kJointsAndHinges =
+    "  samples: 8\n  metrics: [table3]\n  vary:\n"
+    "    - {key: 'geometry.joints.base_mm[*][*]', distribution: normal, sigma_um: 20}\n"
+    "    - {key: 'legs[*].hinge_platform.bending_stiffness_Nm_per_rad', distribution: uniform, half_width_percent: 10}\n"
+    "    - {key: 'payload.center_of_mass_mm[z]', distribution: truncated_normal, sigma_mm: 10, lower_mm: -10, upper_mm: 5}\n";
+
+TEST(MonteCarlo, ASamplesRowDependsOnlyOnTheSeedAndItsIndex) {
+  const Scenario s = load(study(kJointsAndHinges));
+  const Json one_thread = sampled(s).sampleRows(0, 8, 1);
+  const Json two_threads = sampled(s).sampleRows(0, 8, 2);
+  EXPECT_EQ(one_thread.dump(), two_threads.dump());
+  // Any subset, in any order of computing, gives the same rows.
+  const Json middle = sampled(s).sampleRows(5, 7, 2);
+  ASSERT_EQ(middle.size(), 2u);
+  EXPECT_EQ(middle[0].dump(), one_thread[5].dump());
+  EXPECT_EQ(middle[1].dump(), one_thread[6].dump());
+  // Another seed, other draws.
+  const Json other = sampled(load(study(kJointsAndHinges, 4))).sampleRows(5, 6, 1);
+  EXPECT_NE(other[0]["values"][0], one_thread[5]["values"][0]);
+  // 18 joint coordinates, 6 hinges, 1 centre of mass, then 8 metrics; all converged.
+  ASSERT_EQ(one_thread[0]["values"].size(), 18u + 6u + 1u + 8u);
+  for (const Json& row : one_thread) EXPECT_EQ(row["status"], "ok");
+  // The truncated draws stay inside [300 - 10, 300 + 5] mm.
+  for (const Json& row : one_thread) {
+    EXPECT_GE(row["values"][24].get<double>(), 290.0);
+    EXPECT_LE(row["values"][24].get<double>(), 305.0);
+  }
+}
+
+TEST(MonteCarlo, TheNominalIsWhatTheTable3KindComputes) {
+  const Scenario mc = load(study("  samples: 3\n  metrics: [table3, safety]\n  vary:\n"
+                                 "    - {key: 'geometry.joints.platform_mm[*][*]', distribution: normal, sigma_um: 0}\n"));
+  const ResultSet r = mc.job->run();
+  const ResultTable& summary = tableNamed(r, "summary");
+  const ResultSet t3 = load("schema_version: 1\nkind: table3\nhexapod: " + kScenarios +
+                            "hexapod.yaml\nparameters: {translation_mm: 6, rotation_deg: 0.6}\n").job->run();
+  const ResultTable& table3 = tableNamed(t3, "table3");
+  // Rows of table3: x, y, z, alpha, beta, gamma alone, then the same loaded.
+  const auto worst = [&](std::size_t first, const char* name) {
+    double w = 0.0;
+    for (std::size_t row = first; row < first + 3; ++row) w = std::max(w, table3.rows[row][column(table3, name)].number);
+    return w;
+  };
+  const double expected[] = {worst(0, "error_um"), worst(0, "parasitic_arcsec"), worst(3, "error_arcsec"), worst(3, "parasitic_um"),
+                             worst(6, "error_um"), worst(6, "parasitic_arcsec"), worst(9, "error_arcsec"), worst(9, "parasitic_um")};
+  double safety = 1e300;
+  for (const auto& row : table3.rows) safety = std::min(safety, row[column(table3, "min_safety_factor")].number);
+  double largest = 0.0;
+  for (std::size_t m = 0; m < 8; ++m) largest = std::max(largest, std::abs(summary.rows[m][1].number - expected[m]));
+  std::printf("nominal through the joints form vs table3: largest difference %.3g um or arcsec\n", largest);
+  for (std::size_t m = 0; m < 8; ++m) {
+    // The same solves through the joints form of the same layout: measured 0 (the coordinates
+    // written with 17 digits read back to the same bits here); 1e-9 um or arcsec allows another
+    // libm's last bit in the layout's sines, which the solver's 1e-12 m steps would not hide.
+    EXPECT_NEAR(summary.rows[m][1].number, expected[m], 1e-9) << summary.rows[m][0].text;
+    // No spread: every sample is the nominal.
+    EXPECT_NEAR(summary.rows[m][8].number, expected[m], 1e-9) << summary.rows[m][0].text;
+  }
+  EXPECT_NEAR(summary.rows[8][1].number, safety, 1e-9);
+}
+
+// The drawn stiffness of one hinge, written into the YAML and read back, against the same hexapod
+// built as structs: the Table 3 errors of the row and of the direct solves agree.
+TEST(MonteCarlo, ADrawnValueReachesItsOwnHingeOnly) {
+  const Scenario mc = load(study("  samples: 2\n  metrics: [table3]\n  vary:\n"
+                                 "    - {key: 'legs[3].hinge_platform.bending_stiffness_Nm_per_rad', distribution: uniform, "
+                                 "half_width_percent: 60}\n"));
+  const Json rows = sampled(mc).sampleRows(0, 2, 1);
+  const double drawn = rows[1]["values"][0].get<double>();
+  EXPECT_GT(std::abs(drawn - 1.17e3), 1.0);
+  HexapodConfig c = loadHexapodConfig(kScenarios + "hexapod.yaml");
+  hinge::HingeModelParameters p = c.hinge.parameters();
+  hinge::Matrix6d K = p.stiffness.matrix();
+  K(hinge::kBendX, hinge::kBendX) = K(hinge::kBendY, hinge::kBendY) = drawn;
+  p.stiffness = hinge::HingeStiffness::fromMatrix(K);
+  c.legs[2].platform_hinge = hinge::HingeModel(p);
+  ModelOptions loaded;
+  const CompliantModel model(c, loaded), nominal(loadHexapodConfig(kScenarios + "hexapod.yaml"), loaded);
+  ModelWorkspace workspace(model);
+  double worst = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    kinematics::Pose desired = model.geometry().homePose();
+    desired[axis] += 6e-3;
+    const MoveResult r = summarize(workspace.solve(nominal.motorAngles(desired, true), desired), desired, axis);
+    ASSERT_TRUE(r.converged);
+    worst = std::max(worst, r.error_um);
+  }
+  // values: the drawn stiffness, then alone x4, loaded x4 (loaded_max_translation_error_um first).
+  // The same solves, so the same bits up to the YAML's 17 digits of the drawn value: 1e-9 um.
+  EXPECT_NEAR(rows[1]["values"][5].get<double>(), worst, 1e-9);
+}
+
+TEST(MonteCarlo, ASampleThatFailsIsKeptWithItsDrawsAndCounted) {
+  // ±150 %: about a sixth of the draws give a negative bending stiffness, which the reader refuses.
+  const Scenario mc = load(study("  samples: 12\n  metrics: [payload_sag]\n  vary:\n"
+                                 "    - {key: hinge.bending_stiffness_Nm_per_rad, distribution: uniform, half_width_percent: 150}\n"));
+  const ResultSet r = mc.job->run();
+  const ResultTable& samples = tableNamed(r, "samples");
+  int failed = 0;
+  for (std::size_t i = 0; i < samples.rows.size(); ++i) {
+    const double drawn = samples.rows[i][1].number;
+    if (drawn > 0.0) {
+      EXPECT_EQ(samples.status[i], "ok") << drawn;
+      EXPECT_TRUE(std::isfinite(samples.rows[i][2].number));
+      continue;
+    }
+    ++failed;
+    EXPECT_THAT(samples.status[i], HasSubstr("the drawn hexapod is not valid"));
+    EXPECT_THAT(samples.status[i], HasSubstr("bending_stiffness_Nm_per_rad"));
+    EXPECT_TRUE(std::isnan(samples.rows[i][2].number));  // never a zero
+  }
+  ASSERT_GT(failed, 0);
+  const ResultTable& summary = tableNamed(r, "summary");
+  EXPECT_EQ(summary.rows[0][column(summary, "samples_not_ok")].number, failed);
+  EXPECT_EQ(summary.rows[0][column(summary, "samples_used")].number, 12 - failed);
+  EXPECT_THAT(r.summary, HasSubstr(std::to_string(failed) + " not ok"));
+}
+
+TEST(MonteCarlo, DrawsFollowTheirDistributionInTheKeysUnit) {
+  // sigma 20 um on a key in mm: 0.02 mm; 300 samples of the cheapest metric.
+  const Scenario mc = load(study("  samples: 300\n  metrics: [payload_sag]\n  vary:\n"
+                                 "    - {key: 'geometry.joints.base_mm[1][x]', distribution: normal, sigma_um: 20}\n"
+                                 "    - {key: 'payload.mass_kg', distribution: uniform, half_width_kg: 60}\n"));
+  const ResultSet r = mc.job->run();
+  const ResultTable& inputs = tableNamed(r, "inputs");
+  const std::size_t mean = column(inputs, "drawn_mean"), sd = column(inputs, "drawn_std");
+  // Standard errors at n = 300: mean sigma/sqrt(n) = 0.0012 mm, std about sigma/sqrt(2n) = 0.0008 mm;
+  // for the uniform, std w/sqrt(3) = 34.6 kg, mean error 2.0 kg. Four standard errors allowed.
+  EXPECT_NEAR(inputs.rows[0][mean].number, inputs.rows[0][column(inputs, "nominal")].number, 4 * 0.02 / std::sqrt(300.0));
+  EXPECT_NEAR(inputs.rows[0][sd].number, 0.02, 4 * 0.02 / std::sqrt(600.0));
+  EXPECT_NEAR(inputs.rows[1][mean].number, 1200.0, 4 * 34.64 / std::sqrt(300.0));
+  EXPECT_NEAR(inputs.rows[1][sd].number, 60.0 / std::sqrt(3.0), 4 * 34.64 / std::sqrt(600.0));
+  // The payload's mass drives its sag: the rank correlation is close to one.
+  const ResultTable& top = tableNamed(r, "sensitivity_top");
+  EXPECT_EQ(top.rows[0][2].text, "payload.mass_kg");
+  EXPECT_GT(top.rows[0][3].number, 0.95);
+}
+
+TEST(MonteCarlo, BadInputIsSaidWithFileLineAndValueBeforeSampling) {
+  const auto problems = [](const std::string& vary, const std::string& samples = "4") {
+    try {
+      load(study("  samples: " + samples + "\n  metrics: [payload_sag]\n  vary:\n" + vary));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no problem");
+  };
+  EXPECT_THAT(problems("    - {key: 'hinge.bendin_stiffness_Nm_per_rad', distribution: normal, sigma_percent: 5}\n"),
+              HasSubstr("probe.yaml:9:8: parameters.vary[0].key = hinge.bendin_stiffness_Nm_per_rad: 'hinge.bendin_stiffness_Nm_per_rad' is not in the hexapod"));
+  EXPECT_THAT(problems("    - {key: 'payload.mass_kg', distribution: normal, sigma_kg: -1}\n"),
+              HasSubstr("probe.yaml:9:64: parameters.vary[0].sigma_kg = -1: must be at least 0 kg"));
+  EXPECT_THAT(problems("    - {key: 'payload.mass_kg', distribution: truncated_normal, sigma_kg: 10, lower_kg: 5, upper_kg: 20}\n"),
+              HasSubstr("excludes the mean"));
+  EXPECT_THAT(problems("    - {key: 'payload.mass_kg', distribution: normal, sigma_mm: 10}\n"),
+              HasSubstr("probe.yaml:9:54: parameters.vary[0].sigma_mm = 10: is not in a unit of mass_kg (kg)"));
+  EXPECT_THAT(problems("    - {key: 'payload.mass_kg', distribution: uniform, sigma_kg: 10}\n"),
+              HasSubstr("a uniform distribution needs half_width_<unit>"));
+  EXPECT_THAT(problems("    - {key: 'payload.mass_kg', distribution: normal, sigma_kg: 10}\n"
+                       "    - {key: 'payload.mass_kg', distribution: normal, sigma_kg: 10}\n"),
+              HasSubstr("probe.yaml:10:8: parameters.vary[1].key = payload.mass_kg: 'payload.mass_kg' is varied already (" + kScenarios + "probe.yaml:9)"));
+  EXPECT_THAT(problems("    - {key: 'payload.mass_kg', distribution: normal, sigma_kg: 10}\n", "0"),
+              HasSubstr("parameters.samples = 0"));
+  EXPECT_THAT(problems("    - {key: 'legs[2].drive.screw_lead_mm', distribution: normal, sigma_percent: 1}\n"),
+              HasSubstr("drive has none to start from"));
+}
+
+}  // namespace
+}  // namespace hexbench::sim

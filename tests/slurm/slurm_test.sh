@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# The Slurm path for real: a one-node cluster on localhost (cluster.sh), a 4-shard job array of
+# tests/slurm/mc_slurm.yaml and its afterok merge submitted by `hexbench slurm --submit`, waited
+# for (at most 300 s), and the merged result compared with one unsharded run: every file byte
+# for byte but record.json, whose tables and summary must be the same. The cluster is stopped
+# by its pid files whatever happens.
+#
+#   tests/slurm/slurm_test.sh HEXBENCH    (as root, with slurm-wlm and munge installed;
+#                                          exit 77, a skip for CTest, when they are not there)
+set -euo pipefail
+hexbench=$1
+here=$(cd "$(dirname "$0")" && pwd)
+if [ "$(id -u)" -ne 0 ] || ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
+  echo "slurm_test: skipped: needs root and Debian's slurm-wlm and munge (./dev.sh test installs them)"
+  exit 77
+fi
+work=$(mktemp -d /tmp/hexbench-slurm.XXXXXX)
+chmod 755 "$work"  # munged runs as user munge and keeps its socket and log in here
+cleanup() {
+  "$here/cluster.sh" stop "$work/cluster" || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+# A cluster of an earlier run that was killed still holds the ports: its pid files are in a
+# folder of this name pattern.
+for old in /tmp/hexbench-slurm.*/cluster; do
+  [ -d "$old" ] && [ "$old" != "$work/cluster" ] && "$here/cluster.sh" stop "$old" >/dev/null 2>&1 || true
+done
+
+now_ms() { echo $(($(date +%s%N) / 1000000)); }
+seconds_since() { local ms=$(($(now_ms) - $1)); printf '%d.%03d' $((ms / 1000)) $((ms % 1000)); }
+started=$(now_ms)
+conf=$("$here/cluster.sh" start "$work/cluster")
+eval "$conf"
+echo "slurm_test: cluster up in $(seconds_since "$started") s ($(sinfo -h -o '%D node(s), %c CPUs, partition %P'))"
+
+submitted=$(now_ms)
+output=$("$hexbench" slurm "$here/mc_slurm.yaml" --shards 4 --out "$work/cluster-run" --submit)
+echo "$output"
+array=$(echo "$output" | sed -n 's/^submitted: array job \([0-9]*\), merge job \([0-9]*\).*/\1/p')
+merge=$(echo "$output" | sed -n 's/^submitted: array job \([0-9]*\), merge job \([0-9]*\).*/\2/p')
+[ -n "$array" ] && [ -n "$merge" ] || { echo "slurm_test: FAILED: no job ids in the output"; exit 1; }
+
+# Bounded wait for both jobs to leave the queue.
+for _ in $(seq 1 600); do
+  [ -z "$(squeue -h -j "$array,$merge" 2>/dev/null)" ] && break
+  sleep 0.5
+done
+elapsed=$(seconds_since "$submitted")
+if [ -n "$(squeue -h -j "$array,$merge" 2>/dev/null)" ]; then
+  echo "slurm_test: FAILED: the jobs did not finish in 300 s"
+  squeue
+  scancel "$array" "$merge" || true
+  exit 1
+fi
+state=$(scontrol show job "$merge" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
+tasks=$(scontrol show job "$array" | grep -c 'JobState=COMPLETED' || true)
+echo "slurm_test: array job $array: $tasks of 4 tasks completed; merge job $merge: $state;" \
+     "$elapsed s from submission to the merged result"
+for log in "$work/cluster-run/mc_slurm.slurm/"*.log; do
+  echo "--- $(basename "$log")"
+  cat "$log"
+done
+[ "$state" = "COMPLETED" ] && [ "$tasks" = 4 ] || { echo "slurm_test: FAILED: a job did not complete"; exit 1; }
+
+# The same scenario in one run, and the comparison.
+"$hexbench" run "$here/mc_slurm.yaml" --out "$work/single" --jobs 2 --quiet
+merged="$work/cluster-run/mc_slurm" single="$work/single/mc_slurm"
+status=0
+if ! diff <(cd "$single" && ls -A) <(cd "$merged" && ls -A); then
+  echo "slurm_test: FAILED: the merged folder holds other files than the single run's"
+  status=1
+fi
+compared=0
+for file in "$single"/*; do
+  name=$(basename "$file")
+  [ "$name" = record.json ] && continue
+  if ! cmp -s "$file" "$merged/$name"; then
+    echo "slurm_test: FAILED: $name differs between the single run and the merge"
+    status=1
+  fi
+  compared=$((compared + 1))
+done
+# record.json: the tables and the summary are the same; only how it was run differs.
+section() { sed -n '/^ "tables": \[/,/^ "summary"/p' "$1" | sed '$ s/,$//'; }
+if [ "$(section "$single/record.json")" != "$(section "$merged/record.json")" ] || [ -z "$(section "$single/record.json")" ]; then
+  echo "slurm_test: FAILED: record.json's tables or summary differ"
+  status=1
+fi
+[ $status -eq 0 ] && echo "slurm_test: merge check passed: $compared files byte for byte the same as the single run's, record.json's tables and summary the same"
+exit $status
