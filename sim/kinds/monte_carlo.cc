@@ -115,15 +115,18 @@ constexpr Table3Column kTable3Columns[] = {{"max_translation_error_um", true, tr
 std::vector<Metric> metricsOf(const std::vector<std::string>& groups) {
   std::vector<Metric> out;
   const auto chosen = [&](const std::string& g) { return std::find(groups.begin(), groups.end(), g) != groups.end(); };
-  // Tolerances from a tighter re-solve (--update-golden), as hinge_sweep's: errors 1e-10 um and
-  // arcsec, stiffness 5e-9 relative, modes 2e-7 relative; the tolerances are ten times those or more.
+  // Tolerances from a tighter re-solve (--update-golden) of the default study: errors 3.3e-10 um
+  // and arcsec, stiffness 5e-9 N/um, modes 5.4e-7 Hz; the tolerances are ten times those or more.
+  // Compensated errors: 2.4e-5 um, as the compensation itself converges only to 1e-3 um
+  // (CompensationOptions), so 3e-4.
   for (const char* group : {"table3", "table3_compensated"}) {
     if (!chosen(group)) continue;
-    const std::string prefix = std::string(group) == "table3" ? "" : "compensated_";
+    const bool compensated = std::string(group) == "table3_compensated";
     for (const bool loaded : {false, true})
       for (const Table3Column& c : kTable3Columns) {
         const PaperBound b = paperBound(loaded, c.translation_move);
-        out.push_back({prefix + (loaded ? "loaded_" : "alone_") + c.name, group, c.um ? b.um : b.arcsec, true, 4, 1e-6, 0.0});
+        out.push_back({std::string(compensated ? "compensated_" : "") + (loaded ? "loaded_" : "alone_") + c.name, group,
+                       c.um ? b.um : b.arcsec, true, 4, compensated ? 3e-4 : 1e-6, 0.0});
       }
   }
   if (chosen("lateral_stiffness")) {
@@ -172,7 +175,9 @@ class MonteCarloJob : public SampledJob {
   std::size_t sampleCount() const override { return s_.samples; }
 
   Json sampleRows(std::size_t begin, std::size_t end, int threads) const override {
-    const Commands commands = nominalCommands();
+    // The nominal hexapod's commands are the same for every call: computed once per job.
+    std::call_once(commands_once_, [&] { commands_ = nominalCommands(); });
+    const Commands& commands = commands_;
     std::vector<Json> rows(end - begin);
     std::atomic<std::size_t> next{begin}, done{0};
     const std::size_t total = end - begin;
@@ -391,6 +396,8 @@ class MonteCarloJob : public SampledJob {
   Plot tornadoPlot(const std::vector<std::vector<double>>& rho, std::size_t ok) const;
 
   Study s_;
+  mutable std::once_flag commands_once_;
+  mutable Commands commands_;
 };
 
 ResultTable MonteCarloJob::samplesTable(const Json& rows) const {
@@ -420,10 +427,12 @@ ResultTable MonteCarloJob::summaryTable(const std::vector<std::vector<double>>& 
   ResultTable t;
   t.name = "summary";
   t.title = "Each metric over the samples, with the nominal hexapod's value beside";
-  // Statistics of rows that are themselves within the samples' tolerances.
-  t.columns = {{"metric", 0},           {"nominal", 5, 1e-6, 1e-6}, {"mean", 5, 1e-6, 1e-6},
-               {"std", 5, 1e-6, 1e-5},  {"p5", 5, 1e-6, 1e-6},      {"p50", 5, 1e-6, 1e-6},
-               {"p95", 5, 1e-6, 1e-6},  {"p99", 5, 1e-6, 1e-6},     {"worst", 5, 1e-6, 1e-6},
+  // Statistics of the samples' metrics, which carry the samples' residuals: at most 2.4e-5 in a
+  // compensated error's unit (the other metrics 1e-6 or less), so 3e-4 as for those.
+  const double abs = 3e-4, rel = 1e-6;
+  t.columns = {{"metric", 0},            {"nominal", 5, abs, rel}, {"mean", 5, abs, rel},
+               {"std", 5, abs, rel},     {"p5", 5, abs, rel},      {"p50", 5, abs, rel},
+               {"p95", 5, abs, rel},     {"p99", 5, abs, rel},     {"worst", 5, abs, rel},
                {"bound", 4},            {"within_bound_percent", 2, 1e-9}, {"samples_used", 0},
                {"samples_not_ok", 0}};
   for (std::size_t m = 0; m < s_.metrics.size(); ++m) {
@@ -550,7 +559,8 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
   // The nominal hexapod, through the same path as the samples (its description rewritten).
   std::vector<double> nominal_values;
   for (const Input& in : s_.inputs) nominal_values.push_back(in.nominal);
-  const Evaluation nominal = evaluate(hexapodOf(nominal_values, 0), nominalCommands());
+  std::call_once(commands_once_, [&] { commands_ = nominalCommands(); });
+  const Evaluation nominal = evaluate(hexapodOf(nominal_values, 0), commands_);
   result.solves += int(nominal.solves);
   result.failed_solves += int(nominal.failed_solves);
   std::vector<std::vector<double>> ok_inputs(n_in), ok_metrics(n_m);
@@ -599,12 +609,15 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
   sensitivity.name = "sensitivity";
   sensitivity.title = "Rank correlation (Spearman) of each input with each metric";
   sensitivity.in_report = false;
-  // Correlations of rows within their tolerances move by far less than this.
-  sensitivity.columns = {{"metric", 0}, {"input", 0}, {"spearman_rho", 4, 1e-6}, {"rank", 0}};
+  // Rank correlations change only when two samples' metrics swap order, which values within their
+  // residuals can do for two neighbours: ρ then moves by about 12/n² (3e-4 at n = 200); measured
+  // 0 on the default study.
+  const double rho_tolerance = ok > 0 ? std::max(1e-9, 24.0 / (double(ok) * double(ok))) : 0.0;
+  sensitivity.columns = {{"metric", 0}, {"input", 0}, {"spearman_rho", 4, rho_tolerance}, {"rank", 0}};
   ResultTable top;
   top.name = "sensitivity_top";
   top.title = "The three inputs each metric depends on most";
-  top.columns = {{"metric", 0}, {"rank", 0}, {"input", 0}, {"spearman_rho", 4, 1e-6}};
+  top.columns = {{"metric", 0}, {"rank", 0}, {"input", 0}, {"spearman_rho", 4, rho_tolerance}};
   const double noise = ok > 0 ? 2.0 / std::sqrt(double(ok)) : kNaN;
   // The summary line speaks of the loaded translation error when it is computed, else of the
   // first metric with a bound, else of the first.

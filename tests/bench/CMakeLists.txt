@@ -18,3 +18,8 @@ add_executable(compensation_benchmark compensation_benchmark.cc)
 target_link_libraries(compensation_benchmark PRIVATE hexbench::sim_model hexbench::sim_config benchmark::benchmark hexbench_warnings)
 target_include_directories(compensation_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(compensation_benchmark PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(monte_carlo_benchmark monte_carlo_benchmark.cc)
+target_link_libraries(monte_carlo_benchmark PRIVATE hexbench::sim_kinds benchmark::benchmark hexbench_warnings)
+target_include_directories(monte_carlo_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(monte_carlo_benchmark PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -26,9 +26,12 @@ class MedianRecorder : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
+      const double seconds = run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") {
-        medians[run.run_name.function_name] =
-            run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+        medians[run.run_name.function_name] = seconds;
+      } else if (run.run_type == Run::RT_Iteration) {
+        // A benchmark run once (too long to repeat) has no aggregates: its one run is its median.
+        medians.emplace(run.run_name.function_name, seconds);
       }
     }
   }

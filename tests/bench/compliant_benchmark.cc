@@ -1,5 +1,5 @@
 // Speed of the compliant model's static solver. Targets: one equilibrium solve with a
-// reused Jacobian ≤ 0.5 ms median; from cold (Jacobian rebuilt) ≤ 10 ms; the table3 scenario
+// reused Jacobian ≤ 0.5 ms median; from cold (Jacobian rebuilt) ≤ 1.5 ms; the table3 scenario
 // ≤ 1 s. Beside them, on the same pose, Simbody's LocalEnergyMinimizer and damped dynamic
 // settling, each with the accuracy it reached against the Newton solution (counters
 // "error_m" and "error_rad").
@@ -143,7 +143,7 @@ BENCHMARK(BM_SuiteTwoJobs)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterat
 int main(int argc, char** argv) {
   return hexbench::bench::runWithTargets(argc, argv,
                                          {{"BM_SolveReusedJacobian", 0.5e-3, "warm solve"},
-                                          {"BM_SolveCold", 10e-3, "cold solve"},
+                                          {"BM_SolveCold", 1.5e-3, "cold solve (issue 14: 1.5 ms, 3.4 ms before the grouped Jacobian)"},
                                           {"BM_Table3Scenario", 1.0, "the table3 scenario"}},
                                          {{"BM_SuiteOneJob", "BM_SuiteTwoJobs", 1.6, "--jobs 2 on the suite"}});
 }

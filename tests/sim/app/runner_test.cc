@@ -375,7 +375,7 @@ TEST_F(Runner, CompareJustTheScenariosPresent) {
   std::vector<std::string> notes;
   std::vector<TableComparison> summary;
   EXPECT_TRUE(compareWithGolden(options.out_dir, golden, &notes, &summary, true).empty());
-  EXPECT_THAT(notes, ::testing::Contains("13 scenarios of " + golden + " not in " + options.out_dir + ", not compared (--present)"));
+  EXPECT_THAT(notes, ::testing::Contains("14 scenarios of " + golden + " not in " + options.out_dir + ", not compared (--present)"));
   ASSERT_EQ(summary.size(), 3u);
   EXPECT_EQ(summary[0].table, "stiffness/stiffness.csv");
   const auto run = testing::runHexbench("compare --present " + options.out_dir + " " + golden, kSource.string());

@@ -119,7 +119,7 @@ TEST(GeometryForms, TheSymmetricHexapodWrittenAsJointsGivesTheSameResultsInEvery
     worst = std::max(worst, difference);
     ++kinds;
   }
-  EXPECT_EQ(kinds, 14);
+  EXPECT_EQ(kinds, 15);
   std::printf("largest difference, relative to its column: %.3g\n", worst);
 }
 
