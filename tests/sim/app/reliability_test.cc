@@ -83,6 +83,16 @@ class Reliability : public ::testing::Test {
       for (const auto& entry : fs::directory_iterator(kSource / "scenarios"))
         if (entry.is_regular_file()) fs::copy_file(entry.path(), dir_ / variant / entry.path().filename());
     }
+    // The Monte Carlo study with 20 of its 200 samples: the kills need a run of every kind, not
+    // the study's statistics, and 24 whole runs of the suite must fit the test's time under a
+    // sanitizer.
+    for (const char* variant : {"A", "B"}) {
+      std::string study = readFile((dir_ / variant / "monte_carlo.yaml").string()).value();
+      const std::size_t samples = study.find("  samples: 200\n");
+      ASSERT_NE(samples, std::string::npos);
+      study.replace(samples, 15, "  samples: 20\n");
+      writeFileAtomically((dir_ / variant / "monte_carlo.yaml").string(), study);
+    }
     std::string hexapod = readFile((dir_ / "B" / "hexapod.yaml").string()).value();
     const std::size_t at = hexapod.find("    value: 541.3\n");
     ASSERT_NE(at, std::string::npos);
