@@ -480,6 +480,7 @@ Plot MonteCarloJob::histogramPlot(const std::vector<std::vector<double>>& ok_met
   p.height = 110 + 300 * rows_of_panels;
   std::string data, script = "set multiplot layout " + std::to_string(rows_of_panels) + "," + std::to_string(columns) +
                                  " title TITLE font ',13'\nset grid ytics\nset style fill solid 0.7 border -1\nunset key\n"
+                                 "set yrange [0:*]\n"
                                  "set ylabel 'samples'\nset xtics font ',8' rotate by 30 right\n";
   for (std::size_t m = 0; m < n; ++m) {
     const std::vector<double>& v = ok_metrics[m];
@@ -516,7 +517,8 @@ Plot MonteCarloJob::histogramPlot(const std::vector<std::vector<double>>& ok_met
 Plot MonteCarloJob::tornadoPlot(const std::vector<std::vector<double>>& rho, std::size_t ok) const {
   Plot p;
   p.name = "tornado";
-  p.title = "Monte Carlo: the inputs each metric depends on most (Spearman rank correlation)";
+  p.title = "Monte Carlo: the inputs each metric depends on most (Spearman rank correlation; blue rises with the input, "
+            "vermillion falls; grey: within 2/sqrt(n), not told from none)";
   const std::size_t n = s_.metrics.size();
   const int columns = n <= 4 ? 2 : 3;
   const int rows_of_panels = int((n + std::size_t(columns) - 1) / std::size_t(columns));
