@@ -573,7 +573,8 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
     result.failed_solves += row["failed_solves"].get<int>();
     const std::string status = row["status"].get<std::string>();
     if (status != "ok") {
-      ++reasons[status.substr(0, status.find(':'))];
+      // Counted by kind: not converged, not a valid hexapod, or what the status says first.
+      ++reasons[status.find("not converged") != std::string::npos ? std::string("not converged") : status.substr(0, status.find(':'))];
       continue;
     }
     ++ok;

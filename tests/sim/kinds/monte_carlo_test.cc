@@ -18,6 +18,7 @@ namespace hexbench::sim {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kScenarios = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/";
 
@@ -158,6 +159,33 @@ TEST(MonteCarlo, ASampleThatFailsIsKeptWithItsDrawsAndCounted) {
   EXPECT_EQ(summary.rows[0][column(summary, "samples_not_ok")].number, failed);
   EXPECT_EQ(summary.rows[0][column(summary, "samples_used")].number, 12 - failed);
   EXPECT_THAT(r.summary, HasSubstr(std::to_string(failed) + " not ok"));
+}
+
+TEST(MonteCarlo, SolvesThatFailAreNeverNumbers) {
+  // One Newton iteration never meets the step tolerance: every solve fails, the nominal's too.
+  const Scenario mc = parseScenario("schema_version: 1\nkind: monte_carlo\nhexapod: " + kScenarios +
+                                        "hexapod.yaml\nsolver: {max_iterations: 1}\nparameters:\n  samples: 3\n"
+                                        "  metrics: [table3, lateral_stiffness, payload_sag, first_mode]\n  vary:\n"
+                                        "    - {key: 'payload.mass_kg', distribution: normal, sigma_kg: 10}\n",
+                                    kScenarios + "probe.yaml");
+  const ResultSet r = mc.job->run();
+  ASSERT_GT(r.solves, 0);
+  EXPECT_EQ(r.failed_solves, r.solves);
+  const ResultTable& samples = tableNamed(r, "samples");
+  for (std::size_t i = 0; i < samples.rows.size(); ++i) {
+    EXPECT_THAT(samples.status[i], HasSubstr("not converged"));
+    EXPECT_TRUE(std::isfinite(samples.rows[i][1].number));  // the draw is kept
+    for (std::size_t k = 2; k < samples.columns.size(); ++k)
+      EXPECT_TRUE(std::isnan(samples.rows[i][k].number)) << samples.columns[k].name;
+  }
+  const ResultTable& summary = tableNamed(r, "summary");
+  for (std::size_t m = 0; m < summary.rows.size(); ++m) {
+    EXPECT_EQ(summary.status[m], "no sample converged");
+    for (const char* statistic : {"nominal", "mean", "p95", "worst", "within_bound_percent"})
+      EXPECT_TRUE(std::isnan(summary.rows[m][column(summary, statistic)].number)) << summary.rows[m][0].text << " " << statistic;
+  }
+  EXPECT_THAT(r.summary, HasSubstr("3 samples, 3 not ok (3 not converged)"));
+  EXPECT_THAT(r.summary, Not(HasSubstr("P95")));
 }
 
 TEST(MonteCarlo, DrawsFollowTheirDistributionInTheKeysUnit) {
