@@ -147,6 +147,8 @@ struct CompliantModel::Impl {
     default_state = system.realizeTopology();
     matter.setUseEulerAngles(default_state, true);
     system.realizeModel(default_state);
+    // The dampers are for settle() alone: disabled, they cost nothing in the residual evaluations.
+    for (const auto& damper : dampers) damper.disable(default_state);
     auto add = [&](const MobilizedBody& body) {
       for (int k2 = 0; k2 < body.getNumQ(default_state); ++k2) q_index.push_back(int(body.getFirstQIndex(default_state)) + k2);
       for (int k2 = 0; k2 < body.getNumU(default_state); ++k2) u_index.push_back(int(body.getFirstUIndex(default_state)) + k2);
@@ -463,6 +465,7 @@ kinematics::Pose ModelWorkspace::settle(const kinematics::Vector6d& motor_angles
   m.matter.calcM(d.state, M);
   for (std::size_t k = 0; k < m.u_index.size(); ++k) {
     const int u = m.u_index[k];
+    m.dampers[k].enable(d.state);
     m.dampers[k].setDamping(d.state, 2.0 * std::sqrt(std::abs(K(Eigen::Index(k), Eigen::Index(k))) * M(u, u)));
   }
   for (std::size_t leg = 0; leg < 6; ++leg) m.screws[leg].lock(d.state);
@@ -479,7 +482,10 @@ kinematics::Pose ModelWorkspace::settle(const kinematics::Vector6d& motor_angles
   d.state = integrator.getState();
   d.state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);  // SIMBODY-NOTES trap 3
   for (std::size_t leg = 0; leg < 6; ++leg) m.screws[leg].unlock(d.state);
-  for (const auto& damper : m.dampers) damper.setDamping(d.state, 0.0);
+  for (const auto& damper : m.dampers) {
+    damper.setDamping(d.state, 0.0);
+    damper.disable(d.state);
+  }
   d.state.updU() = 0.0;
   m.system.realize(d.state, SimTK::Stage::Position);
   return poseOf(m.platform, d.state);
