@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <set>
@@ -381,6 +382,9 @@ class MonteCarloJob : public SampledJob {
       e.status = "the drawn hexapod is not valid: " + error.problems().front().message + " (" + error.problems().front().key + ")";
     } catch (const kinematics::InvalidGeometry& error) {
       e.status = std::string("the drawn hexapod is not valid: ") + error.what();
+    } catch (const std::runtime_error& error) {
+      // An analysis that cannot be done on this sample (an unstable equilibrium for the modes).
+      e.status = std::string("not evaluated: ") + error.what();
     }
     e.values.resize(s_.metrics.size(), kNaN);
     Json values = Json::array();
@@ -433,8 +437,8 @@ ResultTable MonteCarloJob::summaryTable(const std::vector<std::vector<double>>& 
   t.columns = {{"metric", 0},            {"nominal", 5, abs, rel}, {"mean", 5, abs, rel},
                {"std", 5, abs, rel},     {"p5", 5, abs, rel},      {"p50", 5, abs, rel},
                {"p95", 5, abs, rel},     {"p99", 5, abs, rel},     {"worst", 5, abs, rel},
-               {"bound", 4},            {"within_bound_percent", 2, 1e-9}, {"samples_used", 0},
-               {"samples_not_ok", 0}};
+               {"bound", 4},            {"within_bound_percent", 2, 1e-9}, {"within_bound_percent_of_all", 2, 1e-9},
+               {"samples_used", 0},     {"samples_not_ok", 0}};
   for (std::size_t m = 0; m < s_.metrics.size(); ++m) {
     const Metric& metric = s_.metrics[m];
     const std::vector<double>& v = ok_metrics[m];
@@ -445,15 +449,21 @@ ResultTable MonteCarloJob::summaryTable(const std::vector<std::vector<double>>& 
       if (std::isfinite(metric.bound) && (metric.upper ? x <= metric.bound : x >= metric.bound)) ++within;
     }
     const double within_percent = std::isfinite(metric.bound) && !v.empty() ? 100.0 * double(within) / double(v.size()) : kNaN;
+    // A sample that is not ok has not shown it meets the bound: counted outside.
+    const double of_all = std::isfinite(metric.bound) && total > 0 ? 100.0 * double(within) / double(total) : kNaN;
+    std::string status = v.empty() ? "no sample ok" : "ok";
+    if (nominal.status != "ok") status = (v.empty() ? status + "; " : std::string()) + "nominal hexapod: " + nominal.status;
     t.addRow({Cell::of(metric.name), Cell::of(nominal.values[m]), Cell::of(mean(v)), Cell::of(standardDeviation(v)),
               Cell::of(quantile(v, 0.05)), Cell::of(quantile(v, 0.5)), Cell::of(quantile(v, 0.95)), Cell::of(quantile(v, 0.99)),
-              Cell::of(worst), Cell::of(metric.bound), Cell::of(within_percent), Cell::of(double(v.size())),
+              Cell::of(worst), Cell::of(metric.bound), Cell::of(within_percent), Cell::of(of_all), Cell::of(double(v.size())),
               Cell::of(double(total - ok))},
-             v.empty() ? "no sample converged" : "ok");
+             status);
   }
   t.notes = "Over the " + std::to_string(ok) + " of " + std::to_string(total) +
-            " samples whose status is ok (the others are listed in samples.csv with their status). Each metric's unit is "
-            "in its name. Quantiles interpolate linearly between order statistics (Hyndman and Fan's definition 7); std "
+            " samples whose status is ok (the others are listed in samples.csv with their status; within_bound_percent_of_all "
+            "counts them outside the bound, as they have not shown they meet it), and of those over the ones where the metric "
+            "exists (samples_used: the first platform mode, for one, is empty when no mode has half its energy in the "
+            "platform). Each metric's unit is in its name. Quantiles interpolate linearly between order statistics (Hyndman and Fan's definition 7); std "
             "divides by n - 1; worst is the largest error or the smallest stiffness, safety factor or frequency. Bounds: the "
             "paper's Table 3 bounds per load (errors), " + std::string(paper::kRequiredLateralStiffness.printed) +
             " N/um (lateral stiffness) and " + paper::kRequiredSafetyFactor.printed +
@@ -485,6 +495,14 @@ Plot MonteCarloJob::histogramPlot(const std::vector<std::vector<double>>& ok_met
   for (std::size_t m = 0; m < n; ++m) {
     const std::vector<double>& v = ok_metrics[m];
     // Bins: about √n, between 10 and 40, over the samples' range (and the nominal's).
+    if (v.empty()) {
+      // Nothing to count: an empty panel that says so (its data block keeps the indices in step).
+      data += "0 0\n\n\n";
+      script += "set title " + gnuplotString(s_.metrics[m].name) + " font ',10'\nunset arrow\nset xrange [0:1]\n"
+                "set label 1 'no sample ok' at graph 0.5, graph 0.5 center\nplot 'DATA' index " + std::to_string(m) +
+                " using 1:2 with points ps 0 notitle\nunset label 1\n";
+      continue;
+    }
     double lo = std::isfinite(nominal.values[m]) ? nominal.values[m] : std::numeric_limits<double>::infinity();
     double hi = std::isfinite(nominal.values[m]) ? nominal.values[m] : -std::numeric_limits<double>::infinity();
     for (const double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
@@ -565,7 +583,11 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
   const Evaluation nominal = evaluate(hexapodOf(nominal_values, 0), commands_);
   result.solves += int(nominal.solves);
   result.failed_solves += int(nominal.failed_solves);
-  std::vector<std::vector<double>> ok_inputs(n_in), ok_metrics(n_m);
+  // Per metric, its finite values over the samples whose status is ok, and the inputs of the same
+  // samples (a metric may be empty in an ok sample: no mode is a platform mode).
+  const auto number = [](const Json& v) { return v.is_number() ? v.get<double>() : kNaN; };
+  std::vector<std::vector<double>> ok_metrics(n_m);
+  std::vector<std::vector<std::vector<double>>> ok_inputs(n_m, std::vector<std::vector<double>>(n_in));
   std::size_t ok = 0;
   std::map<std::string, int> reasons;
   for (const Json& row : rows) {
@@ -578,8 +600,12 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
       continue;
     }
     ++ok;
-    for (std::size_t k = 0; k < n_in; ++k) ok_inputs[k].push_back(row["values"][k].get<double>());
-    for (std::size_t m = 0; m < n_m; ++m) ok_metrics[m].push_back(row["values"][n_in + m].get<double>());
+    for (std::size_t m = 0; m < n_m; ++m) {
+      const double v = number(row["values"][n_in + m]);
+      if (!std::isfinite(v)) continue;
+      ok_metrics[m].push_back(v);
+      for (std::size_t k = 0; k < n_in; ++k) ok_inputs[m][k].push_back(number(row["values"][k]));
+    }
   }
   result.tables.push_back(summaryTable(ok_metrics, nominal, ok, rows.size()));
   // Inputs: what was asked and what was drawn.
@@ -591,7 +617,7 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
                     {"upper", 6, 1e-9, 1e-12}, {"drawn_mean", 6, 1e-9, 1e-9}, {"drawn_std", 6, 1e-9, 1e-9}};
   std::vector<std::vector<double>> all_inputs(n_in);
   for (const Json& row : rows)
-    for (std::size_t k = 0; k < n_in; ++k) all_inputs[k].push_back(row["values"][k].get<double>());
+    for (std::size_t k = 0; k < n_in; ++k) all_inputs[k].push_back(number(row["values"][k]));
   for (std::size_t k = 0; k < n_in; ++k) {
     const Input& in = s_.inputs[k];
     inputs.addRow({Cell::of(in.path), Cell::of(unitSymbol(in.key).empty() ? std::string("-") : unitSymbol(in.key)),
@@ -607,7 +633,7 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
   // Sensitivity: Spearman's rank correlation of each input with each metric.
   std::vector<std::vector<double>> rho(n_in, std::vector<double>(n_m, kNaN));
   for (std::size_t k = 0; k < n_in; ++k)
-    for (std::size_t m = 0; m < n_m; ++m) rho[k][m] = spearman(ok_inputs[k], ok_metrics[m]);
+    for (std::size_t m = 0; m < n_m; ++m) rho[k][m] = spearman(ok_inputs[m][k], ok_metrics[m]);
   ResultTable sensitivity;
   sensitivity.name = "sensitivity";
   sensitivity.title = "Rank correlation (Spearman) of each input with each metric";
@@ -653,7 +679,7 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
   result.tables.push_back(std::move(sensitivity));
   result.tables.push_back(samplesTable(rows));
   result.plots.push_back(histogramPlot(ok_metrics, nominal));
-  if (n_in > 0) result.plots.push_back(tornadoPlot(rho, ok));
+  if (n_in > 0 && ok >= 3) result.plots.push_back(tornadoPlot(rho, ok));  // fewer samples rank nothing
   // The summary line: samples, and the first bounded metric's P95 and yield.
   std::string line = std::to_string(rows.size()) + " samples, " + std::to_string(rows.size() - ok) + " not ok";
   for (const auto& [why, count] : reasons) line += (line.back() == 'k' ? " (" : ", ") + std::to_string(count) + " " + why;
@@ -671,39 +697,98 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
 
 // ---- reading ----
 
-// The value of the one key of `entry` that starts with `prefix` (sigma_, half_width_, ...), in
-// the unit of the varied key `key` (percent: of `mean`). Nothing when no key starts with it.
-std::optional<double> spreadKey(KindInput& in, YamlMap& entry, const std::string& prefix, const std::string& key, double mean,
-                                const Range& range, bool& given) {
+// A spread or limit as written: in the varied key's unit, or a percentage of each value's mean.
+struct Amount {
+  double value = 0.0;
+  bool percent = false;
+  std::string key;  // as written, e.g. sigma_um
+  double of(double mean) const { return percent ? value / 100.0 * std::abs(mean) : value; }
+};
+
+// The one key of `entry` that starts with `prefix` (sigma_, half_width_, lower_, upper_, mean_),
+// in the unit of the varied key `key` or (where `percent_allowed`) in percent. Nothing when no
+// key starts with it, or when it is bad (said).
+std::optional<Amount> amountKey(KindInput& in, YamlMap& entry, const std::string& prefix, const std::string& key,
+                                const Range& range, bool percent_allowed) {
   std::vector<std::string> found;
   for (const std::string& k : entry.keys())
     if (k.rfind(prefix, 0) == 0) found.push_back(k);
   if (found.empty()) return std::nullopt;
-  given = true;
+  for (const std::string& k : found) entry.claim(k);
   if (found.size() > 1) {
-    in.problem(entry, found[1], "", "give " + prefix + "<unit> once (also " + found[0] + ")");
-    for (const std::string& k : found) entry.claim(k);
+    in.problem(entry, found[1], entry.isScalar(found[1]) ? entry.text(found[1]) : "",
+               "give " + prefix + "<unit> once (also " + found[0] + ")");
     return std::nullopt;
   }
   const std::string& name = found[0];
   const std::string suffix = name.substr(prefix.size());
-  if (suffix == "percent") {
+  Amount a;
+  a.key = name;
+  if (suffix == "percent" && percent_allowed) {
     const std::optional<double> percent = entry.optionalQuantity(name, range);
     if (!percent || !std::isfinite(*percent)) return std::nullopt;
-    return *percent / 100.0 * std::abs(mean);
+    a.value = *percent;
+    a.percent = true;
+    return a;
   }
   const std::string own = unitSymbol(name), keys = unitSymbol(key);
-  if (own.empty() || dimensionOf(own) != dimensionOf(keys)) {
+  if (suffix == "percent" || (own.empty() && !keys.empty()) || dimensionOf(own) != dimensionOf(keys) ||
+      (own.empty() && suffix != "value")) {
     const std::string value = entry.isScalar(name) ? entry.text(name) : "";
+    const std::string allowed = keys.empty() ? prefix + "value (" + key + " has no unit)" : prefix + "<unit> in " + keys + " or a unit of the same kind";
     in.problem(entry, name, value,
-               "is not in a unit of " + key + (keys.empty() ? " (a number without unit): give " + prefix + "percent"
-                                                            : " (" + keys + "): give " + prefix + "<unit> in " + keys +
-                                                                  " or a unit of the same kind, or " + prefix + "percent"));
+               "is not in a unit of " + key + (keys.empty() ? "" : " (" + keys + ")") + ": give " + allowed +
+                   (percent_allowed ? ", or " + prefix + "percent" : ""));
     return std::nullopt;
   }
   const std::optional<double> si = entry.optionalQuantity(name, range);
   if (!si || !std::isfinite(*si)) return std::nullopt;
-  return *si / unitFactor(key);
+  a.value = *si / unitFactor(key);
+  return a;
+}
+
+// A copy of `node` with every alias made a value of its own: a number written once and used twice
+// through a YAML alias is then two numbers, each varied on its own.
+YAML::Node withoutAliases(const YAML::Node& node) {
+  if (node.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (const auto& entry : node) out[entry.first.Scalar()] = withoutAliases(entry.second);
+    return out;
+  }
+  if (node.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : node) out.push_back(withoutAliases(item));
+    if (node.Style() == YAML::EmitterStyle::Flow) out.SetStyle(YAML::EmitterStyle::Flow);
+    return out;
+  }
+  if (node.IsScalar()) return YAML::Node(node.Scalar());
+  return YAML::Node(node.Type());
+}
+
+// The nominal tree with every input at `value_of(input)` must read: said at the vary list. With
+// `keep`, the tree with the values written (and the legs entries they need) replaces it.
+bool readsWith(KindInput& in, YamlMap& parameters, YAML::Node& tree, const std::vector<Input>& inputs,
+               const std::function<double(const Input&)>& value_of, const std::string& what, bool keep = false) {
+  YAML::Node copy = YAML::Clone(tree);
+  for (const Input& input : inputs) writeValue(copy, input.path, value_of(input));
+  YamlDocument document = YamlDocument::fromTree(copy, "the hexapod with " + what);
+  YamlMap root = document.root();
+  try {
+    (void)readHexapodConfig(document, root);
+  } catch (const kinematics::InvalidGeometry& e) {
+    in.problem(parameters, "vary", "", "with " + what + " the hexapod is not valid: " + e.what());
+    return false;
+  }
+  if (document.problems().empty()) {
+    // A fresh tree the reader never touched (its lookups add hidden entries to what it reads),
+    // which the sample threads then only clone. reset() rebinds the handle (assigning would
+    // write through it).
+    if (keep) tree.reset(withoutAliases(copy));
+    return true;
+  }
+  const ConfigProblem& p = document.problems().front();
+  in.problem(parameters, "vary", p.value, "with " + what + " the hexapod does not read: " + p.key + ": " + p.message);
+  return false;
 }
 
 std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
@@ -714,9 +799,23 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
   s.seed = in.context.seed;
   s.samples = std::size_t(std::max(0, parameters.integer("samples", Range::closed(1, 1e6))));
   s.groups = parameters.has("metrics") ? parameters.choiceList("metrics", kMetricGroups) : kMetricGroups;
-  s.translation = parameters.optionalQuantity("translation_mm", Range::positive(1e3)).value_or(6e-3);
-  s.rotation = parameters.optionalQuantity("rotation_deg", Range::positive(45)).value_or(0.6 * kDeg);
-  s.push = parameters.optionalQuantity("push_N", Range::positive(1e7)).value_or(1000.0);
+  const auto chosen = [&](const char* g) { return std::find(s.groups.begin(), s.groups.end(), g) != s.groups.end(); };
+  // The moves and the push are read only for the metrics that use them.
+  const bool moves = chosen("table3") || chosen("table3_compensated") || chosen("safety");
+  for (const char* key : {"translation_mm", "rotation_deg", "push_N"}) {
+    const bool used = std::string(key) == "push_N" ? chosen("lateral_stiffness") : moves;
+    if (parameters.has(key) && !used) {
+      parameters.claim(key);
+      in.problem(parameters, key, parameters.isScalar(key) ? parameters.text(key) : "",
+                 std::string("is used by ") + (std::string(key) == "push_N" ? "the lateral_stiffness metrics" : "the table3, "
+                 "table3_compensated and safety metrics") + " only, and none of them is chosen");
+    }
+  }
+  if (moves) {
+    s.translation = parameters.optionalQuantity("translation_mm", Range::positive(1e3)).value_or(6e-3);
+    s.rotation = parameters.optionalQuantity("rotation_deg", Range::positive(45)).value_or(0.6 * kDeg);
+  }
+  if (chosen("lateral_stiffness")) s.push = parameters.optionalQuantity("push_N", Range::positive(1e7)).value_or(1000.0);
   s.metrics = metricsOf(s.groups);
   std::vector<YamlMap> entries = parameters.mapList("vary");
   // Joints varied on a symmetric hexapod: the same layout in the joints form first.
@@ -724,7 +823,8 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
   for (YamlMap& entry : entries)
     if (entry.isScalar("key") && addressesJoints(entry.text("key"))) joints = true;
   try {
-    s.tree = joints ? toJointsForm(in.context.hexapod_tree, s.nominal) : YAML::Clone(in.context.hexapod_tree);
+    const YAML::Node plain = withoutAliases(in.context.hexapod_tree);
+    s.tree = joints ? toJointsForm(plain, s.nominal) : plain;
   } catch (const kinematics::InvalidGeometry& e) {
     in.problem(parameters, "vary", "", std::string("the hexapod's layout cannot be written as joints: ") + e.what());
     return nullptr;
@@ -737,126 +837,112 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
     const Distribution distribution = distribution_name == "uniform" ? Distribution::kUniform
                                       : distribution_name == "truncated_normal" ? Distribution::kTruncatedNormal
                                                                                  : Distribution::kNormal;
-    const Addressed addressed = pattern.empty() ? Addressed{} : addressValues(s.tree, pattern);
-    if (!addressed.problem.empty()) in.problem(entry, "key", pattern, addressed.problem);
-    // The spread of each addressed value: it may be a percentage of that value's own mean.
-    const std::string unit_key = addressed.values.empty() ? "" : addressed.values.front().key;
-    std::optional<double> mean_si;
-    for (const std::string& k : entry.keys())
-      if (k.rfind("mean_", 0) == 0) {
-        const std::string own = unitSymbol(k);
-        if (unit_key.empty()) { entry.claim(k); continue; }
-        if (dimensionOf(own) != dimensionOf(unitSymbol(unit_key)) || (own.empty() && !unitSymbol(unit_key).empty())) {
-          entry.claim(k);
-          in.problem(entry, k, "", "is not in a unit of " + unit_key);
-        } else {
-          mean_si = entry.optionalQuantity(k, Range::any());
+    Addressed addressed = pattern.empty() ? Addressed{} : addressValues(s.tree, pattern);
+    if (addressed.problem.empty())
+      for (const AddressedValue& v : addressed.values)
+        if (v.path.find(".value") != std::string::npos || v.path.find(".assumption") != std::string::npos) {
+          addressed.problem = "'" + v.path + "': address the number itself, not the value inside its {value, assumption}";
+          addressed.values.clear();
         }
+    if (!addressed.problem.empty()) in.problem(entry, "key", pattern, addressed.problem);
+    const std::string unit_key = addressed.values.empty() ? "" : addressed.values.front().key;
+    const bool uniform = distribution == Distribution::kUniform;
+    const bool truncated = distribution == Distribution::kTruncatedNormal;
+    if (addressed.values.empty()) {
+      for (const std::string& k : entry.keys()) entry.claim(k);  // only the key's problem is said
+      continue;
+    }
+    // The keys that do not belong to this distribution.
+    for (const std::string& k : entry.keys()) {
+      const auto starts = [&](const char* prefix) { return k.rfind(prefix, 0) == 0; };
+      std::string why;
+      if (uniform && starts("sigma_")) why = "a uniform distribution takes half_width_<unit>, not a sigma";
+      if (!uniform && starts("half_width_")) why = "a " + distribution_name + " distribution takes sigma_<unit>, not a half width";
+      if (!truncated && (starts("lower_") || starts("upper_")))
+        why = "only a truncated_normal distribution has limits (lower_<unit>, upper_<unit>)";
+      if (!why.empty()) {
+        entry.claim(k);
+        in.problem(entry, k, entry.isScalar(k) ? entry.text(k) : "", why);
       }
+    }
+    const std::optional<Amount> mean = amountKey(in, entry, "mean_", unit_key, Range::any(), false);
+    if (mean && addressed.values.size() > 1)
+      in.problem(entry, mean->key, formatNumber(mean->value),
+                 "one mean for the " + std::to_string(addressed.values.size()) +
+                     " values the key addresses would put them all at one value: give each its own entry, or leave the "
+                     "mean at each value's nominal");
+    const std::string spread_prefix = uniform ? "half_width_" : "sigma_";
+    const std::optional<Amount> spread = amountKey(in, entry, spread_prefix, unit_key, Range::nonNegative(), true);
+    if (!spread && !entry.has(spread_prefix + "percent")) {
+      bool given = false;
+      for (const std::string& k : entry.keys()) given = given || k.rfind(spread_prefix, 0) == 0;
+      if (!given)
+        in.problem(entry, "", "", "a " + distribution_name + " distribution needs " + spread_prefix + "<unit> (in a unit of " +
+                                     unit_key + ") or " + spread_prefix + "percent");
+    }
+    std::optional<Amount> lower, upper;
+    if (truncated) {
+      lower = amountKey(in, entry, "lower_", unit_key, Range::any(), true);
+      upper = amountKey(in, entry, "upper_", unit_key, Range::any(), true);
+      for (const char* prefix : {"lower_", "upper_"}) {
+        bool given = false;
+        for (const std::string& k : entry.keys()) given = given || k.rfind(prefix, 0) == 0;
+        if (!given) in.problem(entry, "", "", std::string("a truncated_normal distribution needs ") + prefix + "<unit> (a deviation from the mean)");
+      }
+      if (lower && upper && !(lower->value < 0.0 && upper->value > 0.0))
+        in.problem(entry, lower->value >= 0.0 ? lower->key : upper->key, formatNumber(lower->value >= 0.0 ? lower->value : upper->value),
+                   "the truncation [" + formatNumber(lower->value) + ", " + formatNumber(upper->value) + "] (deviations from the "
+                   "mean) excludes the mean: lower_ must be below 0 and upper_ above it");
+    }
+    entry.claim("key");
+    entry.finish();
     for (const AddressedValue& value : addressed.values) {
       Input input;
       input.path = value.path;
       input.key = value.key;
       input.nominal = value.nominal;
       input.distribution = distribution;
-      input.mean = mean_si ? *mean_si / unitFactor(value.key) : value.nominal;
+      input.mean = mean ? mean->value : value.nominal;
       input.where = where;
       if (seen.count(value.path))
         in.problem(entry, "key", pattern, "'" + value.path + "' is varied already (" + seen[value.path] + "): vary each value once");
       seen[value.path] = where;
+      // Each value's own spread and limits: a percentage is of its own mean.
+      const auto zero_percent = [&](const std::optional<Amount>& a) {
+        if (a && a->percent && input.mean == 0.0 && a->value != 0.0)
+          in.problem(entry, a->key, formatNumber(a->value),
+                     "is a percentage of " + value.path + "'s mean, which is 0: give " + a->key.substr(0, a->key.size() - 7) +
+                         "<unit> in a unit of " + unit_key);
+      };
+      zero_percent(spread);
+      zero_percent(lower);
+      zero_percent(upper);
+      if (spread) input.spread = spread->of(input.mean);
+      if (truncated && lower && upper && lower->value < 0.0 && upper->value > 0.0) {
+        input.lower = lower->of(input.mean);
+        input.upper = upper->of(input.mean);
+        const double mass = input.spread > 0.0 ? 0.5 * (std::erfc(-input.upper / input.spread / std::sqrt(2.0)) -
+                                                         std::erfc(-input.lower / input.spread / std::sqrt(2.0)))
+                                               : 1.0;
+        if (input.lower < 0.0 && input.upper > 0.0 && mass < 1e-6)
+          in.problem(entry, lower->key, formatNumber(lower->value),
+                     "for " + value.path + " the truncation [" + formatNumber(input.lower) + ", " + formatNumber(input.upper) +
+                         "] holds less than 1e-6 of the distribution (sigma " + formatNumber(input.spread) + ")");
+      }
       s.inputs.push_back(input);
     }
-    // The spread, read once for the entry (per value only where it is a percentage).
-    const std::size_t first = s.inputs.size() - addressed.values.size();
-    const auto spreadFor = [&](const std::string& prefix, const Range& range, bool required) {
-      bool given = false;
-      std::vector<std::optional<double>> per;
-      if (addressed.values.empty()) {
-        // Nothing addressed: claim the keys so that only the key's problem is said.
-        for (const std::string& k : entry.keys())
-          if (k.rfind(prefix, 0) == 0) entry.claim(k);
-        return per;
-      }
-      // Read with the first value's mean, then scale percentages to each value's own mean.
-      const double first_mean = s.inputs[first].mean;
-      const std::optional<double> v = spreadKey(in, entry, prefix, unit_key, first_mean, range, given);
-      bool percent = false;
-      for (const std::string& k : entry.keys())
-        if (k == prefix + "percent") percent = true;
-      for (std::size_t i = first; i < s.inputs.size(); ++i) {
-        if (!v) per.push_back(std::nullopt);
-        else if (percent) per.push_back(first_mean != 0.0 ? *v / std::abs(first_mean) * std::abs(s.inputs[i].mean) : 0.0);
-        else per.push_back(v);
-      }
-      if (required && !given)
-        in.problem(entry, "", "", "a " + distribution_name + " distribution needs " + prefix + "<unit> (in a unit of " + unit_key +
-                                     ") or " + prefix + "percent");
-      return per;
-    };
-    const bool uniform = distribution == Distribution::kUniform;
-    const std::vector<std::optional<double>> spread =
-        spreadFor(uniform ? "half_width_" : "sigma_", Range::nonNegative(), true);
-    if (uniform) {
-      for (const std::string& k : entry.keys())
-        if (k.rfind("sigma_", 0) == 0) in.problem(entry, k, "", "a uniform distribution takes half_width_<unit>, not a sigma");
-    } else {
-      for (const std::string& k : entry.keys())
-        if (k.rfind("half_width_", 0) == 0)
-          in.problem(entry, k, "", "a " + distribution_name + " distribution takes sigma_<unit>, not a half width");
-    }
-    std::vector<std::optional<double>> lower, upper;
-    if (distribution == Distribution::kTruncatedNormal) {
-      lower = spreadFor("lower_", Range::any(), true);
-      upper = spreadFor("upper_", Range::any(), true);
-    } else {
-      for (const char* prefix : {"lower_", "upper_"})
-        for (const std::string& k : entry.keys())
-          if (k.rfind(prefix, 0) == 0)
-            in.problem(entry, k, "", "only a truncated_normal distribution has limits (lower_<unit>, upper_<unit>)");
-    }
-    for (std::size_t i = first, j = 0; i < s.inputs.size(); ++i, ++j) {
-      Input& input = s.inputs[i];
-      if (j < spread.size() && spread[j]) input.spread = *spread[j];
-      if (distribution != Distribution::kTruncatedNormal) continue;
-      if (j < lower.size() && lower[j]) input.lower = *lower[j];
-      if (j < upper.size() && upper[j]) input.upper = *upper[j];
-    }
-    // The truncation: limits are deviations from the mean, lower below it and upper above.
-    if (distribution == Distribution::kTruncatedNormal && first < s.inputs.size()) {
-      const Input& input = s.inputs[first];
-      if (std::isfinite(input.lower) && std::isfinite(input.upper)) {
-        const std::string interval = "[" + formatNumber(input.lower) + ", " + formatNumber(input.upper) + "] " + unitSymbol(unit_key);
-        if (!(input.lower < 0.0 && input.upper > 0.0))
-          in.problem(entry, "", interval,
-                     "the truncation " + interval + " (deviations from the mean) excludes the mean: lower_ must be below 0 "
-                     "and upper_ above it");
-        else if (input.spread > 0.0 &&
-                 0.5 * (std::erfc(-input.upper / input.spread / std::sqrt(2.0)) - std::erfc(-input.lower / input.spread / std::sqrt(2.0))) < 1e-6)
-          in.problem(entry, "", interval, "the truncation " + interval + " holds less than 1e-6 of the distribution");
-      }
-    }
-    entry.claim("key");
-    entry.finish();
   }
   if (!in.clean()) return nullptr;
-  // The nominal description with every varied key written must read: a key the reader does not
-  // know there (a leg section's key that legs do not take) is said now, not per sample.
-  try {
-    YAML::Node tree = YAML::Clone(s.tree);
-    for (const Input& input : s.inputs) writeValue(tree, input.path, input.nominal);
-    YamlDocument document = YamlDocument::fromTree(tree, "the hexapod with the varied keys");
-    YamlMap root = document.root();
-    (void)readHexapodConfig(document, root);
-    if (!document.problems().empty()) {
-      const ConfigProblem& p = document.problems().front();
-      in.problem(parameters, "vary", p.key, "the hexapod with the varied keys written does not read: " + p.key + ": " + p.message);
-      return nullptr;
-    }
-    s.tree = tree;  // with the legs entries the varied keys need
-  } catch (const kinematics::InvalidGeometry& e) {
-    in.problem(parameters, "vary", "", std::string("the hexapod with the varied keys is not valid: ") + e.what());
+  // The hexapod must read with every varied key at its mean, and at its mean plus about half its
+  // spread (a whole-number key, a value beyond the reader's range): said now, not per sample. Tails
+  // beyond the reader's range (a stiffness drawn negative) are the samples' own failures.
+  if (!readsWith(in, parameters, s.tree, s.inputs, [](const Input& i) { return i.nominal; }, "the varied keys written", true) ||
+      !readsWith(in, parameters, s.tree, s.inputs, [](const Input& i) { return i.mean; }, "every varied value at its mean") ||
+      // 0.5137: about half the spread, and not a whole number of it, so that a key that takes
+      // whole numbers only (encoder counts) is found.
+      !readsWith(in, parameters, s.tree, s.inputs, [](const Input& i) { return i.mean + 0.5137 * i.spread; },
+                 "every varied value at its mean plus about half its spread"))
     return nullptr;
-  }
   return std::make_unique<MonteCarloJob>(std::move(s));
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "common/config_error.h"
@@ -13,6 +14,7 @@
 #include "sim/config/hexapod_reader.h"
 #include "sim/kinds/moves.h"
 #include "sim/kinds/scenario.h"
+#include "sim/report/plot.h"
 
 namespace hexbench::sim {
 namespace {
@@ -180,12 +182,21 @@ TEST(MonteCarlo, SolvesThatFailAreNeverNumbers) {
   }
   const ResultTable& summary = tableNamed(r, "summary");
   for (std::size_t m = 0; m < summary.rows.size(); ++m) {
-    EXPECT_EQ(summary.status[m], "no sample converged");
+    EXPECT_THAT(summary.status[m], HasSubstr("no sample ok; nominal hexapod: "));
     for (const char* statistic : {"nominal", "mean", "p95", "worst", "within_bound_percent"})
       EXPECT_TRUE(std::isnan(summary.rows[m][column(summary, statistic)].number)) << summary.rows[m][0].text << " " << statistic;
   }
   EXPECT_THAT(r.summary, HasSubstr("3 samples, 3 not ok (3 not converged)"));
   EXPECT_THAT(r.summary, Not(HasSubstr("P95")));
+  // The histograms still draw, each empty panel saying so; no tornado (no sample to rank).
+  ASSERT_EQ(r.plots.size(), 1u);
+  const std::string folder = ::testing::TempDir() + "/hexbench_mc_failed_plots";
+  std::filesystem::create_directories(folder);
+  for (const Plot& p : r.plots) {
+    const PlotOutcome drawn = renderPlot(p, folder);
+    EXPECT_EQ(drawn.status, PlotOutcome::Status::kDrawn) << p.name << ": " << drawn.message;
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(MonteCarlo, DrawsFollowTheirDistributionInTheKeysUnit) {
@@ -234,6 +245,31 @@ TEST(MonteCarlo, BadInputIsSaidWithFileLineAndValueBeforeSampling) {
               HasSubstr("parameters.samples = 0"));
   EXPECT_THAT(problems("    - {key: 'legs[2].drive.screw_lead_mm', distribution: normal, sigma_percent: 1}\n"),
               HasSubstr("drive has none to start from"));
+  // A percentage of a mean of 0 (x and y of the centre of mass) would be no spread at all.
+  EXPECT_THAT(problems("    - {key: 'payload.center_of_mass_mm[*]', distribution: normal, sigma_percent: 5}\n"),
+              HasSubstr("sigma_percent = 5: is a percentage of payload.center_of_mass_mm[x]'s mean, which is 0"));
+  EXPECT_THAT(problems("    - {key: 'payload.center_of_mass_mm[*]', distribution: uniform, half_width_mm: 5, mean_mm: 10}\n"),
+              HasSubstr("one mean for the 3 values the key addresses"));
+  EXPECT_THAT(problems("    - {key: 'payload.mass_kg', distribution: normal, sigma_kg: 5, mean_percent: 10}\n"),
+              HasSubstr("mean_percent = 10: is not in a unit of mass_kg (kg)"));
+  // A whole-number key cannot take a continuous distribution: said before sampling.
+  EXPECT_THAT(problems("    - {key: 'drive.encoder_counts_per_rev', distribution: normal, sigma_percent: 1}\n"),
+              HasSubstr("with every varied value at its mean plus about half its spread the hexapod does not read: "
+                        "drive.encoder_counts_per_rev: must be a whole number"));
+  EXPECT_THAT(problems("    - {key: 'hinge.bending_stiffness_Nm_per_rad', distribution: normal, sigma_percent: 1, mean_Nm_per_rad: -5}\n"),
+              HasSubstr("with every varied value at its mean the hexapod does not read: hinge.bending_stiffness_Nm_per_rad"));
+  EXPECT_THAT(problems("    - {key: 'payload.mass_kg.value', distribution: normal, sigma_kg: 1}\n"),
+              HasSubstr("'payload.mass_kg' is not a section: it has no key 'value'"));  // plain in the default hexapod
+  EXPECT_THAT(problems("    - {key: 'platform.mass_kg.value', distribution: normal, sigma_kg: 1}\n"),
+              HasSubstr("address the number itself, not the value inside its {value, assumption}"));
+  // Keys of metrics that are not chosen change nothing: refused.
+  try {
+    load(study("  samples: 2\n  metrics: [payload_sag]\n  translation_mm: 6\n  vary:\n"
+               "    - {key: 'payload.mass_kg', distribution: normal, sigma_kg: 10}\n"));
+    ADD_FAILURE() << "translation_mm without a metric that moves was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("parameters.translation_mm = 6: is used by the table3, table3_compensated and safety metrics only"));
+  }
 }
 
 }  // namespace
