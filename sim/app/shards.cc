@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <sstream>
 
 #include "common/config_error.h"
 #include "common/files.h"
@@ -40,6 +41,13 @@ Shard readShard(const std::string& folder) {
     refuse(path, "format", "", std::string("is not a shard hexbench wrote (format '") + kShardFormat + "')");
   for (const char* key : {"scenario", "document", "build", "shard", "shards", "samples", "first_sample", "end_sample", "rows"})
     if (!json.contains(key)) refuse(path, key, "", "is not a complete shard: it has no '" + std::string(key) + "'");
+  for (const char* key : {"shard", "shards", "samples", "first_sample", "end_sample"})
+    if (!json[key].is_number_unsigned() || (std::string(key) != "first_sample" && json[key].get<std::size_t>() == 0))
+      refuse(path, key, json[key].dump(), "is damaged: " + std::string(key) + " must be a positive whole number");
+  if (!json["scenario"].is_string() || !json["document"].is_string() || !json["rows"].is_array())
+    refuse(path, "", "", "is damaged: scenario and document must be text, rows a list");
+  if (json["shard"].get<std::size_t>() > json["shards"].get<std::size_t>() || json["shards"].get<std::size_t>() > 100000)
+    refuse(path, "shard", json["shard"].dump() + "/" + json["shards"].dump(), "is damaged: no such shard");
   return {folder, std::move(json)};
 }
 
@@ -53,6 +61,11 @@ ScenarioOutcome mergeShards(const std::vector<std::string>& folders, const RunOp
   for (const std::string& f : folders) shards.push_back(readShard(f));
   const Json& first = shards.front().json;
   const std::string& first_folder = shards.front().folder;
+  // The merge recomputes the nominal hexapod and draws the plots: it must be the shards' build.
+  if (first["build"] != buildIdentity())
+    refuse(first_folder, "build", first["build"].is_object() && first["build"].contains("git_revision") ? describe(first["build"]["git_revision"]) : "",
+           "was computed by another hexbench build (" + first["build"].dump() + ") than this merge's (" +
+               buildIdentity().dump() + "): merge with the build that computed the shards");
   // One scenario, one build, one way of sharding.
   for (const Shard& s : shards) {
     for (const char* key : {"scenario", "build", "shards", "samples"})
@@ -104,6 +117,14 @@ ScenarioOutcome mergeShards(const std::vector<std::string>& folders, const RunOp
   const auto* sampled = dynamic_cast<const SampledJob*>(scenario.job.get());
   if (sampled == nullptr || sampled->sampleCount() != samples)
     refuse(first_folder, "record.json", "", "its record is not of the sampled scenario its shard.json holds");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Json& row = rows[i];
+    bool good = row["values"].is_array() && row["values"].size() == sampled->valuesPerRow() && row["status"].is_string() &&
+                row["solves"].is_number_integer() && row["failed_solves"].is_number_integer();
+    if (good)
+      for (const Json& v : row["values"]) good = good && (v.is_number() || v.is_null());
+    if (!good) refuse(first_folder, "rows", std::to_string(i), "sample " + std::to_string(i) + "'s row is damaged");
+  }
   const auto start = std::chrono::steady_clock::now();
   ScenarioOutcome o;
   o.file = first_folder;
@@ -135,9 +156,24 @@ SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
            "more shards than samples (" + std::to_string(sampled->sampleCount()) + "): each shard needs a sample at least");
   // Every path absolute: the tasks start in Slurm's working directory, on any node.
   std::error_code error;
-  const fs::path out = fs::absolute(options.out, error);
-  const fs::path scenario_file = fs::absolute(options.scenario, error);
+  const fs::path out = fs::absolute(options.out, error).lexically_normal();
+  const fs::path scenario_file = fs::absolute(options.scenario, error).lexically_normal();
   const std::string name = scenario.context.name;
+  // What goes into an #SBATCH line is one word Slurm reads as it is: no white space, no quote,
+  // no '%' (Slurm's file name patterns) and no '\\'.
+  const auto plain = [](const std::string& text) { return text.find_first_of(" \t\r\n'\"%\\$`") == std::string::npos; };
+  if (!plain(out.string()))
+    refuse("--out", "--out", out.string(), "Slurm's #SBATCH lines cannot hold this path (white space, quotes, % or $): choose another");
+  if (!plain(name)) refuse(options.scenario, "", name, "the scenario's name cannot go into Slurm's #SBATCH lines: rename the file");
+  if (!plain(scenario_file.string()) || !plain(options.hexbench))
+    refuse(options.scenario, "", scenario_file.string(), "the scenario's or hexbench's path holds white space, quotes, % or $: move it");
+  const auto matches = [](const std::string& text, const char* allowed) {
+    return !text.empty() && text.find_first_not_of(allowed) == std::string::npos;
+  };
+  if (!options.partition.empty() && !matches(options.partition, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.,-"))
+    refuse("--partition", "--partition", options.partition, "is not a partition name (letters, digits, _ . , -)");
+  if (!options.time.empty() && !matches(options.time, "0123456789:-"))
+    refuse("--time", "--time", options.time, "is not a Slurm time (minutes, MM:SS, HH:MM:SS or D-HH:MM:SS)");
   const OutputFolder folder(out.string());
   const std::string scripts = name + ".slurm";
   folder.checkNames({scripts, name}, {options.scenario, options.scenario});
@@ -156,16 +192,20 @@ SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
   jobs.array_script = header + "#SBATCH --job-name=" + name + "-shards\n#SBATCH --array=1-" + n +
                       "\n#SBATCH --cpus-per-task=" + std::to_string(options.cpus_per_task) + "\n#SBATCH --output=" +
                       (out / scripts / "shard-%a.log").string() +
-                      "\n# Shard K of " + n + " of " + name + ", K from the array task.\nset -eu\nexec " + quote(options.hexbench) +
+                      "\n# Shard K of " + n + " of " + name + ", K from the array task.\nset -u\nstatus=0\n" + quote(options.hexbench) +
                       " run " + quote(scenario_file.string()) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\" --out " +
                       quote(shards_dir) + "/\"${SLURM_ARRAY_TASK_ID}\" --jobs " + std::to_string(options.cpus_per_task) +
-                      " --quiet\n";
+                      " --quiet || status=$?\n"
+                      "# 4: the shard is written and some samples' solves did not converge (they are failed rows of\n"
+                      "# the study, which the merge counts): the task did its work.\n"
+                      "if [ \"$status\" -eq 4 ]; then exit 0; fi\nexit \"$status\"\n";
   // Each task has an output folder of its own: a run holds its output folder's lock while it
   // computes, so tasks sharing one would run one after the other.
   std::string shard_list;
   for (int k = 1; k <= options.shards; ++k)
     shard_list += " " + quote((fs::path(shards_dir) / std::to_string(k) / shardFolderName(name, k, options.shards)).string());
-  jobs.merge_script = header + "#SBATCH --job-name=" + name + "-merge\n#SBATCH --output=" + (out / scripts / "merge.log").string() +
+  jobs.merge_script = header + "#SBATCH --job-name=" + name + "-merge\n#SBATCH --kill-on-invalid-dep=yes\n#SBATCH --output=" +
+                      (out / scripts / "merge.log").string() +
                       "\n# The shards of " + name + " merged into " + (out / name).string() + ".\nset -eu\nexec " +
                       quote(options.hexbench) + " merge" + shard_list + " --out " + quote(out.string()) + "\n";
   ResultSet files;
@@ -178,16 +218,28 @@ SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
   // The log files Slurm writes go beside the scripts: the folder is hexbench's, the logs are
   // Slurm's (a later run that finds them there refuses to replace the folder, as it should).
   if (!options.submit) return jobs;
+  // sbatch --parsable prints "ID" or "ID;CLUSTER"; warnings may come on other lines (stderr and
+  // stdout arrive together), so the id is the line that is a number.
   const auto sbatch = [&](const std::vector<std::string>& argv) {
     const ProgramResult r = runProgram(argv, jobs.folder, 60.0);
     if (!r.started) throw std::runtime_error("sbatch could not be started: is Slurm installed (sbatch on PATH)?");
     if (!r.succeeded()) throw std::runtime_error("sbatch failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
-    std::string id = r.output.substr(0, r.output.find_first_of(";\n"));
-    return id;
+    std::istringstream lines(r.output);
+    for (std::string line; std::getline(lines, line);) {
+      const std::string id = line.substr(0, line.find(';'));
+      if (!id.empty() && id.find_first_not_of("0123456789") == std::string::npos) return id;
+    }
+    throw std::runtime_error("sbatch printed no job id: " + r.output);
   };
   jobs.array_job = sbatch({"sbatch", "--parsable", (fs::path(jobs.folder) / "array.sbatch").string()});
-  jobs.merge_job = sbatch({"sbatch", "--parsable", "--dependency=afterok:" + jobs.array_job,
-                           (fs::path(jobs.folder) / "merge.sbatch").string()});
+  try {
+    jobs.merge_job = sbatch({"sbatch", "--parsable", "--dependency=afterok:" + jobs.array_job,
+                             (fs::path(jobs.folder) / "merge.sbatch").string()});
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("the array was submitted as job " + jobs.array_job + ", but its merge was not: " + e.what() +
+                             "; submit it with sbatch --dependency=afterok:" + jobs.array_job + " " + jobs.folder +
+                             "/merge.sbatch, or cancel the array with scancel " + jobs.array_job);
+  }
   return jobs;
 }
 

@@ -174,6 +174,7 @@ class MonteCarloJob : public SampledJob {
   explicit MonteCarloJob(Study study) : s_(std::move(study)) {}
 
   std::size_t sampleCount() const override { return s_.samples; }
+  std::size_t valuesPerRow() const override { return s_.inputs.size() + s_.metrics.size(); }
 
   Json sampleRows(std::size_t begin, std::size_t end, int threads) const override {
     // The nominal hexapod's commands are the same for every call: computed once per job.

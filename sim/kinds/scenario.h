@@ -74,6 +74,8 @@ class ScenarioJob {
 class SampledJob : public ScenarioJob {
  public:
   virtual std::size_t sampleCount() const = 0;
+  /// How many values each row holds (a merge checks the rows it reads).
+  virtual std::size_t valuesPerRow() const = 0;
   /// The rows of samples [begin, end) in index order, computed on `threads` threads:
   /// [{"index": i, "values": [...], "status": "...", "solves": n, "failed_solves": n}], the values
   /// as JSON numbers (exact) or null.

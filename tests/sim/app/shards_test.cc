@@ -93,6 +93,27 @@ TEST_F(Shards, MissingDuplicateAndForeignShardsAreRefused) {
   r = run({"merge", "shards-two/mc.shard-1-of-2", shard(2, 3), shard(3, 3), "--out", "merged"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("its shards is 3, that one's 2"));
+  // A damaged shard, and one from another build: said, exit 2.
+  const auto edited = [&](const std::string& from, const std::string& to) {
+    const fs::path source = dir_ / shard(1, 3) / "shard.json", copy = dir_ / "edited" / "mc.shard-1-of-3" / "shard.json";
+    fs::create_directories(copy.parent_path());
+    fs::copy_file(dir_ / shard(1, 3) / "record.json", copy.parent_path() / "record.json", fs::copy_options::overwrite_existing);
+    std::string text = slurp(source);
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    std::ofstream(copy) << text;
+    return run({"merge", "edited/mc.shard-1-of-3", shard(2, 3), shard(3, 3), "--out", "merged"});
+  };
+  r = edited("\"shards\":3", "\"shards\":0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("is damaged: shards must be a positive whole number"));
+  r = edited("\"values\":[", "\"values\":[1,");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("sample 0's row is damaged"));
+  r = edited("\"git_revision\":\"", "\"git_revision\":\"other-");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("was computed by another hexbench build"));
   // Not a shard at all.
   r = run({"merge", "mc.yaml", "--out", "merged"});
   EXPECT_EQ(r.exit_code, 2);
@@ -131,6 +152,20 @@ TEST_F(Shards, TheSlurmScriptsRunEachShardAndMergeThemAll) {
   for (int k = 1; k <= 3; ++k)
     EXPECT_THAT(merge, HasSubstr("mc.shards/" + std::to_string(k) + "/mc.shard-" + std::to_string(k) + "-of-3'"));
   EXPECT_THAT(merge, HasSubstr(" merge "));
+  // A shard whose samples partly failed (exit 4) is a task done, or the merge would never run;
+  // a failed array cancels the merge instead of leaving it pending.
+  EXPECT_THAT(array, HasSubstr("if [ \"$status\" -eq 4 ]; then exit 0; fi"));
+  EXPECT_THAT(merge, HasSubstr("#SBATCH --kill-on-invalid-dep=yes"));
+  // What cannot go into an #SBATCH line is refused.
+  CommandRun bad = run({"slurm", "mc.yaml", "--shards", "3", "--out", "a folder"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("Slurm's #SBATCH lines cannot hold this path"));
+  bad = run({"slurm", "mc.yaml", "--shards", "3", "--partition", "short\n#SBATCH --mem=1", "--out", "cluster"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("is not a partition name"));
+  bad = run({"slurm", "mc.yaml", "--shards", "3", "--time", "1 hour", "--out", "cluster"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("is not a Slurm time"));
 }
 
 }  // namespace
