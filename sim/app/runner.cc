@@ -271,6 +271,8 @@ void requestStop(int signal_number) { stop_signal.store(signal_number); }
 int stopSignal() { return stop_signal.load(); }
 
 std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files, const RunOptions& options) {
+  // A long job (the samples of a study) ends early when the run is asked to stop.
+  setStopCheck([] { return stopSignal() != 0; });
   // The folder first (its lock, a killed run's leftovers), then every name it will receive.
   const OutputFolder out(options.out_dir);
   std::vector<std::string> names;
@@ -331,7 +333,9 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
             // document this run read (not the files again, which may have changed since).
             Scenario tighter = parseScenario(scenario.context.resolved_document, files[i], LoadOptions{"", true});
             tighter.context.hexapod.source = scenario.context.hexapod.source;
-            ResultSet resolved = tighter.job->run();
+            const auto* tighter_sampled = dynamic_cast<const SampledJob*>(tighter.job.get());
+            ResultSet resolved = tighter_sampled ? tighter_sampled->assemble(tighter_sampled->sampleRows(0, tighter_sampled->sampleCount(), threads))
+                                                 : tighter.job->run();
             applyDeclaredTolerances(tighter.context, resolved);
             if (stopSignal() != 0) {
               o.interrupted = true;
@@ -364,7 +368,12 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
         o.user_error = true;
         o.summary = e.what();
       } catch (const std::exception& e) {
-        o.summary = files[i] + ": internal error: " + e.what();
+        if (stopSignal() != 0) {  // a job that ended early because the run was stopped
+          o.interrupted = true;
+          o.summary = "not written: the run was stopped";
+        } else {
+          o.summary = files[i] + ": internal error: " + e.what();
+        }
       } catch (...) {
         o.summary = files[i] + ": internal error (an exception of unknown type)";
       }

@@ -188,6 +188,7 @@ class MonteCarloJob : public SampledJob {
     const auto work = [&](bool reports) {
       try {
         for (std::size_t i = next++; i < end; i = next++) {
+          if (stopRequested()) throw std::runtime_error("the run was stopped");
           rows[i - begin] = sampleRow(i, commands);
           ++done;
           if (reports) reportProgress(done.load(), total);

@@ -31,4 +31,9 @@ class ProgressScope {
 /// `done` of `total` units of this thread's current job are done.
 void reportProgress(std::size_t done, std::size_t total);
 
+/// Whether the program was asked to stop (SIGINT, SIGTERM): a long job's loops may end early, as
+/// a job whose results will not be written. The runner sets the check once; none: never.
+void setStopCheck(bool (*check)());
+bool stopRequested();
+
 }  // namespace hexbench::sim
