@@ -10,7 +10,8 @@
 #                                      SIGKILL after 10 s)
 #
 # Nothing outside DIR is touched except /etc/munge/munge.key, made (owned by munge, mode 400)
-# only when it does not exist; munged's socket and pid go to DIR too.
+# only when it does not exist; munged's socket and pid go to DIR too. Stopping checks that each
+# pid is still the daemon's (/proc/PID/comm) before signalling it.
 set -euo pipefail
 
 command=${1:-}
@@ -22,12 +23,23 @@ fi
 mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)
 
+# The pid in FILE when that process is alive and is the daemon NAME (a stale file's pid may have
+# been given to another process since), else nothing.
+live_pid() {  # live_pid FILE NAME
+  local file=$1 name=$2 pid
+  [ -f "$file" ] || return 0
+  pid=$(cat "$file" 2>/dev/null || true)
+  case "$pid" in '' | *[!0-9]*) return 0 ;; esac
+  [ "$(cat "/proc/$pid/comm" 2>/dev/null || true)" = "$name" ] && echo "$pid"
+  return 0
+}
+
 stop_pid_file() {  # stop_pid_file FILE NAME
   local file=$1 name=$2
   [ -f "$file" ] || return 0
   local pid
-  pid=$(cat "$file" 2>/dev/null || true)
-  if [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null; then
+  pid=$(live_pid "$file" "$name")
+  if [ -n "$pid" ]; then
     kill -TERM "$pid" 2>/dev/null || true
     for _ in $(seq 1 100); do
       kill -0 "$pid" 2>/dev/null || break
@@ -50,15 +62,32 @@ case "$command" in
     for program in munged slurmctld slurmd sinfo; do
       command -v "$program" >/dev/null || { echo "cluster.sh: $program not found: install slurm-wlm and munge" >&2; exit 2; }
     done
+    for daemon in munged slurmctld slurmd; do
+      file="$dir/$daemon.pid"
+      [ "$daemon" = munged ] && file="$dir/munge/munged.pid"
+      if [ -n "$(live_pid "$file" "$daemon")" ]; then
+        echo "cluster.sh: a cluster from $dir is running already ($daemon); stop it first: $0 stop $dir" >&2
+        exit 2
+      fi
+    done
+    # Slurm's ports must be free: a daemon that cannot bind them fails in the background, and
+    # sinfo might then see another cluster's node.
+    if command -v ss >/dev/null && ss -ltn 2>/dev/null | grep -qE ':(6817|6818)\b'; then
+      echo "cluster.sh: Slurm's ports 6817 and 6818 are in use (another cluster?); stop it first" >&2
+      exit 2
+    fi
+    # Whatever fails from here stops what was started.
+    trap '"$0" stop "$dir" >/dev/null 2>&1 || true' ERR
     mkdir -p "$dir/state" "$dir/spool" "$dir/log" "$dir/munge"
-    # munge: a key if there is none, then munged as user munge with its socket in DIR.
+    # munge: a key if there is none (made unreadable to others from the start), then munged as
+    # user munge with its socket in DIR. An existing key is left as it is.
     if [ ! -f /etc/munge/munge.key ]; then
       mkdir -p /etc/munge
-      dd if=/dev/urandom of=/etc/munge/munge.key bs=1024 count=1 status=none
+      (umask 077 && dd if=/dev/urandom of=/etc/munge/munge.key bs=1024 count=1 status=none)
+      chown munge:munge /etc/munge /etc/munge/munge.key
+      chmod 700 /etc/munge
+      chmod 400 /etc/munge/munge.key
     fi
-    chown munge:munge /etc/munge /etc/munge/munge.key
-    chmod 700 /etc/munge
-    chmod 400 /etc/munge/munge.key
     chown munge:munge "$dir/munge"
     chmod 700 "$dir/munge"
     if ! runuser -u munge -- test -w "$dir/munge"; then
@@ -110,6 +139,7 @@ EOF
       fi
       sleep 0.5
     done
+    trap - ERR
     echo "cluster.sh: the node did not become idle in 60 s (state: '${state:-none}'); logs in $dir/log" >&2
     "$0" stop "$dir" || true
     exit 1

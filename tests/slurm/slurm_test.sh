@@ -14,6 +14,16 @@ if [ "$(id -u)" -ne 0 ] || ! command -v slurmctld >/dev/null || ! command -v mun
   echo "slurm_test: skipped: needs root and Debian's slurm-wlm and munge (./dev.sh test installs them)"
   exit 77
 fi
+# One test at a time on this machine (Slurm's ports): a lock, waited for at most 600 s.
+exec 9>/tmp/hexbench-slurm.lock
+flock -w 600 9 || { echo "slurm_test: FAILED: another Slurm test held the lock for 600 s"; exit 1; }
+# Holding the lock, any other folder of this test's is a killed run's: its cluster (if its
+# daemons still run) still holds the ports. Stopped (by its pid files, checked) and removed.
+for old in /tmp/hexbench-slurm.*/; do
+  [ -d "$old" ] || continue
+  "$here/cluster.sh" stop "${old}cluster" >/dev/null 2>&1 || true
+  rm -rf "$old"
+done
 work=$(mktemp -d /tmp/hexbench-slurm.XXXXXX)
 chmod 755 "$work"  # munged runs as user munge and keeps its socket and log in here
 cleanup() {
@@ -21,11 +31,6 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-# A cluster of an earlier run that was killed still holds the ports: its pid files are in a
-# folder of this name pattern.
-for old in /tmp/hexbench-slurm.*/cluster; do
-  [ -d "$old" ] && [ "$old" != "$work/cluster" ] && "$here/cluster.sh" stop "$old" >/dev/null 2>&1 || true
-done
 
 now_ms() { echo $(($(date +%s%N) / 1000000)); }
 seconds_since() { local ms=$(($(now_ms) - $1)); printf '%d.%03d' $((ms / 1000)) $((ms % 1000)); }
