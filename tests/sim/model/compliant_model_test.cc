@@ -401,15 +401,20 @@ TEST(ModelWorkspace, GroupedJacobianEqualsTheColumnByColumnOne) {
   const Eigen::MatrixXd dense = workspace.equilibriumJacobian(false);
   ASSERT_EQ(grouped.rows(), 6 + 6 * 7 + 1);
   EXPECT_EQ(evaluations, 6 * 2 + 8 * 2);  // the platform's 6 columns, then 8 groups (leg 5 has 8 unknowns)
-  const double scale = dense.cwiseAbs().maxCoeff();
-  const double difference = (grouped - dense).cwiseAbs().maxCoeff() / scale;
-  // Measured 6.1e-15 of the largest entry: only rounding, the perturbations being the same (the
-  // leg blocks are differenced alike, the platform rows summed differently); ten times that.
+  // Row by row, relative to the row's largest entry: the platform's rows (forces and moments of
+  // very different sizes from the legs') are held to their own scale.
+  double difference = 0.0;
+  for (Eigen::Index r = 0; r < dense.rows(); ++r)
+    difference = std::max(difference, (grouped.row(r) - dense.row(r)).cwiseAbs().maxCoeff() / dense.row(r).cwiseAbs().maxCoeff());
+  // Measured 1.2e-14 of the row's largest entry: only rounding, the perturbations being the same
+  // (the leg blocks are differenced alike, the platform rows summed in another order); ten times that.
   EXPECT_LT(difference, 1e-13);
-  // The blocks coupling two different legs are zero in both.
+  // The blocks coupling two different legs are zero in both: leg 2's rows do not move when leg
+  // 1's unknowns do (the structure the grouping rests on).
+  EXPECT_EQ(dense.block(6 + 7, 6, 7, 7).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(grouped.block(6, 6 + 7, 7, 7).cwiseAbs().maxCoeff(), 0.0);
-  std::printf("grouped vs column-by-column Jacobian: %.3g of the largest entry, %ld residual evaluations\n", difference,
-              evaluations);
+  std::printf("grouped vs column-by-column Jacobian: %.3g of each row's largest entry, %ld residual evaluations\n",
+              difference, evaluations);
 }
 
 }  // namespace
