@@ -469,15 +469,18 @@ ResultTable MonteCarloJob::summaryTable(const std::vector<std::vector<double>>& 
             "divides by n - 1; worst is the largest error or the smallest stiffness, safety factor or frequency. Bounds: the "
             "paper's Table 3 bounds per load (errors), " + std::string(paper::kRequiredLateralStiffness.printed) +
             " N/um (lateral stiffness) and " + paper::kRequiredSafetyFactor.printed +
-            " (hinge safety factor). Table 3 moves: " + formatNumber(s_.translation / kMm) + " mm and " +
-            formatNumber(s_.rotation / kDeg) + " deg from home at zenith, commanded as a controller that knows only the nominal hexapod would: its rigid "
-            "inverse kinematics with the passive-spiral correction, each sample's legs zeroed at that sample's own home "
-            "(as homing at assembly does), so the errors include what the deviations do to the motion" +
-            (chosen("table3_compensated") ? "; compensated: the commands that the nominal hexapod's compliant model "
-                                            "compensates, sent to each sample's hexapod" : "") +
-            ". Lateral stiffness: a " + formatNumber(s_.push) + " N push at " + s_.nominal.posePointName() +
-            " with the payload. Payload sag: the home equilibrium with the payload minus without it (z, the horizontal "
-            "decentre and the tilt).";
+            " (hinge safety factor).";
+  if (chosen("table3") || chosen("table3_compensated") || chosen("safety"))
+    t.notes += " Table 3 moves: " + formatNumber(s_.translation / kMm) + " mm and " + formatNumber(s_.rotation / kDeg) +
+               " deg from home at zenith, commanded as a controller that knows only the nominal hexapod would: its rigid "
+               "inverse kinematics with the passive-spiral correction, each sample's legs zeroed at that sample's own home "
+               "(as homing at assembly does), so the errors include what the deviations do to the motion" +
+               (chosen("table3_compensated") ? "; compensated: the commands that the nominal hexapod's compliant model "
+                                               "compensates, sent to each sample's hexapod" : "") + ".";
+  if (chosen("lateral_stiffness"))
+    t.notes += " Lateral stiffness: a " + formatNumber(s_.push) + " N push at " + s_.nominal.posePointName() + " with the payload.";
+  if (chosen("payload_sag"))
+    t.notes += " Payload sag: the home equilibrium with the payload minus without it (z, the horizontal decentre and the tilt).";
   return t;
 }
 
