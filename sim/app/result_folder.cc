@@ -114,17 +114,37 @@ bool removeResultFolder(const fs::path& folder, std::error_code& error) {
   return !error;
 }
 
-// A staging folder a run left: a marker of hexbench's, whichever scenario it names; or, for a
-// run killed between creating the folder and renaming its marker into place, nothing in it but
-// the marker's temporary file (common/files.h names it ".<name>.tmp<pid>").
+// A staging folder a run left, recognised by all of: its name as write() makes it
+// (.staging.<scenario>.<16 hex digits>); a marker of hexbench's, whichever scenario it names, or,
+// for a run killed between creating the folder and renaming its marker into place, nothing but
+// the marker's temporary file (common/files.h names it ".<name>.tmp<pid>"); and nothing in it but
+// what the marker lists, temporary files and a listed plot's gnuplot files (<plot>.dat, .gp). A
+// folder the user named so, or one holding a file of theirs, is left alone.
 bool stagingOfHexbench(const fs::path& folder) {
   std::error_code error;
-  std::string scenario;
+  const std::string name = folder.filename().string();
+  const std::size_t dot = name.rfind('.');
+  if (name.rfind(kStagingPrefix, 0) != 0 || dot == std::string::npos || dot <= std::strlen(kStagingPrefix) ||
+      name.size() - dot - 1 != 16 || name.find_first_not_of("0123456789abcdef", dot + 1) != std::string::npos)
+    return false;
   if (!fs::is_directory(fs::symlink_status(folder, error))) return false;
-  if (readMarker(folder / kResultMarker, scenario)) return true;
+  std::string scenario;
+  const std::optional<std::vector<std::string>> listed = readMarker(folder / kResultMarker, scenario);
   const std::string temporary = std::string(".") + kResultMarker + ".tmp";
-  for (const auto& entry : fs::directory_iterator(folder, error))
-    if (entry.path().filename().string().rfind(temporary, 0) != 0) return false;
+  for (const auto& entry : fs::directory_iterator(folder, error)) {
+    const std::string file = entry.path().filename().string();
+    std::error_code entry_error;
+    if (!fs::is_regular_file(entry.symlink_status(entry_error))) return false;
+    if (!listed) {
+      if (file.rfind(temporary, 0) != 0) return false;
+      continue;
+    }
+    const auto isListed = [&](const std::string& f) { return std::find(listed->begin(), listed->end(), f) != listed->end(); };
+    const std::string stem = entry.path().stem().string(), ext = entry.path().extension().string();
+    const bool ours = file == kResultMarker || isListed(file) || (file[0] == '.' && file.find(".tmp") != std::string::npos) ||
+                      ((ext == ".dat" || ext == ".gp") && isListed(stem + ".png"));
+    if (!ours) return false;
+  }
   return !error;
 }
 

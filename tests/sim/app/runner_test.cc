@@ -640,30 +640,41 @@ TEST_F(Runner, OneHexapodForAWholeBatch) {
 
 TEST_F(Runner, AKilledRunsLeftoversAreRemovedByTheNextAndOnlyThose) {
   const fs::path out = dir_ / "out";
-  fs::create_directories(out / ".staging.stiffness.deadbeef");
-  std::ofstream(out / ".staging.stiffness.deadbeef" / kResultMarker) << "written by hexbench: scenario stiffness\nstiffness.csv\n";
-  std::ofstream(out / ".staging.stiffness.deadbeef" / "stiffness.csv") << "half";
+  const fs::path half = out / ".staging.stiffness.00000000deadbeef";
+  fs::create_directories(half);
+  std::ofstream(half / kResultMarker) << "written by hexbench: scenario stiffness\nstiffness.csv\nstiffness.png\n";
+  std::ofstream(half / "stiffness.csv") << "half";
+  std::ofstream(half / "stiffness.dat") << "1 2";  // gnuplot's data file of a listed plot
   // Killed before its marker was in place: empty, or only the marker's temporary file.
-  fs::create_directories(out / ".staging.table3.0123");
-  fs::create_directories(out / ".staging.helix.4567");
-  std::ofstream(out / ".staging.helix.4567" / "..hexbench-result.tmp4242") << "written by hex";
-  fs::create_directories(out / ".staging.mine");  // looks alike, but not hexbench's: kept
+  fs::create_directories(out / ".staging.table3.0123456789abcdef");
+  fs::create_directories(out / ".staging.helix.456789abcdef0123");
+  std::ofstream(out / ".staging.helix.456789abcdef0123" / "..hexbench-result.tmp4242") << "written by hex";
+  // Alike, but not hexbench's: kept. A name of the user's, empty or not; a staging name holding a
+  // file its marker does not list (a copied result folder with the user's analysis in it).
+  fs::create_directories(out / ".staging.mine");
   std::ofstream(out / ".staging.mine" / "notes.txt") << "mine";
+  fs::create_directories(out / ".staging.empty");
+  const fs::path copied = out / ".staging.stiffness.fedcba9876543210";
+  fs::create_directories(copied);
+  std::ofstream(copied / kResultMarker) << "written by hexbench: scenario stiffness\nstiffness.csv\n";
+  std::ofstream(copied / "my_analysis.txt") << "precious";
   RunOptions options;
   options.out_dir = out.string();
   const auto outcomes = runScenarios({scenario("stiffness.yaml")}, options);
   ASSERT_TRUE(outcomes[0].ok);
-  EXPECT_FALSE(fs::exists(out / ".staging.stiffness.deadbeef"));
-  EXPECT_FALSE(fs::exists(out / ".staging.table3.0123"));
-  EXPECT_FALSE(fs::exists(out / ".staging.helix.4567"));
+  EXPECT_FALSE(fs::exists(half));
+  EXPECT_FALSE(fs::exists(out / ".staging.table3.0123456789abcdef"));
+  EXPECT_FALSE(fs::exists(out / ".staging.helix.456789abcdef0123"));
   EXPECT_EQ(readText(out / ".staging.mine" / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::is_directory(out / ".staging.empty"));
+  EXPECT_EQ(readText(copied / "my_analysis.txt"), "precious");
   EXPECT_TRUE(fs::exists(out / "stiffness" / kResultMarker));
   // Replacing a folder hexbench wrote leaves no staging folder behind.
   ASSERT_TRUE(runScenarios({scenario("stiffness.yaml")}, options)[0].ok);
   int staging = 0;
   for (const auto& entry : fs::directory_iterator(out))
     staging += entry.path().filename().string().rfind(".staging.", 0) == 0 ? 1 : 0;
-  EXPECT_EQ(staging, 1);  // .staging.mine only
+  EXPECT_EQ(staging, 3);  // the user's three
 }
 
 }  // namespace
