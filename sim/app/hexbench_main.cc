@@ -359,6 +359,7 @@ struct RunCommandOptions {
   bool quiet = false;
   std::string golden = "results/golden";
   std::string shard;  // "K/N"
+  bool shard_given = false;
   std::vector<std::string> command_line;
 };
 
@@ -372,7 +373,8 @@ std::pair<int, int> parseShard(const std::string& text) {
   const int k = slash == std::string::npos ? -1 : whole(text.substr(0, slash));
   const int n = slash == std::string::npos ? -1 : whole(text.substr(slash + 1));
   if (k < 1 || n < 1)
-    throw hexbench::ConfigError({{"--shard", 0, 0, "--shard", text, "give the shard as K/N, whole numbers, e.g. 2/4 (shard 2 of 4)"}});
+    throw hexbench::ConfigError({{"--shard", 0, 0, "--shard", text,
+                                  "give the shard as K/N, whole numbers of at most six digits, e.g. 2/4 (shard 2 of 4)"}});
   if (k > n)
     throw hexbench::ConfigError({{"--shard", 0, 0, "--shard", text,
                                   "shard " + std::to_string(k) + " is out of range: there are shards 1 to " + std::to_string(n)}});
@@ -420,7 +422,7 @@ int runScenariosCommand(const RunCommandOptions& o) {
   options.update_golden = o.update_golden;
   options.golden_dir = o.golden;
   options.command_line = o.command_line;
-  if (!o.shard.empty()) {
+  if (o.shard_given) {
     std::tie(options.shard, options.shards) = parseShard(o.shard);
     if (o.paths.size() != 1)
       throw hexbench::ConfigError({{"--shard", 0, 0, "--shard", o.shard, "a shard is of one scenario: name one scenario file"}});
@@ -691,6 +693,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     run_options.out_given = run->count("--out") > 0;
     run_options.golden_given = run->count("--golden") > 0;
+    run_options.shard_given = run->count("--shard") > 0;
+    slurm_options.partition_given = slurm->count("--partition") > 0;
+    slurm_options.time_given = slurm->count("--time") > 0;
     if (fk->parsed() && fk_options.lengths_mm.empty() && fk_options.delta_mm.empty() && fk_options.delta_um.empty())
       throw CLI::RequiredError("--lengths-mm, --delta-mm or --delta-um");
   } catch (const CLI::ParseError& e) {

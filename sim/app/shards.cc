@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <regex>
 #include <sstream>
 
 #include "common/config_error.h"
@@ -170,14 +171,38 @@ SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
   const auto matches = [](const std::string& text, const char* allowed) {
     return !text.empty() && text.find_first_not_of(allowed) == std::string::npos;
   };
-  if (!options.partition.empty() && !matches(options.partition, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.,-"))
+  if (options.partition_given &&
+      (!matches(options.partition, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.,-") ||
+       options.partition.front() == '-' || options.partition.front() == ','))
     refuse("--partition", "--partition", options.partition, "is not a partition name (letters, digits, _ . , -)");
-  if (!options.time.empty() && !matches(options.time, "0123456789:-"))
-    refuse("--time", "--time", options.time, "is not a Slurm time (minutes, MM:SS, HH:MM:SS or D-HH:MM:SS)");
+  // Slurm's forms: minutes, minutes:seconds, hours:minutes:seconds, days-hours,
+  // days-hours:minutes, days-hours:minutes:seconds; each part at most 7 digits.
+  static const std::regex slurm_time(R"(^(\d{1,7}|\d{1,7}:\d{1,2}|\d{1,7}:\d{1,2}:\d{1,2}|\d{1,7}-\d{1,2}(:\d{1,2}(:\d{1,2})?)?)$)");
+  if (options.time_given && !std::regex_match(options.time, slurm_time))
+    refuse("--time", "--time", options.time, "is not a Slurm time (minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS)");
   const OutputFolder folder(out.string());
   const std::string scripts = name + ".slurm";
   folder.checkNames({scripts, name}, {options.scenario, options.scenario});
   const std::string shards_dir = (out / (name + ".shards")).string();
+  // The tasks' output folders: only folders 1..N of earlier tasks may be there (each an output
+  // folder of hexbench's: its lock and shard folders), nothing of the user's.
+  if (fs::exists(fs::symlink_status(shards_dir, error))) {
+    const auto refuse_shards = [&](const std::string& what) {
+      refuse(options.scenario, "--out", shards_dir,
+             "refusing to let the array write into " + shards_dir + ": it holds " + what + ", which hexbench did not write; move it "
+             "away or choose another --out");
+    };
+    if (!fs::is_directory(fs::symlink_status(shards_dir, error))) refuse_shards("no folder but a file");
+    for (const auto& task : fs::directory_iterator(shards_dir, error)) {
+      const std::string k = task.path().filename().string();
+      if (k.empty() || k.find_first_not_of("0123456789") != std::string::npos || !fs::is_directory(task.symlink_status()))
+        refuse_shards(k);
+      for (const auto& entry : fs::directory_iterator(task.path(), error)) {
+        const std::string n = entry.path().filename().string();
+        if (n != ".hexbench.lock" && n.rfind(name + ".shard-", 0) != 0) refuse_shards(k + "/" + n);
+      }
+    }
+  }
   const auto quote = [](const std::string& s) {  // one word for the script's shell
     std::string q = "'";
     for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);

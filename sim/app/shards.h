@@ -19,8 +19,9 @@ struct SlurmOptions {
   std::string scenario;  // the scenario file
   int shards = 0;
   std::string out;        // where the shards, the merged result and the scripts go
-  std::string partition;  // empty: the cluster's default
-  std::string time;       // per task, Slurm's format (e.g. 00:30:00); empty: the partition's default
+  std::string partition;  // the cluster's default when not given
+  std::string time;       // per task, Slurm's format (e.g. 00:30:00); the partition's default when not given
+  bool partition_given = false, time_given = false;
   int cpus_per_task = 1;
   bool submit = false;
   std::string hexbench;   // this program's absolute path

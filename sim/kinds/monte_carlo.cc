@@ -58,6 +58,7 @@ struct Input {
   double spread = 0.0;  // σ (normal, truncated) or half width (uniform)
   double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();  // deviations from the mean (truncated)
   std::string where;  // FILE:LINE of its vary entry
+  std::size_t entry = 0;  // index of its vary entry
 
   double draw(RandomStream& rng) const {
     switch (distribution) {
@@ -85,6 +86,19 @@ std::string dimensionOf(const std::string& symbol) {
   for (const char* angle : {"deg", "rad", "arcsec"})
     if (symbol == angle) return "angle";
   return symbol;
+}
+
+// The reader's name of a key in `tree` ("legs[2].hinge_base.X": the third entry of the legs
+// list) in the key paths' terms ("legs[<its leg number>].hinge_base.X").
+std::string keyPathOf(const YAML::Node& tree, const std::string& reader_key) {
+  if (reader_key.rfind("legs[", 0) != 0) return reader_key;
+  const std::size_t close = reader_key.find(']');
+  if (close == std::string::npos) return reader_key;
+  const std::string index = reader_key.substr(5, close - 5);
+  if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos || !tree["legs"].IsSequence()) return reader_key;
+  const std::size_t i = std::size_t(std::stoul(index));
+  if (i >= tree["legs"].size() || !tree["legs"][i]["leg"]) return reader_key;
+  return "legs[" + tree["legs"][i]["leg"].Scalar() + "]" + reader_key.substr(close + 1);
 }
 
 // ---- metrics ----
@@ -368,7 +382,12 @@ class MonteCarloJob : public SampledJob {
     YamlDocument document = YamlDocument::fromTree(tree, "sample " + std::to_string(sample));
     YamlMap root = document.root();
     HexapodConfig c = readHexapodConfig(document, root);
-    document.throwIfProblems();
+    if (!document.problems().empty()) {
+      // Said in the key paths' terms (legs by number), from this sample's own tree.
+      ConfigProblem p = document.problems().front();
+      p.key = keyPathOf(tree, p.key);
+      throw ConfigError({p});
+    }
     c.source = s_.nominal.source;
     return c;
   }
@@ -381,7 +400,7 @@ class MonteCarloJob : public SampledJob {
     try {
       e = evaluate(hexapodOf(drawn, index), commands);
     } catch (const ConfigError& error) {
-      e.status = "the drawn hexapod is not valid: " + error.problems().front().message + " (" + error.problems().front().key + ")";
+      e.status = "the drawn hexapod is not valid: " + error.problems().front().key + ": " + error.problems().front().message;
     } catch (const kinematics::InvalidGeometry& error) {
       e.status = std::string("the drawn hexapod is not valid: ") + error.what();
     } catch (const std::runtime_error& error) {
@@ -770,10 +789,12 @@ YAML::Node withoutAliases(const YAML::Node& node) {
   return YAML::Node(node.Type());
 }
 
-// The nominal tree with every input at `value_of(input)` must read: said at the vary list. With
-// `keep`, the tree with the values written (and the legs entries they need) replaces it.
-bool readsWith(KindInput& in, YamlMap& parameters, YAML::Node& tree, const std::vector<Input>& inputs,
-               const std::function<double(const Input&)>& value_of, const std::string& what, bool keep = false) {
+// The nominal tree with every input at `value_of(input)` must read: said at the entry that varies
+// the key the reader refuses (else at the vary list). With `keep`, the tree with the values
+// written (and the legs entries they need) replaces it.
+bool readsWith(KindInput& in, YamlMap& parameters, std::vector<YamlMap>& entries, YAML::Node& tree,
+               const std::vector<Input>& inputs, const std::function<double(const Input&)>& value_of,
+               const std::string& what, bool keep = false) {
   YAML::Node copy = YAML::Clone(tree);
   for (const Input& input : inputs) writeValue(copy, input.path, value_of(input));
   YamlDocument document = YamlDocument::fromTree(copy, "the hexapod with " + what);
@@ -792,7 +813,14 @@ bool readsWith(KindInput& in, YamlMap& parameters, YAML::Node& tree, const std::
     return true;
   }
   const ConfigProblem& p = document.problems().front();
-  in.problem(parameters, "vary", p.value, "with " + what + " the hexapod does not read: " + p.key + ": " + p.message);
+  const std::string key = keyPathOf(copy, p.key);
+  for (const Input& input : inputs)
+    if (key == input.path || key.rfind(input.path + "[", 0) == 0) {
+      in.problem(entries[input.entry], "key", input.path,
+                 "with " + what + " (" + formatNumber(value_of(input)) + ") the hexapod does not read: " + p.message);
+      return false;
+    }
+  in.problem(parameters, "vary", p.value, "with " + what + " the hexapod does not read: " + key + ": " + p.message);
   return false;
 }
 
@@ -803,7 +831,9 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
   s.solver = in.context.solver;
   s.seed = in.context.seed;
   s.samples = std::size_t(std::max(0, parameters.integer("samples", Range::closed(1, 1e6))));
-  s.groups = parameters.has("metrics") ? parameters.choiceList("metrics", kMetricGroups) : kMetricGroups;
+  s.groups = !parameters.has("metrics") ? kMetricGroups
+             : parameters.isScalar("metrics") ? std::vector<std::string>{parameters.choice("metrics", kMetricGroups)}
+                                              : parameters.choiceList("metrics", kMetricGroups);
   const auto chosen = [&](const char* g) { return std::find(s.groups.begin(), s.groups.end(), g) != s.groups.end(); };
   // The moves and the push are read only for the metrics that use them.
   const bool moves = chosen("table3") || chosen("table3_compensated") || chosen("safety");
@@ -842,7 +872,13 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
     const Distribution distribution = distribution_name == "uniform" ? Distribution::kUniform
                                       : distribution_name == "truncated_normal" ? Distribution::kTruncatedNormal
                                                                                  : Distribution::kNormal;
-    Addressed addressed = pattern.empty() ? Addressed{} : addressValues(s.tree, pattern);
+    Addressed addressed = addressValues(s.tree, pattern);
+    if (pattern.empty() && entry.has("key")) addressed.problem = "the key path is empty: give the number to vary, e.g. hinge.bending_stiffness_Nm_per_rad";
+    // A symmetric key when another entry varies the joints: the layout is varied as joints.
+    if (joints && !addressed.problem.empty() && pattern.rfind("geometry.", 0) == 0 && !addressesJoints(pattern) &&
+        !in.context.hexapod.joints)
+      addressed.problem += "; another entry varies geometry.joints, so the layout is varied as joints: vary its joints or "
+                           "its symmetric keys, not both";
     if (addressed.problem.empty())
       for (const AddressedValue& v : addressed.values)
         if (v.path.find(".value") != std::string::npos || v.path.find(".assumption") != std::string::npos) {
@@ -909,6 +945,7 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
       input.distribution = distribution;
       input.mean = mean ? mean->value : value.nominal;
       input.where = where;
+      input.entry = std::size_t(&entry - entries.data());
       if (seen.count(value.path))
         in.problem(entry, "key", pattern, "'" + value.path + "' is varied already (" + seen[value.path] + "): vary each value once");
       seen[value.path] = where;
@@ -926,6 +963,10 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
       if (truncated && lower && upper && lower->value < 0.0 && upper->value > 0.0) {
         input.lower = lower->of(input.mean);
         input.upper = upper->of(input.mean);
+        if (!(input.lower < 0.0 && input.upper > 0.0) && input.mean != 0.0)  // a percentage too small to be a number
+          in.problem(entry, lower->key, formatNumber(lower->value),
+                     "for " + value.path + " the truncation [" + formatNumber(input.lower) + ", " + formatNumber(input.upper) +
+                         "] leaves no room about the mean");
         const double mass = input.spread > 0.0 ? 0.5 * (std::erfc(-input.upper / input.spread / std::sqrt(2.0)) -
                                                          std::erfc(-input.lower / input.spread / std::sqrt(2.0)))
                                                : 1.0;
@@ -941,11 +982,11 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
   // The hexapod must read with every varied key at its mean, and at its mean plus about half its
   // spread (a whole-number key, a value beyond the reader's range): said now, not per sample. Tails
   // beyond the reader's range (a stiffness drawn negative) are the samples' own failures.
-  if (!readsWith(in, parameters, s.tree, s.inputs, [](const Input& i) { return i.nominal; }, "the varied keys written", true) ||
-      !readsWith(in, parameters, s.tree, s.inputs, [](const Input& i) { return i.mean; }, "every varied value at its mean") ||
+  if (!readsWith(in, parameters, entries, s.tree, s.inputs, [](const Input& i) { return i.nominal; }, "the varied keys written", true) ||
+      !readsWith(in, parameters, entries, s.tree, s.inputs, [](const Input& i) { return i.mean; }, "every varied value at its mean") ||
       // 0.5137: about half the spread, and not a whole number of it, so that a key that takes
       // whole numbers only (encoder counts) is found.
-      !readsWith(in, parameters, s.tree, s.inputs, [](const Input& i) { return i.mean + 0.5137 * i.spread; },
+      !readsWith(in, parameters, entries, s.tree, s.inputs, [](const Input& i) { return i.mean + 0.5137 * i.spread; },
                  "every varied value at its mean plus about half its spread"))
     return nullptr;
   return std::make_unique<MonteCarloJob>(std::move(s));

@@ -125,6 +125,9 @@ TEST_F(Shards, BadShardArgumentsAreSaidBeforeAnySampling) {
   CommandRun r = run({"run", "mc.yaml", "--shard", "4/3", "--out", "shards"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("--shard = 4/3: shard 4 is out of range: there are shards 1 to 3"));
+  r = run({"run", "mc.yaml", "--shard", "", "--out", "shards"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("give the shard as K/N"));
   r = run({"run", "mc.yaml", "--shard", "two/3", "--out", "shards"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("give the shard as K/N"));
@@ -163,9 +166,22 @@ TEST_F(Shards, TheSlurmScriptsRunEachShardAndMergeThemAll) {
   bad = run({"slurm", "mc.yaml", "--shards", "3", "--partition", "short\n#SBATCH --mem=1", "--out", "cluster"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("is not a partition name"));
-  bad = run({"slurm", "mc.yaml", "--shards", "3", "--time", "1 hour", "--out", "cluster"});
+  for (const char* time : {"1 hour", "::::", "-", "1:2:3:4:5", "", "99999999999"}) {
+    bad = run({"slurm", "mc.yaml", "--shards", "3", "--time", time, "--out", "cluster"});
+    EXPECT_EQ(bad.exit_code, 2) << time;
+    EXPECT_THAT(bad.output, HasSubstr("is not a Slurm time")) << time;
+  }
+  for (const char* partition : {"", ",", "-x"}) {
+    bad = run({"slurm", "mc.yaml", "--shards", "3", "--partition", partition, "--out", "cluster"});
+    EXPECT_EQ(bad.exit_code, 2) << partition;
+  }
+  EXPECT_EQ(run({"slurm", "mc.yaml", "--shards", "3", "--time", "2-12:30", "--out", "cluster"}).exit_code, 0);
+  // The tasks' folder holding something of the user's is refused.
+  fs::create_directories(dir_ / "cluster" / "mc.shards" / "1");
+  std::ofstream(dir_ / "cluster" / "mc.shards" / "1" / "mine.txt") << "mine";
+  bad = run({"slurm", "mc.yaml", "--shards", "3", "--out", "cluster"});
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_THAT(bad.output, HasSubstr("is not a Slurm time"));
+  EXPECT_THAT(bad.output, HasSubstr("it holds 1/mine.txt, which hexbench did not write"));
 }
 
 }  // namespace

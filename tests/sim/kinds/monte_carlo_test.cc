@@ -153,7 +153,7 @@ TEST(MonteCarlo, ASampleThatFailsIsKeptWithItsDrawsAndCounted) {
     }
     ++failed;
     EXPECT_THAT(samples.status[i], HasSubstr("the drawn hexapod is not valid"));
-    EXPECT_THAT(samples.status[i], HasSubstr("bending_stiffness_Nm_per_rad"));
+    EXPECT_THAT(samples.status[i], HasSubstr("hinge.bending_stiffness_Nm_per_rad: must be greater than 0"));
     EXPECT_TRUE(std::isnan(samples.rows[i][2].number));  // never a zero
   }
   ASSERT_GT(failed, 0);
@@ -228,6 +228,16 @@ TEST(MonteCarlo, BadInputIsSaidWithFileLineAndValueBeforeSampling) {
     }
     return std::string("no problem");
   };
+  EXPECT_THAT(problems("    - {key: '', distribution: normal, sigma_value: 1}\n"), HasSubstr("the key path is empty"));
+  EXPECT_THAT(problems("    - {key: 'geometry.joints.base_mm[1][x]', distribution: normal, sigma_um: 1}\n"
+                       "    - {key: 'geometry.base_radius_mm', distribution: normal, sigma_um: 1}\n"),
+              HasSubstr("so the layout is varied as joints: vary its joints or its symmetric keys, not both"));
+  EXPECT_THAT(problems("    - {key: 'payload.center_of_mass_mm[x]', distribution: truncated_normal, mean_mm: 1e-30, sigma_mm: 1, "
+                       "lower_percent: -1e-300, upper_percent: 1e-300}\n"),
+              HasSubstr("leaves no room about the mean"));
+  EXPECT_THAT(problems("    - {key: 'legs[*].hinge_base.axial_stiffness_N_per_m', distribution: normal, sigma_N_per_m: 1e300}\n"),
+              HasSubstr("parameters.vary[0].key = legs[1].hinge_base.axial_stiffness_N_per_m: with every varied value at its "
+                        "mean plus about half its spread"));
   EXPECT_THAT(problems("    - {key: 'hinge.bendin_stiffness_Nm_per_rad', distribution: normal, sigma_percent: 5}\n"),
               HasSubstr("probe.yaml:9:8: parameters.vary[0].key = hinge.bendin_stiffness_Nm_per_rad: 'hinge.bendin_stiffness_Nm_per_rad' is not in the hexapod"));
   EXPECT_THAT(problems("    - {key: 'payload.mass_kg', distribution: normal, sigma_kg: -1}\n"),
@@ -254,10 +264,11 @@ TEST(MonteCarlo, BadInputIsSaidWithFileLineAndValueBeforeSampling) {
               HasSubstr("mean_percent = 10: is not in a unit of mass_kg (kg)"));
   // A whole-number key cannot take a continuous distribution: said before sampling.
   EXPECT_THAT(problems("    - {key: 'drive.encoder_counts_per_rev', distribution: normal, sigma_percent: 1}\n"),
-              HasSubstr("with every varied value at its mean plus about half its spread the hexapod does not read: "
-                        "drive.encoder_counts_per_rev: must be a whole number"));
+              HasSubstr("parameters.vary[0].key = drive.encoder_counts_per_rev: with every varied value at its mean plus "
+                        "about half its spread (10051.4) the hexapod does not read: must be a whole number"));
   EXPECT_THAT(problems("    - {key: 'hinge.bending_stiffness_Nm_per_rad', distribution: normal, sigma_percent: 1, mean_Nm_per_rad: -5}\n"),
-              HasSubstr("with every varied value at its mean the hexapod does not read: hinge.bending_stiffness_Nm_per_rad"));
+              HasSubstr("vary[0].key = hinge.bending_stiffness_Nm_per_rad: with every varied value at its mean (-5) the "
+                        "hexapod does not read: must be greater than 0"));
   EXPECT_THAT(problems("    - {key: 'payload.mass_kg.value', distribution: normal, sigma_kg: 1}\n"),
               HasSubstr("'payload.mass_kg' is not a section: it has no key 'value'"));  // plain in the default hexapod
   EXPECT_THAT(problems("    - {key: 'platform.mass_kg.value', distribution: normal, sigma_kg: 1}\n"),
