@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <regex>
 #include <sstream>
 
 #include "common/config_error.h"
@@ -177,8 +176,32 @@ SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
     refuse("--partition", "--partition", options.partition, "is not a partition name (letters, digits, _ . , -)");
   // Slurm's forms: minutes, minutes:seconds, hours:minutes:seconds, days-hours,
   // days-hours:minutes, days-hours:minutes:seconds; each part at most 7 digits.
-  static const std::regex slurm_time(R"(^(\d{1,7}|\d{1,7}:\d{1,2}|\d{1,7}:\d{1,2}:\d{1,2}|\d{1,7}-\d{1,2}(:\d{1,2}(:\d{1,2})?)?)$)");
-  if (options.time_given && !std::regex_match(options.time, slurm_time))
+  const auto slurmTime = [](const std::string& t) {
+    // Parts of digits: the first up to 7, the others up to 2; a '-' only after the first (days).
+    const std::size_t dash = t.find('-');
+    std::vector<std::string> parts;
+    std::string rest = dash == std::string::npos ? t : t.substr(dash + 1);
+    for (std::size_t at = 0;;) {
+      const std::size_t colon = rest.find(':', at);
+      parts.push_back(rest.substr(at, colon == std::string::npos ? std::string::npos : colon - at));
+      if (colon == std::string::npos) break;
+      at = colon + 1;
+    }
+    const auto digits = [](const std::string& p, std::size_t most) {
+      return !p.empty() && p.size() <= most && p.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (dash != std::string::npos) {
+      if (!digits(t.substr(0, dash), 7) || parts.size() > 3) return false;  // D-HH[:MM[:SS]]
+      for (const std::string& p : parts)
+        if (!digits(p, 2)) return false;
+      return true;
+    }
+    if (parts.size() > 3 || !digits(parts[0], 7)) return false;  // M, M:SS, H:MM:SS
+    for (std::size_t k = 1; k < parts.size(); ++k)
+      if (!digits(parts[k], 2)) return false;
+    return true;
+  };
+  if (options.time_given && !slurmTime(options.time))
     refuse("--time", "--time", options.time, "is not a Slurm time (minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS)");
   const OutputFolder folder(out.string());
   const std::string scripts = name + ".slurm";
