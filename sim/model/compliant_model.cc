@@ -272,17 +272,20 @@ struct ModelWorkspace::Data {
     const Eigen::VectorXd x0 = unknowns();
     const Eigen::Index n = x0.size();
     Eigen::MatrixXd J(n, n);
-    for (Eigen::Index k = 0; k < n; ++k) {
-      Eigen::VectorXd x = x0;
-      x[k] = x0[k] + h;
-      setUnknowns(x);
-      const Eigen::VectorXd plus = residual();
-      x[k] = x0[k] - h;
-      setUnknowns(x);
-      J.col(k) = (plus - residual()) / (2.0 * h);
-    }
+    for (Eigen::Index k = 0; k < n; ++k) J.col(k) = column(x0, k, h);
     setUnknowns(x0);
     return J;
+  }
+
+  // ∂r/∂x_k by a central difference of step h about x0 (the unknowns are left perturbed).
+  Eigen::VectorXd column(const Eigen::VectorXd& x0, Eigen::Index k, double h) {
+    Eigen::VectorXd x = x0;
+    x[k] = x0[k] + h;
+    setUnknowns(x);
+    const Eigen::VectorXd plus = residual();
+    x[k] = x0[k] - h;
+    setUnknowns(x);
+    return (plus - residual()) / (2.0 * h);
   }
 
   // The spatial force (moment about the platform's origin, force; in Ground) each leg's platform
@@ -311,15 +314,7 @@ struct ModelWorkspace::Data {
     const Eigen::Index n = x0.size();
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd x = x0;
-    for (Eigen::Index k = 0; k < 6; ++k) {
-      x[k] = x0[k] + h;
-      setUnknowns(x);
-      const Eigen::VectorXd plus = residual();
-      x[k] = x0[k] - h;
-      setUnknowns(x);
-      J.col(k) = (plus - residual()) / (2.0 * h);
-      x[k] = x0[k];
-    }
+    for (Eigen::Index k = 0; k < 6; ++k) J.col(k) = column(x0, k, h);
     setUnknowns(x0);
     m.system.realize(state, SimTK::Stage::Position);
     // Column c of `to_rows`: the platform's generalized forces for a unit spatial force c.
