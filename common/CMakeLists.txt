@@ -7,6 +7,7 @@ add_library(hexbench_common
   process.cc
   random.cc
   statistics.cc
+  terminal.cc
   text.cc)
 add_library(hexbench::common ALIAS hexbench_common)
 target_include_directories(hexbench_common PUBLIC ${PROJECT_SOURCE_DIR})

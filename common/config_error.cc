@@ -1,5 +1,7 @@
 #include "common/config_error.h"
 
+#include "common/text.h"
+
 namespace hexbench {
 namespace {
 
@@ -15,12 +17,13 @@ std::string joinProblems(const std::vector<ConfigProblem>& problems) {
 }  // namespace
 
 std::string ConfigProblem::format() const {
-  std::string text = file;
+  // The file, key and value come from the user: each stays on its line, whatever it holds.
+  std::string text = terminalEscaped(file);
   if (line > 0) text += ":" + std::to_string(line) + ":" + std::to_string(column);
   text += ": ";
   if (!key.empty()) {
-    text += key;
-    if (!value.empty()) text += " = " + value;
+    text += terminalEscaped(key);
+    if (!value.empty()) text += " = " + terminalEscaped(value);
     text += ": ";
   }
   return text + message;

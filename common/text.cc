@@ -78,4 +78,35 @@ std::string utf8Escaped(const std::string& text) {
   return out;
 }
 
+std::string terminalEscaped(const std::string& text, bool keep_line_breaks) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = validSequence(text, i);
+    const auto byte = static_cast<unsigned char>(text[i]);
+    // C0 controls, DEL, and the C1 controls U+0080..U+009F (0xC2 0x80..0x9F in UTF-8), which a
+    // terminal may take as the start of an escape sequence (CSI is U+009B).
+    const bool c1 = n == 2 && byte == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0;
+    const bool control = n == 1 && (byte < 0x20 || byte == 0x7F) && !(keep_line_breaks && (byte == '\n' || byte == '\t'));
+    if (n > 0 && !c1 && !control) {
+      out.append(text, i, n);
+      i += n;
+      continue;
+    }
+    const std::size_t count = c1 ? 2 : 1;
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto b = static_cast<unsigned char>(text[i + k]);
+      const char* named = b == '\n' ? "\\n" : b == '\t' ? "\\t" : b == '\r' ? "\\r" : b == 0x1B ? "\\e" : nullptr;
+      if (named != nullptr && count == 1) {
+        out += named;
+      } else {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "\\x%02X", static_cast<unsigned>(b));
+        out += hex;
+      }
+    }
+    i += count;
+  }
+  return out;
+}
+
 }  // namespace hexbench

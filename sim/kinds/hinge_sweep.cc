@@ -12,6 +12,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/kinds/kinds.h"
+#include "sim/report/plot.h"
 #include "sim/kinds/moves.h"
 #include "sim/report/progress.h"
 
@@ -421,7 +422,7 @@ class HingeSweepJob : public ScenarioJob {
                     "set xrange [" + formatNumber(sweep.values.front(), 9) + ":" + formatNumber(sweep.values.back(), 9) + "]\n"
                     "set yrange [0:*]\n";  // from zero, so that every bound line shows
     if (log_) s += "set logscale x\n";
-    s += "set xlabel '" + xlabel + "'\n";
+    s += "set xlabel " + gnuplotString(xlabel) + "\n";
     const auto dash = [](const char* colour) { return std::string(" lc rgb '") + colour + "' dt 2 lw 1.5"; };
     const auto solid = [](const char* colour) { return std::string(" lc rgb '") + colour + "' lw 2 pt 7 ps 0.6"; };
     const auto loadName = [&](std::size_t l) { return loads_[l] ? std::string("with payload") : std::string("platform alone"); };

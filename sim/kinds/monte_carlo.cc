@@ -583,7 +583,7 @@ Plot MonteCarloJob::tornadoPlot(const std::vector<std::vector<double>>& rho, std
       const std::size_t k = order[r];
       const double value = std::isfinite(rho[k][m]) ? rho[k][m] : 0.0;
       data += std::to_string(top - r) + " " + formatNumber(value, 9) + " " + (value >= 0 ? "0" : "1") + " " +
-              gnuplotString(s_.inputs[k].path) + "\n";
+              gnuplotDataLabel(s_.inputs[k].path) + "\n";
     }
     data += "\n\n";
     script += "set title " + gnuplotString(s_.metrics[m].name) + " font ',10'\nset yrange [0.4:" + std::to_string(top) + ".6]\n"

@@ -8,6 +8,7 @@
 #include "common/units.h"
 #include "hinge_model/notch_design.h"
 #include "sim/kinds/kinds.h"
+#include "sim/report/plot.h"
 
 namespace hexbench::sim {
 namespace {
@@ -82,7 +83,7 @@ class NotchDesignJob : public ScenarioJob {
       if (block.empty()) continue;  // no radius meets the stiffness: nothing to draw
       plot.data += block + "\n\n";
       if (!plot_lines.empty()) plot_lines += ", ";
-      plot_lines += "'DATA' index " + std::to_string(blocks++) + " using 1:2 with linespoints title '" + material.name + "'";
+      plot_lines += "'DATA' index " + std::to_string(blocks++) + " using 1:2 with linespoints title " + gnuplotString(material.name);
     }
     best.notes = "Targets: bending " + formatNumber(p_.target.bending_stiffness, 4) + " N·m/rad about each axis, axial " +
                  formatNumber(p_.target.axial_stiffness, 4) + " N/m for the two notches in series, stress checked at " +

@@ -8,6 +8,7 @@
 #include "common/paper.h"
 #include "common/text.h"
 #include "common/units.h"
+#include "sim/report/plot.h"
 #include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/moves.h"
@@ -47,8 +48,8 @@ std::vector<std::pair<std::string, ErrorSources>> configurations() {
 // block index, unit and axis name.
 std::string twoAxisPlotScript(const std::string& xlabel, const std::string& quantity, int translation_axis, int rotation_axis,
                               const std::function<std::string(int, const std::string&, const std::string&)>& plot) {
-  std::string s = "set multiplot layout 2,1 title TITLE\nset grid\nset key below font ',9' maxrows 3\nset xlabel '" +
-                  xlabel + "'\n";
+  std::string s = "set multiplot layout 2,1 title TITLE\nset grid\nset key below font ',9' maxrows 3\nset xlabel " +
+                  gnuplotString(xlabel) + "\n";
   for (int block = 0; block < 2; ++block) {
     const std::string axis = axisName(block == 0 ? translation_axis : rotation_axis), unit = block == 0 ? "um" : "arcsec";
     s += "set title '" + axis + " axis'\nset ylabel '" + quantity + " (" + unit + ")'\n" + plot(block, unit, axis) + "\n";

@@ -1,12 +1,16 @@
 #include "sim/report/plot.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include "common/files.h"
+#include "common/text.h"
 #include "common/process.h"
 
 namespace hexbench::sim {
@@ -81,16 +85,122 @@ bool hasFinitePoint(const std::string& data) {
 }
 
 std::string gnuplotString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
+  // gnuplot substitutes backquoted commands and @macros on a command line everywhere except
+  // inside single-quoted strings, which process no escape either. Its macro scanner, though,
+  // counts a quote inside a double-quoted string as the start of a single-quoted one (5.4:
+  // 'a'."'".'@M' expands @M). So the text goes into single-quoted runs that hold no quote of
+  // either kind, no backslash and no control character, and those characters go into their own
+  // double-quoted octal escapes ("\047"), which hold nothing of the text; the runs and escapes are
+  // joined with '.'. Other control characters and bytes that are not UTF-8 are shown as \xNN.
+  std::vector<std::string> parts;
+  std::string run;
+  const auto endRun = [&] {
+    if (!run.empty()) parts.push_back("'" + run + "'");
+    run.clear();
+  };
+  const auto escape = [&](unsigned char byte) {  // a character of its own, as an octal escape
+    endRun();
+    char octal[12];
+    std::snprintf(octal, sizeof octal, "\"\\%03o\"", static_cast<unsigned>(byte));
+    parts.push_back(octal);
+  };
+  for (const char c : utf8Escaped(text)) {
+    const auto byte = static_cast<unsigned char>(c);
     if (c == '\n') {
-      out += "\\n";
-      continue;
+      endRun();
+      parts.push_back("\"\\n\"");
+    } else if (c == '\'' || c == '"' || c == '\\') {
+      escape(byte);
+    } else if (byte < 0x20 || byte == 0x7f) {  // shown as \xNN: the backslash escaped, the rest text
+      escape('\\');
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "x%02x", static_cast<unsigned>(byte));
+      run = hex;
+    } else {
+      run += c;
     }
-    out += c;
+  }
+  endRun();
+  if (parts.empty()) return "''";
+  std::string out;
+  for (const std::string& part : parts) out += (out.empty() ? "" : ".") + part;
+  return out;
+}
+
+std::string gnuplotDataLabel(const std::string& text) {
+  // A data file is read as data, never as commands: only the label's own quotes and line breaks
+  // could break its line into other fields.
+  std::string out = "\"";
+  for (const char c : utf8Escaped(text)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"') {
+      out += '\'';
+    } else if (byte < 0x20 || byte == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(byte));
+      out += hex;
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
+}
+
+std::string uninertPart(const std::string& script) {
+  // Outside strings, the ways a gnuplot script reaches a shell or evaluates text: backquotes,
+  // macros (@name), a command line starting with '!', and the commands and functions that run
+  // or load text. Double-quoted strings may hold escapes but never a backquote (gnuplot would
+  // run it). Single-quoted strings are inert.
+  static const char* const kWords[] = {"system", "shell", "eval", "load", "call", "pipe", "popen", "cd", "save"};
+  bool line_start = true;
+  for (std::size_t i = 0; i < script.size();) {
+    const char c = script[i];
+    if (c == '\n') {
+      line_start = true;
+      ++i;
+      continue;
+    }
+    if (c == ' ' || c == '\t') {
+      ++i;
+      continue;
+    }
+    if (c == '!' && line_start) return "a command line starting with '!' (a shell command)";
+    line_start = false;
+    if (c == '\'') {
+      // The next quote ends it (a doubled quote is two strings to this gate: inert either way).
+      const std::size_t close = script.find_first_of("'\n", i + 1);
+      if (close != std::string::npos && script[close] == '\n') return "a single-quoted string that does not end on its line";
+      if (close == std::string::npos) return "a single-quoted string that does not end on its line";
+      if (script.find('"', i + 1) < close) return "a double quote inside a single-quoted string";
+      i = close + 1;
+      continue;
+    }
+    if (c == '"') {
+      std::size_t at = i + 1;
+      for (; at < script.size() && script[at] != '"' && script[at] != '\n'; ++at) {
+        if (script[at] == '`') return "a backquote inside a double-quoted string";
+        // (gnuplot's macro scanner would take it for the start of a single-quoted string)
+        if (script[at] == '\'') return "a single quote inside a double-quoted string";
+        if (script[at] == '\\') ++at;
+      }
+      if (at >= script.size() || script[at] != '"') return "a double-quoted string that does not end on its line";
+      i = at + 1;
+      continue;
+    }
+    if (c == '`') return "a backquote outside a single-quoted string";
+    if (c == '@') return "a macro (@) outside a string";
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      std::size_t end = i;
+      while (end < script.size() && (std::isalnum(static_cast<unsigned char>(script[end])) || script[end] == '_')) ++end;
+      const std::string word = script.substr(i, end - i);
+      for (const char* forbidden : kWords)
+        if (word == forbidden) return "the command or function '" + word + "'";
+      i = end;
+      continue;
+    }
+    ++i;
+  }
+  return "";
 }
 
 PlotOutcome renderPlot(const Plot& plot, const std::string& folder, const std::string& heading) {
@@ -109,6 +219,9 @@ PlotOutcome renderPlot(const Plot& plot, const std::string& folder, const std::s
   style += "set linetype cycle " + std::to_string(std::size(kPlotColours)) + "\n";
   if (body.find("multiplot") == std::string::npos) style += "set title TITLE\n";
   body = style + body;
+  // The gate every script passes, whatever a kind wrote: nothing in it may run or expand text.
+  if (const std::string why = uninertPart(body); !why.empty())
+    return {PlotOutcome::Status::kFailed, "internal error: the script of " + png + " holds " + why + "; not run"};
   writeFileAtomically((dir / data).string(), plot.data);
   // The same script twice: a PNG to look at and an SVG (vector) for reports. Each run resets
   // gnuplot's state, which a multiplot's replot would not.

@@ -35,8 +35,20 @@ PlotOutcome renderPlot(const Plot& plot, const std::string& folder, const std::s
 /// bluish green, vermillion, reddish purple, sky blue, black (yellow left out: too light on white).
 inline constexpr const char* kPlotColours[] = {"#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#000000"};
 
-/// `text` as a gnuplot double-quoted string.
+/// `text` as an inert gnuplot string expression: single-quoted pieces (no backquote, macro or
+/// escape is processed there) joined by "'" and "\n" where the text has a quote or a line
+/// break, other control characters and bytes that are not UTF-8 shown as \xNN. Every text a script holds that a kind did not write itself
+/// (names, labels, keys, units from a file) goes through it.
 std::string gnuplotString(const std::string& text);
+
+/// `text` as a label in a plot's data file: double-quoted, with its double quotes shown as single
+/// ones and control characters as \xNN, so that it stays one field of its line.
+std::string gnuplotDataLabel(const std::string& text);
+
+/// What in a gnuplot script could run a program or expand text (a backquote or macro outside a
+/// single-quoted string, a backquote in a double-quoted one, a '!' command line, system, eval,
+/// load, call, shell, ...), or empty when there is nothing. renderPlot refuses such a script.
+std::string uninertPart(const std::string& script);
 
 /// Whether some line of plot data is a point: at least two numeric fields, each finite (fields in
 /// double quotes are labels and are skipped).

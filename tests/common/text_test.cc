@@ -28,5 +28,15 @@ TEST(Text, Utf8EscapedWritesEachBadByteAsHexAndKeepsTheRest) {
   EXPECT_EQ(utf8Escaped("\xf0\x9f\x94\xad"), "\xf0\x9f\x94\xad");
 }
 
+// What reaches a terminal: no escape sequence, no carriage return that overwrites a line, no C1
+// control (CSI is U+009B), no byte that is not UTF-8; line feeds and tabs only when asked.
+TEST(Text, TerminalEscapedShowsEveryControlCharacter) {
+  EXPECT_EQ(terminalEscaped("name\x1b[31mred\x1b]0;title\x07"), "name\\e[31mred\\e]0;title\\x07");
+  EXPECT_EQ(terminalEscaped("a\rb\nc\td\x7f"), "a\\rb\\nc\\td\\x7F");
+  EXPECT_EQ(terminalEscaped("a\rb\nc\td", true), "a\\rb\nc\td");
+  EXPECT_EQ(terminalEscaped("csi\xc2\x9b" "31m nbsp\xc2\xa0 \xff"), "csi\\xC2\\x9B31m nbsp\xc2\xa0 \\xFF");
+  EXPECT_EQ(terminalEscaped("r\xc3\xa9sultat \xf0\x9f\x94\xad"), "r\xc3\xa9sultat \xf0\x9f\x94\xad");
+}
+
 }  // namespace
 }  // namespace hexbench

@@ -74,5 +74,56 @@ TEST_F(PlotRendering, AScriptGnuplotRejectsIsAFailureWithItsMessage) {
   EXPECT_TRUE(files().empty());  // no PNG, and neither data nor script left behind
 }
 
+// gnuplot's substitutions, each in a title and a key: nothing runs, and the SVG shows every
+// text as it is. Without the single-quoted form, the backquotes ran /bin/sh.
+TEST_F(PlotRendering, EveryTextThroughGnuplotStringIsShownAsItIsAndRunsNothing) {
+  const std::vector<std::string> texts = {"`touch BQ`", "$(touch DS)", "@TITLE", "system('touch SY')", "it's \"quoted\" \\ ",
+                                          "two\nlines", "tab\tand\x01 control", "'; system(\"touch SQ\"); '",
+                                          "platform's @TITLE", "10\" @TITLE", "back\\ @TITLE"};
+  std::string script = "set key below\nplot ";
+  for (std::size_t k = 0; k < texts.size(); ++k)
+    script += std::string(k ? ", " : "") + "'DATA' using 1:2 with lines title " + gnuplotString(texts[k]);
+  Plot plot = line("0 0\n1 1\n", script + "\n");
+  plot.title = "title `touch BQ` @TITLE";
+  const PlotOutcome outcome = renderPlot(plot, dir_.string(), "$(touch DS) system('touch SY')");
+  ASSERT_EQ(outcome.status, PlotOutcome::Status::kDrawn) << outcome.message;
+  EXPECT_EQ(files(), (std::vector<std::string>{"curve.png", "curve.svg"}));  // no BQ, DS, SY or SQ
+  const std::string svg = readFile((dir_ / "curve.svg").string()).value_or("");
+  for (const char* shown : {"`touch BQ`", "$(touch DS)", "@TITLE", "system('touch SY')", "'; system(\"touch SQ\"); '", "it's", "title `touch BQ` @TITLE",
+                            "platform's @TITLE", "10\" @TITLE", "back\\ @TITLE",
+                            "tab\\x09and\\x01 control", "lines"})
+    EXPECT_NE(svg.find(shown), std::string::npos) << shown;
+}
+
+TEST(Plot, GnuplotStringIsSingleQuotedWithQuotesAndLinesJoinedIn) {
+  EXPECT_EQ(gnuplotString("it's"), "'it'.\"\\047\".'s'");
+  EXPECT_EQ(gnuplotString("'"), "\"\\047\"");
+  EXPECT_EQ(gnuplotString("a\"b\\"), "'a'.\"\\042\".'b'.\"\\134\"");
+  EXPECT_EQ(gnuplotString("a\nb"), "'a'.\"\\n\".'b'");
+  EXPECT_EQ(gnuplotString("`x`\x1b"), "'`x`'.\"\\134\".'x1b'");
+  EXPECT_EQ(gnuplotString(""), "''");
+}
+
+TEST(Plot, ADataLabelStaysOneFieldOfItsLine) {
+  EXPECT_EQ(gnuplotDataLabel("legs[1].hinge_base.bending"), "\"legs[1].hinge_base.bending\"");
+  EXPECT_EQ(gnuplotDataLabel("a \"b\"\nc"), "\"a 'b'\\x0ac\"");
+  EXPECT_TRUE(hasFinitePoint("1 0.5 0 " + gnuplotDataLabel("x \"y\" z") + "\n"));
+}
+
+TEST(Plot, TheGateRefusesWhatCouldRunOrExpandText) {
+  EXPECT_EQ(uninertPart("set title 'a `b` @c system(1)'\nplot 'DATA' using 1:2 title \"x\\n\"\n"), "");
+  EXPECT_EQ(uninertPart("set title TITLE\nset key 'it''s'\n"), "");
+  // A quote inside a string of the other kind: gnuplot's macro scanner miscounts it.
+  EXPECT_EQ(uninertPart("x = 'a'.\"'\".'@M'\n"), "a single quote inside a double-quoted string");
+  EXPECT_EQ(uninertPart("x = 'a\"b'\n"), "a double quote inside a single-quoted string");
+  for (const char* bad : {"set title \"`id`\"\n", "set title `id`\n", "set title @M\n", "!id\n", "  !id\n",
+                          "x = system('id')\n", "eval 'x'\n", "load 'f'\n", "call 'f'\n", "set title 'open\n",
+                          "set title \"open\n", "shell\n"})
+    EXPECT_NE(uninertPart(bad), "") << bad;
+  const PlotOutcome refused = renderPlot(line("0 0\n1 1\n", "set title \"`touch X`\"\nplot 'DATA' using 1:2\n"), "/nonexistent");
+  EXPECT_EQ(refused.status, PlotOutcome::Status::kFailed);
+  EXPECT_NE(refused.message.find("a backquote inside a double-quoted string"), std::string::npos) << refused.message;
+}
+
 }  // namespace
 }  // namespace hexbench::sim
