@@ -129,7 +129,7 @@ ScenarioOutcome mergeShards(const std::vector<std::string>& folders, const RunOp
   ScenarioOutcome o;
   o.file = first_folder;
   o.name = scenario.context.name;
-  const OutputFolder out(options.out_dir);
+  const OutputFolder out(options.out_dir, [] { return stopSignal() != 0; });
   out.checkNames({o.name}, {first_folder});
   ResultSet results = sampled->assemble(rows);
   applyDeclaredTolerances(scenario.context, results);
@@ -159,14 +159,20 @@ SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
   const fs::path out = fs::absolute(options.out, error).lexically_normal();
   const fs::path scenario_file = fs::absolute(options.scenario, error).lexically_normal();
   const std::string name = scenario.context.name;
-  // What goes into an #SBATCH line is one word Slurm reads as it is: no white space, no quote,
-  // no '%' (Slurm's file name patterns) and no '\\'.
-  const auto plain = [](const std::string& text) { return text.find_first_of(" \t\r\n'\"%\\$`") == std::string::npos; };
+  // What goes into an #SBATCH line or the scripts' comments is one word that Slurm and bash read
+  // as it is: only the characters named here (no white space of any kind, which sbatch splits
+  // options on, no quote, no '%' of Slurm's file name patterns, no '$', '\\' or non-ASCII byte).
+  static constexpr const char* kAllowed = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-+/,=:@~";
+  const auto plain = [](const std::string& text) { return text.find_first_not_of(kAllowed) == std::string::npos; };
+  const std::string allowed_text = "letters A-Z and a-z, digits and _ . - + / , = : @ ~";
   if (!plain(out.string()))
-    refuse("--out", "--out", out.string(), "Slurm's #SBATCH lines cannot hold this path (white space, quotes, % or $): choose another");
-  if (!plain(name)) refuse(options.scenario, "", name, "the scenario's name cannot go into Slurm's #SBATCH lines: rename the file");
+    refuse("--out", "--out", out.string(), "Slurm's #SBATCH lines can hold only " + allowed_text + ": choose another path");
+  if (!plain(name))
+    refuse(options.scenario, "", name, "the scenario's name cannot go into Slurm's #SBATCH lines, which can hold only " + allowed_text +
+                                           ": rename the file");
   if (!plain(scenario_file.string()) || !plain(options.hexbench))
-    refuse(options.scenario, "", scenario_file.string(), "the scenario's or hexbench's path holds white space, quotes, % or $: move it");
+    refuse(options.scenario, "", plain(scenario_file.string()) ? options.hexbench : scenario_file.string(),
+           "the scenario's or hexbench's path has characters Slurm's scripts cannot hold (only " + allowed_text + "): move it");
   const auto matches = [](const std::string& text, const char* allowed) {
     return !text.empty() && text.find_first_not_of(allowed) == std::string::npos;
   };
@@ -203,7 +209,7 @@ SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
   };
   if (options.time_given && !slurmTime(options.time))
     refuse("--time", "--time", options.time, "is not a Slurm time (minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS)");
-  const OutputFolder folder(out.string());
+  const OutputFolder folder(out.string(), [] { return stopSignal() != 0; });
   const std::string scripts = name + ".slurm";
   folder.checkNames({scripts, name}, {options.scenario, options.scenario});
   const std::string shards_dir = (out / (name + ".shards")).string();

@@ -68,6 +68,35 @@ for log in "$work/cluster-run/mc_slurm.slurm/"*.log; do
 done
 [ "$state" = "COMPLETED" ] && [ "$tasks" = 4 ] || { echo "slurm_test: FAILED: a job did not complete"; exit 1; }
 
+# Every option hexbench writes into an #SBATCH line is exactly what Slurm reads: the array of a
+# scenario whose name uses the characters allowed there (hexbench refuses all others), with a
+# partition, a time (whole minutes: Slurm rounds seconds up) and CPUs per task, submitted held, read back with scontrol and cancelled.
+odd_name='mc-opts_a.b+c=d@e,f~g'
+sed "s|^hexapod: .*|hexapod: $here/../../scenarios/hexapod.yaml|" "$here/mc_slurm.yaml" > "$work/$odd_name.yaml"
+"$hexbench" slurm "$work/$odd_name.yaml" --shards 3 --out "$work/opts" --partition debug --time 1-02:03:00 \
+  --cpus-per-task 2 >/dev/null
+held=$(cd "$work/opts/$odd_name.slurm" && sbatch --hold --parsable array.sbatch)
+held=${held%%;*}
+shown=$(scontrol show job "$held")
+scancel "$held" || true
+options_ok=1
+for expected in "JobName=$odd_name-shards" "Partition=debug" "TimeLimit=1-02:03:00" "ArrayTaskId=1-3" "CPUs/Task=2" \
+                "StdOut=$work/opts/$odd_name.slurm/shard-"; do
+  if ! grep -qF -- "$expected" <<<"$shown"; then
+    echo "slurm_test: FAILED: the held array $held does not show $expected"
+    options_ok=0
+  fi
+done
+if grep -qE 'Comment=|Dependency=[^(]' <<<"$shown"; then
+  echo "slurm_test: FAILED: the held array $held has an option hexbench did not write"
+  options_ok=0
+fi
+if [ $options_ok -ne 1 ]; then
+  echo "$shown"
+  exit 1
+fi
+echo "slurm_test: a held array's options read back by scontrol are those hexbench wrote (name $odd_name-shards)"
+
 # The same scenario in one run, and the comparison.
 "$hexbench" run "$here/mc_slurm.yaml" --out "$work/single" --jobs 2 --quiet
 merged="$work/cluster-run/mc_slurm" single="$work/single/mc_slurm"

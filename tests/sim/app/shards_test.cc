@@ -162,7 +162,20 @@ TEST_F(Shards, TheSlurmScriptsRunEachShardAndMergeThemAll) {
   // What cannot go into an #SBATCH line is refused.
   CommandRun bad = run({"slurm", "mc.yaml", "--shards", "3", "--out", "a folder"});
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_THAT(bad.output, HasSubstr("Slurm's #SBATCH lines cannot hold this path"));
+  EXPECT_THAT(bad.output, HasSubstr("Slurm's #SBATCH lines can hold only letters"));
+  // Only named characters reach a script: every other white space that sbatch splits on (vertical
+  // tab, form feed, ...) and anything outside ASCII is refused, in the path and in the name.
+  for (const std::string odd : {"v\vt", "f\ff", "cr\rx", "nl\nx", "sp x", "pc%x", "q'x", "d$x", "b\\x", "u\xc3\xa9"}) {
+    bad = run({"slurm", "mc.yaml", "--shards", "3", "--out", "out" + odd});
+    EXPECT_EQ(bad.exit_code, 2) << odd;
+    EXPECT_THAT(bad.output, HasSubstr("can hold only letters")) << odd;
+    EXPECT_FALSE(fs::exists(dir_ / ("out" + odd))) << odd;
+    fs::copy_file(dir_ / "mc.yaml", dir_ / ("mc" + odd + ".yaml"));
+    bad = run({"slurm", "mc" + odd + ".yaml", "--shards", "3", "--out", "cluster"});
+    EXPECT_EQ(bad.exit_code, 2) << odd;
+    EXPECT_THAT(bad.output, HasSubstr("can hold only letters")) << odd;
+    fs::remove(dir_ / ("mc" + odd + ".yaml"));
+  }
   bad = run({"slurm", "mc.yaml", "--shards", "3", "--partition", "short\n#SBATCH --mem=1", "--out", "cluster"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("is not a partition name"));
