@@ -7,6 +7,8 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <sstream>
+#include <cstring>
 #include <tuple>
 
 #include "common/config_error.h"
@@ -254,6 +256,42 @@ std::vector<std::string> compareTable(const std::string& result_csv, const std::
   return differences;
 }
 
+namespace {
+
+// The tables under `root` (relative paths: <scenario>/<table>.csv), tolerance files left out.
+// A symbolic link anywhere under it is refused: compare neither follows one (a reference may
+// live elsewhere only as a copy) nor skips one (its tables would go unreported). Folders whose
+// names start with '.' (staging folders) are skipped, and so is `skip` (the references inside
+// the results folder).
+std::set<fs::path> tablesUnder(const std::string& root, const fs::path& skip, bool references) {
+  std::set<fs::path> tables;
+  std::error_code error;
+  for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
+       it.increment(error)) {
+    const fs::directory_entry& entry = *it;
+    std::error_code entry_error;
+    const std::string name = entry.path().filename().string();
+    if (entry.is_symlink(entry_error))
+      throw ConfigError({{entry.path().string(), 0, 0, "", "",
+                          std::string("is a symbolic link: compare reads ") + (references ? "references" : "results") +
+                              " only where they are, and neither follows nor skips a link; put a copy there"}});
+    const bool named_like_a_table = entry.path().extension() == ".csv" && name.find(".tolerances.") == std::string::npos;
+    if (entry.is_directory(entry_error) && !named_like_a_table) {
+      if (name.rfind('.', 0) == 0 || (!skip.empty() && fs::weakly_canonical(entry.path(), entry_error) == skip))
+        it.disable_recursion_pending();
+      continue;
+    }
+    if (!named_like_a_table) continue;
+    if (!entry.is_regular_file(entry_error))
+      throw ConfigError({{entry.path().string(), 0, 0, "", "", "is named like a table but is not a file"}});
+    tables.insert(fs::relative(entry.path(), root, entry_error));
+  }
+  if (error) throw ConfigError({{root, 0, 0, "", "", "cannot read the folder: " + error.message()}});
+  return tables;
+}
+
+}  // namespace
+
 std::vector<std::string> compareWithGolden(const std::string& results_dir, const std::string& golden_dir,
                                            std::vector<std::string>* notes, std::vector<TableComparison>* summary,
                                            bool present_only) {
@@ -262,24 +300,15 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
     if (!fs::is_directory(d)) problems.push_back({d, 0, 0, "", "", "no such folder"});
   if (!problems.empty()) throw ConfigError(problems);
   std::vector<std::string> differences;
-  std::vector<fs::path> tables;
   std::error_code error;
-  for (auto it = fs::recursive_directory_iterator(golden_dir, error); !error && it != fs::recursive_directory_iterator();
-       it.increment(error)) {
-    const std::string name = it->path().filename().string();
-    if (it->path().extension() != ".csv" || name.find(".tolerances.") != std::string::npos) continue;
-    std::error_code entry_error;
-    if (!it->is_regular_file(entry_error))
-      throw ConfigError({{it->path().string(), 0, 0, "", "", "is named like a table but is not a file"}});
-    tables.push_back(it->path());
-  }
-  if (error) throw ConfigError({{golden_dir, 0, 0, "", "", "cannot read the folder: " + error.message()}});
-  std::sort(tables.begin(), tables.end());
-  if (tables.empty()) differences.push_back(golden_dir + ": holds no reference tables");
+  const std::set<fs::path> references = tablesUnder(golden_dir, {}, true);
+  // The references themselves (results/golden inside results/) are not result tables.
+  const std::set<fs::path> results = tablesUnder(results_dir, fs::weakly_canonical(golden_dir, error), false);
+  if (references.empty()) differences.push_back(golden_dir + ": holds no reference tables");
   std::set<std::string> skipped;  // scenarios not in the results folder (present_only)
   std::size_t compared = 0;
-  for (const fs::path& g : tables) {
-    const fs::path relative = fs::relative(g, golden_dir);
+  for (const fs::path& relative : references) {
+    const fs::path g = fs::path(golden_dir) / relative;
     const fs::path r = fs::path(results_dir) / relative;
     std::error_code status_error;
     const fs::path scenario = fs::path(results_dir) / *relative.begin();
@@ -288,7 +317,7 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
       continue;
     }
     ++compared;
-    if (!fs::exists(fs::symlink_status(r, status_error))) {
+    if (results.count(relative) == 0) {
       differences.push_back(relative.string() + ": missing from " + results_dir);
       if (summary != nullptr) summary->push_back({relative.string(), "missing from " + results_dir, {}});
       continue;
@@ -296,6 +325,8 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
     fs::path tolerances = g;
     tolerances.replace_extension(".tolerances.csv");
     std::optional<std::string> tolerance_text;
+    if (fs::is_symlink(fs::symlink_status(tolerances, status_error)))
+      throw ConfigError({{tolerances.string(), 0, 0, "", "", "is a symbolic link: compare reads references only where they are"}});
     if (fs::exists(fs::symlink_status(tolerances, status_error))) tolerance_text = readTable(tolerances);
     else if (notes != nullptr) notes->push_back(relative.string() + ": no tolerance file, compared exactly");
     TableComparison table;
@@ -304,34 +335,17 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
     differences.insert(differences.end(), d.begin(), d.end());
     if (summary != nullptr) summary->push_back(std::move(table));
   }
-  if (present_only && compared == 0 && !tables.empty())
+  if (present_only && compared == 0 && !references.empty())
     differences.push_back(results_dir + ": holds no scenario that " + golden_dir + " has references for");
   if (notes != nullptr && !skipped.empty())
     notes->push_back(std::to_string(skipped.size()) + " scenarios of " + golden_dir + " not in " + results_dir +
                      ", not compared (--present)");
-  // A result table without a reference would never be checked: say so. The references
-  // themselves (results/golden inside results/) and staging folders are not result tables.
-  std::vector<fs::path> unreferenced;
-  const fs::path golden_canonical = fs::weakly_canonical(golden_dir, error);
-  for (auto it = fs::recursive_directory_iterator(results_dir, error); !error && it != fs::recursive_directory_iterator();
-       it.increment(error)) {
-    const fs::directory_entry& entry = *it;
-    std::error_code entry_error;
-    if (entry.is_directory(entry_error) && (entry.path().filename().string().rfind('.', 0) == 0 ||
-                                            fs::weakly_canonical(entry.path(), entry_error) == golden_canonical)) {
-      it.disable_recursion_pending();
-      continue;
-    }
-    if (entry.path().extension() != ".csv" || entry.path().filename().string().find(".tolerances.") != std::string::npos)
-      continue;
-    const fs::path relative = fs::relative(entry.path(), results_dir, entry_error);
-    if (!fs::exists(fs::symlink_status(fs::path(golden_dir) / relative, entry_error))) unreferenced.push_back(relative);
-  }
-  if (error) throw ConfigError({{results_dir, 0, 0, "", "", "cannot read the folder: " + error.message()}});
-  std::sort(unreferenced.begin(), unreferenced.end());
-  for (const fs::path& relative : unreferenced)
-    differences.push_back(relative.string() + ": no reference in " + golden_dir +
-                          " (new table? `hexbench run ... --update-golden` writes one)");
+  // A result table without a reference would never be checked: every one of them is either
+  // compared above or said here.
+  for (const fs::path& relative : results)
+    if (references.count(relative) == 0)
+      differences.push_back(relative.string() + ": no reference in " + golden_dir +
+                            " (new table? `hexbench run ... --update-golden` writes one)");
   return differences;
 }
 
@@ -485,11 +499,85 @@ void reportResiduals(const std::vector<ColumnComparison>& residuals, const std::
 
 }  // namespace
 
+namespace {
+
+constexpr const char* kGoldenMarkerHeader = "golden references written by hexbench: scenario ";
+
+// The files of <golden>/<scenario> that hexbench wrote, which an update may replace: those its
+// marker lists, or, in a folder from before there were markers, each table whose tolerance file
+// beside it is in hexbench's form (the header it writes) and that tolerance file. Throws
+// ConfigError, before anything is written, when the folder is not hexbench's (a link, a file,
+// a marker that is not one or names another scenario) or a file `tables` would replace is not.
+std::vector<std::string> ownedGoldenFiles(const fs::path& folder, const std::string& scenario,
+                                          const std::vector<ResultTable>& tables) {
+  const auto refuse = [](const fs::path& where, const std::string& why) {
+    throw ConfigError({{where.string(), 0, 0, "", "", why + "; the golden references were not updated"}});
+  };
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(folder, error);
+  if (!fs::exists(status)) return {};
+  if (!fs::is_directory(status))
+    refuse(folder, fs::is_symlink(status) ? "is a symbolic link, not a folder of references hexbench wrote"
+                                          : "is not a folder, so not references hexbench wrote");
+  std::vector<std::string> listed;
+  const fs::path marker = folder / kGoldenMarker;
+  const fs::file_status marker_status = fs::symlink_status(marker, error);
+  const bool has_marker = fs::exists(marker_status);
+  if (has_marker) {
+    if (!fs::is_regular_file(marker_status)) refuse(marker, "is not a marker hexbench wrote (not a regular file)");
+    std::istringstream lines(readFile(marker.string()).value_or(""));
+    std::string first;
+    if (!std::getline(lines, first) || first.rfind(kGoldenMarkerHeader, 0) != 0)
+      refuse(marker, "is not a marker hexbench wrote");
+    if (first.substr(std::strlen(kGoldenMarkerHeader)) != scenario)
+      refuse(marker, "marks the references of scenario " + first.substr(std::strlen(kGoldenMarkerHeader)) + ", not of " + scenario);
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty()) listed.push_back(line);
+  }
+  const auto isListed = [&](const std::string& name) { return std::find(listed.begin(), listed.end(), name) != listed.end(); };
+  // A tolerance file as hexbench writes it: its header line.
+  const auto hexbenchTolerances = [&](const fs::path& path) {
+    if (!fs::is_regular_file(fs::symlink_status(path, error))) return false;
+    const std::string text = readFile(path.string()).value_or("");
+    return text.rfind("column,abs,rel,residual,source,declared_abs,declared_rel\n", 0) == 0 ||
+           text.rfind("column,abs,rel,residual,source\n", 0) == 0 || text.rfind("column,abs,rel\n", 0) == 0;
+  };
+  for (const ResultTable& t : tables) {
+    const std::string csv = t.name + ".csv", tolerances = t.name + ".tolerances.csv";
+    const bool legacy = !has_marker && fs::is_regular_file(fs::symlink_status(folder / csv, error)) &&
+                        hexbenchTolerances(folder / tolerances);
+    for (const std::string& name : {csv, tolerances}) {
+      const fs::file_status file = fs::symlink_status(folder / name, error);
+      if (!fs::exists(file)) continue;
+      if (!fs::is_regular_file(file) || !(isListed(name) || legacy))
+        refuse(folder / name, "refusing to replace it: hexbench did not write it (" +
+                                  std::string(has_marker ? "not listed in " : "no ") + kGoldenMarker +
+                                  (has_marker ? "" : std::string(", and no tolerance file of hexbench's beside the table")) +
+                                  "); move it away or name another --golden folder");
+      if (legacy && !isListed(name)) listed.push_back(name);
+    }
+  }
+  return listed;
+}
+
+}  // namespace
+
 std::vector<std::string> updateGolden(const std::string& golden_dir, const std::string& scenario,
                                       const std::vector<ResultTable>& tables, const std::vector<ResultTable>* resolved) {
   std::vector<std::string> changes;
   const fs::path folder = fs::path(golden_dir) / scenario;
+  // Everything is checked before anything is written: the folder and each file this update
+  // would replace must be hexbench's.
+  std::vector<std::string> listed = ownedGoldenFiles(folder, scenario, tables);
   fs::create_directories(folder);
+  for (const ResultTable& t : tables)
+    for (const std::string& name : {t.name + ".csv", t.name + ".tolerances.csv"})
+      if (std::find(listed.begin(), listed.end(), name) == listed.end()) listed.push_back(name);
+  std::string marker = kGoldenMarkerHeader + scenario + "\n";
+  for (const std::string& name : listed) marker += name + "\n";
+  // The marker first, with every file this update writes: a run killed halfway leaves only
+  // files the marker lists.
+  writeFileAtomically((folder / kGoldenMarker).string(), marker);
   for (const ResultTable& t : tables) {
     const fs::path csv = folder / (t.name + ".csv"), tolerance_file = folder / (t.name + ".tolerances.csv");
     const std::string label = (fs::path(scenario) / (t.name + ".csv")).string();

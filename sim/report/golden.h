@@ -71,6 +71,9 @@ std::string comparisonSummary(const std::vector<TableComparison>& summary);
 /// measured residual when `residuals` has one.
 std::string tolerancesCsv(const ResultTable& table, const std::vector<ColumnComparison>& residuals = {});
 
+/// The file that marks <golden>/<scenario> as references hexbench wrote; it lists their files.
+inline constexpr const char* kGoldenMarker = ".hexbench-golden";
+
 /// Writes the scenario's tables as its new references and returns what changed (one line per
 /// table: new, unchanged, or the differences; then what changed in its tolerance file).
 /// Tolerance lines a person set (a source other than `kind` or `scenario ...`, or numbers that
@@ -78,6 +81,10 @@ std::string tolerancesCsv(const ResultTable& table, const std::vector<ColumnComp
 /// `resolved` (the same tables from a second solve with tighter solver settings) each column's
 /// residual is measured and written, and a tolerance less than ten times its residual, or a
 /// column compared exactly that the second solve changes, is reported.
+/// The folder gets the ownership rule of result folders: a file is replaced only when the
+/// folder's marker (kGoldenMarker) lists it, or, in a folder from before the marker, when it is a
+/// table with a tolerance file of hexbench's beside it (or that file); a symbolic link, a folder
+/// of another scenario's or any other file is refused (ConfigError) before anything is written.
 std::vector<std::string> updateGolden(const std::string& golden_dir, const std::string& scenario,
                                       const std::vector<ResultTable>& tables,
                                       const std::vector<ResultTable>* resolved = nullptr);

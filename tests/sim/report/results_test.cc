@@ -209,6 +209,61 @@ TEST(Results, MalformedTablesAndTolerancesAreErrorsNotDifferences) {
   EXPECT_EQ(message("label,length_mm,status\na,-1.5e-3,ok\n", std::nullopt), "no error");  // a difference, not an error
 }
 
+// --update-golden replaced <golden>/<scenario>/<table>.csv whatever it held. Golden folders have
+// the result folders' rule now: only what hexbench wrote is replaced, and nothing is written
+// when anything would replace what it did not.
+TEST(Results, UpdateGoldenReplacesOnlyWhatHexbenchWrote) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("hexbench_golden_owner_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "s");
+  ResultTable t = sample();
+  t.name = "t";
+  const auto refusal = [&](const std::string& scenario) {
+    try {
+      updateGolden(dir.string(), scenario, {t});
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("updated");
+  };
+  // A user's table of the same name, without a tolerance file of hexbench's beside it.
+  writeFileAtomically((dir / "s" / "t.csv").string(), "mine\n");
+  EXPECT_THAT(refusal("s"), HasSubstr("t.csv: refusing to replace it: hexbench did not write it (no .hexbench-golden"));
+  EXPECT_EQ(readFile((dir / "s" / "t.csv").string()).value_or(""), "mine\n");
+  EXPECT_FALSE(fs::exists(dir / "s" / kGoldenMarker));
+  EXPECT_FALSE(fs::exists(dir / "s" / "t.tolerances.csv"));  // nothing half-written
+  // A folder from before the marker: the table with its tolerance file in hexbench's form.
+  writeFileAtomically((dir / "s" / "t.tolerances.csv").string(), "column,abs,rel,residual,source,declared_abs,declared_rel\n");
+  writeFileAtomically((dir / "s" / "notes.txt").string(), "the user's\n");
+  EXPECT_EQ(refusal("s"), "updated");
+  EXPECT_EQ(readFile((dir / "s" / "t.csv").string()).value_or(""), toCsv(t));
+  EXPECT_EQ(readFile((dir / "s" / kGoldenMarker).string()).value_or(""),
+            "golden references written by hexbench: scenario s\nt.csv\nt.tolerances.csv\n");
+  EXPECT_EQ(readFile((dir / "s" / "notes.txt").string()).value_or(""), "the user's\n");  // left alone
+  // With the marker, a file it does not list is the user's.
+  ResultTable u = t;
+  u.name = "u";
+  writeFileAtomically((dir / "s" / "u.csv").string(), "mine too\n");
+  try {
+    updateGolden(dir.string(), "s", {t, u});
+    ADD_FAILURE() << "u.csv was replaced";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("u.csv: refusing to replace it: hexbench did not write it (not listed in .hexbench-golden)"));
+  }
+  EXPECT_EQ(readFile((dir / "s" / "u.csv").string()).value_or(""), "mine too\n");
+  // A marker of another scenario's, a marker that is not one, a link for a folder.
+  writeFileAtomically((dir / "s" / kGoldenMarker).string(), "golden references written by hexbench: scenario other\n");
+  EXPECT_THAT(refusal("s"), HasSubstr("marks the references of scenario other, not of s"));
+  writeFileAtomically((dir / "s" / kGoldenMarker).string(), "hello\n");
+  EXPECT_THAT(refusal("s"), HasSubstr(".hexbench-golden: is not a marker hexbench wrote"));
+  fs::create_directories(dir / "elsewhere");
+  fs::create_directory_symlink(dir / "elsewhere", dir / "linked");
+  EXPECT_THAT(refusal("linked"), HasSubstr("linked: is a symbolic link, not a folder of references hexbench wrote"));
+  EXPECT_TRUE(fs::is_empty(dir / "elsewhere"));
+  fs::remove_all(dir);
+}
+
 TEST(Results, CompareReadsOnlyRegularFilesAsTablesAndTolerances) {
   // A FIFO would block and /dev/zero never end; a folder or a loop is no tolerance file either.
   namespace fs = std::filesystem;
@@ -230,15 +285,52 @@ TEST(Results, CompareReadsOnlyRegularFilesAsTablesAndTolerances) {
   ASSERT_EQ(mkfifo(tolerances.c_str(), 0600), 0);
   EXPECT_EQ(problem(), tolerances.string() + ": is not a regular file (a FIFO, socket or device)");
   fs::remove(tolerances);
-  fs::create_symlink("/dev/zero", tolerances);
-  EXPECT_EQ(problem(), tolerances.string() + ": is not a regular file (a FIFO, socket or device)");
-  fs::remove(tolerances);
   fs::create_directories(tolerances);
   EXPECT_EQ(problem(), tolerances.string() + ": is a folder, not a file");
   fs::remove(tolerances);
+  // A link is refused, not followed (to /dev/zero, around a loop) and not skipped.
+  const std::string linked = ": is a symbolic link: compare reads references only where they are";
+  fs::create_symlink("/dev/zero", tolerances);
+  EXPECT_THAT(problem(), HasSubstr(tolerances.string() + linked));
+  fs::remove(tolerances);
   fs::create_symlink("loop_b", tolerances);
   fs::create_symlink(tolerances.filename(), dir / "g" / "s" / "loop_b");
-  EXPECT_THAT(problem(), HasSubstr("Too many levels of symbolic links"));
+  EXPECT_THAT(problem(), HasSubstr("is a symbolic link"));
+  fs::remove_all(dir);
+}
+
+// A reference folder that is a link was skipped, and its results' tables were not reported as
+// unreferenced either: a 5 % difference passed. Links are refused on both sides, and every
+// result table is compared or reported.
+TEST(Results, CompareRefusesLinksAndReportsEveryResultTable) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("hexbench_compare_links_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "r" / "s");
+  fs::create_directories(dir / "elsewhere" / "s");
+  fs::create_directories(dir / "g");
+  std::ofstream(dir / "r" / "s" / "t.csv") << "x,status\n1.05,ok\n";
+  std::ofstream(dir / "elsewhere" / "s" / "t.csv") << "x,status\n1,ok\n";
+  std::ofstream(dir / "g" / "other.csv") << "x,status\n1,ok\n";
+  fs::create_symlink(dir / "elsewhere" / "s", dir / "g" / "s");
+  const auto problem = [&](const fs::path& results, const fs::path& golden) {
+    try {
+      const auto d = compareWithGolden(results.string(), golden.string());
+      return "differences: " + std::to_string(d.size());
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_EQ(problem(dir / "r", dir / "g"), (dir / "g" / "s").string() +
+                                               ": is a symbolic link: compare reads references only where they are, and "
+                                               "neither follows nor skips a link; put a copy there");
+  fs::remove(dir / "g" / "s");
+  // Without the link: s/t.csv has no reference (reported), other.csv is missing from the results.
+  std::vector<std::string> differences = compareWithGolden((dir / "r").string(), (dir / "g").string());
+  EXPECT_THAT(differences, ::testing::UnorderedElementsAre(HasSubstr("other.csv: missing from"), HasSubstr("s/t.csv: no reference in")));
+  // A linked table on the results' side is refused too.
+  fs::create_symlink(dir / "elsewhere" / "s" / "t.csv", dir / "r" / "s" / "u.csv");
+  EXPECT_THAT(problem(dir / "r", dir / "g"), HasSubstr("u.csv: is a symbolic link: compare reads results only where they are"));
   fs::remove_all(dir);
 }
 
