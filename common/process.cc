@@ -59,6 +59,9 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const std::string
     if (dup2(null_fd, STDIN_FILENO) < 0 || dup2(pipe_fds[1], STDOUT_FILENO) < 0 || dup2(pipe_fds[1], STDERR_FILENO) < 0)
       _exit(127);
     if (!working_directory.empty() && chdir(working_directory.c_str()) != 0) _exit(127);
+    // Signals this process ignores (SIGPIPE, SIGXFSZ) would stay ignored across exec.
+    signal(SIGPIPE, SIG_DFL);
+    signal(SIGXFSZ, SIG_DFL);
     execve(program.c_str(), args.data(), environ);
     _exit(127);
   }

@@ -17,6 +17,7 @@
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/geometry.h"
 #include "kinematics/limits.h"
+#include "common/terminal.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/config/hexapod_reader.h"
@@ -381,6 +382,28 @@ std::pair<int, int> parseShard(const std::string& text) {
   return {k, n};
 }
 
+// SIGINT, SIGTERM and SIGHUP (the terminal closed): no new scenario starts, no folder is
+// replaced, staging is removed, and a run waiting for the output folder's lock stops waiting. The
+// handlers are installed without SA_RESTART, so that a blocking wait returns EINTR.
+void installStopHandlers() {
+  struct sigaction stop {};
+  stop.sa_handler = [](int signal_number) { hexbench::sim::requestStop(signal_number); };
+  sigemptyset(&stop.sa_mask);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &stop, nullptr);
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk,
+  // instead of killing the run between two files.
+  signal(SIGXFSZ, SIG_IGN);
+}
+
+std::string signalName(int signal_number) {
+  switch (signal_number) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP (the terminal closed)";
+    default: return "signal " + std::to_string(signal_number);
+  }
+}
+
 // One line per scenario (with `quiet`, only those that are not ok), then the count.
 int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, bool ran, bool quiet = false) {
   int failed_user = 0, failed_internal = 0, partial = 0, stopped = 0;
@@ -391,16 +414,16 @@ int reportOutcomes(const std::vector<hexbench::sim::ScenarioOutcome>& outcomes, 
       // A scenario some of whose solves did not converge ran, but is not ok.
       partial += o.failed_solves > 0 ? 1 : 0;
       if (quiet && o.failed_solves == 0 && o.warnings.empty()) continue;
-      std::cout << (o.failed_solves > 0 ? "PARTIAL " : "ok      ") << o.name
+      std::cout << (o.failed_solves > 0 ? "PARTIAL " : "ok      ") << hexbench::terminalEscaped(o.name)
                 << (ran ? " (" + std::string(seconds) + "): " : ": ") << o.summary << "\n";
       for (const std::string& change : o.golden_changes) std::cout << "        golden " << change << "\n";
       for (const std::string& warning : o.warnings) std::cout << "        warning: " << warning << "\n";
     } else if (o.interrupted) {
       ++stopped;
-      std::cout << "stopped " << o.name << ": " << o.summary << "\n";
+      std::cout << "stopped " << hexbench::terminalEscaped(o.name) << ": " << o.summary << "\n";
     } else {
       (o.user_error ? failed_user : failed_internal)++;
-      std::cout << "FAILED  " << o.name << "\n";
+      std::cout << "FAILED  " << hexbench::terminalEscaped(o.name) << "\n";
       std::cerr << o.summary << "\n";
     }
   }
@@ -442,18 +465,10 @@ int runScenariosCommand(const RunCommandOptions& o) {
                                         "; name a folder for this hexapod's references with --golden DIR"}});
   }
   const auto files = hexbench::sim::expandScenarioPaths(o.paths);
-  // SIGINT and SIGTERM: no new scenario starts, no folder is replaced, staging is removed.
-  struct sigaction stop {};
-  stop.sa_handler = [](int signal_number) { hexbench::sim::requestStop(signal_number); };
-  sigemptyset(&stop.sa_mask);
-  sigaction(SIGINT, &stop, nullptr);
-  sigaction(SIGTERM, &stop, nullptr);
-  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk,
-  // instead of killing the run between two files.
-  signal(SIGXFSZ, SIG_IGN);
+  installStopHandlers();
   const int code = reportOutcomes(hexbench::sim::runScenarios(files, options), true, o.quiet);
   if (const int signal_number = hexbench::sim::stopSignal(); signal_number != 0) {
-    std::cerr << "hexbench: stopped by signal " << signal_number << "; results of unfinished scenarios not written\n";
+    std::cerr << "hexbench: stopped by " << signalName(signal_number) << "; results of unfinished scenarios not written\n";
     return 128 + signal_number;
   }
   return code;
@@ -486,6 +501,8 @@ int checkScenariosCommand(const std::vector<std::string>& paths, const std::stri
     } catch (const hexbench::ConfigError& e) {
       o.user_error = true;
       o.summary = e.what();
+    } catch (const std::exception& e) {  // a bug: said, and the other files are still checked
+      o.summary = files[i] + ": internal error: " + e.what();
     }
     outcomes.push_back(std::move(o));
   }
@@ -518,12 +535,16 @@ int compareCommand(const std::string& results, const std::string& golden, bool p
 
 // Output that could not be written (a full disk, a closed descriptor) is a failure: the exit
 // code must not say success when the answer was lost.
+// A reader that closed the pipe (`| head`) wanted no more: the run ends quietly, with the code of
+// a process SIGPIPE ends (SIGPIPE itself is ignored, so that whoever started hexbench with it
+// ignored or not sees the same).
 int checkedOutput(int code) {
   errno = 0;
   std::cout.flush();
   const bool failed = !std::cout.good() || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
   if (!failed) return code;
   const int error = errno;
+  if (error == EPIPE) return 128 + SIGPIPE;
   std::cerr << "hexbench: cannot write the output" << (error != 0 ? std::string(": ") + std::strerror(error) : "") << "\n";
   return code == hexbench::sim::kExitOk ? hexbench::sim::kExitInternal : code;
 }
@@ -531,6 +552,10 @@ int checkedOutput(int code) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Every byte for the terminal passes the escaping filter (common/terminal.h); a closed pipe is
+  // an EPIPE error (checkedOutput), not a signal.
+  hexbench::filterTerminalOutput();
+  signal(SIGPIPE, SIG_IGN);
   const std::vector<std::string> command_line(argv, argv + argc);
   CLI::App app{"hexbench: simulation testbench for the flexure-jointed M2 hexapod"};
   app.require_subcommand(1);
@@ -712,6 +737,7 @@ int main(int argc, char** argv) {
       run_options.command_line = command_line;
       return runScenariosCommand(run_options);
     }
+    if (run->parsed() || merge->parsed() || slurm->parsed()) installStopHandlers();
     if (merge->parsed()) {
       hexbench::sim::RunOptions options;
       options.out_dir = merge_out;
@@ -747,6 +773,9 @@ int main(int argc, char** argv) {
         std::printf("%-18s %s\n", kind.name().c_str(), kind.summary().c_str());
       return 0;
     }
+  } catch (const hexbench::sim::StoppedWaiting& e) {
+    std::cerr << "hexbench: " << e.what() << ", by " << signalName(hexbench::sim::stopSignal()) << "; nothing was written\n";
+    return 128 + hexbench::sim::stopSignal();
   } catch (const hexbench::ConfigError& e) {
     std::cerr << e.what() << "\n";
     return hexbench::sim::kExitBadInput;

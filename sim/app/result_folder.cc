@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -34,13 +35,6 @@ constexpr std::size_t kResultFileNameRoom = 96;
 
 constexpr const char* kMarkerHeader = "written by hexbench: scenario ";
 
-// What hexbench writes into a result folder, for one written before its marker listed them.
-bool legacyResultFile(const std::string& name) {
-  const std::string extension = fs::path(name).extension().string();
-  return name == kResultMarker || name == "record.json" || name == "report.md" || extension == ".csv" || extension == ".png" ||
-         extension == ".svg";
-}
-
 // The first line of a marker and the files it lists; nothing when `marker` is not a regular
 // file (a symlink or folder named like it is not hexbench's) or does not begin with the header.
 std::optional<std::vector<std::string>> readMarker(const fs::path& marker, std::string& scenario) {
@@ -69,25 +63,40 @@ bool writtenByHexbench(const fs::path& folder, const std::string& scenario, std:
   // A marker that is not one (a symlink, a folder, other text) makes the folder not hexbench's;
   // only a folder without any marker may be one from before there were markers.
   if (!listed && fs::exists(fs::symlink_status(folder / kResultMarker, error))) return false;
-  if (!listed) {
-    if (!fs::is_regular_file(fs::symlink_status(folder / "record.json", error))) return false;
+  // Without a marker, or with one from before the file list, the folder's own record.json says
+  // what hexbench wrote: a folder whose marker went missing (`cp dir/* ...` skips dot files)
+  // loses only the files its record names, and anything else in it is the user's.
+  std::vector<std::string> named_by_record;
+  if (!listed || listed->empty()) {
+    // A marker from before the file list makes the folder hexbench's, but names no file.
+    const bool marked = listed.has_value();
+    listed = std::vector<std::string>();
+    if (!fs::is_regular_file(fs::symlink_status(folder / "record.json", error))) return marked;
     const Json record = Json::parse(readFile((folder / "record.json").string()).value_or(""), nullptr, false);
-    if (!record.is_object()) return false;
+    if (!record.is_object()) return marked;
     const auto versions = record.find("versions");
     const auto name = record.find("scenario");
     if (versions == record.end() || !versions->is_object() || versions->find("hexbench") == versions->end() ||
         name == record.end() || *name != scenario)
-      return false;
+      return marked;
+    named_by_record = {"record.json", "report.md"};
+    if (const auto files = record.find("files"); files != record.end() && files->is_array()) {
+      for (const Json& f : *files)
+        if (f.is_string()) named_by_record.push_back(f.get<std::string>());
+    } else if (const auto tables = record.find("tables"); tables != record.end() && tables->is_array()) {
+      // A record from before the file list names its tables (not its plots).
+      for (const Json& t : *tables)
+        if (t.is_object() && t.contains("name") && t["name"].is_string()) named_by_record.push_back(t["name"].get<std::string>() + ".csv");
+    }
+    listed = named_by_record;
   }
   if (foreign == nullptr) return true;
   foreign->clear();
-  const bool legacy = !listed || listed->empty();  // a marker from before the file list
   for (const auto& entry : fs::directory_iterator(folder, error)) {
     const std::string name = entry.path().filename().string();
     std::error_code entry_error;
     const bool ours = fs::is_regular_file(entry.symlink_status(entry_error)) &&
-                      (name == kResultMarker ||
-                       (legacy ? legacyResultFile(name) : std::find(listed->begin(), listed->end(), name) != listed->end()));
+                      (name == kResultMarker || std::find(listed->begin(), listed->end(), name) != listed->end());
     if (!ours) {
       *foreign = name;
       break;
@@ -172,24 +181,18 @@ bool isReservedResultName(const std::string& name) {
   return name == "golden" || name.empty() || name[0] == '.' || name.find('/') != std::string::npos;
 }
 
-OutputFolder::OutputFolder(std::string path) : path_(std::move(path)) {
+OutputFolder::OutputFolder(std::string path, bool (*cancelled)()) : path_(std::move(path)) {
   std::error_code error;
-  const bool created = fs::create_directories(path_, error);
+  created_folder_ = fs::create_directories(path_, error);
   if (!fs::is_directory(path_)) {
     throw ConfigError({{path_, 0, 0, "", "", "cannot be used as the output folder" +
                                                  (error ? ": " + error.message() : std::string(": not a folder"))}});
   }
-  const std::string lock = (fs::path(path_) / kLockName).string();
-  lock_fd_ = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (lock_fd_ < 0) {
-    const std::string reason = std::strerror(errno);
-    if (created) fs::remove(path_, error);  // the empty folder this run made (under umask 777, say)
-    throw ConfigError({{lock, 0, 0, "", "", "cannot open the run lock: " + reason}});
-  }
-  if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-    std::cerr << "hexbench: another run is writing to " << path_ << "; waiting for it to finish\n";
-    while (flock(lock_fd_, LOCK_EX) != 0 && errno == EINTR) {
-    }
+  try {
+    takeLock(cancelled);
+  } catch (...) {
+    if (created_folder_) fs::remove(path_, error);  // the empty folder this run made
+    throw;
   }
   // With the lock held, a staging folder of ours belongs to a run that died.
   for (const auto& entry : fs::directory_iterator(path_, error)) {
@@ -202,8 +205,85 @@ OutputFolder::OutputFolder(std::string path) : path_(std::move(path)) {
   }
 }
 
+// The lock file holds the pid of the run that holds it ("pid N"), for the message of a run that
+// waits. It is opened without following a link and must be a regular file that is empty or holds
+// such a line; after the lock is taken, the name must still be that file (a run that created the
+// file removes it when it ends, while it holds the lock).
+void OutputFolder::takeLock(bool (*cancelled)()) {
+  const std::string lock = (fs::path(path_) / kLockName).string();
+  const auto refuse = [&](const std::string& why) { throw ConfigError({{lock, 0, 0, "", "", why}}); };
+  for (;;) {
+    created_lock_ = false;
+    lock_fd_ = open(lock.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
+    if (lock_fd_ >= 0) created_lock_ = true;
+    else if (errno == EEXIST) lock_fd_ = open(lock.c_str(), O_RDWR | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    if (lock_fd_ < 0) {
+      if (errno == ELOOP) refuse("is a symbolic link, not hexbench's run lock; remove it");
+      if (errno == ENOENT) continue;  // removed between the two opens by the run that made it
+      refuse(std::string("cannot open the run lock: ") + std::strerror(errno));
+    }
+    struct stat opened {};
+    if (fstat(lock_fd_, &opened) != 0 || !S_ISREG(opened.st_mode)) {
+      close(lock_fd_);
+      lock_fd_ = -1;
+      refuse("is not a regular file, so it is not hexbench's run lock; remove it");
+    }
+    if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+      std::string holder;
+      char text[64] = {};
+      if (pread(lock_fd_, text, sizeof text - 1, 0) > 0 && std::strncmp(text, "pid ", 4) == 0)
+        holder = " (pid " + std::string(text + 4, std::strcspn(text + 4, "\n")) + ")";
+      std::cerr << "hexbench: another run" << holder << " is writing to " << path_ << "; waiting for it to finish\n";
+      // flock returns EINTR when a signal arrives (the handlers are installed without
+      // SA_RESTART): a stop request ends the wait at once.
+      while (flock(lock_fd_, LOCK_EX) != 0) {
+        if (errno != EINTR || (cancelled != nullptr && cancelled())) {
+          const int reason = errno;
+          close(lock_fd_);
+          lock_fd_ = -1;
+          if (reason == EINTR) throw StoppedWaiting("stopped while waiting for the run lock " + lock + holder);
+          refuse(std::string("cannot take the run lock: ") + std::strerror(reason));
+        }
+      }
+    }
+    // The name may have been removed (and made again) by the run that held it.
+    struct stat named {};
+    if (stat(lock.c_str(), &named) != 0 || named.st_ino != opened.st_ino || named.st_dev != opened.st_dev) {
+      close(lock_fd_);
+      lock_fd_ = -1;
+      continue;
+    }
+    break;
+  }
+  char text[64] = {};
+  const ssize_t length = pread(lock_fd_, text, sizeof text - 1, 0);
+  const std::string held(text, length > 0 ? std::size_t(length) : 0);
+  if (!held.empty() && (held.rfind("pid ", 0) != 0 || held.back() != '\n' ||
+                        held.find_first_not_of("0123456789", 4) != held.size() - 1)) {
+    close(lock_fd_);
+    lock_fd_ = -1;
+    throw ConfigError({{(fs::path(path_) / kLockName).string(), 0, 0, "", "",
+                        "holds text hexbench did not write, so it is not hexbench's run lock; move it away"}});
+  }
+  const std::string mine = "pid " + std::to_string(getpid()) + "\n";
+  if (ftruncate(lock_fd_, 0) != 0 || pwrite(lock_fd_, mine.data(), mine.size(), 0) != ssize_t(mine.size())) {
+    // The pid is only for the message of a run that waits; the lock holds without it.
+  }
+}
+
 OutputFolder::~OutputFolder() {
-  if (lock_fd_ >= 0) close(lock_fd_);  // releases the lock
+  if (lock_fd_ < 0) return;
+  // A lock file this run made goes, while the lock is still held (a run waiting on it finds its
+  // name gone and opens it again); so does the output folder this run made, when it is empty.
+  if (created_lock_) {
+    std::error_code error;
+    fs::remove(fs::path(path_) / kLockName, error);
+  }
+  close(lock_fd_);  // releases the lock
+  if (created_folder_) {
+    std::error_code error;
+    if (fs::is_empty(path_, error) && !error) fs::remove(path_, error);
+  }
 }
 
 void OutputFolder::checkNames(const std::vector<std::string>& names, const std::vector<std::string>& sources) const {

@@ -15,6 +15,7 @@
 // complete old folder or the complete new one.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,12 +34,20 @@ struct ResultFiles {
   std::string plot_heading;  // second line of every plot's title: the scenario and the hexapod
 };
 
+/// Thrown when a run that waits for the lock is asked to stop (a signal with `cancelled` true).
+struct StoppedWaiting : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class OutputFolder {
  public:
   /// Creates `path` if needed, takes its lock (waiting for another run that holds it, after
-  /// saying so on stderr) and removes the staging folders a killed run left. Throws ConfigError
-  /// when `path` cannot be used as a folder.
-  explicit OutputFolder(std::string path);
+  /// saying so on stderr with the holder's pid) and removes the staging folders a killed run
+  /// left. Throws ConfigError when `path` cannot be used as a folder or its lock file is not
+  /// hexbench's (a symbolic link, not a regular file, foreign text), and StoppedWaiting when a
+  /// signal interrupts the wait and `cancelled` says stop. A lock file and an output folder this
+  /// run created are removed when it ends (the folder only when empty).
+  explicit OutputFolder(std::string path, bool (*cancelled)() = nullptr);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
@@ -60,8 +69,11 @@ class OutputFolder {
   const std::string& path() const { return path_; }
 
  private:
+  void takeLock(bool (*cancelled)());
+
   std::string path_;
   int lock_fd_ = -1;
+  bool created_lock_ = false, created_folder_ = false;
 };
 
 /// Names hexbench uses itself in an output folder, which no scenario may take.

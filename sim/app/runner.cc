@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "common/config_error.h"
+#include "common/terminal.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/app/build_info.h"
@@ -35,6 +36,13 @@ std::string recordJson(const Scenario& scenario, const ResultSet& results, const
   record["working_directory"] = fs::current_path(error).string();
   record["versions"] = versionsJson();
   record["tables"] = tablesJson(results.tables);
+  // Every file of the result folder, so that a folder that lost its marker still says which of
+  // its files hexbench wrote.
+  Json files = Json::array({"report.md", "record.json"});
+  for (const ResultTable& t : results.tables) files.push_back(t.name + ".csv");
+  for (const Plot& p : results.plots) files.insert(files.end(), {p.name + ".png", p.name + ".svg"});
+  for (const TextFile& f : results.files) files.push_back(f.name);
+  record["files"] = files;
   record["summary"] = results.summary;
   for (const auto& [key, value] : extra.items()) record[key] = value;
   return recordText(record);
@@ -94,7 +102,7 @@ class ProgressLine {
   void start(std::size_t slot, std::string name) {
     if (!enabled_) return;
     std::lock_guard<std::mutex> lock(mutex_);
-    slots_[slot] = {std::move(name), std::chrono::steady_clock::now(), 0.0, true};
+    slots_[slot] = {terminalEscaped(name), std::chrono::steady_clock::now(), 0.0, true};
     draw(true);
   }
   void set(std::size_t slot, double fraction) {
@@ -113,7 +121,7 @@ class ProgressLine {
   void clear() {
     if (!enabled_) return;
     std::lock_guard<std::mutex> lock(mutex_);
-    std::cerr << "\r" << std::string(width_, ' ') << "\r" << std::flush;
+    unfilteredStderr() << "\r" << std::string(width_, ' ') << "\r" << std::flush;
   }
 
  private:
@@ -143,7 +151,7 @@ class ProgressLine {
     if (line.size() > 118) line = line.substr(0, 115) + "...";
     const std::size_t previous = width_;
     width_ = line.size();
-    std::cerr << "\r" << line << std::string(previous > line.size() ? previous - line.size() : 0, ' ') << std::flush;
+    unfilteredStderr() << "\r" << line << std::string(previous > line.size() ? previous - line.size() : 0, ' ') << std::flush;
   }
 
   bool enabled_;
@@ -274,7 +282,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
   // A long job (the samples of a study) ends early when the run is asked to stop.
   setStopCheck([] { return stopSignal() != 0; });
   // The folder first (its lock, a killed run's leftovers), then every name it will receive.
-  const OutputFolder out(options.out_dir);
+  const OutputFolder out(options.out_dir, [] { return stopSignal() != 0; });
   std::vector<std::string> names;
   for (const std::string& file : files)
     names.push_back(options.shards > 0 ? shardFolderName(scenarioNameOf(file), options.shard, options.shards) : scenarioNameOf(file));

@@ -213,6 +213,14 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
   c.name = fs::path(path).stem().string();
   c.source = path;
 
+  // A hexapod description given where a scenario belongs: said once, with what to do.
+  if (!root.has("kind") && (root.has("geometry") || root.has("legs") || root.has("hinge"))) {
+    const std::string key = root.has("geometry") ? "geometry" : root.has("legs") ? "legs" : "hinge";
+    const YAML::Mark mark = root.markOf(key);
+    throw ConfigError({{path, mark.line + 1, mark.column + 1, key, "",
+                        "this is a hexapod file, not a scenario (it has " + key +
+                            " and no kind); name it in a scenario's `hexapod:`, or give it to run --hexapod"}});
+  }
   const int version = root.integer("schema_version", Range::closed(1, 1e6));
   if (version != 0 && version != kScenarioSchemaVersion)
     document.addProblem(root.markOf("schema_version"), "schema_version", std::to_string(version),
@@ -285,6 +293,10 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
     } else {
       hexapod_ok = readHexapodFile(document, file, c, hexapod_tree);
     }
+  } else if (!root.has("hexapod")) {
+    document.addProblem(root.mark(), "hexapod", "",
+                        "missing: a scenario names its hexapod, a file (`hexapod: hexapod.yaml`, beside the scenario) or an "
+                        "inline map of the hexapod's keys");
   } else {
     const std::size_t before = document.problems().size();
     YamlMap hexapod = root.map("hexapod");
@@ -292,10 +304,11 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
     hexapod_ok = hexapod.usable() && document.problems().size() == before;
   }
 
-  c.hexapod_tree = hexapod_tree.IsMap() ? YAML::Clone(hexapod_tree)
-                  : document.resolved().IsMap() && document.resolved()["hexapod"].IsMap()
-                      ? YAML::Clone(document.resolved()["hexapod"])
-                      : YAML::Node();
+  // (A missing key's node is invalid, and asking an invalid node its type throws.)
+  const YAML::Node inline_hexapod = document.resolved().IsMap() ? document.resolved()["hexapod"] : YAML::Node();
+  c.hexapod_tree = hexapod_tree.IsMap()                      ? YAML::Clone(hexapod_tree)
+                   : inline_hexapod && inline_hexapod.IsMap() ? YAML::Clone(inline_hexapod)
+                                                              : YAML::Node();
   YamlMap parameters = root.map("parameters");
   if (scenario.kind != nullptr && hexapod_ok && parameters.usable()) {
     scenario.job = scenario.kind->prepare(c, document, parameters);

@@ -43,3 +43,17 @@ gtest_discover_tests(reliability_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rel
 # Serial: it holds Slurm's ports and both cores.
 add_test(NAME slurm_cluster COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/slurm_test.sh $<TARGET_FILE:hexbench>)
 set_tests_properties(slurm_cluster PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# Hostile names through a file name, a record and a merge: nothing reaches a shell.
+hexbench_add_test(hostile_names_test
+  SOURCES hostile_names_test.cc
+  LIBS hexbench::common GTest::gmock)
+target_compile_definitions(hostile_names_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
+add_dependencies(hostile_names_test hexbench)
+
+# Signals and pipes around a run, and the run lock.
+hexbench_add_test(signals_test
+  SOURCES signals_test.cc
+  LIBS hexbench::common GTest::gmock)
+target_compile_definitions(signals_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
+add_dependencies(signals_test hexbench)

@@ -96,6 +96,9 @@ TEST_F(Runner, AFailedScenarioLosesNothingElseAndLeavesNoPartialFiles) {
   fs::create_directories(dir_ / "out" / "stiffness");
   std::ofstream(dir_ / "out" / "stiffness" / "stale.csv") << "x,status\n1,ok\n";  // a table an earlier version wrote
   std::ofstream(dir_ / "out" / "stiffness" / kResultMarker) << "written by hexbench: scenario stiffness\n";
+  // (Its marker lists no file: its record names what it wrote.)
+  std::ofstream(dir_ / "out" / "stiffness" / "record.json")
+      << R"({"scenario": "stiffness", "versions": {"hexbench": "0.1"}, "tables": [{"name": "stale"}]})";
   const auto outcomes = runScenarios({bad, scenario("stiffness.yaml")}, options);
   EXPECT_FALSE(outcomes[0].ok);
   EXPECT_TRUE(outcomes[0].user_error);
@@ -103,11 +106,9 @@ TEST_F(Runner, AFailedScenarioLosesNothingElseAndLeavesNoPartialFiles) {
   EXPECT_TRUE(outcomes[1].ok);
   EXPECT_FALSE(fs::exists(dir_ / "out" / "broken"));
   EXPECT_FALSE(fs::exists(dir_ / "out" / "stiffness" / "stale.csv"));  // replaced as a whole
-  // Nothing left behind but the run lock, which stays (removing it would race with a waiter).
+  // Nothing left behind, not even the run lock (the run that made it removes it while it holds it).
   for (const auto& entry : fs::directory_iterator(dir_ / "out"))
-    if (entry.path().filename() != ".hexbench.lock") {
-      EXPECT_NE(entry.path().filename().string()[0], '.') << "left behind: " << entry.path();
-    }
+    EXPECT_NE(entry.path().filename().string()[0], '.') << "left behind: " << entry.path();
 }
 
 TEST_F(Runner, ResultsDoNotDependOnTheNumberOfJobs) {
@@ -491,6 +492,47 @@ TEST_F(Runner, CommandLineExitCodes) {
   std::ofstream(dir_ / "stuck.yaml") << "schema_version: 1\nkind: table3\nhexapod: " << (kSource / "scenarios/hexapod.yaml").string()
                                      << "\nsolver: {max_iterations: 1}\nparameters: {translation_mm: 6, rotation_deg: 0.6}\n";
   EXPECT_EQ(exitCode("run " + (dir_ / "stuck.yaml").string() + " --out " + out), 4);
+}
+
+// `cp dir/* copy/` leaves the marker behind (a dot file). Every .csv, .png and .svg of such a
+// folder counted as hexbench's, so the next run deleted a plot or table the user had added; now
+// only the files the folder's own record.json names may go.
+TEST_F(Runner, AFolderThatLostItsMarkerLosesOnlyWhatItsRecordNames) {
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  ASSERT_TRUE(runScenarios({scenario("workspace_xy.yaml")}, options)[0].ok);
+  const fs::path copy = dir_ / "copy" / "workspace_xy";
+  fs::create_directories(copy);
+  for (const auto& entry : fs::directory_iterator(dir_ / "out" / "workspace_xy"))
+    if (entry.path().filename().string()[0] != '.') fs::copy_file(entry.path(), copy / entry.path().filename());
+  ASSERT_FALSE(fs::exists(copy / kResultMarker));
+  for (const char* mine : {"my_fit.png", "my_table.csv", "my_plot.svg"}) {
+    std::ofstream(copy / mine) << "the user's";
+    options.out_dir = (dir_ / "copy").string();
+    try {
+      runScenarios({scenario("workspace_xy.yaml")}, options);
+      ADD_FAILURE() << mine << " would have been deleted";
+    } catch (const ConfigError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("it holds " + std::string(mine) + ", which hexbench did not write")) << mine;
+    }
+    EXPECT_EQ(readText(copy / mine), "the user's");
+    fs::remove(copy / mine);
+  }
+  // Without them, the files its record names (its tables, report, record and plots) are
+  // hexbench's, and the folder is replaced.
+  EXPECT_TRUE(runScenarios({scenario("workspace_xy.yaml")}, options)[0].ok);
+  EXPECT_TRUE(fs::exists(copy / kResultMarker));
+  // A record from before the file list names its tables, not its plots: a plot is then kept.
+  fs::remove(copy / kResultMarker);
+  Json record = Json::parse(readText(copy / "record.json"));
+  record.erase("files");
+  std::ofstream(copy / "record.json") << record.dump();
+  try {
+    runScenarios({scenario("workspace_xy.yaml")}, options);
+    ADD_FAILURE() << "a plot its record does not name would have been deleted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), ::testing::MatchesRegex(".*it holds workspace[.](png|svg), which hexbench did not write.*"));
+  }
 }
 
 TEST_F(Runner, TheOutputFolderBelongsToTheUser) {
