@@ -1,11 +1,14 @@
 #include "sim/config/yaml_reader.h"
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
+#include <unordered_map>
 
 #include "common/files.h"
 #include "common/text.h"
@@ -135,84 +138,112 @@ YamlDocument YamlDocument::fromTree(const YAML::Node& root, const std::string& n
 namespace {
 
 // Whether `node` can be walked: no node inside is its own ancestor (an alias to a map or list
-// that holds the alias), at most kMaxNodes nodes counted with their repetitions through aliases,
-// at most kMaxDepth levels. Says why not, and where.
-constexpr std::size_t kMaxYamlNodes = 1000000;
+// that holds the alias), at most kMaxYamlDepth levels, and at most kMaxAliasExpansion values
+// repeated through aliases. yaml-cpp shares an aliased node, which keeps the mark of its anchor:
+// a node met again at a mark already walked is an alias, and adds its whole size (remembered)
+// without being walked again. Plain values are not counted: the 16 MiB file cap bounds them (a
+// 16 MiB table of poses is about 2.4 million values). Says why not, and where.
+constexpr std::size_t kMaxAliasExpansion = 1000000;
 constexpr std::size_t kMaxYamlDepth = 200;
 
-bool walkable(const YAML::Node& node, std::vector<YAML::Node>& ancestors, std::size_t& nodes, std::string& problem,
-              YAML::Mark& where) {
-  if (++nodes > kMaxYamlNodes) {
-    problem = "the document expands to more than " + std::to_string(kMaxYamlNodes) +
-              " values (aliases repeated inside aliases?)";
-    where = node.Mark();
-    return false;
-  }
-  if (!node.IsMap() && !node.IsSequence()) return true;
-  for (const YAML::Node& ancestor : ancestors)
+struct Walk {
+  std::vector<YAML::Node> ancestors;
+  std::unordered_map<int, std::size_t> size_at;  // the values under each node walked, by its mark's offset
+  std::size_t expanded = 0;                      // values repeated through aliases
+  std::string problem;
+  YAML::Mark where;
+};
+
+// The values in `node` (itself included), or nothing when the walk must stop.
+std::optional<std::size_t> walkable(const YAML::Node& node, Walk& walk) {
+  if (!node.IsMap() && !node.IsSequence()) return 1;  // an aliased scalar adds one value
+  for (const YAML::Node& ancestor : walk.ancestors)
     if (ancestor.is(node)) {
-      problem = "an alias refers to a map or list that contains it, which would never end";
-      where = node.Mark();
-      return false;
+      walk.problem = "an alias refers to a map or list that contains it, which would never end";
+      walk.where = node.Mark();
+      return std::nullopt;
     }
-  if (ancestors.size() >= kMaxYamlDepth) {
-    problem = "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep";
-    where = node.Mark();
-    return false;
+  const int at = node.Mark().pos;
+  if (const auto seen = walk.size_at.find(at); at >= 0 && seen != walk.size_at.end()) {
+    walk.expanded += seen->second;
+    if (walk.expanded > kMaxAliasExpansion) {
+      walk.problem = "its aliases repeat more than " + std::to_string(kMaxAliasExpansion) +
+                     " values (aliases repeated inside aliases?)";
+      walk.where = node.Mark();
+      return std::nullopt;
+    }
+    return seen->second;
   }
-  ancestors.push_back(node);
-  bool ok = true;
-  if (node.IsMap()) {
-    for (auto it = node.begin(); ok && it != node.end(); ++it)
-      ok = walkable(it->first, ancestors, nodes, problem, where) && walkable(it->second, ancestors, nodes, problem, where);
-  } else {
-    for (auto it = node.begin(); ok && it != node.end(); ++it) ok = walkable(*it, ancestors, nodes, problem, where);
+  if (walk.ancestors.size() >= kMaxYamlDepth) {
+    walk.problem = "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep";
+    walk.where = node.Mark();
+    return std::nullopt;
   }
-  ancestors.pop_back();
-  return ok;
+  std::size_t size = 1;
+  walk.ancestors.push_back(node);
+  const bool map = node.IsMap();
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::optional<std::size_t> first = walkable(map ? it->first : *it, walk);
+    const std::optional<std::size_t> second = !first ? std::nullopt : map ? walkable(it->second, walk) : std::optional<std::size_t>(0);
+    if (!second) return std::nullopt;
+    size += *first + *second;
+  }
+  walk.ancestors.pop_back();
+  if (at >= 0) walk.size_at.emplace(at, size);
+  return size;
 }
 
 }  // namespace
 
-std::optional<YAML::Node> YamlDocument::parseFile(const std::string& text, const std::string& file) {
+std::optional<YAML::Node> YamlDocument::parseFile(const std::string& text, const std::string& file, const IncludeSite* site) {
   const YAML::Mark none = YAML::Mark::null_mark();
+  // An included file that is not YAML of hexbench's may be anybody's file: it is said at the line
+  // that includes it, and nothing of its content is repeated.
+  const auto report = [&](const YAML::Mark& mark, const std::string& message) {
+    if (site == nullptr) {
+      addProblemIn(file, mark, "", "", message);
+      return;
+    }
+    addProblemIn(site->file, site->mark, site->path, site->value,
+                 "the included file " + file + (mark.line >= 0 ? " (its line " + std::to_string(mark.line + 1) + ")" : "") +
+                     " is not a hexbench YAML file: " + message);
+  };
   const auto nul = text.find('\0');
   if (nul != std::string::npos) {
-    addProblemIn(file, none, "", "", "not a text file (a NUL byte at offset " + std::to_string(nul) + ")");
+    report(none, "not a text file (a NUL byte at offset " + std::to_string(nul) + ")");
     return std::nullopt;
   }
   const std::size_t bad_utf8 = firstInvalidUtf8(text);
   if (bad_utf8 != std::string::npos) {
-    addProblemIn(file, none, "", "", "not a text file (invalid UTF-8 at offset " + std::to_string(bad_utf8) + ")");
+    report(none, "not a text file (invalid UTF-8 at offset " + std::to_string(bad_utf8) + ")");
     return std::nullopt;
   }
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    addProblemIn(file, none, "", "", "the file is empty");
+    report(none, "the file is empty");
     return std::nullopt;
   }
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    addProblemIn(file, e.mark, "", "", "YAML syntax error: " + e.msg);
+    report(e.mark, "YAML syntax error: " + e.msg);
     return std::nullopt;
   }
   if (root.IsNull()) {
-    addProblemIn(file, none, "", "", "the file holds no YAML document (only comments?)");
+    report(none, "the file holds no YAML document (only comments?)");
     return std::nullopt;
   }
   if (!root.IsMap()) {
-    addProblemIn(file, root.Mark(), "", "", "the top level must be a map of keys, found " + kindOf(root));
+    report(root.Mark(), "the top level must be a map of keys, found " +
+                            (site == nullptr ? kindOf(root) : root.IsScalar() ? std::string("text") : kindOf(root)));
     return std::nullopt;
   }
   // yaml-cpp shares an aliased node instead of copying it, so `&a {b: *a}` is a cycle (every
   // walk over it would recurse without end) and nested aliases can expand exponentially.
-  std::vector<YAML::Node> ancestors;
-  std::size_t nodes = 0;
-  std::string problem;
-  YAML::Mark where = none;
-  if (!walkable(root, ancestors, nodes, problem, where)) {
-    addProblemIn(file, where, "", "", problem);
+  Walk walk;
+  walk.where = none;
+  if (!walkable(root, walk)) {
+    report(walk.where, walk.problem);
     return std::nullopt;
   }
   return root;
@@ -235,6 +266,12 @@ YAML::Node YamlDocument::resolveIncludes(const YAML::Node& node, const std::stri
   YAML::Node rebuilt(YAML::NodeType::Map);
   for (const auto& entry : node) {
     if (entry.first.IsScalar() && entry.first.Scalar() == "include") {
+      if (has_include) {
+        addProblemIn(file, entry.first.Mark(), childPath(path, "include"), asWritten(entry.second),
+                     "a second include in one map (the first is at line " + std::to_string(include_key.Mark().line + 1) +
+                         "): a map includes one file; let the included file include the other");
+        continue;
+      }
       include_key = entry.first;
       include_value = entry.second;
       changed = has_include = true;
@@ -272,7 +309,8 @@ YAML::Node YamlDocument::resolveIncludes(const YAML::Node& node, const std::stri
                  "the included file " + target_name + ": " + problem);
     return rebuilt;
   }
-  const std::optional<YAML::Node> included = parseFile(*text, target_name);
+  const IncludeSite site{file, include_value.Mark(), include_path, include_value.Scalar()};
+  const std::optional<YAML::Node> included = parseFile(*text, target_name, &site);
   if (!included) return rebuilt;
   stack.push_back(target_id);
   const YAML::Node base = resolveIncludes(*included, target_name, path, stack);
@@ -430,9 +468,16 @@ std::optional<double> YamlMap::number(const YAML::Node& node, const std::string&
     return std::nullopt;
   }
   const std::string& text = node.Scalar();
-  if (node.Tag() == "!") {
-    document_->addProblem(node.Mark(), pathOf(key), "\"" + text + "\"",
-                          "expected a number, found a quoted string");
+  // yaml-cpp tags a quoted scalar "!", a plain one "?"; an explicit tag is the user's word for
+  // its type: !!str is a string, and only !!int and !!float are numbers.
+  const std::string& tag = node.Tag();
+  if (tag == "!" || tag == "tag:yaml.org,2002:str") {
+    document_->addProblem(node.Mark(), pathOf(key), tag == "!" ? "\"" + text + "\"" : "!!str " + text,
+                          tag == "!" ? "expected a number, found a quoted string" : "expected a number, found a string (tagged !!str)");
+    return std::nullopt;
+  }
+  if (tag != "?" && !tag.empty() && tag != "tag:yaml.org,2002:int" && tag != "tag:yaml.org,2002:float") {
+    document_->addProblem(node.Mark(), pathOf(key), text, "expected a number, found a value tagged " + tag);
     return std::nullopt;
   }
   const std::string l = lower(text);
@@ -446,9 +491,17 @@ std::optional<double> YamlMap::number(const YAML::Node& node, const std::string&
   } else {
     const bool plain = !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
     char* end = nullptr;
+    errno = 0;
     if (plain) value = std::strtod(text.c_str(), &end);
     if (!plain || end != text.c_str() + text.size()) {
       document_->addProblem(node.Mark(), pathOf(key), text, "expected a number, found " + kindOf(node));
+      return std::nullopt;
+    }
+    // A literal beyond what a double holds is refused, not made 0 or a subnormal number.
+    if (errno == ERANGE && std::isfinite(value)) {
+      document_->addProblem(node.Mark(), pathOf(key), text,
+                            "is too small to be a number hexbench computes with (its magnitude is below 2.2e-308); write 0 "
+                            "for zero");
       return std::nullopt;
     }
   }

@@ -98,8 +98,15 @@ class YamlDocument {
  private:
   YamlDocument() = default;
   void parseText(const std::string& text);
-  /// Parses one file's text; problems go to `file`. Nothing when it is unusable.
-  std::optional<YAML::Node> parseFile(const std::string& text, const std::string& file);
+  /// Where a file is included: the including file, the include line, its key path and value.
+  struct IncludeSite {
+    std::string file;
+    YAML::Mark mark;
+    std::string path, value;
+  };
+  /// Parses one file's text; problems go to `file`, or for an included file to the line that
+  /// includes it, without any of the included file's content. Nothing when it is unusable.
+  std::optional<YAML::Node> parseFile(const std::string& text, const std::string& file, const IncludeSite* site = nullptr);
   YAML::Node resolveIncludes(const YAML::Node& node, const std::string& file, const std::string& path,
                              std::vector<std::string>& stack);
   YAML::Node merge(const YAML::Node& base, const std::string& base_file, const YAML::Node& overlay,

@@ -192,7 +192,37 @@ TEST(YamlReader, AnAliasInsideItsOwnAnchorIsAnErrorNotACrash) {
   }
   const YamlDocument bomb = YamlDocument::parse(laughs, "laughs.yaml");
   ASSERT_EQ(bomb.problems().size(), 1u);
-  EXPECT_NE(bomb.problems()[0].message.find("expands to more than 1000000 values"), std::string::npos);
+  EXPECT_NE(bomb.problems()[0].message.find("its aliases repeat more than 1000000 values"), std::string::npos);
+}
+
+// The guard counts what aliases repeat, not plain values: a plain table of 90,000 poses (7.5 MB,
+// 1.2 million values) was refused as if it were an alias bomb.
+TEST(YamlReader, APlainTableFarAboveAMillionValuesIsNoAliasBomb) {
+  std::string poses = "poses:\n";
+  for (int k = 0; k < 90000; ++k) poses += "  - {x_mm: 1.5, y_mm: -2, z_mm: 0.25, alpha_deg: 0, beta_deg: 0.1, gamma_deg: 0}\n";
+  const YamlDocument doc = YamlDocument::parse(poses, "poses.yaml");
+  EXPECT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
+  // An alias used many times is still counted: 1001 uses of a 1000-value list.
+  std::string reused = "a: &a [";
+  for (int k = 0; k < 999; ++k) reused += "1, ";
+  reused += "1]\nb: [";
+  for (int k = 0; k < 1001; ++k) reused += std::string(k ? ", " : "") + "*a";
+  reused += "]\n";
+  const YamlDocument many = YamlDocument::parse(reused, "reused.yaml");
+  ASSERT_EQ(many.problems().size(), 1u);
+  EXPECT_THAT(many.problems()[0].message, HasSubstr("its aliases repeat more than 1000000 values"));
+}
+
+// !!str makes a string, and a literal below what a double holds is refused, not made 0.
+TEST(YamlReader, TaggedStringsAndUnderflowsAreNotNumbers) {
+  YamlDocument doc = YamlDocument::parse("a_mm: !!str 5\nb_mm: 1e-400\nc_mm: -2e-320\nd_mm: !!float 5\ne_mm: !foo 5\n", "t.yaml");
+  YamlMap root = doc.root();
+  for (const char* key : {"a_mm", "b_mm", "c_mm", "d_mm", "e_mm"}) root.quantity(key, Range::any());
+  root.finish();
+  EXPECT_THAT(messages(doc), ElementsAre("t.yaml:1:7: a_mm = !!str 5: expected a number, found a string (tagged !!str)",
+                                         HasSubstr("t.yaml:2:7: b_mm = 1e-400: is too small to be a number hexbench computes with"),
+                                         HasSubstr("t.yaml:3:7: c_mm = -2e-320: is too small"),
+                                         "t.yaml:5:7: e_mm = 5: expected a number, found a value tagged !foo"));
 }
 
 class YamlIncludes : public ::testing::Test {
@@ -287,12 +317,30 @@ TEST_F(YamlIncludes, MissingFilesAndCyclesAreReported) {
   EXPECT_THAT(messages(YamlDocument::load(bad)), ElementsAre(bad + ":1:1: include = [...]: expected a file name"));
 }
 
-TEST_F(YamlIncludes, AnIncludedFileThatIsNotYamlIsReportedInThatFile) {
-  const std::string junk = write("junk.yaml", "a: [1, 2\n");
-  const std::string top = write("top.yaml", "include: junk.yaml\n");
+// An included file that is not YAML of hexbench's may be anyone's (include: /etc/shadow): it is
+// said at the line that includes it, and nothing of its content is printed (a line of a foreign
+// file used to be).
+TEST_F(YamlIncludes, AnIncludedFileThatIsNotYamlIsSaidWhereItIsIncludedWithoutItsContent) {
+  write("junk.yaml", "a: [1, 2\n");
+  write("notes.txt", "the secret text\n");
+  write("list.txt", "- the secret item\n");
+  for (const char* name : {"junk.yaml", "notes.txt", "list.txt"}) {
+    const std::string top = write("top.yaml", "x_mm: 1\ninclude: " + std::string(name) + "\n");
+    const std::vector<std::string> m = messages(YamlDocument::load(top));
+    ASSERT_EQ(m.size(), 1u) << name;
+    EXPECT_EQ(m[0].rfind(top + ":2:10: include = " + name + ": the included file " + (dir_ / name).string(), 0), 0u) << m[0];
+    EXPECT_THAT(m[0], ::testing::Not(HasSubstr("secret"))) << m[0];
+  }
+  EXPECT_THAT(messages(YamlDocument::load((dir_ / "top.yaml").string())), ElementsAre(HasSubstr("found a list")));
+}
+
+TEST_F(YamlIncludes, ASecondIncludeInOneMapIsRefused) {
+  write("a.yaml", "a_mm: 1\n");
+  write("b.yaml", "b_mm: 1\n");
+  const std::string top = write("top.yaml", "include: a.yaml\ninclude: b.yaml\n");
   EXPECT_THAT(messages(YamlDocument::load(top)),
-              ElementsAre((dir_ / "junk.yaml").string() + ":2:1: YAML syntax error: end of sequence flow not found"));
-  (void)junk;
+              ElementsAre(top + ":2:1: include = b.yaml: a second include in one map (the first is at line 1): a map includes "
+                                "one file; let the included file include the other"));
 }
 
 TEST(YamlReader, ThrowIfProblemsCarriesThemAll) {
