@@ -46,13 +46,18 @@ using hexbench::kinematics::Pose;
 #define HEXBENCH_SOURCE_DIR "."
 #endif
 
-/// The hexapod file: the one given, else scenarios/hexapod.yaml in the working directory,
-/// else the one in the source tree this program was built from.
+/// The hexapod file: the one given, else the default hexapod of the source tree this program was
+/// built from. Never a file found through the working folder (whatever folder a user runs ik in,
+/// a scenarios/hexapod.yaml there would silently change the answer).
 std::string hexapodPath(const std::string& given) {
   if (!given.empty()) return given;
-  const fs::path local = fs::path("scenarios") / "hexapod.yaml";
-  if (fs::exists(local)) return local.string();
-  return (fs::path(HEXBENCH_SOURCE_DIR) / "scenarios" / "hexapod.yaml").string();
+  const std::string installed = (fs::path(HEXBENCH_SOURCE_DIR) / "scenarios" / "hexapod.yaml").string();
+  std::error_code error;
+  if (!fs::is_regular_file(installed, error))
+    throw hexbench::ConfigError({{"--hexapod", 0, 0, "--hexapod", "",
+                                  "no hexapod was given, and the default one, " + installed +
+                                      ", is not there: give the hexapod file with --hexapod FILE"}});
+  return installed;
 }
 
 const CLI::Validator kWholeNumber(
@@ -109,8 +114,8 @@ struct CommonOptions {
 
 void addCommonOptions(CLI::App* command, CommonOptions& options) {
   command->add_option("--hexapod", options.hexapod,
-                      "hexapod YAML file (default: scenarios/hexapod.yaml in the current folder, else the default "
-                      "hexapod of the source tree hexbench was built from, " HEXBENCH_SOURCE_DIR "/scenarios/hexapod.yaml)")
+                      "hexapod YAML file (default: the default hexapod of the source tree hexbench was built from, "
+                      HEXBENCH_SOURCE_DIR "/scenarios/hexapod.yaml; never one in the current folder)")
       ->check(CLI::ExistingFile);
   command->add_option("--format", options.format, "output format")
       ->check(CLI::IsMember({"table", "csv"}))
@@ -329,7 +334,10 @@ int runFk(const FkOptions& o) {
               << hexbench::kinematics::toString(result.status) << " after " << result.iterations
               << " iterations: " << result.message
               << (result.iterations >= o.max_iterations ? " (more --max-iterations may find one)" : "") << "\n";
-    return hexbench::sim::kExitBadInput;
+    // Out of iterations is a solve that did not converge (4): more may find the pose. A singular
+    // or diverging iteration says that the lengths are no pose's (2).
+    return result.status == hexbench::kinematics::ForwardKinematicsStatus::kMaxIterations ? hexbench::sim::kExitFailedSolves
+                                                                                          : hexbench::sim::kExitBadInput;
   }
   if (o.common.format == "table")
     std::cout << "hexapod: " << config.source << "\n"
@@ -476,6 +484,7 @@ int runScenariosCommand(const RunCommandOptions& o) {
 
 // Each scenario as `run` would read it, and the result folders it would write in `out`.
 int checkScenariosCommand(const std::vector<std::string>& paths, const std::string& out) {
+  hexbench::sim::checkOutputFolderPlace(out);
   const std::vector<std::string> files = hexbench::sim::expandScenarioPaths(paths);
   std::vector<std::string> names;
   for (const std::string& file : files) names.push_back(hexbench::sim::scenarioNameOf(file));

@@ -181,14 +181,46 @@ bool isReservedResultName(const std::string& name) {
   return name == "golden" || name.empty() || name[0] == '.' || name.find('/') != std::string::npos;
 }
 
+namespace {
+
+// The result or reference folder of hexbench's that holds `out` (or is it), or nothing: a run
+// replaces a result folder as a whole, so an output folder inside one would be deleted by the
+// next run of that scenario, and its results would make the folder look foreign meanwhile.
+std::optional<fs::path> insideResultFolder(const std::string& out) {
+  std::error_code error;
+  const fs::path absolute = fs::absolute(out, error).lexically_normal();
+  for (fs::path folder = absolute; !folder.empty(); folder = folder.parent_path()) {
+    std::string scenario;
+    if (readMarker(folder / kResultMarker, scenario)) return folder;
+    if (fs::is_regular_file(fs::symlink_status(folder / ".hexbench-golden", error))) return folder;
+    if (folder == folder.root_path()) break;
+  }
+  return std::nullopt;
+}
+
+void refuseInsideResultFolder(const std::string& out) {
+  if (const std::optional<fs::path> folder = insideResultFolder(out))
+    throw ConfigError({{out, 0, 0, "--out", out,
+                        "lies inside " + folder->string() +
+                            ", a folder hexbench writes and replaces as a whole; choose an output folder outside it"}});
+}
+
+}  // namespace
+
 OutputFolder::OutputFolder(std::string path, bool (*cancelled)()) : path_(std::move(path)) {
   std::error_code error;
+  refuseInsideResultFolder(path_);
   created_folder_ = fs::create_directories(path_, error);
   if (!fs::is_directory(path_)) {
     throw ConfigError({{path_, 0, 0, "", "", "cannot be used as the output folder" +
                                                  (error ? ": " + error.message() : std::string(": not a folder"))}});
   }
   try {
+    // A folder this run cannot write into is the user's choice of --out, said before anything
+    // (the lock, a staging folder) is attempted.
+    if (access(path_.c_str(), W_OK | X_OK) != 0)
+      throw ConfigError({{path_, 0, 0, "--out", path_,
+                          std::string("cannot be written (") + std::strerror(errno) + "): choose an output folder you can write"}});
     takeLock(cancelled);
   } catch (...) {
     if (created_folder_) fs::remove(path_, error);  // the empty folder this run made
@@ -289,6 +321,8 @@ OutputFolder::~OutputFolder() {
 void OutputFolder::checkNames(const std::vector<std::string>& names, const std::vector<std::string>& sources) const {
   checkResultNames(path_, names, sources);
 }
+
+void checkOutputFolderPlace(const std::string& out) { refuseInsideResultFolder(out); }
 
 void checkResultNames(const std::string& out, const std::vector<std::string>& names, const std::vector<std::string>& sources) {
   std::vector<ConfigProblem> problems;

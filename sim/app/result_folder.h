@@ -79,6 +79,10 @@ class OutputFolder {
 /// Names hexbench uses itself in an output folder, which no scenario may take.
 bool isReservedResultName(const std::string& name);
 
+/// Refuses (ConfigError) an output folder that is, or lies inside, a result or reference folder
+/// of hexbench's (which runs replace as a whole). OutputFolder checks it too.
+void checkOutputFolderPlace(const std::string& out);
+
 /// OutputFolder::checkNames for an output folder `out` that need not exist, without its lock
 /// (hexbench check): reserved names, names or paths too long for the file system, duplicates,
 /// and existing folders hexbench did not write. Throws ConfigError with every problem.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include <sys/mount.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -35,7 +36,7 @@ TEST(Cli, HelpOnEveryCommand) {
 TEST(Cli, InverseKinematicsOfTheDefaultHexapod) {
   const CommandRun run = hexbench("ik --gamma-deg 0.6");
   EXPECT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("hexapod: scenarios/hexapod.yaml"));
+  EXPECT_THAT(run.output, HasSubstr("hexapod: " HEXBENCH_SOURCE_DIR "/scenarios/hexapod.yaml"));
   EXPECT_THAT(run.output, HasSubstr("passive_length_um"));
   // Every leg's status is ok: a leg outside a limit would say "limit: leg …" (next test).
   EXPECT_THAT(run.output, Not(HasSubstr("limit:")));
@@ -128,6 +129,60 @@ TEST(Cli, ForwardKinematicsWithoutSolutionIsAnErrorNotAPose) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.output, HasSubstr("found no pose for these leg lengths"));
   EXPECT_THAT(run.output, Not(HasSubstr("pose X_BP")));
+}
+
+// The default hexapod is the source tree's, never a scenarios/hexapod.yaml of the working folder
+// (a temporary folder or the build tree): one planted there changed ik's answer silently.
+TEST(Cli, IkAndFkNeverTakeAHexapodFromTheWorkingFolder) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("hexbench_cli_cwd_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir / "scenarios");
+  std::ofstream(dir / "scenarios" / "hexapod.yaml") << "schema_version: 1\n";  // not a hexapod at all
+  for (const char* command : {"ik --x-mm 1", "fk --delta-mm 1,1,1,1,1,1"}) {
+    const CommandRun run = hexbench::testing::runHexbench(command, dir.string());
+    EXPECT_EQ(run.exit_code, 0) << command << run.output;
+    EXPECT_THAT(run.output, HasSubstr("hexapod: " HEXBENCH_SOURCE_DIR "/scenarios/hexapod.yaml")) << command;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Out of iterations, fk did not converge (4); lengths no pose has stay bad input (2, below).
+TEST(Cli, ForwardKinematicsOutOfIterationsExitsWithFour) {
+  const CommandRun run = hexbench("fk --delta-mm 9,-9,9,-9,9,-9 --max-iterations 1");
+  EXPECT_EQ(run.exit_code, 4) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("more --max-iterations may find one"));
+}
+
+// An output folder inside a result folder would be deleted by the next run of that scenario
+// (and made the folder look foreign, a false reason); an output folder that cannot be written is
+// bad input, before anything is tried.
+TEST(Cli, AnOutputFolderInsideAResultFolderOrUnwritableIsRefused) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("hexbench_cli_out_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string scenario = HEXBENCH_SOURCE_DIR "/scenarios/stiffness.yaml";
+  ASSERT_EQ(hexbench::testing::runHexbench({"run", scenario, "--out", (dir / "res").string()}).exit_code, 0);
+  for (const std::string command : {"run", "check"}) {
+    for (const std::filesystem::path& out : {dir / "res" / "stiffness", dir / "res" / "stiffness" / "deeper" / "x"}) {
+      const CommandRun run = hexbench::testing::runHexbench({command, scenario, "--out", out.string()});
+      EXPECT_EQ(run.exit_code, 2) << command << " " << out << run.output;
+      EXPECT_THAT(run.output, HasSubstr("lies inside " + (dir / "res" / "stiffness").string() +
+                                        ", a folder hexbench writes and replaces as a whole"));
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "res" / "stiffness" / "deeper"));
+  // Read-only: a read-only tmpfs as root (who may write anything else), a folder of mode 555 otherwise.
+  const std::filesystem::path ro = dir / "ro";
+  std::filesystem::create_directories(ro);
+  const bool mounted = geteuid() == 0 && mount("tmpfs", ro.c_str(), "tmpfs", MS_RDONLY, "size=1m") == 0;
+  if (!mounted) std::filesystem::permissions(ro, std::filesystem::perms(0555));
+  if (mounted || geteuid() != 0) {
+    const CommandRun run = hexbench::testing::runHexbench({"run", scenario, "--out", ro.string()});
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_THAT(run.output, HasSubstr(ro.string() + ": --out = " + ro.string() + ": cannot be written ("));
+  }
+  if (mounted) umount2(ro.c_str(), MNT_DETACH);
+  std::filesystem::permissions(ro, std::filesystem::perms(0755));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, BadArgumentsExitWithTwo) {
