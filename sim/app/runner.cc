@@ -6,6 +6,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -76,6 +78,17 @@ Json buildIdentity() {
   Json build = versionsJson();
   build.erase("gnuplot");  // plots are drawn by the merge, not by the shards
   return build;
+}
+
+std::string rowsChecksum(const Json& rows) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const char c : rows.dump()) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ull;
+  }
+  char text[24];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
 }
 
 namespace {
@@ -197,6 +210,7 @@ void runShard(const Scenario& scenario, const SampledJob* sampled, const std::st
                          {"end_sample", end}};
   Json file_json = identity;
   file_json["rows"] = rows;
+  file_json["rows_checksum"] = rowsChecksum(rows);
   shard.files.push_back({"shard.json", file_json.dump() + "\n"});
   shard.summary = "shard " + std::to_string(options.shard) + " of " + std::to_string(options.shards) + ": samples " +
                   std::to_string(begin) + " to " + std::to_string(end - 1) + " of " + std::to_string(samples);
@@ -315,6 +329,14 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
       }
       const auto start = std::chrono::steady_clock::now();
       try {
+        // The record of a shard reruns that shard, and only with --shard naming it.
+        if (const auto recorded = recordedShard(files[i]);
+            recorded && (options.shards == 0 || recorded->first != options.shard || recorded->second != options.shards)) {
+          const std::string k = std::to_string(recorded->first) + "/" + std::to_string(recorded->second);
+          throw ConfigError({{files[i], 0, 0, "shard", k,
+                              "is the record of shard " + k + " of a study: it reruns that shard with --shard " + k +
+                                  " (the whole study runs from its scenario file or from the merged record)"}});
+        }
         const Scenario scenario = loadScenario(files[i], options.hexapod);
         o.name = scenario.context.name;
         // A sampled job spreads its samples over the threads this worker may use.

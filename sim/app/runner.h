@@ -60,6 +60,10 @@ std::string shardFolderName(const std::string& scenario, int shard, int shards);
 std::pair<std::size_t, std::size_t> shardRange(int shard, int shards, std::size_t samples);
 /// The build a shard was computed by: versionsJson() without gnuplot (the merge draws the plots).
 Json buildIdentity();
+/// A checksum of a shard's rows (FNV-1a, 64 bits, of their JSON text, as 16 hex digits): the merge
+/// recomputes it, so that a shard whose rows were edited after it was written is refused. It
+/// detects edits, it is no signature.
+std::string rowsChecksum(const Json& rows);
 
 /// Refuses (ConfigError) a golden folder for --update-golden that is empty, a file, the output
 /// folder itself, or inside one of the result folders `names` of that output folder.

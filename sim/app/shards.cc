@@ -30,6 +30,8 @@ struct Shard {
   throw ConfigError({{where, 0, 0, key, value, why}});
 }
 
+std::string describe(const Json& j) { return j.is_string() ? j.get<std::string>() : j.dump(); }
+
 Shard readShard(const std::string& folder) {
   const std::string path = (fs::path(folder) / "shard.json").string();
   std::string problem;
@@ -39,7 +41,8 @@ Shard readShard(const std::string& folder) {
   const auto field = [&](const char* key) { return json.is_object() && json.contains(key) ? json[key] : Json(); };
   if (json.is_discarded() || field("format") != Json(kShardFormat))
     refuse(path, "format", "", std::string("is not a shard hexbench wrote (format '") + kShardFormat + "')");
-  for (const char* key : {"scenario", "document", "build", "shard", "shards", "samples", "first_sample", "end_sample", "rows"})
+  for (const char* key : {"scenario", "document", "build", "shard", "shards", "samples", "first_sample", "end_sample", "rows",
+                          "rows_checksum"})
     if (!json.contains(key)) refuse(path, key, "", "is not a complete shard: it has no '" + std::string(key) + "'");
   for (const char* key : {"shard", "shards", "samples", "first_sample", "end_sample"})
     if (!json[key].is_number_unsigned() || (std::string(key) != "first_sample" && json[key].get<std::size_t>() == 0))
@@ -48,10 +51,11 @@ Shard readShard(const std::string& folder) {
     refuse(path, "", "", "is damaged: scenario and document must be text, rows a list");
   if (json["shard"].get<std::size_t>() > json["shards"].get<std::size_t>() || json["shards"].get<std::size_t>() > 100000)
     refuse(path, "shard", json["shard"].dump() + "/" + json["shards"].dump(), "is damaged: no such shard");
+  if (json["rows_checksum"] != Json(rowsChecksum(json["rows"])))
+    refuse(path, "rows_checksum", describe(json["rows_checksum"]),
+           "does not match its rows (" + rowsChecksum(json["rows"]) + "): the shard was changed after hexbench wrote it");
   return {folder, std::move(json)};
 }
-
-std::string describe(const Json& j) { return j.is_string() ? j.get<std::string>() : j.dump(); }
 
 }  // namespace
 
@@ -119,11 +123,15 @@ ScenarioOutcome mergeShards(const std::vector<std::string>& folders, const RunOp
     refuse(first_folder, "record.json", "", "its record is not of the sampled scenario its shard.json holds");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Json& row = rows[i];
+    // Counts are whole numbers, none negative, no more failed solves than solves.
     bool good = row["values"].is_array() && row["values"].size() == sampled->valuesPerRow() && row["status"].is_string() &&
-                row["solves"].is_number_integer() && row["failed_solves"].is_number_integer();
+                row["solves"].is_number_unsigned() && row["failed_solves"].is_number_unsigned() &&
+                row["failed_solves"].get<std::size_t>() <= row["solves"].get<std::size_t>();
     if (good)
       for (const Json& v : row["values"]) good = good && (v.is_number() || v.is_null());
     if (!good) refuse(first_folder, "rows", std::to_string(i), "sample " + std::to_string(i) + "'s row is damaged");
+    if (const std::string problem = sampled->rowProblem(row); !problem.empty())
+      refuse(first_folder, "rows", std::to_string(i), "sample " + std::to_string(i) + "'s row is damaged: " + problem);
   }
   const auto start = std::chrono::steady_clock::now();
   ScenarioOutcome o;

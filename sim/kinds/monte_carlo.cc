@@ -190,6 +190,28 @@ class MonteCarloJob : public SampledJob {
   std::size_t sampleCount() const override { return s_.samples; }
   std::size_t valuesPerRow() const override { return s_.inputs.size() + s_.metrics.size(); }
 
+  // A row read back from a shard: its draws are the ones its index makes (they depend on the seed
+  // and the index alone), a row nothing was evaluated on holds no metric, and an ok row no failed
+  // solve.
+  std::string rowProblem(const Json& row) const override {
+    const std::size_t index = row["index"].get<std::size_t>();
+    RandomStream rng(s_.seed, index);
+    const Json& values = row["values"];
+    for (std::size_t k = 0; k < s_.inputs.size(); ++k) {
+      const double drawn = s_.inputs[k].draw(rng);
+      if (!values[k].is_number() || values[k].get<double>() != drawn)
+        return "its draw of " + s_.inputs[k].path + " (" + values[k].dump() + ") is not the one sample " + std::to_string(index) +
+               " makes (" + formatNumber(drawn, 17) + ")";
+    }
+    const std::string status = row["status"].get<std::string>();
+    const bool nothing_evaluated = status.rfind("the drawn hexapod is not valid", 0) == 0 || status.rfind("not evaluated", 0) == 0;
+    for (std::size_t m = 0; nothing_evaluated && m < s_.metrics.size(); ++m)
+      if (!values[s_.inputs.size() + m].is_null())
+        return "its status says that nothing was evaluated (" + status.substr(0, 60) + "), yet it carries " + s_.metrics[m].name;
+    if (status == "ok" && row["failed_solves"].get<long long>() != 0) return "its status is ok, yet it counts failed solves";
+    return "";
+  }
+
   Json sampleRows(std::size_t begin, std::size_t end, int threads) const override {
     // The nominal hexapod's commands are the same for every call: computed once per job.
     std::call_once(commands_once_, [&] { commands_ = nominalCommands(); });

@@ -358,6 +358,17 @@ bool isRecordPath(const std::string& path) { return std::filesystem::path(path).
 
 }  // namespace
 
+std::optional<std::pair<int, int>> recordedShard(const std::string& path) {
+  if (!isRecordPath(path)) return std::nullopt;
+  const Json record = loadRecord(path);
+  const auto shard = record.find("shard");
+  if (shard == record.end() || !shard->is_object()) return std::nullopt;
+  const auto k = shard->find("shard"), n = shard->find("shards");
+  if (k == shard->end() || n == shard->end() || !k->is_number_unsigned() || !n->is_number_unsigned())
+    throw ConfigError({{path, 0, 0, "shard", shard->dump(), "is the record of a shard, but its shard is damaged"}});
+  return std::make_pair(k->get<int>(), n->get<int>());
+}
+
 std::string scenarioNameOf(const std::string& path) {
   if (!isRecordPath(path)) return std::filesystem::path(path).stem().string();
   return loadRecord(path)["scenario"].get<std::string>();

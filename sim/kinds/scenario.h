@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,9 @@ class SampledJob : public ScenarioJob {
   virtual Json sampleRows(std::size_t begin, std::size_t end, int threads) const = 0;
   /// The results of the rows of every sample, in index order.
   virtual ResultSet assemble(const Json& rows) const = 0;
+  /// What is wrong with a row read back (a shard's), beyond its shape, or empty: for a study,
+  /// draws that are not the ones sample `index` makes, or metrics on a row nothing evaluated.
+  virtual std::string rowProblem(const Json& row) const = 0;
   ResultSet run() const override { return assemble(sampleRows(0, sampleCount(), 1)); }
 };
 
@@ -151,6 +155,10 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options);
 /// The name of the results folder of a scenario file: its stem, or for a record (a .json
 /// file) the scenario it records. Throws ConfigError for a .json file that is not a record.
 std::string scenarioNameOf(const std::string& path);
+
+/// For a record (a .json file) written by a shard run, its shard K and count N; nothing for a
+/// scenario file or a record of a whole run.
+std::optional<std::pair<int, int>> recordedShard(const std::string& path);
 
 /// Gives the tables of `results` the tolerances the scenario declares. Throws ConfigError
 /// (file, line, key) for a table or column the results do not have, or a column of text.

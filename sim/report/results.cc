@@ -17,8 +17,14 @@ std::string csvNumber(double value) {
 
 }  // namespace
 
-std::string csvText(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+std::string csvText(const std::string& original) {
+  // A text that a spreadsheet would take for a formula (=, +, - or @ first, or a tab or carriage
+  // return, which some strip before looking) gets a leading apostrophe, the spreadsheets' own
+  // mark of a text cell: a name from a file can never run as a formula. A lone "-" is no formula.
+  const bool formula = !original.empty() && (std::string("\t\r").find(original[0]) != std::string::npos ||
+                                             (original.size() > 1 && std::string("=+-@").find(original[0]) != std::string::npos));
+  const std::string text = formula ? "'" + original : original;
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string out = "\"";
   for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";

@@ -5,11 +5,15 @@
 
 #include <unistd.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "tests/sim/app/run_command.h"
 
@@ -93,8 +97,9 @@ TEST_F(Shards, MissingDuplicateAndForeignShardsAreRefused) {
   r = run({"merge", "shards-two/mc.shard-1-of-2", shard(2, 3), shard(3, 3), "--out", "merged"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("its shards is 3, that one's 2"));
-  // A damaged shard, and one from another build: said, exit 2.
-  const auto edited = [&](const std::string& from, const std::string& to) {
+  // A damaged shard, and one from another build: said, exit 2. `reseal` recomputes the rows'
+  // checksum after the edit, as someone hiding the edit would.
+  const auto edited = [&](const std::string& from, const std::string& to, bool reseal = false) {
     const fs::path source = dir_ / shard(1, 3) / "shard.json", copy = dir_ / "edited" / "mc.shard-1-of-3" / "shard.json";
     fs::create_directories(copy.parent_path());
     fs::copy_file(dir_ / shard(1, 3) / "record.json", copy.parent_path() / "record.json", fs::copy_options::overwrite_existing);
@@ -102,15 +107,48 @@ TEST_F(Shards, MissingDuplicateAndForeignShardsAreRefused) {
     const std::size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);
+    if (reseal) {
+      nlohmann::ordered_json json = nlohmann::ordered_json::parse(text);  // hexbench keeps the order
+      std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64 of the rows' JSON text
+      for (const char c : json["rows"].dump()) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+      char hex[24];
+      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+      json["rows_checksum"] = hex;
+      text = json.dump() + "\n";
+    }
     std::ofstream(copy) << text;
     return run({"merge", "edited/mc.shard-1-of-3", shard(2, 3), shard(3, 3), "--out", "merged"});
   };
   r = edited("\"shards\":3", "\"shards\":0");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("is damaged: shards must be a positive whole number"));
-  r = edited("\"values\":[", "\"values\":[1,");
+  r = edited("\"values\":[", "\"values\":[1,", true);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("sample 0's row is damaged"));
+  // An edited number (sample 0's first draw, a platform joint's z near 541 mm): its checksum no
+  // longer matches.
+  r = edited("\"values\":[5", "\"values\":[6");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("rows_checksum"));
+  EXPECT_THAT(r.output, HasSubstr("the shard was changed after hexbench wrote it"));
+  // Resealed, the edited draw is still not the one sample 0 makes (draws depend on seed and index).
+  r = edited("\"values\":[5", "\"values\":[6", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("sample 0's row is damaged: its draw of geometry.joints.platform_mm[1][z]"));
+  // Negative counts, more failed solves than solves, an ok row with failed solves.
+  r = edited("\"failed_solves\":0", "\"failed_solves\":-1", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("sample 0's row is damaged"));
+  r = edited("\"failed_solves\":0", "\"failed_solves\":1000", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("sample 0's row is damaged"));
+  r = edited("\"failed_solves\":0", "\"failed_solves\":1", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("its status is ok, yet it counts failed solves"));
+  // A row nothing was evaluated on that carries metrics.
+  r = edited("\"status\":\"ok\"", "\"status\":\"the drawn hexapod is not valid: x\"", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("its status says that nothing was evaluated"));
   r = edited("\"git_revision\":\"", "\"git_revision\":\"other-");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("was computed by another hexbench build"));
@@ -119,6 +157,22 @@ TEST_F(Shards, MissingDuplicateAndForeignShardsAreRefused) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("is not a shard folder of hexbench's"));
   EXPECT_FALSE(fs::exists(dir_ / "merged" / "mc"));
+}
+
+// A shard's record reruns its own shard only: without --shard, or with another, it is refused
+// (it used to run the whole study under the shard's name).
+TEST_F(Shards, AShardsRecordRerunsOnlyItsOwnShard) {
+  ASSERT_EQ(run({"run", "mc.yaml", "--shard", "2/3", "--out", "shards", "--quiet"}).exit_code, 0);
+  const std::string record = shard(2, 3) + "/record.json";
+  CommandRun r = run({"run", record, "--out", "again"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("is the record of shard 2/3 of a study: it reruns that shard with --shard 2/3"));
+  r = run({"run", record, "--shard", "1/3", "--out", "again"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "again" / "mc"));
+  r = run({"run", record, "--shard", "2/3", "--out", "again", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(slurp(dir_ / "again" / "mc.shard-2-of-3" / "shard.json"), slurp(dir_ / shard(2, 3) / "shard.json"));
 }
 
 TEST_F(Shards, BadShardArgumentsAreSaidBeforeAnySampling) {

@@ -264,6 +264,24 @@ TEST(Results, UpdateGoldenReplacesOnlyWhatHexbenchWrote) {
   fs::remove_all(dir);
 }
 
+// A text cell from a file (a scenario's or a material's name, a pose's label) that a spreadsheet
+// would evaluate as a formula is written as text.
+TEST(Results, CsvTextNeverBecomesASpreadsheetFormula) {
+  EXPECT_EQ(csvText("=HYPERLINK(\"http://x\")"), "\"'=HYPERLINK(\"\"http://x\"\")\"");
+  EXPECT_EQ(csvText("+1+1"), "'+1+1");
+  EXPECT_EQ(csvText("-2+3"), "'-2+3");
+  EXPECT_EQ(csvText("@SUM(A1)"), "'@SUM(A1)");
+  EXPECT_EQ(csvText("\t=1"), "'\t=1");
+  EXPECT_EQ(csvText("\r=1"), "\"'\r=1\"");
+  EXPECT_EQ(csvText("-"), "-");  // a lone dash (no binding limit) is no formula
+  EXPECT_EQ(csvText("x = 1"), "x = 1");
+  ResultTable t;
+  t.name = "t";
+  t.columns = {{"label", 0}, {"value_mm", 3}};
+  t.addRow({Cell::of(std::string("=cmd|' /C calc'!A0")), Cell::of(-1.5)}, "ok");
+  EXPECT_EQ(toCsv(t), "label,value_mm,status\n'=cmd|' /C calc'!A0,-1.5,ok\n");  // numbers stay numbers
+}
+
 TEST(Results, CompareReadsOnlyRegularFilesAsTablesAndTolerances) {
   // A FIFO would block and /dev/zero never end; a folder or a loop is no tolerance file either.
   namespace fs = std::filesystem;
