@@ -16,21 +16,38 @@ namespace {
 using kinematics::ScrewHand;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Bounds that catch typing errors (a radius in m written under a _mm key, a stiffness off by
-// many orders of magnitude) without excluding any real hexapod.
-constexpr double kMaxLength_mm = 1e5;      // 100 m
+// The ranges of a real hexapod, in each key's unit, with the reason a refusal gives. They catch
+// typing errors (a radius in m under a _mm key, a stiffness off by orders of magnitude) and the
+// values no real part has (a hinge of 4e-320 N/m), and hold the default hexapod well inside.
+constexpr double kMaxLength_mm = 1e4;  // 10 m
 constexpr double kMaxMass_kg = 1e5;
 constexpr double kMaxInertia_kg_m2 = 1e6;
+const Range kSize_mm = Range::physical(1.0, kMaxLength_mm, "a hexapod between 1 mm and 10 m across");
+const Range kPosition_mm = Range::physical(-kMaxLength_mm, kMaxLength_mm, "within 10 m of the frame's origin");
+const Range kPayloadMass_kg = Range::physical(0.0, kMaxMass_kg, "0 for none, at most 100 t");
+const Range kBodyMass_kg =
+    Range::physical(1e-3, kMaxMass_kg, "every body of the structure has mass, which its modes need; at least 1 g");
+const Range kInertia_kg_m2 = Range::physical(0.0, kMaxInertia_kg_m2, "at most 1e6 kg m2");
+const Range kStiffness_N_per_m =
+    Range::physical(1e4, kMaxStiffness_N_per_m, "a flexure hinge or a leg between 10 N/mm and 1e13 N/m");
+const Range kRotationalStiffness_Nm_per_rad =
+    Range::physical(1e-2, kMaxRotationalStiffness_Nm_per_rad, "a flexure's or a servo's between 0.01 and 1e9 N m/rad");
+const Range kStress_MPa = Range::physical(1.0, 1e5, "a stress of a metal part between 1 MPa and 100 GPa");
+const Range kArea_mm2 = Range::physical(1e-4, 1e6, "a cross-section between 1e-4 mm2 and 1 m2");
+const Range kLead_mm = Range::physical(0.01, 100.0, "a screw's lead between 0.01 and 100 mm");
+const Range kStrokeMin_mm = Range::physical(-1e3, 0.0, "down to 1 m below home");
+const Range kStrokeMax_mm = Range::physical(0.0, 1e3, "up to 1 m above home");
+const Range kSectionModulus_mm3 = Range::physical(1e-6, 1e9, "a section modulus between 1e-6 mm3 and 1 m3");
 
 // A rigid body: mass, centre of mass and principal moments of inertia about it. The moments
 // must be those of a real body (each at most the sum of the other two), and a body without mass
 // has none.
-RigidBodyConfig readBody(YamlDocument& document, YamlMap map) {
+RigidBodyConfig readBody(YamlDocument& document, YamlMap map, bool massless_allowed) {
   RigidBodyConfig body;
   const std::size_t before = document.problems().size();
-  body.mass = map.quantity("mass_kg", Range::nonNegative(kMaxMass_kg));
-  body.center_of_mass = map.vector3("center_of_mass_mm", Range::closed(-kMaxLength_mm, kMaxLength_mm));
-  body.principal_inertia = map.vector3("principal_inertia_kg_m2", Range::nonNegative(kMaxInertia_kg_m2));
+  body.mass = map.quantity("mass_kg", massless_allowed ? kPayloadMass_kg : kBodyMass_kg);
+  body.center_of_mass = map.vector3("center_of_mass_mm", kPosition_mm);
+  body.principal_inertia = map.vector3("principal_inertia_kg_m2", kInertia_kg_m2);
   map.finish();
   if (document.problems().size() != before) return body;
   const Eigen::Vector3d& I = body.principal_inertia;
@@ -68,9 +85,9 @@ void rejectKeys(YamlDocument& document, YamlMap& map, const std::vector<std::str
 // `notch:` — two alike orthogonal circular notches (hinge_model/notch_flexure.h).
 hinge::CircularNotch readNotch(YamlMap map) {
   hinge::CircularNotch n;
-  n.radius = map.quantity("radius_mm", Range::positive(kMaxLength_mm));
-  n.min_thickness = map.quantity("min_thickness_mm", Range::positive(kMaxLength_mm));
-  n.width = map.quantity("width_mm", Range::positive(kMaxLength_mm));
+  n.radius = map.quantity("radius_mm", Range::physical(0.01, 1e3, "a notch radius between 0.01 mm and 1 m"));
+  n.min_thickness = map.quantity("min_thickness_mm", Range::physical(0.001, 1e3, "a throat between 1 um and 1 m"));
+  n.width = map.quantity("width_mm", Range::physical(0.01, 1e3, "a notch width between 0.01 mm and 1 m"));
   map.finish();
   return n;
 }
@@ -170,10 +187,10 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
                                        (before == Form::kNotch ? "a notch" : "a matrix") +
                                        ", which a leg's stiffness values replace whole")) {
         in.form = Form::kValues;
-        take(kStiffnessKeys[0], Range::positive(kMaxStiffness_N_per_m), in.k.axial, all);
-        take(kStiffnessKeys[1], Range::positive(kMaxStiffness_N_per_m), in.k.shear_x, all);
-        take(kStiffnessKeys[2], Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.k.bending_x, all);
-        take(kStiffnessKeys[3], Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.k.torsion, all);
+        take(kStiffnessKeys[0], kStiffness_N_per_m, in.k.axial, all);
+        take(kStiffnessKeys[1], kStiffness_N_per_m, in.k.shear_x, all);
+        take(kStiffnessKeys[2], kRotationalStiffness_Nm_per_rad, in.k.bending_x, all);
+        take(kStiffnessKeys[3], kRotationalStiffness_Nm_per_rad, in.k.torsion, all);
         in.k.shear_y = in.k.shear_x;
         in.k.bending_y = in.k.bending_x;
       }
@@ -187,21 +204,21 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
       const bool all = !own || before == Form::kNotch;
       if (!own || before != Form::kNotch ||
           complete(kStressKeys, "the shared hinge is a notch, whose stress model a leg's own stiffness leaves")) {
-        take(kStressKeys[0], Range::positive(1e5), in.stress.anchor_stress, all);
-        take(kStressKeys[1], Range::positive(1e6), in.stress.throat_area, all);
-        take(kStressKeys[2], Range::positive(1e9), in.stress.torsion_section_modulus, all);
+        take(kStressKeys[0], kStress_MPa, in.stress.anchor_stress, all);
+        take(kStressKeys[1], kArea_mm2, in.stress.throat_area, all);
+        take(kStressKeys[2], kSectionModulus_mm3, in.stress.torsion_section_modulus, all);
       }
     }
   }
-  take("rotation_limit_deg", {0.0, 90.0, true, true}, in.limit, !own);
+  take("rotation_limit_deg", Range::physical(0.01, 30.0, "a flexure's stop between 0.01 and 30 deg"), in.limit, !own);
   // The FEA stress is at the stop the file gives with it; a leg that moves only its stop keeps
   // the shared anchor (its stresses at a given bend do not change).
   if (!own || map.has(kStressKeys[0])) in.anchor_angle = in.limit;
-  take("stop_stiffness_Nm_per_rad", Range::positive(kMaxRotationalStiffness_Nm_per_rad), in.stop_stiffness, !own);
-  take("pivot_drift_along_m_per_rad", Range::closed(-1.0, 1.0), in.pivot.along, !own);
-  take("pivot_drift_across_m_per_rad", Range::closed(-1.0, 1.0), in.pivot.across, !own);
-  take("damping_ratio", Range::closed(0.0, 10.0), in.damping_ratio, !own);
-  take("damping_reference_frequency_Hz", Range::positive(1e6), in.damping_frequency, !own);
+  take("stop_stiffness_Nm_per_rad", kRotationalStiffness_Nm_per_rad, in.stop_stiffness, !own);
+  take("pivot_drift_along_m_per_rad", Range::physical(-0.1, 0.1, "a hinge's centre moves at most 100 mm per radian of bend"), in.pivot.along, !own);
+  take("pivot_drift_across_m_per_rad", Range::physical(-0.1, 0.1, "a hinge's centre moves at most 100 mm per radian of bend"), in.pivot.across, !own);
+  take("damping_ratio", Range::physical(0.0, 2.0, "structures damp a few percent; 2 is far past critical"), in.damping_ratio, !own);
+  take("damping_reference_frequency_Hz", Range::physical(0.1, 1e5, "a structural frequency between 0.1 Hz and 100 kHz"), in.damping_frequency, !own);
   knowKeys(map, kHingeKeys);
   map.finish();
 }
@@ -255,20 +272,20 @@ void readDrive(YamlDocument& document, YamlMap& map, DriveTrainParameters& d, bo
   const auto whole = [&](const std::string& key, const Range& range, int& target) {
     if (!own || map.has(key)) target = map.integer(key, range);
   };
-  take("harmonic_ratio", Range::positive(1e4), d.harmonic_ratio);
-  whole("encoder_counts_per_rev", Range::closed(0, 1e8), d.encoder_counts_per_rev);
-  whole("dead_band_counts", Range::closed(0, 1e6), d.dead_band_counts);
-  take("transmission_error_arcsec", Range::nonNegative(3600), d.transmission_error);
-  take("lost_motion_arcsec", Range::nonNegative(3600), d.lost_motion);
-  take("smallest_step_nm", Range::nonNegative(1e6), d.smallest_step);
-  take("lead_error_periodic_um", Range::nonNegative(1e3), d.lead_error_periodic);
-  take("lead_error_cumulative_ratio", Range::nonNegative(0.01), d.lead_error_cumulative);
-  take("thermal_expansion_um_per_K", Range::nonNegative(1e3), d.thermal_expansion);
+  take("harmonic_ratio", Range::physical(1.0, 1e4, "a reduction from direct drive (1) to 10000:1"), d.harmonic_ratio);
+  whole("encoder_counts_per_rev", Range::physical(0, 1e8, "0 for none, at most 1e8 counts per motor turn"), d.encoder_counts_per_rev);
+  whole("dead_band_counts", Range::physical(0, 1e6, "at most 1e6 counts"), d.dead_band_counts);
+  take("transmission_error_arcsec", Range::physical(0, 3600, "at most 1 deg"), d.transmission_error);
+  take("lost_motion_arcsec", Range::physical(0, 3600, "at most 1 deg"), d.lost_motion);
+  take("smallest_step_nm", Range::physical(0, 1e6, "at most 1 mm"), d.smallest_step);
+  take("lead_error_periodic_um", Range::physical(0, 1e3, "at most 1 mm"), d.lead_error_periodic);
+  take("lead_error_cumulative_ratio", Range::physical(0, 0.01, "at most 1 % of the travel"), d.lead_error_cumulative);
+  take("thermal_expansion_um_per_K", Range::physical(0, 1e3, "at most 1 mm per K"), d.thermal_expansion);
   // Optional everywhere: without them the screws are held (the paper's statics).
   if (map.has("servo_stiffness_Nm_per_rad"))
-    d.servo_stiffness = map.quantity("servo_stiffness_Nm_per_rad", Range::positive(kMaxRotationalStiffness_Nm_per_rad));
+    d.servo_stiffness = map.quantity("servo_stiffness_Nm_per_rad", kRotationalStiffness_Nm_per_rad);
   if (map.has("rotor_inertia_kg_m2")) {
-    d.rotor_inertia = map.quantity("rotor_inertia_kg_m2", Range::nonNegative(1e3));
+    d.rotor_inertia = map.quantity("rotor_inertia_kg_m2", Range::physical(0, 1e3, "at most 1000 kg m2"));
     // A held screw has no rotor dynamics: the inertia would change nothing.
     if (!std::isfinite(d.servo_stiffness))
       document.addProblem(map.markOf("rotor_inertia_kg_m2"), map.pathOf("rotor_inertia_kg_m2"), "",
@@ -291,8 +308,8 @@ void readGeometry(YamlDocument& document, YamlMap& geometry, HexapodConfig& c) {
                "give the geometry either as joints or as the symmetric layout, not both (an override removes the "
                "included form's keys with ~)");
     YamlMap joints = geometry.map("joints");
-    const Range length = Range::closed(-kMaxLength_mm, kMaxLength_mm);
-    const Range component = Range::closed(-1e6, 1e6);
+    const Range length = kPosition_mm;
+    const Range component = Range::physical(-1e6, 1e6, "an axis direction, any length up to 1e6 (it is normalised)");
     JointCoordinates j;
     const auto copy = [](const std::optional<std::vector<Eigen::Vector3d>>& from, auto& to) {
       if (from) std::copy(from->begin(), from->end(), to.begin());
@@ -320,12 +337,12 @@ void readGeometry(YamlDocument& document, YamlMap& geometry, HexapodConfig& c) {
                         "height_mm, azimuth_offset_deg)");
     return;
   }
-  c.symmetric.base_radius = geometry.quantity("base_radius_mm", Range::positive(kMaxLength_mm));
-  c.symmetric.platform_radius = geometry.quantity("platform_radius_mm", Range::positive(kMaxLength_mm));
-  c.symmetric.base_pair_separation = geometry.quantity("base_pair_separation_deg", {0.0, 120.0, true, true});
-  c.symmetric.platform_pair_separation = geometry.quantity("platform_pair_separation_deg", {0.0, 120.0, true, true});
-  c.symmetric.height = geometry.quantity("height_mm", Range::positive(kMaxLength_mm));
-  c.symmetric.azimuth_offset = geometry.quantity("azimuth_offset_deg", Range::closed(-360.0, 360.0));
+  c.symmetric.base_radius = geometry.quantity("base_radius_mm", kSize_mm);
+  c.symmetric.platform_radius = geometry.quantity("platform_radius_mm", kSize_mm);
+  c.symmetric.base_pair_separation = geometry.quantity("base_pair_separation_deg", Range::physical(0.1, 119.9, "two joints of a pair between 0.1 and 119.9 deg apart (120 would merge neighbouring pairs)"));
+  c.symmetric.platform_pair_separation = geometry.quantity("platform_pair_separation_deg", Range::physical(0.1, 119.9, "two joints of a pair between 0.1 and 119.9 deg apart (120 would merge neighbouring pairs)"));
+  c.symmetric.height = geometry.quantity("height_mm", kSize_mm);
+  c.symmetric.azimuth_offset = geometry.quantity("azimuth_offset_deg", Range::physical(-360.0, 360.0, "one turn either way"));
 }
 
 // Keys of the drive section that belong to the hexapod, not to a leg's drive train.
@@ -369,12 +386,12 @@ void readLegs(YamlDocument& document, YamlMap& root, const HingeInputs& shared_h
                           "gives leg " + std::to_string(number) +
                               " nothing of its own: add actuator, drive, hinge_base or hinge_platform, or leave the entry out");
     if (std::optional<YamlMap> a = section(leg, "actuator")) {
-      own.screw_lead = a->optionalQuantity("screw_lead_mm", Range::positive(1e3));
+      own.screw_lead = a->optionalQuantity("screw_lead_mm", kLead_mm);
       if (a->has("screw_hand"))
         own.screw_hand = a->choice("screw_hand", {"right", "left"}) == "left" ? ScrewHand::kLeft : ScrewHand::kRight;
-      own.stroke_min = a->optionalQuantity("stroke_min_mm", Range::closed(-kMaxLength_mm, 0.0));
-      own.stroke_max = a->optionalQuantity("stroke_max_mm", Range::closed(0.0, kMaxLength_mm));
-      own.actuator_stiffness = a->optionalQuantity("axial_stiffness_N_per_m", Range::positive(kMaxStiffness_N_per_m));
+      own.stroke_min = a->optionalQuantity("stroke_min_mm", kStrokeMin_mm);
+      own.stroke_max = a->optionalQuantity("stroke_max_mm", kStrokeMax_mm);
+      own.actuator_stiffness = a->optionalQuantity("axial_stiffness_N_per_m", kStiffness_N_per_m);
       if ((own.stroke_min || own.stroke_max) && own.stroke_min.value_or(c.actuator.stroke_min) == 0.0 &&
           own.stroke_max.value_or(c.actuator.stroke_max) == 0.0) {
         const char* key = own.stroke_min ? "stroke_min_mm" : "stroke_max_mm";
@@ -443,20 +460,19 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
 
   YamlMap geometry = root.map("geometry");
   readGeometry(document, geometry, c);
-  c.pivot = geometry.optionalVector3("pivot_mm", Range::closed(-kMaxLength_mm, kMaxLength_mm)).value_or(Eigen::Vector3d::Zero());
+  c.pivot = geometry.optionalVector3("pivot_mm", kPosition_mm).value_or(Eigen::Vector3d::Zero());
   geometry.finish();
 
   YamlMap actuator = root.map("actuator");
-  c.actuator.screw_lead = actuator.quantity("screw_lead_mm", Range::positive(1e3));
+  c.actuator.screw_lead = actuator.quantity("screw_lead_mm", kLead_mm);
   const std::string hand = actuator.choice("screw_hand", {"right", "left"});
   c.actuator.screw_hand = hand == "left" ? ScrewHand::kLeft : ScrewHand::kRight;
-  c.actuator.stroke_min = actuator.quantity("stroke_min_mm", Range::closed(-kMaxLength_mm, 0.0));
-  c.actuator.stroke_max = actuator.quantity("stroke_max_mm", Range::closed(0.0, kMaxLength_mm));
+  c.actuator.stroke_min = actuator.quantity("stroke_min_mm", kStrokeMin_mm);
+  c.actuator.stroke_max = actuator.quantity("stroke_max_mm", kStrokeMax_mm);
   if (c.actuator.stroke_min == 0.0 && c.actuator.stroke_max == 0.0)
     document.addProblem(actuator.valueMarkOf("stroke_min_mm"), actuator.pathOf("stroke_min_mm"), "0",
                         "stroke_min_mm and stroke_max_mm are both 0: the legs could not move");
-  c.actuator_stiffness = actuator.optionalQuantity("axial_stiffness_N_per_m",
-                                                   Range::positive(kMaxStiffness_N_per_m))
+  c.actuator_stiffness = actuator.optionalQuantity("axial_stiffness_N_per_m", kStiffness_N_per_m)
                              .value_or(kInf);
   actuator.finish();
 
@@ -465,19 +481,19 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   std::optional<hinge::HingeModel> hinge_model = readHinge(document, hinge, shared_hinge, false);
   const bool hinge_read = hinge_model.has_value();
 
-  c.platform = readBody(document, root.map("platform"));
-  c.payload = readBody(document, root.map("payload"));
+  c.platform = readBody(document, root.map("platform"), false);
+  c.payload = readBody(document, root.map("payload"), true);
 
   YamlMap drive = root.map("drive");
   readDrive(document, drive, c.drive, false);
-  c.homing_repeatability = drive.quantity("homing_repeatability_um", Range::nonNegative(1e3));
-  c.magnetic_scale_resolution = drive.quantity("magnetic_scale_resolution_um", Range::nonNegative(1e3));
+  c.homing_repeatability = drive.quantity("homing_repeatability_um", Range::physical(0, 1e3, "at most 1 mm"));
+  c.magnetic_scale_resolution = drive.quantity("magnetic_scale_resolution_um", Range::physical(0, 1e3, "0 for none, at most 1 mm"));
   drive.finish();
 
   YamlMap legs = root.map("leg_bodies");
-  c.leg_bodies.housing_mass = legs.quantity("housing_mass_kg", Range::nonNegative(kMaxMass_kg));
-  c.leg_bodies.screw_mass = legs.quantity("screw_mass_kg", Range::nonNegative(kMaxMass_kg));
-  c.leg_bodies.nut_mass = legs.quantity("nut_mass_kg", Range::nonNegative(kMaxMass_kg));
+  c.leg_bodies.housing_mass = legs.quantity("housing_mass_kg", kBodyMass_kg);
+  c.leg_bodies.screw_mass = legs.quantity("screw_mass_kg", kBodyMass_kg);
+  c.leg_bodies.nut_mass = legs.quantity("nut_mass_kg", kBodyMass_kg);
   legs.finish();
   // legs: values of single legs on top of the shared ones (optional), each leg at most once.
   root.claim("legs");  // known, so that a misspelt key is told it exists

@@ -84,7 +84,7 @@ std::string Range::describe(const std::string& unit) const {
   if (parts.empty()) return "must be a finite number";
   std::string text = "must be " + parts[0];
   for (std::size_t i = 1; i < parts.size(); ++i) text += " and " + parts[i];
-  return text;
+  return reason.empty() ? text : text + " (" + reason + ")";
 }
 
 namespace {
@@ -514,6 +514,7 @@ std::optional<double> YamlMap::optionalQuantity(const std::string& key, const Ra
   const std::optional<YAML::Node> found = valueOf(key, false);
   if (!found) return std::nullopt;
   const YAML::Node& node = *found;
+  document_->noteRange({pathOf(key), range, unitSymbol(unit), false});
   const std::optional<double> value = number(node, key);
   if (!value) return std::numeric_limits<double>::quiet_NaN();
   if (!std::isfinite(*value)) {
@@ -591,6 +592,7 @@ Eigen::Vector3d YamlMap::vector3Of(const YAML::Node& node, const std::string& it
   for (std::size_t k = 0; k < 3; ++k) {
     const YAML::Node item = node[k];
     const std::string item_key = item_path + "[" + std::to_string(k) + "]";
+    document_->noteRange({pathOf(item_key), range, unitSymbol(unit_key), false});
     const std::optional<double> value = number(item, item_key);
     if (!value) continue;
     if (!std::isfinite(*value)) {
@@ -657,6 +659,7 @@ int YamlMap::integer(const std::string& key, const Range& range) {
   const std::optional<YAML::Node> found = valueOf(key, true);
   if (!found) return 0;
   const YAML::Node& node = *found;
+  document_->noteRange({pathOf(key), range, "", true});
   const std::optional<double> value = number(node, key);
   if (!value) return 0;
   if (!std::isfinite(*value) || std::floor(*value) != *value) {

@@ -40,6 +40,11 @@ struct Range {
   double upper = std::numeric_limits<double>::infinity();
   bool lower_open = false;  // lower itself excluded
   bool upper_open = false;
+  std::string reason;  // why these bounds (empty: none given)
+
+  Range() = default;
+  Range(double lower_bound, double upper_bound, bool lower_excluded = false, bool upper_excluded = false, std::string why = "")
+      : lower(lower_bound), upper(upper_bound), lower_open(lower_excluded), upper_open(upper_excluded), reason(std::move(why)) {}
 
   static Range positive(double upper = std::numeric_limits<double>::infinity()) {
     return {0.0, upper, true, false};
@@ -49,10 +54,21 @@ struct Range {
   }
   static Range closed(double lower, double upper) { return {lower, upper, false, false}; }
   static Range any() { return {}; }
+  /// [lower, upper] with the reason a real hexapod lies inside, which refusals say.
+  static Range physical(double lower, double upper, std::string why) { return {lower, upper, false, false, std::move(why)}; }
 
   bool contains(double value) const;
-  /// "must be greater than 0 mm and at most 1e+05 mm"
+  /// "must be greater than 0 mm and at most 1e+05 mm", then the reason in parentheses
   std::string describe(const std::string& unit) const;
+};
+
+/// A number the reader read, with the range it was checked against (for the test that runs every
+/// key at both ends of its range, and for anyone who wants to know what a file may hold).
+struct RangeRead {
+  std::string path;  // the key path as messages name it (a component as key[k])
+  Range range;
+  std::string unit;  // the unit symbol of the key ("mm", "N/m"; empty for a plain number)
+  bool whole = false;
 };
 
 class YamlMap;
@@ -95,6 +111,10 @@ class YamlDocument {
   /// Throws ConfigError with every problem collected so far, if there is one.
   void throwIfProblems() const;
 
+  /// Every number read so far with its range, in reading order.
+  const std::vector<RangeRead>& rangesRead() const { return ranges_read_; }
+  void noteRange(RangeRead read) { ranges_read_.push_back(std::move(read)); }
+
  private:
   YamlDocument() = default;
   void parseText(const std::string& text);
@@ -113,6 +133,7 @@ class YamlDocument {
                    const std::string& overlay_file, const std::string& path);
   std::string file_;
   std::map<std::string, std::string> origin_;  // dotted key path → file it came from
+  std::vector<RangeRead> ranges_read_;
   YAML::Node root_;
   bool usable_ = false;
   std::vector<ConfigProblem> problems_;

@@ -371,8 +371,8 @@ ScenarioKind compensationTableKind() {
             YamlMap perturbations = in.parameters.map("perturbations");
             // The payload's perturbations need the payload on; without it they would change nothing.
             if (p.payload) {
-              p.mass_percent = perturbations.quantity("payload_mass_percent", Range::positive(50));
-              p.com_mm = perturbations.quantity("payload_com_mm", Range::positive(1000)) / units::kMm;
+              p.mass_percent = perturbations.quantity("payload_mass_percent", Range::physical(0.01, 50, "between 0.01 and 50 percent"));
+              p.com_mm = perturbations.quantity("payload_com_mm", Range::physical(1e-3, 1000, "between 1 um and 1 m")) / units::kMm;
             } else {
               p.mass_percent = p.com_mm = 0.0;
               for (const char* key : {"payload_mass_percent", "payload_com_mm"})
@@ -381,7 +381,7 @@ ScenarioKind compensationTableKind() {
                   in.problem(perturbations, key, "", "the payload is off (payload: off): leave this out");
                 }
             }
-            p.stiffness_percent = perturbations.quantity("hinge_stiffness_percent", Range::positive(50));
+            p.stiffness_percent = perturbations.quantity("hinge_stiffness_percent", Range::physical(0.01, 50, "between 0.01 and 50 percent"));
             perturbations.finish();
             return std::make_unique<CompensationTableJob>(in.context.hexapod, in.context.solver, p);
           }};

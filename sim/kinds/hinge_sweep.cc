@@ -492,8 +492,8 @@ ScenarioKind hingeSweepKind() {
             const int points = parameters.integer("points", Range::closed(2, 200));
             const std::string spacing = parameters.choice("spacing", {"linear", "log"});
             const std::string payload = parameters.choice("payload", {"on", "off", "both"});
-            const double translation = parameters.quantity("translation_mm", Range::positive(1e3));
-            const double rotation = parameters.quantity("rotation_deg", Range::positive(45));
+            const double translation = parameters.quantity("translation_mm", Range::physical(1e-4, 1e3, "a move between 0.1 um and 1 m"));
+            const double rotation = parameters.quantity("rotation_deg", Range::physical(1e-6, 45, "a tilt between 1e-6 and 45 deg"));
             std::vector<Sweep> sweeps;
             for (YamlMap& entry : parameters.mapList("sweep")) {
               Sweep sweep;
@@ -515,8 +515,9 @@ ScenarioKind hingeSweepKind() {
               double from = kNaN, to = kNaN;
               std::string to_key = "to_factor";
               if (factors) {
-                from = entry.quantity("from_factor", Range::positive(1e3));
-                to = entry.quantity("to_factor", Range::positive(1e3));
+                const Range factor = Range::physical(1e-3, 1e3, "a factor between 1/1000 and 1000 on each hinge's value");
+                from = entry.quantity("from_factor", factor);
+                to = entry.quantity("to_factor", factor);
               } else if (!sweep.stiffnesses.empty()) {
                 const bool rotational = kStiffnesses[sweep.stiffnesses.front()].rotational;
                 for (const int k : sweep.stiffnesses)
@@ -526,8 +527,11 @@ ScenarioKind hingeSweepKind() {
                                "(from_factor, to_factor)");
                 const std::string unit = rotational ? "_Nm_per_rad" : "_N_per_m";
                 to_key = "to" + unit;
-                from = entry.quantity("from" + unit, Range::positive(1e15));
-                to = entry.quantity("to" + unit, Range::positive(1e15));
+                // The hexapod file's own ranges of these stiffnesses (sim/config/hexapod_reader.cc).
+                const Range range = rotational ? Range::physical(1e-2, 1e9, "a flexure's between 0.01 and 1e9 N m/rad")
+                                               : Range::physical(1e4, 1e13, "a flexure hinge between 10 N/mm and 1e13 N/m");
+                from = entry.quantity("from" + unit, range);
+                to = entry.quantity("to" + unit, range);
                 sweep.absolute = true;
               }
               entry.finish();

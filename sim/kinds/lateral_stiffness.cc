@@ -206,7 +206,7 @@ ScenarioKind lateralStiffnessKind() {
   return {"lateral_stiffness",
           "push-pull in x and y at the platform origin in the compliant model, straight-line fit and R^2 (Fig. 14)",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
-            const double max_force = in.parameters.quantity("max_force_N", Range::positive(1e6));
+            const double max_force = in.parameters.quantity("max_force_N", Range::physical(1e-3, 1e6, "a push between 1 mN and 1 MN"));
             const int steps = in.parameters.integer("steps", Range::closed(1, 1000));
             const std::string payload = in.parameters.choice("payload", {"on", "off"});
             return std::make_unique<LateralStiffnessJob>(in.context.hexapod, in.context.solver, max_force, steps,

@@ -49,9 +49,9 @@ class ModesJob : public ScenarioJob {
     const StaticSolution s = workspace.solve(model.motorAngles(pose, true), pose);
     ResultSet result;
     tally(result, workspace);
-    if (!s.converged()) {
-      // No equilibrium, no modes: every table says so and has no numbers.
-      const std::string why = std::string("the equilibrium did not converge: ") + s.message;
+    // No equilibrium, or an unstable one: no modes. Every table says why and has no numbers, and
+    // the run counts it with the solves that did not converge (its results are not numbers).
+    const auto noModes = [&](const std::string& why, const std::string& summary) {
       for (ResultTable t : {modeTable(), massTable(), responseTable()}) {
         std::vector<Cell> cells;
         for (const Column& c : t.columns)
@@ -59,15 +59,22 @@ class ModesJob : public ScenarioJob {
         t.addRow(std::move(cells), why);
         result.tables.push_back(std::move(t));
       }
-      result.summary = "no modes: the equilibrium did not converge";
+      result.summary = summary;
       return result;
-    }
+    };
+    if (!s.converged()) return noModes(std::string("the equilibrium did not converge: ") + s.message, "no modes: the equilibrium did not converge");
     // A hinge on its stop: the modes are those of the stop's stiffness, not of the flexures.
     bool on_stop = false;
     for (const auto& h : s.hinges) on_stop = on_stop || h.stop_engaged;
     const std::string row_status = on_stop ? "a hinge is on its mechanical stop at this equilibrium" : "ok";
     const double length = model.geometry().characteristicLength();
-    const ModalAnalysis modal = modalAnalysis(workspace.linearize(), length);
+    ModalAnalysis modal;
+    try {
+      modal = modalAnalysis(workspace.linearize(), length);
+    } catch (const UnstableEquilibrium& e) {
+      ++result.failed_solves;
+      return noModes(std::string("no modes: ") + e.what(), std::string("no modes: ") + e.what());
+    }
     ModalDamping damping;
     const hinge::HingeDamping& hinge = config_.hinge.parameters().damping;
     damping.kind = p_.damping;
@@ -332,8 +339,8 @@ ScenarioKind modesKind() {
                             : ModalDamping::Kind::kStiffnessProportional;
             YamlMap response = in.parameters.map("response");
             p.force_point = response.vector3("force_point_mm", Range::closed(-1e4, 1e4));
-            p.min_frequency = response.quantity("min_frequency_Hz", Range::positive(1e6));
-            p.max_frequency = response.quantity("max_frequency_Hz", Range::positive(1e6));
+            p.min_frequency = response.quantity("min_frequency_Hz", Range::physical(1e-3, 1e6, "between 1 mHz and 1 MHz"));
+            p.max_frequency = response.quantity("max_frequency_Hz", Range::physical(1e-3, 1e6, "between 1 mHz and 1 MHz"));
             p.points = response.integer("points", Range::closed(2, 100000));
             if (in.clean() && !(p.max_frequency > p.min_frequency))
               in.problem(response, "max_frequency_Hz", formatNumber(p.max_frequency) + " Hz",

@@ -50,6 +50,12 @@ const char* nameOf(Distribution d) {
 }
 
 // One drawn number: where it is and how it is drawn, all in the key's unit.
+// A mean, limit or spread is in the unit of the key it varies; whatever it is, it stays within the
+// largest magnitude any key of a hexapod file may have (a stiffness of 1e13 N/m). Whether the
+// values it gives are valid is the strict reader's to say, before any sampling.
+const Range kAmountRange = Range::physical(-1e13, 1e13, "within the largest magnitude a hexapod key may have");
+const Range kSpreadRange = Range::physical(0.0, 1e13, "within the largest magnitude a hexapod key may have");
+
 struct Input {
   std::string path, key;
   double nominal = 0.0;
@@ -717,8 +723,9 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
       headline = "; " + s_.metrics[m].name + " depends most on " + s_.inputs[order[0]].path + " (rho " +
                  formatNumber(rho[order[0]][m], 2) + ")";
   }
-  const std::string noise_note = "With " + std::to_string(ok) + " samples a correlation within +-" + formatNumber(noise, 2) +
-                                 " (2/sqrt(n)) cannot be told from none.";
+  const std::string noise_note = ok == 0 ? std::string("With no sample ok there is no correlation to tell from none.")
+                                         : "With " + std::to_string(ok) + " samples a correlation within +-" + formatNumber(noise, 2) +
+                                               " (2/sqrt(n)) cannot be told from none.";
   sensitivity.notes = "Over the samples whose status is ok; rank 1 is the largest magnitude. " + noise_note;
   top.notes = noise_note;
   result.tables.push_back(std::move(top));
@@ -869,10 +876,10 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
     }
   }
   if (moves) {
-    s.translation = parameters.optionalQuantity("translation_mm", Range::positive(1e3)).value_or(6e-3);
-    s.rotation = parameters.optionalQuantity("rotation_deg", Range::positive(45)).value_or(0.6 * kDeg);
+    s.translation = parameters.optionalQuantity("translation_mm", Range::physical(1e-4, 1e3, "a move between 0.1 um and 1 m")).value_or(6e-3);
+    s.rotation = parameters.optionalQuantity("rotation_deg", Range::physical(1e-6, 45, "a tilt between 1e-6 and 45 deg")).value_or(0.6 * kDeg);
   }
-  if (chosen("lateral_stiffness")) s.push = parameters.optionalQuantity("push_N", Range::positive(1e7)).value_or(1000.0);
+  if (chosen("lateral_stiffness")) s.push = parameters.optionalQuantity("push_N", Range::physical(1e-3, 1e7, "a push between 1 mN and 10 MN")).value_or(1000.0);
   s.metrics = metricsOf(s.groups);
   std::vector<YamlMap> entries = parameters.mapList("vary");
   // Joints varied on a symmetric hexapod: the same layout in the joints form first.
@@ -928,14 +935,14 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
         in.problem(entry, k, entry.isScalar(k) ? entry.text(k) : "", why);
       }
     }
-    const std::optional<Amount> mean = amountKey(in, entry, "mean_", unit_key, Range::any(), false);
+    const std::optional<Amount> mean = amountKey(in, entry, "mean_", unit_key, kAmountRange, false);
     if (mean && addressed.values.size() > 1)
       in.problem(entry, mean->key, formatNumber(mean->value),
                  "one mean for the " + std::to_string(addressed.values.size()) +
                      " values the key addresses would put them all at one value: give each its own entry, or leave the "
                      "mean at each value's nominal");
     const std::string spread_prefix = uniform ? "half_width_" : "sigma_";
-    const std::optional<Amount> spread = amountKey(in, entry, spread_prefix, unit_key, Range::nonNegative(), true);
+    const std::optional<Amount> spread = amountKey(in, entry, spread_prefix, unit_key, kSpreadRange, true);
     if (!spread && !entry.has(spread_prefix + "percent")) {
       bool given = false;
       for (const std::string& k : entry.keys()) given = given || k.rfind(spread_prefix, 0) == 0;
@@ -945,8 +952,8 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
     }
     std::optional<Amount> lower, upper;
     if (truncated) {
-      lower = amountKey(in, entry, "lower_", unit_key, Range::any(), true);
-      upper = amountKey(in, entry, "upper_", unit_key, Range::any(), true);
+      lower = amountKey(in, entry, "lower_", unit_key, kAmountRange, true);
+      upper = amountKey(in, entry, "upper_", unit_key, kAmountRange, true);
       for (const char* prefix : {"lower_", "upper_"}) {
         bool given = false;
         for (const std::string& k : entry.keys()) given = given || k.rfind(prefix, 0) == 0;

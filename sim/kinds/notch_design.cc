@@ -147,18 +147,18 @@ ScenarioKind notchDesignKind() {
             // Targets default to the hexapod file's hinge: its stiffness and its stop.
             const hinge::HingeModel& hinge = in.context.hexapod.hinge;
             NotchDesignParameters p;
-            p.target.bending_stiffness = in.parameters.optionalQuantity("bending_stiffness_Nm_per_rad", Range::positive(1e9))
+            p.target.bending_stiffness = in.parameters.optionalQuantity("bending_stiffness_Nm_per_rad", Range::physical(1e-2, 1e9, "a flexure's between 0.01 and 1e9 N m/rad"))
                                              .value_or(hinge.parameters().stiffness(hinge::kBendX, hinge::kBendX));
-            p.target.axial_stiffness = in.parameters.optionalQuantity("axial_stiffness_N_per_m", Range::positive(1e13))
+            p.target.axial_stiffness = in.parameters.optionalQuantity("axial_stiffness_N_per_m", Range::physical(1e4, 1e13, "a flexure hinge between 10 N/mm and 1e13 N/m"))
                                            .value_or(hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial));
             p.target.stop_angle =
-                in.parameters.optionalQuantity("stop_angle_deg", Range::positive(45)).value_or(hinge.parameters().stop.limit());
+                in.parameters.optionalQuantity("stop_angle_deg", Range::physical(0.01, 30, "a flexure's stop between 0.01 and 30 deg")).value_or(hinge.parameters().stop.limit());
             p.target.required_safety =
-                in.parameters.optionalQuantity("required_safety_factor", Range::positive(100)).value_or(hinge::kRequiredSafetyFactor);
+                in.parameters.optionalQuantity("required_safety_factor", Range::physical(1.0, 100, "a safety factor between 1 and 100")).value_or(hinge::kRequiredSafetyFactor);
             const char* bound_keys[6] = {"radius_min_mm", "radius_max_mm", "thickness_min_mm",
                                          "thickness_max_mm", "width_min_mm", "width_max_mm"};
             double bounds[6];
-            for (int k = 0; k < 6; ++k) bounds[k] = in.parameters.quantity(bound_keys[k], Range::positive(1e4));
+            for (int k = 0; k < 6; ++k) bounds[k] = in.parameters.quantity(bound_keys[k], Range::physical(1e-3, 1e4, "a notch dimension between 1 um and 10 m"));
             p.radii = in.parameters.integer("radii", Range::closed(2, 1000));
             if (!in.clean()) return nullptr;
             for (int k = 0; k < 6; k += 2) {

@@ -63,12 +63,12 @@ SensorParameters readSensors(YamlMap& parameters) {
   SensorParameters s;
   s.resolution = m.quantity("resolution_um", Range::nonNegative(1e3));
   s.linear_error = m.quantity("linear_error_ratio", Range::nonNegative(0.1));
-  s.range = m.quantity("range_mm", Range::positive(1e3));
+  s.range = m.quantity("range_mm", Range::physical(1e-3, 1e3, "a sensor's range between 1 um and 1 m"));
   s.noise = m.quantity("noise_um", Range::nonNegative(1e3));
-  s.sample_rate = m.quantity("sample_rate_Hz", Range::positive(1e6));
+  s.sample_rate = m.quantity("sample_rate_Hz", Range::physical(0.1, 1e6, "a sensor reads between 0.1 Hz and 1 MHz"));
   s.gross_error_probability = m.quantity("gross_error_probability", Range::closed(0, 1));
   s.gross_error_magnitude = m.quantity("gross_error_um", Range::nonNegative(1e3));
-  s.lever = m.quantity("rotation_lever_mm", Range::positive(1e4));
+  s.lever = m.quantity("rotation_lever_mm", Range::physical(1.0, 1e4, "a lever between 1 mm and 10 m"));
   s.vibration = m.quantity("vibration_um", Range::nonNegative(1e3));
   s.thermal_drift_rate = m.quantity("thermal_drift_K_per_s", Range::closed(-1, 1));
   s.thermal_gradient = m.quantity("thermal_gradient_ratio", Range::closed(0, 10));
@@ -91,13 +91,21 @@ struct ExperimentSetup {
   SensorParameters sensors;
 };
 
-ExperimentSetup readSetup(YamlMap& parameters) {
+ExperimentSetup readSetup(KindInput& in) {
+  YamlMap& parameters = in.parameters;
   ExperimentSetup s;
   s.translation_axis = axisIndex(parameters.choice("translation_axis", {"x", "y", "z"}));
   s.rotation_axis = axisIndex(parameters.choice("rotation_axis", {"alpha", "beta", "gamma"}));
-  s.sample_time = parameters.quantity("sample_time_s", Range::positive(600));
+  s.sample_time = parameters.quantity("sample_time_s", Range::physical(1e-3, 600, "a reading of 1 ms to 10 min"));
   s.settle_time = parameters.quantity("settle_time_s", Range::nonNegative(600));
   s.sensors = readSensors(parameters);
+  // The statistics of a segment (eqs. 17-27) need two readings of it at least.
+  const double readings = std::max(1.0, double(std::lround(s.sample_time * s.sensors.sample_rate)));  // as the rig reads
+  if (in.clean() && !(readings >= 2.0))
+    in.problem(parameters, "sample_time_s", formatNumber(s.sample_time),
+               "gives " + formatNumber(readings) + " reading(s) per segment at the sensors' sample_rate_Hz " +
+                   formatNumber(s.sensors.sample_rate) + "; a segment needs two at least: sample_time_s >= " +
+                   formatNumber(1.5 / s.sensors.sample_rate, 4) + " s");
   return s;
 }
 
@@ -431,9 +439,9 @@ ScenarioKind resolutionKind() {
   return {"resolution",
           "the paper's resolution test: seven one-step segments read by laser sensors, eqs. 17-27, per error source",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
-            const ExperimentSetup setup = readSetup(in.parameters);
-            const double translation = in.parameters.quantity("translation_step_um", Range::positive(1e3));
-            const double rotation = in.parameters.quantity("rotation_step_arcsec", Range::positive(3600));
+            const ExperimentSetup setup = readSetup(in);
+            const double translation = in.parameters.quantity("translation_step_um", Range::physical(1e-3, 1e3, "a step between 1 nm and 1 mm"));
+            const double rotation = in.parameters.quantity("rotation_step_arcsec", Range::physical(1e-3, 3600, "a step between 0.001 arcsec and 1 deg"));
             const int segments = in.parameters.integer("segments", Range::closed(2, 100));
             return std::make_unique<ResolutionJob>(in.context.hexapod, in.context.solver, setup, translation, rotation,
                                                    segments, in.context.seed);
@@ -444,9 +452,9 @@ ScenarioKind repeatabilityKind() {
   return {"repeatability",
           "the paper's bidirectional repeatability test (0, -S, 0, +S, 0 repeated) on the virtual rig, per error source",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
-            const ExperimentSetup setup = readSetup(in.parameters);
-            const double translation = in.parameters.quantity("translation_step_mm", Range::positive(10));
-            const double rotation = in.parameters.quantity("rotation_step_arcsec", Range::positive(7200));
+            const ExperimentSetup setup = readSetup(in);
+            const double translation = in.parameters.quantity("translation_step_mm", Range::physical(1e-4, 10, "a step between 0.1 um and 10 mm"));
+            const double rotation = in.parameters.quantity("rotation_step_arcsec", Range::physical(1e-2, 7200, "a step between 0.01 arcsec and 2 deg"));
             const int cycles = in.parameters.integer("cycles", Range::closed(2, 100));
             return std::make_unique<RepeatabilityJob>(in.context.hexapod, in.context.solver, setup, translation, rotation,
                                                       cycles, in.context.seed);

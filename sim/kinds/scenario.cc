@@ -201,6 +201,10 @@ bool readHexapodFile(YamlDocument& document, const std::string& file, ScenarioCo
   c.hexapod = readHexapodConfig(hexapod_document, hexapod_root);
   document.addProblems(hexapod_document.problems());
   for (const Assumption& a : hexapod_document.assumptions()) document.addAssumption(a);
+  for (RangeRead r : hexapod_document.rangesRead()) {
+    r.path = "hexapod." + r.path;
+    document.noteRange(std::move(r));
+  }
   return hexapod_document.problems().empty();
 }
 
@@ -236,9 +240,9 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
     if (solver.has("max_iterations")) c.solver.max_iterations = solver.integer("max_iterations", Range::closed(1, 1000));
     // Tolerances looser than these would report solves that are not equilibria as converged;
     // tighter ones than the rounding floor are met by the floor rule (the README says so).
-    if (const auto step = solver.optionalQuantity("step_tolerance_m", Range::positive(1e-9)))
+    if (const auto step = solver.optionalQuantity("step_tolerance_m", Range::physical(1e-16, 1e-9, "looser would call a step of more than 1 nm converged")))
       c.solver.step_tolerance = *step;
-    if (const auto residual = solver.optionalQuantity("residual_tolerance_N", Range::positive(1e-3)))
+    if (const auto residual = solver.optionalQuantity("residual_tolerance_N", Range::physical(1e-12, 1e-3, "looser would call a force of more than 1 mN an equilibrium")))
       c.solver.residual_tolerance = *residual;
     if (solver.empty()) document.addProblem(solver.mark(), "solver", "{}", "an empty section: give max_iterations, "
                                                                            "step_tolerance_m or residual_tolerance_N, or leave it out");
@@ -263,7 +267,8 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
         ScenarioContext::Tolerance tolerance{table, column, 0.0, 0.0,
                                              document.fileOf(t.path()) + ":" + std::to_string(t.mark().line + 1)};
         // abs in the column's unit (its name's suffix), rel a fraction of the reference value.
-        tolerance.abs = t.optionalQuantity("abs", Range::nonNegative()).value_or(0.0);
+        tolerance.abs = t.optionalQuantity("abs", Range::physical(0.0, 1e13, "at most the largest magnitude a result has"))
+                            .value_or(0.0);
         tolerance.rel = t.optionalQuantity("rel", Range::nonNegative(1.0)).value_or(0.0);
         if (t.usable() && !t.has("abs") && !t.has("rel"))
           document.addProblem(t.mark(), t.path(), "{}", "give abs (in the column's unit), rel (a fraction), or both");
@@ -317,6 +322,7 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
   }
   root.finish();
   scenario.assumptions = document.assumptions();
+  c.ranges_read = document.rangesRead();
   document.throwIfProblems();
   YAML::Node tree = YAML::Clone(document.resolved());
   if (hexapod_tree.IsMap()) tree["hexapod"] = hexapod_tree;

@@ -57,6 +57,8 @@ struct ScenarioContext {
   std::string resolved_document;
   /// The hexapod description as read (includes resolved), for kinds that vary its keys.
   YAML::Node hexapod_tree;
+  // Every number the scenario's reading checked, with its range (a hexapod file's under hexapod.).
+  std::vector<RangeRead> ranges_read;
 };
 
 /// A validated scenario ready to run. run() is deterministic for a given seed, and each job

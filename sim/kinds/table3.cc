@@ -59,9 +59,13 @@ class Table3Job : public ScenarioJob {
       for (int k = 0; k < 6; ++k) (k < 3 ? worst_um : worst_arcsec) =
           std::max(k < 3 ? worst_um : worst_arcsec, std::abs(compensated.rows[r][std::size_t(2 + k)].number));
     }
+    // Over no converged move there is no largest residual: said so, not printed as 0.
     char line[160];
-    std::snprintf(line, sizeof line, "; compensated: %d of 12 converged, largest residual %.2g um and %.2g arcsec", done,
-                  worst_um, worst_arcsec);
+    if (done == 0)
+      std::snprintf(line, sizeof line, "; compensated: none of 12 converged");
+    else
+      std::snprintf(line, sizeof line, "; compensated: %d of 12 converged, largest residual %.2g um and %.2g arcsec", done,
+                    worst_um, worst_arcsec);
     result.summary += line;
     result.summary += "; " + std::to_string(from_home) + " of 12 within the bounds measured from the sagged home";
     return result;
@@ -409,8 +413,8 @@ ScenarioKind table3Kind() {
           "the paper's Table 3: 6 mm and 0.6 deg moves on each axis, with and without payload, solved in the compliant "
           "model, with and without the passive-spiral correction",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
-            const double translation = in.parameters.quantity("translation_mm", Range::positive(1e3));
-            const double rotation = in.parameters.quantity("rotation_deg", Range::positive(45));
+            const double translation = in.parameters.quantity("translation_mm", Range::physical(1e-4, 1e3, "a move between 0.1 um and 1 m"));
+            const double rotation = in.parameters.quantity("rotation_deg", Range::physical(1e-6, 45, "a tilt between 1e-6 and 45 deg"));
             const double elevation =
                 in.parameters.optionalQuantity("elevation_deg", Range::closed(0, 90)).value_or(90 * kDeg);
             if (!in.clean()) return nullptr;

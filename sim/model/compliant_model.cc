@@ -678,10 +678,15 @@ StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, c
            " m or rad, far beyond the small deflections of the hinge model (too soft for the load?)";
   };
   Eigen::VectorXd x = w.unknowns();
-  Eigen::VectorXd r = w.residual();
+  Eigen::VectorXd r;
   bool fresh = false;  // the Jacobian was built at x
   double lambda = 1.0;
   Eigen::VectorXd step;
+  // An iterate far outside the small deflections (a structure too soft for its load) can make
+  // Simbody refuse the state itself (a NaN in a body's inertia in ground): the solve did not
+  // converge, which is said as such, from the last good point.
+  try {
+  r = w.residual();
   for (s.iterations = 0;; ++s.iterations) {
     ++w.counters.iterations;
     s.residual = r.cwiseAbs().maxCoeff();
@@ -703,6 +708,7 @@ StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, c
                       " to " + formatNumber(w.residual_tolerance.maxCoeff()) + "), last step " +
                       formatNumber(s.last_step) + farFromLinear());
     step = w.lu.solve(-r);
+    if (!step.allFinite()) return fail(StaticStatus::kNonFinite, "the Newton step became non-finite" + farFromLinear());
     if (s.iterations == 0) first_step = step.cwiseAbs().maxCoeff();
     lambda = 1.0;
     for (int halving = 0;; ++halving) {
@@ -735,6 +741,11 @@ StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, c
     }
     s.last_step = (lambda * step).cwiseAbs().maxCoeff();
     fresh = false;
+  }
+  } catch (const std::exception& e) {
+    w.setUnknowns(x);
+    return fail(StaticStatus::kNonFinite, "the model cannot be evaluated at an iterate (" + std::string(e.what()).substr(0, std::string(e.what()).find('.')) +
+                                              ")" + farFromLinear());
   }
   s.pose = poseOf(m.platform, w.state);
   // The motor holds what the screw pin's generalized residual force would otherwise accelerate.

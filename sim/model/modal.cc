@@ -54,8 +54,8 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
   if (solver.info() != Eigen::Success) throw std::runtime_error("the modal eigenproblem did not converge");
   const Eigen::VectorXd& lambda = solver.eigenvalues();
   if (!(lambda.minCoeff() > 0.0))
-    throw std::runtime_error("the tangent stiffness is not positive definite (smallest eigenvalue " +
-                             formatNumber(lambda.minCoeff()) + "): the equilibrium is unstable");
+    throw UnstableEquilibrium("the tangent stiffness is not positive definite (smallest eigenvalue " +
+                              formatNumber(lambda.minCoeff()) + "): the equilibrium is unstable");
   ModalAnalysis a;
   a.asymmetry = lin.asymmetry;
   a.pivot_motion = lin.pivot_motion;

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <complex>
 #include <string>
+#include <stdexcept>
 #include <vector>
 
 #include "kinematics/pose.h"
@@ -53,6 +54,12 @@ struct ModalAnalysis {
   /// influence vectors, kept for the responses.
   Eigen::Matrix<double, 6, Eigen::Dynamic> pivot_motion;
   Eigen::Matrix<double, Eigen::Dynamic, 6> base_motion;
+};
+
+/// The equilibrium a linearisation is taken at is unstable (its tangent stiffness is not
+/// positive definite): it has no modes. A finding about the structure, not a failure of the code.
+struct UnstableEquilibrium : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 /// The modes of a linearization. `length` (m) weighs rotations against translations when a mode

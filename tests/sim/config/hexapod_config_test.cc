@@ -190,13 +190,13 @@ TEST(HexapodConfig, ALegMayHaveItsOwnActuatorDriveAndHinges) {
   EXPECT_THAT(problems("legs:\n  - {leg: 2, drive: {homing_repeatability_um: 1}}\n"),
               ElementsAre(HasSubstr("legs[0].drive.homing_repeatability_um: shared by the legs")));
   EXPECT_THAT(problems("legs:\n  - {leg: 2, hinge_base: {bending_stiffness_Nm_per_rad: -3}}\n"),
-              ElementsAre(HasSubstr("legs[0].hinge_base.bending_stiffness_Nm_per_rad = -3: must be greater than 0")));
+              ElementsAre(HasSubstr("legs[0].hinge_base.bending_stiffness_Nm_per_rad = -3: must be at least 0.01")));
   EXPECT_THAT(problems("legs:\n  - {leg: 2, hinge_base: {bending_stiffnes_Nm_per_rad: 3}}\n"),
               ElementsAre(HasSubstr("legs[0].hinge_base.bending_stiffnes_Nm_per_rad: unknown key")));
   EXPECT_THAT(problems("legs:\n  - {leg: 2, hinge_base: {stiffness_matrix_SI: [[1]], axial_stiffness_N_per_m: 1}}\n"),
               Contains(HasSubstr("legs[0].hinge_base.axial_stiffness_N_per_m: give either stiffness_matrix_SI")));
   // A leg's stroke that the leg cannot reach is reported at the leg's key.
-  EXPECT_THAT(problems("legs:\n  - {leg: 4, actuator: {stroke_min_mm: -2000}}\n"),
+  EXPECT_THAT(problems("legs:\n  - {leg: 4, actuator: {stroke_min_mm: -900}}\n"),
               ElementsAre(HasSubstr("legs[0].actuator.stroke_min_mm: leg 4:")));
 }
 
@@ -237,15 +237,15 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, HexapodConfigBadValue,
     ::testing::Values(
         BadCase{"NegativeRadius", "base_radius_mm:\n    value: 550\n", "base_radius_mm:\n    value: -550\n",
-                "geometry.base_radius_mm = -550: must be greater than 0 mm and at most 100000 mm"},
+                "geometry.base_radius_mm = -550: must be at least 1 mm and at most 10000 mm (a hexapod between 1 mm and 10 m across)"},
         BadCase{"AbsurdRadius", "base_radius_mm:\n    value: 550\n", "base_radius_mm:\n    value: 5.5e9\n",
-                "geometry.base_radius_mm = 5.5e9: must be greater than 0 mm and at most 100000 mm"},
+                "geometry.base_radius_mm = 5.5e9: must be at least 1 mm and at most 10000 mm"},
         BadCase{"NaN", "  screw_lead_mm: 1.0", "  screw_lead_mm: .nan",
                 "actuator.screw_lead_mm = .nan: must be a finite number"},
         BadCase{"Infinity", "axial_stiffness_N_per_m: 3.15e8", "axial_stiffness_N_per_m: .inf",
                 "hinge.axial_stiffness_N_per_m = .inf: must be a finite number"},
         BadCase{"ZeroStiffness", "bending_stiffness_Nm_per_rad: 1.17e3", "bending_stiffness_Nm_per_rad: 0",
-                "hinge.bending_stiffness_Nm_per_rad = 0: must be greater than 0 N·m/rad and at most 1e+09 N·m/rad"},
+                "hinge.bending_stiffness_Nm_per_rad = 0: must be at least 0.01 N·m/rad and at most 1e+09 N·m/rad"},
         BadCase{"WrongType", "  mass_kg: 1200", "  mass_kg: heavy",
                 "payload.mass_kg = heavy: expected a number, found \"heavy\""},
         BadCase{"QuotedNumber", "  mass_kg: 1200", "  mass_kg: \"1200\"",
@@ -253,14 +253,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"Hand", "    value: right\n", "    value: up\n",
                 "actuator.screw_hand = up: must be one of right, left"},
         BadCase{"PositiveStrokeMin", "    value: -10\n", "    value: 1\n",
-                "actuator.stroke_min_mm = 1: must be at least -100000 mm and at most 0 mm"},
+                "actuator.stroke_min_mm = 1: must be at least -1000 mm and at most 0 mm (down to 1 m below home)"},
         BadCase{"NoStroke", "    value: -10\n    assumption: stroke not given; ±10 mm covers the 6 mm moves of Table 3 with margin\n  stroke_max_mm:\n    value: 10\n",
                 "    value: -0\n    assumption: stroke not given; ±10 mm covers the 6 mm moves of Table 3 with margin\n  stroke_max_mm:\n    value: 0\n",
                 "actuator.stroke_min_mm = 0: stroke_min_mm and stroke_max_mm are both 0: the legs could not move"},
         BadCase{"Material", "  material: 17-4PH ", "  material: unobtainium ",
                 "hinge.material = unobtainium: must be one of 17-4PH, Ti-6Al-4V"},
         BadCase{"RotationLimit", "  rotation_limit_deg: 2.5", "  rotation_limit_deg: 95",
-                "hinge.rotation_limit_deg = 95: must be greater than 0 deg and less than 90 deg"},
+                "hinge.rotation_limit_deg = 95: must be at least 0.01 deg and at most 30 deg (a flexure's stop between 0.01 and 30 deg)"},
         BadCase{"ShortVector", "    value: [0, 0, 300]\n", "    value: [0, 300]\n",
                 "payload.center_of_mass_mm = [...]: expected a list of three numbers [x, y, z], found a list of 2"},
         BadCase{"NegativeInertia", "    value: [133, 133, 254]\n", "    value: [133, -133, 254]\n",

@@ -9,3 +9,8 @@ hexbench_add_test(sim_kinds_test
     scenario_test.cc
     table3_test.cc
   LIBS hexbench::sim_kinds yaml-cpp GTest::gmock)
+
+# Every numeric key at both ends of its range through the kinds (one test per kind, for -j).
+hexbench_add_test(range_ends_test
+  SOURCES range_ends_test.cc
+  LIBS hexbench::sim_kinds yaml-cpp GTest::gmock)

@@ -153,7 +153,7 @@ TEST(MonteCarlo, ASampleThatFailsIsKeptWithItsDrawsAndCounted) {
     }
     ++failed;
     EXPECT_THAT(samples.status[i], HasSubstr("the drawn hexapod is not valid"));
-    EXPECT_THAT(samples.status[i], HasSubstr("hinge.bending_stiffness_Nm_per_rad: must be greater than 0"));
+    EXPECT_THAT(samples.status[i], HasSubstr("hinge.bending_stiffness_Nm_per_rad: must be at least 0.01"));
     EXPECT_TRUE(std::isnan(samples.rows[i][2].number));  // never a zero
   }
   ASSERT_GT(failed, 0);
@@ -235,8 +235,8 @@ TEST(MonteCarlo, BadInputIsSaidWithFileLineAndValueBeforeSampling) {
   EXPECT_THAT(problems("    - {key: 'payload.center_of_mass_mm[x]', distribution: truncated_normal, mean_mm: 1e-30, sigma_mm: 1, "
                        "lower_percent: -1e-300, upper_percent: 1e-300}\n"),
               HasSubstr("leaves no room about the mean"));
-  EXPECT_THAT(problems("    - {key: 'legs[*].hinge_base.axial_stiffness_N_per_m', distribution: normal, sigma_N_per_m: 1e300}\n"),
-              HasSubstr("parameters.vary[0].key = legs[1].hinge_base.axial_stiffness_N_per_m: with every varied value at its "
+  EXPECT_THAT(problems("    - {key: 'legs[*].hinge_base.bending_stiffness_Nm_per_rad', distribution: normal, sigma_Nm_per_rad: 1e12}\n"),
+              HasSubstr("parameters.vary[0].key = legs[1].hinge_base.bending_stiffness_Nm_per_rad: with every varied value at its "
                         "mean plus about half its spread"));
   EXPECT_THAT(problems("    - {key: 'hinge.bendin_stiffness_Nm_per_rad', distribution: normal, sigma_percent: 5}\n"),
               HasSubstr("probe.yaml:9:8: parameters.vary[0].key = hinge.bendin_stiffness_Nm_per_rad: 'hinge.bendin_stiffness_Nm_per_rad' is not in the hexapod"));
@@ -268,7 +268,7 @@ TEST(MonteCarlo, BadInputIsSaidWithFileLineAndValueBeforeSampling) {
                         "about half its spread (10051.4) the hexapod does not read: must be a whole number"));
   EXPECT_THAT(problems("    - {key: 'hinge.bending_stiffness_Nm_per_rad', distribution: normal, sigma_percent: 1, mean_Nm_per_rad: -5}\n"),
               HasSubstr("vary[0].key = hinge.bending_stiffness_Nm_per_rad: with every varied value at its mean (-5) the "
-                        "hexapod does not read: must be greater than 0"));
+                        "hexapod does not read: must be at least 0.01"));
   EXPECT_THAT(problems("    - {key: 'payload.mass_kg.value', distribution: normal, sigma_kg: 1}\n"),
               HasSubstr("'payload.mass_kg' is not a section: it has no key 'value'"));  // plain in the default hexapod
   EXPECT_THAT(problems("    - {key: 'platform.mass_kg.value', distribution: normal, sigma_kg: 1}\n"),
