@@ -17,7 +17,8 @@ std::string joinProblems(const std::vector<ConfigProblem>& problems) {
 }  // namespace
 
 std::string ConfigProblem::format() const {
-  // The file, key and value come from the user: each stays on its line, whatever it holds.
+  // The file, key, value and the names a message quotes come from the user: a problem is one
+  // line, whatever they hold.
   std::string text = terminalEscaped(file);
   if (line > 0) text += ":" + std::to_string(line) + ":" + std::to_string(column);
   text += ": ";
@@ -26,7 +27,7 @@ std::string ConfigProblem::format() const {
     if (!value.empty()) text += " = " + terminalEscaped(value);
     text += ": ";
   }
-  return text + message;
+  return text + terminalEscaped(message, false, false);  // names inside it stay on this line too
 }
 
 ConfigError::ConfigError(std::vector<ConfigProblem> problems)

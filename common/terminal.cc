@@ -11,8 +11,7 @@ namespace hexbench {
 namespace {
 
 // A stream buffer that escapes what it forwards. Text is held until a line ends or the stream
-// is flushed (std::cerr flushes after every output operation); a UTF-8 sequence cut by a flush
-// waits for its continuation bytes.
+// is flushed (std::cerr flushes after every output operation).
 class EscapingBuffer : public std::streambuf {
  public:
   explicit EscapingBuffer(std::streambuf* target) : target_(target) {}
@@ -23,33 +22,36 @@ class EscapingBuffer : public std::streambuf {
     if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
     std::lock_guard<std::mutex> lock(mutex_);
     pending_ += traits_type::to_char_type(c);
-    if (pending_.back() == '\n' && forward() != 0) return traits_type::eof();
+    if (pending_.back() == '\n' && forward(false) != 0) return traits_type::eof();
     return c;
   }
   std::streamsize xsputn(const char* s, std::streamsize n) override {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.append(s, std::size_t(n));
-    if (pending_.find('\n') != std::string::npos && forward() != 0) return 0;
+    if (pending_.find('\n') != std::string::npos && forward(false) != 0) return 0;
     return n;
   }
   int sync() override {
+    // A flush forwards everything: an incomplete UTF-8 sequence at its end is shown escaped (the
+    // program writes whole characters, and the last flush at exit must not lose bytes).
     std::lock_guard<std::mutex> lock(mutex_);
-    if (forward() != 0) return -1;
+    if (forward(true) != 0) return -1;
     return target_->pubsync();
   }
 
  private:
-  // Forwards the pending text but an incomplete UTF-8 sequence at its end (at most 3 bytes).
-  int forward() {
+  // Forwards the pending text but (unless `all`) an incomplete UTF-8 sequence at its end (at
+  // most 3 bytes), which a line's end may split.
+  int forward(bool all) {
     std::size_t keep = 0;
-    for (std::size_t back = 1; back <= 3 && back <= pending_.size(); ++back) {
+    for (std::size_t back = 1; !all && back <= 3 && back <= pending_.size(); ++back) {
       const auto byte = static_cast<unsigned char>(pending_[pending_.size() - back]);
       if ((byte & 0xC0) == 0x80) continue;  // a continuation byte: look further back
       const std::size_t length = byte >= 0xF0 ? 4 : byte >= 0xE0 ? 3 : byte >= 0xC0 ? 2 : 1;
       if (length > back) keep = back;
       break;
     }
-    const std::string text = terminalEscaped(pending_.substr(0, pending_.size() - keep), true);
+    const std::string text = terminalEscaped(pending_.substr(0, pending_.size() - keep), true, false);
     pending_.erase(0, pending_.size() - keep);
     const std::streamsize written = target_->sputn(text.data(), std::streamsize(text.size()));
     return written == std::streamsize(text.size()) ? 0 : -1;

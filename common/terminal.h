@@ -1,7 +1,7 @@
-// What hexbench writes to a terminal: every byte of standard output and standard error passes a
-// filter that shows control characters escaped (common/text.h, terminalEscaped), whatever the
-// message holds. Only the progress line, which redraws itself with carriage returns, writes
-// through the unfiltered stream.
+// What hexbench writes to a terminal: what goes through std::cout and std::cerr passes a filter
+// that shows control characters escaped (common/text.h, terminalEscaped; line feeds and tabs
+// pass), whatever the message holds. Only the progress line, which redraws itself with carriage
+// returns, writes through the unfiltered stream.
 #pragma once
 
 #include <ostream>

@@ -78,7 +78,7 @@ std::string utf8Escaped(const std::string& text) {
   return out;
 }
 
-std::string terminalEscaped(const std::string& text, bool keep_line_breaks) {
+std::string terminalEscaped(const std::string& text, bool keep_line_breaks, bool double_backslashes) {
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
     const std::size_t n = validSequence(text, i);
@@ -87,6 +87,13 @@ std::string terminalEscaped(const std::string& text, bool keep_line_breaks) {
     // terminal may take as the start of an escape sequence (CSI is U+009B).
     const bool c1 = n == 2 && byte == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0;
     const bool control = n == 1 && (byte < 0x20 || byte == 0x7F) && !(keep_line_breaks && (byte == '\n' || byte == '\t'));
+    // A backslash in a name is doubled, so that "\n" written in it is not taken for a line break
+    // shown (a message, and the filter on the terminal, pass text already escaped as it is).
+    if (n == 1 && byte == '\\' && double_backslashes) {
+      out += "\\\\";
+      ++i;
+      continue;
+    }
     if (n > 0 && !c1 && !control) {
       out.append(text, i, n);
       i += n;

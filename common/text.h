@@ -35,8 +35,9 @@ std::string utf8Escaped(const std::string& text);
 
 /// `text` as it may go to a terminal: control characters (C0 but, with `keep_line_breaks`, line
 /// feed and tab; DEL; the C1 controls U+0080..U+009F) and bytes that are not UTF-8 are written
-/// as visible escapes ("\\e", "\\r", "\\n", "\\x9B"), so that no name from a file can move the
-/// cursor, change colours, retitle the window or fake a line of a message.
-std::string terminalEscaped(const std::string& text, bool keep_line_breaks = false);
+/// as visible escapes ("\\e", "\\r", "\\n", "\\x9B"), and (with `double_backslashes`, for a name)
+/// a backslash as two, so that no name from a
+/// file can move the cursor, change colours, retitle the window or fake a line of a message.
+std::string terminalEscaped(const std::string& text, bool keep_line_breaks = false, bool double_backslashes = true);
 
 }  // namespace hexbench

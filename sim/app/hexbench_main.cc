@@ -490,9 +490,14 @@ int checkScenariosCommand(const std::vector<std::string>& paths, const std::stri
   for (const std::string& file : files) names.push_back(hexbench::sim::scenarioNameOf(file));
   std::vector<hexbench::ConfigProblem> name_problems;
   try {
-    hexbench::sim::checkResultNames(out, names, files);
+    hexbench::sim::checkScenarioNames(names, files);
   } catch (const hexbench::ConfigError& e) {
     name_problems = e.problems();
+  }
+  try {
+    hexbench::sim::checkResultNames(out, names, files);
+  } catch (const hexbench::ConfigError& e) {
+    name_problems.insert(name_problems.end(), e.problems().begin(), e.problems().end());
   }
   std::vector<hexbench::sim::ScenarioOutcome> outcomes;
   for (std::size_t i = 0; i < files.size(); ++i) {
@@ -533,7 +538,7 @@ int compareCommand(const std::string& results, const std::string& golden, bool p
     return false;
   };
   for (const std::string& d : differences)
-    if (cells || !isCell(d)) std::cout << d << "\n";
+    if (cells || !isCell(d)) std::cout << hexbench::terminalEscaped(d, false, false) << "\n";  // one line each, whatever a name holds
   if (differences.empty()) {
     std::cout << "no differences beyond tolerance between " << results << " and " << golden << "\n";
     return 0;
@@ -733,8 +738,8 @@ int main(int argc, char** argv) {
     if (fk->parsed() && fk_options.lengths_mm.empty() && fk_options.delta_mm.empty() && fk_options.delta_um.empty())
       throw CLI::RequiredError("--lengths-mm, --delta-mm or --delta-um");
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "hexbench: " << e.what() << "\nRun with --help for usage.\n";
+    if (e.get_exit_code() == 0) return checkedOutput(app.exit(e));  // --help into a closed pipe: 141 too
+    std::cerr << "hexbench: " << hexbench::terminalEscaped(e.what(), false, false) << "\nRun with --help for usage.\n";
     return hexbench::sim::kExitBadInput;
   }
 
@@ -746,7 +751,7 @@ int main(int argc, char** argv) {
       run_options.command_line = command_line;
       return runScenariosCommand(run_options);
     }
-    if (run->parsed() || merge->parsed() || slurm->parsed()) installStopHandlers();
+    if (merge->parsed() || slurm->parsed()) installStopHandlers();
     if (merge->parsed()) {
       hexbench::sim::RunOptions options;
       options.out_dir = merge_out;
@@ -758,13 +763,23 @@ int main(int argc, char** argv) {
         std::cerr << "hexbench merge: " << e.what() << "\n";
         return hexbench::sim::kExitBadInput;
       }
-      return reportOutcomes(outcomes, true);
+      const int merged = reportOutcomes(outcomes, true);
+      if (const int signal_number = hexbench::sim::stopSignal(); signal_number != 0) {
+        std::cerr << "hexbench: stopped by " << signalName(signal_number) << "; the merged result was not written\n";
+        return 128 + signal_number;
+      }
+      return merged;
     }
     if (slurm->parsed()) {
       std::error_code error;
       slurm_options.hexbench = fs::read_symlink("/proc/self/exe", error).string();
       if (error) slurm_options.hexbench = fs::absolute(argv[0]).string();
       const hexbench::sim::SlurmJobs jobs = hexbench::sim::writeSlurmJobs(slurm_options);
+      if (const int signal_number = hexbench::sim::stopSignal(); signal_number != 0) {
+        std::cerr << "hexbench: stopped by " << signalName(signal_number) << " after the scripts in " << jobs.folder
+                  << " were written" << (slurm_options.submit ? " (see squeue for what was submitted)" : "") << "\n";
+        return 128 + signal_number;
+      }
       std::cout << "wrote " << jobs.folder << "/array.sbatch (" << slurm_options.shards << " tasks) and " << jobs.folder
                 << "/merge.sbatch\n";
       if (slurm_options.submit)

@@ -68,19 +68,22 @@ bool writtenByHexbench(const fs::path& folder, const std::string& scenario, std:
   // loses only the files its record names, and anything else in it is the user's.
   std::vector<std::string> named_by_record;
   if (!listed || listed->empty()) {
-    // A marker from before the file list makes the folder hexbench's, but names no file.
+    // A marker from before the file list makes the folder hexbench's; without a record of its
+    // own that names its files, every file in it but the marker is then the user's.
     const bool marked = listed.has_value();
     listed = std::vector<std::string>();
-    if (!fs::is_regular_file(fs::symlink_status(folder / "record.json", error))) return marked;
-    const Json record = Json::parse(readFile((folder / "record.json").string()).value_or(""), nullptr, false);
-    if (!record.is_object()) return marked;
-    const auto versions = record.find("versions");
-    const auto name = record.find("scenario");
-    if (versions == record.end() || !versions->is_object() || versions->find("hexbench") == versions->end() ||
-        name == record.end() || *name != scenario)
-      return marked;
-    named_by_record = {"record.json", "report.md"};
-    if (const auto files = record.find("files"); files != record.end() && files->is_array()) {
+    const Json record = fs::is_regular_file(fs::symlink_status(folder / "record.json", error))
+                            ? Json::parse(readFile((folder / "record.json").string()).value_or(""), nullptr, false)
+                            : Json();
+    const auto versions = record.is_object() ? record.find("versions") : record.end();
+    const auto name = record.is_object() ? record.find("scenario") : record.end();
+    const bool recorded = record.is_object() && versions != record.end() && versions->is_object() &&
+                          versions->find("hexbench") != versions->end() && name != record.end() && *name == scenario;
+    if (!recorded && !marked) return false;
+    if (recorded) named_by_record = {"record.json", "report.md"};
+    if (!recorded) {
+      // names nothing
+    } else if (const auto files = record.find("files"); files != record.end() && files->is_array()) {
       for (const Json& f : *files)
         if (f.is_string()) named_by_record.push_back(f.get<std::string>());
     } else if (const auto tables = record.find("tables"); tables != record.end() && tables->is_array()) {
@@ -177,8 +180,31 @@ std::string randomSuffix() {
 
 }  // namespace
 
+std::vector<std::string> resultFileNames(const ResultSet& results) {
+  std::vector<std::string> names{"report.md", "record.json"};
+  for (const ResultTable& t : results.tables) names.push_back(t.name + ".csv");
+  for (const Plot& p : results.plots) names.insert(names.end(), {p.name + ".png", p.name + ".svg"});
+  for (const TextFile& f : results.files) names.push_back(f.name);
+  return names;
+}
+
 bool isReservedResultName(const std::string& name) {
   return name == "golden" || name.empty() || name[0] == '.' || name.find('/') != std::string::npos;
+}
+
+bool isReservedScenarioName(const std::string& name) {
+  if (isReservedResultName(name)) return true;
+  const auto endsWith = [&](const std::string& tail) {
+    return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  if (endsWith(".slurm") || endsWith(".shards")) return true;
+  // <scenario>.shard-K-of-N
+  const std::size_t at = name.rfind(".shard-");
+  if (at == std::string::npos || at == 0) return false;
+  const std::string rest = name.substr(at + 7);
+  const std::size_t of = rest.find("-of-");
+  const auto digits = [](const std::string& t) { return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos; };
+  return of != std::string::npos && digits(rest.substr(0, of)) && digits(rest.substr(of + 4));
 }
 
 namespace {
@@ -192,6 +218,10 @@ std::optional<fs::path> insideResultFolder(const std::string& out) {
   for (fs::path folder = absolute; !folder.empty(); folder = folder.parent_path()) {
     std::string scenario;
     if (readMarker(folder / kResultMarker, scenario)) return folder;
+    // A result folder that lost its marker: its record.json of hexbench's names its scenario.
+    if (fs::is_regular_file(fs::symlink_status(folder / "record.json", error)) &&
+        writtenByHexbench(folder, folder.filename().string()))
+      return folder;
     if (fs::is_regular_file(fs::symlink_status(folder / ".hexbench-golden", error))) return folder;
     if (folder == folder.root_path()) break;
   }
@@ -210,7 +240,7 @@ void refuseInsideResultFolder(const std::string& out) {
 OutputFolder::OutputFolder(std::string path, bool (*cancelled)()) : path_(std::move(path)) {
   std::error_code error;
   refuseInsideResultFolder(path_);
-  created_folder_ = fs::create_directories(path_, error);
+  const bool created_folder = fs::create_directories(path_, error);
   if (!fs::is_directory(path_)) {
     throw ConfigError({{path_, 0, 0, "", "", "cannot be used as the output folder" +
                                                  (error ? ": " + error.message() : std::string(": not a folder"))}});
@@ -223,7 +253,7 @@ OutputFolder::OutputFolder(std::string path, bool (*cancelled)()) : path_(std::m
                           std::string("cannot be written (") + std::strerror(errno) + "): choose an output folder you can write"}});
     takeLock(cancelled);
   } catch (...) {
-    if (created_folder_) fs::remove(path_, error);  // the empty folder this run made
+    if (created_folder) fs::remove(path_, error);  // the folder this run made, if still empty
     throw;
   }
   // With the lock held, a staging folder of ours belongs to a run that died.
@@ -244,14 +274,20 @@ OutputFolder::OutputFolder(std::string path, bool (*cancelled)()) : path_(std::m
 void OutputFolder::takeLock(bool (*cancelled)()) {
   const std::string lock = (fs::path(path_) / kLockName).string();
   const auto refuse = [&](const std::string& why) { throw ConfigError({{lock, 0, 0, "", "", why}}); };
-  for (;;) {
+  for (int attempt = 0;; ++attempt) {
+    if (attempt == 100) refuse("cannot be opened as the run lock: it keeps vanishing (another program removes it?)");
+    if (cancelled != nullptr && cancelled()) throw StoppedWaiting("stopped while waiting for the run lock " + lock);
     created_lock_ = false;
     lock_fd_ = open(lock.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
     if (lock_fd_ >= 0) created_lock_ = true;
     else if (errno == EEXIST) lock_fd_ = open(lock.c_str(), O_RDWR | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
     if (lock_fd_ < 0) {
       if (errno == ELOOP) refuse("is a symbolic link, not hexbench's run lock; remove it");
-      if (errno == ENOENT) continue;  // removed between the two opens by the run that made it
+      if (errno == ENOENT) {  // the lock file, or the folder, removed meanwhile by a run that made it
+        std::error_code error;
+        fs::create_directories(path_, error);
+        continue;
+      }
       refuse(std::string("cannot open the run lock: ") + std::strerror(errno));
     }
     struct stat opened {};
@@ -266,16 +302,17 @@ void OutputFolder::takeLock(bool (*cancelled)()) {
       if (pread(lock_fd_, text, sizeof text - 1, 0) > 0 && std::strncmp(text, "pid ", 4) == 0)
         holder = " (pid " + std::string(text + 4, std::strcspn(text + 4, "\n")) + ")";
       std::cerr << "hexbench: another run" << holder << " is writing to " << path_ << "; waiting for it to finish\n";
-      // flock returns EINTR when a signal arrives (the handlers are installed without
-      // SA_RESTART): a stop request ends the wait at once.
-      while (flock(lock_fd_, LOCK_EX) != 0) {
-        if (errno != EINTR || (cancelled != nullptr && cancelled())) {
-          const int reason = errno;
+      // Polled, so that a stop request (SIGINT, SIGTERM, SIGHUP) ends the wait within 50 ms,
+      // whenever it arrives (a blocking flock would miss one that came just before it).
+      while (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+        const int reason = errno;
+        if ((reason != EWOULDBLOCK && reason != EINTR) || (cancelled != nullptr && cancelled())) {
           close(lock_fd_);
           lock_fd_ = -1;
-          if (reason == EINTR) throw StoppedWaiting("stopped while waiting for the run lock " + lock + holder);
+          if (reason == EWOULDBLOCK || reason == EINTR) throw StoppedWaiting("stopped while waiting for the run lock " + lock + holder);
           refuse(std::string("cannot take the run lock: ") + std::strerror(reason));
         }
+        usleep(50000);
       }
     }
     // The name may have been removed (and made again) by the run that held it.
@@ -306,16 +343,12 @@ void OutputFolder::takeLock(bool (*cancelled)()) {
 OutputFolder::~OutputFolder() {
   if (lock_fd_ < 0) return;
   // A lock file this run made goes, while the lock is still held (a run waiting on it finds its
-  // name gone and opens it again); so does the output folder this run made, when it is empty.
+  // name gone and opens it again). The output folder stays: another run may be about to use it.
   if (created_lock_) {
     std::error_code error;
     fs::remove(fs::path(path_) / kLockName, error);
   }
   close(lock_fd_);  // releases the lock
-  if (created_folder_) {
-    std::error_code error;
-    if (fs::is_empty(path_, error) && !error) fs::remove(path_, error);
-  }
 }
 
 void OutputFolder::checkNames(const std::vector<std::string>& names, const std::vector<std::string>& sources) const {
@@ -323,6 +356,16 @@ void OutputFolder::checkNames(const std::vector<std::string>& names, const std::
 }
 
 void checkOutputFolderPlace(const std::string& out) { refuseInsideResultFolder(out); }
+
+void checkScenarioNames(const std::vector<std::string>& names, const std::vector<std::string>& sources) {
+  std::vector<ConfigProblem> problems;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (isReservedScenarioName(names[i]) && !isReservedResultName(names[i]))
+      problems.push_back({sources[i], 0, 0, "", "",
+                          "its name " + names[i] + " is one hexbench gives the folders of a study's shards and Slurm scripts "
+                          "(NAME.shard-K-of-N, NAME.slurm, NAME.shards), which its results would replace; rename the file"});
+  if (!problems.empty()) throw ConfigError(problems);
+}
 
 void checkResultNames(const std::string& out, const std::vector<std::string>& names, const std::vector<std::string>& sources) {
   std::vector<ConfigProblem> problems;
@@ -378,10 +421,8 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
   fs::create_directories(staging);
   try {
     // The marker first, with every file the folder will hold: what is not listed is not ours.
-    std::string marker = kMarkerHeader + files.scenario + "\nreport.md\nrecord.json\n";
-    for (const ResultTable& t : files.results->tables) marker += t.name + ".csv\n";
-    for (const Plot& p : files.results->plots) marker += p.name + ".png\n" + p.name + ".svg\n";
-    for (const TextFile& f : files.results->files) marker += f.name + "\n";
+    std::string marker = kMarkerHeader + files.scenario + "\n";
+    for (const std::string& name : resultFileNames(*files.results)) marker += name + "\n";
     writeFileAtomically((staging / kResultMarker).string(), marker);
     for (const TextFile& f : files.results->files) writeFileAtomically((staging / f.name).string(), f.text);
     for (const ResultTable& t : files.results->tables) writeFileAtomically((staging / (t.name + ".csv")).string(), toCsv(t));

@@ -45,8 +45,8 @@ class OutputFolder {
   /// saying so on stderr with the holder's pid) and removes the staging folders a killed run
   /// left. Throws ConfigError when `path` cannot be used as a folder or its lock file is not
   /// hexbench's (a symbolic link, not a regular file, foreign text), and StoppedWaiting when a
-  /// signal interrupts the wait and `cancelled` says stop. A lock file and an output folder this
-  /// run created are removed when it ends (the folder only when empty).
+  /// signal interrupts the wait and `cancelled` says stop. A lock file this run created is removed
+  /// when it ends.
   explicit OutputFolder(std::string path, bool (*cancelled)() = nullptr);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
@@ -73,15 +73,25 @@ class OutputFolder {
 
   std::string path_;
   int lock_fd_ = -1;
-  bool created_lock_ = false, created_folder_ = false;
+  bool created_lock_ = false;
 };
+
+/// The files of a result folder (its marker lists them, and so does its record.json).
+std::vector<std::string> resultFileNames(const ResultSet& results);
 
 /// Names hexbench uses itself in an output folder, which no scenario may take.
 bool isReservedResultName(const std::string& name);
+/// The same for a scenario's name, which also may not be one of the folders hexbench makes for a
+/// scenario's shards and Slurm scripts (<name>.shard-K-of-N, <name>.slurm, <name>.shards).
+bool isReservedScenarioName(const std::string& name);
 
 /// Refuses (ConfigError) an output folder that is, or lies inside, a result or reference folder
 /// of hexbench's (which runs replace as a whole). OutputFolder checks it too.
 void checkOutputFolderPlace(const std::string& out);
+
+/// Refuses (ConfigError, every one) the scenario names isReservedScenarioName reserves for
+/// shards and Slurm scripts; `sources[i]` named `names[i]`.
+void checkScenarioNames(const std::vector<std::string>& names, const std::vector<std::string>& sources);
 
 /// OutputFolder::checkNames for an output folder `out` that need not exist, without its lock
 /// (hexbench check): reserved names, names or paths too long for the file system, duplicates,

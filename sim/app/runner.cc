@@ -40,11 +40,7 @@ std::string recordJson(const Scenario& scenario, const ResultSet& results, const
   record["tables"] = tablesJson(results.tables);
   // Every file of the result folder, so that a folder that lost its marker still says which of
   // its files hexbench wrote.
-  Json files = Json::array({"report.md", "record.json"});
-  for (const ResultTable& t : results.tables) files.push_back(t.name + ".csv");
-  for (const Plot& p : results.plots) files.insert(files.end(), {p.name + ".png", p.name + ".svg"});
-  for (const TextFile& f : results.files) files.push_back(f.name);
-  record["files"] = files;
+  record["files"] = resultFileNames(results);
   record["summary"] = results.summary;
   for (const auto& [key, value] : extra.items()) record[key] = value;
   return recordText(record);
@@ -297,9 +293,11 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
   setStopCheck([] { return stopSignal() != 0; });
   // The folder first (its lock, a killed run's leftovers), then every name it will receive.
   const OutputFolder out(options.out_dir, [] { return stopSignal() != 0; });
-  std::vector<std::string> names;
-  for (const std::string& file : files)
-    names.push_back(options.shards > 0 ? shardFolderName(scenarioNameOf(file), options.shard, options.shards) : scenarioNameOf(file));
+  std::vector<std::string> names, scenario_names;
+  for (const std::string& file : files) scenario_names.push_back(scenarioNameOf(file));
+  checkScenarioNames(scenario_names, files);
+  for (const std::string& name : scenario_names)
+    names.push_back(options.shards > 0 ? shardFolderName(name, options.shard, options.shards) : name);
   out.checkNames(names, files);
   if (options.update_golden) checkGoldenFolder(options.golden_dir, out.path(), names);
   std::vector<ScenarioOutcome> outcomes(files.size());

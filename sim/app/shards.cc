@@ -53,7 +53,7 @@ Shard readShard(const std::string& folder) {
     refuse(path, "shard", json["shard"].dump() + "/" + json["shards"].dump(), "is damaged: no such shard");
   if (json["rows_checksum"] != Json(rowsChecksum(json["rows"])))
     refuse(path, "rows_checksum", describe(json["rows_checksum"]),
-           "does not match its rows (" + rowsChecksum(json["rows"]) + "): the shard was changed after hexbench wrote it");
+           "does not match its rows: the shard was changed after hexbench wrote it");
   return {folder, std::move(json)};
 }
 
@@ -144,7 +144,13 @@ ScenarioOutcome mergeShards(const std::vector<std::string>& folders, const RunOp
   Json merged = Json::array();
   for (const auto& [k, s] : by_index) merged.push_back(s->folder);
   o.warnings = out.write({o.name, reportDescription(scenario), recordJson(scenario, results, options.command_line, {{"merged_from", merged}}),
-                          &results, plotHeading(scenario)});
+                          &results, plotHeading(scenario)},
+                         [] { return stopSignal() != 0; });
+  if (stopSignal() != 0) {  // nothing was replaced
+    o.interrupted = true;
+    o.summary = "not written: the merge was stopped";
+    return o;
+  }
   o.ok = true;
   o.summary = results.fullSummary() + " (merged from " + std::to_string(count) + " shards)";
   o.solves = results.solves;

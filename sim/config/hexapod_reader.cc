@@ -28,10 +28,10 @@ const Range kPayloadMass_kg = Range::physical(0.0, kMaxMass_kg, "0 for none, at 
 const Range kBodyMass_kg =
     Range::physical(1e-3, kMaxMass_kg, "every body of the structure has mass, which its modes need; at least 1 g");
 const Range kInertia_kg_m2 = Range::physical(0.0, kMaxInertia_kg_m2, "at most 1e6 kg m2");
-const Range kStiffness_N_per_m =
-    Range::physical(1e4, kMaxStiffness_N_per_m, "a flexure hinge or a leg between 10 N/mm and 1e13 N/m");
-const Range kRotationalStiffness_Nm_per_rad =
-    Range::physical(1e-2, kMaxRotationalStiffness_Nm_per_rad, "a flexure's or a servo's between 0.01 and 1e9 N m/rad");
+const Range kBodyInertia_kg_m2 =
+    Range::physical(1e-6, kMaxInertia_kg_m2, "a platform's, at least 1e-6 kg m2 (its rotations need inertia) and at most 1e6");
+const Range& kStiffness_N_per_m = kHingeStiffnessRange_N_per_m;
+const Range& kRotationalStiffness_Nm_per_rad = kRotationalStiffnessRange_Nm_per_rad;
 const Range kStress_MPa = Range::physical(1.0, 1e5, "a stress of a metal part between 1 MPa and 100 GPa");
 const Range kArea_mm2 = Range::physical(1e-4, 1e6, "a cross-section between 1e-4 mm2 and 1 m2");
 const Range kLead_mm = Range::physical(0.01, 100.0, "a screw's lead between 0.01 and 100 mm");
@@ -47,7 +47,7 @@ RigidBodyConfig readBody(YamlDocument& document, YamlMap map, bool massless_allo
   const std::size_t before = document.problems().size();
   body.mass = map.quantity("mass_kg", massless_allowed ? kPayloadMass_kg : kBodyMass_kg);
   body.center_of_mass = map.vector3("center_of_mass_mm", kPosition_mm);
-  body.principal_inertia = map.vector3("principal_inertia_kg_m2", kInertia_kg_m2);
+  body.principal_inertia = map.vector3("principal_inertia_kg_m2", massless_allowed ? kInertia_kg_m2 : kBodyInertia_kg_m2);
   map.finish();
   if (document.problems().size() != before) return body;
   const Eigen::Vector3d& I = body.principal_inertia;
@@ -210,7 +210,7 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
       }
     }
   }
-  take("rotation_limit_deg", Range::physical(0.01, 30.0, "a flexure's stop between 0.01 and 30 deg"), in.limit, !own);
+  take("rotation_limit_deg", kStopAngleRange_deg, in.limit, !own);
   // The FEA stress is at the stop the file gives with it; a leg that moves only its stop keeps
   // the shared anchor (its stresses at a given bend do not change).
   if (!own || map.has(kStressKeys[0])) in.anchor_angle = in.limit;
@@ -453,6 +453,14 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   HexapodConfig c;
   c.source = document.file();
 
+  // A scenario given where a hexapod belongs: said once, with what to do.
+  if (root.has("kind") && !root.has("geometry")) {
+    document.addProblem(root.markOf("kind"), root.pathOf("kind"), "",
+                        "this is a scenario file, not a hexapod (it has kind and no geometry); give the hexapod file it "
+                        "names in its hexapod:");
+    root.claimAll();
+    return c;
+  }
   const int version = root.integer("schema_version", Range::closed(1, 1e6));
   if (version != 0 && version != kHexapodSchemaVersion)
     document.addProblem(root.markOf("schema_version"), root.pathOf("schema_version"), std::to_string(version),

@@ -16,6 +16,16 @@ namespace hexbench::sim {
 inline constexpr double kMaxStiffness_N_per_m = 1e13;              // hinge axial and shear, actuator
 inline constexpr double kMaxRotationalStiffness_Nm_per_rad = 1e9;  // hinge bending, torsion, stop
 
+/// The ranges of a real hinge, which the hexapod file and the studies of hinges share.
+inline const Range kHingeStiffnessRange_N_per_m =
+    Range::physical(1e4, kMaxStiffness_N_per_m, "a flexure hinge or a leg between 10 N/mm and 1e13 N/m");
+inline const Range kRotationalStiffnessRange_Nm_per_rad =
+    Range::physical(1e-2, kMaxRotationalStiffness_Nm_per_rad, "a flexure's or a servo's between 0.01 and 1e9 N m/rad");
+inline const Range kStopAngleRange_deg = Range::physical(0.01, 30.0, "a flexure's stop between 0.01 and 30 deg");
+/// The ranges of a commanded move (Table 3's kinds and studies).
+inline const Range kMoveRange_mm = Range::physical(1e-4, 1e3, "a move between 0.1 um and 1 m");
+inline const Range kTiltRange_deg = Range::physical(1e-6, 45.0, "a tilt between 1e-6 and 45 deg");
+
 /// Reads `path`. Throws ConfigError listing every problem in the file.
 HexapodConfig loadHexapodConfig(const std::string& path);
 

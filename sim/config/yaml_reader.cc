@@ -148,8 +148,10 @@ constexpr std::size_t kMaxYamlDepth = 200;
 
 struct Walk {
   std::vector<YAML::Node> ancestors;
-  std::unordered_map<int, std::size_t> size_at;  // the values under each node walked, by its mark's offset
+  // The values under each node walked and the levels it holds, by its mark's offset.
+  std::unordered_map<int, std::pair<std::size_t, std::size_t>> size_at;
   std::size_t expanded = 0;                      // values repeated through aliases
+  std::size_t height = 0;  // the deepest level reached by the last node walked, from the root
   std::string problem;
   YAML::Mark where;
 };
@@ -165,14 +167,21 @@ std::optional<std::size_t> walkable(const YAML::Node& node, Walk& walk) {
     }
   const int at = node.Mark().pos;
   if (const auto seen = walk.size_at.find(at); at >= 0 && seen != walk.size_at.end()) {
-    walk.expanded += seen->second;
+    // Met again through an alias: its levels count from here (aliases nest deeper too).
+    if (walk.ancestors.size() + seen->second.second > kMaxYamlDepth) {
+      walk.problem = "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep (through aliases)";
+      walk.where = node.Mark();
+      return std::nullopt;
+    }
+    walk.expanded += seen->second.first;
     if (walk.expanded > kMaxAliasExpansion) {
       walk.problem = "its aliases repeat more than " + std::to_string(kMaxAliasExpansion) +
                      " values (aliases repeated inside aliases?)";
       walk.where = node.Mark();
       return std::nullopt;
     }
-    return seen->second;
+    walk.height = std::max(walk.height, walk.ancestors.size() + seen->second.second);
+    return seen->second.first;
   }
   if (walk.ancestors.size() >= kMaxYamlDepth) {
     walk.problem = "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep";
@@ -181,15 +190,22 @@ std::optional<std::size_t> walkable(const YAML::Node& node, Walk& walk) {
   }
   std::size_t size = 1;
   walk.ancestors.push_back(node);
+  const std::size_t depth = walk.ancestors.size();
+  std::size_t deepest = depth;  // the deepest level under this node, counted from the root
   const bool map = node.IsMap();
   for (auto it = node.begin(); it != node.end(); ++it) {
+    walk.height = depth;  // a scalar child adds no level
     const std::optional<std::size_t> first = walkable(map ? it->first : *it, walk);
+    deepest = std::max(deepest, walk.height);
+    walk.height = depth;
     const std::optional<std::size_t> second = !first ? std::nullopt : map ? walkable(it->second, walk) : std::optional<std::size_t>(0);
     if (!second) return std::nullopt;
     size += *first + *second;
+    deepest = std::max(deepest, walk.height);
   }
   walk.ancestors.pop_back();
-  if (at >= 0) walk.size_at.emplace(at, size);
+  walk.height = deepest;
+  if (at >= 0) walk.size_at.emplace(at, std::make_pair(size, deepest - depth + 1));
   return size;
 }
 
@@ -292,6 +308,13 @@ YAML::Node YamlDocument::resolveIncludes(const YAML::Node& node, const std::stri
   }
   namespace fs = std::filesystem;
   const fs::path target = fs::path(file).parent_path() / include_value.Scalar();
+  // Only a YAML file is included: a file of another kind (include: /etc/passwd) is not read at all,
+  // so nothing of it can appear in a message.
+  if (target.extension() != ".yaml" && target.extension() != ".yml") {
+    addProblemIn(file, include_value.Mark(), include_path, include_value.Scalar(),
+                 "includes only a .yaml or .yml file (a hexapod description or a part of one)");
+    return rebuilt;
+  }
   const std::string target_name = target.lexically_normal().string();
   const std::string target_id = canonical(target_name);
   for (std::size_t i = 0; i < stack.size(); ++i) {

@@ -11,6 +11,7 @@
 #include "common/paper.h"
 #include "common/text.h"
 #include "common/units.h"
+#include "sim/config/hexapod_reader.h"
 #include "sim/kinds/kinds.h"
 #include "sim/report/plot.h"
 #include "sim/kinds/moves.h"
@@ -492,8 +493,8 @@ ScenarioKind hingeSweepKind() {
             const int points = parameters.integer("points", Range::closed(2, 200));
             const std::string spacing = parameters.choice("spacing", {"linear", "log"});
             const std::string payload = parameters.choice("payload", {"on", "off", "both"});
-            const double translation = parameters.quantity("translation_mm", Range::physical(1e-4, 1e3, "a move between 0.1 um and 1 m"));
-            const double rotation = parameters.quantity("rotation_deg", Range::physical(1e-6, 45, "a tilt between 1e-6 and 45 deg"));
+            const double translation = parameters.quantity("translation_mm", kMoveRange_mm);
+            const double rotation = parameters.quantity("rotation_deg", kTiltRange_deg);
             std::vector<Sweep> sweeps;
             for (YamlMap& entry : parameters.mapList("sweep")) {
               Sweep sweep;
@@ -528,8 +529,8 @@ ScenarioKind hingeSweepKind() {
                 const std::string unit = rotational ? "_Nm_per_rad" : "_N_per_m";
                 to_key = "to" + unit;
                 // The hexapod file's own ranges of these stiffnesses (sim/config/hexapod_reader.cc).
-                const Range range = rotational ? Range::physical(1e-2, 1e9, "a flexure's between 0.01 and 1e9 N m/rad")
-                                               : Range::physical(1e4, 1e13, "a flexure hinge between 10 N/mm and 1e13 N/m");
+                const Range range = rotational ? kRotationalStiffnessRange_Nm_per_rad
+                                               : kHingeStiffnessRange_N_per_m;
                 from = entry.quantity("from" + unit, range);
                 to = entry.quantity("to" + unit, range);
                 sweep.absolute = true;

@@ -49,8 +49,7 @@ class ModesJob : public ScenarioJob {
     const StaticSolution s = workspace.solve(model.motorAngles(pose, true), pose);
     ResultSet result;
     tally(result, workspace);
-    // No equilibrium, or an unstable one: no modes. Every table says why and has no numbers, and
-    // the run counts it with the solves that did not converge (its results are not numbers).
+    // No equilibrium, or an unstable one: no modes. Every table says why and has no numbers.
     const auto noModes = [&](const std::string& why, const std::string& summary) {
       for (ResultTable t : {modeTable(), massTable(), responseTable()}) {
         std::vector<Cell> cells;
@@ -72,7 +71,8 @@ class ModesJob : public ScenarioJob {
     try {
       modal = modalAnalysis(workspace.linearize(), length);
     } catch (const UnstableEquilibrium& e) {
-      ++result.failed_solves;
+      // A finding about the structure (it buckles under its load), not a failed solve: every row
+      // says it, with no numbers.
       return noModes(std::string("no modes: ") + e.what(), std::string("no modes: ") + e.what());
     }
     ModalDamping damping;

@@ -876,8 +876,8 @@ std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
     }
   }
   if (moves) {
-    s.translation = parameters.optionalQuantity("translation_mm", Range::physical(1e-4, 1e3, "a move between 0.1 um and 1 m")).value_or(6e-3);
-    s.rotation = parameters.optionalQuantity("rotation_deg", Range::physical(1e-6, 45, "a tilt between 1e-6 and 45 deg")).value_or(0.6 * kDeg);
+    s.translation = parameters.optionalQuantity("translation_mm", kMoveRange_mm).value_or(6e-3);
+    s.rotation = parameters.optionalQuantity("rotation_deg", kTiltRange_deg).value_or(0.6 * kDeg);
   }
   if (chosen("lateral_stiffness")) s.push = parameters.optionalQuantity("push_N", Range::physical(1e-3, 1e7, "a push between 1 mN and 10 MN")).value_or(1000.0);
   s.metrics = metricsOf(s.groups);

@@ -7,6 +7,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "hinge_model/notch_design.h"
+#include "sim/config/hexapod_reader.h"
 #include "sim/kinds/kinds.h"
 #include "sim/report/plot.h"
 
@@ -147,12 +148,12 @@ ScenarioKind notchDesignKind() {
             // Targets default to the hexapod file's hinge: its stiffness and its stop.
             const hinge::HingeModel& hinge = in.context.hexapod.hinge;
             NotchDesignParameters p;
-            p.target.bending_stiffness = in.parameters.optionalQuantity("bending_stiffness_Nm_per_rad", Range::physical(1e-2, 1e9, "a flexure's between 0.01 and 1e9 N m/rad"))
+            p.target.bending_stiffness = in.parameters.optionalQuantity("bending_stiffness_Nm_per_rad", kRotationalStiffnessRange_Nm_per_rad)
                                              .value_or(hinge.parameters().stiffness(hinge::kBendX, hinge::kBendX));
-            p.target.axial_stiffness = in.parameters.optionalQuantity("axial_stiffness_N_per_m", Range::physical(1e4, 1e13, "a flexure hinge between 10 N/mm and 1e13 N/m"))
+            p.target.axial_stiffness = in.parameters.optionalQuantity("axial_stiffness_N_per_m", kHingeStiffnessRange_N_per_m)
                                            .value_or(hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial));
             p.target.stop_angle =
-                in.parameters.optionalQuantity("stop_angle_deg", Range::physical(0.01, 30, "a flexure's stop between 0.01 and 30 deg")).value_or(hinge.parameters().stop.limit());
+                in.parameters.optionalQuantity("stop_angle_deg", kStopAngleRange_deg).value_or(hinge.parameters().stop.limit());
             p.target.required_safety =
                 in.parameters.optionalQuantity("required_safety_factor", Range::physical(1.0, 100, "a safety factor between 1 and 100")).value_or(hinge::kRequiredSafetyFactor);
             const char* bound_keys[6] = {"radius_min_mm", "radius_max_mm", "thickness_min_mm",

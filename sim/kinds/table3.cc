@@ -10,6 +10,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "kinematics/limits.h"
+#include "sim/config/hexapod_reader.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/moves.h"
 #include "sim/model/compensation.h"
@@ -413,8 +414,8 @@ ScenarioKind table3Kind() {
           "the paper's Table 3: 6 mm and 0.6 deg moves on each axis, with and without payload, solved in the compliant "
           "model, with and without the passive-spiral correction",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
-            const double translation = in.parameters.quantity("translation_mm", Range::physical(1e-4, 1e3, "a move between 0.1 um and 1 m"));
-            const double rotation = in.parameters.quantity("rotation_deg", Range::physical(1e-6, 45, "a tilt between 1e-6 and 45 deg"));
+            const double translation = in.parameters.quantity("translation_mm", kMoveRange_mm);
+            const double rotation = in.parameters.quantity("rotation_deg", kTiltRange_deg);
             const double elevation =
                 in.parameters.optionalQuantity("elevation_deg", Range::closed(0, 90)).value_or(90 * kDeg);
             if (!in.clean()) return nullptr;

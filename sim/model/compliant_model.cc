@@ -742,10 +742,16 @@ StaticSolution ModelWorkspace::solve(const kinematics::Vector6d& motor_angles, c
     s.last_step = (lambda * step).cwiseAbs().maxCoeff();
     fresh = false;
   }
-  } catch (const std::exception& e) {
+  } catch (const SimTK::Exception::Base& e) {
+    // Simbody's text is "SimTK Exception thrown at FILE:LINE:" and then the message.
+    std::string why = e.what();
+    why = why.substr(why.find('\n') == std::string::npos ? 0 : why.find('\n') + 1);
+    why = why.substr(why.find_first_not_of(" \t") == std::string::npos ? 0 : why.find_first_not_of(" \t"));
+    why = why.substr(0, why.find('\n'));
+    // (A NaN in a state is what has been seen; said in words, as no output writes nan.)
+    if (why.find("NaN") != std::string::npos) why = "Simbody refused a state whose numbers are not finite";
     w.setUnknowns(x);
-    return fail(StaticStatus::kNonFinite, "the model cannot be evaluated at an iterate (" + std::string(e.what()).substr(0, std::string(e.what()).find('.')) +
-                                              ")" + farFromLinear());
+    return fail(StaticStatus::kNonFinite, "the model cannot be evaluated at an iterate (" + why + ")" + farFromLinear());
   }
   s.pose = poseOf(m.platform, w.state);
   // The motor holds what the screw pin's generalized residual force would otherwise accelerate.

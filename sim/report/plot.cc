@@ -109,8 +109,8 @@ std::string gnuplotString(const std::string& text) {
     if (c == '\n') {
       endRun();
       parts.push_back("\"\\n\"");
-    } else if (c == '\'' || c == '"' || c == '\\') {
-      escape(byte);
+    } else if (c == '\'' || c == '"' || c == '\\' || c == '<' || c == '|') {
+      escape(byte);  // (< and |: no literal piece of a text may look like a pipe)
     } else if (byte < 0x20 || byte == 0x7f) {  // shown as \xNN: the backslash escaped, the rest text
       escape('\\');
       char hex[8];
@@ -146,12 +146,26 @@ std::string gnuplotDataLabel(const std::string& text) {
   return out + "\"";
 }
 
+namespace {
+
+// Whether a string literal's text would be a pipe as a file name: '<' or '|' first, after blanks.
+bool startsAPipe(const std::string& text) {
+  const std::size_t first = text.find_first_not_of(" \t");
+  return first != std::string::npos && (text[first] == '<' || text[first] == '|');
+}
+
+}  // namespace
+
 std::string uninertPart(const std::string& script) {
   // Outside strings, the ways a gnuplot script reaches a shell or evaluates text: backquotes,
   // macros (@name), a command line starting with '!', and the commands and functions that run
   // or load text. Double-quoted strings may hold escapes but never a backquote (gnuplot would
   // run it). Single-quoted strings are inert.
-  static const char* const kWords[] = {"system", "shell", "eval", "load", "call", "pipe", "popen", "cd", "save"};
+  // gnuplot takes a command or function by any abbreviation down to its shortest form
+  // (sy$stem, l$oad): each entry is the full word and how short it may get.
+  static const std::pair<const char*, std::size_t> kWords[] = {{"system", 2}, {"shell", 2},  {"evaluate", 4}, {"load", 1},
+                                                               {"call", 2},   {"save", 2},   {"cd", 2},       {"import", 2},
+                                                               {"pipe", 4},   {"popen", 5}};
   bool line_start = true;
   for (std::size_t i = 0; i < script.size();) {
     const char c = script[i];
@@ -170,6 +184,8 @@ std::string uninertPart(const std::string& script) {
       // The next quote ends it (a doubled quote is two strings to this gate: inert either way).
       const std::size_t close = script.find_first_of("'\n", i + 1);
       if (close != std::string::npos && script[close] == '\n') return "a single-quoted string that does not end on its line";
+      if (close != std::string::npos && startsAPipe(script.substr(i + 1, close - i - 1)))
+        return "a string starting with '<' or '|' (gnuplot opens such a file name through a shell)";
       if (close == std::string::npos) return "a single-quoted string that does not end on its line";
       if (script.find('"', i + 1) < close) return "a double quote inside a single-quoted string";
       i = close + 1;
@@ -184,6 +200,8 @@ std::string uninertPart(const std::string& script) {
         if (script[at] == '\\') ++at;
       }
       if (at >= script.size() || script[at] != '"') return "a double-quoted string that does not end on its line";
+      if (startsAPipe(script.substr(i + 1, at - i - 1)))
+        return "a string starting with '<' or '|' (gnuplot opens such a file name through a shell)";
       i = at + 1;
       continue;
     }
@@ -193,8 +211,9 @@ std::string uninertPart(const std::string& script) {
       std::size_t end = i;
       while (end < script.size() && (std::isalnum(static_cast<unsigned char>(script[end])) || script[end] == '_')) ++end;
       const std::string word = script.substr(i, end - i);
-      for (const char* forbidden : kWords)
-        if (word == forbidden) return "the command or function '" + word + "'";
+      for (const auto& [full, shortest] : kWords)
+        if (word.size() >= shortest && std::string(full).compare(0, word.size(), word) == 0)
+          return "the command or function '" + word + "' (" + full + ")";
       i = end;
       continue;
     }

@@ -36,8 +36,9 @@ PlotOutcome renderPlot(const Plot& plot, const std::string& folder, const std::s
 inline constexpr const char* kPlotColours[] = {"#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#000000"};
 
 /// `text` as an inert gnuplot string expression: single-quoted pieces (no backquote, macro or
-/// escape is processed there) joined by "'" and "\n" where the text has a quote or a line
-/// break, other control characters and bytes that are not UTF-8 shown as \xNN. Every text a script holds that a kind did not write itself
+/// escape is processed there) joined by double-quoted octal escapes ("\047") of the characters
+/// that may not stand in them (quotes, backslash, < and |) and by "\n" for a line break; other
+/// control characters and bytes that are not UTF-8 are shown as \xNN. Every text a script holds that a kind did not write itself
 /// (names, labels, keys, units from a file) goes through it.
 std::string gnuplotString(const std::string& text);
 
@@ -46,8 +47,10 @@ std::string gnuplotString(const std::string& text);
 std::string gnuplotDataLabel(const std::string& text);
 
 /// What in a gnuplot script could run a program or expand text (a backquote or macro outside a
-/// single-quoted string, a backquote in a double-quoted one, a '!' command line, system, eval,
-/// load, call, shell, ...), or empty when there is nothing. renderPlot refuses such a script.
+/// single-quoted string, a backquote or a quote in a double-quoted one, a '!' command line, a
+/// string starting with '<' or '|', which gnuplot would open through a shell as a file name,
+/// system, evaluate, load, call, shell, save, cd, import by any abbreviation), or empty when there
+/// is nothing. renderPlot refuses such a script.
 std::string uninertPart(const std::string& script);
 
 /// Whether some line of plot data is a point: at least two numeric fields, each finite (fields in

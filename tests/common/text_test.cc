@@ -36,6 +36,7 @@ TEST(Text, TerminalEscapedShowsEveryControlCharacter) {
   EXPECT_EQ(terminalEscaped("a\rb\nc\td", true), "a\\rb\nc\td");
   EXPECT_EQ(terminalEscaped("csi\xc2\x9b" "31m nbsp\xc2\xa0 \xff"), "csi\\xC2\\x9B31m nbsp\xc2\xa0 \\xFF");
   EXPECT_EQ(terminalEscaped("r\xc3\xa9sultat \xf0\x9f\x94\xad"), "r\xc3\xa9sultat \xf0\x9f\x94\xad");
+  EXPECT_EQ(terminalEscaped("a\\nb"), "a\\\\nb");  // a backslash is told from an escape
 }
 
 }  // namespace

@@ -170,6 +170,11 @@ TEST(Cli, AnOutputFolderInsideAResultFolderOrUnwritableIsRefused) {
     }
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "res" / "stiffness" / "deeper"));
+  // Also when the result folder lost its marker (its record.json says whose it is).
+  std::filesystem::remove(dir / "res" / "stiffness" / ".hexbench-result");
+  const CommandRun markerless = hexbench::testing::runHexbench({"run", scenario, "--out", (dir / "res" / "stiffness" / "sub").string()});
+  EXPECT_EQ(markerless.exit_code, 2) << markerless.output;
+  EXPECT_THAT(markerless.output, HasSubstr("a folder hexbench writes and replaces as a whole"));
   // Read-only: a read-only tmpfs as root (who may write anything else), a folder of mode 555 otherwise.
   const std::filesystem::path ro = dir / "ro";
   std::filesystem::create_directories(ro);

@@ -535,6 +535,45 @@ TEST_F(Runner, AFolderThatLostItsMarkerLosesOnlyWhatItsRecordNames) {
   }
 }
 
+// A marker from before the file list, without a record naming the files: the folder is
+// hexbench's, but every file in it other than the marker is the user's (the review found that
+// such a folder was deleted whole).
+TEST_F(Runner, AFolderWithAnOldMarkerAndNoRecordKeepsTheUsersFiles) {
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  fs::create_directories(dir_ / "out" / "stiffness");
+  std::ofstream(dir_ / "out" / "stiffness" / kResultMarker) << "written by hexbench: scenario stiffness\n";
+  std::ofstream(dir_ / "out" / "stiffness" / "notes.txt") << "mine";
+  try {
+    runScenarios({scenario("stiffness.yaml")}, options);
+    FAIL() << "replaced a folder holding the user's notes";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("it holds notes.txt, which hexbench did not write"));
+  }
+  EXPECT_EQ(readText(dir_ / "out" / "stiffness" / "notes.txt"), "mine");
+}
+
+// A scenario may not take the name of a study's shard or Slurm folder, which its results would
+// replace (a hostile pass replaced a shard with stiffness results).
+TEST_F(Runner, AScenarioCannotTakeTheNameOfAShardOrSlurmFolder) {
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  for (const char* name : {"mc.shard-1-of-2.yaml", "mc.slurm.yaml", "mc.shards.yaml"}) {
+    fs::copy_file(scenario("stiffness.yaml"), dir_ / name, fs::copy_options::overwrite_existing);
+    try {
+      runScenarios({(dir_ / name).string()}, options);
+      ADD_FAILURE() << name << " was run";
+    } catch (const ConfigError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("is one hexbench gives the folders of a study's shards and Slurm scripts")) << name;
+    }
+  }
+  const std::string fine = write("mc.shard-x-of-2.yaml", "schema_version: 1\nkind: stiffness\nhexapod: " +
+                                                            (kSource / "scenarios/hexapod.yaml").string() +
+                                                            "\nparameters: {point_mm: [0, 0, 0]}\n");  // not a shard's name
+  const auto outcomes = runScenarios({fine}, options);
+  EXPECT_TRUE(outcomes[0].ok) << outcomes[0].summary;
+}
+
 TEST_F(Runner, TheOutputFolderBelongsToTheUser) {
   RunOptions options;
   options.out_dir = (dir_ / "out").string();

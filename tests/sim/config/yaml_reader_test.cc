@@ -213,6 +213,22 @@ TEST(YamlReader, APlainTableFarAboveAMillionValuesIsNoAliasBomb) {
   EXPECT_THAT(many.problems()[0].message, HasSubstr("its aliases repeat more than 1000000 values"));
 }
 
+// Aliases nest too: each level below an alias counts where the alias stands (a review found
+// 95 anchors of 199 levels, each holding the one before, passing a 200-level limit).
+TEST(YamlReader, NestingThroughAliasesCountsEveryLevel) {
+  std::string text;
+  for (int a = 0; a < 3; ++a) {
+    text += "a" + std::to_string(a) + ": &a" + std::to_string(a) + " ";
+    for (int k = 0; k < 90; ++k) text += "[";
+    text += a == 0 ? "1" : "*a" + std::to_string(a - 1);
+    for (int k = 0; k < 90; ++k) text += "]";
+    text += "\n";
+  }
+  const YamlDocument doc = YamlDocument::parse(text, "deep.yaml");
+  ASSERT_EQ(doc.problems().size(), 1u) << text.size();
+  EXPECT_THAT(doc.problems()[0].message, HasSubstr("nested more than 200 levels deep (through aliases)"));
+}
+
 // !!str makes a string, and a literal below what a double holds is refused, not made 0.
 TEST(YamlReader, TaggedStringsAndUnderflowsAreNotNumbers) {
   YamlDocument doc = YamlDocument::parse("a_mm: !!str 5\nb_mm: 1e-400\nc_mm: -2e-320\nd_mm: !!float 5\ne_mm: !foo 5\n", "t.yaml");
@@ -324,7 +340,14 @@ TEST_F(YamlIncludes, AnIncludedFileThatIsNotYamlIsSaidWhereItIsIncludedWithoutIt
   write("junk.yaml", "a: [1, 2\n");
   write("notes.txt", "the secret text\n");
   write("list.txt", "- the secret item\n");
-  for (const char* name : {"junk.yaml", "notes.txt", "list.txt"}) {
+  write("notes.yaml", "the secret text\n");
+  write("list.yaml", "- the secret item\n");
+  for (const char* name : {"notes.txt", "passwd"}) {  // not YAML by name: not read at all
+    const std::string top = write("top.yaml", "x_mm: 1\ninclude: " + std::string(name) + "\n");
+    EXPECT_THAT(messages(YamlDocument::load(top)),
+                ElementsAre(top + ":2:10: include = " + name + ": includes only a .yaml or .yml file (a hexapod description or a part of one)"));
+  }
+  for (const char* name : {"junk.yaml", "notes.yaml", "list.yaml"}) {
     const std::string top = write("top.yaml", "x_mm: 1\ninclude: " + std::string(name) + "\n");
     const std::vector<std::string> m = messages(YamlDocument::load(top));
     ASSERT_EQ(m.size(), 1u) << name;

@@ -186,6 +186,11 @@ TEST_P(RangeEnds, EveryKeyAtBothEndsRunsOrIsRefusedNeverAnInternalError) {
       ++tried;
       ++codes[code];
       EXPECT_NE(code, 1) << probe.kind << ": " << path << " = " << value << " " << read.unit << ": " << why;
+      // An end of the range is inside it: the key's own range check never refuses it (another
+      // check across keys may).
+      if (code == 2) {
+        EXPECT_EQ(why.find(path + " = " + value + ": must be"), std::string::npos) << probe.kind << ": " << why;
+      }
     }
   }
   std::string summary;

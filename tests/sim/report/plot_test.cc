@@ -113,12 +113,16 @@ TEST(Plot, ADataLabelStaysOneFieldOfItsLine) {
 TEST(Plot, TheGateRefusesWhatCouldRunOrExpandText) {
   EXPECT_EQ(uninertPart("set title 'a `b` @c system(1)'\nplot 'DATA' using 1:2 title \"x\\n\"\n"), "");
   EXPECT_EQ(uninertPart("set title TITLE\nset key 'it''s'\n"), "");
+  EXPECT_EQ(uninertPart("set key samplen 2\nset style fill solid\nplot 'DATA' title " + gnuplotString("<1 um | x") + "\n"), "");
   // A quote inside a string of the other kind: gnuplot's macro scanner miscounts it.
   EXPECT_EQ(uninertPart("x = 'a'.\"'\".'@M'\n"), "a single quote inside a double-quoted string");
   EXPECT_EQ(uninertPart("x = 'a\"b'\n"), "a double quote inside a single-quoted string");
   for (const char* bad : {"set title \"`id`\"\n", "set title `id`\n", "set title @M\n", "!id\n", "  !id\n",
                           "x = system('id')\n", "eval 'x'\n", "load 'f'\n", "call 'f'\n", "set title 'open\n",
-                          "set title \"open\n", "shell\n"})
+                          "set title \"open\n", "shell\n",
+                          // abbreviations, the full evaluate, and file names that are pipes
+                          "sys 'id'\n", "syst('id')\n", "lo 'f'\n", "ca 'f'\n", "evaluate 'x'\n", "sa 'f'\n",
+                          "set output '| id'\n", "set print '|id'\n", "plot '< id' using 1:2\n", "plot \"<id\"\n"})
     EXPECT_NE(uninertPart(bad), "") << bad;
   const PlotOutcome refused = renderPlot(line("0 0\n1 1\n", "set title \"`touch X`\"\nplot 'DATA' using 1:2\n"), "/nonexistent");
   EXPECT_EQ(refused.status, PlotOutcome::Status::kFailed);
