@@ -12,11 +12,12 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -110,8 +111,19 @@ std::string number(double value, bool whole) {
   return text;
 }
 
-// "inf" or "nan" as a word anywhere a person or a program reads results.
-const std::regex kNonFinite("(^|[^A-Za-z_])(-?inf|-?nan|infinity)([^A-Za-z_]|$)", std::regex::icase);
+// Where "inf", "infinity" or "nan" stands as a word (any case) in `text`, or npos. (Not
+// std::regex: GCC 12 warns inside <regex> in the sanitizer build, which builds with -Werror.)
+std::size_t nonFiniteWord(const std::string& text) {
+  const auto letter = [&](std::size_t i) { return i < text.size() && (std::isalpha(static_cast<unsigned char>(text[i])) || text[i] == '_'); };
+  std::string lower = text;
+  for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* word : {"infinity", "inf", "nan"}) {
+    const std::size_t n = std::strlen(word);
+    for (std::size_t at = lower.find(word); at != std::string::npos; at = lower.find(word, at + 1))
+      if ((at == 0 || !letter(at - 1)) && !letter(at + n)) return at;
+  }
+  return std::string::npos;
+}
 
 // What a run of `text` ends with: 0, 2 or 4 as the runner would say, or 1 with the reason.
 int runOf(const std::string& text, const std::string& name, std::string& why) {
@@ -123,9 +135,7 @@ int runOf(const std::string& text, const std::string& name, std::string& why) {
       all += toCsv(t);
       all += t.notes + "\n";
     }
-    std::smatch found;
-    if (std::regex_search(all, found, kNonFinite)) {
-      const std::size_t at = std::size_t(found.position(0));
+    if (const std::size_t at = nonFiniteWord(all); at != std::string::npos) {
       why = "an output holds inf or nan: ..." + all.substr(at < 150 ? 0 : at - 150, 300) + "...";
       return 1;
     }
@@ -189,7 +199,8 @@ TEST_P(RangeEnds, EveryKeyAtBothEndsRunsOrIsRefusedNeverAnInternalError) {
       // An end of the range is inside it: the key's own range check never refuses it (another
       // check across keys may).
       if (code == 2) {
-        EXPECT_EQ(why.find(path + " = " + value + ": must be"), std::string::npos) << probe.kind << ": " << why;
+        EXPECT_EQ(why.find(path + " = " + value + ": " + read.range.describe(read.unit)), std::string::npos)
+            << probe.kind << ": " << why;
       }
     }
   }
