@@ -535,12 +535,19 @@ std::vector<std::string> ownedGoldenFiles(const fs::path& folder, const std::str
       if (!line.empty()) listed.push_back(line);
   }
   const auto isListed = [&](const std::string& name) { return std::find(listed.begin(), listed.end(), name) != listed.end(); };
-  // A tolerance file as hexbench writes it: its header line.
+  // A tolerance file as hexbench writes it: one of the headers parseTolerances reads, as its line.
   const auto hexbenchTolerances = [&](const fs::path& path) {
     if (!fs::is_regular_file(fs::symlink_status(path, error))) return false;
     const std::string text = readFile(path.string()).value_or("");
-    return text.rfind("column,abs,rel,residual,source,declared_abs,declared_rel\n", 0) == 0 ||
-           text.rfind("column,abs,rel,residual,source\n", 0) == 0 || text.rfind("column,abs,rel\n", 0) == 0;
+    const std::size_t end = text.find('\n');
+    if (end == std::string::npos) return false;
+    const std::string first = text.substr(0, end);
+    const auto line = [](const Row& header) {
+      std::string joined;
+      for (const std::string& cell : header) joined += (joined.empty() ? "" : ",") + cell;
+      return joined;
+    };
+    return first == line(kToleranceHeader) || first == line(kFiveColumnHeader) || first == line(kOldToleranceHeader);
   };
   for (const ResultTable& t : tables) {
     const std::string csv = t.name + ".csv", tolerances = t.name + ".tolerances.csv";
