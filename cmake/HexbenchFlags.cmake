@@ -1,7 +1,7 @@
 # Compiler flags shared by every hexbench target.
 
 # Debian's Simbody is built without -DNDEBUG and one of its State classes changes layout when
-# NDEBUG is defined (SIMBODY-NOTES.md, trap 1): a client built with -DNDEBUG crashes inside the
+# NDEBUG is defined (docs/simbody-traps.md, trap 1): a client built with -DNDEBUG crashes inside the
 # State's cache bookkeeping. Strip NDEBUG from every optimised configuration for the whole build
 # and keep Eigen's asserts out with EIGEN_NO_DEBUG instead. Our own asserts therefore stay on in
 # Release builds; they guard internal invariants only and are cheap.

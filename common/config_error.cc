@@ -1,3 +1,4 @@
+// Tests: tests/sim/config/yaml_reader_test.cc (a ConfigError is made by the reader it reports for).
 #include "common/config_error.h"
 
 #include "common/text.h"

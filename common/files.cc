@@ -1,3 +1,5 @@
+// Tests: tests/sim/report/results_test.cc (the atomic write) and tests/sim/app/cli_test.cc (reading
+//  regular files only).
 #include "common/files.h"
 
 #include <fcntl.h>

@@ -1,3 +1,5 @@
+// Tests: tests/sim/app/hostile_names_test.cc (the filter acts on the program's own output) and
+//  tests/common/text_test.cc (terminalEscaped).
 #include "common/terminal.h"
 
 #include <iostream>

@@ -30,6 +30,8 @@ struct UnitSuffix {
   std::string_view suffix;
   double to_si;
   std::string_view symbol;
+  /// The unit as keys and columns write it, without the underscore: "um", "arcsec", "N_per_um".
+  constexpr std::string_view name() const { return suffix.substr(1); }
 };
 
 // Longest suffixes first, so that "_N_per_um" is not taken for "_um".
@@ -70,6 +72,18 @@ constexpr std::optional<UnitSuffix> unitOfKey(std::string_view key) {
     }
   }
   return std::nullopt;
+}
+
+/// The unit of a pose axis's small values (errors, offsets, residuals, repeatability): µm for
+/// x, y, z (axes 0 to 2) and arcsec for α, β, γ (3 to 5). Every table, plot and message that
+/// reports a pose axis takes its unit from here.
+constexpr UnitSuffix poseAxisUnit(int axis) {
+  return axis < 3 ? UnitSuffix{"_um", kUm, "µm"} : UnitSuffix{"_arcsec", kArcsec, "arcsec"};
+}
+/// The unit a pose axis is commanded in (scenario keys, command-line options): mm for x, y, z and
+/// deg for α, β, γ.
+constexpr UnitSuffix poseAxisInputUnit(int axis) {
+  return axis < 3 ? UnitSuffix{"_mm", kMm, "mm"} : UnitSuffix{"_deg", kDeg, "deg"};
 }
 
 }  // namespace hexbench::units

@@ -81,7 +81,6 @@ class HingeDamping {
   /// ζ and f_ref (Hz) of a ratio damping; 0 for the others.
   double dampingRatio() const { return damping_ratio_; }
   double referenceFrequency() const { return reference_frequency_; }
-  bool isRatio() const { return kind_ == Kind::kRatio; }
 
  private:
   enum class Kind { kNone, kRatio, kExplicit };

@@ -1,3 +1,4 @@
+// Tests: tests/hinge_model/hinge_model_test.cc (stress is one part of the hinge model).
 #include "hinge_model/hinge_stress.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tests: tests/hinge_model/hinge_model_test.cc and tests/hinge_model/notch_test.cc.
 #include "hinge_model/material.h"
 
 #include <stdexcept>

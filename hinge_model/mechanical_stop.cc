@@ -1,3 +1,4 @@
+// Tests: tests/hinge_model/hinge_model_test.cc (the stop is one part of the hinge model).
 #include "hinge_model/mechanical_stop.h"
 
 #include <cmath>

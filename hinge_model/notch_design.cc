@@ -1,3 +1,4 @@
+// Tests: tests/hinge_model/notch_test.cc (NotchDesign, beside the notch model it inverts).
 #include "hinge_model/notch_design.h"
 
 #include <cmath>

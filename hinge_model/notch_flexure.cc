@@ -1,3 +1,4 @@
+// Tests: tests/hinge_model/notch_test.cc (CircularNotch).
 #include "hinge_model/notch_flexure.h"
 
 #include <algorithm>

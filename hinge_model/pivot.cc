@@ -1,3 +1,4 @@
+// Tests: tests/hinge_model/hinge_model_test.cc (Pivot) and tests/sim/model/hinge_force_test.cc.
 #include "hinge_model/pivot.h"
 
 #include <Eigen/Geometry>

@@ -44,8 +44,6 @@ class ForwardKinematicsResult {
   bool converged() const { return status == ForwardKinematicsStatus::kConverged; }
   /// The solved pose. Throws std::logic_error if the solve did not converge.
   const Pose& pose() const;
-  /// The last iterate, converged or not, for diagnostics only.
-  const Pose& lastIterate() const { return pose_; }
 
  private:
   friend ForwardKinematicsResult solveForwardKinematics(const HexapodGeometry&, const Vector6d&,

@@ -1,6 +1,7 @@
 #include "kinematics/geometry.h"
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 
@@ -13,6 +14,8 @@ namespace {
 
 using units::kDeg;
 using units::kMm;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string mm(double value) { return formatQuantity(value, kMm, "mm"); }
 std::string deg(double value) { return formatQuantity(value, kDeg, "deg"); }
@@ -36,30 +39,36 @@ constexpr double kShortestLeg = 1e-3;
 // Hinge centres closer than this are the same point.
 constexpr double kCoincident = 1e-6;
 
-// `prefix` names the leg ("leg 3: ") when the legs differ, and is empty otherwise.
-void checkActuator(const ActuatorParameters& a, const std::string& prefix, std::vector<std::string>& problems) {
+using Part = GeometryProblem::Part;
+using Check = GeometryProblem::Check;
+
+// `leg` (1..6) names the leg ("leg 3: ") when the legs differ, and is 0 otherwise.
+void checkActuator(const ActuatorParameters& a, int leg, std::vector<GeometryProblem>& problems) {
   const std::size_t first = problems.size();
+  const auto add = [&](Check check, double value, std::string message) {
+    problems.push_back({Part::kActuator, check, leg, value, std::move(message)});
+  };
   if (!(std::isfinite(a.screw_lead) && a.screw_lead > 0.0))
-    problems.push_back("screw_lead = " + mm(a.screw_lead) + ": must be positive and finite");
+    add(Check::kOutOfRange, a.screw_lead, "screw_lead = " + mm(a.screw_lead) + ": must be positive and finite");
   if (!std::isfinite(a.stroke_min) || a.stroke_min > 0.0)
-    problems.push_back("stroke_min = " + mm(a.stroke_min) +
-                       ": must be finite and at most 0 (home must lie inside the stroke)");
+    add(Check::kStrokeMin, a.stroke_min,
+        "stroke_min = " + mm(a.stroke_min) + ": must be finite and at most 0 (home must lie inside the stroke)");
   if (!std::isfinite(a.stroke_max) || a.stroke_max < 0.0)
-    problems.push_back("stroke_max = " + mm(a.stroke_max) +
-                       ": must be finite and at least 0 (home must lie inside the stroke)");
+    add(Check::kOutOfRange, a.stroke_max,
+        "stroke_max = " + mm(a.stroke_max) + ": must be finite and at least 0 (home must lie inside the stroke)");
   if (std::isfinite(a.stroke_min) && std::isfinite(a.stroke_max) && !(a.stroke_min < a.stroke_max))
-    problems.push_back("stroke_min = " + mm(a.stroke_min) + " and stroke_max = " +
-                       mm(a.stroke_max) + ": stroke_min must be below stroke_max");
+    add(Check::kStrokeMin, a.stroke_min,
+        "stroke_min = " + mm(a.stroke_min) + " and stroke_max = " + mm(a.stroke_max) + ": stroke_min must be below stroke_max");
   if (!(std::isfinite(a.hinge_angle_limit) && a.hinge_angle_limit > 0.0 &&
         a.hinge_angle_limit < 90.0 * kDeg))
-    problems.push_back("hinge_angle_limit = " + deg(a.hinge_angle_limit) +
-                       ": must lie between 0 and 90 deg");
+    add(Check::kOutOfRange, a.hinge_angle_limit, "hinge_angle_limit = " + deg(a.hinge_angle_limit) + ": must lie between 0 and 90 deg");
   if (a.platform_hinge_angle_limit) {
     const double p = *a.platform_hinge_angle_limit;
     if (!(std::isfinite(p) && p > 0.0 && p < 90.0 * kDeg))
-      problems.push_back("platform_hinge_angle_limit = " + deg(p) + ": must lie between 0 and 90 deg");
+      add(Check::kOutOfRange, p, "platform_hinge_angle_limit = " + deg(p) + ": must lie between 0 and 90 deg");
   }
-  for (std::size_t k = first; k < problems.size(); ++k) problems[k] = prefix + problems[k];
+  if (leg > 0)
+    for (std::size_t k = first; k < problems.size(); ++k) problems[k].message = "leg " + std::to_string(leg) + ": " + problems[k].message;
 }
 
 bool same(const ActuatorParameters& a, const ActuatorParameters& b) {
@@ -75,6 +84,17 @@ double signedAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eig
 
 }  // namespace
 
+namespace {
+std::vector<std::string> messagesOf(const std::vector<GeometryProblem>& problems) {
+  std::vector<std::string> messages;
+  for (const GeometryProblem& p : problems) messages.push_back(p.message);
+  return messages;
+}
+}  // namespace
+
+InvalidGeometry::InvalidGeometry(std::vector<GeometryProblem> problems)
+    : InvalidParameters("invalid hexapod geometry", messagesOf(problems)), details_(std::move(problems)) {}
+
 std::optional<Eigen::Vector3d> horizontalHingeAxis(const Eigen::Vector3d& leg_B) {
   const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ().cross(leg_B);
   if (!(normal.norm() >= 1e-9 * leg_B.norm())) return std::nullopt;
@@ -82,23 +102,24 @@ std::optional<Eigen::Vector3d> horizontalHingeAxis(const Eigen::Vector3d& leg_B)
 }
 
 ExplicitParameters symmetricCoordinates(const SymmetricParameters& s) {
-  std::vector<std::string> problems;
+  std::vector<GeometryProblem> problems;
+  const auto add = [&](Check check, int leg, double value, std::string message) {
+    problems.push_back({Part::kLayout, check, leg, value, std::move(message)});
+  };
   auto positive = [&](const char* name, double value) {
-    if (!(std::isfinite(value) && value > 0.0))
-      problems.push_back(std::string(name) + " = " + mm(value) + ": must be positive and finite");
+    if (!(std::isfinite(value) && value > 0.0)) add(Check::kOutOfRange, 0, value, std::string(name) + " = " + mm(value) + ": must be positive and finite");
   };
   positive("base_radius", s.base_radius);
   positive("platform_radius", s.platform_radius);
   positive("height", s.height);
   auto separation = [&](const char* name, double value) {
     if (!(std::isfinite(value) && value > 0.0 && value < 120.0 * kDeg))
-      problems.push_back(std::string(name) + " = " + deg(value) +
-                         ": must lie between 0 and 120 deg (pairs would overlap)");
+      add(Check::kOutOfRange, 0, value, std::string(name) + " = " + deg(value) + ": must lie between 0 and 120 deg (pairs would overlap)");
   };
   separation("base_pair_separation", s.base_pair_separation);
   separation("platform_pair_separation", s.platform_pair_separation);
   if (!std::isfinite(s.azimuth_offset))
-    problems.push_back("azimuth_offset = " + deg(s.azimuth_offset) + ": must be finite");
+    add(Check::kNotFinite, 0, s.azimuth_offset, "azimuth_offset = " + deg(s.azimuth_offset) + ": must be finite");
   if (!problems.empty()) throw InvalidGeometry(problems);
 
   ExplicitParameters e;
@@ -117,9 +138,10 @@ ExplicitParameters symmetricCoordinates(const SymmetricParameters& s) {
     const Eigen::Vector3d l0 = e.home_pose.head<3>() + e.p_PoAi_P[idx] - e.p_BoBi_B[idx];
     const std::optional<Eigen::Vector3d> axis = horizontalHingeAxis(l0);
     if (!axis) {
-      problems.push_back("leg " + std::to_string(i + 1) +
-                         " is vertical at home, so a horizontal hinge axis perpendicular to it "
-                         "is not defined: give explicit coordinates and axes");
+      add(Check::kVerticalLeg, i + 1, kNaN,
+          "leg " + std::to_string(i + 1) +
+              " is vertical at home, so a horizontal hinge axis perpendicular to it is not defined: give explicit "
+              "coordinates and axes");
       continue;
     }
     e.n_B[idx] = *axis;
@@ -147,13 +169,14 @@ bool HexapodGeometry::legsAlike() const {
 }
 
 HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e, const LegActuators& actuators) {
-  std::vector<std::string> problems;
+  std::vector<GeometryProblem> problems;
   HexapodGeometry g;
   g.actuators_ = actuators;
   const bool alike = g.legsAlike();
   for (std::size_t i = 0; i < kNumLegs; ++i)
-    if (i == 0 || !alike) checkActuator(actuators[i], alike ? "" : "leg " + std::to_string(i + 1) + ": ", problems);
-  if (!e.home_pose.allFinite()) problems.push_back("home_pose: every component must be finite");
+    if (i == 0 || !alike) checkActuator(actuators[i], alike ? 0 : int(i) + 1, problems);
+  if (!e.home_pose.allFinite())
+    problems.push_back({Part::kHomePose, Check::kNotFinite, 0, kNaN, "home_pose: every component must be finite"});
 
   g.home_pose_ = e.home_pose;
   const Transform X_home = transformFromPose(e.home_pose);
@@ -165,17 +188,19 @@ HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e, co
     L.p_BoBi_B = e.p_BoBi_B[idx];
     L.p_PoAi_P = e.p_PoAi_P[idx];
     bool ok = true;
-    auto need = [&](bool condition, const std::string& message) {
+    auto need = [&](bool condition, Part part, Check check, double value, const std::string& message) {
       if (!condition) {
-        problems.push_back(message);
+        problems.push_back({part, check, i + 1, value, message});
         ok = false;
       }
     };
-    need(finite(L.p_BoBi_B), "base hinge " + leg + ": centre " + vec(L.p_BoBi_B) + " m is not finite");
-    need(finite(L.p_PoAi_P), "platform hinge " + leg + ": centre " + vec(L.p_PoAi_P) + " m is not finite");
-    need(finite(e.n_B[idx]) && e.n_B[idx].norm() > 1e-12,
+    need(finite(L.p_BoBi_B), Part::kBaseCentre, Check::kNotFinite, kNaN,
+         "base hinge " + leg + ": centre " + vec(L.p_BoBi_B) + " m is not finite");
+    need(finite(L.p_PoAi_P), Part::kPlatformCentre, Check::kNotFinite, kNaN,
+         "platform hinge " + leg + ": centre " + vec(L.p_PoAi_P) + " m is not finite");
+    need(finite(e.n_B[idx]) && e.n_B[idx].norm() > 1e-12, Part::kBaseAxis, Check::kNotFinite, e.n_B[idx].norm(),
          "base hinge " + leg + ": axis n " + vec(e.n_B[idx]) + " is zero or not finite");
-    need(finite(e.j_P[idx]) && e.j_P[idx].norm() > 1e-12,
+    need(finite(e.j_P[idx]) && e.j_P[idx].norm() > 1e-12, Part::kPlatformAxis, Check::kNotFinite, e.j_P[idx].norm(),
          "platform hinge " + leg + ": axis j " + vec(e.j_P[idx]) + " is zero or not finite");
     if (!ok || !e.home_pose.allFinite()) continue;
 
@@ -183,22 +208,23 @@ HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e, co
     const Eigen::Vector3d l0_B = X_home.p_BoPo_B + X_home.R_BP * L.p_PoAi_P - L.p_BoBi_B;
     L.home_length = l0_B.norm();  // eq. 5
     if (!(L.home_length >= kShortestLeg)) {
-      problems.push_back("leg " + leg + ": " + mm(L.home_length) + " long at home, shorter than " + mm(kShortestLeg));
+      problems.push_back({Part::kPlatformCentre, Check::kShortLeg, i + 1, L.home_length,
+                          "leg " + leg + ": " + mm(L.home_length) + " long at home, shorter than " + mm(kShortestLeg)});
       continue;
     }
     const double stroke_min = actuators[idx].stroke_min;
     if (std::isfinite(stroke_min) && !(L.home_length + stroke_min >= kShortestLeg))
-      problems.push_back("leg " + leg + ": " + mm(L.home_length) + " long at home, so stroke_min " +
-                         mm(stroke_min) + " cannot be reached (the leg would be shorter than " +
-                         mm(kShortestLeg) + ")");
+      problems.push_back({Part::kActuator, Check::kStrokeMin, i + 1, stroke_min,
+                          "leg " + leg + ": " + mm(L.home_length) + " long at home, so stroke_min " + mm(stroke_min) +
+                              " cannot be reached (the leg would be shorter than " + mm(kShortestLeg) + ")"});
     const Eigen::Vector3d u0_B = l0_B / L.home_length;
     const Eigen::Vector3d u0_P = X_home.R_BP.transpose() * u0_B;
     Eigen::Vector3d n = e.n_B[idx].normalized();
     Eigen::Vector3d j = e.j_P[idx].normalized();
-    need(std::abs(n.dot(u0_B)) <= kPerpendicularTolerance,
+    need(std::abs(n.dot(u0_B)) <= kPerpendicularTolerance, Part::kBaseAxis, Check::kNotPerpendicular, n.dot(u0_B),
          "base hinge " + leg + ": axis n is not perpendicular to the leg at home (n·l/|l| = " +
              formatNumber(n.dot(u0_B)) + ", must be within " + formatNumber(kPerpendicularTolerance) + ")");
-    need(std::abs(j.dot(u0_P)) <= kPerpendicularTolerance,
+    need(std::abs(j.dot(u0_P)) <= kPerpendicularTolerance, Part::kPlatformAxis, Check::kNotPerpendicular, j.dot(u0_P),
          "platform hinge " + leg + ": axis j is not perpendicular to the leg at home (j·l/|l| = " +
              formatNumber(j.dot(u0_P)) + ", must be within " + formatNumber(kPerpendicularTolerance) + ")");
     if (!ok) continue;
@@ -242,7 +268,10 @@ HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e, co
       for (std::size_t a = 0; a < b; ++a)
         if (finite(centres[a]) && finite(centres[b]) && a % kNumLegs != b % kNumLegs &&
             (centres[a] - centres[b]).norm() < kCoincident) {
-          problems.push_back(name(a) + " and " + name(b) + " coincide at " + mm3(centres[a]) + " in B at home");
+          // Said at the base joints when a base hinge is one of the two (a base hinge is a < b).
+          problems.push_back({a < kNumLegs ? Part::kBaseCentre : Part::kPlatformCentre, Check::kCoincident,
+                              int(b % kNumLegs) + 1, (centres[a] - centres[b]).norm(),
+                              name(a) + " and " + name(b) + " coincide at " + mm3(centres[a]) + " in B at home"});
           break;
         }
   if (!problems.empty()) throw InvalidGeometry(problems);
@@ -251,13 +280,14 @@ HexapodGeometry HexapodGeometry::fromCoordinates(const ExplicitParameters& e, co
   for (const Leg& L : g.legs_) sum += L.p_PoAi_P.norm();
   g.characteristic_length_ = sum / kNumLegs;
   if (!(g.characteristic_length_ > 1e-6)) {
-    throw InvalidGeometry({"platform hinges: all centres lie at the platform origin"});
+    throw InvalidGeometry({{Part::kPlatformCentre, Check::kDegenerate, 0, g.characteristic_length_,
+                            "platform hinges: all centres lie at the platform origin"}});
   }
   const double measure = singularityMeasure(g, g.home_pose_);
   if (!(measure >= kSingularHome)) {
-    throw InvalidGeometry({"the home pose is singular (inverse condition number of the Jacobian " +
-                           formatNumber(measure) + ", must be at least " +
-                           formatNumber(kSingularHome) + "): legs are parallel or coincide"});
+    throw InvalidGeometry({{Part::kLayout, Check::kSingular, 0, measure,
+                            "the home pose is singular (inverse condition number of the Jacobian " + formatNumber(measure) +
+                                ", must be at least " + formatNumber(kSingularHome) + "): legs are parallel or coincide"}});
   }
   return g;
 }

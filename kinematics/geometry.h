@@ -1,6 +1,6 @@
 // Hexapod geometry: hinge centres, hinge axes, actuator and limit parameters.
 //
-// Frames (DESIGN.md): B is the base, origin at the centre of the base hinge-centre plane, z
+// Frames (docs/physics.md): B is the base, origin at the centre of the base hinge-centre plane, z
 // along the optical axis toward the mirror; P is the platform, origin at the centre of the
 // platform hinge-centre plane at home. Legs are numbered 1..6 in messages and 0..5 in code.
 //
@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -80,11 +81,46 @@ std::optional<Eigen::Vector3d> horizontalHingeAxis(const Eigen::Vector3d& leg_B)
 /// lead/2π, negative for a left-hand thread (the hand of eq. 13).
 double signedPitch(const ActuatorParameters& actuator);
 
-/// Thrown when parameters do not describe a valid hexapod; lists every problem found.
+/// One problem of a hexapod's geometry as data, so that whoever read the parameters can say it at
+/// the key it is about: which part (a joint of which leg, an actuator, the layout), which check,
+/// the value the check found, and the sentence.
+struct GeometryProblem {
+  enum class Part {
+    kLayout,          // the layout as a whole (symmetric parameters, a singular home pose)
+    kActuator,        // an actuator's lead, stroke or hinge stops
+    kHomePose,
+    kBaseCentre,      // a base hinge's centre (two hinges at one point: one of them a base hinge)
+    kPlatformCentre,  // a platform hinge's centre (and the leg it makes at home)
+    kBaseAxis,
+    kPlatformAxis,
+  };
+  enum class Check {
+    kNotFinite,       // a value that is not a finite number
+    kOutOfRange,      // a value outside its range (lead, stroke ends, stop angles, symmetric sizes)
+    kStrokeMin,       // stroke_min: above 0, not below stroke_max, or not reachable from home
+    kVerticalLeg,     // a symmetric layout's leg is vertical: no horizontal hinge axis
+    kNotPerpendicular,  // a hinge axis not perpendicular to its leg at home
+    kShortLeg,        // a leg shorter at home than the shortest a leg may be
+    kCoincident,      // two hinge centres at one point
+    kDegenerate,      // every platform hinge at the platform origin
+    kSingular,        // the home pose is singular
+  };
+  Part part = Part::kLayout;
+  Check check = Check::kOutOfRange;
+  int leg = 0;  // 1..6, or 0 when it is of no one leg (or of every leg alike)
+  double value = std::numeric_limits<double>::quiet_NaN();  // what the check found, SI (or a cosine)
+  std::string message;
+};
+
+/// Thrown when parameters do not describe a valid hexapod; lists every problem found, as text
+/// (problems()) and as data (details()).
 class InvalidGeometry : public InvalidParameters {
  public:
-  explicit InvalidGeometry(std::vector<std::string> problems)
-      : InvalidParameters("invalid hexapod geometry", std::move(problems)) {}
+  explicit InvalidGeometry(std::vector<GeometryProblem> problems);
+  const std::vector<GeometryProblem>& details() const { return details_; }
+
+ private:
+  std::vector<GeometryProblem> details_;
 };
 
 class HexapodGeometry {

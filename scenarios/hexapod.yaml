@@ -1,5 +1,5 @@
 # The default hexapod of hexbench: the flexure-jointed M2 hexapod of the paper
-# (../shared/paper/hexapod-flexure-paper.txt), as ../shared/DESIGN.md describes it.
+# (../shared/paper/hexapod-flexure-paper.txt), as docs/physics.md describes it.
 #
 # Units are in the key names; hexbench converts to SI once on reading. Values the paper gives
 # are plain; every other value is written as {value: ..., assumption: "reason"} and is carried
@@ -12,16 +12,16 @@ geometry:
   # offset + 60° + 120°·k; the legs of a base pair go to neighbouring platform pairs.
   base_radius_mm:
     value: 550
-    assumption: Table 2 (geometry) is not available; reference layout of DESIGN.md
+    assumption: Table 2 (geometry) is not available; reference layout of docs/physics.md
   platform_radius_mm:
     value: 400
-    assumption: Table 2 is not available; reference layout of DESIGN.md
+    assumption: Table 2 is not available; reference layout of docs/physics.md
   base_pair_separation_deg:
     value: 20
-    assumption: Table 2 is not available; reference layout of DESIGN.md (legs 32.8° from vertical)
+    assumption: Table 2 is not available; reference layout of docs/physics.md (legs 32.8° from vertical)
   platform_pair_separation_deg:
     value: 20
-    assumption: Table 2 is not available; reference layout of DESIGN.md
+    assumption: Table 2 is not available; reference layout of docs/physics.md
   height_mm:
     value: 541.3
     assumption: Table 2 is not available; calibrated so that the compliant model's lateral stiffness at the platform origin (1.2 t on, platform free to rotate) is the paper's simulated 139.7 N/µm (139.70 at 541.3 mm; 136.6 at 550)
@@ -82,7 +82,7 @@ hinge:      # every one of the twelve flexure hinges (hinge_model/); frame: x, y
     assumption: not in the paper; a typical structural damping ratio for steel flexures
   damping_reference_frequency_Hz:
     value: 50
-    assumption: not in the paper; near the first modes of the loaded platform (47-113 Hz in DESIGN.md)
+    assumption: not in the paper; near the first modes of the loaded platform (47-113 Hz in docs/physics.md)
 
 platform:   # the moving platform alone, in frame P (origin at the centre of its hinge plane)
   mass_kg:

@@ -11,11 +11,12 @@ endfunction()
 
 hexbench_add_test(common_test
   SOURCES
+    common/parallel_test.cc
     common/process_test.cc
     common/random_test.cc
-    common/statistics_test.cc
+    common/sample_statistics_test.cc
     common/text_test.cc
-  LIBS hexbench::common)
+  LIBS hexbench::common GTest::gmock)
 
 hexbench_add_test(kinematics_test
   SOURCES
@@ -27,7 +28,7 @@ hexbench_add_test(kinematics_test
     kinematics/mobility_test.cc
     kinematics/pose_test.cc
     kinematics/stiffness_test.cc
-  LIBS hexbench::kinematics)
+  LIBS hexbench::kinematics GTest::gmock)
 
 hexbench_add_test(hinge_model_test
   SOURCES

@@ -81,7 +81,7 @@ hinge:      # every one of the twelve flexure hinges (hinge_model/); frame: x, y
     assumption: not in the paper; a typical structural damping ratio for steel flexures
   damping_reference_frequency_Hz:
     value: 50
-    assumption: not in the paper; near the first modes of the loaded platform (47-113 Hz in DESIGN.md)
+    assumption: not in the paper; near the first modes of the loaded platform (47-113 Hz in docs/physics.md)
 
 platform:   # the moving platform alone, in frame P (origin at the centre of its hinge plane)
   mass_kg:

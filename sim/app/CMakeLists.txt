@@ -21,8 +21,21 @@ target_link_libraries(hexbench_sim_app PUBLIC hexbench::sim_kinds hexbench::sim_
 target_compile_definitions(hexbench_sim_app PRIVATE HEXBENCH_YAML_CPP_VERSION="${yaml-cpp_VERSION}"
   HEXBENCH_NLOHMANN_JSON_VERSION="${nlohmann_json_VERSION}" HEXBENCH_SIMBODY_VERSION="${Simbody_VERSION}")
 
+# The commands of the program, one file each (commands/command.h), and the dispatcher.
+add_library(hexbench_commands STATIC
+  commands/check_command.cc
+  commands/command_support.cc
+  commands/compare_command.cc
+  commands/fk_command.cc
+  commands/ik_command.cc
+  commands/list_command.cc
+  commands/merge_command.cc
+  commands/run_command.cc
+  commands/slurm_command.cc)
+target_link_libraries(hexbench_commands PUBLIC hexbench::sim_app CLI11::CLI11 PRIVATE hexbench_warnings)
+target_compile_definitions(hexbench_commands PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(hexbench hexbench_main.cc)
-target_link_libraries(hexbench PRIVATE hexbench::sim_app CLI11::CLI11 hexbench_warnings)
-target_compile_definitions(hexbench PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(hexbench PRIVATE hexbench_commands hexbench_warnings)
 # The program stays at build/sim/hexbench, where the README and the tests look for it.
 set_target_properties(hexbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/sim)

@@ -1,3 +1,5 @@
+// Tests: tests/sim/app/runner_test.cc, reliability_test.cc, hostile_names_test.cc and
+//  signals_test.cc (folders are what a run writes).
 #include "sim/app/result_folder.h"
 
 #include <fcntl.h>

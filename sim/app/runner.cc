@@ -11,15 +11,15 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
-#include <thread>
 
 #include "common/config_error.h"
+#include "common/parallel.h"
 #include "common/terminal.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/app/build_info.h"
 #include "sim/app/result_folder.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/kinds/scenario.h"
 #include "sim/report/golden.h"
 #include "sim/report/plot.h"
@@ -301,15 +301,16 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
   out.checkNames(names, files);
   if (options.update_golden) checkGoldenFolder(options.golden_dir, out.path(), names);
   std::vector<ScenarioOutcome> outcomes(files.size());
-  std::atomic<std::size_t> next{0};
   // gnuplot is probed once, before the workers start, and said once when it is missing.
   if (!gnuplotAvailable()) std::cerr << "hexbench: gnuplot not found; writing every result but the plots\n";
   const int workers = std::max(1, std::min<int>(options.jobs, static_cast<int>(files.size())));
   ProgressLine progress(options.progress, files.size(), workers);
-  auto worker = [&](std::size_t slot) {
+  // Each scenario catches what it throws: one that fails never stops the others.
+  parallelFor(0, files.size(), workers, [&](std::size_t i, int worker) {
+    const auto slot = std::size_t(worker);
     ProgressLine::Slot sink(progress, slot);
     const ProgressScope scope(&sink);
-    for (std::size_t i = next++; i < files.size(); i = next++) {
+    {
       progress.start(slot, names[i]);
       // Finished on every way out of this scenario, the early ones included.
       const struct Finished {
@@ -323,7 +324,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
       if (stopSignal() != 0) {
         o.interrupted = true;
         o.summary = "not run: the run was stopped";
-        continue;
+        return;
       }
       const auto start = std::chrono::steady_clock::now();
       try {
@@ -343,7 +344,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
         if (options.shards > 0) {
           runShard(scenario, sampled, files[i], names[i], threads, options, out, o);
           o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          continue;
+          return;
         }
         ResultSet results = sampled ? sampled->assemble(sampled->sampleRows(0, sampled->sampleCount(), threads)) : scenario.job->run();
         applyDeclaredTolerances(scenario.context, results);
@@ -353,7 +354,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
         if (stopSignal() != 0) {
           o.interrupted = true;
           o.summary = "not written: the run was stopped";
-          continue;
+          return;
         }
         if (options.update_golden) {
           try {
@@ -368,7 +369,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
             if (stopSignal() != 0) {
               o.interrupted = true;
               o.summary = "written, but the golden references were not updated: the run was stopped";
-              continue;
+              return;
             }
             // A failed solve in the second run leaves cells empty: residuals would be measured on
             // the rest only, so they are not measured at all.
@@ -381,11 +382,11 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
             o.user_error = true;
             o.summary = files[i] + ": the results were written, but the golden references in " + options.golden_dir +
                         " could not be updated: " + e.what();
-            continue;
+            return;
           } catch (const std::exception& e) {
             o.summary = files[i] + ": the results were written, but the golden references in " + options.golden_dir +
                         " could not be updated: " + e.what();
-            continue;
+            return;
           }
         }
         o.ok = true;
@@ -407,11 +408,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
       }
       o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
-  };
-  std::vector<std::thread> threads;
-  for (int k = 1; k < workers; ++k) threads.emplace_back(worker, std::size_t(k));
-  worker(0);
-  for (std::thread& t : threads) t.join();
+  });
   progress.clear();
   return outcomes;
 }

@@ -159,6 +159,140 @@ ScenarioOutcome mergeShards(const std::vector<std::string>& folders, const RunOp
   return o;
 }
 
+namespace {
+
+// What goes into an #SBATCH line or the scripts' comments is one word that Slurm and bash read as
+// it is: only these characters (no white space of any kind, which sbatch splits options on, no
+// quote, no '%' of Slurm's file name patterns, no '$', '\\' or non-ASCII byte).
+constexpr const char* kSlurmWord = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-+/,=:@~";
+const char* const kSlurmWordText = "letters A-Z and a-z, digits and _ . - + / , = : @ ~";
+
+bool slurmWord(const std::string& text) { return text.find_first_not_of(kSlurmWord) == std::string::npos; }
+
+// Slurm's time forms: minutes, minutes:seconds, hours:minutes:seconds, days-hours,
+// days-hours:minutes, days-hours:minutes:seconds; the first part at most 7 digits, the others 2.
+bool slurmTime(const std::string& t) {
+  const std::size_t dash = t.find('-');
+  std::vector<std::string> parts;
+  const std::string rest = dash == std::string::npos ? t : t.substr(dash + 1);
+  for (std::size_t at = 0;;) {
+    const std::size_t colon = rest.find(':', at);
+    parts.push_back(rest.substr(at, colon == std::string::npos ? std::string::npos : colon - at));
+    if (colon == std::string::npos) break;
+    at = colon + 1;
+  }
+  const auto digits = [](const std::string& p, std::size_t most) {
+    return !p.empty() && p.size() <= most && p.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (dash != std::string::npos) {
+    if (!digits(t.substr(0, dash), 7) || parts.size() > 3) return false;  // D-HH[:MM[:SS]]
+    for (const std::string& p : parts)
+      if (!digits(p, 2)) return false;
+    return true;
+  }
+  if (parts.size() > 3 || !digits(parts[0], 7)) return false;  // M, M:SS, H:MM:SS
+  for (std::size_t k = 1; k < parts.size(); ++k)
+    if (!digits(parts[k], 2)) return false;
+  return true;
+}
+
+// The paths, the scenario's name, the partition and the time each one word Slurm's scripts can
+// hold; refused (ConfigError) otherwise.
+void checkSlurmWords(const SlurmOptions& options, const fs::path& out, const fs::path& scenario_file, const std::string& name) {
+  const std::string allowed = kSlurmWordText;
+  if (!slurmWord(out.string()))
+    refuse("--out", "--out", out.string(), "Slurm's #SBATCH lines can hold only " + allowed + ": choose another path");
+  if (!slurmWord(name))
+    refuse(options.scenario, "", name,
+           "the scenario's name cannot go into Slurm's #SBATCH lines, which can hold only " + allowed + ": rename the file");
+  if (!slurmWord(scenario_file.string()) || !slurmWord(options.hexbench))
+    refuse(options.scenario, "", slurmWord(scenario_file.string()) ? options.hexbench : scenario_file.string(),
+           "the scenario's or hexbench's path has characters Slurm's scripts cannot hold (only " + allowed + "): move it");
+  const std::string& partition = options.partition;
+  if (options.partition_given &&
+      (partition.empty() ||
+       partition.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.,-") != std::string::npos ||
+       partition.front() == '-' || partition.front() == ','))
+    refuse("--partition", "--partition", partition, "is not a partition name (letters, digits, _ . , -)");
+  if (options.time_given && !slurmTime(options.time))
+    refuse("--time", "--time", options.time, "is not a Slurm time (minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS)");
+}
+
+// The tasks' output folders: only folders 1..N of earlier tasks may be there (each an output
+// folder of hexbench's: its lock and shard folders), nothing of the user's.
+void checkShardFolders(const SlurmOptions& options, const std::string& shards_dir, const std::string& name) {
+  std::error_code error;
+  if (!fs::exists(fs::symlink_status(shards_dir, error))) return;
+  const auto refuse_shards = [&](const std::string& what) {
+    refuse(options.scenario, "--out", shards_dir,
+           "refusing to let the array write into " + shards_dir + ": it holds " + what +
+               ", which hexbench did not write; move it away or choose another --out");
+  };
+  if (!fs::is_directory(fs::symlink_status(shards_dir, error))) refuse_shards("no folder but a file");
+  for (const auto& task : fs::directory_iterator(shards_dir, error)) {
+    const std::string k = task.path().filename().string();
+    if (k.empty() || k.find_first_not_of("0123456789") != std::string::npos || !fs::is_directory(task.symlink_status()))
+      refuse_shards(k);
+    for (const auto& entry : fs::directory_iterator(task.path(), error)) {
+      const std::string n = entry.path().filename().string();
+      if (n != ".hexbench.lock" && n.rfind(name + ".shard-", 0) != 0) refuse_shards(k + "/" + n);
+    }
+  }
+}
+
+// One word for the scripts' shell.
+std::string shellWord(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// The array script (shard K from the array task) and the merge script.
+void writeScripts(const SlurmOptions& options, const fs::path& out, const fs::path& scenario_file, const std::string& name,
+                  const std::string& shards_dir, SlurmJobs& jobs) {
+  const std::string scripts = name + ".slurm";
+  const std::string n = std::to_string(options.shards);
+  std::string header = "#!/bin/bash\n";
+  if (!options.partition.empty()) header += "#SBATCH --partition=" + options.partition + "\n";
+  if (!options.time.empty()) header += "#SBATCH --time=" + options.time + "\n";
+  jobs.folder = (out / scripts).string();
+  jobs.array_script = header + "#SBATCH --job-name=" + name + "-shards\n#SBATCH --array=1-" + n +
+                      "\n#SBATCH --cpus-per-task=" + std::to_string(options.cpus_per_task) + "\n#SBATCH --output=" +
+                      (out / scripts / "shard-%a.log").string() +
+                      "\n# Shard K of " + n + " of " + name + ", K from the array task.\nset -u\nstatus=0\n" + shellWord(options.hexbench) +
+                      " run " + shellWord(scenario_file.string()) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\" --out " +
+                      shellWord(shards_dir) + "/\"${SLURM_ARRAY_TASK_ID}\" --jobs " + std::to_string(options.cpus_per_task) +
+                      " --quiet || status=$?\n"
+                      "# 4: the shard is written and some samples' solves did not converge (they are failed rows of\n"
+                      "# the study, which the merge counts): the task did its work.\n"
+                      "if [ \"$status\" -eq 4 ]; then exit 0; fi\nexit \"$status\"\n";
+  // Each task has an output folder of its own: a run holds its output folder's lock while it
+  // computes, so tasks sharing one would run one after the other.
+  std::string shard_list;
+  for (int k = 1; k <= options.shards; ++k)
+    shard_list += " " + shellWord((fs::path(shards_dir) / std::to_string(k) / shardFolderName(name, k, options.shards)).string());
+  jobs.merge_script = header + "#SBATCH --job-name=" + name + "-merge\n#SBATCH --kill-on-invalid-dep=yes\n#SBATCH --output=" +
+                      (out / scripts / "merge.log").string() +
+                      "\n# The shards of " + name + " merged into " + (out / name).string() + ".\nset -eu\nexec " +
+                      shellWord(options.hexbench) + " merge" + shard_list + " --out " + shellWord(out.string()) + "\n";
+}
+
+// sbatch --parsable prints "ID" or "ID;CLUSTER"; warnings may come on other lines (stderr and
+// stdout arrive together), so the id is the line that is a number.
+std::string submit(const std::vector<std::string>& argv, const std::string& folder) {
+  const ProgramResult r = runProgram(argv, folder, 60.0);
+  if (!r.started) throw std::runtime_error("sbatch could not be started: is Slurm installed (sbatch on PATH)?");
+  if (!r.succeeded()) throw std::runtime_error("sbatch failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);) {
+    const std::string id = line.substr(0, line.find(';'));
+    if (!id.empty() && id.find_first_not_of("0123456789") == std::string::npos) return id;
+  }
+  throw std::runtime_error("sbatch printed no job id: " + r.output);
+}
+
+}  // namespace
+
 SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
   const Scenario scenario = loadScenario(options.scenario);
   const auto* sampled = dynamic_cast<const SampledJob*>(scenario.job.get());
@@ -173,136 +307,29 @@ SlurmJobs writeSlurmJobs(const SlurmOptions& options) {
   const fs::path out = fs::absolute(options.out, error).lexically_normal();
   const fs::path scenario_file = fs::absolute(options.scenario, error).lexically_normal();
   const std::string name = scenario.context.name;
-  // What goes into an #SBATCH line or the scripts' comments is one word that Slurm and bash read
-  // as it is: only the characters named here (no white space of any kind, which sbatch splits
-  // options on, no quote, no '%' of Slurm's file name patterns, no '$', '\\' or non-ASCII byte).
-  static constexpr const char* kAllowed = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-+/,=:@~";
-  const auto plain = [](const std::string& text) { return text.find_first_not_of(kAllowed) == std::string::npos; };
-  const std::string allowed_text = "letters A-Z and a-z, digits and _ . - + / , = : @ ~";
-  if (!plain(out.string()))
-    refuse("--out", "--out", out.string(), "Slurm's #SBATCH lines can hold only " + allowed_text + ": choose another path");
-  if (!plain(name))
-    refuse(options.scenario, "", name, "the scenario's name cannot go into Slurm's #SBATCH lines, which can hold only " + allowed_text +
-                                           ": rename the file");
-  if (!plain(scenario_file.string()) || !plain(options.hexbench))
-    refuse(options.scenario, "", plain(scenario_file.string()) ? options.hexbench : scenario_file.string(),
-           "the scenario's or hexbench's path has characters Slurm's scripts cannot hold (only " + allowed_text + "): move it");
-  const auto matches = [](const std::string& text, const char* allowed) {
-    return !text.empty() && text.find_first_not_of(allowed) == std::string::npos;
-  };
-  if (options.partition_given &&
-      (!matches(options.partition, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.,-") ||
-       options.partition.front() == '-' || options.partition.front() == ','))
-    refuse("--partition", "--partition", options.partition, "is not a partition name (letters, digits, _ . , -)");
-  // Slurm's forms: minutes, minutes:seconds, hours:minutes:seconds, days-hours,
-  // days-hours:minutes, days-hours:minutes:seconds; each part at most 7 digits.
-  const auto slurmTime = [](const std::string& t) {
-    // Parts of digits: the first up to 7, the others up to 2; a '-' only after the first (days).
-    const std::size_t dash = t.find('-');
-    std::vector<std::string> parts;
-    std::string rest = dash == std::string::npos ? t : t.substr(dash + 1);
-    for (std::size_t at = 0;;) {
-      const std::size_t colon = rest.find(':', at);
-      parts.push_back(rest.substr(at, colon == std::string::npos ? std::string::npos : colon - at));
-      if (colon == std::string::npos) break;
-      at = colon + 1;
-    }
-    const auto digits = [](const std::string& p, std::size_t most) {
-      return !p.empty() && p.size() <= most && p.find_first_not_of("0123456789") == std::string::npos;
-    };
-    if (dash != std::string::npos) {
-      if (!digits(t.substr(0, dash), 7) || parts.size() > 3) return false;  // D-HH[:MM[:SS]]
-      for (const std::string& p : parts)
-        if (!digits(p, 2)) return false;
-      return true;
-    }
-    if (parts.size() > 3 || !digits(parts[0], 7)) return false;  // M, M:SS, H:MM:SS
-    for (std::size_t k = 1; k < parts.size(); ++k)
-      if (!digits(parts[k], 2)) return false;
-    return true;
-  };
-  if (options.time_given && !slurmTime(options.time))
-    refuse("--time", "--time", options.time, "is not a Slurm time (minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS)");
+  checkSlurmWords(options, out, scenario_file, name);
   const OutputFolder folder(out.string(), [] { return stopSignal() != 0; });
   const std::string scripts = name + ".slurm";
   folder.checkNames({scripts, name}, {options.scenario, options.scenario});
   const std::string shards_dir = (out / (name + ".shards")).string();
-  // The tasks' output folders: only folders 1..N of earlier tasks may be there (each an output
-  // folder of hexbench's: its lock and shard folders), nothing of the user's.
-  if (fs::exists(fs::symlink_status(shards_dir, error))) {
-    const auto refuse_shards = [&](const std::string& what) {
-      refuse(options.scenario, "--out", shards_dir,
-             "refusing to let the array write into " + shards_dir + ": it holds " + what + ", which hexbench did not write; move it "
-             "away or choose another --out");
-    };
-    if (!fs::is_directory(fs::symlink_status(shards_dir, error))) refuse_shards("no folder but a file");
-    for (const auto& task : fs::directory_iterator(shards_dir, error)) {
-      const std::string k = task.path().filename().string();
-      if (k.empty() || k.find_first_not_of("0123456789") != std::string::npos || !fs::is_directory(task.symlink_status()))
-        refuse_shards(k);
-      for (const auto& entry : fs::directory_iterator(task.path(), error)) {
-        const std::string n = entry.path().filename().string();
-        if (n != ".hexbench.lock" && n.rfind(name + ".shard-", 0) != 0) refuse_shards(k + "/" + n);
-      }
-    }
-  }
-  const auto quote = [](const std::string& s) {  // one word for the script's shell
-    std::string q = "'";
-    for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-  };
-  const std::string n = std::to_string(options.shards);
-  std::string header = "#!/bin/bash\n";
-  if (!options.partition.empty()) header += "#SBATCH --partition=" + options.partition + "\n";
-  if (!options.time.empty()) header += "#SBATCH --time=" + options.time + "\n";
+  checkShardFolders(options, shards_dir, name);
   SlurmJobs jobs;
-  jobs.folder = (out / scripts).string();
-  jobs.array_script = header + "#SBATCH --job-name=" + name + "-shards\n#SBATCH --array=1-" + n +
-                      "\n#SBATCH --cpus-per-task=" + std::to_string(options.cpus_per_task) + "\n#SBATCH --output=" +
-                      (out / scripts / "shard-%a.log").string() +
-                      "\n# Shard K of " + n + " of " + name + ", K from the array task.\nset -u\nstatus=0\n" + quote(options.hexbench) +
-                      " run " + quote(scenario_file.string()) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\" --out " +
-                      quote(shards_dir) + "/\"${SLURM_ARRAY_TASK_ID}\" --jobs " + std::to_string(options.cpus_per_task) +
-                      " --quiet || status=$?\n"
-                      "# 4: the shard is written and some samples' solves did not converge (they are failed rows of\n"
-                      "# the study, which the merge counts): the task did its work.\n"
-                      "if [ \"$status\" -eq 4 ]; then exit 0; fi\nexit \"$status\"\n";
-  // Each task has an output folder of its own: a run holds its output folder's lock while it
-  // computes, so tasks sharing one would run one after the other.
-  std::string shard_list;
-  for (int k = 1; k <= options.shards; ++k)
-    shard_list += " " + quote((fs::path(shards_dir) / std::to_string(k) / shardFolderName(name, k, options.shards)).string());
-  jobs.merge_script = header + "#SBATCH --job-name=" + name + "-merge\n#SBATCH --kill-on-invalid-dep=yes\n#SBATCH --output=" +
-                      (out / scripts / "merge.log").string() +
-                      "\n# The shards of " + name + " merged into " + (out / name).string() + ".\nset -eu\nexec " +
-                      quote(options.hexbench) + " merge" + shard_list + " --out " + quote(out.string()) + "\n";
+  writeScripts(options, out, scenario_file, name, shards_dir, jobs);
   ResultSet files;
   files.files.push_back({"array.sbatch", jobs.array_script});
   files.files.push_back({"merge.sbatch", jobs.merge_script});
-  files.summary = "Slurm job array of " + n + " shards and its merge";
+  files.summary = "Slurm job array of " + std::to_string(options.shards) + " shards and its merge";
   Json record = {{"slurm", {{"shards", options.shards}, {"partition", options.partition}, {"time", options.time}}}};
   (void)folder.write({scripts, "The Slurm scripts of " + name + ": sbatch array.sbatch, then sbatch --dependency=afterok:<array job> merge.sbatch.",
                       recordJson(scenario, files, {}, record), &files, plotHeading(scenario)});
   // The log files Slurm writes go beside the scripts: the folder is hexbench's, the logs are
   // Slurm's (a later run that finds them there refuses to replace the folder, as it should).
   if (!options.submit) return jobs;
-  // sbatch --parsable prints "ID" or "ID;CLUSTER"; warnings may come on other lines (stderr and
-  // stdout arrive together), so the id is the line that is a number.
-  const auto sbatch = [&](const std::vector<std::string>& argv) {
-    const ProgramResult r = runProgram(argv, jobs.folder, 60.0);
-    if (!r.started) throw std::runtime_error("sbatch could not be started: is Slurm installed (sbatch on PATH)?");
-    if (!r.succeeded()) throw std::runtime_error("sbatch failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
-    std::istringstream lines(r.output);
-    for (std::string line; std::getline(lines, line);) {
-      const std::string id = line.substr(0, line.find(';'));
-      if (!id.empty() && id.find_first_not_of("0123456789") == std::string::npos) return id;
-    }
-    throw std::runtime_error("sbatch printed no job id: " + r.output);
-  };
-  jobs.array_job = sbatch({"sbatch", "--parsable", (fs::path(jobs.folder) / "array.sbatch").string()});
+  jobs.array_job = submit({"sbatch", "--parsable", (fs::path(jobs.folder) / "array.sbatch").string()}, jobs.folder);
   try {
-    jobs.merge_job = sbatch({"sbatch", "--parsable", "--dependency=afterok:" + jobs.array_job,
-                             (fs::path(jobs.folder) / "merge.sbatch").string()});
+    jobs.merge_job = submit({"sbatch", "--parsable", "--dependency=afterok:" + jobs.array_job,
+                             (fs::path(jobs.folder) / "merge.sbatch").string()},
+                            jobs.folder);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("the array was submitted as job " + jobs.array_job + ", but its merge was not: " + e.what() +
                              "; submit it with sbatch --dependency=afterok:" + jobs.array_job + " " + jobs.folder +

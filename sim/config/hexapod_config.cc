@@ -1,5 +1,7 @@
 #include "sim/config/hexapod_config.h"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,16 +19,20 @@ kinematics::ExplicitParameters HexapodConfig::coordinates() const {
     for (const Eigen::Vector3d& p : j.platform) origin += p / double(kinematics::kNumLegs);
     if (j.platform_origin) origin = *j.platform_origin;
     e.home_pose << origin, 0.0, 0.0, 0.0;  // P's axes are B's at home
-    std::vector<std::string> problems;
+    std::vector<kinematics::GeometryProblem> problems;
     for (std::size_t i = 0; i < j.base.size(); ++i) {
       e.p_BoBi_B[i] = j.base[i];
       e.p_PoAi_P[i] = j.platform[i] - origin;
       const Eigen::Vector3d leg = j.platform[i] - j.base[i];
       const std::optional<Eigen::Vector3d> axis = kinematics::horizontalHingeAxis(leg);
       if (!axis && (!j.base_axes || !j.platform_axes))
-        problems.push_back("leg " + std::to_string(i + 1) +
-                           " is vertical at home, so the default hinge axes (horizontal, perpendicular to the leg) "
-                           "are not defined: give base_axes and platform_axes");
+        problems.push_back({j.base_axes ? kinematics::GeometryProblem::Part::kPlatformAxis
+                                        : kinematics::GeometryProblem::Part::kBaseAxis,
+                            kinematics::GeometryProblem::Check::kVerticalLeg, int(i) + 1,
+                            std::numeric_limits<double>::quiet_NaN(),
+                            "leg " + std::to_string(i + 1) +
+                                " is vertical at home, so the default hinge axes (horizontal, perpendicular to the leg) "
+                                "are not defined: give base_axes and platform_axes"});
       const Eigen::Vector3d fallback = axis.value_or(Eigen::Vector3d::UnitX());
       e.n_B[i] = j.base_axes ? (*j.base_axes)[i] : fallback;
       e.j_P[i] = j.platform_axes ? (*j.platform_axes)[i] : fallback;
@@ -94,29 +100,6 @@ kinematics::HexapodGeometry HexapodConfig::geometry() const {
   kinematics::LegActuators a;
   for (int i = 0; i < kinematics::kNumLegs; ++i) a[std::size_t(i)] = legActuator(i);
   return kinematics::HexapodGeometry::fromCoordinates(coordinates(), a);
-}
-
-bool HexapodConfig::isDefaultHexapod() const {
-  using units::kDeg;
-  using units::kMm;
-  const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
-  // The paper's figures: every leg's lead, every hinge's axial and bending stiffness, rigid
-  // actuators (each leg's own values where it has them).
-  bool legs_are_the_papers = true;
-  for (int i = 0; i < kinematics::kNumLegs; ++i) {
-    for (const hinge::HingeModel* h : {&baseHinge(i), &platformHinge(i)}) {
-      const hinge::Matrix6d& k = h->parameters().stiffness.matrix();
-      legs_are_the_papers = legs_are_the_papers && same(k(hinge::kAxial, hinge::kAxial), paper::kHingeAxialStiffness.value) &&
-                            same(k(hinge::kBendX, hinge::kBendX), paper::kHingeBendingStiffness.value);
-    }
-    legs_are_the_papers = legs_are_the_papers && same(legActuator(i).screw_lead, paper::kScrewLead.value * kMm) &&
-                          !std::isfinite(legActuatorStiffness(i));
-  }
-  // DESIGN.md's reference layout (Table 2 of the paper is not available).
-  return !joints && pivot.isZero() && same(symmetric.base_radius, 550 * kMm) && same(symmetric.platform_radius, 400 * kMm) &&
-         same(symmetric.base_pair_separation, 20 * kDeg) && same(symmetric.platform_pair_separation, 20 * kDeg) &&
-         same(symmetric.height, 541.3 * kMm) && symmetric.azimuth_offset == 0.0 && legs_are_the_papers &&
-         same(payload.mass, paper::kPayloadMass.value * 1000.0);
 }
 
 kinematics::Vector6d HexapodConfig::legAxialStiffness() const {

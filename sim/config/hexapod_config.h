@@ -143,10 +143,6 @@ struct HexapodConfig {
   kinematics::HexapodGeometry geometry() const;
   /// A body given in P (platform, payload) in C.
   RigidBodyConfig inPivotFrame(const RigidBodyConfig& body) const;
-  /// Whether this is the default hexapod, the paper's as scenarios/hexapod.yaml models it: the
-  /// reference layout of DESIGN.md, no pivot, the paper's lead, hinge axial and bending stiffness
-  /// and payload, rigid actuators. Only then are the paper's figures this hexapod's own.
-  bool isDefaultHexapod() const;
   /// Each leg's axial stiffness for the analytic K: its two hinges' axial stiffness in series
   /// with its actuator (kinematics::legAxialStiffness), N/m, each value the leg's own.
   kinematics::Vector6d legAxialStiffness() const;

@@ -1,3 +1,4 @@
+// Tests: tests/sim/config/hexapod_config_test.cc (the reader and the structs it fills, together).
 #include "sim/config/hexapod_reader.h"
 
 #include <algorithm>
@@ -249,10 +250,11 @@ std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMa
 
 // The hinge section: stiffness as four values, a full matrix, or a notch geometry; stop, stress
 // anchor and section (from the notch when one is given), pivot drift and damping. Nothing when
-// a value is bad (the problem is recorded). With `shared`, a leg's own hinge on top of it.
-std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map, HingeInputs& in, bool own) {
+// a value is bad (the problem is recorded). The shared hinge; a leg's own hinge is read on top of
+// its inputs (readLegs).
+std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map, HingeInputs& in) {
   const std::size_t problems_before = document.problems().size();
-  readHingeInputs(document, map, in, own);
+  readHingeInputs(document, map, in, false);
   if (!map.usable() || document.problems().size() != problems_before) return std::nullopt;
   return buildHinge(document, map, in);
 }
@@ -447,6 +449,43 @@ void readLegs(YamlDocument& document, YamlMap& root, const HingeInputs& shared_h
   }
 }
 
+// A geometry problem the kinematics found, at the key it is about: a leg's own stroke_min_mm or
+// the shared one; in the joints form the joint list or axis list of the hinge it names; else the
+// geometry section.
+void addGeometryProblem(YamlDocument& document, YamlMap& geometry, YamlMap& actuator, const HexapodConfig& c,
+                        std::array<std::optional<YamlMap>, kinematics::kNumLegs>& leg_maps,
+                        const kinematics::GeometryProblem& problem) {
+  using Part = kinematics::GeometryProblem::Part;
+  using Check = kinematics::GeometryProblem::Check;
+  if (problem.part == Part::kActuator && problem.check == Check::kStrokeMin) {
+    YamlMap at = actuator;
+    const std::size_t leg = std::size_t(problem.leg - 1);
+    if (problem.leg > 0 && c.legs[leg].stroke_min && leg_maps[leg]) {
+      at = leg_maps[leg]->map("actuator");
+      at.claimAll();
+    }
+    document.addProblem(at.valueMarkOf("stroke_min_mm"), at.pathOf("stroke_min_mm"), "", problem.message);
+    return;
+  }
+  std::string key;
+  if (c.joints) {
+    switch (problem.part) {
+      case Part::kBaseAxis: key = c.joints->base_axes ? "base_axes" : "base_mm"; break;
+      case Part::kPlatformAxis: key = c.joints->platform_axes ? "platform_axes" : "platform_mm"; break;
+      case Part::kBaseCentre: key = "base_mm"; break;
+      case Part::kPlatformCentre: key = "platform_mm"; break;
+      default: break;
+    }
+  }
+  if (key.empty()) {
+    document.addProblem(geometry.mark(), "geometry", "", problem.message);
+  } else {
+    YamlMap joints = geometry.map("joints");
+    joints.claimAll();
+    document.addProblem(joints.valueMarkOf(key), joints.pathOf(key), "", problem.message);
+  }
+}
+
 }  // namespace
 
 HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
@@ -486,7 +525,7 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
 
   YamlMap hinge = root.map("hinge");
   HingeInputs shared_hinge;
-  std::optional<hinge::HingeModel> hinge_model = readHinge(document, hinge, shared_hinge, false);
+  std::optional<hinge::HingeModel> hinge_model = readHinge(document, hinge, shared_hinge);
   const bool hinge_read = hinge_model.has_value();
 
   c.platform = readBody(document, root.map("platform"), false);
@@ -516,36 +555,8 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
     try {
       (void)c.geometry();
     } catch (const kinematics::InvalidGeometry& e) {
-      for (const std::string& problem : e.problems()) {
-        // At the key the problem is about, where there is one.
-        const auto has = [&](const char* text) { return problem.find(text) != std::string::npos; };
-        if (has("stroke_min")) {
-          // At the leg's own stroke_min_mm where it has one ("leg 3: ..."), else the shared one.
-          YamlMap at = actuator;
-          for (std::size_t i = 0; i < kinematics::kNumLegs; ++i)
-            if (c.legs[i].stroke_min && leg_maps[i] && problem.rfind("leg " + std::to_string(i + 1) + ":", 0) == 0) {
-              at = leg_maps[i]->map("actuator");
-              at.claimAll();
-            }
-          document.addProblem(at.valueMarkOf("stroke_min_mm"), at.pathOf("stroke_min_mm"), "", problem);
-          continue;
-        }
-        std::string key;
-        if (c.joints) {
-          if (has("base hinge") && has(": axis")) key = c.joints->base_axes ? "base_axes" : "base_mm";
-          else if (has("platform hinge") && has(": axis")) key = c.joints->platform_axes ? "platform_axes" : "platform_mm";
-          else if (has("coincide") && has("the base hinge of leg")) key = "base_mm";
-          else if (has("coincide") || has("platform hinge")) key = "platform_mm";
-          else if (has("long at home")) key = "platform_mm";
-        }
-        if (key.empty()) {
-          document.addProblem(geometry.mark(), "geometry", "", problem);
-        } else {
-          YamlMap joints = geometry.map("joints");
-          joints.claimAll();
-          document.addProblem(joints.valueMarkOf(key), joints.pathOf(key), "", problem);
-        }
-      }
+      for (const kinematics::GeometryProblem& problem : e.details())
+        addGeometryProblem(document, geometry, actuator, c, leg_maps, problem);
     }
   }
   // An assumption of a shared value that every leg (every hinge, for the hinge's keys) replaces

@@ -25,6 +25,7 @@ inline const Range kStopAngleRange_deg = Range::physical(0.01, 30.0, "a flexure'
 /// The ranges of a commanded move (Table 3's kinds and studies).
 inline const Range kMoveRange_mm = Range::physical(1e-4, 1e3, "a move between 0.1 um and 1 m");
 inline const Range kTiltRange_deg = Range::physical(1e-6, 45.0, "a tilt between 1e-6 and 45 deg");
+inline const Range kPushRange_N = Range::physical(1e-3, 1e7, "a push between 1 mN and 10 MN");
 
 /// Reads `path`. Throws ConfigError listing every problem in the file.
 HexapodConfig loadHexapodConfig(const std::string& path);

@@ -296,4 +296,33 @@ YAML::Node toJointsForm(const YAML::Node& tree, const HexapodConfig& config) {
   return out;
 }
 
+std::string keyPathOf(const YAML::Node& tree, const std::string& reader_key) {
+  if (reader_key.rfind("legs[", 0) != 0) return reader_key;
+  const std::size_t close = reader_key.find(']');
+  if (close == std::string::npos) return reader_key;
+  const std::string index = reader_key.substr(5, close - 5);
+  if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos || !tree.IsMap()) return reader_key;
+  const YAML::Node legs = tree["legs"];
+  if (!legs || !legs.IsSequence()) return reader_key;
+  const std::size_t i = std::size_t(std::stoul(index));
+  if (i >= legs.size() || !legs[i].IsMap() || !legs[i]["leg"]) return reader_key;
+  return "legs[" + legs[i]["leg"].Scalar() + "]" + reader_key.substr(close + 1);
+}
+
+YAML::Node withoutAliases(const YAML::Node& node) {
+  if (node.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (const auto& entry : node) out[entry.first.Scalar()] = withoutAliases(entry.second);
+    return out;
+  }
+  if (node.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : node) out.push_back(withoutAliases(item));
+    if (node.Style() == YAML::EmitterStyle::Flow) out.SetStyle(YAML::EmitterStyle::Flow);
+    return out;
+  }
+  if (node.IsScalar()) return YAML::Node(node.Scalar());
+  return YAML::Node(node.Type());
+}
+
 }  // namespace hexbench::sim

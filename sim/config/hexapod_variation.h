@@ -47,6 +47,15 @@ Addressed addressValues(const YAML::Node& tree, const std::string& pattern);
 /// reason.
 void writeValue(YAML::Node& tree, const std::string& path, double value);
 
+/// A reader's name of a key in `tree` ("legs[2].hinge_base.X": the third entry of the legs list)
+/// in the key paths' terms ("legs[<its leg number>].hinge_base.X"); any other name as it is.
+std::string keyPathOf(const YAML::Node& tree, const std::string& reader_key);
+
+/// A copy of `node` with every alias made a value of its own: a number written once and used
+/// twice through a YAML alias is then two numbers, each varied on its own. A fresh tree, which
+/// no reader's lookups have touched.
+YAML::Node withoutAliases(const YAML::Node& node);
+
 /// Whether `pattern` addresses the joints form (geometry.joints...).
 bool addressesJoints(const std::string& pattern);
 

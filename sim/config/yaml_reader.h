@@ -5,7 +5,7 @@
 // out-of-range value) is collected with its file, line, column, dotted key and value, and the
 // caller throws them all together with YamlDocument::throwIfProblems().
 //
-// Units come from the key's suffix through the one conversion table (kinematics/units.h): a
+// Units come from the key's suffix through the one conversion table (common/units.h): a
 // key `radius_mm` holds millimetres, and quantity() returns metres. Ranges are written in the
 // key's own unit, so that messages speak the user's language.
 //

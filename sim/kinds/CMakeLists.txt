@@ -10,7 +10,9 @@ add_library(hexbench_sim_kinds
   lateral_stiffness.cc
   modes.cc
   monte_carlo.cc
-  moves.cc
+  monte_carlo_plots.cc
+  monte_carlo_reader.cc
+  monte_carlo_study.cc
   notch_design.cc
   pose_input.cc
   positioning.cc
@@ -18,6 +20,7 @@ add_library(hexbench_sim_kinds
   scenario.cc
   stiffness.cc
   table3.cc
+  table3_moves.cc
   workspace.cc)
 add_library(hexbench::sim_kinds ALIAS hexbench_sim_kinds)
 target_include_directories(hexbench_sim_kinds PUBLIC ${PROJECT_SOURCE_DIR})

@@ -10,7 +10,7 @@
 #include "common/units.h"
 #include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
 #include "sim/model/compensation.h"
 
@@ -54,12 +54,14 @@ class CompensationTableJob : public ScenarioJob {
     deflection.columns = {{"elevation_deg", 2, 1e-9}};
     for (int k = 0; k < 6; ++k)
       deflection.columns.push_back({std::string("deflection_") + kinematics::kPoseAxisNames[std::size_t(k)] +
-                                        (k < 3 ? "_um" : "_arcsec"), 5, 1e-5});
-    // The offsets come from compensated commands, known to their tolerance (1 nm, 0.001 arcsec
-    // = 2.8e-7 deg); so are the fits and checks made of them.
+                                        std::string(units::poseAxisUnit(k).suffix), 5, 2e-9});  // residual 1.4e-10
+    // The offsets come from compensated commands, known only to the compensation's tolerance (1 nm,
+    // 0.001 arcsec = 2.8e-7 deg); a tighter re-solve moves them by up to 3.8e-5 um and 3.1e-9 deg,
+    // and the fits and checks made of them by up to 1.5e-5 um and 4.3e-6 arcsec (4.7e-6 for the
+    // checks). The tolerances are about ten times those.
     for (int k = 0; k < 6; ++k)
       deflection.columns.push_back({std::string("offset_") + kTableAxes[k] + (k < 3 ? "_um" : "_deg"), k < 3 ? 5 : 9,
-                                    k < 3 ? 1e-3 : 3e-7});
+                                    k < 3 ? 5e-4 : 5e-8});
     bool all = true;
     for (std::size_t i = 0; i < elevations.size(); ++i) {
       const double e = elevations[i];
@@ -81,7 +83,7 @@ class CompensationTableJob : public ScenarioJob {
       const kinematics::Vector6d d = kinematics::poseError(rigid.pose, desired);
       const kinematics::Vector6d o = rigidPoseOf(model, c.motor_angles, desired) - desired;
       offsets.push_back(o);
-      for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(d[k] / reportUnit(k)));
+      for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(d[k] / units::poseAxisUnit(k).to_si));
       for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(o[k] / tableUnit(k)));
       deflection.addRow(std::move(cells));
     }
@@ -102,7 +104,8 @@ class CompensationTableJob : public ScenarioJob {
     fits.name = "fit_residuals";
     fits.title = "Largest fit residual at the computed elevations, per polynomial order and axis";
     fits.columns = {{"order", 0}};
-    for (int k = 0; k < 6; ++k) fits.columns.push_back({std::string(kTableAxes[k]) + (k < 3 ? "_um" : "_arcsec"), 6, 1e-3});
+    for (int k = 0; k < 6; ++k)
+      fits.columns.push_back({std::string(kTableAxes[k]) + std::string(units::poseAxisUnit(k).suffix), 6, k < 3 ? 2e-4 : 5e-5});
     std::vector<std::array<Eigen::VectorXd, 6>> coefficients(std::size_t(p_.max_order + 1));
     for (int n = 1; n <= p_.max_order; ++n) {
       std::vector<Cell> cells{Cell::of(n)};
@@ -132,8 +135,8 @@ class CompensationTableJob : public ScenarioJob {
     ResultTable check;
     check.name = "table_check";
     check.title = "The order-" + std::to_string(p_.order) + " table commanded through the compliant model";
-    check.columns = {{"elevation_deg", 2, 1e-9}, {"between_fitted", 0}, {"uncompensated_um", 4, 1e-6},
-                     {"uncompensated_arcsec", 4, 1e-6}, {"with_table_um", 4, 1e-3}, {"with_table_arcsec", 4, 1e-3}};
+    check.columns = {{"elevation_deg", 2, 1e-9}, {"between_fitted", 0}, {"uncompensated_um", 4, 5e-9},
+                     {"uncompensated_arcsec", 4, 2e-9}, {"with_table_um", 4, 5e-4}, {"with_table_arcsec", 4, 5e-5}};
     std::string plot_data;
     double worst_um = 0.0, worst_arcsec = 0.0;
     for (std::size_t i = 0; i < elevations.size(); ++i) {
@@ -219,8 +222,8 @@ class CompensationTableJob : public ScenarioJob {
     ResultTable t;
     t.name = "robustness";
     t.title = "The nominal table on hexapods that are not the nominal one";
-    t.columns = {{"perturbation", 0}, {"worst_with_table_um", 4, 1e-3}, {"worst_with_table_arcsec", 4, 1e-3},
-                 {"at_elevation_deg", 1, 1e-9}, {"worst_uncompensated_um", 4, 1e-6}};
+    t.columns = {{"perturbation", 0}, {"worst_with_table_um", 4, 5e-4}, {"worst_with_table_arcsec", 4, 5e-5},
+                 {"at_elevation_deg", 1, 1e-9}, {"worst_uncompensated_um", 4, 2e-9}};
     struct Case {
       std::string name;
       HexapodConfig hexapod;

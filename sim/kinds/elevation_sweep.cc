@@ -1,4 +1,7 @@
 // elevation_sweep: the home command from horizon to zenith.
+//
+// Tests: tests/sim/kinds/failed_solves_test.cc, range_ends_test.cc, geometry_forms_test.cc and the
+//  golden_regression test.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -6,7 +9,7 @@
 #include "common/units.h"
 #include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 
 namespace hexbench::sim {
 namespace {
@@ -25,12 +28,14 @@ class ElevationSweepJob : public ScenarioJob {
     ResultTable t;
     t.name = "elevation_sweep";
     t.title = "Home command against telescope elevation, " + config_.payloadLabel();
-    const double tol = 1e-6;
+    // About ten times the residuals of a tighter re-solve (--update-golden): offsets 1.4e-10 um and
+    // 1e-10 arcsec, stress 1e-9 MPa, safety 1e-10, modes 5e-7 Hz.
+    const double tol = 2e-9;
     t.columns = {{"elevation_deg", 1, 1e-9}, {"decentre_x_um", 4, tol}, {"decentre_y_um", 4, tol},
                  {"piston_um", 4, tol},      {"tilt_alpha_arcsec", 4, tol}, {"tilt_beta_arcsec", 4, tol},
-                 {"max_hinge_stress_MPa", 3, 1e-6}, {"min_safety_factor", 3, 1e-6},
-                 {"first_mode_Hz", 3, 1e-6, 1e-6}, {"first_mode", 0},
-                 {"first_platform_mode_Hz", 3, 1e-6, 1e-6}, {"first_platform_mode", 0}};
+                 {"max_hinge_stress_MPa", 3, 1e-8}, {"min_safety_factor", 3, 2e-9},
+                 {"first_mode_Hz", 3, 1e-5}, {"first_mode", 0},
+                 {"first_platform_mode_Hz", 3, 1e-5}, {"first_platform_mode", 0}};
     std::string data;
     const int count = int(std::floor(90.0 * kDeg / step_ + 1e-9));
     for (int k = 0; k <= count; ++k) {
@@ -45,8 +50,8 @@ class ElevationSweepJob : public ScenarioJob {
       tally(result, workspace);
       // A solve that did not converge has no offsets: its cells stay empty.
       const kinematics::Vector6d e = r.converged ? r.error : kinematics::Vector6d::Constant(std::nan(""));
-      t.addRow({Cell::of(elevation / kDeg), Cell::of(e[0] / kUm), Cell::of(e[1] / kUm), Cell::of(e[2] / kUm),
-                Cell::of(e[3] / kArcsec), Cell::of(e[4] / kArcsec), Cell::of(r.max_stress / units::kMPa),
+      const auto offset = [&](int axis) { return Cell::of(e[axis] / units::poseAxisUnit(axis).to_si); };
+      t.addRow({Cell::of(elevation / kDeg), offset(0), offset(1), offset(2), offset(3), offset(4), Cell::of(r.max_stress / units::kMPa),
                 Cell::of(r.min_safety_factor), Cell::of(modes.frequency), Cell::of(modes.name.empty() ? std::string("-") : modes.name),
                 Cell::of(modes.platform_frequency),
                 Cell::of(modes.platform_name.empty() ? std::string("-") : modes.platform_name)},

@@ -1,4 +1,6 @@
 // helix: the helix trajectory of eq. 14 in the compliant model (the paper's Fig. 9).
+//
+// Tests: tests/sim/kinds/failed_solves_test.cc, range_ends_test.cc and the golden_regression test.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -6,7 +8,7 @@
 
 #include "common/units.h"
 #include "sim/kinds/kinds.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
 
 namespace hexbench::sim {
@@ -43,7 +45,7 @@ class HelixJob : public ScenarioJob {
       ResultTable t;
       t.name = loaded ? "helix_payload" : "helix_platform_alone";
       t.title = std::string("Helix of eq. 14, ") + (loaded ? config_.payloadLabel() : "platform alone");
-      const double tol = 1e-6;
+      const double tol = 5e-9;  // ten times a tighter re-solve's residual: 3e-10 um, 9e-11 arcsec
       t.columns = {{"t", 3, 1e-12},          {"x_mm", 4, 1e-9},      {"y_mm", 4, 1e-9},       {"z_mm", 4, 1e-9},
                    {"ex_um", 4, tol},        {"ey_um", 4, tol},      {"ez_um", 4, tol},       {"position_error_um", 4, tol},
                    {"ealpha_arcsec", 4, tol}, {"ebeta_arcsec", 4, tol}, {"egamma_arcsec", 4, tol},
@@ -65,9 +67,9 @@ class HelixJob : public ScenarioJob {
         if (r.converged) worst[loaded] = std::max(worst[loaded].value_or(0.0), pos);
         std::vector<Cell> cells{Cell::of(s)};
         for (int i = 0; i < 3; ++i) cells.push_back(Cell::of((desired[i] - home[i]) / kMm));
-        for (int i = 0; i < 3; ++i) cells.push_back(Cell::of(e[i] / kUm));
+        for (int i = 0; i < 3; ++i) cells.push_back(Cell::of(e[i] / units::poseAxisUnit(i).to_si));
         cells.push_back(Cell::of(pos));
-        for (int i = 3; i < 6; ++i) cells.push_back(Cell::of(e[i] / kArcsec));
+        for (int i = 3; i < 6; ++i) cells.push_back(Cell::of(e[i] / units::poseAxisUnit(i).to_si));
         cells.push_back(Cell::of(rot));
         t.addRow(std::move(cells), r.status);
         errors.push_back(e);

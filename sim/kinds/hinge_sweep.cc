@@ -14,7 +14,7 @@
 #include "sim/config/hexapod_reader.h"
 #include "sim/kinds/kinds.h"
 #include "sim/report/plot.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/report/progress.h"
 
 namespace hexbench::sim {
@@ -96,32 +96,33 @@ constexpr const char* kPurple = "#CC79A7";
 class HingeSweepJob : public ScenarioJob {
  public:
   HingeSweepJob(HexapodConfig config, StaticOptions solver, std::vector<Sweep> sweeps, std::vector<bool> loads,
-                bool log_spacing, double translation, double rotation)
+                bool log_spacing, double translation, double rotation, double push)
       : config_(std::move(config)), solver_(solver), sweeps_(std::move(sweeps)), loads_(std::move(loads)),
-        log_(log_spacing), translation_(translation), rotation_(rotation) {}
+        log_(log_spacing), translation_(translation), rotation_(rotation), push_(push) {}
 
   ResultSet run() const override {
     ResultSet result;
     ResultTable t;
     t.name = "hinge_sweep";
     t.title = "Table 3 errors, safety, lateral stiffness, sag and first modes against hinge stiffness";
-    // Residuals of a tighter re-solve (--update-golden): errors 1e-10 um and arcsec, lateral
-    // stiffness 7.4e-6 N/um at its largest (axial 10x, 1400 N/um: 5e-9 relative), the first
-    // modes 1.8e-5 Hz (1.8e-7 relative); the tolerances are ten times those or more.
-    const double tol = 1e-6;
+    // Residuals of a tighter re-solve (--update-golden), the tolerances about ten times them: errors
+    // up to 1.9e-9 um (the sag) and 2.4e-10 arcsec, the safety factor 4.8e-10, lateral stiffness
+    // 7.4e-6 N/um at its largest (axial 10x, 1400 N/um: 5e-9 relative), the first mode 3.3e-7 Hz
+    // and the first platform mode 1.8e-5 Hz (1.8e-7 relative).
+    const double um = 2e-8, arcsec = 5e-9;
     t.columns = {{"sweep", 0},
                  {"factor", 6, 1e-12, 1e-12},
                  {"value_Nm_per_rad", 6, 1e-9, 1e-12},
                  {"value_N_per_m", 6, 1e-3, 1e-12},
                  {"load", 0},
-                 {"max_translation_error_um", 4, tol},
-                 {"max_parasitic_rotation_arcsec", 4, tol},
-                 {"max_rotation_error_arcsec", 4, tol},
-                 {"max_parasitic_translation_um", 4, tol},
-                 {"min_safety_factor", 4, 1e-6, 1e-6},
+                 {"max_translation_error_um", 4, um},
+                 {"max_parasitic_rotation_arcsec", 4, arcsec},
+                 {"max_rotation_error_arcsec", 4, arcsec},
+                 {"max_parasitic_translation_um", 4, um},
+                 {"min_safety_factor", 4, 5e-9},
                  {"lateral_stiffness_N_per_um", 3, 0.0, 1e-7},
-                 {"payload_sag_um", 4, tol},
-                 {"first_mode_Hz", 3, 1e-6, 2e-6},
+                 {"payload_sag_um", 4, um},
+                 {"first_mode_Hz", 3, 5e-6},
                  {"first_mode", 0},
                  {"first_platform_mode_Hz", 3, 1e-6, 2e-6},
                  {"first_platform_mode", 0}};
@@ -161,7 +162,7 @@ class HingeSweepJob : public ScenarioJob {
               "Table 3 moves (" + formatNumber(translation_ / kMm) + " mm, " + formatNumber(rotation_ / kDeg) +
               " deg) are commanded with the passive-spiral correction at zenith; errors and parasitics are the largest "
               "over the moves, the safety factor the smallest over the hinges and moves (eq. 2). The lateral stiffness "
-              "is a 1000 N push along x at " + config_.posePointName() + "; the payload sag is the home equilibrium "
+              "is a " + formatNumber(push_) + " N push along x at " + config_.posePointName() + "; the payload sag is the home equilibrium "
               "with the payload minus without it; the first mode and first platform mode are those at the home "
               "command's equilibrium at that load (kind modes).";
     crossings.notes = "A crossing is searched wherever two neighbouring grid points lie on either side of a bound, and "
@@ -176,9 +177,10 @@ class HingeSweepJob : public ScenarioJob {
     // range or undetermined).
     int found = 0;
     std::string first;
-    for (std::size_t r = 0; r < result.tables[1].rows.size(); ++r)
-      if (std::isfinite(result.tables[1].rows[r][4].number)) {
-        if (found++ == 0) first = result.tables[1].rows[r].back().text;
+    const ResultTable& found_crossings = result.table("hinge_sweep_crossings");
+    for (std::size_t r = 0; r < found_crossings.rows.size(); ++r)
+      if (std::isfinite(found_crossings.cell(r, "at_factor").number)) {
+        if (found++ == 0) first = found_crossings.cell(r, "crossing").text;
       }
     result.summary = std::to_string(total) + " hinge variants, " + std::to_string(found) + " bound crossings" +
                      (first.empty() ? "" : ": " + first);
@@ -191,7 +193,7 @@ class HingeSweepJob : public ScenarioJob {
     Json loads = Json::array();
     for (const bool l : loads_) loads.push_back(l ? "on" : "off");
     return {{"sweep", sweeps}, {"spacing", log_ ? "log" : "linear"}, {"payload", loads},
-            {"translation_mm", translation_ / kMm}, {"rotation_deg", rotation_ / kDeg}};
+            {"translation_mm", translation_ / kMm}, {"rotation_deg", rotation_ / kDeg}, {"push_N", push_}};
   }
 
  private:
@@ -256,32 +258,27 @@ class HingeSweepJob : public ScenarioJob {
 
   Metrics moves(ModelWorkspace& workspace) const {
     Metrics m;
-    double worst[4] = {0, 0, 0, 0};
-    double safety = std::numeric_limits<double>::infinity();
+    Table3Worst worst;
     for (int axis = 0; axis < 6; ++axis) {
       const MoveResult r = solveMove(workspace, axis, axis < 3 ? translation_ : rotation_, true);
       if (!r.converged) {
         m.status = r.status;
         continue;
       }
-      if (axis < 3) {
-        worst[0] = std::max(worst[0], r.error_um);
-        worst[1] = std::max(worst[1], r.parasitic_arcsec);
-      } else {
-        worst[2] = std::max(worst[2], r.error_arcsec);
-        worst[3] = std::max(worst[3], r.parasitic_um);
-      }
-      safety = std::min(safety, r.min_safety_factor);
+      worst.add(axis, r);
     }
-    m.lateral_N_per_um = pushStiffness(workspace, 0, 1000.0);
+    m.lateral_N_per_um = pushStiffness(workspace, 0, push_);
     m.modes = firstModesAtHome(workspace);
     if (m.status == "ok" && !std::isfinite(m.lateral_N_per_um)) m.status = "the lateral push did not converge";
     if (m.status == "ok" && !std::isfinite(m.modes.frequency)) m.status = "the home equilibrium for the modes did not converge";
     m.ok = m.status == "ok";
     // The largest errors over the six moves exist only when every move converged.
     if (m.ok) {
-      m.translation_error_um = worst[0], m.parasitic_rotation_arcsec = worst[1], m.rotation_error_arcsec = worst[2];
-      m.parasitic_translation_um = worst[3], m.safety = safety;
+      m.translation_error_um = worst.translation_error_um;
+      m.parasitic_rotation_arcsec = worst.parasitic_rotation_arcsec;
+      m.rotation_error_arcsec = worst.rotation_error_arcsec;
+      m.parasitic_translation_um = worst.parasitic_translation_um;
+      m.safety = worst.min_safety_factor;
     } else {
       m.lateral_N_per_um = kNaN;
     }
@@ -404,11 +401,12 @@ class HingeSweepJob : public ScenarioJob {
     std::string marks[6];
     const std::string label = sweep.label();
     for (std::size_t r = 0; r < crossings.rows.size(); ++r) {
-      if (crossings.rows[r][0].text != label || crossings.status[r] != "ok") continue;
-      const double x = sweep.absolute ? (sweep.rotational() ? crossings.rows[r][5].number : crossings.rows[r][6].number)
-                                      : crossings.rows[r][4].number;
+      if (crossings.cell(r, "sweep").text != label || crossings.status[r] != "ok") continue;
+      const double x =
+          crossings.cell(r, !sweep.absolute ? "at_factor" : sweep.rotational() ? "at_Nm_per_rad" : "at_N_per_m").number;
       for (int b = 0; b < 6; ++b)
-        if (crossings.rows[r][2].text == kBounded[b].what) marks[b] += formatNumber(x, 9) + " " + formatNumber(crossings.rows[r][3].number, 9) + "\n";
+        if (crossings.cell(r, "quantity").text == kBounded[b].what)
+          marks[b] += formatNumber(x, 9) + " " + formatNumber(crossings.cell(r, "bound").number, 9) + "\n";
     }
     for (const std::string& m : marks) data += (m.empty() ? "nan nan\n" : m) + "\n\n";
     const std::size_t marks_at = loads_.size();
@@ -480,6 +478,7 @@ class HingeSweepJob : public ScenarioJob {
   std::vector<bool> loads_;
   bool log_;
   double translation_, rotation_;
+  double push_;  // N, the lateral push along x
 };
 
 }  // namespace
@@ -495,6 +494,8 @@ ScenarioKind hingeSweepKind() {
             const std::string payload = parameters.choice("payload", {"on", "off", "both"});
             const double translation = parameters.quantity("translation_mm", kMoveRange_mm);
             const double rotation = parameters.quantity("rotation_deg", kTiltRange_deg);
+            // The lateral stiffness is linear for a small push; the paper's test pushed 1000 N.
+            const double push = parameters.optionalQuantity("push_N", kPushRange_N).value_or(1000.0);
             std::vector<Sweep> sweeps;
             for (YamlMap& entry : parameters.mapList("sweep")) {
               Sweep sweep;
@@ -548,7 +549,7 @@ ScenarioKind hingeSweepKind() {
             if (!in.clean()) return nullptr;
             std::vector<bool> loads = payload == "both" ? std::vector<bool>{false, true} : std::vector<bool>{payload == "on"};
             return std::make_unique<HingeSweepJob>(in.context.hexapod, in.context.solver, sweeps, loads, spacing == "log",
-                                                   translation, rotation);
+                                                   translation, rotation, push);
           }};
 }
 

@@ -1,4 +1,7 @@
 // ik_table: the rigid inverse kinematics of a list of poses.
+//
+// Tests: tests/sim/kinds/key_coverage_test.cc, geometry_forms_test.cc and the golden_regression
+//  test.
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/kinematics_report.h"
 #include "sim/kinds/pose_input.h"

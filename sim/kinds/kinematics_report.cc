@@ -1,3 +1,4 @@
+// Tests: tests/sim/app/cli_test.cc (hexbench ik and fk) and the ik_table kind's tests.
 #include "sim/kinds/kinematics_report.h"
 
 #include "kinematics/inverse_kinematics.h"

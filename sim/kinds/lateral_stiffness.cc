@@ -1,4 +1,7 @@
 // lateral_stiffness: push-pull at the platform origin in the compliant model (the paper's Fig. 14).
+//
+// Tests: tests/sim/kinds/geometry_forms_test.cc (against the analytic stiffness),
+//  failed_solves_test.cc and the golden_regression test.
 #include <cmath>
 #include <cstdio>
 
@@ -7,7 +10,7 @@
 #include "common/units.h"
 #include "kinematics/stiffness.h"
 #include "sim/kinds/kinds.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
 
 namespace hexbench::sim {
@@ -59,11 +62,12 @@ class LateralStiffnessJob : public ScenarioJob {
     ResultTable points;
     points.name = "push_pull";
     points.title = "Push-pull at " + config_.posePointName();
-    points.columns = {{"axis", 0}, {"force_N", 1, 1e-9}, {"displacement_um", 5, 1e-6}};
+    // Tolerances about ten times a tighter re-solve's residuals: 1.1e-10 um, 1e-9 N/um, 2e-10 um.
+    points.columns = {{"axis", 0}, {"force_N", 1, 1e-9}, {"displacement_um", 5, 2e-9}};
     ResultTable summary;
     summary.name = "lateral_stiffness";
     summary.title = "Lateral stiffness at " + config_.posePointName();
-    summary.columns = {{"axis", 0}, {"hexbench_N_per_um", 3, 1e-6}, {"fit_r_squared", 9, 1e-9},
+    summary.columns = {{"axis", 0}, {"hexbench_N_per_um", 3, 1e-8}, {"fit_r_squared", 9, 1e-9},
                        {"paper_simulated_N_per_um", 2}, {"paper_measured_N_per_um", 1},
                        {"analytic_ideal_hinges_N_per_um", 3, 1e-6}};
     std::string data;
@@ -113,7 +117,7 @@ class LateralStiffnessJob : public ScenarioJob {
     }
     summary.notes = "Force along x or y at " + config_.posePointName() + ", " + (payload_ ? "with" : "without") +
                     " the payload, gravity at zenith, platform free to rotate; stiffness is the slope of a straight-line "
-                    "fit over the loading and unloading points. " + paperFigures(config_.isDefaultHexapod()) +
+                    "fit over the loading and unloading points. " + paperFigures() +
                     paper::kSimulatedLateralStiffness.printed +
                     " N/um simulated (section " + paper::kSimulatedLateralStiffness.section + "), " +
                     paper::kMeasuredLateralStiffnessX.printed + " (x) and " + paper::kMeasuredLateralStiffnessY.printed +
@@ -124,7 +128,7 @@ class LateralStiffnessJob : public ScenarioJob {
     ResultTable sag;
     sag.name = "payload_sag";
     sag.title = "Sag of the " + config_.payloadLabel() + " at zenith (home command)";
-    sag.columns = {{"quantity", 0}, {"hexbench_um", 3, 1e-6}, {"paper_um", 2}};
+    sag.columns = {{"quantity", 0}, {"hexbench_um", 3, 5e-9}, {"paper_um", 2}};
     {
       ModelOptions off;
       off.payload = false;
@@ -137,15 +141,9 @@ class LateralStiffnessJob : public ScenarioJob {
       sag.addRow({Cell::of(std::string("piston under the payload")), Cell::of(ok ? (b.error[2] - a.error[2]) / kUm : nan),
                   Cell::of(-paper::kTranslationMoveErrorLoaded.value)},
                  ok ? "ok" : "a solve did not converge");
-      sag.notes = config_.isDefaultHexapod()
-                      ? std::string("A prediction of the calibrated default hexapod (its platform height is set so that the "
-                                    "lateral stiffness above is the paper's ") +
-                            paper::kSimulatedLateralStiffness.printed + " N/um), set beside the paper's bound of " +
-                            paper::kTranslationMoveErrorLoaded.printed + " um for the 1.2 t z error (section " +
-                            paper::kTranslationMoveErrorLoaded.section + ")."
-                      : std::string("A prediction for this hexapod. The paper's bound of ") +
-                            paper::kTranslationMoveErrorLoaded.printed + " um for the 1.2 t z error (section " +
-                            paper::kTranslationMoveErrorLoaded.section + ") is its own hexapod's, shown for scale.";
+      sag.notes = std::string("A prediction for this hexapod. The paper's bound of ") +
+                  paper::kTranslationMoveErrorLoaded.printed + " um for the 1.2 t z error (section " +
+                  paper::kTranslationMoveErrorLoaded.section + ") is its own hexapod's, shown for scale.";
     }
     tally(result, workspace);
     result.tables.push_back(std::move(summary));
@@ -175,7 +173,7 @@ class LateralStiffnessJob : public ScenarioJob {
       if (std::isfinite(stiffness[axis]))
         script += ", fit" + std::to_string(axis) + "(x) with lines lt " + std::to_string(axis + 1) + " title '" +
                   (axis == 0 ? "x" : "y") + " fit: " + figure(stiffness[axis]) + "'";
-    const std::string who = config_.isDefaultHexapod() ? "paper" : "paper (its hexapod)";
+    const std::string who = "paper (its hexapod)";
     script += ", " + formatNumber(paper::kSimulatedLateralStiffness.value) + " * x with lines lt 3 dt 2 title '" + who +
               " simulated: " + paper::kSimulatedLateralStiffness.printed + " N/um', " +
               formatNumber(paper::kMeasuredLateralStiffnessX.value) + " * x with lines lt 4 dt 3 title '" + who + " measured x: " +
@@ -184,7 +182,7 @@ class LateralStiffnessJob : public ScenarioJob {
     plot.script = script;
     result.plots.push_back(std::move(plot));
     result.summary = "x " + figure(stiffness[0]) + ", y " + figure(stiffness[1]) +
-                     (config_.isDefaultHexapod() ? " (paper: " : " (the paper's hexapod: ") +
+                     " (the paper's hexapod: " +
                      paper::kSimulatedLateralStiffness.printed + " simulated, " + paper::kMeasuredLateralStiffnessX.printed +
                      " / " + paper::kMeasuredLateralStiffnessY.printed + " measured)";
     return result;

@@ -1,5 +1,6 @@
 // modes: natural frequencies, mode shapes and frequency responses of the hexapod at the
 // equilibrium of a command (sim/model/modal.h).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -9,9 +10,10 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/kinds/kinds.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
 #include "sim/model/modal.h"
+#include "sim/report/plot.h"
 
 namespace hexbench::sim {
 namespace {
@@ -20,6 +22,9 @@ using units::kDeg;
 using units::kMm;
 
 constexpr const char* kAxes[6] = {"x", "y", "z", "rx", "ry", "rz"};
+// The units of the pivot's motion in a mode shape and a compliance: um for x, y, z and urad for
+// rx, ry, rz (a rotation times the hexapod's size is a motion of the same order).
+constexpr double kShapeUnit[6] = {units::kUm, units::kUm, units::kUm, 1e-6, 1e-6, 1e-6};
 
 struct ModesParameters {
   NamedPose pose;
@@ -50,43 +55,117 @@ class ModesJob : public ScenarioJob {
     ResultSet result;
     tally(result, workspace);
     // No equilibrium, or an unstable one: no modes. Every table says why and has no numbers.
-    const auto noModes = [&](const std::string& why, const std::string& summary) {
-      for (ResultTable t : {modeTable(), massTable(), responseTable()}) {
-        std::vector<Cell> cells;
-        for (const Column& c : t.columns)
-          cells.push_back(c.digits == 0 && c.name != "mode" ? Cell::of(std::string("-")) : Cell::of(std::nan("")));
-        t.addRow(std::move(cells), why);
-        result.tables.push_back(std::move(t));
-      }
-      result.summary = summary;
-      return result;
-    };
-    if (!s.converged()) return noModes(std::string("the equilibrium did not converge: ") + s.message, "no modes: the equilibrium did not converge");
+    if (!s.converged())
+      return noModes(result, std::string("the equilibrium did not converge: ") + s.message,
+                     "no modes: the equilibrium did not converge");
     // A hinge on its stop: the modes are those of the stop's stiffness, not of the flexures.
     bool on_stop = false;
     for (const auto& h : s.hinges) on_stop = on_stop || h.stop_engaged;
     const std::string row_status = on_stop ? "a hinge is on its mechanical stop at this equilibrium" : "ok";
     const double length = model.geometry().characteristicLength();
+    // Hinges whose damping differs (a leg's own damping_ratio) need each hinge's stiffness.
+    const std::vector<HingeRatio> hinges = hingeRatios();
+    const bool alike = hingesAlike(hinges);
     ModalAnalysis modal;
+    Linearization linearization;
     try {
-      modal = modalAnalysis(workspace.linearize(), length);
+      linearization = workspace.linearize(1e-7, !alike);
+      modal = modalAnalysis(linearization, length);
     } catch (const UnstableEquilibrium& e) {
       // A finding about the structure (it buckles under its load), not a failed solve: every row
       // says it, with no numbers.
-      return noModes(std::string("no modes: ") + e.what(), std::string("no modes: ") + e.what());
+      return noModes(result, std::string("no modes: ") + e.what(), std::string("no modes: ") + e.what());
     }
     ModalDamping damping;
-    const hinge::HingeDamping& hinge = config_.hinge.parameters().damping;
     damping.kind = p_.damping;
-    damping.ratio = hinge.dampingRatio();
-    damping.reference_frequency = hinge.referenceFrequency();
+    damping.ratio = hinges.front().ratio;
+    damping.reference_frequency = hinges.front().reference_frequency;
+    if (!alike) damping.per_mode = hingeWeightedRatios(modal, linearization, hinges, p_.damping);
 
-    // The modes.
+    Drawn drawn;
+    result.tables.push_back(modesTable(modal, length, row_status, drawn));
+    ResultTable checks = checksTable(modal, drawn);
+    ResultTable response = responsesTable(modal, damping, pose, row_status, drawn);
+    response.notes += " " + dampingText(damping, alike) + ".";
+    checks.notes += " " + response.notes;
+    result.tables.push_back(std::move(checks));
+    result.tables.push_back(std::move(response));
+    addPlots(result, modal, drawn);
+    result.summary = summaryLine(modal, on_stop);
+    return result;
+  }
+
+  Json inputs() const override {
+    return {{"pose", poseJson(p_.pose)},
+            {"elevation_deg", p_.elevation / kDeg},
+            {"payload", p_.payload},
+            {"modes", p_.count},
+            {"damping", p_.damping == ModalDamping::Kind::kModal ? "modal" : "stiffness_proportional"},
+            {"force_point_mm", {p_.force_point.x() / kMm, p_.force_point.y() / kMm, p_.force_point.z() / kMm}},
+            {"min_frequency_Hz", p_.min_frequency},
+            {"max_frequency_Hz", p_.max_frequency},
+            {"points", p_.points}};
+  }
+
+ private:
+  // What the tables gather for the plots.
+  struct Drawn {
+    int shown = 0;                                                // modes tabulated
+    kinematics::Vector6d shown_mass = kinematics::Vector6d::Zero();  // their effective mass
+    std::string mass_data;  // the first 24 modes' effective masses over the platform's
+    std::string bode;       // per frequency: |H| and phase of each translation response
+  };
+
+  // Every table with one row that says why there are no modes, and no numbers.
+  ResultSet noModes(ResultSet result, const std::string& why, const std::string& summary) const {
+    for (ResultTable t : {modeTable(), massTable(), responseTable()}) {
+      std::vector<Cell> cells;
+      for (const Column& c : t.columns)
+        cells.push_back(c.digits == 0 && c.name != "mode" ? Cell::of(std::string("-")) : Cell::of(std::nan("")));
+      t.addRow(std::move(cells), why);
+      result.tables.push_back(std::move(t));
+    }
+    result.summary = summary;
+    return result;
+  }
+
+  // The damping of the twelve hinges (base hinges of legs 1..6, then platform hinges), each
+  // leg's own where it has one.
+  std::vector<HingeRatio> hingeRatios() const {
+    std::vector<HingeRatio> hinges;
+    for (const bool platform : {false, true})
+      for (int leg = 0; leg < kinematics::kNumLegs; ++leg) {
+        const hinge::HingeDamping& d =
+            (platform ? config_.platformHinge(leg) : config_.baseHinge(leg)).parameters().damping;
+        hinges.push_back({d.dampingRatio(), d.referenceFrequency()});
+      }
+    return hinges;
+  }
+  bool hingesAlike(const std::vector<HingeRatio>& hinges) const {
+    for (const HingeRatio& h : hinges)
+      if (h.ratio != hinges.front().ratio ||
+          (p_.damping == ModalDamping::Kind::kStiffnessProportional && h.reference_frequency != hinges.front().reference_frequency))
+        return false;
+    return true;
+  }
+  std::string dampingText(const ModalDamping& damping, bool alike) const {
+    if (!alike)
+      return std::string("the hinges' damping differs (a leg's own damping_ratio): each mode's ratio is each hinge's ") +
+             (p_.damping == ModalDamping::Kind::kModal ? "damping_ratio" : "stiffness-proportional ratio zeta f_i/f_ref") +
+             " weighed by its share of the mode's hinge strain energy (phi^T K_h phi), from " +
+             formatNumber(*std::min_element(damping.per_mode.begin(), damping.per_mode.end())) + " to " +
+             formatNumber(*std::max_element(damping.per_mode.begin(), damping.per_mode.end()));
+    return p_.damping == ModalDamping::Kind::kModal
+               ? "every mode damped at the hinges' damping_ratio " + formatNumber(damping.ratio)
+               : "stiffness-proportional damping C = (2 zeta/omega_ref) K (zeta " + formatNumber(damping.ratio) + ", f_ref " +
+                     formatNumber(damping.reference_frequency) + " Hz), so mode i has zeta f_i/f_ref";
+  }
+
+  // The modes with their shapes and effective masses.
+  ResultTable modesTable(const ModalAnalysis& modal, double length, const std::string& row_status, Drawn& drawn) const {
     ResultTable t = modeTable();
-    std::string mass_data;
-    const int shown = std::min<int>(p_.count, int(modal.modes.size()));
-    kinematics::Vector6d shown_mass = kinematics::Vector6d::Zero();
-    for (int i = 0; i < shown; ++i) {
+    drawn.shown = std::min<int>(p_.count, int(modal.modes.size()));
+    for (int i = 0; i < drawn.shown; ++i) {
       const Mode& m = modal.modes[std::size_t(i)];
       // The pivot's motion scaled so that its largest component (rotations times L) is 1 um.
       kinematics::Vector6d weighed = m.pivot.cwiseAbs();
@@ -94,17 +173,17 @@ class ModesJob : public ScenarioJob {
       const double scale = weighed.maxCoeff() > 0.0 ? 1e-6 / weighed.maxCoeff() : 0.0;
       std::vector<Cell> cells{Cell::of(i + 1), Cell::of(m.frequency), Cell::of(m.name), Cell::of(m.platform_energy),
                               Cell::of(std::string(m.character()))};
-      for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(scale * m.pivot[k] / (k < 3 ? units::kUm : 1e-6)));
+      for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(scale * m.pivot[k] / kShapeUnit[k]));
       for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(m.effective_mass[k]));
       t.addRow(std::move(cells), row_status);
-      shown_mass += m.effective_mass;
+      drawn.shown_mass += m.effective_mass;
       char line[200];
       if (i < 24) {  // the plot shows the first 24, labelled with their frequencies
         std::snprintf(line, sizeof line, "%d %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", i + 1, m.frequency,
                       m.effective_mass[0] / modal.total_mass[0], m.effective_mass[1] / modal.total_mass[1],
                       m.effective_mass[2] / modal.total_mass[2], m.effective_mass[3] / modal.total_mass[3],
                       m.effective_mass[4] / modal.total_mass[4], m.effective_mass[5] / modal.total_mass[5]);
-        mass_data += line;
+        drawn.mass_data += line;
       }
     }
     t.notes = "Modes of the linearized structure about the static equilibrium of the command (pose of " +
@@ -118,15 +197,17 @@ class ModesJob : public ScenarioJob {
               "pivot. platform_energy: the share of the mode's kinetic energy in the platform; character: platform "
               "at " + formatNumber(Mode::kPlatformMode) + " or more, leg-local below " + formatNumber(Mode::kLegLocal) +
               ", coupled between (the legs' motion carrying some of the platform's).";
-    result.tables.push_back(std::move(t));
+    return t;
+  }
 
-    // How much of each direction's mass the shown modes carry, and the checks of the analysis.
+  // How much of each direction's mass the shown modes carry, and the checks of the analysis.
+  ResultTable checksTable(const ModalAnalysis& modal, const Drawn& drawn) const {
     ResultTable checks = massTable();
-    checks.title = "Effective mass of the first " + std::to_string(shown) + " modes and the checks of the analysis";
+    checks.title = "Effective mass of the first " + std::to_string(drawn.shown) + " modes and the checks of the analysis";
     for (int k = 0; k < 6; ++k) {
       const char* unit = k < 3 ? "kg" : "kg*m^2";
-      checks.addRow({Cell::of(std::string("meff ") + kAxes[k] + ", first " + std::to_string(shown) + " modes"),
-                     Cell::of(shown_mass[k]), Cell::of(std::string(unit))});
+      checks.addRow({Cell::of(std::string("meff ") + kAxes[k] + ", first " + std::to_string(drawn.shown) + " modes"),
+                     Cell::of(drawn.shown_mass[k]), Cell::of(std::string(unit))});
       checks.addRow({Cell::of(std::string("platform mass/inertia ") + kAxes[k] + " about the pivot"), Cell::of(modal.total_mass[k]),
                      Cell::of(std::string(unit))});
     }
@@ -136,10 +217,14 @@ class ModesJob : public ScenarioJob {
                    "max|K - K^T| / max|K| was " + formatNumber(modal.asymmetry, 3) +
                    " (the differencing error and any non-conservative part of the load), and the modes are "
                    "M-orthonormal to max|Phi^T M Phi - I| = " + formatNumber(modal.orthonormality_error, 3) + ".";
-    // The frequency responses.
+    return checks;
+  }
+
+  // The compliance and the transmissibility over the frequencies.
+  ResultTable responsesTable(const ModalAnalysis& modal, const ModalDamping& damping, const kinematics::Pose& pose,
+                             const std::string& row_status, Drawn& drawn) const {
     ResultTable response = responseTable();
     const Eigen::Vector3d p_CQ_B = kinematics::transformFromPose(pose).R_BP * p_.force_point;
-    std::string bode;
     // Phases unwrapped along the frequencies, so that a curve has no jumps of 360 deg.
     std::array<double, 9> last_phase{};
     const auto unwrapped = [&](int k, std::complex<double> z, int j) {
@@ -158,7 +243,7 @@ class ModesJob : public ScenarioJob {
       int at = std::snprintf(line, sizeof line, "%.9g", f);
       for (int k = 0; k < 9; ++k) {
         // x, y, z from forces (um/N), rx, ry, rz from moments (urad/(N*m)), then the base's x, y, z.
-        const std::complex<double> z = k < 3 ? C(k, k) / units::kUm : k < 6 ? C(k, k) / 1e-6 : T(k - 6, k - 6);
+        const std::complex<double> z = k < 6 ? C(k, k) / kShapeUnit[k] : T(k - 6, k - 6);
         const double phase = unwrapped(k, z, j);
         if (k < 3 || k >= 6) {  // the plots' data: translations
           cells.push_back(Cell::of(std::abs(z)));
@@ -171,46 +256,43 @@ class ModesJob : public ScenarioJob {
       }
       cells.insert(cells.begin() + 7, rotations.begin(), rotations.end());
       response.addRow(std::move(cells), row_status);
-      bode += std::string(line) + "\n";
+      drawn.bode += std::string(line) + "\n";
     }
-    const std::string damping_text =
-        p_.damping == ModalDamping::Kind::kModal
-            ? "every mode damped at the hinges' damping_ratio " + formatNumber(damping.ratio)
-            : "stiffness-proportional damping C = (2 zeta/omega_ref) K (zeta " + formatNumber(damping.ratio) +
-                  ", f_ref " + formatNumber(damping.reference_frequency) + " Hz), so mode i has zeta f_i/f_ref";
     response.notes = "Compliance: the pivot's motion along x, y, z per unit force along the same axis, and its rotation "
                      "about x, y, z per unit moment about the same axis, at " +
                      formatNumber(p_.force_point.x() / kMm) + ", " + formatNumber(p_.force_point.y() / kMm) + ", " +
                      formatNumber(p_.force_point.z() / kMm) + " mm from the pivot (in P). Transmissibility: the pivot's "
                      "absolute motion along an axis per unit rigid base motion along it. Sums over all " +
-                     std::to_string(modal.modes.size()) + " modes, " + damping_text + ".";
-    checks.notes += " " + response.notes;
-    result.tables.push_back(std::move(checks));
-    result.tables.push_back(std::move(response));
+                     std::to_string(modal.modes.size()) + " modes,";
+    return response;
+  }
 
-    // Plots: effective mass per mode, and Bode plots of compliance and transmissibility with the
-    // platform modes marked.
+  // Effective mass per mode, and Bode plots of compliance and transmissibility with the platform
+  // modes marked.
+  void addPlots(ResultSet& result, const ModalAnalysis& modal, const Drawn& drawn) const {
     std::string marks;
     int marked = 0;
     for (const Mode& m : modal.modes) {
       if (!m.platformMode() || m.frequency > p_.max_frequency || m.frequency < p_.min_frequency || marked == 8) continue;
       ++marked;
       marks += "set arrow from " + formatNumber(m.frequency, 6) + ", graph 0 to " + formatNumber(m.frequency, 6) +
-               ", graph 1 nohead dashtype 3 lc rgb '#888888'\n";
+               ", graph 1 nohead dashtype 3 lc " + gnuplotColour(kPlotGrey) + "\n";
     }
     const std::string title = conditionsTitle();
     Plot mass;
     mass.name = "modal_mass";
     mass.title = title + ": effective modal mass of the first modes, over the platform's mass or inertia";
-    mass.data = mass_data;
+    mass.data = drawn.mass_data;
+    // The six directions in the palette's order of distinguishable colours.
+    constexpr int kAxisColour[6] = {0, 1, 2, 5, 3, 4};
     mass.script = "set xlabel 'mode: frequency'\n"
                   "set ylabel 'effective mass / platform (-)'\nset yrange [0:1.05]\nset grid\nset key top left\n"
                   "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-                  "set boxwidth 0.9\nset xtics rotate by -45\nset bmargin 8\n"
-                  "plot 'DATA' using 3:xtic(sprintf('%d: %.1f Hz', int($1), $2)) title 'x' lc rgb '#0072B2', "
-                  "'' using 4 title 'y' lc rgb '#E69F00', '' using 5 title 'z' lc rgb '#009E73', "
-                  "'' using 6 title 'rx' lc rgb '#56B4E9', '' using 7 title 'ry' lc rgb '#D55E00', "
-                  "'' using 8 title 'rz' lc rgb '#CC79A7'\n";
+                  "set boxwidth 0.9\nset xtics rotate by -45\nset bmargin 8\nplot ";
+    for (int k = 0; k < 6; ++k)
+      mass.script += std::string(k == 0 ? "'DATA' using 3:xtic(sprintf('%d: %.1f Hz', int($1), $2))" : ", '' using " + std::to_string(k + 3)) +
+                     " title '" + kAxes[k] + "' lc " + gnuplotColour(kPlotColours[kAxisColour[k]]);
+    mass.script += "\n";
     result.plots.push_back(std::move(mass));
     const std::string bode_style = "set logscale x\nset grid\nset xlabel 'frequency (Hz)'\nset xrange [" +
                                    formatNumber(p_.min_frequency, 9) + ":" + formatNumber(p_.max_frequency, 9) +
@@ -220,14 +302,12 @@ class ModesJob : public ScenarioJob {
     compliance.title = title + ": compliance at the pivot, force at (" + formatNumber(p_.force_point.x() / kMm) + ", " +
                        formatNumber(p_.force_point.y() / kMm) + ", " + formatNumber(p_.force_point.z() / kMm) +
                        ") mm from it in P (platform modes dotted)";
-    compliance.data = bode;
-    const std::string lines = "with lines lw 2 lc rgb '#0072B2' title 'x', '' using 1:COL_Y with lines lw 2 dt 2 "
-                              "lc rgb '#E69F00' title 'y', '' using 1:COL_Z with lines lw 2 lc rgb '#009E73' title 'z'\n";
+    compliance.data = drawn.bode;
     const auto panel = [&](int column) {  // one panel's plot command, x, y and z from `column` on
-      std::string text = "plot 'DATA' using 1:" + std::to_string(column) + " " + lines;
-      text.replace(text.find("COL_Y"), 5, std::to_string(column + 2));
-      text.replace(text.find("COL_Z"), 5, std::to_string(column + 4));
-      return text;
+      return "plot 'DATA' using 1:" + std::to_string(column) + " with lines lw 2 lc " + gnuplotColour(kPlotColours[0]) +
+             " title 'x', '' using 1:" + std::to_string(column + 2) + " with lines lw 2 dt 2 lc " +
+             gnuplotColour(kPlotColours[1]) + " title 'y', '' using 1:" + std::to_string(column + 4) + " with lines lw 2 lc " +
+             gnuplotColour(kPlotColours[2]) + " title 'z'\n";
     };
     compliance.script = bode_style + "set title 'magnitude'\nset logscale y\nset ylabel 'magnitude (um/N)'\nset key top right\n" +
                         panel(2) + "unset logscale y\nset title 'phase'\nset ylabel 'phase (deg)'\nset format y '%g'\n" + panel(3) +
@@ -236,11 +316,13 @@ class ModesJob : public ScenarioJob {
     Plot transmit;
     transmit.name = "transmissibility";
     transmit.title = title + ": transmissibility from the base, each axis from the same axis (platform modes dotted)";
-    transmit.data = bode;
+    transmit.data = drawn.bode;
     transmit.script = bode_style + "set title 'magnitude'\nset logscale y\nset ylabel 'magnitude (-)'\nset key bottom left\n" +
                       panel(8) + "unset logscale y\nset title 'phase'\nset ylabel 'phase (deg)'\n" + panel(9) + "unset multiplot\n";
     result.plots.push_back(std::move(transmit));
+  }
 
+  std::string summaryLine(const ModalAnalysis& modal, bool on_stop) const {
     const Mode& first = modal.modes.front();
     const Mode* platform = nullptr;
     for (const Mode& m : modal.modes)
@@ -251,29 +333,16 @@ class ModesJob : public ScenarioJob {
     char line[200];
     std::snprintf(line, sizeof line, "first mode %.2f Hz (%s); first platform mode %.2f Hz (%s)", first.frequency,
                   first.name.c_str(), platform ? platform->frequency : std::nan(""), platform ? platform->name.c_str() : "none");
-    result.summary = std::string(line) + (on_stop ? " (a hinge is on its stop)" : "") +
-                     (p_.count > int(modal.modes.size()) ? "; " + std::to_string(modal.modes.size()) + " modes exist, all shown" : "");
-    return result;
+    return std::string(line) + (on_stop ? " (a hinge is on its stop)" : "") +
+           (p_.count > int(modal.modes.size()) ? "; " + std::to_string(modal.modes.size()) + " modes exist, all shown" : "");
   }
 
-  Json inputs() const override {
-    return {{"pose", poseJson(p_.pose)},
-            {"elevation_deg", p_.elevation / kDeg},
-            {"payload", p_.payload},
-            {"modes", p_.count},
-            {"damping", p_.damping == ModalDamping::Kind::kModal ? "modal" : "stiffness_proportional"},
-            {"force_point_mm", {p_.force_point.x() / kMm, p_.force_point.y() / kMm, p_.force_point.z() / kMm}},
-            {"min_frequency_Hz", p_.min_frequency},
-            {"max_frequency_Hz", p_.max_frequency},
-            {"points", p_.points}};
-  }
-
- private:
   static ResultTable massTable() {
     ResultTable t;
     t.name = "modal_mass";
     t.title = "Effective mass of the modes and the checks of the analysis";
-    t.columns = {{"quantity", 0}, {"value", 6, 1e-6, 1e-6}, {"unit", 0}};
+    // kg and kg*m^2 of 250 to 1300: a tighter re-solve moves them by up to 3.2e-6.
+    t.columns = {{"quantity", 0}, {"value", 6, 5e-5}, {"unit", 0}};
     return t;
   }
   static ResultTable responseTable() {
@@ -285,17 +354,18 @@ class ModesJob : public ScenarioJob {
     // Magnitudes: a tighter re-solve (--update-golden) moves them by up to 2.1e-7 relative, at
     // the resonances; 3e-6 is about fifteen times that. Phases: 2.3e-5 deg against 1e-3.
     constexpr double kMagnitude = 3e-6;
+    constexpr double kPhase = 5e-4;  // deg: the phases move by up to 2.3e-5 deg
     for (const char* a : {"x", "y", "z"}) {
       t.columns.push_back({std::string("compliance_") + a + "_um_per_N", 6, 0.0, kMagnitude});
-      t.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
+      t.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, kPhase});
     }
     for (const char* a : {"rx", "ry", "rz"}) {
       t.columns.push_back({std::string("compliance_") + a + "_urad_per_Nm", 6, 0.0, kMagnitude});
-      t.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, 1e-3});
+      t.columns.push_back({std::string("compliance_") + a + "_phase_deg", 3, kPhase});
     }
     for (const char* a : {"x", "y", "z"}) {
       t.columns.push_back({std::string("transmissibility_") + a, 6, 0.0, kMagnitude});
-      t.columns.push_back({std::string("transmissibility_") + a + "_phase_deg", 3, 1e-3});
+      t.columns.push_back({std::string("transmissibility_") + a + "_phase_deg", 3, kPhase});
     }
     return t;
   }
@@ -303,12 +373,14 @@ class ModesJob : public ScenarioJob {
     ResultTable t;
     t.name = "modes";
     t.title = "Natural frequencies and mode shapes, " + (p_.payload ? config_.payloadLabel() : std::string("platform alone"));
-    const double tol = 1e-6;
-    t.columns = {{"mode", 0}, {"frequency_Hz", 4, tol, 1e-6}, {"name", 0}, {"platform_energy", 4, 1e-6}, {"character", 0}};
+    // Frequencies move by up to 2.2e-7 Hz in a tighter re-solve, platform energies by 2e-8.
+    t.columns = {{"mode", 0}, {"frequency_Hz", 4, 5e-6}, {"name", 0}, {"platform_energy", 4, 5e-7}, {"character", 0}};
     // Shapes are normalised to their largest component: a tighter re-solve moves them by up to
     // 1.3e-5; 2e-4 is about fifteen times that.
     for (int k = 0; k < 6; ++k) t.columns.push_back({std::string("shape_") + kAxes[k] + (k < 3 ? "_um" : "_urad"), 4, 2e-4});
-    for (int k = 0; k < 6; ++k) t.columns.push_back({std::string("meff_") + kAxes[k] + (k < 3 ? "_kg" : "_kg_m2"), 3, 1e-3, 1e-6});
+    // Effective masses: up to 2.5e-5 kg and 3.3e-6 kg*m^2.
+    for (int k = 0; k < 6; ++k)
+      t.columns.push_back({std::string("meff_") + kAxes[k] + (k < 3 ? "_kg" : "_kg_m2"), 3, k < 3 ? 5e-4 : 5e-5});
     return t;
   }
   // The hexapod and the conditions, for plot titles.

@@ -4,6 +4,10 @@
 // a new compliant model; per sample the metrics chosen from what the other kinds compute. Sample
 // i's draws come from RandomStream(seed, i) alone, and every table and plot is computed from the
 // sample rows, so shards merge into exactly one run's results (SampledJob).
+//
+// This file: the job (a sample's hexapod, its metrics, the tables from the rows). The study and
+// its metrics: monte_carlo_study.h; reading the scenario: monte_carlo_reader.cc; the plots:
+// monte_carlo_plots.cc.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -12,19 +16,20 @@
 #include <limits>
 #include <mutex>
 #include <set>
-#include <thread>
 
 #include "common/config_error.h"
 #include "common/paper.h"
+#include "common/parallel.h"
 #include "common/random.h"
-#include "common/statistics.h"
+#include "common/sample_statistics.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "kinematics/geometry.h"
 #include "sim/config/hexapod_reader.h"
 #include "sim/config/hexapod_variation.h"
 #include "sim/kinds/kinds.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/monte_carlo_study.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/model/compensation.h"
 #include "sim/report/plot.h"
 #include "sim/report/progress.h"
@@ -32,155 +37,9 @@
 namespace hexbench::sim {
 namespace {
 
+using namespace monte_carlo;
 using units::kDeg;
 using units::kMm;
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// ---- inputs ----
-
-enum class Distribution { kNormal, kTruncatedNormal, kUniform };
-const char* nameOf(Distribution d) {
-  switch (d) {
-    case Distribution::kNormal: return "normal";
-    case Distribution::kTruncatedNormal: return "truncated_normal";
-    case Distribution::kUniform: return "uniform";
-  }
-  return "";
-}
-
-// One drawn number: where it is and how it is drawn, all in the key's unit.
-// A mean, limit or spread is in the unit of the key it varies; whatever it is, it stays within the
-// largest magnitude any key of a hexapod file may have (a stiffness of 1e13 N/m). Whether the
-// values it gives are valid is the strict reader's to say, before any sampling.
-const Range kAmountRange = Range::physical(-1e13, 1e13, "within the largest magnitude a hexapod key may have");
-const Range kSpreadRange = Range::physical(0.0, 1e13, "within the largest magnitude a hexapod key may have");
-
-struct Input {
-  std::string path, key;
-  double nominal = 0.0;
-  Distribution distribution = Distribution::kNormal;
-  double mean = 0.0;
-  double spread = 0.0;  // σ (normal, truncated) or half width (uniform)
-  double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();  // deviations from the mean (truncated)
-  std::string where;  // FILE:LINE of its vary entry
-  std::size_t entry = 0;  // index of its vary entry
-
-  double draw(RandomStream& rng) const {
-    switch (distribution) {
-      case Distribution::kNormal: return mean + spread * rng.normal();
-      case Distribution::kTruncatedNormal:
-        return spread == 0.0 ? mean : mean + spread * rng.truncatedNormal(lower / spread, upper / spread);
-      case Distribution::kUniform: return rng.uniform(mean - spread, mean + spread);
-    }
-    return kNaN;
-  }
-};
-
-// The unit symbol of a key's suffix ("" for none) and whether two are of one dimension.
-std::string unitSymbol(const std::string& key) {
-  const std::optional<units::UnitSuffix> u = units::unitOfKey(key);
-  return u ? std::string(u->symbol) : "";
-}
-double unitFactor(const std::string& key) {
-  const std::optional<units::UnitSuffix> u = units::unitOfKey(key);
-  return u ? u->to_si : 1.0;
-}
-std::string dimensionOf(const std::string& symbol) {
-  for (const char* length : {"mm", "µm", "nm", "m"})
-    if (symbol == length) return "length";
-  for (const char* angle : {"deg", "rad", "arcsec"})
-    if (symbol == angle) return "angle";
-  return symbol;
-}
-
-// The reader's name of a key in `tree` ("legs[2].hinge_base.X": the third entry of the legs
-// list) in the key paths' terms ("legs[<its leg number>].hinge_base.X").
-std::string keyPathOf(const YAML::Node& tree, const std::string& reader_key) {
-  if (reader_key.rfind("legs[", 0) != 0) return reader_key;
-  const std::size_t close = reader_key.find(']');
-  if (close == std::string::npos) return reader_key;
-  const std::string index = reader_key.substr(5, close - 5);
-  if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos || !tree["legs"].IsSequence()) return reader_key;
-  const std::size_t i = std::size_t(std::stoul(index));
-  if (i >= tree["legs"].size() || !tree["legs"][i]["leg"]) return reader_key;
-  return "legs[" + tree["legs"][i]["leg"].Scalar() + "]" + reader_key.substr(close + 1);
-}
-
-// ---- metrics ----
-
-// The metric groups a scenario may choose, and the columns each gives.
-const std::vector<std::string> kMetricGroups = {"table3", "table3_compensated", "lateral_stiffness", "payload_sag", "safety",
-                                                "first_mode"};
-
-struct Metric {
-  std::string name;  // column, with its unit
-  std::string group;
-  double bound = kNaN;  // the requirement, or NaN
-  bool upper = true;    // larger is worse (errors); false: smaller is worse (stiffness, safety, frequency)
-  int digits = 4;
-  double abs_tolerance = 0.0, rel_tolerance = 0.0;
-};
-
-// Per load, the four Table 3 maxima: their names and bounds.
-struct Table3Column {
-  const char* name;
-  bool translation_move;
-  bool um;  // the bound's µm (else arcsec) entry
-};
-constexpr Table3Column kTable3Columns[] = {{"max_translation_error_um", true, true},
-                                           {"max_parasitic_rotation_arcsec", true, false},
-                                           {"max_rotation_error_arcsec", false, false},
-                                           {"max_parasitic_translation_um", false, true}};
-
-std::vector<Metric> metricsOf(const std::vector<std::string>& groups) {
-  std::vector<Metric> out;
-  const auto chosen = [&](const std::string& g) { return std::find(groups.begin(), groups.end(), g) != groups.end(); };
-  // Tolerances from a tighter re-solve (--update-golden) of the default study: errors 3.3e-10 um
-  // and arcsec, stiffness 5e-9 N/um, modes 5.4e-7 Hz; the tolerances are ten times those or more.
-  // Compensated errors: 2.4e-5 um, as the compensation itself converges only to 1e-3 um
-  // (CompensationOptions), so 3e-4.
-  for (const char* group : {"table3", "table3_compensated"}) {
-    if (!chosen(group)) continue;
-    const bool compensated = std::string(group) == "table3_compensated";
-    for (const bool loaded : {false, true})
-      for (const Table3Column& c : kTable3Columns) {
-        const PaperBound b = paperBound(loaded, c.translation_move);
-        out.push_back({std::string(compensated ? "compensated_" : "") + (loaded ? "loaded_" : "alone_") + c.name, group,
-                       c.um ? b.um : b.arcsec, true, 4, compensated ? 3e-4 : 1e-6, 0.0});
-      }
-  }
-  if (chosen("lateral_stiffness")) {
-    for (const char* axis : {"x", "y"})
-      out.push_back({std::string("lateral_stiffness_") + axis + "_N_per_um", "lateral_stiffness",
-                     paper::kRequiredLateralStiffness.value, false, 3, 0.0, 1e-7});
-  }
-  if (chosen("payload_sag")) {
-    out.push_back({"payload_sag_um", "payload_sag", kNaN, true, 4, 1e-6, 0.0});
-    out.push_back({"payload_decenter_um", "payload_sag", kNaN, true, 4, 1e-6, 0.0});
-    out.push_back({"payload_tilt_arcsec", "payload_sag", kNaN, true, 4, 1e-6, 0.0});
-  }
-  if (chosen("safety")) out.push_back({"min_safety_factor", "safety", paper::kRequiredSafetyFactor.value, false, 4, 1e-6, 1e-6});
-  if (chosen("first_mode")) {
-    out.push_back({"first_mode_Hz", "first_mode", kNaN, false, 3, 1e-6, 2e-6});
-    out.push_back({"first_platform_mode_Hz", "first_mode", kNaN, false, 3, 1e-6, 2e-6});
-  }
-  return out;
-}
-
-// ---- the study ----
-
-struct Study {
-  HexapodConfig nominal;
-  YAML::Node tree;  // the nominal hexapod's description (in the joints form when joints are varied)
-  StaticOptions solver;
-  std::uint64_t seed = 1;
-  std::size_t samples = 0;
-  std::vector<Input> inputs;
-  std::vector<std::string> groups;
-  std::vector<Metric> metrics;
-  double translation = 6e-3, rotation = 0.6 * kDeg, push = 1000.0;
-};
 
 // What one hexapod gives: each metric's value (NaN where not computed) and a status.
 struct Evaluation {
@@ -223,30 +82,13 @@ class MonteCarloJob : public SampledJob {
     std::call_once(commands_once_, [&] { commands_ = nominalCommands(); });
     const Commands& commands = commands_;
     std::vector<Json> rows(end - begin);
-    std::atomic<std::size_t> next{begin}, done{0};
-    const std::size_t total = end - begin;
-    std::mutex failure_mutex;
-    std::string failure;
-    const auto work = [&](bool reports) {
-      try {
-        for (std::size_t i = next++; i < end; i = next++) {
-          if (stopRequested()) throw std::runtime_error("the run was stopped");
-          rows[i - begin] = sampleRow(i, commands);
-          ++done;
-          if (reports) reportProgress(done.load(), total);
-        }
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        failure = e.what();
-        next = end;
-      }
-    };
-    std::vector<std::thread> pool;
-    const int extra = std::max(0, std::min<int>(threads, int(total)) - 1);
-    for (int t = 0; t < extra; ++t) pool.emplace_back(work, false);
-    work(true);
-    for (std::thread& t : pool) t.join();
-    if (!failure.empty()) throw std::runtime_error(failure);
+    std::atomic<std::size_t> done{0};
+    parallelFor(begin, end, threads, [&](std::size_t i, int slot) {
+      if (stopRequested()) throw std::runtime_error("the run was stopped");
+      rows[i - begin] = sampleRow(i, commands);
+      ++done;
+      if (slot == 0) reportProgress(done.load(), end - begin);  // the sink is the calling thread's
+    });
     return Json(rows);
   }
 
@@ -304,9 +146,7 @@ class MonteCarloJob : public SampledJob {
     return c;
   }
 
-  bool chosen(const char* group) const {
-    return std::find(s_.groups.begin(), s_.groups.end(), group) != s_.groups.end();
-  }
+  bool chosen(const char* group) const { return s_.chosen(group); }
 
   // The metrics of one hexapod, in the order of s_.metrics.
   Evaluation evaluate(const HexapodConfig& config, const Commands& commands) const {
@@ -332,7 +172,7 @@ class MonteCarloJob : public SampledJob {
         if (!home.converged) fail("home (" + load.substr(0, load.size() - 1) + "): " + home.status);
       }
       if (chosen("table3") || chosen("safety")) {
-        double worst[4] = {0, 0, 0, 0};
+        Table3Worst worst;
         bool all = true;
         for (int axis = 0; axis < 6; ++axis) {
           const kinematics::Pose desired = target(model, axis);
@@ -343,15 +183,14 @@ class MonteCarloJob : public SampledJob {
             continue;
           }
           if (r.stop_engaged) fail("move " + std::string(kinematics::kPoseAxisNames[std::size_t(axis)]) + ": a hinge is on its mechanical stop");
-          if (axis < 3) worst[0] = std::max(worst[0], r.error_um), worst[1] = std::max(worst[1], r.parasitic_arcsec);
-          else worst[2] = std::max(worst[2], r.error_arcsec), worst[3] = std::max(worst[3], r.parasitic_um);
-          safety = std::min(safety, r.min_safety_factor);
+          worst.add(axis, r);
         }
+        safety = std::min(safety, worst.min_safety_factor);
         safety_ok = safety_ok && all;
-        for (int k = 0; k < 4; ++k) v[load + kTable3Columns[k].name] = all ? worst[k] : kNaN;
+        for (const Table3Column& c : kTable3Columns) v[load + c.name] = all ? worst.*c.value : kNaN;
       }
       if (chosen("table3_compensated")) {
-        double worst[4] = {0, 0, 0, 0};
+        Table3Worst worst;
         bool all = true;
         for (int axis = 0; axis < 6; ++axis) {
           const std::optional<kinematics::Vector6d>& angles = commands.angles[loaded ? 1 : 0][std::size_t(axis)];
@@ -367,10 +206,9 @@ class MonteCarloJob : public SampledJob {
             fail("compensated move " + std::string(kinematics::kPoseAxisNames[std::size_t(axis)]) + ": " + r.status);
             continue;
           }
-          if (axis < 3) worst[0] = std::max(worst[0], r.error_um), worst[1] = std::max(worst[1], r.parasitic_arcsec);
-          else worst[2] = std::max(worst[2], r.error_arcsec), worst[3] = std::max(worst[3], r.parasitic_um);
+          worst.add(axis, r);
         }
-        for (int k = 0; k < 4; ++k) v["compensated_" + load + kTable3Columns[k].name] = all ? worst[k] : kNaN;
+        for (const Table3Column& c : kTable3Columns) v["compensated_" + load + c.name] = all ? worst.*c.value : kNaN;
       }
       if (loaded && chosen("lateral_stiffness")) {
         for (int axis = 0; axis < 2; ++axis) {
@@ -445,8 +283,6 @@ class MonteCarloJob : public SampledJob {
   ResultTable samplesTable(const Json& rows) const;
   ResultTable summaryTable(const std::vector<std::vector<double>>& ok_metrics, const Evaluation& nominal, std::size_t ok,
                            std::size_t total) const;
-  Plot histogramPlot(const std::vector<std::vector<double>>& ok_metrics, const Evaluation& nominal) const;
-  Plot tornadoPlot(const std::vector<std::vector<double>>& rho, std::size_t ok) const;
 
   Study s_;
   mutable std::once_flag commands_once_;
@@ -459,8 +295,8 @@ ResultTable MonteCarloJob::samplesTable(const Json& rows) const {
   t.title = "Every sample: its drawn values and metrics";
   t.in_report = false;
   t.columns.push_back({"sample", 0});
-  // Drawn values are the same bits on every machine (RandomStream); the tolerance only allows
-  // the last digit of a printed value.
+  // Drawn values are the same bits on every machine (RandomStream): measured residual 0. The
+  // relative 1e-12 is below one printed digit (12 significant), so they are compared as printed.
   for (const Input& in : s_.inputs) t.columns.push_back({in.path, 6, 0.0, 1e-12});
   for (const Metric& m : s_.metrics) t.columns.push_back({m.name, m.digits, m.abs_tolerance, m.rel_tolerance});
   for (const Json& row : rows) {
@@ -480,14 +316,16 @@ ResultTable MonteCarloJob::summaryTable(const std::vector<std::vector<double>>& 
   ResultTable t;
   t.name = "summary";
   t.title = "Each metric over the samples, with the nominal hexapod's value beside";
-  // Statistics of the samples' metrics, which carry the samples' residuals: at most 2.4e-5 in a
-  // compensated error's unit (the other metrics 1e-6 or less), so 3e-4 as for those.
-  const double abs = 3e-4, rel = 1e-6;
-  t.columns = {{"metric", 0},            {"nominal", 5, abs, rel}, {"mean", 5, abs, rel},
-               {"std", 5, abs, rel},     {"p5", 5, abs, rel},      {"p50", 5, abs, rel},
-               {"p95", 5, abs, rel},     {"p99", 5, abs, rel},     {"worst", 5, abs, rel},
-               {"bound", 4},            {"within_bound_percent", 2, 1e-9}, {"within_bound_percent_of_all", 2, 1e-9},
-               {"samples_used", 0},     {"samples_not_ok", 0}};
+  // Each row is one metric in its own unit: a statistic of its samples (or the nominal hexapod's
+  // value) moves no more than the metric does, so each row's statistics take the metric's own
+  // tolerance (a line `column[metric]` each in the tolerance file).
+  t.columns = {{"metric", 0}, {"nominal", 5}, {"mean", 5}, {"std", 5}, {"p5", 5}, {"p50", 5}, {"p95", 5}, {"p99", 5},
+               {"worst", 5}, {"bound", 4}, {"within_bound_percent", 2, 1e-9}, {"within_bound_percent_of_all", 2, 1e-9},
+               {"samples_used", 0}, {"samples_not_ok", 0}};
+  for (Column& c : t.columns)
+    if (c.name == "nominal" || c.name == "mean" || c.name == "std" || c.name == "p5" || c.name == "p50" ||
+        c.name == "p95" || c.name == "p99" || c.name == "worst")
+      for (const Metric& metric : s_.metrics) c.row_tolerances.push_back({metric.name, metric.abs_tolerance, metric.rel_tolerance});
   for (std::size_t m = 0; m < s_.metrics.size(); ++m) {
     const Metric& metric = s_.metrics[m];
     const std::vector<double>& v = ok_metrics[m];
@@ -529,100 +367,6 @@ ResultTable MonteCarloJob::summaryTable(const std::vector<std::vector<double>>& 
   if (chosen("payload_sag"))
     t.notes += " Payload sag: the home equilibrium with the payload minus without it (z, the horizontal decentre and the tilt).";
   return t;
-}
-
-Plot MonteCarloJob::histogramPlot(const std::vector<std::vector<double>>& ok_metrics, const Evaluation& nominal) const {
-  Plot p;
-  p.name = "histograms";
-  p.title = "Monte Carlo: each metric over the samples (nominal dashed, bound in vermillion)";
-  const std::size_t n = s_.metrics.size();
-  const int columns = n <= 4 ? 2 : 4;
-  const int rows_of_panels = int((n + std::size_t(columns) - 1) / std::size_t(columns));
-  p.width = 420 * columns;
-  p.height = 110 + 300 * rows_of_panels;
-  std::string data, script = "set multiplot layout " + std::to_string(rows_of_panels) + "," + std::to_string(columns) +
-                                 " title TITLE font ',13'\nset grid ytics\nset style fill solid 0.7 border -1\nunset key\n"
-                                 "set yrange [0:*]\n"
-                                 "set ylabel 'samples'\nset xtics font ',8' rotate by 30 right\n";
-  for (std::size_t m = 0; m < n; ++m) {
-    const std::vector<double>& v = ok_metrics[m];
-    // Bins: about √n, between 10 and 40, over the samples' range (and the nominal's).
-    if (v.empty()) {
-      // Nothing to count: an empty panel that says so (its data block keeps the indices in step).
-      data += "0 0\n\n\n";
-      script += "set title " + gnuplotString(s_.metrics[m].name) + " font ',10'\nunset arrow\nset xrange [0:1]\n"
-                "set label 1 'no sample ok' at graph 0.5, graph 0.5 center\nplot 'DATA' index " + std::to_string(m) +
-                " using 1:2 with points ps 0 notitle\nunset label 1\n";
-      continue;
-    }
-    double lo = std::isfinite(nominal.values[m]) ? nominal.values[m] : std::numeric_limits<double>::infinity();
-    double hi = std::isfinite(nominal.values[m]) ? nominal.values[m] : -std::numeric_limits<double>::infinity();
-    for (const double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
-    const int bins = std::clamp(int(std::sqrt(double(v.size()))), 10, 40);
-    if (!(hi > lo)) hi = lo + (std::isfinite(lo) ? std::max(1e-9, 1e-6 * std::abs(lo)) : 1.0);
-    const double width = (hi - lo) / bins;
-    std::vector<int> counts(std::size_t(bins), 0);
-    for (const double x : v) counts[std::size_t(std::min(bins - 1, int((x - lo) / width)))]++;
-    for (int b = 0; b < bins; ++b) data += formatNumber(lo + (b + 0.5) * width, 12) + " " + std::to_string(counts[std::size_t(b)]) + "\n";
-    data += "\n\n";
-    const Metric& metric = s_.metrics[m];
-    std::string panel = "set title " + gnuplotString(metric.name) + " font ',10'\nset boxwidth " + formatNumber(width * 0.9, 12) + "\n";
-    panel += "unset arrow\n";
-    if (std::isfinite(nominal.values[m]))
-      panel += "set arrow from " + formatNumber(nominal.values[m], 12) + ", graph 0 to " + formatNumber(nominal.values[m], 12) +
-               ", graph 1 nohead dt 2 lw 2 lc rgb '#000000'\n";
-    if (std::isfinite(metric.bound) && metric.bound >= lo - 0.5 * (hi - lo) && metric.bound <= hi + 0.5 * (hi - lo))
-      panel += "set arrow from " + formatNumber(metric.bound, 12) + ", graph 0 to " + formatNumber(metric.bound, 12) +
-               ", graph 1 nohead lw 2 lc rgb '" + kPlotColours[3] + "'\n";
-    panel += "set xrange [" + formatNumber(std::min(lo, std::isfinite(metric.bound) && metric.bound >= lo - 0.5 * (hi - lo) ? metric.bound : lo) - 0.5 * width, 12) +
-             ":" + formatNumber(std::max(hi, std::isfinite(metric.bound) && metric.bound <= hi + 0.5 * (hi - lo) ? metric.bound : hi) + 0.5 * width, 12) + "]\n";
-    panel += "plot 'DATA' index " + std::to_string(m) + " using 1:2 with boxes lc rgb '" + kPlotColours[0] + "'\n";
-    script += panel;
-  }
-  p.data = data;
-  p.script = script + "unset multiplot\n";
-  return p;
-}
-
-Plot MonteCarloJob::tornadoPlot(const std::vector<std::vector<double>>& rho, std::size_t ok) const {
-  Plot p;
-  p.name = "tornado";
-  p.title = "Monte Carlo: the inputs each metric depends on most (Spearman rank correlation; blue rises with the input, "
-            "vermillion falls; grey: within 2/sqrt(n), not told from none)";
-  const std::size_t n = s_.metrics.size();
-  const int columns = n <= 4 ? 2 : 3;
-  const int rows_of_panels = int((n + std::size_t(columns) - 1) / std::size_t(columns));
-  const std::size_t top = std::min<std::size_t>(8, s_.inputs.size());
-  p.width = 760 * columns;
-  p.height = 110 + 300 * rows_of_panels;
-  const double noise = ok > 0 ? 2.0 / std::sqrt(double(ok)) : 1.0;
-  std::string data, script = "set multiplot layout " + std::to_string(rows_of_panels) + "," + std::to_string(columns) +
-                                 " title TITLE font ',13'\nset grid xtics\nunset key\nset xrange [-1:1]\n"
-                                 "set style fill solid 0.8 border -1\nset ytics font ',8'\nset xtics font ',8'\n"
-                                 "set lmargin 44\n"
-                                 "set xlabel 'rank correlation' font ',9'\n";
-  for (std::size_t m = 0; m < n; ++m) {
-    std::vector<std::size_t> order(s_.inputs.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    const auto magnitude = [&](std::size_t k) { return std::isfinite(rho[k][m]) ? std::abs(rho[k][m]) : -1.0; };
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return magnitude(a) > magnitude(b); });
-    // Largest at the top: y = top - rank.
-    for (std::size_t r = 0; r < top; ++r) {
-      const std::size_t k = order[r];
-      const double value = std::isfinite(rho[k][m]) ? rho[k][m] : 0.0;
-      data += std::to_string(top - r) + " " + formatNumber(value, 9) + " " + (value >= 0 ? "0" : "1") + " " +
-              gnuplotDataLabel(s_.inputs[k].path) + "\n";
-    }
-    data += "\n\n";
-    script += "set title " + gnuplotString(s_.metrics[m].name) + " font ',10'\nset yrange [0.4:" + std::to_string(top) + ".6]\n"
-              "set object 1 rect from " + formatNumber(-noise, 6) + ", graph 0 to " + formatNumber(noise, 6) +
-              ", graph 1 fc rgb '#DDDDDD' fs solid 0.5 noborder behind\n"
-              "plot 'DATA' index " + std::to_string(m) + " using (0):1:(0):2:($1-0.35):($1+0.35):($3 == 0 ? 0x0072B2 : 0xD55E00):ytic(4) "
-              "with boxxyerror lc rgb variable\nunset object 1\n";
-  }
-  p.data = data;
-  p.script = script + "unset multiplot\n";
-  return p;
 }
 
 ResultSet MonteCarloJob::assemble(const Json& rows) const {
@@ -731,294 +475,28 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
   result.tables.push_back(std::move(top));
   result.tables.push_back(std::move(sensitivity));
   result.tables.push_back(samplesTable(rows));
-  result.plots.push_back(histogramPlot(ok_metrics, nominal));
-  if (n_in > 0 && ok >= 3) result.plots.push_back(tornadoPlot(rho, ok));  // fewer samples rank nothing
+  result.plots.push_back(histogramPlot(s_, ok_metrics, nominal.values));
+  if (n_in > 0 && ok >= 3) result.plots.push_back(tornadoPlot(s_, rho, ok));  // fewer samples rank nothing
   // The summary line: samples, and the first bounded metric's P95 and yield.
   std::string line = std::to_string(rows.size()) + " samples, " + std::to_string(rows.size() - ok) + " not ok";
   for (const auto& [why, count] : reasons) line += (line.back() == 'k' ? " (" : ", ") + std::to_string(count) + " " + why;
   if (!reasons.empty()) line += ")";
-  const ResultTable& summary = result.tables[0];
+  const ResultTable& summary = result.table("summary");
   if (n_m > 0 && summary.status[headline_metric] == "ok") {
     const std::size_t m = headline_metric;
-    line += "; " + s_.metrics[m].name + " P95 " + formatNumber(summary.rows[m][6].number, 4);
+    line += "; " + s_.metrics[m].name + " P95 " + formatNumber(summary.cell(m, "p95").number, 4);
     if (std::isfinite(s_.metrics[m].bound))
-      line += " (bound " + formatNumber(s_.metrics[m].bound, 4) + ", " + formatNumber(summary.rows[m][10].number, 3) + " % within)";
+      line += " (bound " + formatNumber(s_.metrics[m].bound, 4) + ", " +
+              formatNumber(summary.cell(m, "within_bound_percent").number, 3) + " % within)";
   }
   result.summary = line + headline;
   return result;
 }
 
-// ---- reading ----
-
-// A spread or limit as written: in the varied key's unit, or a percentage of each value's mean.
-struct Amount {
-  double value = 0.0;
-  bool percent = false;
-  std::string key;  // as written, e.g. sigma_um
-  double of(double mean) const { return percent ? value / 100.0 * std::abs(mean) : value; }
-};
-
-// The one key of `entry` that starts with `prefix` (sigma_, half_width_, lower_, upper_, mean_),
-// in the unit of the varied key `key` or (where `percent_allowed`) in percent. Nothing when no
-// key starts with it, or when it is bad (said).
-std::optional<Amount> amountKey(KindInput& in, YamlMap& entry, const std::string& prefix, const std::string& key,
-                                const Range& range, bool percent_allowed) {
-  std::vector<std::string> found;
-  for (const std::string& k : entry.keys())
-    if (k.rfind(prefix, 0) == 0) found.push_back(k);
-  if (found.empty()) return std::nullopt;
-  for (const std::string& k : found) entry.claim(k);
-  if (found.size() > 1) {
-    in.problem(entry, found[1], entry.isScalar(found[1]) ? entry.text(found[1]) : "",
-               "give " + prefix + "<unit> once (also " + found[0] + ")");
-    return std::nullopt;
-  }
-  const std::string& name = found[0];
-  const std::string suffix = name.substr(prefix.size());
-  Amount a;
-  a.key = name;
-  if (suffix == "percent" && percent_allowed) {
-    const std::optional<double> percent = entry.optionalQuantity(name, range);
-    if (!percent || !std::isfinite(*percent)) return std::nullopt;
-    a.value = *percent;
-    a.percent = true;
-    return a;
-  }
-  const std::string own = unitSymbol(name), keys = unitSymbol(key);
-  if (suffix == "percent" || (own.empty() && !keys.empty()) || dimensionOf(own) != dimensionOf(keys) ||
-      (own.empty() && suffix != "value")) {
-    const std::string value = entry.isScalar(name) ? entry.text(name) : "";
-    const std::string allowed = keys.empty() ? prefix + "value (" + key + " has no unit)" : prefix + "<unit> in " + keys + " or a unit of the same kind";
-    in.problem(entry, name, value,
-               "is not in a unit of " + key + (keys.empty() ? "" : " (" + keys + ")") + ": give " + allowed +
-                   (percent_allowed ? ", or " + prefix + "percent" : ""));
-    return std::nullopt;
-  }
-  const std::optional<double> si = entry.optionalQuantity(name, range);
-  if (!si || !std::isfinite(*si)) return std::nullopt;
-  a.value = *si / unitFactor(key);
-  return a;
-}
-
-// A copy of `node` with every alias made a value of its own: a number written once and used twice
-// through a YAML alias is then two numbers, each varied on its own.
-YAML::Node withoutAliases(const YAML::Node& node) {
-  if (node.IsMap()) {
-    YAML::Node out(YAML::NodeType::Map);
-    for (const auto& entry : node) out[entry.first.Scalar()] = withoutAliases(entry.second);
-    return out;
-  }
-  if (node.IsSequence()) {
-    YAML::Node out(YAML::NodeType::Sequence);
-    for (const auto& item : node) out.push_back(withoutAliases(item));
-    if (node.Style() == YAML::EmitterStyle::Flow) out.SetStyle(YAML::EmitterStyle::Flow);
-    return out;
-  }
-  if (node.IsScalar()) return YAML::Node(node.Scalar());
-  return YAML::Node(node.Type());
-}
-
-// The nominal tree with every input at `value_of(input)` must read: said at the entry that varies
-// the key the reader refuses (else at the vary list). With `keep`, the tree with the values
-// written (and the legs entries they need) replaces it.
-bool readsWith(KindInput& in, YamlMap& parameters, std::vector<YamlMap>& entries, YAML::Node& tree,
-               const std::vector<Input>& inputs, const std::function<double(const Input&)>& value_of,
-               const std::string& what, bool keep = false) {
-  YAML::Node copy = YAML::Clone(tree);
-  for (const Input& input : inputs) writeValue(copy, input.path, value_of(input));
-  YamlDocument document = YamlDocument::fromTree(copy, "the hexapod with " + what);
-  YamlMap root = document.root();
-  try {
-    (void)readHexapodConfig(document, root);
-  } catch (const kinematics::InvalidGeometry& e) {
-    in.problem(parameters, "vary", "", "with " + what + " the hexapod is not valid: " + e.what());
-    return false;
-  }
-  if (document.problems().empty()) {
-    // A fresh tree the reader never touched (its lookups add hidden entries to what it reads),
-    // which the sample threads then only clone. reset() rebinds the handle (assigning would
-    // write through it).
-    if (keep) tree.reset(withoutAliases(copy));
-    return true;
-  }
-  const ConfigProblem& p = document.problems().front();
-  const std::string key = keyPathOf(copy, p.key);
-  for (const Input& input : inputs)
-    if (key == input.path || key.rfind(input.path + "[", 0) == 0) {
-      in.problem(entries[input.entry], "key", input.path,
-                 "with " + what + " (" + formatNumber(value_of(input)) + ") the hexapod does not read: " + p.message);
-      return false;
-    }
-  in.problem(parameters, "vary", p.value, "with " + what + " the hexapod does not read: " + key + ": " + p.message);
-  return false;
-}
-
 std::unique_ptr<ScenarioJob> readMonteCarlo(KindInput& in) {
-  YamlMap& parameters = in.parameters;
-  Study s;
-  s.nominal = in.context.hexapod;
-  s.solver = in.context.solver;
-  s.seed = in.context.seed;
-  s.samples = std::size_t(std::max(0, parameters.integer("samples", Range::closed(1, 1e6))));
-  s.groups = !parameters.has("metrics") ? kMetricGroups
-             : parameters.isScalar("metrics") ? std::vector<std::string>{parameters.choice("metrics", kMetricGroups)}
-                                              : parameters.choiceList("metrics", kMetricGroups);
-  const auto chosen = [&](const char* g) { return std::find(s.groups.begin(), s.groups.end(), g) != s.groups.end(); };
-  // The moves and the push are read only for the metrics that use them.
-  const bool moves = chosen("table3") || chosen("table3_compensated") || chosen("safety");
-  for (const char* key : {"translation_mm", "rotation_deg", "push_N"}) {
-    const bool used = std::string(key) == "push_N" ? chosen("lateral_stiffness") : moves;
-    if (parameters.has(key) && !used) {
-      parameters.claim(key);
-      in.problem(parameters, key, parameters.isScalar(key) ? parameters.text(key) : "",
-                 std::string("is used by ") + (std::string(key) == "push_N" ? "the lateral_stiffness metrics" : "the table3, "
-                 "table3_compensated and safety metrics") + " only, and none of them is chosen");
-    }
-  }
-  if (moves) {
-    s.translation = parameters.optionalQuantity("translation_mm", kMoveRange_mm).value_or(6e-3);
-    s.rotation = parameters.optionalQuantity("rotation_deg", kTiltRange_deg).value_or(0.6 * kDeg);
-  }
-  if (chosen("lateral_stiffness")) s.push = parameters.optionalQuantity("push_N", Range::physical(1e-3, 1e7, "a push between 1 mN and 10 MN")).value_or(1000.0);
-  s.metrics = metricsOf(s.groups);
-  std::vector<YamlMap> entries = parameters.mapList("vary");
-  // Joints varied on a symmetric hexapod: the same layout in the joints form first.
-  bool joints = false;
-  for (YamlMap& entry : entries)
-    if (entry.isScalar("key") && addressesJoints(entry.text("key"))) joints = true;
-  try {
-    const YAML::Node plain = withoutAliases(in.context.hexapod_tree);
-    s.tree = joints ? toJointsForm(plain, s.nominal) : plain;
-  } catch (const kinematics::InvalidGeometry& e) {
-    in.problem(parameters, "vary", "", std::string("the hexapod's layout cannot be written as joints: ") + e.what());
-    return nullptr;
-  }
-  std::map<std::string, std::string> seen;  // concrete path -> entry that varies it
-  for (YamlMap& entry : entries) {
-    const std::string pattern = entry.text("key");
-    const std::string where = in.document.fileOf(entry.path()) + ":" + std::to_string(entry.mark().line + 1);
-    const std::string distribution_name = entry.choice("distribution", {"normal", "truncated_normal", "uniform"});
-    const Distribution distribution = distribution_name == "uniform" ? Distribution::kUniform
-                                      : distribution_name == "truncated_normal" ? Distribution::kTruncatedNormal
-                                                                                 : Distribution::kNormal;
-    Addressed addressed = addressValues(s.tree, pattern);
-    if (pattern.empty() && entry.has("key")) addressed.problem = "the key path is empty: give the number to vary, e.g. hinge.bending_stiffness_Nm_per_rad";
-    // A symmetric key when another entry varies the joints: the layout is varied as joints.
-    if (joints && !addressed.problem.empty() && pattern.rfind("geometry.", 0) == 0 && !addressesJoints(pattern) &&
-        !in.context.hexapod.joints)
-      addressed.problem += "; another entry varies geometry.joints, so the layout is varied as joints: vary its joints or "
-                           "its symmetric keys, not both";
-    if (addressed.problem.empty())
-      for (const AddressedValue& v : addressed.values)
-        if (v.path.find(".value") != std::string::npos || v.path.find(".assumption") != std::string::npos) {
-          addressed.problem = "'" + v.path + "': address the number itself, not the value inside its {value, assumption}";
-          addressed.values.clear();
-        }
-    if (!addressed.problem.empty()) in.problem(entry, "key", pattern, addressed.problem);
-    const std::string unit_key = addressed.values.empty() ? "" : addressed.values.front().key;
-    const bool uniform = distribution == Distribution::kUniform;
-    const bool truncated = distribution == Distribution::kTruncatedNormal;
-    if (addressed.values.empty()) {
-      for (const std::string& k : entry.keys()) entry.claim(k);  // only the key's problem is said
-      continue;
-    }
-    // The keys that do not belong to this distribution.
-    for (const std::string& k : entry.keys()) {
-      const auto starts = [&](const char* prefix) { return k.rfind(prefix, 0) == 0; };
-      std::string why;
-      if (uniform && starts("sigma_")) why = "a uniform distribution takes half_width_<unit>, not a sigma";
-      if (!uniform && starts("half_width_")) why = "a " + distribution_name + " distribution takes sigma_<unit>, not a half width";
-      if (!truncated && (starts("lower_") || starts("upper_")))
-        why = "only a truncated_normal distribution has limits (lower_<unit>, upper_<unit>)";
-      if (!why.empty()) {
-        entry.claim(k);
-        in.problem(entry, k, entry.isScalar(k) ? entry.text(k) : "", why);
-      }
-    }
-    const std::optional<Amount> mean = amountKey(in, entry, "mean_", unit_key, kAmountRange, false);
-    if (mean && addressed.values.size() > 1)
-      in.problem(entry, mean->key, formatNumber(mean->value),
-                 "one mean for the " + std::to_string(addressed.values.size()) +
-                     " values the key addresses would put them all at one value: give each its own entry, or leave the "
-                     "mean at each value's nominal");
-    const std::string spread_prefix = uniform ? "half_width_" : "sigma_";
-    const std::optional<Amount> spread = amountKey(in, entry, spread_prefix, unit_key, kSpreadRange, true);
-    if (!spread && !entry.has(spread_prefix + "percent")) {
-      bool given = false;
-      for (const std::string& k : entry.keys()) given = given || k.rfind(spread_prefix, 0) == 0;
-      if (!given)
-        in.problem(entry, "", "", "a " + distribution_name + " distribution needs " + spread_prefix + "<unit> (in a unit of " +
-                                     unit_key + ") or " + spread_prefix + "percent");
-    }
-    std::optional<Amount> lower, upper;
-    if (truncated) {
-      lower = amountKey(in, entry, "lower_", unit_key, kAmountRange, true);
-      upper = amountKey(in, entry, "upper_", unit_key, kAmountRange, true);
-      for (const char* prefix : {"lower_", "upper_"}) {
-        bool given = false;
-        for (const std::string& k : entry.keys()) given = given || k.rfind(prefix, 0) == 0;
-        if (!given) in.problem(entry, "", "", std::string("a truncated_normal distribution needs ") + prefix + "<unit> (a deviation from the mean)");
-      }
-      if (lower && upper && !(lower->value < 0.0 && upper->value > 0.0))
-        in.problem(entry, lower->value >= 0.0 ? lower->key : upper->key, formatNumber(lower->value >= 0.0 ? lower->value : upper->value),
-                   "the truncation [" + formatNumber(lower->value) + ", " + formatNumber(upper->value) + "] (deviations from the "
-                   "mean) excludes the mean: lower_ must be below 0 and upper_ above it");
-    }
-    entry.claim("key");
-    entry.finish();
-    for (const AddressedValue& value : addressed.values) {
-      Input input;
-      input.path = value.path;
-      input.key = value.key;
-      input.nominal = value.nominal;
-      input.distribution = distribution;
-      input.mean = mean ? mean->value : value.nominal;
-      input.where = where;
-      input.entry = std::size_t(&entry - entries.data());
-      if (seen.count(value.path))
-        in.problem(entry, "key", pattern, "'" + value.path + "' is varied already (" + seen[value.path] + "): vary each value once");
-      seen[value.path] = where;
-      // Each value's own spread and limits: a percentage is of its own mean.
-      const auto zero_percent = [&](const std::optional<Amount>& a) {
-        if (a && a->percent && input.mean == 0.0 && a->value != 0.0)
-          in.problem(entry, a->key, formatNumber(a->value),
-                     "is a percentage of " + value.path + "'s mean, which is 0: give " + a->key.substr(0, a->key.size() - 7) +
-                         "<unit> in a unit of " + unit_key);
-      };
-      zero_percent(spread);
-      zero_percent(lower);
-      zero_percent(upper);
-      if (spread) input.spread = spread->of(input.mean);
-      if (truncated && lower && upper && lower->value < 0.0 && upper->value > 0.0) {
-        input.lower = lower->of(input.mean);
-        input.upper = upper->of(input.mean);
-        if (!(input.lower < 0.0 && input.upper > 0.0) && input.mean != 0.0)  // a percentage too small to be a number
-          in.problem(entry, lower->key, formatNumber(lower->value),
-                     "for " + value.path + " the truncation [" + formatNumber(input.lower) + ", " + formatNumber(input.upper) +
-                         "] leaves no room about the mean");
-        const double mass = input.spread > 0.0 ? 0.5 * (std::erfc(-input.upper / input.spread / std::sqrt(2.0)) -
-                                                         std::erfc(-input.lower / input.spread / std::sqrt(2.0)))
-                                               : 1.0;
-        if (input.lower < 0.0 && input.upper > 0.0 && mass < 1e-6)
-          in.problem(entry, lower->key, formatNumber(lower->value),
-                     "for " + value.path + " the truncation [" + formatNumber(input.lower) + ", " + formatNumber(input.upper) +
-                         "] holds less than 1e-6 of the distribution (sigma " + formatNumber(input.spread) + ")");
-      }
-      s.inputs.push_back(input);
-    }
-  }
-  if (!in.clean()) return nullptr;
-  // The hexapod must read with every varied key at its mean, and at its mean plus about half its
-  // spread (a whole-number key, a value beyond the reader's range): said now, not per sample. Tails
-  // beyond the reader's range (a stiffness drawn negative) are the samples' own failures.
-  if (!readsWith(in, parameters, entries, s.tree, s.inputs, [](const Input& i) { return i.nominal; }, "the varied keys written", true) ||
-      !readsWith(in, parameters, entries, s.tree, s.inputs, [](const Input& i) { return i.mean; }, "every varied value at its mean") ||
-      // 0.5137: about half the spread, and not a whole number of it, so that a key that takes
-      // whole numbers only (encoder counts) is found.
-      !readsWith(in, parameters, entries, s.tree, s.inputs, [](const Input& i) { return i.mean + 0.5137 * i.spread; },
-                 "every varied value at its mean plus about half its spread"))
-    return nullptr;
-  return std::make_unique<MonteCarloJob>(std::move(s));
+  std::unique_ptr<Study> study = readStudy(in);
+  if (!study) return nullptr;
+  return std::make_unique<MonteCarloJob>(std::move(*study));
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // notch_design: which two-notch hinge meets a bending and axial stiffness with the safety
 // factor at the stop, per material, and how the safety factor trades against the notch radius.
+//
+// Tests: tests/sim/app/runner_test.cc (NotchDesign...) and tests/hinge_model/notch_test.cc.
 #include <cmath>
 #include <cstdio>
 
@@ -114,7 +116,7 @@ class NotchDesignJob : public ScenarioJob {
       result.plots.push_back(std::move(plot));
     }
     int found = 0;
-    for (const std::string& status : result.tables[0].status) found += status == "ok";
+    for (const std::string& status : result.table("notch_design").status) found += status == "ok";
     result.summary = std::to_string(found) + " of " + std::to_string(hinge::knownMaterials().size()) +
                      " materials reach the required safety factor with circular notches";
     return result;

@@ -1,13 +1,11 @@
+// Tests: tests/sim/kinds/key_coverage_test.cc and range_ends_test.cc (through every kind that reads
+//  a pose).
 #include "sim/kinds/pose_input.h"
 
 #include "common/units.h"
 #include "kinematics/limits.h"
 
 namespace hexbench::sim {
-
-double inputUnit(int axis) { return axis < 3 ? units::kMm : units::kDeg; }
-double reportUnit(int axis) { return axis < 3 ? units::kUm : units::kArcsec; }
-const char* reportUnitName(int axis) { return axis < 3 ? "um" : "arcsec"; }
 
 NamedPose readPose(YamlMap& map, bool named) {
   NamedPose pose;
@@ -35,7 +33,7 @@ NamedPose readOptionalPose(KindInput& input) {
 Json poseJson(const NamedPose& pose) {
   Json json = Json::object();
   if (!pose.name.empty()) json["name"] = pose.name;
-  for (int k = 0; k < 6; ++k) json[kPoseKeys[std::size_t(k)]] = pose.offset[k] / inputUnit(k);
+  for (int k = 0; k < 6; ++k) json[kPoseKeys[std::size_t(k)]] = pose.offset[k] / units::poseAxisInputUnit(k).to_si;
   return json;
 }
 

@@ -13,11 +13,8 @@ namespace hexbench::sim {
 /// The six pose coordinates as YAML keys, with their units.
 inline constexpr std::array<const char*, 6> kPoseKeys{"x_mm", "y_mm", "z_mm", "alpha_deg", "beta_deg", "gamma_deg"};
 
-/// SI per unit of a pose coordinate as scenario files give it (mm, deg).
-double inputUnit(int axis);
-/// SI per unit of a pose error as the tables report it (µm, arcsec), and the unit's name.
-double reportUnit(int axis);
-const char* reportUnitName(int axis);
+// A pose coordinate's unit as scenario files give it (mm, deg): units::poseAxisInputUnit; a pose
+// error's as the tables report it (µm, arcsec): units::poseAxisUnit.
 
 struct NamedPose {
   std::string name;

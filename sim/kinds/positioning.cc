@@ -1,4 +1,7 @@
 // The paper's resolution and repeatability experiments (sections 6.3, 6.4) on the virtual rig.
+//
+// Tests: tests/sim/rig/positioning_test.cc (the rig), tests/sim/kinds/scenario_test.cc and
+//  failed_solves_test.cc.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,10 +14,10 @@
 #include "sim/report/plot.h"
 #include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
 #include "sim/rig/positioning_rig.h"
-#include "sim/rig/statistics.h"
+#include "sim/rig/reading_statistics.h"
 
 namespace hexbench::sim {
 namespace {
@@ -154,9 +157,9 @@ class ExperimentJob : public ScenarioJob {
   void addRow(ResultTable& t, const ExperimentRun& run, const std::vector<double>& measured,
               const std::vector<double>& references, bool verdict, const std::string& failure = "") const {
     const std::string problem = failure.empty() ? rangeStatus(run.rig, setup_.sensors) : failure;
-    const double unit = reportUnit(run.axis);
+    const double unit = units::poseAxisUnit(run.axis).to_si;
     std::vector<Cell> cells{Cell::of(run.label), Cell::of(std::string(axisName(run.axis))),
-                            Cell::of(std::string(reportUnitName(run.axis))), Cell::of(run.step / unit)};
+                            Cell::of(std::string(units::poseAxisUnit(run.axis).name())), Cell::of(run.step / unit)};
     for (const double v : measured) cells.push_back(Cell::of(problem.empty() ? v : std::numeric_limits<double>::quiet_NaN()));
     for (const double v : references) cells.push_back(Cell::of(v));
     cells.push_back(Cell::of(std::string(problem.empty() ? (verdict ? "yes" : "no") : "-")));
@@ -230,7 +233,7 @@ class ResolutionJob : public ExperimentJob {
       steps_mark = steps.data.size();
       errors_mark = errors.data.size();
       const int axis = run.axis;
-      const double step = run.step, unit = reportUnit(axis);
+      const double step = run.step, unit = units::poseAxisUnit(axis).to_si;
       PositioningRig& rig = run.rig;
       const Pose home = rig.geometry().homePose();
       // Take up the lost motion in the direction of the steps, then read the start.
@@ -341,7 +344,7 @@ class RepeatabilityJob : public ExperimentJob {
     ResultSet out;
     forEachRun(out, [&](const ExperimentRun& run) {
       const int axis = run.axis;
-      const double S = run.step, unit = reportUnit(axis);
+      const double S = run.step, unit = units::poseAxisUnit(axis).to_si;
       PositioningRig& rig = run.rig;
       const Pose home = rig.geometry().homePose();
       // Positions of a cycle: −S, 0 (from below), +S, 0 (from above).

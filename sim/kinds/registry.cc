@@ -1,4 +1,7 @@
 // The one registry of scenario kinds. A new kind is added here and nowhere else.
+//
+// Tests: tests/sim/kinds/geometry_forms_test.cc and range_ends_test.cc (every kind the registry
+//  lists).
 #include "sim/kinds/kinds.h"
 
 namespace hexbench::sim {

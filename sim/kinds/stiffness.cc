@@ -1,4 +1,7 @@
 // stiffness: the analytic stiffness K = Jᵀ·diag(k_leg)·J at a pose and a point.
+//
+// Tests: tests/sim/app/runner_test.cc, tests/sim/kinds/geometry_forms_test.cc and the
+//  golden_regression test.
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -8,7 +11,7 @@
 #include "common/units.h"
 #include "kinematics/stiffness.h"
 #include "sim/kinds/kinds.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
 
 namespace hexbench::sim {
@@ -21,7 +24,6 @@ class StiffnessJob : public ScenarioJob {
   StiffnessJob(const HexapodConfig& hexapod, NamedPose pose, Eigen::Vector3d point)
       : geometry_(hexapod.geometry()),
         legs_(legsText(hexapod)),
-        default_hexapod_(hexapod.isDefaultHexapod()),
         pivot_(!hexapod.pivot.isZero()),
         k_leg_(hexapod.legAxialStiffness()), pose_(std::move(pose)),
         p_PoQ_P_(point) {
@@ -54,7 +56,7 @@ class StiffnessJob : public ScenarioJob {
     summary.notes = "K = J^T diag(k_leg) J (kinematics/stiffness.h): " + legs_ + ". Left out: the hinges' bending, which stiffens the "
                     "hexapod, and the screws' back-drive through the hinges' torsion, which softens each leg; the "
                     "compliant model (lateral_stiffness) has both, and differs from this figure in either direction "
-                    "with the hinges. " + paperFigures(default_hexapod_) +
+                    "with the hinges. " + paperFigures() +
                     paper::kSimulatedLateralStiffness.printed + " N/um simulated (section " + paper::kSimulatedLateralStiffness.section +
                     "), " + paper::kMeasuredLateralStiffnessX.printed + " (x) and " +
                     paper::kMeasuredLateralStiffnessY.printed + " (y) N/um measured (section " +
@@ -93,9 +95,8 @@ class StiffnessJob : public ScenarioJob {
     result.tables.push_back(block(false));
     result.tables.push_back(block(true));
     char line[160];
-    std::snprintf(line, sizeof line, "lateral %.2f / %.2f N/um, vertical %.1f N/um (%s %s)", s.lateral_x / units::kNPerUm,
-                  s.lateral_y / units::kNPerUm, s.vertical / units::kNPerUm,
-                  default_hexapod_ ? "paper simulated" : "the paper's hexapod, simulated:",
+    std::snprintf(line, sizeof line, "lateral %.2f / %.2f N/um, vertical %.1f N/um (the paper's hexapod, simulated: %s)",
+                  s.lateral_x / units::kNPerUm, s.lateral_y / units::kNPerUm, s.vertical / units::kNPerUm,
                   paper::kSimulatedLateralStiffness.printed);
     result.summary = line;
     return result;
@@ -122,7 +123,6 @@ class StiffnessJob : public ScenarioJob {
 
   kinematics::HexapodGeometry geometry_;
   std::string legs_;
-  bool default_hexapod_;
   bool pivot_;  // poses and the matrix are about the pivot, not P's origin
   kinematics::Vector6d k_leg_;  // N/m, each leg's hinges and actuator in series
   std::array<double, kinematics::kNumLegs> actuator_{};

@@ -12,7 +12,8 @@
 #include "kinematics/limits.h"
 #include "sim/config/hexapod_reader.h"
 #include "sim/kinds/kinds.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
+#include "sim/report/plot.h"
 #include "sim/model/compensation.h"
 #include "sim/kinds/pose_input.h"
 
@@ -37,28 +38,34 @@ class Table3Job : public ScenarioJob {
     result.tables.push_back(explained(solved, result));
     result.plots.push_back(plot(result.tables.back()));
     int from_home = 0;  // rows within the bounds from the sagged home (column within_from_sagged_home)
-    for (const auto& row : result.tables.back().rows) from_home += row[17].text == "yes" ? 1 : 0;
+    const ResultTable& explained_table = result.tables.back();
+    for (std::size_t r = 0; r < explained_table.rows.size(); ++r)
+      from_home += explained_table.cell(r, "within_from_sagged_home").text == "yes" ? 1 : 0;
     // Over the moves whose solve converged (a failed one is neither within nor beyond a bound).
     int met = 0, converged = 0;
-    const ResultTable& corrected = result.tables[0];
+    const ResultTable& corrected = result.table("table3");
     for (std::size_t r = 0; r < corrected.rows.size(); ++r) {
       if (corrected.status[r].rfind("not converged", 0) == 0) continue;
       ++converged;
-      met += corrected.rows[r].back().text == "yes" ? 1 : 0;
+      met += corrected.cell(r, "within_paper_bounds").text == "yes" ? 1 : 0;
     }
     result.summary = converged == 0 ? std::string("no move converged (with the passive-spiral correction)")
                                     : std::to_string(met) + " of " + std::to_string(converged) + " converged moves within " +
-                                          (config_.isDefaultHexapod() ? "the paper's bounds" : "the bounds the paper set its hexapod") +
+                                          "the bounds the paper set its hexapod" +
                                           " (with the passive-spiral correction)";
     // What compensation leaves: the largest residual over the compensated moves that converged.
-    const ResultTable& compensated = result.tables[2];
+    const ResultTable& compensated = result.table("table3_compensated");
     double worst_um = 0.0, worst_arcsec = 0.0;
     int done = 0;
     for (std::size_t r = 0; r < compensated.rows.size(); ++r) {
       if (compensated.status[r].rfind("not converged", 0) == 0) continue;
       ++done;
-      for (int k = 0; k < 6; ++k) (k < 3 ? worst_um : worst_arcsec) =
-          std::max(k < 3 ? worst_um : worst_arcsec, std::abs(compensated.rows[r][std::size_t(2 + k)].number));
+      for (int k = 0; k < 6; ++k) {
+        const std::string column = std::string("d") + kinematics::kPoseAxisNames[std::size_t(k)] +
+                                   std::string(units::poseAxisUnit(k).suffix);
+        double& worst = k < 3 ? worst_um : worst_arcsec;
+        worst = std::max(worst, std::abs(compensated.cell(r, column).number));
+      }
     }
     // Over no converged move there is no largest residual: said so, not printed as 0.
     char line[160];
@@ -97,25 +104,29 @@ class Table3Job : public ScenarioJob {
     t.title = variant == Variant::kSpiral     ? "Table 3: commanded moves with the passive-spiral correction"
               : variant == Variant::kNoSpiral ? "The same moves commanded without the passive-spiral correction"
                                               : "The same moves compensated for the structure's compliance";
-    // Deterministic to the solver's tolerance (1e-12 m and rad): 1e-6 µm and arcsec, far above it.
-    // A compensated residual is only known to be within the compensation's tolerance (1 nm and
-    // 0.001 arcsec): its digits below that depend on the Newton path.
-    const double tol = variant == Variant::kCompensated ? 1e-3 : 1e-6;
+    // Tolerances, about ten times the residual a tighter re-solve measures (--update-golden): the
+    // rigid commands' errors move by at most 2e-10 um and 7e-11 arcsec (the last printed digit),
+    // so 2e-9. A compensated residual is only known to within the compensation's own tolerance (1
+    // nm, 0.001 arcsec) and its low digits follow the Newton path: measured dx 2.4e-5, dy 6.7e-6,
+    // dz 1.2e-5 um; dalpha 2.0e-6, dbeta 1.5e-6, dgamma 3.0e-7, error 5.4e-9 arcsec.
+    const bool compensated = variant == Variant::kCompensated;
+    const auto tol = [&](double compensated_tolerance) { return compensated ? compensated_tolerance : 2e-9; };
     t.columns = {{"move", 0},
                  {"load", 0},
-                 {"dx_um", 4, tol},
-                 {"dy_um", 4, tol},
-                 {"dz_um", 4, tol},
-                 {"dalpha_arcsec", 4, tol},
-                 {"dbeta_arcsec", 4, tol},
-                 {"dgamma_arcsec", 4, tol},
-                 {"error_um", 4, tol},
-                 {"error_arcsec", 4, tol},
-                 {"parasitic_um", 4, tol},
-                 {"parasitic_arcsec", 4, tol},
+                 {"dx_um", 4, tol(5e-4)},
+                 {"dy_um", 4, tol(1e-4)},
+                 {"dz_um", 4, tol(2e-4)},
+                 {"dalpha_arcsec", 4, tol(5e-5)},
+                 {"dbeta_arcsec", 4, tol(2e-5)},
+                 {"dgamma_arcsec", 4, tol(5e-6)},
+                 {"error_um", 4, tol(5e-4)},
+                 {"error_arcsec", 4, tol(1e-7)},
+                 {"parasitic_um", 4, tol(2e-4)},
+                 {"parasitic_arcsec", 4, tol(5e-6)},
                  {"paper_bound_um", 2},
                  {"paper_bound_arcsec", 2},
-                 {"min_safety_factor", 3, 1e-6},
+                 // Measured 1e-10 (2e-8 compensated).
+                 {"min_safety_factor", 3, compensated ? 2e-7 : 1e-9},
                  {"within_paper_bounds", 0}};
     for (const bool loaded : {false, true}) {
       ModelOptions options;
@@ -146,7 +157,7 @@ class Table3Job : public ScenarioJob {
                                                        : (r.parasitic_um < bound.um && r.error_arcsec < bound.arcsec));
         const double nan_unless = r.converged ? 1.0 : std::numeric_limits<double>::quiet_NaN();
         std::vector<Cell> cells{Cell::of(move), Cell::of(load)};
-        for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(nan_unless * r.error[k] / reportUnit(k)));
+        for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(nan_unless * r.error[k] / units::poseAxisUnit(k).to_si));
         for (const double v : {r.error_um, r.error_arcsec, nan_unless * r.parasitic_um, nan_unless * r.parasitic_arcsec,
                                bound.um, bound.arcsec, r.min_safety_factor})
           cells.push_back(Cell::of(v));
@@ -175,9 +186,7 @@ class Table3Job : public ScenarioJob {
               " dx, dy, dz are in B; dalpha, dbeta, dgamma are the rotation vector log(R R_desired^T) about B's fixed "
               "axes (the error rotation itself, not a difference of angle triples). error is along the "
               "commanded axis; parasitic is the largest of the other translations or rotations. " +
-              (config_.isDefaultHexapod() ? std::string("")
-                                          : std::string("This is not the paper's hexapod: its bounds below are the paper's "
-                                                        "hexapod's, for scale. ")) +
+              "The bounds below are the paper's for its hexapod, for scale. " +
               "The paper's Table 3 values are not available; its bounds (section " + paper::kTranslationMoveError.section + ") are: " +
               paper::kTable3Translation.printed + " mm moves, error < " + paper::kTranslationMoveError.printed +
               " um and parasitic rotation < " + paper::kTranslationMoveParasitic.printed + " arcsec without load, < " +
@@ -200,7 +209,7 @@ class Table3Job : public ScenarioJob {
     ResultTable t;
     t.name = "table3_explained";
     t.title = "Table 3 explained: the sag at home and what each move adds";
-    const double tol = 1e-6;  // as table3 (the same solves)
+    const double tol = 2e-9;  // as table3 (the same solves): residuals up to 2e-10 um, 5e-11 arcsec
     t.columns = {{"move", 0},
                  {"load", 0},
                  {"error_um", 4, tol},
@@ -240,15 +249,15 @@ class Table3Job : public ScenarioJob {
         // Along the commanded axis, and the largest of the other kind (rotations for a
         // translation move, translations for a rotation move), each whole, at home and added.
         const kinematics::Vector6d added = r.error - home.error;
-        const double along = std::abs(r.error[axis]) / reportUnit(axis), along_home = std::abs(home.error[axis]) / reportUnit(axis),
-                     along_added = std::abs(added[axis]) / reportUnit(axis);
+        const double along = std::abs(r.error[axis]) / units::poseAxisUnit(axis).to_si, along_home = std::abs(home.error[axis]) / units::poseAxisUnit(axis).to_si,
+                     along_added = std::abs(added[axis]) / units::poseAxisUnit(axis).to_si;
         double other = 0, other_home = 0, other_added = 0;
         int other_axis = translation ? 3 : 0, other_home_axis = other_axis;
         for (int k = translation ? 3 : 0; k < (translation ? 6 : 3); ++k) {
-          if (std::abs(r.error[k]) / reportUnit(k) > other) other = std::abs(r.error[k]) / reportUnit(k), other_axis = k;
-          if (std::abs(home.error[k]) / reportUnit(k) > other_home)
-            other_home = std::abs(home.error[k]) / reportUnit(k), other_home_axis = k;
-          other_added = std::max(other_added, std::abs(added[k]) / reportUnit(k));
+          if (std::abs(r.error[k]) / units::poseAxisUnit(k).to_si > other) other = std::abs(r.error[k]) / units::poseAxisUnit(k).to_si, other_axis = k;
+          if (std::abs(home.error[k]) / units::poseAxisUnit(k).to_si > other_home)
+            other_home = std::abs(home.error[k]) / units::poseAxisUnit(k).to_si, other_home_axis = k;
+          other_added = std::max(other_added, std::abs(added[k]) / units::poseAxisUnit(k).to_si);
         }
         const double error_bound = translation ? bound.um : bound.arcsec, other_bound = translation ? bound.arcsec : bound.um;
         const char* error_unit = translation ? "um" : "arcsec";
@@ -301,11 +310,7 @@ class Table3Job : public ScenarioJob {
     p.title = "Table 3 with the passive-spiral correction: each move's error and parasitic against the paper's bounds";
     p.width = 1300;
     p.height = 950;
-    const auto column = [&](const std::string& name) {
-      for (std::size_t c = 0; c < t.columns.size(); ++c)
-        if (t.columns[c].name == name) return c;
-      throw std::logic_error("table3_explained has no column " + name);
-    };
+    const auto column = [&](const std::string& name) { return t.columnIndex(name); };
     // Blocks: um alone, um loaded, arcsec alone, arcsec loaded.
     for (const bool micrometres : {true, false}) {
       for (const bool loaded : {false, true}) {
@@ -336,16 +341,16 @@ class Table3Job : public ScenarioJob {
       const std::string b = "'DATA' index " + std::to_string(panel);
       s += std::string("set title '") + (micrometres ? "translations (um)" : "rotations (arcsec)") + ", " + loads[panel % 2] +
            "'\nset ylabel '" + (micrometres ? "um" : "arcsec") + "'\nplot " + b +
-           " using 1:($6 == 1 ? $3 : 1/0):xtic(2) with boxes lc rgb '#0072B2' title 'within the bound', " + b +
-           " using 1:($6 == 0 ? $3 : 1/0):xtic(2) with boxes lc rgb '#D55E00' title 'outside the bound', " + b +
-           " using 1:4 with boxes lc rgb '#555555' fs transparent pattern 4 title 'of which: sag at home', " + b +
+           " using 1:($6 == 1 ? $3 : 1/0):xtic(2) with boxes lc " + gnuplotColour(kPlotColours[0]) + " title 'within the bound', " + b +
+           " using 1:($6 == 0 ? $3 : 1/0):xtic(2) with boxes lc " + gnuplotColour(kPlotColours[3]) + " title 'outside the bound', " + b +
+           " using 1:4 with boxes lc " + gnuplotColour(kPlotDarkGrey) + " fs transparent pattern 4 title 'of which: sag at home', " + b +
            " using 1:5:(0.4) with xerrorbars lc rgb 'black' lw 2 pt 0 title 'paper bound'\n";
     }
     p.script = s + "unset multiplot\n";
     return p;
   }
 
-  // The sag no geometry can beat (DESIGN.md, "What the paper's figures imply"): the translational
+  // The sag no geometry can beat (docs/physics.md, "What the paper's figures imply"): the translational
   // block of K = J^T diag(k) J has trace sum(k_i) whatever the layout, and the lateral stiffness
   // with the platform free to rotate is at most the block's, so K_z <= sum(k_i) - K_x - K_y and
   // a vertical load F sags at least F / (sum(k_i) - K_x - K_y). Each leg's k_i: its two hinges'
@@ -379,8 +384,8 @@ class Table3Job : public ScenarioJob {
       note += "With this model's lateral stiffness (" + formatNumber(solved.lateral_x, 5) + " / " + formatNumber(solved.lateral_y, 5) +
               " N/um) the " + config_.payloadLabel() + " sags at least " +
               formatNumber(floor((solved.lateral_x + solved.lateral_y) * units::kNPerUm), 4) + " um";
-    if (config_.isDefaultHexapod())
-      note += "; with the paper's " + std::string(paper::kSimulatedLateralStiffness.printed) + " N/um, at least " +
+    // The paper's own figures, whichever hexapod this is: its lateral stiffness forbids its sag bound.
+    note += "; with the paper's " + std::string(paper::kSimulatedLateralStiffness.printed) + " N/um, at least " +
               formatNumber(floor(2.0 * paper::kSimulatedLateralStiffness.value * units::kNPerUm), 4) + " um, against the paper's < " +
               paper::kTranslationMoveErrorLoaded.printed + " um, which its lateral stiffness and hinge stiffness "
               "therefore do not allow (but for the little the hinges' bending and shear add)";

@@ -1,4 +1,6 @@
 // workspace: reachability over a grid of two pose coordinates, with the limit that binds.
+//
+// Tests: tests/sim/kinds/key_coverage_test.cc, range_ends_test.cc and tests/sim/app/runner_test.cc.
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -32,7 +34,7 @@ class WorkspaceJob : public ScenarioJob {
       : geometry_(std::move(geometry)), a_(a), b_(b), fixed_(std::move(fixed)) {}
 
   ResultSet run() const override {
-    const double unit_a = inputUnit(a_.coordinate), unit_b = inputUnit(b_.coordinate);
+    const double unit_a = units::poseAxisInputUnit(a_.coordinate).to_si, unit_b = units::poseAxisInputUnit(b_.coordinate).to_si;
     ResultTable points;
     points.name = "workspace";
     points.title = "Reachability over the grid";
@@ -100,7 +102,7 @@ class WorkspaceJob : public ScenarioJob {
         Pose pose = geometry_.homePose() + fixed_.offset;
         pose[axis->coordinate] += axis->at(i);
         if (!kinematics::checkLimits(geometry_, pose).withinLimits()) continue;
-        const double unit = inputUnit(axis->coordinate);
+        const double unit = units::poseAxisInputUnit(axis->coordinate).to_si;
         lowest = std::min(lowest, axis->at(i) / unit);
         highest = std::max(highest, axis->at(i) / unit);
         ++count;
@@ -134,7 +136,7 @@ class WorkspaceJob : public ScenarioJob {
     Plot p;
     p.name = "workspace";
     p.title = "Reachable poses and the limit that binds outside them";
-    const double unit_a = inputUnit(a_.coordinate), unit_b = inputUnit(b_.coordinate);
+    const double unit_a = units::poseAxisInputUnit(a_.coordinate).to_si, unit_b = units::poseAxisInputUnit(b_.coordinate).to_si;
     std::size_t k = 0;
     for (int i = 0; i < a_.steps; ++i) {
       for (int j = 0; j < b_.steps; ++j, ++k) {
@@ -167,7 +169,7 @@ class WorkspaceJob : public ScenarioJob {
   Json inputs() const override {
     Json grid = Json::object();
     for (const GridAxis* axis : {&a_, &b_}) {
-      const double unit = inputUnit(axis->coordinate);
+      const double unit = units::poseAxisInputUnit(axis->coordinate).to_si;
       grid[axis->key()] = {{"from", axis->from / unit}, {"to", axis->to / unit}, {"steps", axis->steps}};
     }
     return {{"grid", grid}, {"fixed", poseJson(fixed_)}};

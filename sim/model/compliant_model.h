@@ -1,6 +1,10 @@
 // The compliant hexapod in Simbody and its static equilibrium solver.
 //
-// Bodies (DESIGN.md): the platform (with the payload when loaded) on a Free mobilizer; per leg a
+// Units: model building compliant_model.cc, the static solver static_solver.cc, the
+// linearization linearization.cc (their shared internals: model_internals.h); the comparison-only
+// integrators are model_comparison.h, outside the production workspace.
+//
+// Bodies (docs/physics.md): the platform (with the payload when loaded) on a Free mobilizer; per leg a
 // housing on a Free mobilizer from Ground, the screw on a Pin about the leg axis relative to the
 // housing (its angle is the motor command), and the nut and rod on a Screw mobilizer relative to
 // the screw with pitch lead/2π, so the passive spiral comes out of the physics. Each hinge is a
@@ -17,11 +21,11 @@
 // workspace's load and the arguments, and on the kept Jacobian only to rounding.
 //
 // Threads: Simbody's System is not safe to use from two threads at once, even with separate
-// States (its force subsystem keeps one mutable task object, SIMBODY-NOTES.md). So a model and
+// States (its force subsystem keeps one mutable task object, docs/simbody-traps.md). So a model and
 // all the workspaces made from it belong to one thread at a time; give each thread its own model
 // (building one costs well under a millisecond). Different models may be used concurrently.
 //
-// This header is free of Simbody types (SIMBODY-NOTES.md, trap 2).
+// This header is free of Simbody types (docs/simbody-traps.md, trap 2).
 #pragma once
 
 #include <Eigen/Core>
@@ -63,7 +67,9 @@ struct StaticSolution {
   int jacobian_builds = 0;
   double residual = 0.0;      // largest generalized residual force at the end (N or N·m)
   double last_step = 0.0;     // largest component of the last Newton step (m or rad)
-  kinematics::Pose pose = kinematics::Pose::Zero();  // X_BP; meaningful only when converged
+  /// X_BC: the pose of the pivot frame C (P's origin when the hexapod has no pivot) in B, as
+  /// commanded poses are; meaningful only when converged.
+  kinematics::Pose pose = kinematics::Pose::Zero();
   std::array<double, 6> leg_axial_force{};  // N, tension positive (from each base hinge)
   std::array<double, 6> motor_torque{};     // N·m the motor must hold on each screw
   struct Hinge {
@@ -123,6 +129,10 @@ struct Linearization {
   Eigen::Matrix<double, 6, Eigen::Dynamic> pivot_motion;
   /// The leg (0..5) each coordinate belongs to, −1 for the platform's.
   std::vector<int> leg_of;
+  /// With linearize(step, true): each hinge's own part of the stiffness, ∂(−f_h)/∂x of its
+  /// generalized force alone (not symmetrized), base hinges of legs 1..6 then platform hinges 1..6.
+  /// Their sum is K but for gravity's and the actuators' parts.
+  std::vector<Eigen::MatrixXd> hinge_stiffness;
 };
 
 /// Everything a solve changes, for one model. Keep the model alive as long as its workspaces.
@@ -149,24 +159,15 @@ class ModelWorkspace {
   /// Forgets the factored Jacobian kept from the last solve, so the next solve starts cold.
   void forgetJacobian();
 
-  /// A force (N, in B) applied at a point of the platform (p_PoQ in P) and a moment (N·m, in B),
-  /// for every solve from now on.
+  /// A force (N, in B) applied at a point Q of the platform (p_CoQ_C: from the pivot C, in C)
+  /// and a moment (N·m, in B), for every solve from now on.
   void setExternalLoad(const Eigen::Vector3d& force_B, const Eigen::Vector3d& moment_B,
-                       const Eigen::Vector3d& p_PoQ_P);
-
-  /// For comparison only (tests/bench): the pose Simbody's LocalEnergyMinimizer reaches from the
-  /// same start at `tolerance`. It does not honour the motor locks (the screws turn), and the
-  /// external load, which has no potential energy, is ignored by it.
-  kinematics::Pose minimizeEnergy(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess,
-                                  double tolerance);
-  /// For comparison only: the pose after damped dynamic settling from the same start, screws
-  /// locked, every other mobility damped near critically, integrated (Runge–Kutta–Merson,
-  /// accuracy 1e-6) until the speeds fall below 1e-9 or `time_limit` seconds have passed.
-  kinematics::Pose settle(const kinematics::Vector6d& motor_angles, const kinematics::Pose& guess, double time_limit);
+                       const Eigen::Vector3d& p_CoQ_C);
 
   /// The linearization about the configuration of the last solve (call it after a converged
-  /// one), by central differences of the generalized forces with `step` (m and rad).
-  Linearization linearize(double step = 1e-7);
+  /// one), by central differences of the generalized forces with `step` (m and rad); with
+  /// `per_hinge`, each hinge's part of the stiffness too (Linearization::hinge_stiffness).
+  Linearization linearize(double step = 1e-7, bool per_hinge = false);
   /// The sensitivity of the pivot's pose to the six screw angles at the equilibrium of the last
   /// solve (call it after a converged one): column j is d(poseError(pose, pose_0))/dθ_j (m/rad,
   /// rad/rad), by the implicit function theorem, dq/dθ = −J⁻¹·∂r/∂θ with the solver's factored
@@ -174,16 +175,6 @@ class ModelWorkspace {
   /// kept J may be from an earlier point of the chord iteration (accurate enough for a Newton
   /// direction); `rebuild` builds it at the equilibrium first.
   kinematics::Matrix6d poseSensitivity(bool rebuild = false, double step = 1e-7);
-
-  /// For comparison only (tests): from the configuration of the last solve displaced by `dx`
-  /// (in Linearization's coordinates, q ← q + N·dx), released at rest with the screws locked
-  /// and no damping, the pivot's motion [x, y, z, rx, ry, rz] from that configuration sampled
-  /// every `interval` seconds for `duration` (Runge–Kutta–Merson at accuracy 1e-9).
-  std::vector<kinematics::Vector6d> freeVibration(const Eigen::VectorXd& dx, double duration, double interval);
-
-  /// For comparison only (tests): the equilibrium Jacobian ∂r/∂x of the solver at the current
-  /// configuration, as the solver builds it (columns grouped, `grouped`) or column by column.
-  Eigen::MatrixXd equilibriumJacobian(bool grouped, double step = 1e-7);
 
   /// Work done in this workspace so far.
   struct Counters {
@@ -198,6 +189,7 @@ class ModelWorkspace {
   const CompliantModel& model() const;
 
  private:
+  friend struct WorkspaceAccess;  // the model's own units (model_internals.h)
   struct Data;
   std::unique_ptr<Data> data_;
 };

@@ -137,8 +137,29 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
   return a;
 }
 
-double ModalDamping::of(const Mode& mode) const {
+double ModalDamping::of(std::size_t index, const Mode& mode) const {
+  if (!per_mode.empty()) return per_mode.at(index);
   return kind == Kind::kModal ? ratio : ratio * mode.frequency / reference_frequency;
+}
+
+std::vector<double> hingeWeightedRatios(const ModalAnalysis& modal, const Linearization& linearization,
+                                        const std::vector<HingeRatio>& hinges, ModalDamping::Kind kind) {
+  if (linearization.hinge_stiffness.size() != hinges.size())
+    throw std::invalid_argument("hingeWeightedRatios: the linearization has no stiffness per hinge (linearize(step, true))");
+  std::vector<double> ratios;
+  for (const Mode& mode : modal.modes) {
+    double energy = 0.0, weighed = 0.0;
+    for (std::size_t h = 0; h < hinges.size(); ++h) {
+      const double e = mode.shape.dot(linearization.hinge_stiffness[h] * mode.shape);  // 2 × the strain energy
+      const double zeta = kind == ModalDamping::Kind::kModal
+                              ? hinges[h].ratio
+                              : hinges[h].ratio * mode.frequency / hinges[h].reference_frequency;
+      energy += e;
+      weighed += zeta * e;
+    }
+    ratios.push_back(energy > 0.0 ? weighed / energy : 0.0);
+  }
+  return ratios;
 }
 
 Matrix6c complianceAt(const ModalAnalysis& modal, const ModalDamping& damping, double frequency,
@@ -150,9 +171,10 @@ Matrix6c complianceAt(const ModalAnalysis& modal, const ModalDamping& damping, d
   const Eigen::Matrix<double, Eigen::Dynamic, 6> G = modal.pivot_motion.transpose() * to_pivot;
   const double w = kTwoPi * frequency;
   Matrix6c H = Matrix6c::Zero();
-  for (const Mode& mode : modal.modes) {
+  for (std::size_t i = 0; i < modal.modes.size(); ++i) {
+    const Mode& mode = modal.modes[i];
     const double wi = kTwoPi * mode.frequency;
-    const std::complex<double> denominator(wi * wi - w * w, 2.0 * damping.of(mode) * wi * w);
+    const std::complex<double> denominator(wi * wi - w * w, 2.0 * damping.of(i, mode) * wi * w);
     const Eigen::Matrix<double, 1, 6> in = mode.shape.transpose() * G;
     H += (mode.pivot * in).cast<std::complex<double>>() / denominator;
   }
@@ -165,9 +187,10 @@ Matrix6c transmissibility(const ModalAnalysis& modal, const ModalDamping& dampin
   // base motion, and the absolute motion adds the rigid part r.
   const double w = kTwoPi * frequency;
   Matrix6c H = (modal.pivot_motion * modal.base_motion).cast<std::complex<double>>();
-  for (const Mode& mode : modal.modes) {
+  for (std::size_t i = 0; i < modal.modes.size(); ++i) {
+    const Mode& mode = modal.modes[i];
     const double wi = kTwoPi * mode.frequency;
-    const std::complex<double> denominator(wi * wi - w * w, 2.0 * damping.of(mode) * wi * w);
+    const std::complex<double> denominator(wi * wi - w * w, 2.0 * damping.of(i, mode) * wi * w);
     H += (mode.pivot * mode.base_participation).cast<std::complex<double>>() * (w * w) / denominator;
   }
   return H;

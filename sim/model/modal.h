@@ -74,8 +74,25 @@ struct ModalDamping {
   Kind kind = Kind::kModal;
   double ratio = 0.0;                // ζ
   double reference_frequency = 0.0;  // Hz, for kStiffnessProportional
-  double of(const Mode& mode) const;
+  /// When set (hinges with different damping, hingeWeightedRatios): mode i's own ratio, in place
+  /// of `ratio` and `kind`.
+  std::vector<double> per_mode;
+  double of(std::size_t index, const Mode& mode) const;
 };
+
+/// One hinge's damping: ζ, and f_ref (Hz) for stiffness-proportional damping.
+struct HingeRatio {
+  double ratio = 0.0;
+  double reference_frequency = 0.0;
+};
+
+/// Per mode, the damping ratio of hinges whose damping differs: each hinge's ratio at the mode's
+/// frequency (ζ_h, or ζ_h·f_i/f_ref,h for stiffness-proportional damping, C = Σ_h (2ζ_h/ω_ref,h)·K_h)
+/// weighed by the hinge's share of the mode's hinge strain energy, φᵀ·K_h·φ over Σ_h φᵀ·K_h·φ.
+/// Hinges alike give every mode their ratio (or ζ·f_i/f_ref). `linearization` must carry the
+/// hinges' stiffness (ModelWorkspace::linearize(step, true)); `hinges` in its order.
+std::vector<double> hingeWeightedRatios(const ModalAnalysis& modal, const Linearization& linearization,
+                                        const std::vector<HingeRatio>& hinges, ModalDamping::Kind kind);
 
 using Matrix6c = Eigen::Matrix<std::complex<double>, 6, 6>;
 

@@ -13,14 +13,14 @@ class PlatformLoad : public SimTK::Force::Custom::Implementation {
   /// Allocates the three load variables in `forces` (zero by default).
   PlatformLoad(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& platform);
 
-  /// Force (N, in Ground) at the platform point p_PoQ_P (m, in P) and a moment (N·m, in Ground);
+  /// Force (N, in Ground) at the platform point p_CoQ_C (m, from the pivot C, in C: the platform body's frame) and a moment (N·m, in Ground);
   /// invalidates the State's Dynamics stage.
   void set(SimTK::State& state, const SimTK::Vec3& force_G, const SimTK::Vec3& moment_G,
-           const SimTK::Vec3& p_PoQ_P) const;
+           const SimTK::Vec3& p_CoQ_C) const;
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
-  /// Zero: a dead load without a potential (SIMBODY-NOTES: LocalEnergyMinimizer ignores it).
+  /// Zero: a dead load without a potential (docs/simbody-traps.md: LocalEnergyMinimizer ignores it).
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
 
  private:

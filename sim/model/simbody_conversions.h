@@ -1,5 +1,5 @@
 // Conversions between Eigen and SimTK types, for the model's own translation units. Includes
-// Simbody: never include it from a header that Eigen-only code sees (SIMBODY-NOTES.md, trap 2).
+// Simbody: never include it from a header that Eigen-only code sees (docs/simbody-traps.md, trap 2).
 #pragma once
 
 #include <Simbody.h>

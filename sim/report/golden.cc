@@ -1,3 +1,4 @@
+// Tests: tests/sim/report/results_test.cc and the fuzzer tests/fuzz/compare_fuzzer.cc.
 #include "sim/report/golden.h"
 
 #include <algorithm>
@@ -186,7 +187,13 @@ std::vector<ToleranceLine> parseTolerances(const std::string& text, const std::s
     for (const ToleranceLine& earlier : lines)
       if (earlier.column == t.column)
         throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "a second tolerance for this column"}});
-    if (std::find(columns.begin(), columns.end(), t.column) == columns.end()) {
+    // A column's line, or a row's, `column[row]`, of the column before its last bracket (column
+    // names hold brackets of their own: geometry.joints.base_mm[1][x]).
+    const auto has = [&](const std::string& name) { return std::find(columns.begin(), columns.end(), name) != columns.end(); };
+    const std::size_t open = t.column.rfind('[');
+    const bool row_line = !has(t.column) && t.column.size() > 2 && t.column.back() == ']' && open != std::string::npos &&
+                          open > 0 && has(t.column.substr(0, open));
+    if (!has(t.column) && !row_line) {
       if (dropped == nullptr) throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "the reference table has no such column"}});
       dropped->push_back(t.column);
       continue;
@@ -219,15 +226,22 @@ std::vector<std::string> compareTable(const std::string& result_csv, const std::
     return fail(std::to_string(result.size() - 1) + " rows, the reference has " + std::to_string(golden.size() - 1));
   const Row& header = golden[0];
   std::vector<ColumnComparison> columns(header.size());
-  for (std::size_t c = 0; c < header.size(); ++c) {
-    columns[c].column = header[c];
-    const auto tol = tolerance.find(header[c]);
-    columns[c].has_tolerance = tol != tolerance.end();
-    if (columns[c].has_tolerance) std::tie(columns[c].abs_tolerance, columns[c].rel_tolerance) = tol->second;
-  }
+  const auto comparisonOf = [&](ColumnComparison& column, const std::string& name) {
+    column.column = name;
+    const auto tol = tolerance.find(name);
+    column.has_tolerance = tol != tolerance.end();
+    if (column.has_tolerance) std::tie(column.abs_tolerance, column.rel_tolerance) = tol->second;
+  };
+  for (std::size_t c = 0; c < header.size(); ++c) comparisonOf(columns[c], header[c]);
+  // The cells of a row that has a line of its own (`column[row]`, the row named by its first
+  // cell) are compared, and summed up, under that line.
+  std::map<std::string, ColumnComparison> row_lines;
   for (std::size_t r = 1; r < golden.size(); ++r) {
     for (std::size_t c = 0; c < header.size(); ++c) {
-      ColumnComparison& column = columns[c];
+      const std::string row_line = header[c] + "[" + golden[r][0] + "]";
+      const bool own_line = tolerance.count(row_line) > 0;
+      if (own_line && row_lines.count(row_line) == 0) comparisonOf(row_lines[row_line], row_line);
+      ColumnComparison& column = own_line ? row_lines[row_line] : columns[c];
       const std::string& got = result[r][c];
       const std::string& want = golden[r][c];
       ++column.cells;
@@ -252,6 +266,7 @@ std::vector<std::string> compareTable(const std::string& result_csv, const std::
       }
     }
   }
+  for (auto& [name, line] : row_lines) columns.push_back(std::move(line));
   if (summary != nullptr) summary->columns = std::move(columns);
   return differences;
 }
@@ -408,12 +423,32 @@ std::string residualText(const std::vector<ColumnComparison>& residuals, const s
 
 }  // namespace
 
+namespace {
+
+// A tolerance the table declares: a column's, or a row's of a column (`column[row]`).
+struct DeclaredLine {
+  std::string name;
+  double abs = 0.0, rel = 0.0;
+  std::string source;
+};
+
+std::vector<DeclaredLine> declaredLines(const ResultTable& table) {
+  std::vector<DeclaredLine> lines;
+  for (const Column& c : table.columns) {
+    const std::string source = c.tolerance_source.empty() ? "kind" : c.tolerance_source;
+    lines.push_back({c.name, c.abs_tolerance, c.rel_tolerance, source});
+    for (const RowTolerance& row : c.row_tolerances) lines.push_back({c.name + "[" + row.row + "]", row.abs, row.rel, source});
+  }
+  return lines;
+}
+
+}  // namespace
+
 std::string tolerancesCsv(const ResultTable& table, const std::vector<ColumnComparison>& residuals) {
   std::string out = "column,abs,rel,residual,source,declared_abs,declared_rel\n";
-  for (const Column& c : table.columns) {
-    if (c.abs_tolerance == 0.0 && c.rel_tolerance == 0.0) continue;
-    out += toleranceLine(c.name, c.abs_tolerance, c.rel_tolerance, residualText(residuals, c.name),
-                         c.tolerance_source.empty() ? "kind" : c.tolerance_source, c.abs_tolerance, c.rel_tolerance);
+  for (const DeclaredLine& c : declaredLines(table)) {
+    if (c.abs == 0.0 && c.rel == 0.0) continue;
+    out += toleranceLine(c.name, c.abs, c.rel, residualText(residuals, c.name), c.source, c.abs, c.rel);
   }
   return out;
 }
@@ -441,13 +476,13 @@ std::string mergedTolerances(const ResultTable& table, const std::vector<ColumnC
       changes.push_back("  tolerances: dropped the line for " + column + ", a column the table no longer has");
   }
   std::string out = "column,abs,rel,residual,source,declared_abs,declared_rel\n";
-  for (const Column& c : table.columns) {
+  for (const DeclaredLine& c : declaredLines(table)) {
     const std::string residual = residualText(residuals, c.name);
-    const std::string source = c.tolerance_source.empty() ? "kind" : c.tolerance_source;
-    const bool declared = c.abs_tolerance != 0.0 || c.rel_tolerance != 0.0;
+    const std::string& source = c.source;
+    const bool declared = c.abs != 0.0 || c.rel != 0.0;
     const auto was = std::find_if(previous.begin(), previous.end(), [&](const ToleranceLine& t) { return t.column == c.name; });
-    const bool same_as_declared = was != previous.end() && was->abs == asWritten(c.abs_tolerance) &&
-                                  was->rel == asWritten(c.rel_tolerance);
+    const bool same_as_declared = was != previous.end() && was->abs == asWritten(c.abs) &&
+                                  was->rel == asWritten(c.rel);
     bool personal = false;
     if (was != previous.end()) {
       if (!was->source.empty() && !ownedByHexbench(*was)) personal = true;  // a source of a person's
@@ -457,13 +492,13 @@ std::string mergedTolerances(const ResultTable& table, const std::vector<ColumnC
     if (personal) {
       changes.push_back("  tolerances: kept " + c.name + " abs " + formatNumber(was->abs) + " rel " + formatNumber(was->rel) +
                         " (set by " + (was->source.empty() || ownedByHexbench(*was) ? "hand" : was->source) +
-                        (declared ? "; declared: abs " + formatNumber(c.abs_tolerance) + " rel " + formatNumber(c.rel_tolerance) +
+                        (declared ? "; declared: abs " + formatNumber(c.abs) + " rel " + formatNumber(c.rel) +
                                         " from " + source
                                   : "") +
                         "; delete the line to take the declared one)");
       out += toleranceLine(c.name, was->abs, was->rel, residual,
-                           was->source.empty() || ownedByHexbench(*was) ? "by hand" : was->source, c.abs_tolerance,
-                           c.rel_tolerance);
+                           was->source.empty() || ownedByHexbench(*was) ? "by hand" : was->source, c.abs,
+                           c.rel);
       continue;
     }
     if (!declared) {
@@ -471,12 +506,12 @@ std::string mergedTolerances(const ResultTable& table, const std::vector<ColumnC
       continue;
     }
     if (old && was == previous.end())
-      changes.push_back("  tolerances: " + c.name + " abs " + formatNumber(c.abs_tolerance) + " rel " +
-                        formatNumber(c.rel_tolerance) + " (" + source + ")");
+      changes.push_back("  tolerances: " + c.name + " abs " + formatNumber(c.abs) + " rel " +
+                        formatNumber(c.rel) + " (" + source + ")");
     else if (old && (!same_as_declared || (!was->source.empty() && was->source != source)))
       changes.push_back("  tolerances: " + c.name + " abs " + formatNumber(was->abs) + " rel " + formatNumber(was->rel) +
-                        " -> abs " + formatNumber(c.abs_tolerance) + " rel " + formatNumber(c.rel_tolerance) + " (" + source + ")");
-    out += toleranceLine(c.name, c.abs_tolerance, c.rel_tolerance, residual, source, c.abs_tolerance, c.rel_tolerance);
+                        " -> abs " + formatNumber(c.abs) + " rel " + formatNumber(c.rel) + " (" + source + ")");
+    out += toleranceLine(c.name, c.abs, c.rel, residual, source, c.abs, c.rel);
   }
   return out;
 }

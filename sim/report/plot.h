@@ -34,6 +34,12 @@ PlotOutcome renderPlot(const Plot& plot, const std::string& folder, const std::s
 /// Okabe–Ito colours, distinguishable with every common colour-vision deficiency: blue, orange,
 /// bluish green, vermillion, reddish purple, sky blue, black (yellow left out: too light on white).
 inline constexpr const char* kPlotColours[] = {"#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#000000"};
+/// Greys for marks, bands and hatching behind the data.
+inline constexpr const char* kPlotGrey = "#888888";
+inline constexpr const char* kPlotLightGrey = "#DDDDDD";
+inline constexpr const char* kPlotDarkGrey = "#555555";
+/// A colour as a gnuplot colour specification: rgb '#0072B2'.
+inline std::string gnuplotColour(const char* colour) { return std::string("rgb '") + colour + "'"; }
 
 /// `text` as an inert gnuplot string expression: single-quoted pieces (no backquote, macro or
 /// escape is processed there) joined by double-quoted octal escapes ("\047") of the characters

@@ -1,3 +1,4 @@
+// Tests: tests/sim/app/runner_test.cc (the progress line is the runner's).
 #include "sim/report/progress.h"
 
 #include <atomic>

@@ -1,3 +1,5 @@
+// Tests: tests/sim/report/results_test.cc and tests/sim/app/runner_test.cc (records rebuild their
+//  runs).
 #include "sim/report/record.h"
 
 #include <cmath>

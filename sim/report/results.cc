@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace hexbench::sim {
 namespace {
@@ -33,6 +34,18 @@ std::string csvText(const std::string& original) {
 void ResultTable::addRow(std::vector<Cell> cells, std::string row_status) {
   rows.push_back(std::move(cells));
   status.push_back(std::move(row_status));
+}
+
+std::size_t ResultTable::columnIndex(const std::string& column_name) const {
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    if (columns[c].name == column_name) return c;
+  throw std::logic_error("table " + name + " has no column " + column_name);
+}
+
+const ResultTable& ResultSet::table(const std::string& name) const {
+  for (const ResultTable& t : tables)
+    if (t.name == name) return t;
+  throw std::logic_error("the results have no table " + name);
 }
 
 std::string ResultSet::fullSummary() const {

@@ -11,6 +11,14 @@
 
 namespace hexbench::sim {
 
+/// A tolerance of one row of a column whose rows are of different quantities (a summary with a
+/// metric per row, its unit in the metric's name): for the row whose first cell is `row`, in place
+/// of the column's. Its line in the tolerance file is named `column[row]`.
+struct RowTolerance {
+  std::string row;
+  double abs = 0.0, rel = 0.0;
+};
+
 struct Column {
   std::string name;        // with its unit, e.g. "length_mm"
   int digits = 6;          // decimals in the Markdown table
@@ -19,6 +27,7 @@ struct Column {
   // Who set the tolerance: empty for the kind's default, "scenario FILE:LINE" for a tolerance
   // declared by the scenario file (its `tolerances:` section).
   std::string tolerance_source = "";
+  std::vector<RowTolerance> row_tolerances = {};
 };
 
 struct Cell {
@@ -40,6 +49,15 @@ struct ResultTable {
   bool in_report = true;  // false for tables too long for people: CSV and JSON only
 
   void addRow(std::vector<Cell> cells, std::string row_status = "ok");
+  /// The index of the column named `column_name`. A name the table does not have is a bug in
+  /// the code that asks, never a user's error: std::logic_error, which fails that scenario as an
+  /// internal error and leaves the others of the run alone.
+  std::size_t columnIndex(const std::string& column_name) const;
+  /// Row `row`'s cell in the column named `column_name`.
+  Cell& cell(std::size_t row, const std::string& column_name) { return rows.at(row).at(columnIndex(column_name)); }
+  const Cell& cell(std::size_t row, const std::string& column_name) const {
+    return rows.at(row).at(columnIndex(column_name));
+  }
 };
 
 struct Plot {
@@ -65,6 +83,8 @@ struct ResultSet {
   int failed_solves = 0;  // of which did not converge (their outputs are empty, never numbers)
   /// The summary line, with "k of n solves did not converge" when some did not.
   std::string fullSummary() const;
+  /// The table named `name`; std::logic_error (a bug of the asking code) when there is none.
+  const ResultTable& table(const std::string& name) const;
 };
 
 std::string toCsv(const ResultTable& table);

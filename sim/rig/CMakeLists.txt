@@ -3,7 +3,7 @@
 add_library(hexbench_sim_rig
   drive_train.cc
   positioning_rig.cc
-  statistics.cc)
+  reading_statistics.cc)
 add_library(hexbench::sim_rig ALIAS hexbench_sim_rig)
 target_include_directories(hexbench_sim_rig PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexbench_sim_rig PUBLIC hexbench::sim_model PRIVATE hexbench_warnings)

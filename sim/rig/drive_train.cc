@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/text.h"
 #include "common/units.h"
 
 namespace hexbench::sim {
@@ -14,12 +15,29 @@ constexpr double kTwoPi = 2.0 * units::kPi;
 }  // namespace
 
 DriveTrain::DriveTrain(const DriveTrainParameters& p) : p_(p) {
-  if (!(p.harmonic_ratio > 0.0) || !(std::abs(p.pitch) > 0.0))
-    throw std::invalid_argument("drive train: harmonic ratio and screw pitch must be positive");
+  if (!(p.harmonic_ratio > 0.0) || !(std::abs(p.pitch) > 0.0) || !std::isfinite(p.pitch))
+    throw std::invalid_argument("drive train: the harmonic ratio must be positive and the screw pitch finite and not zero "
+                                "(negative for a left-handed screw): ratio " + formatNumber(p.harmonic_ratio) +
+                                ", pitch " + formatNumber(p.pitch) + " m/rad");
   if (p.encoder_counts_per_rev < 0 || p.dead_band_counts < 0 || p.transmission_error < 0.0 || p.lost_motion < 0.0 ||
       p.smallest_step < 0.0)
     throw std::invalid_argument("drive train: counts, dead band, transmission error, lost motion and smallest step "
-                                "must not be negative");
+                                "must not be negative: counts " + std::to_string(p.encoder_counts_per_rev) + ", band " +
+                                std::to_string(p.dead_band_counts) + " counts, transmission error " +
+                                formatNumber(p.transmission_error) + " rad, lost motion " + formatNumber(p.lost_motion) +
+                                " rad, smallest step " + formatNumber(p.smallest_step) + " m");
+}
+
+DriveTrainParameters DriveTrain::parametersOfLeg(const HexapodConfig& config, const kinematics::HexapodGeometry& geometry,
+                                                 int leg) {
+  DriveTrainParameters p = config.legDrive(leg);
+  p.pitch = kinematics::signedPitch(geometry.actuator(leg));
+  return p;
+}
+
+std::optional<long> DriveTrain::encoderCounts(double screw_angle) const {
+  if (p_.encoder_counts_per_rev <= 0) return std::nullopt;
+  return std::lround(motorAngle(screw_angle) / (kTwoPi / p_.encoder_counts_per_rev));
 }
 
 double DriveTrain::lengthPerCount() const {
@@ -29,11 +47,10 @@ double DriveTrain::lengthPerCount() const {
 
 const DriveState& DriveTrain::move(double wanted, double temperature_offset) {
   // Motor side: the encoder target and where the loop stops.
-  const double motor_wanted = p_.harmonic_ratio * wanted;
-  double motor_reached = motor_wanted;
-  if (p_.encoder_counts_per_rev > 0) {
+  double motor_reached = motorAngle(wanted);
+  if (const std::optional<long> wanted_counts = encoderCounts(wanted)) {
     const double per_count = kTwoPi / p_.encoder_counts_per_rev;
-    const long target = std::lround(motor_wanted / per_count);
+    const long target = *wanted_counts;
     long reached = target;
     if (target != state_.encoder && p_.dead_band_counts > 0) {
       // Approaching from below stops at target − band, from above at target + band, unless

@@ -12,6 +12,9 @@
 // Every error source is off when its parameter is zero. Angles in rad, lengths in m.
 #pragma once
 
+#include <optional>
+
+#include "kinematics/geometry.h"
 #include "sim/config/hexapod_config.h"
 
 namespace hexbench::sim {
@@ -25,8 +28,17 @@ struct DriveState {
 
 class DriveTrain {
  public:
-  /// Throws std::invalid_argument for a non-positive ratio or negative counts, band or errors.
+  /// Throws std::invalid_argument, with the values, for a ratio that is not positive, a pitch of
+  /// zero (a negative pitch is a left-handed screw) or negative counts, band or errors.
   explicit DriveTrain(const DriveTrainParameters& parameters);
+  /// Leg `leg`'s drive parameters of `config`, the pitch signed from the geometry's lead and hand
+  /// (kinematics::signedPitch), as the model's.
+  static DriveTrainParameters parametersOfLeg(const HexapodConfig& config, const kinematics::HexapodGeometry& geometry,
+                                              int leg);
+  /// The drive with those parameters.
+  static DriveTrain ofLeg(const HexapodConfig& config, const kinematics::HexapodGeometry& geometry, int leg) {
+    return DriveTrain(parametersOfLeg(config, geometry, leg));
+  }
 
   /// Moves toward the wanted screw angle with the leg at `temperature_offset` K; returns the state
   /// reached. Deterministic: the same sequence of calls gives the same states.
@@ -35,6 +47,15 @@ class DriveTrain {
   const DriveState& state() const { return state_; }
   /// Leg length per encoder count, m.
   double lengthPerCount() const;
+  /// The motor angle that turns the screw by `screw_angle`: ratio × screw, rad.
+  double motorAngle(double screw_angle) const { return p_.harmonic_ratio * screw_angle; }
+  /// The encoder count nearest the motor angle for `screw_angle`; nothing without an encoder.
+  std::optional<long> encoderCounts(double screw_angle) const;
+  /// The active leg length a screw angle makes: −pitch × screw (eqs. 6 and 13), m.
+  double activeLength(double screw_angle) const { return -p_.pitch * screw_angle; }
+  /// The screw angle that makes an active length, rad.
+  double screwAngle(double active_length) const { return -active_length / p_.pitch; }
+  const DriveTrainParameters& parameters() const { return p_; }
 
  private:
   DriveTrainParameters p_;

@@ -1,3 +1,4 @@
+// Tests: tests/sim/rig/positioning_test.cc.
 #include "sim/rig/positioning_rig.h"
 
 #include <cmath>
@@ -37,8 +38,7 @@ PositioningRig::PositioningRig(const HexapodConfig& config, const ErrorSources& 
   // Each leg's drive, its pitch the model's (from one place), with the sources that are off removed.
   std::array<double, 6> pitch{};
   for (int i = 0; i < 6; ++i) {
-    DriveTrainParameters p = config.legDrive(i);
-    p.pitch = kinematics::signedPitch(model_.geometry().actuator(i));
+    DriveTrainParameters p = DriveTrain::parametersOfLeg(config, model_.geometry(), i);
     if (!sources.quantisation) p.encoder_counts_per_rev = 0;
     if (!sources.dead_band || !sources.quantisation) p.dead_band_counts = 0;
     if (!sources.transmission_error) p.transmission_error = 0.0;

@@ -1,25 +1,16 @@
-# Benchmark programs: built by default, run by hand, not by CTest. Each exits non-zero when a
-# speed target is missed.
-add_executable(kinematics_benchmark kinematics_benchmark.cc)
-target_link_libraries(kinematics_benchmark PRIVATE hexbench::kinematics benchmark::benchmark hexbench_warnings)
-target_include_directories(kinematics_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+# Benchmark programs: built by default; run by hand (./dev.sh bench) for their timings, each
+# exiting non-zero when a speed target is missed. CTest runs each once with --smoke (small
+# problems, no timing checked), so that a benchmark that no longer runs fails CI. Each reads its
+# scenarios at run time (--scenarios DIR; default: scenarios in the working folder).
+function(hexbench_add_benchmark name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark hexbench_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  add_test(NAME ${name}_smoke COMMAND ${name} --smoke --scenarios ${PROJECT_SOURCE_DIR}/scenarios)
+endfunction()
 
-add_executable(compliant_benchmark compliant_benchmark.cc)
-target_link_libraries(compliant_benchmark PRIVATE hexbench::sim_app benchmark::benchmark hexbench_warnings)
-target_include_directories(compliant_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(compliant_benchmark PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_executable(modal_benchmark modal_benchmark.cc)
-target_link_libraries(modal_benchmark PRIVATE hexbench::sim_model hexbench::sim_config benchmark::benchmark hexbench_warnings)
-target_include_directories(modal_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(modal_benchmark PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_executable(compensation_benchmark compensation_benchmark.cc)
-target_link_libraries(compensation_benchmark PRIVATE hexbench::sim_model hexbench::sim_config benchmark::benchmark hexbench_warnings)
-target_include_directories(compensation_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(compensation_benchmark PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_executable(monte_carlo_benchmark monte_carlo_benchmark.cc)
-target_link_libraries(monte_carlo_benchmark PRIVATE hexbench::sim_kinds benchmark::benchmark hexbench_warnings)
-target_include_directories(monte_carlo_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(monte_carlo_benchmark PRIVATE HEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hexbench_add_benchmark(kinematics_benchmark hexbench::kinematics)
+hexbench_add_benchmark(compliant_benchmark hexbench::sim_app hexbench::sim_model_comparison)
+hexbench_add_benchmark(modal_benchmark hexbench::sim_model hexbench::sim_config)
+hexbench_add_benchmark(compensation_benchmark hexbench::sim_model hexbench::sim_config)
+hexbench_add_benchmark(monte_carlo_benchmark hexbench::sim_kinds)

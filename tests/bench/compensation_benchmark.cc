@@ -13,7 +13,6 @@
 namespace hexbench::sim {
 namespace {
 
-const std::string kHexapod = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/hexapod.yaml";
 
 ModelOptions atThirty() {
   ModelOptions o;
@@ -22,7 +21,7 @@ ModelOptions atThirty() {
 }
 
 void BM_CompensateCold(benchmark::State& state) {
-  const CompliantModel model(loadHexapodConfig(kHexapod), atThirty());
+  const CompliantModel model(loadHexapodConfig(bench::scenarioFile("hexapod.yaml")), atThirty());
   kinematics::Pose pose = model.geometry().homePose();
   pose[0] += 3e-3;
   pose[4] += 0.3 * units::kDeg;
@@ -39,7 +38,7 @@ BENCHMARK(BM_CompensateCold)->Unit(benchmark::kMillisecond)->Repetitions(5)->Rep
 
 // A trajectory: a 6 mm x move in 1 um steps, each pose compensated in the same workspace.
 void BM_CompensateWarm(benchmark::State& state) {
-  const CompliantModel model(loadHexapodConfig(kHexapod), atThirty());
+  const CompliantModel model(loadHexapodConfig(bench::scenarioFile("hexapod.yaml")), atThirty());
   ModelWorkspace workspace(model);
   const kinematics::Pose home = model.geometry().homePose();
   int k = 0;
@@ -59,7 +58,7 @@ BENCHMARK(BM_CompensateWarm)->Unit(benchmark::kMillisecond)->Repetitions(5)->Rep
 // What a 19-elevation table is: at each elevation a model, the compensated command, its offset
 // read through the rigid kinematics; then one polynomial per axis for the orders 1 to 4.
 void BM_ElevationTable19(benchmark::State& state) {
-  const HexapodConfig config = loadHexapodConfig(kHexapod);
+  const HexapodConfig config = loadHexapodConfig(bench::scenarioFile("hexapod.yaml"));
   double x0 = 0.0;
   for (auto _ : state) {
     std::vector<double> elevations;

@@ -10,6 +10,7 @@
 #include "common/units.h"
 #include "sim/config/hexapod_reader.h"
 #include "sim/model/compliant_model.h"
+#include "sim/model/model_comparison.h"
 #include "sim/app/runner.h"
 #include "sim/kinds/scenario.h"
 #include "tests/bench/benchmark_targets.h"
@@ -17,7 +18,6 @@
 namespace hexbench::sim {
 namespace {
 
-const std::string kScenarios = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/";
 
 // Commands within ±6 mm and ±0.6° of home, fixed seed.
 std::vector<kinematics::Pose> commands(const kinematics::HexapodGeometry& g, int count) {
@@ -33,7 +33,7 @@ std::vector<kinematics::Pose> commands(const kinematics::HexapodGeometry& g, int
 }
 
 void BM_SolveReusedJacobian(benchmark::State& state) {
-  CompliantModel model(loadHexapodConfig(kScenarios + "hexapod.yaml"));
+  CompliantModel model(loadHexapodConfig(bench::scenarioFile("hexapod.yaml")));
   ModelWorkspace workspace(model);
   const auto poses = commands(model.geometry(), 50);
   std::vector<kinematics::Vector6d> motors;
@@ -54,7 +54,7 @@ void BM_SolveReusedJacobian(benchmark::State& state) {
 BENCHMARK(BM_SolveReusedJacobian)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_SolveCold(benchmark::State& state) {
-  CompliantModel model(loadHexapodConfig(kScenarios + "hexapod.yaml"));
+  CompliantModel model(loadHexapodConfig(bench::scenarioFile("hexapod.yaml")));
   ModelWorkspace workspace(model);
   const auto poses = commands(model.geometry(), 10);
   std::size_t i = 0;
@@ -75,7 +75,7 @@ void recordError(benchmark::State& state, const kinematics::Pose& pose, const ki
 
 // The default model at the first benchmark command, with its Newton solution as the reference.
 struct Comparison {
-  CompliantModel model{loadHexapodConfig(kScenarios + "hexapod.yaml")};
+  CompliantModel model{loadHexapodConfig(bench::scenarioFile("hexapod.yaml"))};
   ModelWorkspace workspace{model};
   kinematics::Pose pose = commands(model.geometry(), 1)[0];
   kinematics::Vector6d motors = model.motorAngles(pose, true);
@@ -90,15 +90,19 @@ void BM_LocalEnergyMinimizer(benchmark::State& state) {
   const kinematics::Pose& newton = c.newton;
   kinematics::Pose result;
   const double tolerance = 1.0 / std::pow(10.0, double(state.range(0)));
-  for (auto _ : state) {
+  bool failed = false;
+  for (auto _ : state) {  // one iteration (Iterations(1))
     try {
-      result = workspace.minimizeEnergy(motors, pose, tolerance);
+      result = comparison::minimizeEnergy(workspace, motors, pose, tolerance);
     } catch (const std::runtime_error& e) {
-      state.SkipWithError(e.what());
-      return;
+      // The finding this benchmark shows (docs/simbody-traps.md): the minimizer's line search
+      // fails at tight tolerances. Said in the label, not a broken benchmark.
+      failed = true;
+      state.SetLabel(e.what());
     }
   }
-  recordError(state, result, newton);
+  state.counters["failed"] = failed ? 1.0 : 0.0;
+  if (!failed) recordError(state, result, newton);
 }
 // Tolerance 1e-2, 1e-3 and 1e-5.
 BENCHMARK(BM_LocalEnergyMinimizer)->Unit(benchmark::kMillisecond)->Iterations(1)->Arg(2)->Arg(3)->Arg(5);
@@ -106,14 +110,14 @@ BENCHMARK(BM_LocalEnergyMinimizer)->Unit(benchmark::kMillisecond)->Iterations(1)
 void BM_DampedSettling(benchmark::State& state) {
   Comparison c;
   kinematics::Pose result;
-  for (auto _ : state) result = c.workspace.settle(c.motors, c.pose, 1.0);
+  for (auto _ : state) result = comparison::settle(c.workspace, c.motors, c.pose, 1.0);
   recordError(state, result, c.newton);
 }
 BENCHMARK(BM_DampedSettling)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_Table3Scenario(benchmark::State& state) {
   for (auto _ : state) {
-    const Scenario s = loadScenario(kScenarios + "table3.yaml");
+    const Scenario s = loadScenario(bench::scenarioFile("table3.yaml"));
     const ResultSet r = s.job->run();
     benchmark::DoNotOptimize(r);
   }
@@ -122,7 +126,9 @@ BENCHMARK(BM_Table3Scenario)->Unit(benchmark::kMillisecond)->Repetitions(3)->Rep
 
 // The whole default suite, as `hexbench run scenarios --jobs N` runs it (one model per worker).
 void suite(benchmark::State& state, int jobs) {
-  const std::vector<std::string> files = expandScenarioPaths({kScenarios});
+  // A smoke run: the table3 scenario alone.
+  const std::vector<std::string> files =
+      bench::smokeOr(expandScenarioPaths({bench::scenarioFolder()}), std::vector<std::string>{bench::scenarioFile("table3.yaml")});
   RunOptions options;
   options.jobs = jobs;
   options.out_dir = "/tmp/hexbench_suite_benchmark_" + std::to_string(jobs);

@@ -11,12 +11,11 @@
 namespace hexbench::sim {
 namespace {
 
-const std::string kHexapod = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/hexapod.yaml";
 
 // A new model and workspace, the cold equilibrium of the home command, the linearization and
 // the eigenproblem: what the modes kind does for one pose.
 void BM_ModesAtOnePose(benchmark::State& state) {
-  const HexapodConfig config = loadHexapodConfig(kHexapod);
+  const HexapodConfig config = loadHexapodConfig(bench::scenarioFile("hexapod.yaml"));
   const CompliantModel model(config);
   const kinematics::Pose home = model.geometry().homePose();
   const kinematics::Vector6d motors = model.motorAngles(home, true);
@@ -32,7 +31,7 @@ void BM_ModesAtOnePose(benchmark::State& state) {
 BENCHMARK(BM_ModesAtOnePose)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_FrequencyResponse500(benchmark::State& state) {
-  const CompliantModel model(loadHexapodConfig(kHexapod));
+  const CompliantModel model(loadHexapodConfig(bench::scenarioFile("hexapod.yaml")));
   ModelWorkspace workspace(model);
   const kinematics::Pose home = model.geometry().homePose();
   if (!workspace.solve(model.motorAngles(home, true), home).converged()) state.SkipWithError("no equilibrium");

@@ -16,18 +16,19 @@
 namespace hexbench::sim {
 namespace {
 
-const std::string kScenarios = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/";
-
-// The default study with `samples` samples and the metrics `metrics`.
+// The default study with `samples` samples and the metrics `metrics` (the push only with the
+// lateral stiffness, which alone reads it).
 Scenario study(int samples, const std::string& metrics) {
-  std::ifstream in(kScenarios + "monte_carlo.yaml");
+  const std::string file = bench::scenarioFile("monte_carlo.yaml");
+  std::ifstream in(file);
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();
   const auto replace = [&](const std::string& from, const std::string& to) { s.replace(s.find(from), from.size(), to); };
   replace("samples: 200", "samples: " + std::to_string(samples));
   replace("metrics: [table3, table3_compensated, lateral_stiffness, payload_sag, safety, first_mode]", "metrics: " + metrics);
-  return parseScenario(s, kScenarios + "monte_carlo.yaml");
+  if (metrics.find("lateral_stiffness") == std::string::npos) replace("push_N: 1000", "");
+  return parseScenario(s, file);
 }
 
 void sample(benchmark::State& state, const std::string& metrics) {
@@ -48,10 +49,11 @@ BENCHMARK(BM_MonteCarloSampleTable3)->Unit(benchmark::kMillisecond)->Repetitions
 BENCHMARK(BM_MonteCarloSampleEveryMetric)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 
 void BM_TenThousandSamplesTwoThreads(benchmark::State& state) {
-  const Scenario s = study(10000, "[table3]");
+  const int samples = bench::smokeOr(10000, 20);
+  const Scenario s = study(samples, "[table3]");
   const auto& job = dynamic_cast<const SampledJob&>(*s.job);
   for (auto _ : state) {
-    const Json rows = job.sampleRows(0, 10000, 2);
+    const Json rows = job.sampleRows(0, std::size_t(samples), 2);
     benchmark::DoNotOptimize(rows);
   }
 }

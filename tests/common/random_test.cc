@@ -1,5 +1,6 @@
 #include "common/random.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -113,8 +114,9 @@ TEST(RandomTest, TruncatedNormalStaysInsideWithTheRightMean) {
     sum += z;
   }
   EXPECT_NEAR(sum / n, mean, 7e-3);
-  EXPECT_THROW(s.truncatedNormal(8.0, 9.0), std::invalid_argument);
-  EXPECT_THROW(s.truncatedNormal(1.0, 1.0), std::invalid_argument);
+  const auto refusal = ::testing::HasSubstr("a truncated normal needs an interval that holds at least 1e-6 of the distribution");
+  EXPECT_THAT([&] { (void)s.truncatedNormal(8.0, 9.0); }, ::testing::ThrowsMessage<std::invalid_argument>(refusal));
+  EXPECT_THAT([&] { (void)s.truncatedNormal(1.0, 1.0); }, ::testing::ThrowsMessage<std::invalid_argument>(refusal));
 }
 
 }  // namespace

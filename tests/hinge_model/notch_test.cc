@@ -78,7 +78,8 @@ TEST(CircularNotch, StressParametersComeFromTheNotchItself) {
   // The stress model built on it returns the notch's peak stress at the anchor.
   // measured exactly 0; the tolerance allows for rounding of the value
   EXPECT_NEAR(StressModel(s).vonMises(2.5 * kDeg, 0.0, 0.0, 0.0, steel) / s.anchor_stress, 1.0, 1e-12);
-  EXPECT_THROW(notchStressParameters(n, steel, 0.0), InvalidHinge);
+  EXPECT_THAT([&] { (void)notchStressParameters(n, steel, 0.0); },
+              ::testing::ThrowsMessage<InvalidHinge>(::testing::HasSubstr("stress anchor angle = 0 rad: must be positive and finite")));
 }
 
 TEST(CircularNotch, StiffnessScalesWithWidthAndModulus) {
@@ -166,7 +167,8 @@ TEST(NotchDesign, OneRadiusAgreesWithTheScanAndSaysWhatFails) {
   thick.thickness_min = 10e-3;
   EXPECT_THAT(designNotchAtRadius(paperTarget(material17_4PH()), thick, 20e-3).reason,
               HasSubstr("axial-to-bending ratio at this radius"));
-  EXPECT_THROW(designNotchAtRadius(paperTarget(material17_4PH()), kBounds, -1.0), InvalidHinge);
+  EXPECT_THAT([&] { (void)designNotchAtRadius(paperTarget(material17_4PH()), kBounds, -1.0); },
+              ::testing::ThrowsMessage<InvalidHinge>(::testing::HasSubstr("notch radius = -1 m: must be positive and finite")));
 }
 
 TEST(NotchDesign, ImpossibleBoundsSayWhy) {

@@ -1,5 +1,6 @@
 #include "kinematics/forward_kinematics.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "kinematics/inverse_kinematics.h"
@@ -63,7 +64,7 @@ TEST(ForwardKinematics, ImpossibleLengthsAreReportedNotReturned) {
   EXPECT_EQ(fk.message,
             "Newton step of 4.39466 (m or rad) at iteration 0: the lengths are far from any pose "
             "near the guess");
-  EXPECT_THROW(fk.pose(), std::logic_error);
+  EXPECT_THAT([&] { (void)fk.pose(); }, ::testing::ThrowsMessage<std::logic_error>(::testing::HasSubstr("forward kinematics did not converge; no pose: " + fk.message)));
 }
 
 TEST(ForwardKinematics, SingularGuessIsReported) {

@@ -57,7 +57,7 @@ TEST(Geometry, SymmetricLayoutMatchesDesignFigures) {
     EXPECT_NEAR(g.p_PoAi_P(i).norm(), 0.40, 1e-15);  // measured 5.6e-17 (rounding)
     EXPECT_DOUBLE_EQ(g.p_BoBi_B(i).z(), 0.0);
     const Eigen::Vector3d l0 = g.homePose().head<3>() + g.p_PoAi_P(i) - g.p_BoBi_B(i);
-    // DESIGN.md: the leg stands 32.8° from vertical for this layout.
+    // docs/physics.md: the leg stands 32.8° from vertical for this layout.
     // figure as printed; measured 2.0e-2
     EXPECT_NEAR(std::acos(l0.normalized().z()) / units::kDeg, 32.8, 0.05) << "leg " << i + 1;
     EXPECT_NEAR(g.homeLength(i), l0.norm(), 1e-15);  // measured exactly 0; the tolerance allows for rounding of the value
@@ -166,6 +166,53 @@ TEST(Geometry, ExplicitCoordinatesAreValidated) {
                           "base hinge 2: axis n (0, 0, 0) is zero or not finite",
                           HasSubstr("platform hinge 3: axis j is not perpendicular to the leg at home (j·l/|l| = 0.84"),
                           HasSubstr("base hinge 4: axis n is not perpendicular to the leg at home (n·l/|l| = 0.0084")));
+}
+
+// The same problems as data, for a reader to say each at its key: which part of which leg, which
+// check, the value it found.
+TEST(Geometry, ProblemsAreDataWithPartLegCheckAndValue) {
+  ExplicitParameters e = explicitFromReference();
+  e.p_BoBi_B[0].x() = NAN;
+  e.j_P[2] = Eigen::Vector3d::UnitZ();
+  e.p_PoAi_P[4] = e.p_BoBi_B[4] - e.home_pose.head<3>();
+  std::vector<GeometryProblem> details;
+  try {
+    (void)HexapodGeometry::fromCoordinates(e, referenceActuator());
+  } catch (const InvalidGeometry& error) {
+    details = error.details();
+    ASSERT_EQ(details.size(), error.problems().size());
+    for (std::size_t k = 0; k < details.size(); ++k) EXPECT_EQ(details[k].message, error.problems()[k]);
+  }
+  ASSERT_EQ(details.size(), 3u);
+  using Part = GeometryProblem::Part;
+  using Check = GeometryProblem::Check;
+  EXPECT_EQ(details[0].part, Part::kBaseCentre);
+  EXPECT_EQ(details[0].check, Check::kNotFinite);
+  EXPECT_EQ(details[0].leg, 1);
+  EXPECT_EQ(details[1].part, Part::kPlatformAxis);
+  EXPECT_EQ(details[1].check, Check::kNotPerpendicular);
+  EXPECT_EQ(details[1].leg, 3);
+  EXPECT_NEAR(std::abs(details[1].value), 0.84, 0.01);  // j·l/|l|, as the message says
+  EXPECT_EQ(details[2].part, Part::kPlatformCentre);
+  EXPECT_EQ(details[2].check, Check::kShortLeg);
+  EXPECT_EQ(details[2].leg, 5);
+  EXPECT_NEAR(details[2].value, 0.0, 1e-12);  // the leg's length at home, m
+  // Two hinges at one point: said at the base joints when one of them is a base hinge.
+  ExplicitParameters c = explicitFromReference();
+  c.p_BoBi_B[1] = c.p_BoBi_B[0];
+  try {
+    (void)HexapodGeometry::fromCoordinates(c, referenceActuator());
+    ADD_FAILURE() << "two base hinges at one point were accepted";
+  } catch (const InvalidGeometry& error) {
+    bool coincident = false;
+    for (const GeometryProblem& p : error.details())
+      if (p.check == Check::kCoincident) {
+        coincident = true;
+        EXPECT_EQ(p.part, Part::kBaseCentre);
+        EXPECT_EQ(p.leg, 2);
+      }
+    EXPECT_TRUE(coincident);
+  }
 }
 
 TEST(Geometry, NonFiniteExplicitInputIsRejected) {

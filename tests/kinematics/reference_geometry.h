@@ -1,4 +1,4 @@
-// The reference hexapod of DESIGN.md for tests, and random poses around home.
+// The reference hexapod of docs/physics.md for tests, and random poses around home.
 #pragma once
 
 #include <random>

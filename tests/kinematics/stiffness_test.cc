@@ -50,7 +50,7 @@ TEST(Stiffness, ReferenceHexapodFigures) {
   EXPECT_NEAR(s.lateral_x_rotation_held / (3 * k_leg * (1 - cos2)), 1.0, 1e-14);
   // measured 2.2e-16 (rounding), about a tenth of the tolerance
   EXPECT_NEAR(s.vertical_rotation_held / (6 * k_leg * cos2), 1.0, 3e-15);
-  // DESIGN.md's independent figures, 138.5 and 667 N/µm, are rounded to about 0.2 %
+  // docs/physics.md's independent figures, 138.5 and 667 N/µm, are rounded to about 0.2 %
   // (measured 138.502 and 667.996 N/µm).
   EXPECT_NEAR(s.lateral_x_rotation_held / kNPerUm, 138.5, 0.3);
   EXPECT_NEAR(s.vertical_rotation_held / kNPerUm, 667.0, 1.5);

@@ -128,7 +128,8 @@ TEST_F(Runner, ResultsDoNotDependOnTheNumberOfJobs) {
 TEST_F(Runner, FoldersSkipHexapodDescriptionsAndMissingPathsAreErrors) {
   const std::vector<std::string> files = expandScenarioPaths({(kSource / "scenarios").string()});
   for (const std::string& f : files) EXPECT_THAT(f, ::testing::Not(HasSubstr("hexapod.yaml")));
-  EXPECT_THROW(expandScenarioPaths({(dir_ / "nothing.yaml").string()}), ConfigError);
+  EXPECT_THAT([&] { (void)expandScenarioPaths({(dir_ / "nothing.yaml").string()}); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("nothing.yaml: no such file or folder")));
   // A scenario whose `kind` is misspelt is reported, not skipped as if it were a hexapod.
   fs::create_directories(dir_ / "typo");
   std::ofstream(dir_ / "typo" / "typo.yaml") << "schema_version: 1\nKind: stiffness\nhexapod: hexapod.yaml\nparameters: {}\n";
@@ -593,7 +594,9 @@ TEST_F(Runner, TheOutputFolderBelongsToTheUser) {
   // A record.json of another scenario does not make it hexbench's either; one of its own does
   // (folders written before the marker existed).
   std::ofstream(dir_ / "out" / "stiffness" / "record.json") << R"({"scenario": "table3", "versions": {"hexbench": "0.1.0"}})";
-  EXPECT_THROW(runScenarios({scenario("stiffness.yaml")}, options), ConfigError);
+  const auto not_written = ::testing::ThrowsMessage<ConfigError>(HasSubstr("hexbench did not write it (no .hexbench-result of hexbench's for this scenario in it)"));
+  const auto run_stiffness = [&] { (void)runScenarios({scenario("stiffness.yaml")}, options); };
+  EXPECT_THAT(run_stiffness, not_written);
   std::ofstream(dir_ / "out" / "stiffness" / "record.json") << R"({"scenario": "stiffness", "versions": {"hexbench": "0.1.0"}})";
   // Even a folder of hexbench's is not replaced while it holds a file hexbench did not write.
   try {
@@ -610,14 +613,14 @@ TEST_F(Runner, TheOutputFolderBelongsToTheUser) {
   EXPECT_THAT(readText(marker), ::testing::StartsWith("written by hexbench: scenario stiffness\n"));
   EXPECT_THAT(readText(marker), HasSubstr("\nstiffness_matrix_forces.csv\n"));
   std::ofstream(dir_ / "out" / "stiffness" / "stiffness.yaml") << "the scenario, kept beside its results";
-  EXPECT_THROW(runScenarios({scenario("stiffness.yaml")}, options), ConfigError);
+  EXPECT_THAT(run_stiffness, ::testing::ThrowsMessage<ConfigError>(HasSubstr("it holds stiffness.yaml, which hexbench did not write")));
   fs::remove(dir_ / "out" / "stiffness" / "stiffness.yaml");
   const std::string written = readText(marker);
   std::ofstream(marker) << "hello\n";
-  EXPECT_THROW(runScenarios({scenario("stiffness.yaml")}, options), ConfigError);
+  EXPECT_THAT(run_stiffness, not_written);
   fs::remove(marker);
   fs::create_symlink(dir_ / "elsewhere", marker);
-  EXPECT_THROW(runScenarios({scenario("stiffness.yaml")}, options), ConfigError);
+  EXPECT_THAT(run_stiffness, not_written);
   fs::remove(marker);
   std::ofstream(marker) << written;
   EXPECT_TRUE(runScenarios({scenario("stiffness.yaml")}, options)[0].ok);
@@ -658,12 +661,13 @@ TEST_F(Runner, ANameTooLongForTheFileSystemIsRefusedBeforeRunning) {
     EXPECT_THAT(e.problems()[0].message, HasSubstr("names up to 229 bytes"));
   }
   // A path that leaves no room for the files in the folder, however short the name.
-  EXPECT_THROW(checkResultNames("/tmp/" + std::string(3990, 'd'), {"table3"}, {"table3.yaml"}), ConfigError);
+  EXPECT_THAT([] { checkResultNames("/tmp/" + std::string(3990, 'd'), {"table3"}, {"table3.yaml"}); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("the output path with a file in it under 4096")));
   // The run refuses before computing anything; the longest name runs.
   RunOptions options;
   options.out_dir = out;
-  EXPECT_THROW(runScenarios({(dir_ / (longest + ".yaml")).string(), (dir_ / (too_long + ".yaml")).string()}, options),
-               ConfigError);
+  EXPECT_THAT([&] { (void)runScenarios({(dir_ / (longest + ".yaml")).string(), (dir_ / (too_long + ".yaml")).string()}, options); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("its result folder name (230 bytes) is too long")));
   EXPECT_FALSE(fs::exists(dir_ / "out" / longest));
   const std::vector<ScenarioOutcome> outcomes = runScenarios({(dir_ / (longest + ".yaml")).string()}, options);
   EXPECT_TRUE(outcomes[0].ok) << outcomes[0].summary;

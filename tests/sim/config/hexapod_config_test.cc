@@ -153,7 +153,6 @@ TEST(HexapodConfig, ALegMayHaveItsOwnActuatorDriveAndHinges) {
   EXPECT_DOUBLE_EQ(c.baseHinge(4).parameters().stiffness(hinge::kTorsion, hinge::kTorsion), 700);
   EXPECT_DOUBLE_EQ(c.legAxialStiffness()[4], kinematics::legAxialStiffness(3e8, 3.15e8, std::numeric_limits<double>::infinity()));
   EXPECT_TRUE(c.legsDiffer());
-  EXPECT_FALSE(c.isDefaultHexapod());
   EXPECT_FALSE(c.geometry().legsAlike());
   EXPECT_LT(kinematics::signedPitch(c.geometry().actuator(2)), 0.0);
 
@@ -347,13 +346,9 @@ TEST(HexapodConfig, ALegsValueEqualToTheSharedOneChangesNothing) {
       "legs:\n  - {leg: 3, actuator: {stroke_max_mm: 10, screw_lead_mm: 1.0}, drive: {encoder_counts_per_rev: 10000},\n"
       "     hinge_base: {bending_stiffness_Nm_per_rad: 1.17e3}}\n");
   EXPECT_FALSE(c.legDiffers(2));
-  EXPECT_TRUE(c.isDefaultHexapod());  // the paper's texts stay
   EXPECT_FALSE(withLegs("legs:\n  - {leg: 3, drive: {encoder_counts_per_rev: 5000}}\n").legDiffers(1));
   EXPECT_TRUE(withLegs("legs:\n  - {leg: 3, drive: {encoder_counts_per_rev: 5000}}\n").legDiffers(2));
-  // The paper's figures are judged on each leg's values as on the shared ones: another encoder
-  // is still the paper's hexapod, another hinge bending is not.
-  EXPECT_TRUE(withLegs("legs:\n  - {leg: 3, drive: {encoder_counts_per_rev: 5000}}\n").isDefaultHexapod());
-  EXPECT_FALSE(withLegs("legs:\n  - {leg: 3, hinge_base: {bending_stiffness_Nm_per_rad: 1.3e3}}\n").isDefaultHexapod());
+  EXPECT_TRUE(withLegs("legs:\n  - {leg: 3, hinge_base: {bending_stiffness_Nm_per_rad: 1.3e3}}\n").legDiffers(2));
 }
 
 TEST(HexapodConfig, ALegsOwnStopKeepsTheSharedStressAnchor) {

@@ -98,5 +98,29 @@ TEST(HexapodVariation, TheJointsFormIsTheSymmetricLayout) {
   EXPECT_EQ(m.home_pose, b.home_pose);
 }
 
+// A reader's key ("legs[0]...": the first entry of the list) in the key paths' terms (the leg's
+// own number), and any other key as it is.
+TEST(HexapodVariation, ReaderKeysAreSaidByLegNumber) {
+  const YAML::Node tree = YAML::Load("legs:\n  - {leg: 4, drive: {encoder_counts_per_rev: 10}}\n  - {leg: 2}\n");
+  EXPECT_EQ(keyPathOf(tree, "legs[0].drive.encoder_counts_per_rev"), "legs[4].drive.encoder_counts_per_rev");
+  EXPECT_EQ(keyPathOf(tree, "legs[1]"), "legs[2]");
+  EXPECT_EQ(keyPathOf(tree, "legs[7].drive"), "legs[7].drive");  // no such entry: as it is
+  EXPECT_EQ(keyPathOf(tree, "hinge.bending_stiffness_Nm_per_rad"), "hinge.bending_stiffness_Nm_per_rad");
+  EXPECT_EQ(keyPathOf(YAML::Load("{}"), "legs[0].x"), "legs[0].x");
+}
+
+// A number written once and used twice through an alias becomes two numbers: writing one leaves
+// the other, and the copy shares nothing with the tree it came from.
+TEST(HexapodVariation, AliasesBecomeValuesOfTheirOwn) {
+  const YAML::Node tree = YAML::Load("a: &k {x: 1, list: [1, 2]}\nb: *k\n");
+  YAML::Node copy = withoutAliases(tree);
+  copy["a"]["x"] = 5;
+  copy["b"]["list"][0] = 9;
+  EXPECT_EQ(copy["b"]["x"].as<int>(), 1);
+  EXPECT_EQ(copy["a"]["list"][0].as<int>(), 1);
+  EXPECT_EQ(tree["a"]["x"].as<int>(), 1);
+  EXPECT_EQ(copy["b"]["list"].Style(), YAML::EmitterStyle::Flow);  // a flow list stays one
+}
+
 }  // namespace
 }  // namespace hexbench::sim

@@ -6,7 +6,9 @@ hexbench_add_test(sim_kinds_test
     monte_carlo_test.cc
     geometry_forms_test.cc
     hinge_sweep_test.cc
+    modes_test.cc
     scenario_test.cc
+    table3_moves_test.cc
     table3_test.cc
   LIBS hexbench::sim_kinds yaml-cpp GTest::gmock)
 

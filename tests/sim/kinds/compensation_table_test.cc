@@ -15,12 +15,6 @@ namespace {
 
 const std::string kScenarios = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/";
 
-const ResultTable& tableNamed(const ResultSet& r, const std::string& name) {
-  for (const ResultTable& t : r.tables)
-    if (t.name == name) return t;
-  throw std::runtime_error("no table " + name);
-}
-
 TEST(CompensationTable, TheWrittenTableCancelsTheDeflectionWhereverItIsApplied) {
   const std::string text = "schema_version: 1\nkind: compensation_table\nhexapod: " + kScenarios +
                            "hexapod.yaml\nparameters:\n  elevation: {from_deg: 0, to_deg: 90, step_deg: 10}\n"
@@ -63,10 +57,16 @@ TEST(CompensationTable, TheWrittenTableCancelsTheDeflectionWhereverItIsApplied) 
   EXPECT_LT(e.head<3>().cwiseAbs().maxCoeff(), 3e-9);
   EXPECT_GT(raw.head<3>().cwiseAbs().maxCoeff(), 1e-5);
   // The kind's own check agrees at the computed elevations, and the fits improve with the order.
-  const ResultTable& fits = tableNamed(r, "fit_residuals");
+  const ResultTable& fits = r.table("fit_residuals");
   ASSERT_EQ(fits.rows.size(), 5u);
-  EXPECT_LT(fits.rows[4][1].number, fits.rows[0][1].number / 100.0);  // x: order 5 against order 1
-  EXPECT_EQ(tableNamed(r, "robustness").rows.size(), 8u);
+  const auto x_residual = [&](int order) {
+    for (std::size_t row = 0; row < fits.rows.size(); ++row)
+      if (fits.cell(row, "order").number == order) return fits.cell(row, "x_um").number;
+    ADD_FAILURE() << "no fit of order " << order;
+    return std::nan("");
+  };
+  EXPECT_LT(x_residual(5), x_residual(1) / 100.0);
+  EXPECT_EQ(r.table("robustness").rows.size(), 8u);
 }
 
 }  // namespace

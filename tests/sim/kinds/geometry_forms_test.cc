@@ -225,24 +225,25 @@ TEST(GeometryForms, APivotIsThePointWhosePoseIsCommanded) {
   EXPECT_NEAR(at_c.vertical / at_p.vertical, 1.0, 1e-12);
 }
 
-TEST(GeometryForms, ThePapersFiguresAreTheHexapodsOwnOnlyForTheDefaultHexapod) {
-  EXPECT_TRUE(loadHexapodConfig((kScenarios / "hexapod.yaml").string()).isDefaultHexapod());
+// Which hexapod file is the paper's is not the code's to guess (an edited hexapod.yaml would
+// silently change the reports): every hexapod's summary quotes the paper's figures as the
+// paper's own hexapod's, the default one's and another's alike.
+TEST(GeometryForms, ThePapersFiguresAreQuotedAsThePapersHexapodsForEveryHexapod) {
   const std::string asymmetric = (kScenarios / "examples" / "asymmetric_hexapod.yaml").string();
-  EXPECT_FALSE(loadHexapodConfig(asymmetric).isDefaultHexapod());
   for (const char* name : {"stiffness.yaml", "lateral_stiffness.yaml", "table3.yaml"}) {
     const fs::path file = kScenarios / name;
     const ResultSet own = loadScenario(file.string()).job->run();
     const ResultSet other = loadScenario(file.string(), asymmetric).job->run();
-    EXPECT_THAT(own.summary, ::testing::AnyOf(HasSubstr("(paper"), HasSubstr("the paper's bounds"))) << name;
-    EXPECT_THAT(other.summary, ::testing::AnyOf(HasSubstr("the paper's hexapod"), HasSubstr("the bounds the paper set its hexapod")))
-        << name;
-    EXPECT_THAT(other.summary, ::testing::Not(HasSubstr("(paper:"))) << name;
-    for (const ResultTable& t : other.tables) EXPECT_THAT(t.notes, ::testing::Not(HasSubstr("calibrated default hexapod"))) << name;
+    for (const ResultSet* r : {&own, &other}) {
+      EXPECT_THAT(r->summary, ::testing::AnyOf(HasSubstr("the paper's hexapod"), HasSubstr("the bounds the paper set its hexapod")))
+          << name;
+      EXPECT_THAT(r->summary, ::testing::Not(HasSubstr("(paper:"))) << name;
+      for (const ResultTable& t : r->tables) EXPECT_THAT(t.notes, ::testing::Not(HasSubstr("calibrated default hexapod"))) << name;
+    }
   }
-  // Another payload is named by its own mass.
+  // A payload is named by its own mass.
   HexapodConfig heavier = loadHexapodConfig((kScenarios / "hexapod.yaml").string());
   heavier.payload.mass = 1500.0;
-  EXPECT_FALSE(heavier.isDefaultHexapod());
   EXPECT_EQ(heavier.payloadLabel(), "1.5 t payload");
 }
 

@@ -15,12 +15,6 @@ using ::testing::HasSubstr;
 
 const std::string kScenarios = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/";
 
-const ResultTable& tableNamed(const ResultSet& r, const std::string& name) {
-  for (const ResultTable& t : r.tables)
-    if (t.name == name) return t;
-  throw std::runtime_error("no table " + name);
-}
-
 // The engineer's question, "how stiff may the bending be before the parasitic rotation passes
 // 0.65 arcsec with the payload?", answered by bisection; then checked by the table3 kind on the
 // hexapod with that bending stiffness written into its YAML, 0.5 % below and above the crossing:
@@ -32,10 +26,10 @@ TEST(HingeSweep, ACrossingIsWhereTheTable3KindSeesTheBoundCrossed) {
                             "to_Nm_per_rad: 10000}]\n  points: 4\n  spacing: log\n  payload: on\n  translation_mm: 6\n"
                             "  rotation_deg: 0.6\n";
   const ResultSet r = parseScenario(study, kScenarios + "probe.yaml").job->run();
-  const ResultTable& crossings = tableNamed(r, "hinge_sweep_crossings");
+  const ResultTable& crossings = r.table("hinge_sweep_crossings");
   double at = std::nan("");
   for (std::size_t k = 0; k < crossings.rows.size(); ++k)
-    if (crossings.rows[k][2].text == "parasitic rotation") at = crossings.rows[k][5].number;
+    if (crossings.cell(k, "quantity").text == "parasitic rotation") at = crossings.cell(k, "at_Nm_per_rad").number;
   ASSERT_TRUE(std::isfinite(at));
   EXPECT_NEAR(at, 3190.0, 30.0);  // the default suite's figure, to the grid's independence
   for (const double side : {0.995, 1.005}) {
@@ -43,10 +37,13 @@ TEST(HingeSweep, ACrossingIsWhereTheTable3KindSeesTheBoundCrossed) {
                                "hexapod.yaml\n  hinge: {bending_stiffness_Nm_per_rad: " + std::to_string(at * side) +
                                "}\nparameters: {translation_mm: 6, rotation_deg: 0.6}\n";
     const ResultSet t = parseScenario(table3, kScenarios + "probe.yaml").job->run();
-    const ResultTable& moves = tableNamed(t, "table3");
+    const ResultTable& moves = t.table("table3");
     double worst = 0.0;
-    for (std::size_t row = 6; row < 9; ++row) worst = std::max(worst, moves.rows[row][11].number);  // loaded x, y, z
-    EXPECT_EQ(moves.columns[11].name, "parasitic_arcsec");
+    for (std::size_t row = 0; row < moves.rows.size(); ++row) {  // the loaded translation moves
+      const char axis = moves.cell(row, "move").text.front();
+      if (moves.cell(row, "load").text != "platform alone" && (axis == 'x' || axis == 'y' || axis == 'z'))
+        worst = std::max(worst, moves.cell(row, "parasitic_arcsec").number);
+    }
     if (side < 1.0) EXPECT_LT(worst, 0.65) << at * side;
     else EXPECT_GT(worst, 0.65) << at * side;
   }

@@ -12,7 +12,7 @@
 #include "common/config_error.h"
 #include "common/units.h"
 #include "sim/config/hexapod_reader.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/kinds/scenario.h"
 #include "sim/report/plot.h"
 
@@ -32,12 +32,6 @@ std::string study(const std::string& parameters, int seed = 3) {
 Scenario load(const std::string& text) { return parseScenario(text, kScenarios + "probe.yaml"); }
 
 const SampledJob& sampled(const Scenario& s) { return dynamic_cast<const SampledJob&>(*s.job); }
-
-const ResultTable& tableNamed(const ResultSet& r, const std::string& name) {
-  for (const ResultTable& t : r.tables)
-    if (t.name == name) return t;
-  throw std::runtime_error("no table " + name);
-}
 
 std::size_t column(const ResultTable& t, const std::string& name) {
   for (std::size_t c = 0; c < t.columns.size(); ++c)
@@ -78,10 +72,10 @@ TEST(MonteCarlo, TheNominalIsWhatTheTable3KindComputes) {
   const Scenario mc = load(study("  samples: 3\n  metrics: [table3, safety]\n  vary:\n"
                                  "    - {key: 'geometry.joints.platform_mm[*][*]', distribution: normal, sigma_um: 0}\n"));
   const ResultSet r = mc.job->run();
-  const ResultTable& summary = tableNamed(r, "summary");
+  const ResultTable& summary = r.table("summary");
   const ResultSet t3 = load("schema_version: 1\nkind: table3\nhexapod: " + kScenarios +
                             "hexapod.yaml\nparameters: {translation_mm: 6, rotation_deg: 0.6}\n").job->run();
-  const ResultTable& table3 = tableNamed(t3, "table3");
+  const ResultTable& table3 = t3.table("table3");
   // Rows of table3: x, y, z, alpha, beta, gamma alone, then the same loaded.
   const auto worst = [&](std::size_t first, const char* name) {
     double w = 0.0;
@@ -93,17 +87,20 @@ TEST(MonteCarlo, TheNominalIsWhatTheTable3KindComputes) {
   double safety = 1e300;
   for (const auto& row : table3.rows) safety = std::min(safety, row[column(table3, "min_safety_factor")].number);
   double largest = 0.0;
-  for (std::size_t m = 0; m < 8; ++m) largest = std::max(largest, std::abs(summary.rows[m][1].number - expected[m]));
+  for (std::size_t m = 0; m < 8; ++m) largest = std::max(largest, std::abs(summary.cell(m, "nominal").number - expected[m]));
   std::printf("nominal through the joints form vs table3: largest difference %.3g um or arcsec\n", largest);
   for (std::size_t m = 0; m < 8; ++m) {
     // The same solves through the joints form of the same layout: measured 0 (the coordinates
     // written with 17 digits read back to the same bits here); 1e-9 um or arcsec allows another
     // libm's last bit in the layout's sines, which the solver's 1e-12 m steps would not hide.
-    EXPECT_NEAR(summary.rows[m][1].number, expected[m], 1e-9) << summary.rows[m][0].text;
+    EXPECT_NEAR(summary.cell(m, "nominal").number, expected[m], 1e-9) << summary.cell(m, "metric").text;
     // No spread: every sample is the nominal.
-    EXPECT_NEAR(summary.rows[m][8].number, expected[m], 1e-9) << summary.rows[m][0].text;
+    EXPECT_NEAR(summary.cell(m, "worst").number, expected[m], 1e-9) << summary.cell(m, "metric").text;
   }
-  EXPECT_NEAR(summary.rows[8][1].number, safety, 1e-9);
+  std::size_t safety_row = 0;
+  while (safety_row < summary.rows.size() && summary.cell(safety_row, "metric").text != "min_safety_factor") ++safety_row;
+  ASSERT_LT(safety_row, summary.rows.size());
+  EXPECT_NEAR(summary.cell(safety_row, "nominal").number, safety, 1e-9);
 }
 
 // The drawn stiffness of one hinge, written into the YAML and read back, against the same hexapod
@@ -142,22 +139,22 @@ TEST(MonteCarlo, ASampleThatFailsIsKeptWithItsDrawsAndCounted) {
   const Scenario mc = load(study("  samples: 12\n  metrics: [payload_sag]\n  vary:\n"
                                  "    - {key: hinge.bending_stiffness_Nm_per_rad, distribution: uniform, half_width_percent: 150}\n"));
   const ResultSet r = mc.job->run();
-  const ResultTable& samples = tableNamed(r, "samples");
+  const ResultTable& samples = r.table("samples");
   int failed = 0;
   for (std::size_t i = 0; i < samples.rows.size(); ++i) {
-    const double drawn = samples.rows[i][1].number;
+    const double drawn = samples.cell(i, "hinge.bending_stiffness_Nm_per_rad").number;
     if (drawn > 0.0) {
       EXPECT_EQ(samples.status[i], "ok") << drawn;
-      EXPECT_TRUE(std::isfinite(samples.rows[i][2].number));
+      EXPECT_TRUE(std::isfinite(samples.cell(i, "payload_sag_um").number));
       continue;
     }
     ++failed;
     EXPECT_THAT(samples.status[i], HasSubstr("the drawn hexapod is not valid"));
     EXPECT_THAT(samples.status[i], HasSubstr("hinge.bending_stiffness_Nm_per_rad: must be at least 0.01"));
-    EXPECT_TRUE(std::isnan(samples.rows[i][2].number));  // never a zero
+    EXPECT_TRUE(std::isnan(samples.cell(i, "payload_sag_um").number));  // never a zero
   }
   ASSERT_GT(failed, 0);
-  const ResultTable& summary = tableNamed(r, "summary");
+  const ResultTable& summary = r.table("summary");
   EXPECT_EQ(summary.rows[0][column(summary, "samples_not_ok")].number, failed);
   EXPECT_EQ(summary.rows[0][column(summary, "samples_used")].number, 12 - failed);
   EXPECT_THAT(r.summary, HasSubstr(std::to_string(failed) + " not ok"));
@@ -173,18 +170,18 @@ TEST(MonteCarlo, SolvesThatFailAreNeverNumbers) {
   const ResultSet r = mc.job->run();
   ASSERT_GT(r.solves, 0);
   EXPECT_EQ(r.failed_solves, r.solves);
-  const ResultTable& samples = tableNamed(r, "samples");
+  const ResultTable& samples = r.table("samples");
   for (std::size_t i = 0; i < samples.rows.size(); ++i) {
     EXPECT_THAT(samples.status[i], HasSubstr("not converged"));
-    EXPECT_TRUE(std::isfinite(samples.rows[i][1].number));  // the draw is kept
+    EXPECT_TRUE(std::isfinite(samples.cell(i, "payload.mass_kg").number));  // the draw is kept
     for (std::size_t k = 2; k < samples.columns.size(); ++k)
       EXPECT_TRUE(std::isnan(samples.rows[i][k].number)) << samples.columns[k].name;
   }
-  const ResultTable& summary = tableNamed(r, "summary");
+  const ResultTable& summary = r.table("summary");
   for (std::size_t m = 0; m < summary.rows.size(); ++m) {
     EXPECT_THAT(summary.status[m], HasSubstr("no sample ok; nominal hexapod: "));
     for (const char* statistic : {"nominal", "mean", "p95", "worst", "within_bound_percent"})
-      EXPECT_TRUE(std::isnan(summary.rows[m][column(summary, statistic)].number)) << summary.rows[m][0].text << " " << statistic;
+      EXPECT_TRUE(std::isnan(summary.rows[m][column(summary, statistic)].number)) << summary.cell(m, "metric").text << " " << statistic;
   }
   EXPECT_THAT(r.summary, HasSubstr("3 samples, 3 not ok (3 not converged)"));
   EXPECT_THAT(r.summary, Not(HasSubstr("P95")));
@@ -205,7 +202,7 @@ TEST(MonteCarlo, DrawsFollowTheirDistributionInTheKeysUnit) {
                                  "    - {key: 'geometry.joints.base_mm[1][x]', distribution: normal, sigma_um: 20}\n"
                                  "    - {key: 'payload.mass_kg', distribution: uniform, half_width_kg: 60}\n"));
   const ResultSet r = mc.job->run();
-  const ResultTable& inputs = tableNamed(r, "inputs");
+  const ResultTable& inputs = r.table("inputs");
   const std::size_t mean = column(inputs, "drawn_mean"), sd = column(inputs, "drawn_std");
   // Standard errors at n = 300: mean sigma/sqrt(n) = 0.0012 mm, std about sigma/sqrt(2n) = 0.0008 mm;
   // for the uniform, std w/sqrt(3) = 34.6 kg, mean error 2.0 kg. Four standard errors allowed.
@@ -214,9 +211,9 @@ TEST(MonteCarlo, DrawsFollowTheirDistributionInTheKeysUnit) {
   EXPECT_NEAR(inputs.rows[1][mean].number, 1200.0, 4 * 34.64 / std::sqrt(300.0));
   EXPECT_NEAR(inputs.rows[1][sd].number, 60.0 / std::sqrt(3.0), 4 * 34.64 / std::sqrt(600.0));
   // The payload's mass drives its sag: the rank correlation is close to one.
-  const ResultTable& top = tableNamed(r, "sensitivity_top");
-  EXPECT_EQ(top.rows[0][2].text, "payload.mass_kg");
-  EXPECT_GT(top.rows[0][3].number, 0.95);
+  const ResultTable& top = r.table("sensitivity_top");
+  EXPECT_EQ(top.cell(0, "input").text, "payload.mass_kg");
+  EXPECT_GT(top.cell(0, "spearman_rho").number, 0.95);
 }
 
 TEST(MonteCarlo, BadInputIsSaidWithFileLineAndValueBeforeSampling) {

@@ -9,7 +9,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "kinematics/stiffness.h"
-#include "sim/kinds/moves.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/kinds/scenario.h"
 
 namespace hexbench::sim {
@@ -19,46 +19,34 @@ using ::testing::HasSubstr;
 
 const std::string kScenarios = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/";
 
-const ResultTable& tableNamed(const ResultSet& r, const std::string& name) {
-  for (const ResultTable& t : r.tables)
-    if (t.name == name) return t;
-  throw std::runtime_error("no table " + name);
-}
-
-int columnOf(const ResultTable& t, const std::string& name) {
-  for (std::size_t c = 0; c < t.columns.size(); ++c)
-    if (t.columns[c].name == name) return int(c);
-  throw std::runtime_error("no column " + name);
-}
-
 // Every row: the whole is the sagged home and the move together (the triangle inequality, exact
 // in absolute values), the verdict from the sagged home follows from the move's own part, and
 // each row outside a bound says why with its numbers.
 TEST(Table3Explained, SplitsEveryErrorIntoSagAtHomeAndTheMove) {
   const Scenario s = loadScenario(kScenarios + "table3.yaml");
   const ResultSet r = s.job->run();
-  const ResultTable& t = tableNamed(r, "table3_explained");
-  ASSERT_EQ(t.rows.size(), 12u);
+  const ResultTable& t = r.table("table3_explained");
+  ASSERT_EQ(t.rows.size(), 12u);  // two loads, six moves
   int outside = 0;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const auto& row = t.rows[i];
-    const bool translation = i % 6 < 3;
+    // A translation move is named by its axis: "x 6 mm", "gamma 0.6 deg".
+    const std::string axis = t.cell(i, "move").text.substr(0, t.cell(i, "move").text.find(' '));
+    const bool translation = axis == "x" || axis == "y" || axis == "z";
     const std::string e = translation ? "_um" : "_arcsec", p = translation ? "_arcsec" : "_um";
-    const double error = row[std::size_t(columnOf(t, "error" + e))].number;
-    const double home = row[std::size_t(columnOf(t, "home_error" + e))].number;
-    const double move = row[std::size_t(columnOf(t, "move_error" + e))].number;
-    const double parasitic = row[std::size_t(columnOf(t, "parasitic" + p))].number;
-    const double parasitic_move = row[std::size_t(columnOf(t, "move_parasitic" + p))].number;
+    const double error = t.cell(i, "error" + e).number;
+    const double home = t.cell(i, "home_error" + e).number;
+    const double move = t.cell(i, "move_error" + e).number;
+    const double parasitic = t.cell(i, "parasitic" + p).number;
+    const double parasitic_move = t.cell(i, "move_parasitic" + p).number;
     ASSERT_TRUE(std::isfinite(error)) << i;
     EXPECT_LE(error, home + move + 1e-12) << i;
     EXPECT_GE(error, std::abs(home - move) - 1e-12) << i;
-    const double bound_e = row[std::size_t(columnOf(t, translation ? "paper_bound_um" : "paper_bound_arcsec"))].number;
-    const double bound_p = row[std::size_t(columnOf(t, translation ? "paper_bound_arcsec" : "paper_bound_um"))].number;
-    EXPECT_EQ(row[std::size_t(columnOf(t, "within_from_sagged_home"))].text,
-              move < bound_e && parasitic_move < bound_p ? "yes" : "no") << i;
+    const double bound_e = t.cell(i, translation ? "paper_bound_um" : "paper_bound_arcsec").number;
+    const double bound_p = t.cell(i, translation ? "paper_bound_arcsec" : "paper_bound_um").number;
+    EXPECT_EQ(t.cell(i, "within_from_sagged_home").text, move < bound_e && parasitic_move < bound_p ? "yes" : "no") << i;
     const bool within = error < bound_e && parasitic < bound_p;
-    EXPECT_EQ(row[std::size_t(columnOf(t, "within_paper_bounds"))].text, within ? "yes" : "no") << i;
-    const std::string& why = row[std::size_t(columnOf(t, "why"))].text;
+    EXPECT_EQ(t.cell(i, "within_paper_bounds").text, within ? "yes" : "no") << i;
+    const std::string& why = t.cell(i, "why").text;
     EXPECT_EQ(why.empty(), within) << i << ": " << why;
     if (!within) {
       ++outside;
@@ -66,8 +54,14 @@ TEST(Table3Explained, SplitsEveryErrorIntoSagAtHomeAndTheMove) {
       EXPECT_THAT(why, HasSubstr("the move adds"));
     }
   }
-  // The default hexapod: the seven rows table3 finds outside the bounds are all the sag's.
-  EXPECT_EQ(outside, 7);
+  // The rows outside the bounds are the ones table3 itself finds outside (the same solves), and
+  // every one of them is the sag's: measured from the sagged home, all twelve are within.
+  const ResultTable& table3 = r.table("table3");
+  int outside_table3 = 0;
+  for (std::size_t i = 0; i < table3.rows.size(); ++i) outside_table3 += table3.cell(i, "within_paper_bounds").text == "no";
+  EXPECT_GT(outside, 0);
+  EXPECT_EQ(outside, outside_table3);
+  EXPECT_THAT(r.summary, HasSubstr(std::to_string(12 - outside) + " of 12 converged moves within"));
   EXPECT_THAT(r.summary, HasSubstr("12 of 12 within the bounds measured from the sagged home"));
 }
 
@@ -101,15 +95,22 @@ TEST(Table3Explained, NoGeometryBeatsTheSagFloor) {
     const double lateral = (pushStiffness(workspace, 0, 1000.0) + pushStiffness(workspace, 1, 1000.0)) * units::kNPerUm;
     const double floor_um = h.payload.mass * 9.80665 / (k.sum() - lateral) / units::kUm;
     const ResultSet r = s.job->run();
-    const ResultTable& t = tableNamed(r, "table3_explained");
-    const int home = columnOf(t, "home_error_um");
-    const double sag = t.rows[8][std::size_t(home)].number - t.rows[2][std::size_t(home)].number;  // z move, loaded - alone
+    const ResultTable& t = r.table("table3_explained");
+    // The z move's home error, loaded minus alone.
+    const auto home_z = [&](const std::string& load) {
+      for (std::size_t i = 0; i < t.rows.size(); ++i)
+        if (t.cell(i, "move").text == "z 1 mm" && t.cell(i, "load").text == load) return t.cell(i, "home_error_um").number;
+      ADD_FAILURE() << "no z move with " << load;
+      return std::nan("");
+    };
+    const double sag = home_z(h.payloadLabel()) - home_z("platform alone");
     EXPECT_GT(sag, floor_um) << hexapod;
     // The note prints the floor the test computed (the same push, the same legs).
     EXPECT_THAT(t.notes, HasSubstr("sags at least " + formatNumber(floor_um, 4) + " um"));
-    if (h.isDefaultHexapod()) {
+    // The paper's own figures are quoted for every hexapod.
+    EXPECT_THAT(t.notes, HasSubstr("against the paper's < 17.20 um"));
+    if (hexapod == kScenarios + "hexapod.yaml") {
       EXPECT_LT(sag, 1.01 * floor_um);  // the default hexapod is near the floor (0.17 % above)
-      EXPECT_THAT(t.notes, HasSubstr("against the paper's < 17.20 um"));
     }
   }
 }

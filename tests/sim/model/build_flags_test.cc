@@ -1,5 +1,5 @@
 // Debian's Simbody is built without NDEBUG and its State changes layout under NDEBUG
-// (SIMBODY-NOTES.md, trap 1). The build strips NDEBUG from every configuration; this test fails
+// (docs/simbody-traps.md, trap 1). The build strips NDEBUG from every configuration; this test fails
 // if a change to the flags brings it back for the code that will include Simbody.
 #include <gtest/gtest.h>
 

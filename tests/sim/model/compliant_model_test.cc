@@ -1,4 +1,5 @@
 #include "sim/model/compliant_model.h"
+#include "sim/model/model_comparison.h"
 
 #include <gtest/gtest.h>
 
@@ -41,7 +42,7 @@ ModelOptions unloaded() {
   return o;
 }
 
-// Also the guard for SIMBODY-NOTES trap 1: the default build is Release, and a Release client
+// Also the guard for docs/simbody-traps.md trap 1: the default build is Release, and a Release client
 // built with NDEBUG would crash in this first solve.
 TEST(CompliantModel, HomeCommandIsHomeWithoutLoads) {
   CompliantModel model(loadHexapodConfig(kHexapod), unloaded());
@@ -396,9 +397,9 @@ TEST(ModelWorkspace, GroupedJacobianEqualsTheColumnByColumnOne) {
   pose[4] += 0.3 * units::kDeg;
   ASSERT_TRUE(workspace.solve(model.motorAngles(pose, true), pose).converged());
   const ModelWorkspace::Counters before = workspace.counters();
-  const Eigen::MatrixXd grouped = workspace.equilibriumJacobian(true);
+  const Eigen::MatrixXd grouped = comparison::equilibriumJacobian(workspace, true);
   const long evaluations = workspace.counters().residual_evaluations - before.residual_evaluations;
-  const Eigen::MatrixXd dense = workspace.equilibriumJacobian(false);
+  const Eigen::MatrixXd dense = comparison::equilibriumJacobian(workspace, false);
   ASSERT_EQ(grouped.rows(), 6 + 6 * 7 + 1);
   EXPECT_EQ(evaluations, 6 * 2 + 8 * 2);  // the platform's 6 columns, then 8 groups (leg 5 has 8 unknowns)
   // Row by row, relative to the row's largest entry: the platform's rows (forces and moments of

@@ -1,8 +1,10 @@
 // Modes and frequency responses of the compliant hexapod (issue 16), checked three ways: the
 // rigid-leg limit against the rigid platform on the analytic K, a time-domain run of the Simbody
 // model started in a mode, and the modes' own M-orthonormality and effective-mass sums.
+#include "sim/model/model_comparison.h"
 #include "sim/model/modal.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -234,7 +236,7 @@ TEST(Modes, TheSimbodyModelStartedInAModeOscillatesAtItsFrequency) {
     const double amplitude = 1e-6 / weighed[dominant];  // 1 um at the pivot or at the hinges
     const double periods = 20.0, interval = 1.0 / (mode.frequency * 64.0);
     const std::vector<kinematics::Vector6d> motion =
-        workspace.freeVibration(amplitude * mode.shape, periods / mode.frequency, interval);
+        comparison::freeVibration(workspace, amplitude * mode.shape, periods / mode.frequency, interval);
     std::vector<double> x;
     for (const kinematics::Vector6d& m : motion) x.push_back(m[dominant]);
     const double measured = crossingFrequency(x, interval);
@@ -245,6 +247,75 @@ TEST(Modes, TheSimbodyModelStartedInAModeOscillatesAtItsFrequency) {
     ++checked;
   }
   EXPECT_EQ(checked, 2);
+}
+
+// Each hinge's part of the stiffness, built by differencing that hinge's force alone, against
+// the whole K: with gravity off the hinges are the only elastic elements of a hexapod with rigid
+// actuators, so their twelve parts add up to K. Measured max|Σ K_h − K| / max|K| = 3.4e-11 (the
+// central differences' own error, the symmetrization taken out); allowed 5e-10.
+TEST(Modes, TheHingesPartsOfTheStiffnessAddUpToIt) {
+  ModelOptions options;
+  options.gravity = false;
+  const CompliantModel model(loadHexapodConfig(kHexapod), options);
+  ModelWorkspace workspace(model);
+  const Pose home = model.geometry().homePose();
+  ASSERT_TRUE(workspace.solve(model.motorAngles(home, true), home).converged());
+  const Linearization lin = workspace.linearize(1e-7, true);
+  ASSERT_EQ(lin.hinge_stiffness.size(), 12u);
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(lin.stiffness.rows(), lin.stiffness.cols());
+  for (const Eigen::MatrixXd& k : lin.hinge_stiffness) sum += k;
+  sum = 0.5 * (sum + sum.transpose());
+  const double relative = (sum - lin.stiffness).cwiseAbs().maxCoeff() / lin.stiffness.cwiseAbs().maxCoeff();
+  std::printf("max|sum K_h - K| / max|K| = %.3g\n", relative);
+  EXPECT_LT(relative, 5e-10);
+  // Without the request there is nothing per hinge (and nothing is computed for it).
+  EXPECT_TRUE(workspace.linearize().hinge_stiffness.empty());
+}
+
+// Hinges alike give every mode their ratio; two groups of hinges give each mode a ratio between
+// theirs, by the energy each group carries in it; stiffness-proportional damping scales with the
+// mode's frequency over each hinge's reference frequency.
+TEST(Modes, HingesOfDifferentDampingGiveEachModeItsEnergyWeightedRatio) {
+  const CompliantModel model(loadHexapodConfig(kHexapod));
+  ModelWorkspace workspace(model);
+  const Pose home = model.geometry().homePose();
+  ASSERT_TRUE(workspace.solve(model.motorAngles(home, true), home).converged());
+  const Linearization lin = workspace.linearize(1e-7, true);
+  const ModalAnalysis modal = modalAnalysis(lin, model.geometry().characteristicLength());
+  const std::vector<HingeRatio> alike(12, HingeRatio{0.03, 50.0});
+  for (const double r : hingeWeightedRatios(modal, lin, alike, ModalDamping::Kind::kModal)) EXPECT_NEAR(r, 0.03, 1e-15);
+  const std::vector<double> proportional = hingeWeightedRatios(modal, lin, alike, ModalDamping::Kind::kStiffnessProportional);
+  for (std::size_t i = 0; i < modal.modes.size(); ++i)
+    EXPECT_NEAR(proportional[i], 0.03 * modal.modes[i].frequency / 50.0, 1e-12 * proportional[i]);
+  // Leg 1's two hinges at 0.2, the others at 0.01.
+  std::vector<HingeRatio> one_leg(12, HingeRatio{0.01, 50.0});
+  one_leg[0].ratio = one_leg[6].ratio = 0.2;
+  const std::vector<double> ratios = hingeWeightedRatios(modal, lin, one_leg, ModalDamping::Kind::kModal);
+  bool some_above = false;
+  for (std::size_t i = 0; i < ratios.size(); ++i) {
+    EXPECT_GE(ratios[i], 0.01 - 1e-12);
+    EXPECT_LE(ratios[i], 0.2 + 1e-12);
+    some_above = some_above || ratios[i] > 0.011;
+  }
+  EXPECT_TRUE(some_above);
+  // Each mode's ratio is 0.01 plus 0.19 times leg 1's share of its hinge strain energy, the share
+  // computed here from the hinges' stiffness; some modes put a good part of it in leg 1.
+  double largest_share = 0.0;
+  for (std::size_t i = 0; i < modal.modes.size(); ++i) {
+    const Eigen::VectorXd& phi = modal.modes[i].shape;
+    double leg1 = 0.0, all = 0.0;
+    for (std::size_t h = 0; h < 12; ++h) {
+      const double e = phi.dot(lin.hinge_stiffness[h] * phi);
+      all += e;
+      if (h == 0 || h == 6) leg1 += e;
+    }
+    largest_share = std::max(largest_share, leg1 / all);
+    EXPECT_NEAR(ratios[i], 0.01 + 0.19 * leg1 / all, 1e-12) << i;
+  }
+  EXPECT_GT(largest_share, 0.3);
+  const Linearization without = workspace.linearize();
+  EXPECT_THAT([&] { (void)hingeWeightedRatios(modal, without, one_leg, ModalDamping::Kind::kModal); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("no stiffness per hinge")));
 }
 
 }  // namespace

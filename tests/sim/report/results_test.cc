@@ -41,6 +41,19 @@ TEST(Results, CsvHasOneHeaderRowUnitsAndStatus) {
             "c,,not converged\n");
 }
 
+// Cells are read by column name; a name the table does not have is the asking code's bug, said
+// with both names.
+TEST(Results, CellsAreReadByColumnName) {
+  ResultTable t = sample();
+  EXPECT_EQ(t.columnIndex("length_mm"), 1u);
+  EXPECT_EQ(t.cell(0, "label").text, "a, \"quoted\"");
+  EXPECT_DOUBLE_EQ(t.cell(0, "length_mm").number, 1.5);
+  t.cell(1, "length_mm").number = 2.0;
+  EXPECT_DOUBLE_EQ(t.rows[1][1].number, 2.0);
+  EXPECT_THAT([&] { (void)t.columnIndex("length_um"); },
+              ::testing::ThrowsMessage<std::logic_error>(HasSubstr("table sample has no column length_um")));
+}
+
 TEST(Results, MarkdownMarksRowsThatAreNotOk) {
   const std::string md = toMarkdown("demo", "A demo.", {sample()});
   EXPECT_THAT(md, HasSubstr("# demo\n\nA demo.\n\n## Sample\n\n| label | length_mm | status |"));
@@ -66,7 +79,8 @@ TEST(Results, AtomicWriteLeavesOnlyTheFinalFile) {
   s << in.rdbuf();
   EXPECT_EQ(s.str(), "x\n2\n");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
-  EXPECT_THROW(writeFileAtomically((dir / "no" / "such" / "b.csv").string(), "x"), std::runtime_error);
+  EXPECT_THAT([&] { writeFileAtomically((dir / "no" / "such" / "b.csv").string(), "x"); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("cannot create " + (dir / "no" / "such").string())));
   std::filesystem::remove_all(dir);
 }
 
@@ -75,8 +89,51 @@ TEST(Results, TolerancesAreDeclaredPerColumn) {
   EXPECT_TRUE(compareTable(toCsv(sample()), toCsv(sample()), tolerancesCsv(sample()), "s").empty());
   // The first form of the file is still read.
   EXPECT_TRUE(compareTable(toCsv(sample()), toCsv(sample()), std::string("column,abs,rel\nlength_mm,1e-06,0\n"), "s").empty());
-  EXPECT_THROW(compareTable(toCsv(sample()), toCsv(sample()), std::string("column,abs,rel,residual,source\nlength_mm,1e-6,0,-1,kind\n"), "s"),
-               ConfigError);
+  EXPECT_THAT([] {
+    (void)compareTable(toCsv(sample()), toCsv(sample()), std::string("column,abs,rel,residual,source\nlength_mm,1e-6,0,-1,kind\n"),
+                       "s");
+  },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("length_mm = -1: a residual is empty or a number at least 0")));
+}
+
+// A column whose rows are of different quantities (a summary, one metric per row) takes a
+// tolerance per row: its line `column[row]`, the row named by its first cell, in place of the
+// column's; a row without one keeps the column's (here none: compared exactly).
+TEST(Results, ARowMayHaveATolerancesOfItsOwn) {
+  ResultTable t;
+  t.name = "summary";
+  t.columns = {{"metric", 0}, {"p95", 5}};
+  t.columns[1].row_tolerances = {{"error_um", 1e-3, 0.0}, {"first_mode_Hz", 1e-6, 0.0}};
+  t.addRow({Cell::of(std::string("error_um")), Cell::of(2.0)});
+  t.addRow({Cell::of(std::string("first_mode_Hz")), Cell::of(47.0)});
+  t.addRow({Cell::of(std::string("count")), Cell::of(3.0)});
+  const std::string tolerances = tolerancesCsv(t);
+  EXPECT_EQ(tolerances, "column,abs,rel,residual,source,declared_abs,declared_rel\n"
+                        "p95[error_um],0.001,0,,kind,0.001,0\np95[first_mode_Hz],1e-06,0,,kind,1e-06,0\n");
+  ResultTable moved = t;
+  moved.cell(0, "p95").number = 2.0005;  // within its 1e-3
+  EXPECT_TRUE(compareTable(toCsv(moved), toCsv(t), tolerances, "s").empty());
+  moved.cell(1, "p95").number = 47.0005;  // beyond its 1e-6
+  moved.cell(2, "p95").number = 3.0000001;  // no line: exact
+  TableComparison summary;
+  const std::vector<std::string> differences = compareTable(toCsv(moved), toCsv(t), tolerances, "s", "", &summary);
+  ASSERT_EQ(differences.size(), 2u);
+  EXPECT_THAT(differences[0], HasSubstr("row 2 column p95: 47.0005, reference 47 (difference 0.0005, tolerance 1e-06)"));
+  EXPECT_THAT(differences[1], HasSubstr("row 3 column p95: 3.0000001, reference 3"));
+  // The row lines are summed up under their own names, so their residuals are measured apiece.
+  bool row_line = false;
+  for (const ColumnComparison& c : summary.columns)
+    if (c.column == "p95[first_mode_Hz]") {
+      row_line = true;
+      EXPECT_EQ(c.beyond, 1);
+      EXPECT_NEAR(c.max_abs, 5e-4, 1e-12);
+    }
+  EXPECT_TRUE(row_line);
+  // A row line of a column the table does not have is refused, as a column line is.
+  EXPECT_THAT([&] {
+    (void)compareTable(toCsv(t), toCsv(t), std::string("column,abs,rel\np99[error_um],1,0\n"), "s");
+  },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("the reference table has no such column")));
 }
 
 // The per-column summary: largest absolute and relative difference, against the tolerance.
@@ -159,7 +216,8 @@ TEST(Results, UpdateGoldenKeepsTolerancesAPersonSet) {
   EXPECT_THAT(updateGolden(dir.string(), "s", {t}), ::testing::Contains(HasSubstr("dropped the line for gone_mm")));
   const std::string broken = header + "angle_deg,0.05,x,,by hand,0.005,0\n";
   writeFileAtomically(file.string(), broken);
-  EXPECT_THROW(updateGolden(dir.string(), "s", {t}), ConfigError);
+  EXPECT_THAT([&] { (void)updateGolden(dir.string(), "s", {t}); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("t.tolerances.csv:2:1: angle_deg = 0.05,x: tolerances must be finite numbers at least 0")));
   EXPECT_EQ(readFile(file.string()).value_or(""), broken);
   fs::remove_all(dir);
 }
@@ -367,7 +425,8 @@ TEST(Results, CompareSkipsTheReferencesInsideTheResultsAndSaysWhatIsComparedExac
   EXPECT_THAT(notes, ::testing::ElementsAre("s/t.csv: no tolerance file, compared exactly"));
   // A folder named like a table is an error, not a table.
   fs::create_directories(dir / "results" / "golden" / "s" / "u.csv");
-  EXPECT_THROW(compareWithGolden((dir / "results").string(), (dir / "results" / "golden").string()), ConfigError);
+  EXPECT_THAT([&] { (void)compareWithGolden((dir / "results").string(), (dir / "results" / "golden").string()); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("u.csv: is named like a table but is not a file")));
   fs::remove_all(dir);
 }
 

@@ -1,5 +1,6 @@
 #include "sim/rig/drive_train.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -85,13 +86,42 @@ TEST(DriveTrain, LeadErrorAndThermalExpansionChangeTheLengthNotTheTurn) {
   EXPECT_NEAR(length(p, s.model_angle) - 5e-3, 1e-4 * 5e-3 - 7.4e-6 * 2.0, 7e-18);
 }
 
-TEST(DriveTrain, InvalidParametersAreRejected) {
+TEST(DriveTrain, InvalidParametersAreRejectedWithTheirValues) {
+  using ::testing::HasSubstr;
+  using ::testing::ThrowsMessage;
   DriveTrainParameters p;
   p.harmonic_ratio = 0.0;
-  EXPECT_THROW(DriveTrain{p}, std::invalid_argument);
+  EXPECT_THAT([&] { DriveTrain{p}; }, ThrowsMessage<std::invalid_argument>(HasSubstr("ratio 0, pitch 0.000159155 m/rad")));
+  p = DriveTrainParameters{};
+  p.pitch = 0.0;
+  EXPECT_THAT([&] { DriveTrain{p}; }, ThrowsMessage<std::invalid_argument>(HasSubstr("screw pitch finite and not zero")));
   p = DriveTrainParameters{};
   p.dead_band_counts = -1;
-  EXPECT_THROW(DriveTrain{p}, std::invalid_argument);
+  EXPECT_THAT([&] { DriveTrain{p}; }, ThrowsMessage<std::invalid_argument>(HasSubstr("band -1 counts")));
+}
+
+// A negative pitch is a left-handed screw: it runs, and the active length keeps its sign rule
+// (−pitch × screw angle, eqs. 6 and 13) whichever the hand.
+TEST(DriveTrain, ALeftHandedScrewIsADriveOfItsOwn) {
+  DriveTrainParameters p;
+  p.pitch = -p.pitch;
+  const DriveTrain d(p);
+  EXPECT_DOUBLE_EQ(d.activeLength(1.0), -p.pitch);
+  EXPECT_DOUBLE_EQ(d.screwAngle(d.activeLength(0.3)), 0.3);
+}
+
+// The counts `hexbench ik --motor` prints are the encoder targets the drive's own loop aims for.
+TEST(DriveTrain, EncoderCountsAreTheLoopsTargets) {
+  DriveTrainParameters p;
+  p.encoder_counts_per_rev = 4096;
+  DriveTrain d(p);
+  for (const double screw : {0.0, 0.01, -0.37, 12.5}) {
+    ASSERT_TRUE(d.encoderCounts(screw).has_value());
+    EXPECT_EQ(d.move(screw).encoder, *d.encoderCounts(screw)) << screw;
+    EXPECT_DOUBLE_EQ(d.motorAngle(screw), p.harmonic_ratio * screw);
+  }
+  p.encoder_counts_per_rev = 0;
+  EXPECT_FALSE(DriveTrain(p).encoderCounts(1.0).has_value());
 }
 
 }  // namespace

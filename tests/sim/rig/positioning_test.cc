@@ -1,5 +1,6 @@
 #include "sim/rig/positioning_rig.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +9,7 @@
 
 #include "kinematics/inverse_kinematics.h"
 #include "common/units.h"
-#include "sim/rig/statistics.h"
+#include "sim/rig/reading_statistics.h"
 #include "sim/config/hexapod_reader.h"
 
 namespace hexbench::sim {
@@ -208,7 +209,7 @@ TEST(PositioningRig, SameSeedSameReadings) {
 
 TEST(PositioningRig, UnknownErrorSourceIsRejected) {
   ErrorSources s;
-  EXPECT_THROW(s.set("gremlins", false), std::invalid_argument);
+  EXPECT_THAT([&] { s.set("gremlins", false); }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("unknown error source 'gremlins'")));
 }
 
 }  // namespace

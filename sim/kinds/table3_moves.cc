@@ -1,22 +1,19 @@
-#include "sim/kinds/moves.h"
-
-#include <cctype>
-#include <filesystem>
-
-#include "sim/model/modal.h"
+#include "sim/kinds/table3_moves.h"
 
 #include <algorithm>
+#include <cassert>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 
 #include "common/paper.h"
 #include "common/units.h"
 #include "sim/kinds/pose_input.h"
+#include "sim/model/modal.h"
 
 namespace hexbench::sim {
 
-std::string paperFigures(bool default_hexapod) {
-  return default_hexapod ? "Paper: " : "For the paper's hexapod, which this one is not: ";
-}
+std::string paperFigures() { return "The paper's figures for its hexapod: "; }
 
 PaperBound paperBound(bool loaded, bool translation_move) {
   if (translation_move)
@@ -36,7 +33,7 @@ MoveResult summarize(const StaticSolution& s, const kinematics::Pose& desired, i
   r.status = "ok";
   r.error = kinematics::poseError(s.pose, desired);
   for (int k = 0; k < 6; ++k) {
-    const double v = std::abs(r.error[k]) / reportUnit(k);
+    const double v = std::abs(r.error[k]) / units::poseAxisUnit(k).to_si;
     if (k == axis) (k < 3 ? r.error_um : r.error_arcsec) = v;
     else (k < 3 ? r.parasitic_um : r.parasitic_arcsec) = std::max(k < 3 ? r.parasitic_um : r.parasitic_arcsec, v);
   }
@@ -51,6 +48,18 @@ MoveResult summarize(const StaticSolution& s, const kinematics::Pose& desired, i
   return r;
 }
 
+void Table3Worst::add(int axis, const MoveResult& move) {
+  assert(move.converged && axis >= 0 && axis < 6);
+  if (axis < 3) {
+    translation_error_um = std::max(translation_error_um, move.error_um);
+    parasitic_rotation_arcsec = std::max(parasitic_rotation_arcsec, move.parasitic_arcsec);
+  } else {
+    rotation_error_arcsec = std::max(rotation_error_arcsec, move.error_arcsec);
+    parasitic_translation_um = std::max(parasitic_translation_um, move.parasitic_um);
+  }
+  min_safety_factor = std::min(min_safety_factor, move.min_safety_factor);
+}
+
 MoveResult solveMove(ModelWorkspace& workspace, int axis, double amount, bool corrected) {
   const CompliantModel& model = workspace.model();
   kinematics::Pose desired = model.geometry().homePose();
@@ -59,7 +68,6 @@ MoveResult solveMove(ModelWorkspace& workspace, int axis, double amount, bool co
 }
 
 std::string hexapodTitle(const HexapodConfig& config) {
-  if (config.isDefaultHexapod()) return "default hexapod";
   std::string name = std::filesystem::path(config.source).filename().string();
   for (char& ch : name)
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-')) ch = '_';

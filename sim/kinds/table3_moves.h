@@ -1,5 +1,7 @@
-// What the compliant-model kinds share: one commanded move solved and summarised as the paper's
-// Table 3 reports it, a lateral push, and the paper's Table 3 bounds.
+// The paper's Table 3 moves on the compliant model, as every kind that reports them shares them:
+// one commanded move solved and summarised as Table 3 reports it, the four worst errors over
+// the six moves, and the paper's Table 3 bounds; also what those kinds share beside them (a
+// lateral push, the first modes at home, the solve counts).
 #pragma once
 
 #include <limits>
@@ -19,9 +21,9 @@ struct PaperBound {
 };
 PaperBound paperBound(bool loaded, bool translation_move);
 
-/// How a note introduces the paper's figures: as this hexapod's ("Paper: ") when it is the
-/// default hexapod (HexapodConfig::isDefaultHexapod), else as another hexapod's.
-std::string paperFigures(bool default_hexapod);
+/// How a note introduces the paper's figures: always as the paper's own hexapod's, whatever
+/// hexapod a scenario runs (which file describes the paper's is not the code's to guess).
+std::string paperFigures();
 
 /// One commanded move on one axis, solved: the errors as the paper's Table 3 reports them.
 struct MoveResult {
@@ -39,6 +41,19 @@ struct MoveResult {
 
 /// The errors of a solved command against `desired`, `axis` the commanded one (−1: none).
 MoveResult summarize(const StaticSolution& s, const kinematics::Pose& desired, int axis);
+
+/// The four Table 3 figures over a set of moves, each the worst one: translation moves give the
+/// error along their axis (µm) and the parasitic rotation (arcsec); rotation moves the error
+/// (arcsec) and the parasitic translation (µm). Also the smallest hinge safety factor.
+struct Table3Worst {
+  double translation_error_um = 0.0;
+  double parasitic_rotation_arcsec = 0.0;
+  double rotation_error_arcsec = 0.0;
+  double parasitic_translation_um = 0.0;
+  double min_safety_factor = std::numeric_limits<double>::infinity();
+  /// Takes in a converged move on `axis` (0 to 5).
+  void add(int axis, const MoveResult& move);
+};
 
 /// Commands home + `amount` on `axis` (−1: home itself) with the rigid IK, with or without the
 /// passive-spiral correction, and solves it.
@@ -59,8 +74,8 @@ struct FirstModes {
 };
 FirstModes firstModesAtHome(ModelWorkspace& workspace);
 
-/// "default hexapod", or "hexapod FILE" with the file's name reduced to letters, digits and
-/// . _ - (plot titles are gnuplot strings).
+/// "hexapod FILE" with the file's name reduced to letters, digits and . _ - (plot titles are
+/// gnuplot strings).
 std::string hexapodTitle(const HexapodConfig& config);
 
 /// Lateral stiffness along x (axis 0) or y (1) at the platform origin from one push of `force`

@@ -1,4 +1,4 @@
-#include "common/statistics.h"
+#include "common/sample_statistics.h"
 
 #include <algorithm>
 #include <cmath>

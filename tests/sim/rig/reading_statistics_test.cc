@@ -1,5 +1,6 @@
-#include "sim/rig/statistics.h"
+#include "sim/rig/reading_statistics.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -80,8 +81,10 @@ TEST(Statistics, StepEstimateOfSevenSegments) {
 }
 
 TEST(Statistics, BadInputIsRejected) {
-  EXPECT_THROW(analyzeSegment({1.0}), std::invalid_argument);
-  EXPECT_THROW(estimateStep({{1, 2}}, {0, 1}, 0.3), std::invalid_argument);
+  EXPECT_THAT([] { (void)analyzeSegment({1.0}); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("a segment needs at least two readings (got 1)")));
+  EXPECT_THAT([] { (void)estimateStep({{1, 2}}, {0, 1}, 0.3); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("1 segments but 2 theoretical values")));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "sim/rig/statistics.h"
+#include "sim/rig/reading_statistics.h"
 
 #include <cmath>
 #include <stdexcept>

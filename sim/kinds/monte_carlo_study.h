@@ -1,0 +1,109 @@
+// The monte_carlo kind's study, shared by its reader (monte_carlo_reader.cc), its job
+// (monte_carlo.cc) and its plots (monte_carlo_plots.cc); nothing outside the kind includes it.
+//
+// A study: distributions on numbers of the hexapod description addressed by key path
+// (sim/config/hexapod_variation.h), a number of samples, and the metrics chosen per sample.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/random.h"
+#include "common/units.h"
+#include "sim/config/hexapod_config.h"
+#include "sim/kinds/scenario.h"
+#include "sim/kinds/table3_moves.h"
+#include "sim/model/compliant_model.h"
+#include "sim/report/results.h"
+
+namespace hexbench::sim::monte_carlo {
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// ---- inputs ----
+
+enum class Distribution { kNormal, kTruncatedNormal, kUniform };
+const char* nameOf(Distribution d);
+
+/// One drawn number: where it is and how it is drawn, all in the key's unit.
+struct Input {
+  std::string path, key;
+  double nominal = 0.0;
+  Distribution distribution = Distribution::kNormal;
+  double mean = 0.0;
+  double spread = 0.0;  // σ (normal, truncated) or half width (uniform)
+  // Deviations from the mean (truncated).
+  double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
+  std::string where;      // FILE:LINE of its vary entry
+  std::size_t entry = 0;  // index of its vary entry
+
+  double draw(RandomStream& rng) const;
+};
+
+/// The unit symbol of a key's suffix ("" for none), its factor to SI (1 for none), and the
+/// dimension of a symbol ("length", "angle", else the symbol itself).
+std::string unitSymbol(const std::string& key);
+double unitFactor(const std::string& key);
+std::string dimensionOf(const std::string& symbol);
+
+// ---- metrics ----
+
+/// The metric groups a scenario may choose.
+extern const std::vector<std::string> kMetricGroups;
+
+struct Metric {
+  std::string name;  // column, with its unit
+  std::string group;
+  double bound = kNaN;  // the requirement, or NaN
+  bool upper = true;    // larger is worse (errors); false: smaller is worse (stiffness, safety, frequency)
+  int digits = 4;
+  double abs_tolerance = 0.0, rel_tolerance = 0.0;
+};
+
+/// Per load, the four Table 3 maxima: their column names, their bounds, their Table3Worst member.
+struct Table3Column {
+  const char* name;
+  bool translation_move;
+  bool um;  // the bound's µm (else arcsec) entry
+  double Table3Worst::*value;
+  double compensated_tolerance;  // in its unit: what the compensation leaves differs per quantity
+};
+extern const Table3Column kTable3Columns[4];
+
+/// The columns the chosen groups give, in a fixed order.
+std::vector<Metric> metricsOf(const std::vector<std::string>& groups);
+
+// ---- the study ----
+
+struct Study {
+  HexapodConfig nominal;
+  YAML::Node tree;  // the nominal hexapod's description (in the joints form when joints are varied)
+  StaticOptions solver;
+  std::uint64_t seed = 1;
+  std::size_t samples = 0;
+  std::vector<Input> inputs;
+  std::vector<std::string> groups;
+  std::vector<Metric> metrics;
+  double translation = 6e-3, rotation = 0.6 * units::kDeg, push = 1000.0;
+
+  bool chosen(const std::string& group) const;
+};
+
+/// The study a scenario's parameters describe; nothing when a problem was said (in.problem).
+std::unique_ptr<Study> readStudy(KindInput& in);
+
+// ---- plots (monte_carlo_plots.cc) ----
+
+/// One histogram panel per metric over the samples that are ok (`ok_metrics[m]`), the nominal
+/// hexapod's value dashed and the bound in vermillion.
+Plot histogramPlot(const Study& study, const std::vector<std::vector<double>>& ok_metrics,
+                   const std::vector<double>& nominal_values);
+/// Per metric, the inputs with the largest rank correlation `rho[input][metric]` over `ok` samples.
+Plot tornadoPlot(const Study& study, const std::vector<std::vector<double>>& rho, std::size_t ok);
+
+}  // namespace hexbench::sim::monte_carlo
