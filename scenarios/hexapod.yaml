@@ -18,7 +18,7 @@ geometry:
     assumption: Table 2 is not available; reference layout of docs/physics.md
   base_pair_separation_deg:
     value: 20
-    assumption: Table 2 is not available; reference layout of docs/physics.md (legs 32.8° from vertical)
+    assumption: Table 2 is not available; reference layout of docs/physics.md (legs 33.2° from vertical at the calibrated height)
   platform_pair_separation_deg:
     value: 20
     assumption: Table 2 is not available; reference layout of docs/physics.md

@@ -1,5 +1,5 @@
-# Unit tests (GoogleTest through CTest) and benchmark programs (Google Benchmark, not run by
-# CTest).
+# Unit tests (GoogleTest through CTest) and benchmark programs (Google Benchmark: CTest runs each
+# once with --smoke, tests/bench/CMakeLists.txt; ./dev.sh bench checks their timings).
 function(hexbench_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})

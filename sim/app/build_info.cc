@@ -1,9 +1,14 @@
+// Tests: tests/sim/app/runner_test.cc (record.json's versions and revision).
 #include "sim/app/build_info.h"
 
+// Tests: tests/sim/app/runner_test.cc (record.json's versions and revision).
 #include <Eigen/Core>
+// Tests: tests/sim/app/runner_test.cc (record.json's versions and revision).
 #include <string>
 
+// Tests: tests/sim/app/runner_test.cc (record.json's versions and revision).
 #include "hexbench_revision.h"  // generated at build time: HEXBENCH_VERSION, HEXBENCH_GIT_REVISION
+// Tests: tests/sim/app/runner_test.cc (record.json's versions and revision).
 #include "sim/report/plot.h"
 
 namespace hexbench::sim {

@@ -310,104 +310,102 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
     const auto slot = std::size_t(worker);
     ProgressLine::Slot sink(progress, slot);
     const ProgressScope scope(&sink);
-    {
-      progress.start(slot, names[i]);
-      // Finished on every way out of this scenario, the early ones included.
-      const struct Finished {
-        ProgressLine& line;
-        std::size_t slot;
-        ~Finished() { line.finish(slot); }
-      } finished{progress, slot};
-      ScenarioOutcome& o = outcomes[i];
-      o.file = files[i];
-      o.name = names[i];
-      if (stopSignal() != 0) {
-        o.interrupted = true;
-        o.summary = "not run: the run was stopped";
+    progress.start(slot, names[i]);
+    // Finished on every way out of this scenario, the early ones included.
+    const struct Finished {
+      ProgressLine& line;
+      std::size_t slot;
+      ~Finished() { line.finish(slot); }
+    } finished{progress, slot};
+    ScenarioOutcome& o = outcomes[i];
+    o.file = files[i];
+    o.name = names[i];
+    if (stopSignal() != 0) {
+      o.interrupted = true;
+      o.summary = "not run: the run was stopped";
+      return;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      // The record of a shard reruns that shard, and only with --shard naming it.
+      if (const auto recorded = recordedShard(files[i]);
+          recorded && (options.shards == 0 || recorded->first != options.shard || recorded->second != options.shards)) {
+        const std::string k = std::to_string(recorded->first) + "/" + std::to_string(recorded->second);
+        throw ConfigError({{files[i], 0, 0, "shard", k,
+                            "is the record of shard " + k + " of a study: it reruns that shard with --shard " + k +
+                                " (the whole study runs from its scenario file or from the merged record)"}});
+      }
+      const Scenario scenario = loadScenario(files[i], options.hexapod);
+      o.name = scenario.context.name;
+      // A sampled job spreads its samples over the threads this worker may use.
+      const auto* sampled = dynamic_cast<const SampledJob*>(scenario.job.get());
+      const int threads = std::max(1, options.jobs / workers);
+      if (options.shards > 0) {
+        runShard(scenario, sampled, files[i], names[i], threads, options, out, o);
+        o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return;
       }
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        // The record of a shard reruns that shard, and only with --shard naming it.
-        if (const auto recorded = recordedShard(files[i]);
-            recorded && (options.shards == 0 || recorded->first != options.shard || recorded->second != options.shards)) {
-          const std::string k = std::to_string(recorded->first) + "/" + std::to_string(recorded->second);
-          throw ConfigError({{files[i], 0, 0, "shard", k,
-                              "is the record of shard " + k + " of a study: it reruns that shard with --shard " + k +
-                                  " (the whole study runs from its scenario file or from the merged record)"}});
-        }
-        const Scenario scenario = loadScenario(files[i], options.hexapod);
-        o.name = scenario.context.name;
-        // A sampled job spreads its samples over the threads this worker may use.
-        const auto* sampled = dynamic_cast<const SampledJob*>(scenario.job.get());
-        const int threads = std::max(1, options.jobs / workers);
-        if (options.shards > 0) {
-          runShard(scenario, sampled, files[i], names[i], threads, options, out, o);
-          o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          return;
-        }
-        ResultSet results = sampled ? sampled->assemble(sampled->sampleRows(0, sampled->sampleCount(), threads)) : scenario.job->run();
-        applyDeclaredTolerances(scenario.context, results);
-        o.warnings = out.write({scenario.context.name, reportDescription(scenario), recordJson(scenario, results, options.command_line),
-                                &results, plotHeading(scenario)},
-                               [] { return stopSignal() != 0; });
-        if (stopSignal() != 0) {
-          o.interrupted = true;
-          o.summary = "not written: the run was stopped";
-          return;
-        }
-        if (options.update_golden) {
-          try {
-            // The residual of every column: the same scenario solved again, tighter, from the
-            // document this run read (not the files again, which may have changed since).
-            Scenario tighter = parseScenario(scenario.context.resolved_document, files[i], LoadOptions{"", true});
-            tighter.context.hexapod.source = scenario.context.hexapod.source;
-            const auto* tighter_sampled = dynamic_cast<const SampledJob*>(tighter.job.get());
-            ResultSet resolved = tighter_sampled ? tighter_sampled->assemble(tighter_sampled->sampleRows(0, tighter_sampled->sampleCount(), threads))
-                                                 : tighter.job->run();
-            applyDeclaredTolerances(tighter.context, resolved);
-            if (stopSignal() != 0) {
-              o.interrupted = true;
-              o.summary = "written, but the golden references were not updated: the run was stopped";
-              return;
-            }
-            // A failed solve in the second run leaves cells empty: residuals would be measured on
-            // the rest only, so they are not measured at all.
-            const bool measured = resolved.failed_solves == 0;
-            o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables, measured ? &resolved.tables : nullptr);
-            if (!measured)
-              o.golden_changes.push_back("residuals not measured: " + std::to_string(resolved.failed_solves) + " of " +
-                                         std::to_string(resolved.solves) + " solves of the tighter re-solve did not converge");
-          } catch (const ConfigError& e) {
-            o.user_error = true;
-            o.summary = files[i] + ": the results were written, but the golden references in " + options.golden_dir +
-                        " could not be updated: " + e.what();
-            return;
-          } catch (const std::exception& e) {
-            o.summary = files[i] + ": the results were written, but the golden references in " + options.golden_dir +
-                        " could not be updated: " + e.what();
+      ResultSet results = sampled ? sampled->assemble(sampled->sampleRows(0, sampled->sampleCount(), threads)) : scenario.job->run();
+      applyDeclaredTolerances(scenario.context, results);
+      o.warnings = out.write({scenario.context.name, reportDescription(scenario), recordJson(scenario, results, options.command_line),
+                              &results, plotHeading(scenario)},
+                             [] { return stopSignal() != 0; });
+      if (stopSignal() != 0) {
+        o.interrupted = true;
+        o.summary = "not written: the run was stopped";
+        return;
+      }
+      if (options.update_golden) {
+        try {
+          // The residual of every column: the same scenario solved again, tighter, from the
+          // document this run read (not the files again, which may have changed since).
+          Scenario tighter = parseScenario(scenario.context.resolved_document, files[i], LoadOptions{"", true});
+          tighter.context.hexapod.source = scenario.context.hexapod.source;
+          const auto* tighter_sampled = dynamic_cast<const SampledJob*>(tighter.job.get());
+          ResultSet resolved = tighter_sampled ? tighter_sampled->assemble(tighter_sampled->sampleRows(0, tighter_sampled->sampleCount(), threads))
+                                               : tighter.job->run();
+          applyDeclaredTolerances(tighter.context, resolved);
+          if (stopSignal() != 0) {
+            o.interrupted = true;
+            o.summary = "written, but the golden references were not updated: the run was stopped";
             return;
           }
+          // A failed solve in the second run leaves cells empty: residuals would be measured on
+          // the rest only, so they are not measured at all.
+          const bool measured = resolved.failed_solves == 0;
+          o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables, measured ? &resolved.tables : nullptr);
+          if (!measured)
+            o.golden_changes.push_back("residuals not measured: " + std::to_string(resolved.failed_solves) + " of " +
+                                       std::to_string(resolved.solves) + " solves of the tighter re-solve did not converge");
+        } catch (const ConfigError& e) {
+          o.user_error = true;
+          o.summary = files[i] + ": the results were written, but the golden references in " + options.golden_dir +
+                      " could not be updated: " + e.what();
+          return;
+        } catch (const std::exception& e) {
+          o.summary = files[i] + ": the results were written, but the golden references in " + options.golden_dir +
+                      " could not be updated: " + e.what();
+          return;
         }
-        o.ok = true;
-        o.summary = results.fullSummary();
-        o.solves = results.solves;
-        o.failed_solves = results.failed_solves;
-      } catch (const ConfigError& e) {
-        o.user_error = true;
-        o.summary = e.what();
-      } catch (const std::exception& e) {
-        if (stopSignal() != 0) {  // a job that ended early because the run was stopped
-          o.interrupted = true;
-          o.summary = "not written: the run was stopped";
-        } else {
-          o.summary = files[i] + ": internal error: " + e.what();
-        }
-      } catch (...) {
-        o.summary = files[i] + ": internal error (an exception of unknown type)";
       }
-      o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      o.ok = true;
+      o.summary = results.fullSummary();
+      o.solves = results.solves;
+      o.failed_solves = results.failed_solves;
+    } catch (const ConfigError& e) {
+      o.user_error = true;
+      o.summary = e.what();
+    } catch (const std::exception& e) {
+      if (stopSignal() != 0) {  // a job that ended early because the run was stopped
+        o.interrupted = true;
+        o.summary = "not written: the run was stopped";
+      } else {
+        o.summary = files[i] + ": internal error: " + e.what();
+      }
+    } catch (...) {
+      o.summary = files[i] + ": internal error (an exception of unknown type)";
     }
+    o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
   progress.clear();
   return outcomes;

@@ -157,14 +157,15 @@ Addressed addressedBy(const KindInput& in, const Study& s, YamlMap& entry, const
 }
 
 // The keys of an entry that do not belong to its distribution, said (and claimed).
-void refuseOtherDistributionsKeys(KindInput& in, YamlMap& entry, Distribution distribution) {
+void refuseOtherDistributionsKeys(KindInput& in, YamlMap& entry, Distribution distribution,
+                                  const std::string& distribution_name) {
   const bool uniform = distribution == Distribution::kUniform;
   for (const std::string& k : entry.keys()) {
     const auto starts = [&](const char* prefix) { return k.rfind(prefix, 0) == 0; };
     std::string why;
     if (uniform && starts("sigma_")) why = "a uniform distribution takes half_width_<unit>, not a sigma";
     if (!uniform && starts("half_width_"))
-      why = std::string("a ") + nameOf(distribution) + " distribution takes sigma_<unit>, not a half width";
+      why = "a " + distribution_name + " distribution takes sigma_<unit>, not a half width";
     if (distribution != Distribution::kTruncatedNormal && (starts("lower_") || starts("upper_")))
       why = "only a truncated_normal distribution has limits (lower_<unit>, upper_<unit>)";
     if (!why.empty()) {
@@ -185,10 +186,9 @@ struct Amounts {
   std::optional<Amount> mean, spread, lower, upper;
 };
 
-Amounts readAmounts(KindInput& in, YamlMap& entry, Distribution distribution, const std::string& unit_key,
-                    std::size_t values) {
+Amounts readAmounts(KindInput& in, YamlMap& entry, Distribution distribution, const std::string& distribution_name,
+                    const std::string& unit_key, std::size_t values) {
   Amounts a;
-  const std::string distribution_name = nameOf(distribution);
   a.mean = amountKey(in, entry, "mean_", unit_key, kAmountRange, false);
   if (a.mean && values > 1)
     in.problem(entry, a.mean->key, formatNumber(a.mean->value),
@@ -277,8 +277,9 @@ void readVaryEntry(KindInput& in, Study& s, YamlMap& entry, std::size_t entry_in
     for (const std::string& k : entry.keys()) entry.claim(k);  // only the key's problem is said
     return;
   }
-  refuseOtherDistributionsKeys(in, entry, distribution);
-  const Amounts amounts = readAmounts(in, entry, distribution, addressed.values.front().key, addressed.values.size());
+  refuseOtherDistributionsKeys(in, entry, distribution, distribution_name);
+  const Amounts amounts =
+      readAmounts(in, entry, distribution, distribution_name, addressed.values.front().key, addressed.values.size());
   entry.claim("key");
   entry.finish();
   addInputs(in, s, entry, entry_index, pattern, addressed, distribution, amounts, where, seen);

@@ -437,6 +437,7 @@ void applyDeclaredTolerances(const ScenarioContext& context, ResultSet& results)
     column->abs_tolerance = t.abs;
     column->rel_tolerance = t.rel;
     column->tolerance_source = "scenario " + t.where;
+    column->row_tolerances.clear();  // the scenario's tolerance is the column's, every row's
   }
   if (!problems.empty()) throw ConfigError(problems);
 }

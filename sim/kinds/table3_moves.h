@@ -78,7 +78,8 @@ FirstModes firstModesAtHome(ModelWorkspace& workspace);
 /// gnuplot strings).
 std::string hexapodTitle(const HexapodConfig& config);
 
-/// Lateral stiffness along x (axis 0) or y (1) at the platform origin from one push of `force`
+/// Lateral stiffness along x (axis 0) or y (1) at the pivot (the platform origin when the hexapod
+/// has none) from one push of `force`
 /// (N), in N/µm; NaN when a solve fails. Leaves the workspace without external load.
 double pushStiffness(ModelWorkspace& workspace, int axis, double force);
 

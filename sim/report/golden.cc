@@ -150,6 +150,17 @@ const Row kToleranceHeader{"column", "abs", "rel", "residual", "source", "declar
 const Row kFiveColumnHeader{"column", "abs", "rel", "residual", "source"};
 const Row kOldToleranceHeader{"column", "abs", "rel"};
 
+// The column a row's line `column[row]` is of: the longest of `columns` it starts with, followed
+// by '[' and ending in ']'; empty when it is no row's line.
+std::string rowLineColumn(const std::string& line, const Row& columns) {
+  std::string best;
+  if (line.size() < 3 || line.back() != ']') return best;
+  for (const std::string& c : columns)
+    if (line.size() > c.size() + 2 && line.compare(0, c.size(), c) == 0 && line[c.size()] == '[' && c.size() > best.size())
+      best = c;
+  return best;
+}
+
 // The lines of a tolerance file, checked against the reference's header `columns`. With
 // `dropped`, a line for a column the table does not have is left out and its column named there
 // (an update whose table lost the column), instead of being an error.
@@ -187,13 +198,11 @@ std::vector<ToleranceLine> parseTolerances(const std::string& text, const std::s
     for (const ToleranceLine& earlier : lines)
       if (earlier.column == t.column)
         throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "a second tolerance for this column"}});
-    // A column's line, or a row's, `column[row]`, of the column before its last bracket (column
-    // names hold brackets of their own: geometry.joints.base_mm[1][x]).
-    const auto has = [&](const std::string& name) { return std::find(columns.begin(), columns.end(), name) != columns.end(); };
-    const std::size_t open = t.column.rfind('[');
-    const bool row_line = !has(t.column) && t.column.size() > 2 && t.column.back() == ']' && open != std::string::npos &&
-                          open > 0 && has(t.column.substr(0, open));
-    if (!has(t.column) && !row_line) {
+    // A column's line, or a row's, `column[row]`: the longest column name followed by '[' (names
+    // of columns and rows may hold brackets of their own: geometry.joints.base_mm[1][x]).
+    const bool is_column = std::find(columns.begin(), columns.end(), t.column) != columns.end();
+    const bool row_line = !is_column && !rowLineColumn(t.column, columns).empty();
+    if (!is_column && !row_line) {
       if (dropped == nullptr) throw ConfigError({{file, int(r + 1), 1, rows[r][0], "", "the reference table has no such column"}});
       dropped->push_back(t.column);
       continue;
@@ -430,14 +439,17 @@ struct DeclaredLine {
   std::string name;
   double abs = 0.0, rel = 0.0;
   std::string source;
+  std::string of_column;  // a row's line: its column's name; empty for a column's line
+  bool has_row_lines = false;  // a column's line whose rows have lines of their own
 };
 
 std::vector<DeclaredLine> declaredLines(const ResultTable& table) {
   std::vector<DeclaredLine> lines;
   for (const Column& c : table.columns) {
     const std::string source = c.tolerance_source.empty() ? "kind" : c.tolerance_source;
-    lines.push_back({c.name, c.abs_tolerance, c.rel_tolerance, source});
-    for (const RowTolerance& row : c.row_tolerances) lines.push_back({c.name + "[" + row.row + "]", row.abs, row.rel, source});
+    lines.push_back({c.name, c.abs_tolerance, c.rel_tolerance, source, "", !c.row_tolerances.empty()});
+    for (const RowTolerance& row : c.row_tolerances)
+      lines.push_back({c.name + "[" + row.row + "]", row.abs, row.rel, source, c.name, false});
   }
   return lines;
 }
@@ -476,7 +488,11 @@ std::string mergedTolerances(const ResultTable& table, const std::vector<ColumnC
       changes.push_back("  tolerances: dropped the line for " + column + ", a column the table no longer has");
   }
   std::string out = "column,abs,rel,residual,source,declared_abs,declared_rel\n";
+  std::set<std::string> personal_columns;  // a column a person set: its rows take the column's line
+  std::set<std::string> written;
   for (const DeclaredLine& c : declaredLines(table)) {
+    if (!c.of_column.empty() && personal_columns.count(c.of_column) > 0) continue;
+    written.insert(c.name);
     const std::string residual = residualText(residuals, c.name);
     const std::string& source = c.source;
     const bool declared = c.abs != 0.0 || c.rel != 0.0;
@@ -499,10 +515,14 @@ std::string mergedTolerances(const ResultTable& table, const std::vector<ColumnC
       out += toleranceLine(c.name, was->abs, was->rel, residual,
                            was->source.empty() || ownedByHexbench(*was) ? "by hand" : was->source, c.abs,
                            c.rel);
+      if (c.of_column.empty()) personal_columns.insert(c.name);
       continue;
     }
     if (!declared) {
-      if (was != previous.end()) changes.push_back("  tolerances: " + c.name + " is now compared exactly (no tolerance declared)");
+      if (was != previous.end())
+        changes.push_back("  tolerances: " + c.name +
+                          (c.has_row_lines ? " is now compared by a tolerance per row (lines " + c.name + "[row])"
+                                           : " is now compared exactly (no tolerance declared)"));
       continue;
     }
     if (old && was == previous.end())
@@ -512,6 +532,22 @@ std::string mergedTolerances(const ResultTable& table, const std::vector<ColumnC
       changes.push_back("  tolerances: " + c.name + " abs " + formatNumber(was->abs) + " rel " + formatNumber(was->rel) +
                         " -> abs " + formatNumber(c.abs) + " rel " + formatNumber(c.rel) + " (" + source + ")");
     out += toleranceLine(c.name, c.abs, c.rel, residual, source, c.abs, c.rel);
+  }
+  // The old lines nothing declares any more (a row the table no longer has): a person's stays,
+  // hexbench's goes, and either is said.
+  for (const ToleranceLine& t : previous) {
+    if (written.count(t.column) > 0) continue;
+    bool declared_column = false;
+    for (const Column& c : table.columns) declared_column = declared_column || c.name == t.column;
+    if (declared_column) continue;  // a column's line, dealt with above
+    if (!t.source.empty() && !ownedByHexbench(t)) {
+      changes.push_back("  tolerances: kept " + t.column + " abs " + formatNumber(t.abs) + " rel " + formatNumber(t.rel) +
+                        " (set by " + t.source + ")");
+      out += toleranceLine(t.column, t.abs, t.rel, residualText(residuals, t.column), t.source,
+                           t.declared ? t.declared->first : t.abs, t.declared ? t.declared->second : t.rel);
+    } else {
+      changes.push_back("  tolerances: dropped the line for " + t.column + ", which the table no longer declares");
+    }
   }
   return out;
 }

@@ -8,8 +8,9 @@
 // Options of every benchmark program, besides Google Benchmark's own:
 //   --scenarios DIR  the scenario folder the benchmarks read (default: scenarios, in the working
 //                    folder), at run time: a benchmark never reads a path fixed when it was built
-//   --smoke          each benchmark once on a small problem, no timing checked: CTest runs every
-//                    program so, so that a benchmark that no longer runs fails CI
+//   --smoke          every benchmark on a small problem at the shortest timing (the repetitions a
+//                    benchmark fixes stay), no timing checked: CTest runs every program so, so
+//                    that a benchmark that no longer runs fails CI
 #pragma once
 
 #include <benchmark/benchmark.h>

@@ -44,18 +44,23 @@ TEST(ParallelFor, RunsEveryIndexOnceOnTheThreadsAsked) {
   EXPECT_EQ(calls.load(), 5);
 }
 
-// The first exception ends the loop, and it is the one rethrown once every thread has stopped.
+// The first exception ends the loop, and it is the one rethrown once every thread has stopped:
+// on one thread exactly the indices up to the throwing one ran; on two, the exception comes out
+// with its own type and message.
 TEST(ParallelFor, AnExceptionStopsTheLoopAndIsRethrown) {
-  std::atomic<int> after{0};
+  std::vector<std::size_t> ran;
   EXPECT_THAT(
       [&] {
-        parallelFor(0, 100000, 2, [&](std::size_t i, int) {
+        parallelFor(0, 1000, 1, [&](std::size_t i, int) {
+          ran.push_back(i);
           if (i == 10) throw std::runtime_error("sample 10 failed");
-          if (i > 1000) ++after;
         });
       },
       ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("sample 10 failed")));
-  EXPECT_LT(after.load(), 99000);  // the rest did not start
+  ASSERT_EQ(ran.size(), 11u);
+  EXPECT_EQ(ran.back(), 10u);
+  EXPECT_THAT([&] { parallelFor(0, 100, 2, [&](std::size_t i, int) { if (i == 50) throw std::out_of_range("index 50"); }); },
+              ::testing::ThrowsMessage<std::out_of_range>(::testing::HasSubstr("index 50")));
 }
 
 }  // namespace

@@ -146,7 +146,7 @@ void adaptLegTable(ResultTable& table, const HexapodConfig& config, const kinema
     const std::size_t length = table.columnIndex("length_mm");
     table.columns[length].name = "length_um";
     table.columns[length].digits = 3;
-    for (auto& row : table.rows) row[length].number *= units::kMm / units::kUm;
+    for (auto& row : table.rows) row[length].number *= 1000.0;  // mm to um (exactly, as kMm / kUm is not)
   }
   if (!o.motor) return;
   bool counted = false;  // a column of encoder counts when some leg's encoder has counts

@@ -33,12 +33,6 @@ Scenario load(const std::string& text) { return parseScenario(text, kScenarios +
 
 const SampledJob& sampled(const Scenario& s) { return dynamic_cast<const SampledJob&>(*s.job); }
 
-std::size_t column(const ResultTable& t, const std::string& name) {
-  for (std::size_t c = 0; c < t.columns.size(); ++c)
-    if (t.columns[c].name == name) return c;
-  throw std::runtime_error("no column " + name);
-}
-
 const std::string kJointsAndHinges =
     "  samples: 8\n  metrics: [table3]\n  vary:\n"
     "    - {key: 'geometry.joints.base_mm[*][*]', distribution: normal, sigma_um: 20}\n"
@@ -76,30 +70,49 @@ TEST(MonteCarlo, TheNominalIsWhatTheTable3KindComputes) {
   const ResultSet t3 = load("schema_version: 1\nkind: table3\nhexapod: " + kScenarios +
                             "hexapod.yaml\nparameters: {translation_mm: 6, rotation_deg: 0.6}\n").job->run();
   const ResultTable& table3 = t3.table("table3");
-  // Rows of table3: x, y, z, alpha, beta, gamma alone, then the same loaded.
-  const auto worst = [&](std::size_t first, const char* name) {
+  // The worst of a table3 figure over one load's translation or rotation moves, rows by name.
+  const auto worst = [&](bool loaded, bool translations, const char* name) {
     double w = 0.0;
-    for (std::size_t row = first; row < first + 3; ++row) w = std::max(w, table3.rows[row][column(table3, name)].number);
+    for (std::size_t row = 0; row < table3.rows.size(); ++row) {
+      const char axis = table3.cell(row, "move").text.front();
+      const bool translation = axis == 'x' || axis == 'y' || axis == 'z';
+      if ((table3.cell(row, "load").text != "platform alone") == loaded && translation == translations)
+        w = std::max(w, table3.cell(row, name).number);
+    }
     return w;
   };
-  const double expected[] = {worst(0, "error_um"), worst(0, "parasitic_arcsec"), worst(3, "error_arcsec"), worst(3, "parasitic_um"),
-                             worst(6, "error_um"), worst(6, "parasitic_arcsec"), worst(9, "error_arcsec"), worst(9, "parasitic_um")};
+  const auto row_of = [&](const std::string& metric) {
+    for (std::size_t row = 0; row < summary.rows.size(); ++row)
+      if (summary.cell(row, "metric").text == metric) return row;
+    ADD_FAILURE() << "no summary row " << metric;
+    return std::size_t(0);
+  };
+  struct Expected {
+    std::string metric;
+    double value;
+  };
+  std::vector<Expected> expected;
+  for (const bool loaded : {false, true}) {
+    const std::string load = loaded ? "loaded_" : "alone_";
+    expected.push_back({load + "max_translation_error_um", worst(loaded, true, "error_um")});
+    expected.push_back({load + "max_parasitic_rotation_arcsec", worst(loaded, true, "parasitic_arcsec")});
+    expected.push_back({load + "max_rotation_error_arcsec", worst(loaded, false, "error_arcsec")});
+    expected.push_back({load + "max_parasitic_translation_um", worst(loaded, false, "parasitic_um")});
+  }
   double safety = 1e300;
-  for (const auto& row : table3.rows) safety = std::min(safety, row[column(table3, "min_safety_factor")].number);
+  for (std::size_t row = 0; row < table3.rows.size(); ++row) safety = std::min(safety, table3.cell(row, "min_safety_factor").number);
   double largest = 0.0;
-  for (std::size_t m = 0; m < 8; ++m) largest = std::max(largest, std::abs(summary.cell(m, "nominal").number - expected[m]));
+  for (const Expected& e : expected) largest = std::max(largest, std::abs(summary.cell(row_of(e.metric), "nominal").number - e.value));
   std::printf("nominal through the joints form vs table3: largest difference %.3g um or arcsec\n", largest);
-  for (std::size_t m = 0; m < 8; ++m) {
+  for (const Expected& e : expected) {
     // The same solves through the joints form of the same layout: measured 0 (the coordinates
     // written with 17 digits read back to the same bits here); 1e-9 um or arcsec allows another
     // libm's last bit in the layout's sines, which the solver's 1e-12 m steps would not hide.
-    EXPECT_NEAR(summary.cell(m, "nominal").number, expected[m], 1e-9) << summary.cell(m, "metric").text;
+    EXPECT_NEAR(summary.cell(row_of(e.metric), "nominal").number, e.value, 1e-9) << e.metric;
     // No spread: every sample is the nominal.
-    EXPECT_NEAR(summary.cell(m, "worst").number, expected[m], 1e-9) << summary.cell(m, "metric").text;
+    EXPECT_NEAR(summary.cell(row_of(e.metric), "worst").number, e.value, 1e-9) << e.metric;
   }
-  std::size_t safety_row = 0;
-  while (safety_row < summary.rows.size() && summary.cell(safety_row, "metric").text != "min_safety_factor") ++safety_row;
-  ASSERT_LT(safety_row, summary.rows.size());
+  const std::size_t safety_row = row_of("min_safety_factor");
   EXPECT_NEAR(summary.cell(safety_row, "nominal").number, safety, 1e-9);
 }
 
@@ -155,8 +168,8 @@ TEST(MonteCarlo, ASampleThatFailsIsKeptWithItsDrawsAndCounted) {
   }
   ASSERT_GT(failed, 0);
   const ResultTable& summary = r.table("summary");
-  EXPECT_EQ(summary.rows[0][column(summary, "samples_not_ok")].number, failed);
-  EXPECT_EQ(summary.rows[0][column(summary, "samples_used")].number, 12 - failed);
+  EXPECT_EQ(summary.cell(0, "samples_not_ok").number, failed);
+  EXPECT_EQ(summary.cell(0, "samples_used").number, 12 - failed);
   EXPECT_THAT(r.summary, HasSubstr(std::to_string(failed) + " not ok"));
 }
 
@@ -181,7 +194,7 @@ TEST(MonteCarlo, SolvesThatFailAreNeverNumbers) {
   for (std::size_t m = 0; m < summary.rows.size(); ++m) {
     EXPECT_THAT(summary.status[m], HasSubstr("no sample ok; nominal hexapod: "));
     for (const char* statistic : {"nominal", "mean", "p95", "worst", "within_bound_percent"})
-      EXPECT_TRUE(std::isnan(summary.rows[m][column(summary, statistic)].number)) << summary.cell(m, "metric").text << " " << statistic;
+      EXPECT_TRUE(std::isnan(summary.cell(m, statistic).number)) << summary.cell(m, "metric").text << " " << statistic;
   }
   EXPECT_THAT(r.summary, HasSubstr("3 samples, 3 not ok (3 not converged)"));
   EXPECT_THAT(r.summary, Not(HasSubstr("P95")));
@@ -203,13 +216,19 @@ TEST(MonteCarlo, DrawsFollowTheirDistributionInTheKeysUnit) {
                                  "    - {key: 'payload.mass_kg', distribution: uniform, half_width_kg: 60}\n"));
   const ResultSet r = mc.job->run();
   const ResultTable& inputs = r.table("inputs");
-  const std::size_t mean = column(inputs, "drawn_mean"), sd = column(inputs, "drawn_std");
+  const auto row_of = [&](const std::string& input) {
+    for (std::size_t row = 0; row < inputs.rows.size(); ++row)
+      if (inputs.cell(row, "input").text == input) return row;
+    ADD_FAILURE() << "no input " << input;
+    return std::size_t(0);
+  };
+  const std::size_t joint = row_of("geometry.joints.base_mm[1][x]"), mass = row_of("payload.mass_kg");
   // Standard errors at n = 300: mean sigma/sqrt(n) = 0.0012 mm, std about sigma/sqrt(2n) = 0.0008 mm;
   // for the uniform, std w/sqrt(3) = 34.6 kg, mean error 2.0 kg. Four standard errors allowed.
-  EXPECT_NEAR(inputs.rows[0][mean].number, inputs.rows[0][column(inputs, "nominal")].number, 4 * 0.02 / std::sqrt(300.0));
-  EXPECT_NEAR(inputs.rows[0][sd].number, 0.02, 4 * 0.02 / std::sqrt(600.0));
-  EXPECT_NEAR(inputs.rows[1][mean].number, 1200.0, 4 * 34.64 / std::sqrt(300.0));
-  EXPECT_NEAR(inputs.rows[1][sd].number, 60.0 / std::sqrt(3.0), 4 * 34.64 / std::sqrt(600.0));
+  EXPECT_NEAR(inputs.cell(joint, "drawn_mean").number, inputs.cell(joint, "nominal").number, 4 * 0.02 / std::sqrt(300.0));
+  EXPECT_NEAR(inputs.cell(joint, "drawn_std").number, 0.02, 4 * 0.02 / std::sqrt(600.0));
+  EXPECT_NEAR(inputs.cell(mass, "drawn_mean").number, 1200.0, 4 * 34.64 / std::sqrt(300.0));
+  EXPECT_NEAR(inputs.cell(mass, "drawn_std").number, 60.0 / std::sqrt(3.0), 4 * 34.64 / std::sqrt(600.0));
   // The payload's mass drives its sag: the rank correlation is close to one.
   const ResultTable& top = r.table("sensitivity_top");
   EXPECT_EQ(top.cell(0, "input").text, "payload.mass_kg");

@@ -161,6 +161,42 @@ TEST(Results, ComparisonSummaryGivesTheLargestDifferencePerColumn) {
 // --update-golden: the declared tolerances are written with their source and the residual of a
 // second solve; a line a person set is kept (and said to be kept) however the declaration
 // changes; a scenario's line follows the scenario.
+// Row lines at an update: each row's residual measured on its own; a person's line for a column
+// takes its rows (no row lines are written under it); a person's row line stays; a line of
+// hexbench's for a row no longer declared is dropped, and said.
+TEST(Results, UpdateGoldenHandlesRowLines) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("hexbench_row_lines_test_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  ResultTable t;
+  t.name = "summary";
+  t.columns = {{"metric", 0}, {"p95", 5}, {"worst", 5}};
+  for (const char* name : {"p95", "worst"}) t.columns[t.columnIndex(name)].row_tolerances = {{"a_um", 1e-3, 0.0}, {"b_Hz", 1e-6, 0.0}};
+  t.addRow({Cell::of(std::string("a_um")), Cell::of(2.0), Cell::of(3.0)});
+  t.addRow({Cell::of(std::string("b_Hz")), Cell::of(47.0), Cell::of(48.0)});
+  ResultTable resolved = t;
+  resolved.cell(0, "p95").number += 2e-5;
+  resolved.cell(1, "p95").number += 2e-8;
+  std::vector<ResultTable> twin{resolved};
+  (void)updateGolden(dir.string(), "s", {t}, &twin);
+  const fs::path file = dir / "s" / "summary.tolerances.csv";
+  const std::string header = "column,abs,rel,residual,source,declared_abs,declared_rel\n";
+  EXPECT_EQ(readFile(file.string()).value_or(""),
+            header + "p95[a_um],0.001,0,2e-05,kind,0.001,0\np95[b_Hz],1e-06,0,2e-08,kind,1e-06,0\n"
+                     "worst[a_um],0.001,0,0,kind,0.001,0\nworst[b_Hz],1e-06,0,0,kind,1e-06,0\n");
+  writeFileAtomically(file.string(), header + "p95,0.5,0,,J. Smith,0,0\nworst[b_Hz],0.1,0,,J. Smith,1e-06,0\n"
+                                              "worst[gone_um],1,0,,kind,1,0\n");
+  const std::vector<std::string> changes = updateGolden(dir.string(), "s", {t});
+  EXPECT_EQ(readFile(file.string()).value_or(""),
+            header + "p95,0.5,0,,J. Smith,0,0\nworst[a_um],0.001,0,,kind,0.001,0\nworst[b_Hz],0.1,0,,J. Smith,1e-06,0\n");
+  EXPECT_THAT(changes, ::testing::Contains(HasSubstr("dropped the line for worst[gone_um]")));
+  // The person's p95 line compares both rows.
+  ResultTable moved = t;
+  moved.cell(1, "p95").number = 47.3;
+  EXPECT_TRUE(compareTable(toCsv(moved), toCsv(t), readFile(file.string()), "s").empty());
+  fs::remove_all(dir);
+}
+
 TEST(Results, UpdateGoldenKeepsTolerancesAPersonSet) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("hexbench_tolerances_test_" + std::to_string(getpid()));
