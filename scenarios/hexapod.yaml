@@ -149,3 +149,39 @@ leg_bodies:
   nut_mass_kg:
     value: 3
     assumption: not in the paper; roller nut and output rod
+
+# What this hexapod must meet. Every pass/fail in the results (verdict columns, hinge_sweep
+# crossings, monte_carlo yields, bound lines in plots) comes from here; a hexapod without
+# requirements gets none. Each is a number in the key's unit or {value: ..., source: "..."};
+# the move and mode requirements may be given for both load cases here, or per case under
+# platform_alone: and with_payload: (a case's own replaces the shared one); a move or
+# workspace requirement may be one number for every axis or a list of three, [x, y, z] or
+# [alpha, beta, gamma] of the commanded axis. docs/reference.md lists every key.
+requirements:
+  platform_alone:
+    translation_error_max_um: {value: 4.0, source: "paper section 5, Table 3, 6 mm moves"}
+    parasitic_rotation_max_arcsec: {value: 0.6, source: "paper section 5, Table 3, 6 mm moves"}
+    rotation_error_max_arcsec: {value: 0.65, source: "paper section 5, Table 3, 0.6 deg moves"}
+    parasitic_translation_max_um: {value: 1.3, source: "paper section 5, Table 3, 0.6 deg moves"}
+  with_payload:
+    translation_error_max_um: {value: 17.20, source: "paper section 5, Table 3, 6 mm moves, 1.2 t"}
+    parasitic_rotation_max_arcsec: {value: 0.65, source: "paper section 5, Table 3, 6 mm moves, 1.2 t"}
+    rotation_error_max_arcsec: {value: 0.65, source: "paper section 5, Table 3, 0.6 deg moves, 1.2 t"}
+    parasitic_translation_max_um: {value: 17.16, source: "paper section 5, Table 3, 0.6 deg moves, 1.2 t"}
+  lateral_stiffness_min_N_per_um: {value: 80, source: "paper section 6.2"}
+  hinge_safety_factor_min: {value: 1.4, source: "paper section 3"}
+  resolution_max_um: {value: 0.5, source: "paper section 6.3"}
+  resolution_max_arcsec: {value: 0.5, source: "paper section 6.3"}
+  repeatability_max_um: {value: 0.5, source: "paper sections 1 and 6.4"}
+  repeatability_max_arcsec: {value: 0.5, source: "paper sections 1 and 6.4"}
+
+# Published results to compare with (not requirements): reports quote them beside hexbench's
+# figures, with their source, and only for a hexapod whose file declares them.
+references:
+  lateral_stiffness_simulated_N_per_um: {value: 139.71, source: "paper section 5, simulated"}
+  lateral_stiffness_x_measured_N_per_um: {value: 131.6, source: "paper section 6.2, measured"}
+  lateral_stiffness_y_measured_N_per_um: {value: 133.0, source: "paper section 6.2, measured"}
+  resolution_measured_um: {value: 0.3, source: "paper section 6.3, measured"}
+  resolution_measured_arcsec: {value: 0.5, source: "paper section 6.3, measured"}
+  repeatability_measured_um: {value: 0.5, source: "paper section 6.4, measured"}
+  repeatability_measured_arcsec: {value: 0.5, source: "paper section 6.4, measured"}

@@ -2,7 +2,8 @@
 # hexbench::sim_hexapod — the hexapod description as plain structs (hexapod_config.h, no yaml-cpp);
 # hexbench::sim_config — the strict YAML reading that fills it (yaml_reader.h, hexapod_reader.h).
 add_library(hexbench_sim_hexapod
-  hexapod_config.cc)
+  hexapod_config.cc
+  requirements.cc)
 add_library(hexbench::sim_hexapod ALIAS hexbench_sim_hexapod)
 target_include_directories(hexbench_sim_hexapod PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexbench_sim_hexapod PUBLIC hexbench::kinematics hexbench::hinge_model hexbench::common
@@ -11,6 +12,7 @@ target_link_libraries(hexbench_sim_hexapod PUBLIC hexbench::kinematics hexbench:
 add_library(hexbench_sim_config
   hexapod_reader.cc
   hexapod_variation.cc
+  requirements_reader.cc
   yaml_reader.cc)
 add_library(hexbench::sim_config ALIAS hexbench_sim_config)
 target_include_directories(hexbench_sim_config PUBLIC ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,7 @@
 #include "kinematics/geometry.h"
 #include "kinematics/stiffness.h"
 #include "sim/config/assumption.h"
+#include "sim/config/requirements.h"
 
 namespace hexbench::sim {
 
@@ -136,6 +137,8 @@ struct HexapodConfig {
   /// m, resolution of the magnetic scale, an absolute leg-length reading; 0 = no scale.
   double magnetic_scale_resolution = 0.0;
   std::vector<Assumption> assumptions;  // values marked as assumptions, with their reasons
+  /// What the file declares this hexapod must meet, and the published figures it compares with.
+  Requirements requirements;
 
   /// The hinge centres and axes as used: from either form, in C (the pivot frame). Throws
   /// kinematics::InvalidGeometry.

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "hinge_model/notch_flexure.h"
+#include "sim/config/requirements_reader.h"
 #include "common/text.h"
 #include "common/units.h"
 
@@ -547,6 +548,9 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   std::array<std::optional<YamlMap>, kinematics::kNumLegs> leg_maps;
   std::map<std::string, int> replaced;
   if (root.has("legs")) readLegs(document, root, shared_hinge, hinge_read, c, leg_maps, replaced);
+  c.requirements = readRequirements(document, root);
+  root.claim("requirements");  // known, so that a misspelt key is told they exist
+  root.claim("references");
   root.finish();
 
   // Cross-field checks of the geometry, once every field read cleanly.

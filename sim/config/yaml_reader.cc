@@ -455,9 +455,17 @@ std::optional<YAML::Node> YamlMap::valueOf(const std::string& key, bool required
       // {value: V, assumption: "why"}
       for (const auto& inner : value) {
         const std::string name = inner.first.IsScalar() ? inner.first.Scalar() : "";
-        if (name != "value" && name != "assumption")
+        if (name != "value" && name != "assumption" && !(sources_allowed_ && name == "source"))
           document_->addProblem(inner.first.Mark(), pathOf(key) + "." + name, "",
-                                "unknown key in a value wrapper (only 'value' and 'assumption')");
+                                sources_allowed_ ? "unknown key in a value wrapper (only 'value', 'assumption' and 'source')"
+                                                 : "unknown key in a value wrapper (only 'value' and 'assumption')");
+      }
+      if (const YAML::Node source = value["source"]; source && sources_allowed_) {
+        if (!source.IsScalar() || source.Scalar().empty())
+          document_->addProblem(source.Mark(), pathOf(key) + ".source", asWritten(source),
+                                "must be one line saying where the figure comes from");
+        else
+          document_->addSource(pathOf(key), source.Scalar());
       }
       const YAML::Node reason = value["assumption"];
       if (reason) {
@@ -576,6 +584,21 @@ bool YamlMap::isScalar(const std::string& key) const {
   return false;
 }
 
+bool YamlMap::holdsList(const std::string& key) const {
+  if (!node_.IsMap()) return false;
+  for (const auto& entry : node_)
+    if (entry.first.IsScalar() && entry.first.Scalar() == key) {
+      const YAML::Node value = entry.second.IsMap() && entry.second["value"] ? entry.second["value"] : entry.second;
+      return value.IsSequence();
+    }
+  return false;
+}
+
+std::string YamlDocument::sourceOf(const std::string& path) const {
+  const auto found = sources_.find(path);
+  return found == sources_.end() ? std::string() : found->second;
+}
+
 std::vector<std::string> YamlMap::keys() const {
   std::vector<std::string> names;
   if (!node_.IsMap()) return names;
@@ -624,6 +647,41 @@ Eigen::Vector3d YamlMap::vector3Of(const YAML::Node& node, const std::string& it
       document_->addProblem(item.Mark(), pathOf(item_key), item.Scalar(), range.describe(unitSymbol(unit_key)));
     } else {
       result[static_cast<Eigen::Index>(k)] = *value * factor;
+    }
+  }
+  return result;
+}
+
+std::optional<std::vector<double>> YamlMap::optionalQuantities(const std::string& key, const Range& range) {
+  if (!holdsList(key)) {
+    const std::optional<double> one = optionalQuantity(key, range);
+    if (!one) return std::nullopt;
+    return std::vector<double>{*one};
+  }
+  const std::optional<YAML::Node> found = valueOf(key, false);
+  if (!found) return std::nullopt;
+  const YAML::Node& node = *found;
+  std::vector<double> result;
+  if (node.size() == 0) {
+    document_->addProblem(node.Mark(), pathOf(key), "[]", "expected a number or a non-empty list of numbers");
+    return result;
+  }
+  const double factor = unitFactor(key);
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const YAML::Node item = node[k];
+    const std::string item_key = key + "[" + std::to_string(k) + "]";
+    document_->noteRange({pathOf(item_key), range, unitSymbol(key), false});
+    const std::optional<double> value = number(item, item_key);
+    if (!value) {
+      result.push_back(std::numeric_limits<double>::quiet_NaN());
+    } else if (!std::isfinite(*value)) {
+      document_->addProblem(item.Mark(), pathOf(item_key), item.Scalar(), "must be a finite number");
+      result.push_back(std::numeric_limits<double>::quiet_NaN());
+    } else if (!range.contains(*value)) {
+      document_->addProblem(item.Mark(), pathOf(item_key), item.Scalar(), range.describe(unitSymbol(key)));
+      result.push_back(std::numeric_limits<double>::quiet_NaN());
+    } else {
+      result.push_back(*value * factor);
     }
   }
   return result;
@@ -748,7 +806,11 @@ YamlMap YamlMap::map(const std::string& key) {
   if (node_.IsMap()) {
     for (const auto& entry : node_) {
       if (!entry.first.IsScalar() || entry.first.Scalar() != key) continue;
-      if (entry.second.IsMap()) return YamlMap(document_, entry.second, pathOf(key), entry.first.Mark());
+      if (entry.second.IsMap()) {
+        YamlMap child(document_, entry.second, pathOf(key), entry.first.Mark());
+        child.sources_allowed_ = sources_allowed_;
+        return child;
+      }
       document_->addProblem(entry.first.Mark(), pathOf(key), asWritten(entry.second),
                             "expected a map of keys, found " + kindOf(entry.second));
       return YamlMap(document_, YAML::Node(), pathOf(key), entry.first.Mark());

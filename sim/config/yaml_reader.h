@@ -11,6 +11,8 @@
 //
 // Any value may be written as `{value: V, assumption: "why"}` to record that it is an
 // assumption rather than a figure from the paper; the reasons are collected with their keys.
+// In a map that allows sources (requirements, references), `{value: V, source: "where from"}`
+// records where a figure comes from.
 //
 // Any map may hold `include: FILE` (relative to the file that says it): the included file's
 // top-level map is the base and the map's other keys override it, recursively for maps and
@@ -104,6 +106,9 @@ class YamlDocument {
   void addProblemIn(const std::string& file, const YAML::Mark& mark, std::string key, std::string value,
                     std::string message);
   void addAssumption(Assumption assumption) { assumptions_.push_back(std::move(assumption)); }
+  /// The source a `{value, source}` wrapper gave the key at `path`, or "".
+  std::string sourceOf(const std::string& path) const;
+  void addSource(const std::string& path, std::string source) { sources_[path] = std::move(source); }
   /// Takes over the problems of another document (a file this one refers to).
   void addProblems(const std::vector<ConfigProblem>& problems) {
     problems_.insert(problems_.end(), problems.begin(), problems.end());
@@ -138,6 +143,7 @@ class YamlDocument {
   bool usable_ = false;
   std::vector<ConfigProblem> problems_;
   std::vector<Assumption> assumptions_;
+  std::map<std::string, std::string> sources_;  // dotted key path → the source its wrapper gave
 };
 
 /// One map of a document. Each accessor marks its key as known; finish() reports the rest.
@@ -155,6 +161,9 @@ class YamlMap {
   Eigen::Vector3d vector3(const std::string& key, const Range& range);
   /// As vector3(), or nothing when the key is absent.
   std::optional<Eigen::Vector3d> optionalVector3(const std::string& key, const Range& range);
+  /// A number or a non-empty list of numbers in the key's unit, in SI (paths "key[i]"); nothing
+  /// when the key is absent.
+  std::optional<std::vector<double>> optionalQuantities(const std::string& key, const Range& range);
   /// A list of exactly `count` lists of three numbers in the key's unit, in SI (paths
   /// "key[i][k]"); nothing when the key is absent and not `required` (then it is recorded).
   std::optional<std::vector<Eigen::Vector3d>> vector3List(const std::string& key, std::size_t count, const Range& range,
@@ -166,6 +175,11 @@ class YamlMap {
   std::string text(const std::string& key);
   /// True when `key` is present and holds a plain value (not a list or map).
   bool isScalar(const std::string& key) const;
+  /// True when `key` is present and holds a list, inside a {value, ...} wrapper or not.
+  bool holdsList(const std::string& key) const;
+  /// Lets this map's values, and those of the maps read from it, carry `source` in their
+  /// {value, ...} wrapper (sections of figures with a provenance: requirements, references).
+  void allowSources() { sources_allowed_ = true; }
   /// Marks every key of this map as known (for a section whose reading was skipped because of
   /// problems reported elsewhere).
   void claimAll();
@@ -219,6 +233,7 @@ class YamlMap {
   std::string path_;
   YAML::Mark mark_;
   std::set<std::string> known_;
+  bool sources_allowed_ = false;
 };
 
 }  // namespace hexbench::sim

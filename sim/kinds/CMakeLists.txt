@@ -19,7 +19,7 @@ add_library(hexbench_sim_kinds
   registry.cc
   scenario.cc
   stiffness.cc
-  table3.cc
+  moves.cc
   table3_moves.cc
   workspace.cc)
 add_library(hexbench::sim_kinds ALIAS hexbench_sim_kinds)

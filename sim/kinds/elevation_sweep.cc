@@ -33,7 +33,7 @@ class ElevationSweepJob : public ScenarioJob {
     const double tol = 2e-9;
     t.columns = {{"elevation_deg", 1, 1e-9}, {"decentre_x_um", 4, tol}, {"decentre_y_um", 4, tol},
                  {"piston_um", 4, tol},      {"tilt_alpha_arcsec", 4, tol}, {"tilt_beta_arcsec", 4, tol},
-                 {"max_hinge_stress_MPa", 3, 1e-8}, {"min_safety_factor", 3, 2e-9},
+                 {"max_hinge_stress_MPa", 3, 1e-8}, {"min_safety_factor_at_home", 3, 2e-9},
                  {"first_mode_Hz", 3, 1e-5}, {"first_mode", 0},
                  {"first_platform_mode_Hz", 3, 1e-5}, {"first_platform_mode", 0}};
     std::string data;
@@ -64,7 +64,8 @@ class ElevationSweepJob : public ScenarioJob {
     t.notes = "Gravity turns about the base's y axis with elevation (90 deg = zenith, gravity along -z of the base); "
               "decentre, piston and tilt are the platform's offsets from home under the home command (the tilts as "
               "components of the rotation vector). The first mode and the first platform mode (one that is not the "
-              "legs' own) are those at the equilibrium of each row (kind modes).";
+              "legs' own) are those at the equilibrium of each row (kind modes). min_safety_factor_at_home is the smallest "
+              "hinge safety factor (eq. 2) at the home command of the row; hinge_sweep and moves give the one at the stop.";
     result.tables.push_back(std::move(t));
     Plot plot;
     plot.name = "elevation_sweep";

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 
-#include "common/paper.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/config/hexapod_reader.h"
@@ -53,38 +53,69 @@ struct Sweep {
 struct Metrics {
   bool ok = false;
   std::string status = "ok";
-  // Report units, as the table's columns (the metrics are for the table and plot only).
-  double translation_error_um = kNaN, parasitic_rotation_arcsec = kNaN, rotation_error_arcsec = kNaN,
-         parasitic_translation_um = kNaN;
-  double safety = kNaN, lateral_N_per_um = kNaN, sag_um = kNaN;
+  Table3Worst worst;  // the six moves' figures (report units), when every move converged
+  double safety = kNaN, safety_at_stop = kNaN, lateral_N_per_um = kNaN, sag_um = kNaN;
   FirstModes modes;
 };
 
-// The quantities with a bound, in the order of the crossings table.
-struct Bounded {
-  const char* what;
-  const char* unit;
-  double Metrics::*value;
-  bool upper;  // the bound is an upper one (errors) or a lower one (stiffness, safety)
-};
-const Bounded kBounded[] = {{"translation error", "um", &Metrics::translation_error_um, true},
-                            {"parasitic rotation", "arcsec", &Metrics::parasitic_rotation_arcsec, true},
-                            {"rotation error", "arcsec", &Metrics::rotation_error_arcsec, true},
-                            {"parasitic translation", "um", &Metrics::parasitic_translation_um, true},
-                            {"lateral stiffness", "N/um", &Metrics::lateral_N_per_um, false},
-                            {"smallest hinge safety factor", "", &Metrics::safety, false}};
-
-double boundOf(int b, bool loaded) {
-  const PaperBound t = paperBound(loaded, true), r = paperBound(loaded, false);
-  switch (b) {
-    case 0: return t.um;
-    case 1: return t.arcsec;
-    case 2: return r.arcsec;
-    case 3: return r.um;
-    case 4: return paper::kRequiredLateralStiffness.value;
-    default: return paper::kRequiredSafetyFactor.value;
+// The quantities of the requirements this study evaluates.
+bool evaluated(Quantity q) {
+  switch (q) {
+    case Quantity::kTranslationError:
+    case Quantity::kParasiticRotation:
+    case Quantity::kRotationError:
+    case Quantity::kParasiticTranslation:
+    case Quantity::kLateralStiffness:
+    case Quantity::kHingeSafetyFactor:
+    case Quantity::kFirstMode:
+    case Quantity::kFirstPlatformMode: return true;
+    default: return false;
   }
 }
+
+// One requirement as the study checks it. The safety factor requirement is checked twice: at the
+// stop (the design case: the stress model's stress at the stop angle, which a stiffness change
+// without a geometry leaves as it is) and at the commanded moves.
+struct Bounded {
+  const Requirement* requirement;
+  bool at_stop = false;
+  std::string what() const {
+    return requirement->what() + (requirement->quantity != Quantity::kHingeSafetyFactor ? ""
+                                  : at_stop                                          ? " at the stop"
+                                                                                     : " at the moves");
+  }
+  double bound() const { return requirement->reported(); }
+  bool upper() const { return requirement->upper(); }
+  /// The quantity at one grid point, in the requirement's report unit (NaN when not computed).
+  double valueOf(const Metrics& m) const {
+    if (!m.ok) return kNaN;
+    switch (requirement->quantity) {
+      case Quantity::kTranslationError:
+      case Quantity::kParasiticRotation:
+      case Quantity::kRotationError:
+      case Quantity::kParasiticTranslation: return m.worst.of(requirement->quantity, requirement->axis);
+      case Quantity::kLateralStiffness: return m.lateral_N_per_um;
+      case Quantity::kHingeSafetyFactor: return at_stop ? m.safety_at_stop : m.safety;
+      case Quantity::kFirstMode: return m.modes.frequency;
+      case Quantity::kFirstPlatformMode: return m.modes.platform_frequency;
+      default: return kNaN;
+    }
+  }
+};
+
+// The requirements the study checks at `load`, in the hexapod file's order.
+std::vector<Bounded> checked(const Requirements& requirements, bool loaded) {
+  std::vector<Bounded> out;
+  for (const Requirement* r : requirements.applying(loadCaseOf(loaded))) {
+    if (!evaluated(r->quantity)) continue;
+    if (r->quantity == Quantity::kHingeSafetyFactor) out.push_back({r, true});
+    out.push_back({r, false});
+  }
+  return out;
+}
+
+// The worst over its axes of one of the four Table 3 figures (NaN unless every move converged).
+double worstOf(const Metrics& m, Quantity q) { return m.ok ? m.worst.of(q, -1) : kNaN; }
 
 // Okabe–Ito colours (colour-blind safe).
 constexpr const char* kBlue = "#0072B2";
@@ -119,7 +150,8 @@ class HingeSweepJob : public ScenarioJob {
                  {"max_parasitic_rotation_arcsec", 4, arcsec},
                  {"max_rotation_error_arcsec", 4, arcsec},
                  {"max_parasitic_translation_um", 4, um},
-                 {"min_safety_factor", 4, 5e-9},
+                 {"safety_factor_at_stop", 4, 1e-12, 1e-12},
+                 {"min_safety_factor_at_moves", 4, 5e-9},
                  {"lateral_stiffness_N_per_um", 3, 0.0, 1e-7},
                  {"payload_sag_um", 4, um},
                  {"first_mode_Hz", 3, 5e-6},
@@ -130,7 +162,7 @@ class HingeSweepJob : public ScenarioJob {
     crossings.name = "hinge_sweep_crossings";
     crossings.title = "Where each bound is crossed (bisection between the bracketing grid points)";
     crossings.columns = {{"sweep", 0},         {"load", 0},
-                         {"quantity", 0},      {"bound", 4},
+                         {"quantity", 0},      {"requirement", 4},   {"source", 0},
                          {"at_factor", 6, 0.0, 1e-3},
                          {"at_Nm_per_rad", 6, 0.0, 1e-3},
                          {"at_N_per_m", 6, 0.0, 1e-3},
@@ -161,16 +193,29 @@ class HingeSweepJob : public ScenarioJob {
               "(where legs have hinges of their own, their factor on them is the one applied). The "
               "Table 3 moves (" + formatNumber(translation_ / kMm) + " mm, " + formatNumber(rotation_ / kDeg) +
               " deg) are commanded with the passive-spiral correction at zenith; errors and parasitics are the largest "
-              "over the moves, the safety factor the smallest over the hinges and moves (eq. 2). The lateral stiffness "
+              "over the moves. min_safety_factor_at_moves is the smallest over the hinges and moves (eq. 2); "
+              "safety_factor_at_stop the smallest over the hinges bent to their stop, the design case. Without a notch "
+              "geometry the stress model is anchored to a stress at the stop angle (stress_at_limit_MPa), so a swept "
+              "stiffness leaves the stress per degree, and the safety factor at the stop, as they are; a hinge given by "
+              "its notch changes both with its geometry. The lateral stiffness "
               "is a " + formatNumber(push_) + " N push along x at " + config_.posePointName() + "; the payload sag is the home equilibrium "
               "with the payload minus without it; the first mode and first platform mode are those at the home "
               "command's equilibrium at that load (kind modes).";
-    crossings.notes = "A crossing is searched wherever two neighbouring grid points lie on either side of a bound, and "
-                      "located by bisection on the swept value (in log space for log spacing) to 1e-4 of it; a failed "
-                      "solve at a grid point leaves its two intervals unsearched. Bounds: the paper's Table 3 bounds at "
-                      "each load, the lateral stiffness requirement of " + std::string(paper::kRequiredLateralStiffness.printed) +
-                      " N/um and the hinge safety factor of " + paper::kRequiredSafetyFactor.printed + ".";
-    if (crossings.rows.empty()) crossings.notes = "No bound is crossed within the swept ranges. " + crossings.notes;
+    crossings.notes = "A crossing is searched wherever two neighbouring grid points lie on either side of a requirement, "
+                      "and located by bisection on the swept value (in log space for log spacing) to 1e-4 of it; a failed "
+                      "solve at a grid point leaves its two intervals unsearched. One row per crossing of each requirement "
+                      "this study evaluates (the move errors, lateral stiffness, hinge safety factor and first modes; a "
+                      "requirement per axis on that axis's move, one for every axis on the worst of them), or one saying it "
+                      "is outside over the whole range; a requirement met over the whole range has no row. The safety factor "
+                      "requirement is checked at the stop (the design case) and at the moves. " +
+                      requirementsSentence(config_.requirements, {Quantity::kTranslationError, Quantity::kParasiticRotation,
+                                                                  Quantity::kRotationError, Quantity::kParasiticTranslation,
+                                                                  Quantity::kLateralStiffness, Quantity::kHingeSafetyFactor,
+                                                                  Quantity::kFirstMode, Quantity::kFirstPlatformMode});
+    if (crossings.rows.empty())
+      crossings.notes = std::string(config_.requirements.empty() ? "No requirement declared, so no crossing to find. "
+                                                                 : "No requirement is crossed within the swept ranges. ") +
+                        crossings.notes;
     result.tables.push_back(std::move(t));
     result.tables.push_back(std::move(crossings));
     // Only the crossings found count as crossings (not the rows of a bound outside over the whole
@@ -267,6 +312,7 @@ class HingeSweepJob : public ScenarioJob {
       }
       worst.add(axis, r);
     }
+    m.safety_at_stop = safetyFactorAtStop(workspace.model().config());
     m.lateral_N_per_um = pushStiffness(workspace, 0, push_);
     m.modes = firstModesAtHome(workspace);
     if (m.status == "ok" && !std::isfinite(m.lateral_N_per_um)) m.status = "the lateral push did not converge";
@@ -274,10 +320,7 @@ class HingeSweepJob : public ScenarioJob {
     m.ok = m.status == "ok";
     // The largest errors over the six moves exist only when every move converged.
     if (m.ok) {
-      m.translation_error_um = worst.translation_error_um;
-      m.parasitic_rotation_arcsec = worst.parasitic_rotation_arcsec;
-      m.rotation_error_arcsec = worst.rotation_error_arcsec;
-      m.parasitic_translation_um = worst.parasitic_translation_um;
+      m.worst = worst;
       m.safety = worst.min_safety_factor;
     } else {
       m.lateral_N_per_um = kNaN;
@@ -299,8 +342,9 @@ class HingeSweepJob : public ScenarioJob {
   void addRow(ResultTable& t, const Sweep& sweep, double value, bool loaded, const Metrics& m) const {
     const std::array<double, 3> v = valueCells(sweep, value);
     t.addRow({Cell::of(sweep.label()), Cell::of(v[0]), Cell::of(v[1]), Cell::of(v[2]),
-              Cell::of(loaded ? config_.payloadLabel() : std::string("platform alone")), Cell::of(m.translation_error_um),
-              Cell::of(m.parasitic_rotation_arcsec), Cell::of(m.rotation_error_arcsec), Cell::of(m.parasitic_translation_um), Cell::of(m.safety),
+              Cell::of(loaded ? config_.payloadLabel() : std::string("platform alone")), Cell::of(worstOf(m, Quantity::kTranslationError)),
+              Cell::of(worstOf(m, Quantity::kParasiticRotation)), Cell::of(worstOf(m, Quantity::kRotationError)),
+              Cell::of(worstOf(m, Quantity::kParasiticTranslation)), Cell::of(m.safety_at_stop), Cell::of(m.safety),
               Cell::of(m.lateral_N_per_um), Cell::of(m.ok ? m.sag_um : kNaN), Cell::of(m.modes.frequency),
               Cell::of(m.modes.name.empty() ? std::string("-") : m.modes.name), Cell::of(m.modes.platform_frequency),
               Cell::of(m.modes.platform_name.empty() ? std::string("-") : m.modes.platform_name)},
@@ -309,77 +353,82 @@ class HingeSweepJob : public ScenarioJob {
 
   // Bisection on [a, b] (a's side of the bound is below iff `below_a`), in log space for log
   // spacing, to 1e-4 of the value; NaN when a solve inside fails.
-  double bisect(const Sweep& sweep, std::size_t load, int b, double a, double c, bool below_a, ResultSet& result) const {
-    const double bound = boundOf(b, loads_[load]);
+  double bisect(const Sweep& sweep, std::size_t load, const Bounded& b, double a, double c, bool below_a, ResultSet& result) const {
     for (int iteration = 0; iteration < 60 && std::abs(c - a) > 1e-4 * std::abs(c); ++iteration) {
       const double mid = log_ ? std::sqrt(a * c) : 0.5 * (a + c);
       const Metrics m = evaluate(sweep, mid, result, int(load))[load];
       if (!m.ok) return kNaN;
-      ((m.*kBounded[b].value < bound) == below_a ? a : c) = mid;
+      ((b.valueOf(m) < b.bound()) == below_a ? a : c) = mid;
     }
     return log_ ? std::sqrt(a * c) : 0.5 * (a + c);
   }
 
+  // One row per requirement the study checks at this load: where the quantity crosses it, that
+  // it stays outside it over the whole range, or (no row) that it stays within.
   void findCrossings(ResultTable& crossings, const Sweep& sweep, std::size_t load, const std::vector<Metrics>& grid,
                      ResultSet& result) const {
     const bool loaded = loads_[load];
-    for (int b = 0; b < int(std::size(kBounded)); ++b) {
-      const double bound = boundOf(b, loaded);
+    const std::string load_name = loaded ? config_.payloadLabel() : std::string("platform alone");
+    for (const Bounded& b : checked(config_.requirements, loaded)) {
+      const double bound = b.bound();
+      const std::string what = b.what();
+      const std::string unit = b.requirement->info().unit[0] != '\0' ? std::string(" ") + b.requirement->info().unit : "";
+      const auto start = [&]() {
+        return std::vector<Cell>{Cell::of(sweep.label()), Cell::of(load_name), Cell::of(what), Cell::of(bound),
+                                 Cell::of(b.requirement->source.empty() ? std::string("-") : b.requirement->source)};
+      };
       // A bound outside which the quantity stays over the whole range: no stiffness in it helps.
       bool outside = true;
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for (const Metrics& m : grid) {
-        const double v = m.*kBounded[b].value;
-        outside = outside && m.ok && (kBounded[b].upper ? v >= bound : v < bound);
+        const double v = b.valueOf(m);
+        outside = outside && m.ok && !b.requirement->met(v * b.requirement->info().to_si);
         lo = std::min(lo, v), hi = std::max(hi, v);
       }
       const int failed = int(std::count_if(grid.begin(), grid.end(), [](const Metrics& m) { return !m.ok; }));
-      const std::string load_name = loaded ? config_.payloadLabel() : std::string("platform alone");
       if (failed > 0 && !outside) {
         // A crossing may hide next to a point that failed: the table says what was not searched.
-        crossings.addRow({Cell::of(sweep.label()), Cell::of(load_name), Cell::of(std::string(kBounded[b].what)), Cell::of(bound),
-                          Cell::of(kNaN), Cell::of(kNaN), Cell::of(kNaN),
-                          Cell::of(std::to_string(failed) + " of " + std::to_string(grid.size()) +
-                                   " grid points did not converge; the intervals beside them were not searched")},
-                         "not converged: " + std::to_string(failed) + " grid points");
+        std::vector<Cell> cells = start();
+        for (const double nan : {kNaN, kNaN, kNaN}) cells.push_back(Cell::of(nan));
+        cells.push_back(Cell::of(std::to_string(failed) + " of " + std::to_string(grid.size()) +
+                                 " grid points did not converge; the intervals beside them were not searched"));
+        crossings.addRow(std::move(cells), "not converged: " + std::to_string(failed) + " grid points");
       }
       if (outside) {
-        const std::string unit = kBounded[b].unit[0] != '\0' ? std::string(" ") + kBounded[b].unit : "";
-        crossings.addRow({Cell::of(sweep.label()), Cell::of(loaded ? config_.payloadLabel() : std::string("platform alone")),
-                          Cell::of(std::string(kBounded[b].what)), Cell::of(bound), Cell::of(kNaN), Cell::of(kNaN), Cell::of(kNaN),
-                          Cell::of(std::string(kBounded[b].what) + " is outside " + formatNumber(bound, 4) + unit +
-                                   " over the whole range (" + formatNumber(lo, 4) + " to " + formatNumber(hi, 4) + unit + ")")});
+        std::vector<Cell> cells = start();
+        for (const double nan : {kNaN, kNaN, kNaN}) cells.push_back(Cell::of(nan));
+        cells.push_back(Cell::of(what + " is outside its requirement (" + b.requirement->bound() + ") over the whole range (" +
+                                 formatNumber(lo, 4) + " to " + formatNumber(hi, 4) + unit + ")"));
+        crossings.addRow(std::move(cells));
         continue;
       }
       for (std::size_t k = 0; k + 1 < grid.size(); ++k) {
         if (!grid[k].ok || !grid[k + 1].ok) continue;
-        const bool below0 = grid[k].*kBounded[b].value < bound, below1 = grid[k + 1].*kBounded[b].value < bound;
+        const bool below0 = b.valueOf(grid[k]) < bound, below1 = b.valueOf(grid[k + 1]) < bound;
         if (below0 == below1) continue;
         const double at = bisect(sweep, load, b, sweep.values[k], sweep.values[k + 1], below0, result);
         const std::array<double, 3> v = valueCells(sweep, at);
-        // "passes" when the quantity leaves the side the bound allows as the stiffness rises,
-        // "comes within" when it reaches it.
-        const bool leaves = kBounded[b].upper ? below0 : !below0;
-        const std::string unit = kBounded[b].unit;
+        // "passes" when the quantity leaves the side the requirement allows as the stiffness
+        // rises, "comes within" when it reaches it.
+        const bool leaves = b.upper() ? below0 : !below0;
         const std::string where =
             sweep.absolute ? sweep.label() + " stiffness " + formatNumber(at, 3) + (sweep.rotational() ? " N·m/rad" : " N/m")
                 : sweep.label() + " stiffness " + formatNumber(v[0], 3) + " times the hexapod's";
-        std::string text = std::isfinite(at) ? std::string(kBounded[b].what) + (leaves ? " passes " : " comes within ") +
-                                                   formatNumber(bound, 4) + (unit.empty() ? "" : " " + unit) + " at " + where +
-                                                   " (" + (loaded ? config_.payloadLabel() : std::string("platform alone")) +
+        std::string text = std::isfinite(at) ? what + (leaves ? " passes " : " comes within ") + formatNumber(bound, 4) + unit +
+                                                   " at " + where + " (" + load_name +
                                                    (leaves ? "; within it below" : "; within it above") + ")"
                                              : "a solve failed inside the bracket";
-        crossings.addRow({Cell::of(sweep.label()), Cell::of(loaded ? config_.payloadLabel() : std::string("platform alone")),
-                          Cell::of(std::string(kBounded[b].what)), Cell::of(bound), Cell::of(v[0]), Cell::of(v[1]), Cell::of(v[2]),
-                          Cell::of(text)},
-                         std::isfinite(at) ? "ok" : "not converged: a solve inside the bracket failed");
+        std::vector<Cell> cells = start();
+        for (const double x : v) cells.push_back(Cell::of(x));
+        cells.push_back(Cell::of(text));
+        crossings.addRow(std::move(cells), std::isfinite(at) ? "ok" : "not converged: a solve inside the bracket failed");
       }
     }
   }
 
   // Four panels against the swept value: errors in um, errors in arcsec, lateral stiffness
-  // (N/um) with the payload sag (um) on its own axis, the smallest safety factor; each bound a
-  // dashed line of the same colour, each crossing a point on it.
+  // (N/um) with the payload sag (um) on its own axis, the smallest safety factor at the moves and
+  // at the stop; each requirement a dashed line, each crossing a point on it.
   Plot plot(const Sweep& sweep, std::size_t index, const std::vector<std::vector<Metrics>>& grid,
             const ResultTable& crossings) const {
     Plot p;
@@ -390,23 +439,40 @@ class HingeSweepJob : public ScenarioJob {
       for (std::size_t k = 0; k < sweep.values.size(); ++k) {
         const Metrics& m = grid[l][k];
         const double x = sweep.values[k];  // absolute SI or factor, as the x axis says
-        char line[320];
-        std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", x, m.translation_error_um, m.parasitic_translation_um,
-                      m.rotation_error_arcsec, m.parasitic_rotation_arcsec, m.lateral_N_per_um, m.sag_um, m.safety);
+        char line[360];
+        std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", x,
+                      worstOf(m, Quantity::kTranslationError), worstOf(m, Quantity::kParasiticTranslation),
+                      worstOf(m, Quantity::kRotationError), worstOf(m, Quantity::kParasiticRotation), m.lateral_N_per_um,
+                      m.sag_um, m.safety, m.safety_at_stop);
         data += line;
       }
       data += "\n\n";
     }
-    // Crossings: one block per panel quantity (x, bound).
-    std::string marks[6];
+    // The panel a requirement's line and crossings go to: 0 um, 1 arcsec, 2 lateral stiffness, 3
+    // safety; −1 none (the modes are in the table only).
+    const auto panelOf = [](Quantity q) {
+      switch (q) {
+        case Quantity::kTranslationError:
+        case Quantity::kParasiticTranslation: return 0;
+        case Quantity::kRotationError:
+        case Quantity::kParasiticRotation: return 1;
+        case Quantity::kLateralStiffness: return 2;
+        case Quantity::kHingeSafetyFactor: return 3;
+        default: return -1;
+      }
+    };
+    // Crossings: one block per panel (x, requirement).
+    std::string marks[4];
     const std::string label = sweep.label();
     for (std::size_t r = 0; r < crossings.rows.size(); ++r) {
       if (crossings.cell(r, "sweep").text != label || crossings.status[r] != "ok") continue;
       const double x =
           crossings.cell(r, !sweep.absolute ? "at_factor" : sweep.rotational() ? "at_Nm_per_rad" : "at_N_per_m").number;
-      for (int b = 0; b < 6; ++b)
-        if (crossings.cell(r, "quantity").text == kBounded[b].what)
-          marks[b] += formatNumber(x, 9) + " " + formatNumber(crossings.cell(r, "bound").number, 9) + "\n";
+      for (const bool loaded : loads_)
+        for (const Bounded& b : checked(config_.requirements, loaded))
+          if (crossings.cell(r, "quantity").text == b.what() && panelOf(b.requirement->quantity) >= 0)
+            marks[panelOf(b.requirement->quantity)] +=
+                formatNumber(x, 9) + " " + formatNumber(crossings.cell(r, "requirement").number, 9) + "\n";
     }
     for (const std::string& m : marks) data += (m.empty() ? "nan nan\n" : m) + "\n\n";
     const std::size_t marks_at = loads_.size();
@@ -419,54 +485,76 @@ class HingeSweepJob : public ScenarioJob {
     std::string s = "set multiplot layout 2,2 title TITLE font ',14'\nset grid\n"
                     "set key outside below left Left reverse maxrows 4 font ',9' samplen 2\n"
                     "set xrange [" + formatNumber(sweep.values.front(), 9) + ":" + formatNumber(sweep.values.back(), 9) + "]\n"
-                    "set yrange [0:*]\n";  // from zero, so that every bound line shows
+                    "set yrange [0:*]\n";  // from zero, so that every requirement line shows
     if (log_) s += "set logscale x\n";
     s += "set xlabel " + gnuplotString(xlabel) + "\n";
     const auto dash = [](const char* colour) { return std::string(" lc rgb '") + colour + "' dt 2 lw 1.5"; };
     const auto solid = [](const char* colour) { return std::string(" lc rgb '") + colour + "' lw 2 pt 7 ps 0.6"; };
     const auto loadName = [&](std::size_t l) { return loads_[l] ? std::string("with payload") : std::string("platform alone"); };
     const auto block = [](std::size_t i) { return "'DATA' index " + std::to_string(i); };
+    // The dashed lines of a panel's requirements at every load, each in its curve's colour; their
+    // key names the requirement.
+    const auto requirementLines = [&](int panel, const std::function<const char*(const Bounded&, std::size_t)>& colour) {
+      std::string lines;
+      std::vector<const Requirement*> drawn;  // one for both loads, or checked twice, is drawn once
+      for (std::size_t l = 0; l < loads_.size(); ++l)
+        for (const Bounded& b : checked(config_.requirements, loads_[l])) {
+          if (panelOf(b.requirement->quantity) != panel ||
+              std::find(drawn.begin(), drawn.end(), b.requirement) != drawn.end())
+            continue;
+          drawn.push_back(b.requirement);
+          const std::string unit = b.requirement->info().unit;
+          lines += ", " + formatNumber(b.bound()) + dash(colour(b, l)) + " title " +
+                   gnuplotString("required: " + b.requirement->what() + " " + formatNumber(b.bound()) + (unit.empty() ? "" : " " + unit) +
+                                 (b.requirement->load ? std::string(", ") + loadName(l) : std::string()));
+        }
+      return lines;
+    };
+    const auto crossingMarks = [&](int panel) {
+      return ", " + block(marks_at + std::size_t(panel)) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing'";
+    };
     // Panels 1 and 2: a unit's error along the commanded axes and the parasitic of that unit,
-    // each load's pair of lines with its bounds (kBounded indices), and the crossings of both.
-    const auto errorPanel = [&](const std::string& title, const char* unit, int error_column, const char* error_name,
-                                int error_bound, const char* parasitic_name, int parasitic_bound) {
-      std::string panel = "set title '" + title + "'\nset ylabel '" + unit + "'\nplot ";
+    // each load's pair of lines with its requirements, and the crossings of both.
+    const auto errorPanel = [&](int panel, const std::string& title, const char* unit, int error_column,
+                                const char* error_name, Quantity error_quantity, const char* parasitic_name) {
+      std::string text = "set title '" + title + "'\nset ylabel '" + unit + "'\nplot ";
       for (std::size_t l = 0; l < loads_.size(); ++l) {
         const char* c1 = l == 0 ? kBlue : kVermillion;
         const char* c2 = l == 0 ? kOrange : kPurple;
-        const double b1 = boundOf(error_bound, loads_[l]), b2 = boundOf(parasitic_bound, loads_[l]);
-        panel += std::string(l ? ", " : "") + block(l) + " using 1:" + std::to_string(error_column) + " with linespoints" +
-                 solid(c1) + " title '" + error_name + ", " + loadName(l) + "', " + block(l) + " using 1:" +
-                 std::to_string(error_column + 1) + " with linespoints" + solid(c2) + " title '" + parasitic_name + ", " +
-                 loadName(l) + "', " + formatNumber(b1) + dash(c1) + " title 'bound " + formatNumber(b1) + " " + unit + "', " +
-                 formatNumber(b2) + dash(c2) + " title 'bound " + formatNumber(b2) + " " + unit + "'";
+        text += std::string(l ? ", " : "") + block(l) + " using 1:" + std::to_string(error_column) + " with linespoints" +
+                solid(c1) + " title '" + error_name + ", " + loadName(l) + "', " + block(l) + " using 1:" +
+                std::to_string(error_column + 1) + " with linespoints" + solid(c2) + " title '" + parasitic_name + ", " +
+                loadName(l) + "'";
       }
-      const std::size_t first = std::size_t(std::min(error_bound, parasitic_bound)),
-                        second = std::size_t(std::max(error_bound, parasitic_bound));
-      return panel + ", " + block(marks_at + first) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing', " +
-             block(marks_at + second) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' notitle\n";
+      text += requirementLines(panel, [&](const Bounded& b, std::size_t l) {
+        const bool error = b.requirement->quantity == error_quantity;
+        return l == 0 ? (error ? kBlue : kOrange) : (error ? kVermillion : kPurple);
+      });
+      return text + crossingMarks(panel) + "\n";
     };
-    s += errorPanel("Table 3: largest translation error and parasitic translation", "um", 2, "translation error", 0,
-                    "parasitic translation", 3);
-    s += errorPanel("Table 3: largest rotation error and parasitic rotation", "arcsec", 4, "rotation error", 2,
-                    "parasitic rotation", 1);
+    s += errorPanel(0, "Table 3: largest translation error and parasitic translation", "um", 2, "translation error",
+                    Quantity::kTranslationError, "parasitic translation");
+    s += errorPanel(1, "Table 3: largest rotation error and parasitic rotation", "arcsec", 4, "rotation error",
+                    Quantity::kRotationError, "parasitic rotation");
+    const auto byLoad = [&](const Bounded&, std::size_t l) { return l == 0 ? kBlue : kVermillion; };
     // Panel 3: lateral stiffness (left) and payload sag (right).
     s += "set title 'lateral stiffness (left axis) and payload sag (right axis)'\nset ylabel 'lateral stiffness (N/um)'\n"
          "set y2label 'payload sag (um)'\nset y2tics\nset ytics nomirror\nset y2range [*:*]\nplot ";
     for (std::size_t l = 0; l < loads_.size(); ++l)
       s += std::string(l ? ", " : "") + block(l) + " using 1:6 with linespoints" + solid(l == 0 ? kBlue : kVermillion) +
            " title 'lateral stiffness, " + loadName(l) + "'";
-    s += ", " + formatNumber(boundOf(4, false)) + dash(kBlue) + " title 'required " + formatNumber(boundOf(4, false)) + " N/um', " +
-         block(0) + " using 1:7 axes x1y2 with linespoints" + solid(kGreen) + " title 'payload sag', " + block(marks_at + 4) +
-         " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing'\n";
+    s += requirementLines(2, byLoad) + ", " + block(0) + " using 1:7 axes x1y2 with linespoints" + solid(kGreen) +
+         " title 'payload sag'" + crossingMarks(2) + "\n";
     s += "unset y2label\nunset y2tics\nset ytics mirror\n";
-    // Panel 4: safety factor.
-    s += "set title 'smallest hinge safety factor over the moves (eq. 2)'\nset ylabel 'safety factor'\nplot ";
+    // Panel 4: safety factor at the moves, and at the stop.
+    s += "set title 'smallest hinge safety factor (eq. 2): at the moves, and at the stop'\nset ylabel 'safety factor'\nplot ";
     for (std::size_t l = 0; l < loads_.size(); ++l)
-      s += std::string(l ? ", " : "") + block(l) + " using 1:8 with linespoints" + solid(l == 0 ? kBlue : kVermillion) + " title '" +
-           loadName(l) + "'";
-    s += ", " + formatNumber(boundOf(5, false)) + dash(kBlue) + " title 'required " + formatNumber(boundOf(5, false)) + "', " +
-         block(marks_at + 5) + " using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'crossing'\nunset multiplot\n";
+      s += std::string(l ? ", " : "") + block(l) + " using 1:8 with linespoints" + solid(l == 0 ? kBlue : kVermillion) +
+           " title 'at the moves, " + loadName(l) + "'";
+    s += ", " + block(0) + " using 1:9 with linespoints" + solid(kGreen) + " title 'at the stop'";
+    // One line for the safety requirement (checked twice, at the stop and at the moves).
+    std::string safety_lines = requirementLines(3, byLoad);
+    s += safety_lines + crossingMarks(3) + "\nunset multiplot\n";
     p.data = data;
     p.script = s;
     return p;

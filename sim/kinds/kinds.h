@@ -10,7 +10,8 @@ ScenarioKind ikTableKind();     // ik_table.cc
 ScenarioKind stiffnessKind();   // stiffness.cc
 ScenarioKind workspaceKind();   // workspace.cc
 // The compliant Simbody model.
-ScenarioKind table3Kind();             // table3.cc
+ScenarioKind movesKind();              // moves.cc
+ScenarioKind table3Kind();             // moves.cc (a preset of moves)
 ScenarioKind lateralStiffnessKind();   // lateral_stiffness.cc
 ScenarioKind helixKind();              // helix.cc
 ScenarioKind elevationSweepKind();     // elevation_sweep.cc

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/paper.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "kinematics/stiffness.h"
 #include "sim/kinds/kinds.h"
+#include "sim/report/plot.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
 
@@ -68,8 +68,10 @@ class LateralStiffnessJob : public ScenarioJob {
     summary.name = "lateral_stiffness";
     summary.title = "Lateral stiffness at " + config_.posePointName();
     summary.columns = {{"axis", 0}, {"hexbench_N_per_um", 3, 1e-8}, {"fit_r_squared", 9, 1e-9},
-                       {"paper_simulated_N_per_um", 2}, {"paper_measured_N_per_um", 1},
                        {"analytic_ideal_hinges_N_per_um", 3, 1e-6}};
+    const LateralStiffnessColumns lateral(config_.requirements);
+    const std::vector<Column> more = lateral.columns();
+    summary.columns.insert(summary.columns.end(), more.begin(), more.end());
     std::string data;
     const kinematics::StiffnessSummary analytic = kinematics::stiffnessAt(
         model.geometry(), home, config_.legAxialStiffness(), Eigen::Vector3d::Zero());
@@ -109,26 +111,24 @@ class LateralStiffnessJob : public ScenarioJob {
       const LineFit fit = fitLine(displacements, forces);
       stiffness[axis] = failed ? nan : fit.slope;
       fits[axis] = fit;
-      const paper::Figure& measured = axis == 0 ? paper::kMeasuredLateralStiffnessX : paper::kMeasuredLateralStiffnessY;
-      summary.addRow({Cell::of(axis_name), Cell::of(failed ? nan : fit.slope), Cell::of(failed ? nan : fit.r_squared),
-                      Cell::of(paper::kSimulatedLateralStiffness.value), Cell::of(measured.value),
-                      Cell::of((axis == 0 ? analytic.lateral_x : analytic.lateral_y) / units::kNPerUm)},
-                     failed ? "a solve did not converge" : "ok");
+      std::vector<Cell> cells{Cell::of(axis_name), Cell::of(failed ? nan : fit.slope), Cell::of(failed ? nan : fit.r_squared),
+                              Cell::of((axis == 0 ? analytic.lateral_x : analytic.lateral_y) / units::kNPerUm)};
+      const std::vector<Cell> rest = lateral.cells(config_.requirements, axis, failed ? nan : fit.slope);
+      cells.insert(cells.end(), rest.begin(), rest.end());
+      summary.addRow(std::move(cells), failed ? "a solve did not converge" : "ok");
     }
     summary.notes = "Force along x or y at " + config_.posePointName() + ", " + (payload_ ? "with" : "without") +
                     " the payload, gravity at zenith, platform free to rotate; stiffness is the slope of a straight-line "
-                    "fit over the loading and unloading points. " + paperFigures() +
-                    paper::kSimulatedLateralStiffness.printed +
-                    " N/um simulated (section " + paper::kSimulatedLateralStiffness.section + "), " +
-                    paper::kMeasuredLateralStiffnessX.printed + " (x) and " + paper::kMeasuredLateralStiffnessY.printed +
-                    " (y) N/um measured (section " + paper::kMeasuredLateralStiffnessX.section +
-                    "). The analytic figure has ideal hinges and no screw back-drive.";
+                    "fit over the loading and unloading points. The analytic figure has ideal hinges and no screw "
+                    "back-drive. " + requirementsSentence(config_.requirements, {Quantity::kLateralStiffness}) +
+                    (referencesSentence(config_.requirements, kLateralReferences).empty() ? "" : " ") +
+                    referencesSentence(config_.requirements, kLateralReferences);
     // The sag of the payload that follows from the calibrated geometry: home command at zenith,
     // payload on minus payload off.
     ResultTable sag;
     sag.name = "payload_sag";
     sag.title = "Sag of the " + config_.payloadLabel() + " at zenith (home command)";
-    sag.columns = {{"quantity", 0}, {"hexbench_um", 3, 5e-9}, {"paper_um", 2}};
+    sag.columns = {{"quantity", 0}, {"hexbench_um", 3, 5e-9}};
     {
       ModelOptions off;
       off.payload = false;
@@ -138,12 +138,16 @@ class LateralStiffnessJob : public ScenarioJob {
       tally(result, at_rest);
       tally(result, under_payload);
       const bool ok = a.converged && b.converged;
-      sag.addRow({Cell::of(std::string("piston under the payload")), Cell::of(ok ? (b.error[2] - a.error[2]) / kUm : nan),
-                  Cell::of(-paper::kTranslationMoveErrorLoaded.value)},
+      sag.addRow({Cell::of(std::string("piston under the payload")), Cell::of(ok ? (b.error[2] - a.error[2]) / kUm : nan)},
                  ok ? "ok" : "a solve did not converge");
-      sag.notes = std::string("A prediction for this hexapod. The paper's bound of ") +
-                  paper::kTranslationMoveErrorLoaded.printed + " um for the 1.2 t z error (section " +
-                  paper::kTranslationMoveErrorLoaded.section + ") is its own hexapod's, shown for scale.";
+      // The sag is no move, so no requirement bounds it alone; it enters every z move's error with
+      // the payload, which the moves' requirement bounds.
+      const Requirement* z = config_.requirements.find(Quantity::kTranslationError, LoadCase::kWithPayload, 2);
+      sag.notes = "A prediction for this hexapod: no requirement bounds the sag itself. It is part of every move's z "
+                  "error with the payload" +
+                  (z != nullptr ? ", which the requirement on the z moves' translation error bounds (" + z->bound() + ")"
+                                : std::string(" (no requirement on it is declared)")) +
+                  "; kinds moves and table3 split it out.";
     }
     tally(result, workspace);
     result.tables.push_back(std::move(summary));
@@ -156,7 +160,7 @@ class LateralStiffnessJob : public ScenarioJob {
       return std::string(text);
     };
     // The push-pull points of x and y, each axis's fitted line with its slope, and lines of the
-    // paper's slopes through the origin (simulated 139.71, measured 131.6 along x and 133.0 along y).
+    // slopes of the references the file declares through the origin.
     Plot plot;
     plot.name = "lateral_stiffness";
     plot.title = "Lateral stiffness: push-pull at " + config_.posePointName() + (payload_ ? ", with the payload" : ", platform alone");
@@ -173,18 +177,24 @@ class LateralStiffnessJob : public ScenarioJob {
       if (std::isfinite(stiffness[axis]))
         script += ", fit" + std::to_string(axis) + "(x) with lines lt " + std::to_string(axis + 1) + " title '" +
                   (axis == 0 ? "x" : "y") + " fit: " + figure(stiffness[axis]) + "'";
-    const std::string who = "paper (its hexapod)";
-    script += ", " + formatNumber(paper::kSimulatedLateralStiffness.value) + " * x with lines lt 3 dt 2 title '" + who +
-              " simulated: " + paper::kSimulatedLateralStiffness.printed + " N/um', " +
-              formatNumber(paper::kMeasuredLateralStiffnessX.value) + " * x with lines lt 4 dt 3 title '" + who + " measured x: " +
-              paper::kMeasuredLateralStiffnessX.printed + " N/um', " + formatNumber(paper::kMeasuredLateralStiffnessY.value) +
-              " * x with lines lt 5 dt 4 title '" + who + " measured y: " + paper::kMeasuredLateralStiffnessY.printed + " N/um'\n";
+    // Each reference the hexapod's file declares as a line through the origin, with its source; the
+    // requirement as a line too.
+    int line_type = 3;
+    for (const ReferenceId id : kLateralReferences) {
+      const Reference* r = config_.requirements.reference(id);
+      if (r == nullptr) continue;
+      script += ", " + formatNumber(r->reported()) + " * x with lines lt " + std::to_string(line_type) + " dt " +
+                std::to_string(line_type - 1) + " title " + gnuplotString(r->key.substr(r->key.rfind('.') + 1) + ": " + r->quoted());
+      ++line_type;
+    }
+    if (const Requirement* r = config_.requirements.find(Quantity::kLateralStiffness, LoadCase::kWithPayload))
+      script += ", " + formatNumber(r->reported()) + " * x with lines lc rgb 'black' dt 2 lw 1.5 title " +
+                gnuplotString("requirement: " + r->bound());
+    script += "\n";
     plot.script = script;
     result.plots.push_back(std::move(plot));
     result.summary = "x " + figure(stiffness[0]) + ", y " + figure(stiffness[1]) +
-                     " (the paper's hexapod: " +
-                     paper::kSimulatedLateralStiffness.printed + " simulated, " + paper::kMeasuredLateralStiffnessX.printed +
-                     " / " + paper::kMeasuredLateralStiffnessY.printed + " measured)";
+                     lateralVerdict(config_.requirements, stiffness[0], stiffness[1]);
     return result;
   }
 

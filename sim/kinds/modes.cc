@@ -334,7 +334,24 @@ class ModesJob : public ScenarioJob {
     std::snprintf(line, sizeof line, "first mode %.2f Hz (%s); first platform mode %.2f Hz (%s)", first.frequency,
                   first.name.c_str(), platform ? platform->frequency : std::nan(""), platform ? platform->name.c_str() : "none");
     return std::string(line) + (on_stop ? " (a hinge is on its stop)" : "") +
-           (p_.count > int(modal.modes.size()) ? "; " + std::to_string(modal.modes.size()) + " modes exist, all shown" : "");
+           (p_.count > int(modal.modes.size()) ? "; " + std::to_string(modal.modes.size()) + " modes exist, all shown" : "") +
+           modeVerdicts(first.frequency, platform ? platform->frequency : std::nan(""));
+  }
+
+  // "; the first natural frequency meets its requirement, at least 40 Hz (...)" for each mode
+  // requirement at this load case, or that none is declared.
+  std::string modeVerdicts(double first, double platform) const {
+    const LoadCase load = loadCaseOf(p_.payload);
+    std::string s;
+    for (const auto& [quantity, value] : {std::pair{Quantity::kFirstMode, first}, std::pair{Quantity::kFirstPlatformMode, platform}}) {
+      const Requirement* r = config_.requirements.find(quantity, load);
+      if (r == nullptr) continue;
+      s += "; the " + r->what() + (!std::isfinite(value) ? " does not exist, so it does not meet its requirement"
+                                   : r->met(value)        ? " meets its requirement"
+                                                          : " does not meet its requirement") +
+           ", " + r->bound();
+    }
+    return s.empty() ? std::string("; ") + kNoRequirement + " on the modes" : s;
   }
 
   static ResultTable massTable() {

@@ -18,7 +18,6 @@
 #include <set>
 
 #include "common/config_error.h"
-#include "common/paper.h"
 #include "common/parallel.h"
 #include "common/random.h"
 #include "common/sample_statistics.h"
@@ -148,6 +147,13 @@ class MonteCarloJob : public SampledJob {
 
   bool chosen(const char* group) const { return s_.chosen(group); }
 
+  // The Table 3 metrics of `group` at one load from the six moves' figures (NaN unless all converged).
+  void setFigures(std::map<std::string, double>& v, const Table3Worst& worst, bool all, bool loaded,
+                  const std::string& group) const {
+    for (const Metric& m : s_.metrics)
+      if (m.group == group && m.figure && m.loaded == loaded) v[m.name] = all ? worst.of(*m.figure, m.axis) : kNaN;
+  }
+
   // The metrics of one hexapod, in the order of s_.metrics.
   Evaluation evaluate(const HexapodConfig& config, const Commands& commands) const {
     Evaluation e;
@@ -187,7 +193,7 @@ class MonteCarloJob : public SampledJob {
         }
         safety = std::min(safety, worst.min_safety_factor);
         safety_ok = safety_ok && all;
-        for (const Table3Column& c : kTable3Columns) v[load + c.name] = all ? worst.*c.value : kNaN;
+        setFigures(v, worst, all, loaded, "table3");
       }
       if (chosen("table3_compensated")) {
         Table3Worst worst;
@@ -208,7 +214,7 @@ class MonteCarloJob : public SampledJob {
           }
           worst.add(axis, r);
         }
-        for (const Table3Column& c : kTable3Columns) v["compensated_" + load + c.name] = all ? worst.*c.value : kNaN;
+        setFigures(v, worst, all, loaded, "table3_compensated");
       }
       if (loaded && chosen("lateral_stiffness")) {
         for (int axis = 0; axis < 2; ++axis) {
@@ -226,7 +232,10 @@ class MonteCarloJob : public SampledJob {
       e.solves += workspace.counters().solves;
       e.failed_solves += workspace.counters().failed_solves;
     }
-    if (chosen("safety")) v["min_safety_factor"] = safety_ok ? safety : kNaN;
+    if (chosen("safety")) {
+      v["min_safety_factor_at_moves"] = safety_ok ? safety : kNaN;
+      v["safety_factor_at_stop"] = safetyFactorAtStop(config);
+    }
     if (chosen("payload_sag") && home_ok[0] && home_ok[1]) {
       const kinematics::Vector6d d = home_error[1] - home_error[0];
       v["payload_sag_um"] = std::abs(d[2]) / units::kUm;
@@ -320,8 +329,9 @@ ResultTable MonteCarloJob::summaryTable(const std::vector<std::vector<double>>& 
   // value) moves no more than the metric does, so each row's statistics take the metric's own
   // tolerance (a line `column[metric]` each in the tolerance file).
   t.columns = {{"metric", 0}, {"nominal", 5}, {"mean", 5}, {"std", 5}, {"p5", 5}, {"p50", 5}, {"p95", 5}, {"p99", 5},
-               {"worst", 5}, {"bound", 4}, {"within_bound_percent", 2, 1e-9}, {"within_bound_percent_of_all", 2, 1e-9},
-               {"samples_used", 0}, {"samples_not_ok", 0}};
+               {"worst", 5}, {"requirement", 4}, {"within_requirement_percent", 2, 1e-9},
+               {"within_requirement_percent_of_all", 2, 1e-9}, {"samples_used", 0}, {"samples_not_ok", 0},
+               {"requirement_declared", 0}};
   for (Column& c : t.columns)
     if (c.name == "nominal" || c.name == "mean" || c.name == "std" || c.name == "p5" || c.name == "p50" ||
         c.name == "p95" || c.name == "p99" || c.name == "worst")
@@ -343,18 +353,19 @@ ResultTable MonteCarloJob::summaryTable(const std::vector<std::vector<double>>& 
     t.addRow({Cell::of(metric.name), Cell::of(nominal.values[m]), Cell::of(mean(v)), Cell::of(standardDeviation(v)),
               Cell::of(quantile(v, 0.05)), Cell::of(quantile(v, 0.5)), Cell::of(quantile(v, 0.95)), Cell::of(quantile(v, 0.99)),
               Cell::of(worst), Cell::of(metric.bound), Cell::of(within_percent), Cell::of(of_all), Cell::of(double(v.size())),
-              Cell::of(double(total - ok))},
+              Cell::of(double(total - ok)), Cell::of(metric.requirement.empty() ? std::string(kNoRequirement) : metric.requirement)},
              status);
   }
   t.notes = "Over the " + std::to_string(ok) + " of " + std::to_string(total) +
-            " samples whose status is ok (the others are listed in samples.csv with their status; within_bound_percent_of_all "
-            "counts them outside the bound, as they have not shown they meet it), and of those over the ones where the metric "
+            " samples whose status is ok (the others are listed in samples.csv with their status; "
+            "within_requirement_percent_of_all counts them outside the requirement, as they have not shown they meet it), "
+            "and of those over the ones where the metric "
             "exists (samples_used: the first platform mode, for one, is empty when no mode has half its energy in the "
             "platform). Each metric's unit is in its name. Quantiles interpolate linearly between order statistics (Hyndman and Fan's definition 7); std "
-            "divides by n - 1; worst is the largest error or the smallest stiffness, safety factor or frequency. Bounds: the "
-            "paper's Table 3 bounds per load (errors), " + std::string(paper::kRequiredLateralStiffness.printed) +
-            " N/um (lateral stiffness) and " + paper::kRequiredSafetyFactor.printed +
-            " (hinge safety factor).";
+            "divides by n - 1; worst is the largest error or the smallest stiffness, safety factor or frequency. The "
+            "requirements are the hexapod's own (requirement_declared says which applies, with its source); a Table 3 "
+            "figure whose requirement is given per axis is one metric per axis (alone_z_translation_error_um), else the "
+            "worst of its three (alone_max_...). A metric without a requirement has no yield.";
   if (chosen("table3") || chosen("table3_compensated") || chosen("safety"))
     t.notes += " Table 3 moves: " + formatNumber(s_.translation / kMm) + " mm and " + formatNumber(s_.rotation / kDeg) +
                " deg from home at zenith, commanded as a controller that knows only the nominal hexapod would: its rigid "
@@ -486,8 +497,8 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
     const std::size_t m = headline_metric;
     line += "; " + s_.metrics[m].name + " P95 " + formatNumber(summary.cell(m, "p95").number, 4);
     if (std::isfinite(s_.metrics[m].bound))
-      line += " (bound " + formatNumber(s_.metrics[m].bound, 4) + ", " +
-              formatNumber(summary.cell(m, "within_bound_percent").number, 3) + " % within)";
+      line += " (requirement " + formatNumber(s_.metrics[m].bound, 4) + ", " +
+              formatNumber(summary.cell(m, "within_requirement_percent").number, 3) + " % within)";
   }
   result.summary = line + headline;
   return result;

@@ -16,7 +16,7 @@ Plot histogramPlot(const Study& study, const std::vector<std::vector<double>>& o
                    const std::vector<double>& nominal_values) {
   Plot p;
   p.name = "histograms";
-  p.title = "Monte Carlo: each metric over the samples (nominal dashed, bound in vermillion)";
+  p.title = "Monte Carlo: each metric over the samples (nominal dashed, requirement in vermillion)";
   const std::size_t n = study.metrics.size();
   const int columns = n <= 4 ? 2 : 4;
   const int rows_of_panels = int((n + std::size_t(columns) - 1) / std::size_t(columns));

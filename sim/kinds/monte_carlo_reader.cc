@@ -134,7 +134,7 @@ void readChoices(KindInput& in, Study& s) {
     s.rotation = parameters.optionalQuantity("rotation_deg", kTiltRange_deg).value_or(0.6 * kDeg);
   }
   if (s.chosen("lateral_stiffness")) s.push = parameters.optionalQuantity("push_N", kPushRange_N).value_or(1000.0);
-  s.metrics = metricsOf(s.groups);
+  s.metrics = metricsOf(s.groups, s.nominal.requirements);
 }
 
 // The numbers an entry's key path addresses, or why there are none.
@@ -147,6 +147,13 @@ Addressed addressedBy(const KindInput& in, const Study& s, YamlMap& entry, const
       !in.context.hexapod.joints)
     addressed.problem += "; another entry varies geometry.joints, so the layout is varied as joints: vary its joints or "
                          "its symmetric keys, not both";
+  // What the hexapod must meet and what it is compared with are the study's yardstick, not a
+  // property of a sample: varying them would change no metric.
+  if (pattern.rfind("requirements", 0) == 0 || pattern.rfind("references", 0) == 0) {
+    addressed.problem = "'" + pattern + "' is a requirement or reference, the yardstick of the yields, not a property of "
+                        "the hexapod a sample can vary";
+    addressed.values.clear();
+  }
   if (addressed.problem.empty())
     for (const AddressedValue& v : addressed.values)
       if (v.path.find(".value") != std::string::npos || v.path.find(".assumption") != std::string::npos) {

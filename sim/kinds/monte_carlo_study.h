@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,24 +60,30 @@ extern const std::vector<std::string> kMetricGroups;
 struct Metric {
   std::string name;  // column, with its unit
   std::string group;
-  double bound = kNaN;  // the requirement, or NaN
+  double bound = kNaN;  // the requirement in the metric's unit, or NaN when none applies
   bool upper = true;    // larger is worse (errors); false: smaller is worse (stiffness, safety, frequency)
   int digits = 4;
   double abs_tolerance = 0.0, rel_tolerance = 0.0;
+  std::string requirement;  // what the requirement is and where it comes from ("" when none)
+  // For a Table 3 metric: its figure, the commanded axis (−1: the worst over the figure's three)
+  // and its load.
+  std::optional<Quantity> figure;
+  int axis = -1;
+  bool loaded = false;
 };
 
-/// Per load, the four Table 3 maxima: their column names, their bounds, their Table3Worst member.
+/// Per load, the four Table 3 figures: their column names, their quantity, and the tolerance of
+/// their compensated metric.
 struct Table3Column {
-  const char* name;
-  bool translation_move;
-  bool um;  // the bound's µm (else arcsec) entry
-  double Table3Worst::*value;
+  const char* name;  // "translation_error_um": the metric is "<load>_max_<name>" or "<load>_<axis>_<name>"
+  Quantity quantity;
   double compensated_tolerance;  // in its unit: what the compensation leaves differs per quantity
 };
 extern const Table3Column kTable3Columns[4];
 
-/// The columns the chosen groups give, in a fixed order.
-std::vector<Metric> metricsOf(const std::vector<std::string>& groups);
+/// The columns the chosen groups give, in a fixed order, each with the requirement that applies:
+/// a Table 3 figure whose requirement is given per axis becomes one metric per axis.
+std::vector<Metric> metricsOf(const std::vector<std::string>& groups, const Requirements& requirements);
 
 // ---- the study ----
 
@@ -100,7 +107,7 @@ std::unique_ptr<Study> readStudy(KindInput& in);
 // ---- plots (monte_carlo_plots.cc) ----
 
 /// One histogram panel per metric over the samples that are ok (`ok_metrics[m]`), the nominal
-/// hexapod's value dashed and the bound in vermillion.
+/// hexapod's value dashed and the requirement in vermillion.
 Plot histogramPlot(const Study& study, const std::vector<std::vector<double>>& ok_metrics,
                    const std::vector<double>& nominal_values);
 /// Per metric, the inputs with the largest rank correlation `rho[input][metric]` over `ok` samples.

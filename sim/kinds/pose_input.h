@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "kinematics/geometry.h"
 #include "sim/kinds/scenario.h"
@@ -24,6 +25,14 @@ struct NamedPose {
 /// A pose given as its displacement from home; every coordinate defaults to 0. With `named`,
 /// the map also holds a `name`. Finishes the map.
 NamedPose readPose(YamlMap& map, bool named);
+
+/// Poses from a CSV file, as a telescope's pointing model exports them: a header line naming
+/// the columns, one pose per line after it, each a displacement from home. Columns: `name`
+/// (optional) and any of x, y, z, alpha, beta, gamma with a unit the key table knows (x_mm,
+/// y_um, alpha_deg, beta_arcsec, gamma_rad, ...), an axis without a column at 0; blank lines and
+/// lines starting with # are skipped. Every problem goes to `document` at the file's line and
+/// column, the column's name as the key. At most `max_poses` poses.
+std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& path, std::size_t max_poses);
 
 /// A kind's optional `pose` parameter (a displacement from home, checked to be reachable); home
 /// when it is absent.

@@ -8,7 +8,6 @@
 #include <functional>
 #include <limits>
 
-#include "common/paper.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/report/plot.h"
@@ -155,15 +154,29 @@ class ExperimentJob : public ScenarioJob {
   // sensor's range or a solve failed: `failure` says why), the references, and the verdict ("-"
   // without a result).
   void addRow(ResultTable& t, const ExperimentRun& run, const std::vector<double>& measured,
-              const std::vector<double>& references, bool verdict, const std::string& failure = "") const {
+              const std::vector<double>& references, const std::string& verdict, const std::string& failure = "") const {
     const std::string problem = failure.empty() ? rangeStatus(run.rig, setup_.sensors) : failure;
     const double unit = units::poseAxisUnit(run.axis).to_si;
     std::vector<Cell> cells{Cell::of(run.label), Cell::of(std::string(axisName(run.axis))),
                             Cell::of(std::string(units::poseAxisUnit(run.axis).name())), Cell::of(run.step / unit)};
     for (const double v : measured) cells.push_back(Cell::of(problem.empty() ? v : std::numeric_limits<double>::quiet_NaN()));
     for (const double v : references) cells.push_back(Cell::of(v));
-    cells.push_back(Cell::of(std::string(problem.empty() ? (verdict ? "yes" : "no") : "-")));
+    cells.push_back(Cell::of(problem.empty() ? verdict : std::string("-")));
     t.addRow(std::move(cells), problem.empty() ? "ok" : problem);
+  }
+
+  // The requirement of an experiment's quantity (translation or rotation by the axis) on `axis`.
+  const Requirement* requirementOn(Quantity translation, Quantity rotation, int axis) const {
+    return config_.requirements.find(axis < 3 ? translation : rotation, LoadCase::kWithPayload, axis);
+  }
+  // The requirement in the axis's row unit, and the reference, NaN where the file declares none.
+  double inRowUnit(const Requirement* r) const { return r != nullptr ? r->reported() : std::numeric_limits<double>::quiet_NaN(); }
+  double referenceOf(ReferenceId translation, ReferenceId rotation, int axis) const {
+    const Reference* r = config_.requirements.reference(axis < 3 ? translation : rotation);
+    return r != nullptr ? r->reported() : std::numeric_limits<double>::quiet_NaN();
+  }
+  bool declares(ReferenceId translation, ReferenceId rotation) const {
+    return config_.requirements.reference(translation) != nullptr || config_.requirements.reference(rotation) != nullptr;
   }
 
   // The plot script: one data block per tested axis (translation first), drawn with `style`.
@@ -219,6 +232,25 @@ class ResolutionJob : public ExperimentJob {
     const double tol = 1e-9;
     t.columns = {{"sources", 0}, {"axis", 0}, {"unit", 0}, {"step", 4, tol}, {"estimated_step", 4, tol},
                  {"minus_3_sigma", 4, tol}, {"plus_3_sigma", 4, tol}, {"rejected_readings", 0}, {"resolved", 0}};
+    const bool referenced = declares(ReferenceId::kResolutionTranslation, ReferenceId::kResolutionRotation);
+    if (referenced) t.columns.push_back({"reference", 2});
+    t.columns.push_back({"required_max", 2});
+    t.columns.push_back({"meets_requirement", 0});
+    // The resolved cell, then the reference (when declared) and the requirement; the verdict: a
+    // resolved step no larger than the requirement shows it is met, a step the rig does not
+    // resolve that is no larger than it shows it is not, a larger step shows neither.
+    const auto extra = [&](int axis) {
+      std::vector<double> v;
+      if (referenced) v.push_back(referenceOf(ReferenceId::kResolutionTranslation, ReferenceId::kResolutionRotation, axis));
+      v.push_back(inRowUnit(requirementOn(Quantity::kResolutionTranslation, Quantity::kResolutionRotation, axis)));
+      return v;
+    };
+    const auto verdictOf = [&](int axis, double step, bool resolved_step) -> std::string {
+      const Requirement* r = requirementOn(Quantity::kResolutionTranslation, Quantity::kResolutionRotation, axis);
+      if (r == nullptr) return kNoRequirement;
+      if (!r->met(step)) return resolved_step ? "not shown: the step is above the requirement" : "no";
+      return resolved_step ? "yes" : "no";
+    };
     Plot steps, errors;
     steps.name = "resolution_steps";
     steps.title = "Readings through the steps (all sources), like Fig. 15";
@@ -274,9 +306,10 @@ class ResolutionJob : public ExperimentJob {
       }
       const StepEstimate e = estimateStep(segments, theoretical, step);
       const bool resolved = e.lower() > 0.0 && std::abs(e.step - step) < 0.5 * step;
-      addRow(t, run, {e.step / unit, e.lower() / unit, e.upper() / unit, double(e.rejected)}, {}, resolved);
+      addResolutionRow(t, run, {e.step / unit, e.lower() / unit, e.upper() / unit, double(e.rejected)}, resolved,
+                       extra(axis), verdictOf(axis, step, resolved));
     }, [&](const ExperimentRun& run, const std::string& why) {
-      addRow(t, run, {nan, nan, nan, nan}, {}, false, why);
+      addResolutionRow(t, run, {nan, nan, nan, nan}, false, extra(run.axis), "-", why);
       if (run.plotted()) {
         steps.data.resize(steps_mark);
         errors.data.resize(errors_mark);
@@ -290,9 +323,12 @@ class ResolutionJob : public ExperimentJob {
               formatNumber(sensor.range / units::kMm) + " mm, noise, ambient vibration and occasional shocks; rotations "
               "from arctan(H/R), eq. 16), cleaned by the 3-sigma rule (eq. 20), step estimated by eq. 27 with the pooled "
               "sigma of eq. 26. A step counts as resolved when its -3 sigma bound is above zero and the estimate is "
-              "within half a step of the command. Paper (section " + paper::kTranslationResolution.section + ", Table 4): " +
-              paper::kTranslationResolution.printed + " um and " + paper::kRotationResolution.printed +
-              " arcsec resolved. The rows with one source off show which source limits the resolution.";
+              "within half a step of the command. The rows with one source off show which source limits the "
+              "resolution. " + requirementsSentence(config_.requirements, {Quantity::kResolutionTranslation,
+                                                                          Quantity::kResolutionRotation}) +
+              (referenced ? " " + referencesSentence(config_.requirements, {ReferenceId::kResolutionTranslation,
+                                                                           ReferenceId::kResolutionRotation})
+                          : std::string());
     steps.script = plotScript("time (s)", "reading from the start", [](int block, const std::string& unit, const std::string&) {
       const std::string b = "'DATA' index " + std::to_string(block);
       return "plot " + b + " using 1:2 with points pt 7 ps 0.25 lt 1 title 'sensor readings', " + b +
@@ -316,13 +352,25 @@ class ResolutionJob : public ExperimentJob {
   }
 
  private:
+  // One row: the measured values, "yes"/"no" for resolved, the reference and the requirement
+  // (`extra`), and the verdict.
+  void addResolutionRow(ResultTable& t, const ExperimentRun& run, std::vector<double> measured, bool resolved,
+                        const std::vector<double>& extra, const std::string& verdict, const std::string& failure = "") const {
+    const std::string problem = failure.empty() ? rangeStatus(run.rig, setup_.sensors) : failure;
+    const double unit = units::poseAxisUnit(run.axis).to_si;
+    std::vector<Cell> cells{Cell::of(run.label), Cell::of(std::string(axisName(run.axis))),
+                            Cell::of(std::string(units::poseAxisUnit(run.axis).name())), Cell::of(run.step / unit)};
+    for (const double v : measured) cells.push_back(Cell::of(problem.empty() ? v : std::numeric_limits<double>::quiet_NaN()));
+    cells.push_back(Cell::of(std::string(problem.empty() ? (resolved ? "yes" : "no") : "-")));
+    for (const double v : extra) cells.push_back(Cell::of(v));
+    cells.push_back(Cell::of(problem.empty() ? verdict : std::string("-")));
+    t.addRow(std::move(cells), problem.empty() ? "ok" : problem);
+  }
+
   int segments_;
 };
 
 // --- repeatability -----------------------------------------------------------------------------
-
-// The paper's bound, ± in the unit of the axis's rows (section 6.4).
-double bound(int axis) { return (axis < 3 ? paper::kTranslationRepeatability : paper::kRotationRepeatability).value; }
 
 class RepeatabilityJob : public ExperimentJob {
  public:
@@ -335,8 +383,26 @@ class RepeatabilityJob : public ExperimentJob {
     t.name = "repeatability";
     t.title = "Bidirectional repeatability (0 -> -S -> 0 -> +S -> 0, repeated)";
     const double tol = 1e-9;
-    t.columns = {{"sources", 0}, {"axis", 0}, {"unit", 0}, {"step", 4, tol}, {"repeatability_plus_minus", 4, tol},
-                 {"paper_plus_minus", 2}, {"within_paper", 0}};
+    t.columns = {{"sources", 0}, {"axis", 0}, {"unit", 0}, {"step", 4, tol}, {"repeatability_plus_minus", 4, tol}};
+    const bool referenced = declares(ReferenceId::kRepeatabilityTranslation, ReferenceId::kRepeatabilityRotation);
+    if (referenced) t.columns.push_back({"reference_plus_minus", 2});
+    t.columns.push_back({"required_plus_minus", 2});
+    t.columns.push_back({"meets_requirement", 0});
+    const auto requirement = [&](int axis) {
+      return requirementOn(Quantity::kRepeatabilityTranslation, Quantity::kRepeatabilityRotation, axis);
+    };
+    const auto bound = [&](int axis) { return inRowUnit(requirement(axis)); };
+    const auto references = [&](int axis) {
+      std::vector<double> v;
+      if (referenced) v.push_back(referenceOf(ReferenceId::kRepeatabilityTranslation, ReferenceId::kRepeatabilityRotation, axis));
+      v.push_back(bound(axis));
+      return v;
+    };
+    const auto verdict = [&](int axis, double measured) -> std::string {
+      const Requirement* r = requirement(axis);
+      if (r == nullptr) return kNoRequirement;
+      return r->met(measured * units::poseAxisUnit(axis).to_si) ? "yes" : "no";
+    };
     Plot plot;
     plot.name = "repeatability";
     plot.title = "Repeatability like Fig. 17: each visit's reading about the mean at its target (all sources)";
@@ -383,9 +449,9 @@ class RepeatabilityJob : public ExperimentJob {
         const auto [lo, hi] = std::minmax_element(readings->begin(), readings->end());
         worst = std::max(worst, 0.5 * (*hi - *lo));
       }
-      addRow(t, run, {worst / unit}, {bound(axis)}, worst / unit <= bound(axis));
+      addRow(t, run, {worst / unit}, references(axis), verdict(axis, worst / unit));
     }, [&](const ExperimentRun& run, const std::string& why) {
-      addRow(t, run, {std::numeric_limits<double>::quiet_NaN()}, {bound(run.axis)}, false, why);
+      addRow(t, run, {std::numeric_limits<double>::quiet_NaN()}, references(run.axis), "-", why);
       if (run.plotted()) {  // an empty block (the other axis keeps its index) and no offsets
         plot.data += "nan nan nan nan\n\n\n";
         const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -393,14 +459,14 @@ class RepeatabilityJob : public ExperimentJob {
       }
     });
     t.notes = "Each cycle visits -S, 0, +S and 0; the repeatability is half the largest spread, over the cycles, of "
-              "the mean reading at -S, at +S, or at 0 reached from either side. Paper (section " +
-              std::string(paper::kTranslationRepeatability.section) + ", Fig. 17): +-" +
-              paper::kTranslationRepeatability.printed + " um and +-" + paper::kRotationRepeatability.printed +
-              " arcsec with steps of " + paper::kRepeatabilityTranslationStep.printed + " mm and " +
-              paper::kRepeatabilityRotationStep.printed + " arcsec.";
+              "the mean reading at -S, at +S, or at 0 reached from either side. " +
+              requirementsSentence(config_.requirements, {Quantity::kRepeatabilityTranslation, Quantity::kRepeatabilityRotation}) +
+              (referenced ? " " + referencesSentence(config_.requirements, {ReferenceId::kRepeatabilityTranslation,
+                                                                           ReferenceId::kRepeatabilityRotation})
+                          : std::string());
     // Fig. 17's panels: each visit's mean reading about the mean at its target, coloured by the
     // target (-S, 0 from below, +S, 0 from above; the commanded targets and each one's mean
-    // offset from the command in the key), and the paper's repeatability bound as a band.
+    // offset from the command in the key), and the repeatability requirement as a band.
     plot.script = plotScript("visit (four per cycle: -S, 0, +S, 0)", "reading minus the mean at its target",
                              [&](int block, const std::string& unit, const std::string&) {
                                const double S = block == 0 ? translation_step_ / kUm : rotation_step_ / kArcsec;
@@ -418,7 +484,9 @@ class RepeatabilityJob : public ExperimentJob {
                                            ? ", mean offset " + formatNumber(offset[std::size_t(k == 3 ? 1 : k)], 3) + " " + unit
                                            : std::string(", not converged")) +
                                       "', ";
-                               return s + formatNumber(b) + " with lines lt 7 dt 2 title 'paper +-" + formatNumber(b) + " " + unit +
+                               // Without a requirement there is no band (and no ", " after the points).
+                               if (!std::isfinite(b)) return s.substr(0, s.size() - 2);
+                               return s + formatNumber(b) + " with lines lt 7 dt 2 title 'required +-" + formatNumber(b) + " " + unit +
                                       "', " + formatNumber(-b) + " with lines lt 7 dt 2 notitle";
                              });
     plot.height = 900;

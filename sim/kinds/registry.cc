@@ -8,7 +8,7 @@ namespace hexbench::sim {
 
 const std::vector<ScenarioKind>& scenarioKinds() {
   static const std::vector<ScenarioKind> kinds = {ikTableKind(),     stiffnessKind(),        workspaceKind(),
-                                                  table3Kind(),      lateralStiffnessKind(), helixKind(),
+                                                  table3Kind(),      movesKind(),            lateralStiffnessKind(), helixKind(),
                                                   elevationSweepKind(), hingeSweepKind(),    resolutionKind(),
                                                   repeatabilityKind(), notchDesignKind(),  modesKind(),
                                                   compensationTableKind(), monteCarloKind()};

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <limits>
 
-#include "common/paper.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "kinematics/stiffness.h"
@@ -26,7 +25,7 @@ class StiffnessJob : public ScenarioJob {
         legs_(legsText(hexapod)),
         pivot_(!hexapod.pivot.isZero()),
         k_leg_(hexapod.legAxialStiffness()), pose_(std::move(pose)),
-        p_PoQ_P_(point) {
+        p_PoQ_P_(point), requirements_(hexapod.requirements) {
     for (int i = 0; i < kinematics::kNumLegs; ++i) actuator_[std::size_t(i)] = hexapod.legActuatorStiffness(i);
   }
 
@@ -40,28 +39,34 @@ class StiffnessJob : public ScenarioJob {
     summary.name = "stiffness";
     summary.title = "Stiffness at the point (analytic, ideal hinges)";
     const double tol = 1e-6;  // N/µm; the analytic figures are deterministic to rounding
-    summary.columns = {{"quantity", 0}, {"hexbench_N_per_um", 3, tol, 1e-9}, {"paper_simulated_N_per_um", 2},
-                       {"paper_measured_N_per_um", 1}};
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    auto row = [&](const char* q, double value, double simulated, double measured) {
-      summary.addRow({Cell::of(q), Cell::of(value / units::kNPerUm), Cell::of(simulated), Cell::of(measured)});
+    summary.columns = {{"quantity", 0}, {"hexbench_N_per_um", 3, tol, 1e-9}};
+    const LateralStiffnessColumns lateral(requirements_);
+    const std::vector<Column> more = lateral.columns();
+    summary.columns.insert(summary.columns.end(), more.begin(), more.end());
+    // The lateral rows carry the references and the requirement; the others have none.
+    auto row = [&](const char* q, double value, int lateral_axis) {
+      std::vector<Cell> cells{Cell::of(q), Cell::of(value / units::kNPerUm)};
+      std::vector<Cell> rest = lateral.cells(requirements_, std::max(lateral_axis, 0), value / units::kNPerUm);
+      if (lateral_axis < 0) {
+        for (Cell& c : rest) c = Cell::of(std::numeric_limits<double>::quiet_NaN());
+        rest.back() = Cell::of(std::string("-"));
+      }
+      cells.insert(cells.end(), rest.begin(), rest.end());
+      summary.addRow(std::move(cells));
     };
-    const double simulated = paper::kSimulatedLateralStiffness.value;
-    row("lateral x, platform free to rotate", s.lateral_x, simulated, paper::kMeasuredLateralStiffnessX.value);
-    row("lateral y, platform free to rotate", s.lateral_y, simulated, paper::kMeasuredLateralStiffnessY.value);
-    row("vertical, platform free to rotate", s.vertical, nan, nan);
-    row("lateral x, rotation held", s.lateral_x_rotation_held, nan, nan);
-    row("lateral y, rotation held", s.lateral_y_rotation_held, nan, nan);
-    row("vertical, rotation held", s.vertical_rotation_held, nan, nan);
+    row("lateral x, platform free to rotate", s.lateral_x, 0);
+    row("lateral y, platform free to rotate", s.lateral_y, 1);
+    row("vertical, platform free to rotate", s.vertical, -1);
+    row("lateral x, rotation held", s.lateral_x_rotation_held, -1);
+    row("lateral y, rotation held", s.lateral_y_rotation_held, -1);
+    row("vertical, rotation held", s.vertical_rotation_held, -1);
     summary.notes = "K = J^T diag(k_leg) J (kinematics/stiffness.h): " + legs_ + ". Left out: the hinges' bending, which stiffens the "
                     "hexapod, and the screws' back-drive through the hinges' torsion, which softens each leg; the "
                     "compliant model (lateral_stiffness) has both, and differs from this figure in either direction "
-                    "with the hinges. " + paperFigures() +
-                    paper::kSimulatedLateralStiffness.printed + " N/um simulated (section " + paper::kSimulatedLateralStiffness.section +
-                    "), " + paper::kMeasuredLateralStiffnessX.printed + " (x) and " +
-                    paper::kMeasuredLateralStiffnessY.printed + " (y) N/um measured (section " +
-                    paper::kMeasuredLateralStiffnessX.section + "); requirement at least " +
-                    paper::kRequiredLateralStiffness.printed + " N/um.";
+                    "with the hinges. The lateral rows are checked against the lateral stiffness requirement. " +
+                    requirementsSentence(requirements_, {Quantity::kLateralStiffness}) +
+                    (referencesSentence(requirements_, kLateralReferences).empty() ? "" : " ") +
+                    referencesSentence(requirements_, kLateralReferences);
     result.tables.push_back(std::move(summary));
 
     const kinematics::Matrix6d K = kinematics::stiffnessMatrix(geometry_, pose, k);
@@ -95,10 +100,9 @@ class StiffnessJob : public ScenarioJob {
     result.tables.push_back(block(false));
     result.tables.push_back(block(true));
     char line[160];
-    std::snprintf(line, sizeof line, "lateral %.2f / %.2f N/um, vertical %.1f N/um (the paper's hexapod, simulated: %s)",
-                  s.lateral_x / units::kNPerUm, s.lateral_y / units::kNPerUm, s.vertical / units::kNPerUm,
-                  paper::kSimulatedLateralStiffness.printed);
-    result.summary = line;
+    std::snprintf(line, sizeof line, "lateral %.2f / %.2f N/um, vertical %.1f N/um", s.lateral_x / units::kNPerUm,
+                  s.lateral_y / units::kNPerUm, s.vertical / units::kNPerUm);
+    result.summary = line + lateralVerdict(requirements_, s.lateral_x / units::kNPerUm, s.lateral_y / units::kNPerUm);
     return result;
   }
   Json inputs() const override {
@@ -128,6 +132,7 @@ class StiffnessJob : public ScenarioJob {
   std::array<double, kinematics::kNumLegs> actuator_{};
   NamedPose pose_;
   Eigen::Vector3d p_PoQ_P_;
+  Requirements requirements_;
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "kinematics/limits.h"
 #include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
 
 namespace hexbench::sim {
@@ -30,8 +31,8 @@ struct GridAxis {
 
 class WorkspaceJob : public ScenarioJob {
  public:
-  WorkspaceJob(kinematics::HexapodGeometry geometry, GridAxis a, GridAxis b, NamedPose fixed)
-      : geometry_(std::move(geometry)), a_(a), b_(b), fixed_(std::move(fixed)) {}
+  WorkspaceJob(kinematics::HexapodGeometry geometry, GridAxis a, GridAxis b, NamedPose fixed, Requirements requirements)
+      : geometry_(std::move(geometry)), a_(a), b_(b), fixed_(std::move(fixed)), requirements_(std::move(requirements)) {}
 
   ResultSet run() const override {
     const double unit_a = units::poseAxisInputUnit(a_.coordinate).to_si, unit_b = units::poseAxisInputUnit(b_.coordinate).to_si;
@@ -94,7 +95,7 @@ class WorkspaceJob : public ScenarioJob {
     summary.name = "workspace_summary";
     summary.title = "Reach along each axis through home";
     summary.columns = {{"coordinate", 0}, {"lowest_reachable", 4, 1e-9, 0}, {"highest_reachable", 4, 1e-9, 0},
-                       {"reachable_points", 0}, {"grid_points", 0}};
+                       {"reachable_points", 0}, {"grid_points", 0}, {"required_reach_plus_minus", 4}, {"meets_requirement", 0}};
     for (const GridAxis* axis : {&a_, &b_}) {
       double lowest = kInfinity, highest = -kInfinity;
       int count = 0;
@@ -107,11 +108,18 @@ class WorkspaceJob : public ScenarioJob {
         highest = std::max(highest, axis->at(i) / unit);
         ++count;
       }
+      const Requirement* r = requirements_.find(axis->coordinate < 3 ? Quantity::kWorkspaceTranslation : Quantity::kWorkspaceRotation,
+                                                LoadCase::kPlatformAlone, axis->coordinate);
+      const double unit = units::poseAxisInputUnit(axis->coordinate).to_si;
       summary.addRow({Cell::of(std::string(axis->key())), Cell::of(lowest), Cell::of(highest), Cell::of(count),
-                      Cell::of(axis->steps)},
+                      Cell::of(axis->steps), Cell::of(r != nullptr ? r->value / unit : std::nan("")),
+                      Cell::of(std::string(r == nullptr ? kNoRequirement : reaches(axis->coordinate, r->value) ? "yes" : "no"))},
                      count == 0 ? "nothing reachable along this axis" : "ok");
     }
-    summary.notes = "Each axis alone, the other grid coordinate at zero (plus the fixed offsets).";
+    summary.notes = "Each axis alone, the other grid coordinate at zero (plus the fixed offsets). The reach requirement is "
+                    "checked on its own, not on the grid: every pose from minus to plus the required reach along the axis "
+                    "(201 poses) within the stroke and the hinge stops. " +
+                    requirementsSentence(requirements_, {Quantity::kWorkspaceTranslation, Quantity::kWorkspaceRotation});
     result.tables.push_back(std::move(summary));
     result.tables.push_back(std::move(points));
     result.plots.push_back(plot(category));
@@ -176,9 +184,21 @@ class WorkspaceJob : public ScenarioJob {
   }
 
  private:
+  // Whether every pose from home − reach to home + reach along `coordinate` (the fixed offsets
+  // added) is within the limits: both ends and 200 steps between, finer than any grid's.
+  bool reaches(int coordinate, double reach) const {
+    for (int i = 0; i <= 200; ++i) {
+      Pose pose = geometry_.homePose() + fixed_.offset;
+      pose[coordinate] += reach * (-1.0 + i / 100.0);
+      if (!kinematics::checkLimits(geometry_, pose).withinLimits()) return false;
+    }
+    return true;
+  }
+
   kinematics::HexapodGeometry geometry_;
   GridAxis a_, b_;
   NamedPose fixed_;
+  Requirements requirements_;
 };
 
 }  // namespace
@@ -212,7 +232,8 @@ ScenarioKind workspaceKind() {
               fixed = readPose(fixed_map, false);
             }
             if (axes.size() != 2) return nullptr;
-            return std::make_unique<WorkspaceJob>(in.context.hexapod.geometry(), axes[0], axes[1], fixed);
+            return std::make_unique<WorkspaceJob>(in.context.hexapod.geometry(), axes[0], axes[1], fixed,
+                                                  in.context.hexapod.requirements);
           }};
 }
 

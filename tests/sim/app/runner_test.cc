@@ -62,8 +62,9 @@ TEST_F(Runner, WritesCsvMarkdownJsonAndPng) {
   ASSERT_TRUE(outcomes[0].ok) << outcomes[0].summary;
   ASSERT_TRUE(outcomes[1].ok) << outcomes[1].summary;
   const fs::path s = dir_ / "out" / "stiffness";
-  EXPECT_EQ(readText(s / "stiffness.csv").rfind("quantity,hexbench_N_per_um,paper_simulated_N_per_um,paper_measured_N_per_um,status\n", 0), 0u);
-  EXPECT_THAT(readText(s / "report.md"), HasSubstr("| lateral x, platform free to rotate | 141.131 | 139.71 | 131.6 | ok |"));
+  EXPECT_EQ(readText(s / "stiffness.csv").rfind("quantity,hexbench_N_per_um,reference_simulated_N_per_um,reference_measured_N_per_um,required_min_N_per_um,"
+                                                    "meets_requirement,status\n", 0), 0u);
+  EXPECT_THAT(readText(s / "report.md"), HasSubstr("| lateral x, platform free to rotate | 141.131 | 139.71 | 131.6 | 80.00 | yes | ok |"));
   // The note names both effects the analytic figure leaves out (with the default hinges the compliant
   // model is softer, 139.70 against 141.13 N/um; with bending at 100 times it is stiffer, 142.66).
   EXPECT_THAT(readText(s / "report.md"), HasSubstr("the hinges' bending, which stiffens the hexapod"));

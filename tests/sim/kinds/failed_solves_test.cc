@@ -56,28 +56,28 @@ TEST_P(FailedSolves, AreEmptyCellsWithAStatusAndACount) {
 INSTANTIATE_TEST_SUITE_P(
     EveryCompliantKind, FailedSolves,
     ::testing::Values(
-        Case{"table3", "{translation_mm: 6, rotation_deg: 0.6}", {"paper_bound_um", "paper_bound_arcsec"}},
+        Case{"table3", "{translation_mm: 6, rotation_deg: 0.6}", {"required_um", "required_arcsec", "safety_factor_at_stop", "required_min_safety_factor"}},
         Case{"lateral_stiffness", "{max_force_N: 1000, steps: 1, payload: on}",
-             {"force_N", "paper_simulated_N_per_um", "paper_measured_N_per_um", "analytic_ideal_hinges_N_per_um",
-              "paper_um"}},
+             {"force_N", "reference_simulated_N_per_um", "reference_measured_N_per_um", "analytic_ideal_hinges_N_per_um",
+              "required_min_N_per_um"}},
         Case{"helix", "{steps: 100}", {"t", "x_mm", "y_mm", "z_mm"}},
         Case{"elevation_sweep", "{step_deg: 45}", {"elevation_deg"}},
         Case{"hinge_sweep",
              "{sweep: [{stiffness: bending, from_factor: 0.5, to_factor: 2}], points: 2, spacing: log, payload: both, "
              "translation_mm: 6, rotation_deg: 0.6}",
-             {"factor", "value_Nm_per_rad", "value_N_per_m", "bound"}},
+             {"factor", "value_Nm_per_rad", "value_N_per_m", "requirement", "safety_factor_at_stop"}},
         Case{"resolution",
              "{translation_axis: x, rotation_axis: gamma, translation_step_um: 0.3, rotation_step_arcsec: 0.5, "
              "segments: 2, sample_time_s: 0.1, settle_time_s: 1, sensors: {resolution_um: 0.03, linear_error_ratio: 3e-4, "
              "range_mm: 2, noise_um: 0.01, sample_rate_Hz: 100, gross_error_probability: 0.002, gross_error_um: 1, "
              "rotation_lever_mm: 300, vibration_um: 0.02, thermal_drift_K_per_s: 1e-5, thermal_gradient_ratio: 0.5}}",
-             {"step"}},
+             {"step", "reference", "required_max"}},
         Case{"repeatability",
              "{translation_axis: x, rotation_axis: gamma, translation_step_mm: 0.5, rotation_step_arcsec: 1250, "
              "cycles: 2, sample_time_s: 0.1, settle_time_s: 1, sensors: {resolution_um: 0.03, linear_error_ratio: 3e-4, "
              "range_mm: 2, noise_um: 0.01, sample_rate_Hz: 100, gross_error_probability: 0.002, gross_error_um: 1, "
              "rotation_lever_mm: 150, vibration_um: 0.02, thermal_drift_K_per_s: 1e-5, thermal_gradient_ratio: 0.5}}",
-             {"step", "paper_plus_minus"}}),
+             {"step", "reference_plus_minus", "required_plus_minus"}}),
     [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.kind); });
 
 }  // namespace

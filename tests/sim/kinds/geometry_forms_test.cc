@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include <cmath>
 #include <cstdio>
@@ -26,6 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 const fs::path kScenarios = fs::path(HEXBENCH_SOURCE_DIR) / "scenarios";
 
 std::string number(double value) {
@@ -225,21 +227,30 @@ TEST(GeometryForms, APivotIsThePointWhosePoseIsCommanded) {
   EXPECT_NEAR(at_c.vertical / at_p.vertical, 1.0, 1e-12);
 }
 
-// Which hexapod file is the paper's is not the code's to guess (an edited hexapod.yaml would
-// silently change the reports): every hexapod's summary quotes the paper's figures as the
-// paper's own hexapod's, the default one's and another's alike.
-TEST(GeometryForms, ThePapersFiguresAreQuotedAsThePapersHexapodsForEveryHexapod) {
+// Requirements and references are the hexapod file's (issue 25): the default hexapod's verdicts
+// quote the paper's figures with their sections; a hexapod that declares none (the asymmetric
+// example) gets no pass or fail and no published figure anywhere in its results.
+TEST(GeometryForms, VerdictsAndReferencesComeFromTheHexapodsOwnFile) {
   const std::string asymmetric = (kScenarios / "examples" / "asymmetric_hexapod.yaml").string();
-  for (const char* name : {"stiffness.yaml", "lateral_stiffness.yaml", "table3.yaml"}) {
+  for (const char* name : {"stiffness.yaml", "lateral_stiffness.yaml", "table3.yaml", "repeatability.yaml"}) {
     const fs::path file = kScenarios / name;
     const ResultSet own = loadScenario(file.string()).job->run();
     const ResultSet other = loadScenario(file.string(), asymmetric).job->run();
-    for (const ResultSet* r : {&own, &other}) {
-      EXPECT_THAT(r->summary, ::testing::AnyOf(HasSubstr("the paper's hexapod"), HasSubstr("the bounds the paper set its hexapod")))
-          << name;
-      EXPECT_THAT(r->summary, ::testing::Not(HasSubstr("(paper:"))) << name;
-      for (const ResultTable& t : r->tables) EXPECT_THAT(t.notes, ::testing::Not(HasSubstr("calibrated default hexapod"))) << name;
+    std::string own_text = own.summary, other_text = other.summary;
+    for (const ResultTable& t : own.tables) own_text += t.notes;
+    for (const ResultTable& t : other.tables) {
+      other_text += t.notes;
+      for (const Column& c : t.columns) EXPECT_THAT(c.name, Not(HasSubstr("reference"))) << name << " " << t.name;
+      for (const char* verdict : {"meets_requirement", "meets_requirements"}) {
+        if (std::none_of(t.columns.begin(), t.columns.end(), [&](const Column& c) { return c.name == verdict; })) continue;
+        for (std::size_t r = 0; r < t.rows.size(); ++r)
+          EXPECT_THAT(t.cell(r, verdict).text, ::testing::AnyOf(std::string(kNoRequirement), std::string("-")))
+              << name << " " << t.name << " row " << r;
+      }
     }
+    EXPECT_THAT(own_text, HasSubstr("paper section")) << name;
+    EXPECT_THAT(other_text, HasSubstr(kNoRequirement)) << name;
+    for (const char* figure : {"paper", "139.71", "131.6", "133.0"}) EXPECT_THAT(other_text, Not(HasSubstr(figure))) << name;
   }
   // A payload is named by its own mass.
   HexapodConfig heavier = loadHexapodConfig((kScenarios / "hexapod.yaml").string());

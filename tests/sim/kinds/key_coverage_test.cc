@@ -55,7 +55,7 @@ void collect(const YAML::Node& map, std::vector<std::string> keys, std::vector<N
     std::string reason;
     if (value.IsMap() && value["value"]) {
       reason = value["assumption"] ? value["assumption"].Scalar() : "";
-      value = value["value"];
+      value.reset(value["value"]);  // (an assignment would replace the wrapper in the tree)
     }
     std::string path;
     for (const std::string& k : here) path += (path.empty() ? "" : ".") + k;

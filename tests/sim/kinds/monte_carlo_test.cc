@@ -100,7 +100,7 @@ TEST(MonteCarlo, TheNominalIsWhatTheTable3KindComputes) {
     expected.push_back({load + "max_parasitic_translation_um", worst(loaded, false, "parasitic_um")});
   }
   double safety = 1e300;
-  for (std::size_t row = 0; row < table3.rows.size(); ++row) safety = std::min(safety, table3.cell(row, "min_safety_factor").number);
+  for (std::size_t row = 0; row < table3.rows.size(); ++row) safety = std::min(safety, table3.cell(row, "min_safety_factor_at_pose").number);
   double largest = 0.0;
   for (const Expected& e : expected) largest = std::max(largest, std::abs(summary.cell(row_of(e.metric), "nominal").number - e.value));
   std::printf("nominal through the joints form vs table3: largest difference %.3g um or arcsec\n", largest);
@@ -112,7 +112,7 @@ TEST(MonteCarlo, TheNominalIsWhatTheTable3KindComputes) {
     // No spread: every sample is the nominal.
     EXPECT_NEAR(summary.cell(row_of(e.metric), "worst").number, e.value, 1e-9) << e.metric;
   }
-  const std::size_t safety_row = row_of("min_safety_factor");
+  const std::size_t safety_row = row_of("min_safety_factor_at_moves");
   EXPECT_NEAR(summary.cell(safety_row, "nominal").number, safety, 1e-9);
 }
 
@@ -193,7 +193,7 @@ TEST(MonteCarlo, SolvesThatFailAreNeverNumbers) {
   const ResultTable& summary = r.table("summary");
   for (std::size_t m = 0; m < summary.rows.size(); ++m) {
     EXPECT_THAT(summary.status[m], HasSubstr("no sample ok; nominal hexapod: "));
-    for (const char* statistic : {"nominal", "mean", "p95", "worst", "within_bound_percent"})
+    for (const char* statistic : {"nominal", "mean", "p95", "worst", "within_requirement_percent"})
       EXPECT_TRUE(std::isnan(summary.cell(m, statistic).number)) << summary.cell(m, "metric").text << " " << statistic;
   }
   EXPECT_THAT(r.summary, HasSubstr("3 samples, 3 not ok (3 not converged)"));

@@ -41,11 +41,12 @@ TEST(Table3Explained, SplitsEveryErrorIntoSagAtHomeAndTheMove) {
     ASSERT_TRUE(std::isfinite(error)) << i;
     EXPECT_LE(error, home + move + 1e-12) << i;
     EXPECT_GE(error, std::abs(home - move) - 1e-12) << i;
-    const double bound_e = t.cell(i, translation ? "paper_bound_um" : "paper_bound_arcsec").number;
-    const double bound_p = t.cell(i, translation ? "paper_bound_arcsec" : "paper_bound_um").number;
-    EXPECT_EQ(t.cell(i, "within_from_sagged_home").text, move < bound_e && parasitic_move < bound_p ? "yes" : "no") << i;
-    const bool within = error < bound_e && parasitic < bound_p;
-    EXPECT_EQ(t.cell(i, "within_paper_bounds").text, within ? "yes" : "no") << i;
+    const double bound_e = t.cell(i, translation ? "required_um" : "required_arcsec").number;
+    const double bound_p = t.cell(i, translation ? "required_arcsec" : "required_um").number;
+    EXPECT_EQ(t.cell(i, "meets_from_sagged_home").text, move <= bound_e && parasitic_move <= bound_p ? "yes" : "no") << i;
+    // (The default hexapod's safety factors at the moves are all above its requirement.)
+    const bool within = error <= bound_e && parasitic <= bound_p;
+    EXPECT_EQ(t.cell(i, "meets_requirements").text, within ? "yes" : "no") << i;
     const std::string& why = t.cell(i, "why").text;
     EXPECT_EQ(why.empty(), within) << i << ": " << why;
     if (!within) {
@@ -58,11 +59,11 @@ TEST(Table3Explained, SplitsEveryErrorIntoSagAtHomeAndTheMove) {
   // every one of them is the sag's: measured from the sagged home, all twelve are within.
   const ResultTable& table3 = r.table("table3");
   int outside_table3 = 0;
-  for (std::size_t i = 0; i < table3.rows.size(); ++i) outside_table3 += table3.cell(i, "within_paper_bounds").text == "no";
+  for (std::size_t i = 0; i < table3.rows.size(); ++i) outside_table3 += table3.cell(i, "meets_requirements").text == "no";
   EXPECT_GT(outside, 0);
   EXPECT_EQ(outside, outside_table3);
-  EXPECT_THAT(r.summary, HasSubstr(std::to_string(12 - outside) + " of 12 converged moves within"));
-  EXPECT_THAT(r.summary, HasSubstr("12 of 12 within the bounds measured from the sagged home"));
+  EXPECT_THAT(r.summary, HasSubstr(std::to_string(12 - outside) + " of 12 converged moves meet this hexapod's requirements"));
+  EXPECT_THAT(r.summary, HasSubstr("12 of 12 meet them measured from the sagged home"));
 }
 
 // The floor, built another way: the trace of the translational block of the analytic K
@@ -107,9 +108,13 @@ TEST(Table3Explained, NoGeometryBeatsTheSagFloor) {
     EXPECT_GT(sag, floor_um) << hexapod;
     // The note prints the floor the test computed (the same push, the same legs).
     EXPECT_THAT(t.notes, HasSubstr("sags at least " + formatNumber(floor_um, 4) + " um"));
-    // The paper's own figures are quoted for every hexapod.
-    EXPECT_THAT(t.notes, HasSubstr("against the paper's < 17.20 um"));
+    // A reference's lateral stiffness is quoted only for a hexapod whose file declares it.
+    const bool declared = h.requirements.reference(ReferenceId::kLateralStiffnessSimulated) != nullptr;
+    EXPECT_EQ(t.notes.find("with the reference's 139.71 N/um (paper section 5, simulated)") != std::string::npos, declared)
+        << hexapod;
     if (hexapod == kScenarios + "hexapod.yaml") {
+      EXPECT_TRUE(declared);
+      EXPECT_THAT(t.notes, HasSubstr("against the requirement of 17.2 um on the z moves with the payload"));
       EXPECT_LT(sag, 1.01 * floor_um);  // the default hexapod is near the floor (0.17 % above)
     }
   }
