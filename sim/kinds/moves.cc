@@ -350,7 +350,8 @@ class MovesJob : public ScenarioJob {
     Plot p;
     p.name = plan_.prefix;
     p.title = (plan_.prefix == "table3" ? std::string("Table 3") : std::string("The moves")) +
-              " with the passive-spiral correction: each move's error and parasitic against the requirements";
+              " with the passive-spiral correction: each move's error and parasitic against the requirements" +
+              (severalElevations() ? " (elevation " + formatNumber(plan_.elevations.front() / kDeg) + " deg, the first)" : "");
     const std::size_t n = plan_.moves.size();
     const bool bars = n <= kMaxBars && !plan_.trajectory;
     p.width = bars ? 1300 : 1500;

@@ -7,6 +7,7 @@ hexbench_add_test(sim_kinds_test
     geometry_forms_test.cc
     hinge_sweep_test.cc
     modes_test.cc
+    moves_test.cc
     scenario_test.cc
     table3_moves_test.cc
     table3_test.cc

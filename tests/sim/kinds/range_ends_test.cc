@@ -45,6 +45,7 @@ const Probe kProbes[] = {
     {"stiffness", "stiffness.yaml", "{}", true},
     {"workspace", "workspace_xy.yaml", "{grid: {x_mm: {from: -1, to: 1, steps: 2}, y_mm: {from: -1, to: 1, steps: 2}}}", true},
     {"table3", "table3.yaml", "{}", true},
+    {"moves", "moves.yaml", "{elevation_deg: 90, payload: off, commands: [rigid]}", false},
     {"lateral_stiffness", "lateral_stiffness.yaml", "{steps: 2}", true},
     {"helix", "helix.yaml", "{steps: 100}", false},
     {"elevation_sweep", "elevation_sweep.yaml", "{step_deg: 45}", false},

@@ -1,0 +1,190 @@
+// The moves kind (issue 25): poses from a list, +- single-axis moves, a grid, a CSV file and a
+// trajectory; each move's reached pose checked against a direct solve of the model, table3 as its
+// preset, and the problems of bad input said where they are.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "common/config_error.h"
+#include "common/files.h"
+#include "common/units.h"
+#include "sim/config/hexapod_reader.h"
+#include "sim/kinds/scenario.h"
+#include "sim/kinds/table3_moves.h"
+
+namespace hexbench::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+const fs::path kScenarios = fs::path(HEXBENCH_SOURCE_DIR) / "scenarios";
+
+class Moves : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("hexbench_moves_test_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A moves scenario beside its CSV files, on the default hexapod.
+  Scenario scenario(const std::string& parameters) const {
+    const std::string text = "schema_version: 1\nkind: moves\nhexapod: " + (kScenarios / "hexapod.yaml").string() +
+                             "\nparameters:\n" + parameters;
+    return parseScenario(text, (dir_ / "moves.yaml").string());
+  }
+  std::string problemsOf(const std::string& parameters) const {
+    try {
+      (void)scenario(parameters);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  void write(const std::string& name, const std::string& text) const { writeFileAtomically((dir_ / name).string(), text); }
+
+  fs::path dir_;
+};
+
+// Each row's error is the model's own: the same command solved directly (one move per
+// workspace, cold) gives the same pose to the solver's tolerance.
+TEST_F(Moves, EachRowIsWhatTheModelReachesForItsCommand) {
+  const Scenario s = scenario(
+      "  poses: [{name: combined, x_mm: 1.5, y_mm: -0.5, alpha_deg: 0.1, gamma_deg: -0.2}]\n"
+      "  plus_minus: {translation_mm: 2, rotation_deg: 0.2, axes: [z, beta]}\n"
+      "  elevation_deg: [90, 30]\n"
+      "  payload: on\n"
+      "  commands: [rigid]\n");
+  const ResultSet r = s.job->run();
+  const ResultTable& t = r.table("moves");
+  ASSERT_EQ(t.rows.size(), 2u * 5u);  // two elevations, five moves
+  const HexapodConfig& h = s.context.hexapod;
+  std::size_t row = 0;
+  double largest = 0.0;
+  for (const double elevation : {90.0, 30.0}) {
+    ModelOptions options;
+    options.elevation = elevation * units::kDeg;
+    const CompliantModel model(h, options);
+    for (const char* label : {"combined", "z 2 mm", "z -2 mm", "beta 0.2 deg", "beta -0.2 deg"}) {
+      EXPECT_EQ(t.cell(row, "move").text, label);
+      EXPECT_DOUBLE_EQ(t.cell(row, "elevation_deg").number, elevation);
+      kinematics::Vector6d offset = kinematics::Vector6d::Zero();
+      if (std::string(label) == "combined") offset << 1.5e-3, -0.5e-3, 0, 0.1 * units::kDeg, 0, -0.2 * units::kDeg;
+      else offset[std::string(label)[0] == 'z' ? 2 : 4] = (std::string(label).find('-') != std::string::npos ? -1 : 1) *
+                                                           (std::string(label)[0] == 'z' ? 2e-3 : 0.2 * units::kDeg);
+      ModelWorkspace workspace(model);
+      const kinematics::Pose desired = model.geometry().homePose() + offset;
+      const StaticSolution direct = workspace.solve(model.motorAngles(desired, true), desired);
+      ASSERT_TRUE(direct.converged());
+      const kinematics::Vector6d e = kinematics::poseError(direct.pose, desired);
+      const char* columns[6] = {"dx_um", "dy_um", "dz_um", "dalpha_arcsec", "dbeta_arcsec", "dgamma_arcsec"};
+      for (int k = 0; k < 6; ++k)
+        largest = std::max(largest, std::abs(t.cell(row, columns[k]).number - e[k] / units::poseAxisUnit(k).to_si));
+      // The verdict is checkMove's on the same error.
+      EXPECT_EQ(t.cell(row, "meets_requirements").text,
+                checkMove(h.requirements, LoadCase::kWithPayload, offset, e, t.cell(row, "min_safety_factor_at_pose").number).text())
+          << label;
+      ++row;
+    }
+  }
+  // Measured 1.2e-10 um or arcsec (the solver's 1e-12 m steps, and the kind's Jacobian carried
+  // from the move before against a cold one); 2e-9 is about ten times that.
+  std::printf("moves against direct solves: largest difference %.3g um or arcsec\n", largest);
+  EXPECT_LT(largest, 2e-9);
+  // Only the command asked for is tabulated; the explanation comes with the rigid command.
+  EXPECT_NO_THROW((void)r.table("moves_explained"));
+  EXPECT_THROW((void)r.table("moves_compensated"), std::logic_error);
+}
+
+// table3 is the preset: the same six moves through the moves kind give the same tables.
+TEST_F(Moves, Table3IsThePresetOfTheSameCode) {
+  const ResultSet preset = loadScenario((kScenarios / "table3.yaml").string()).job->run();
+  const ResultSet general = scenario(
+      "  poses: [{name: x 6 mm, x_mm: 6}, {name: y 6 mm, y_mm: 6}, {name: z 6 mm, z_mm: 6},\n"
+      "          {name: alpha 0.6 deg, alpha_deg: 0.6}, {name: beta 0.6 deg, beta_deg: 0.6},\n"
+      "          {name: gamma 0.6 deg, gamma_deg: 0.6}]\n").job->run();
+  for (const char* name : {"", "_without_spiral_correction", "_compensated", "_explained"}) {
+    const ResultTable& a = preset.table(std::string("table3") + name);
+    const ResultTable& b = general.table(std::string("moves") + name);
+    EXPECT_EQ(toCsv(a), toCsv(b)) << name;
+  }
+}
+
+TEST_F(Moves, PosesFromACsvFileInAnyUnitOfTheirAxis) {
+  write("pointing.csv",
+        "# exported by the pointing model\n"
+        "name, x_um, z_mm, beta_arcsec, gamma_deg\n"
+        "el 80, 500, 0.25, 360, 0\n"
+        "\n"
+        ",-500,0,0,0.1\n");
+  const Scenario s = scenario("  csv: pointing.csv\n  payload: off\n  commands: [rigid]\n");
+  const Json moves = s.job->inputs()["moves"];
+  ASSERT_EQ(moves.size(), 2u);
+  EXPECT_EQ(moves[0]["name"], "el 80");
+  EXPECT_DOUBLE_EQ(moves[0]["x_mm"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(moves[0]["z_mm"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(moves[0]["beta_deg"].get<double>(), 0.1);
+  EXPECT_EQ(moves[1]["name"], "line 5");  // a pose without a name is named by its line
+  EXPECT_DOUBLE_EQ(moves[1]["gamma_deg"].get<double>(), 0.1);
+  EXPECT_EQ(s.job->run().table("moves").rows.size(), 2u);
+}
+
+TEST_F(Moves, ABadCsvIsSaidAtItsLineAndColumn) {
+  write("bad.csv", "x_mm,height_mm,alpha_deg\n1,2,3\n");
+  EXPECT_THAT(problemsOf("  csv: bad.csv\n"), HasSubstr("bad.csv:1:6: header = height_mm: is not a pose column"));
+  write("bad.csv", "x_mm,alpha_deg\n1,abc\n2\n");
+  const std::string p = problemsOf("  csv: bad.csv\n");
+  EXPECT_THAT(p, HasSubstr("bad.csv:2:3: alpha_deg = abc: must be a number within 180 deg of home"));
+  EXPECT_THAT(p, HasSubstr("bad.csv:3:1: line 3: has 1 cells; the header names 2 columns"));
+  EXPECT_THAT(problemsOf("  csv: missing.csv\n"), HasSubstr("missing.csv"));
+  // A pose beyond the hexapod's limits is refused before anything runs.
+  write("far.csv", "z_mm\n50\n");
+  EXPECT_THAT(problemsOf("  csv: far.csv\n"), HasSubstr("the move 'line 2' is outside the hexapod's limits"));
+}
+
+TEST_F(Moves, AGridIsEveryCombinationTheFirstAxisSlowest) {
+  const Scenario s = scenario("  grid: {x_mm: {from: -1, to: 1, points: 3}, gamma_deg: {from: 0, to: 0.2, points: 2}}\n"
+                              "  payload: off\n  commands: [rigid]\n");
+  const Json moves = s.job->inputs()["moves"];
+  ASSERT_EQ(moves.size(), 6u);
+  EXPECT_EQ(moves[0]["name"], "x -1 mm");
+  EXPECT_EQ(moves[1]["name"], "x -1 mm, gamma 0.2 deg");
+  EXPECT_EQ(moves[2]["name"], "home");
+  EXPECT_EQ(moves[5]["name"], "x 1 mm, gamma 0.2 deg");
+}
+
+TEST_F(Moves, ATrajectoryIsItsWaypointsWithStepsBetween) {
+  const Scenario s = scenario("  trajectory:\n    poses: [{name: a}, {name: b, x_mm: 1, alpha_deg: 0.4}]\n"
+                              "    steps_between: 3\n  payload: off\n  commands: [rigid]\n");
+  const Json moves = s.job->inputs()["moves"];
+  ASSERT_EQ(moves.size(), 5u);
+  EXPECT_DOUBLE_EQ(moves[2]["x_mm"].get<double>(), 0.5);
+  EXPECT_NEAR(moves[1]["alpha_deg"].get<double>(), 0.1, 1e-15);
+  EXPECT_TRUE(s.job->inputs()["trajectory"].get<bool>());
+  EXPECT_THAT(problemsOf("  trajectory: {poses: [{name: a}]}\n  poses: [{name: b}]\n"),
+              HasSubstr("a trajectory is a sequence of its own"));
+  EXPECT_THAT(problemsOf("  payload: on\n"), HasSubstr("gives no moves"));
+}
+
+// On a hexapod without requirements every row says so, and the summary too.
+TEST_F(Moves, AHexapodWithoutRequirementsGetsNoVerdict) {
+  const std::string text = "schema_version: 1\nkind: moves\nhexapod: " +
+                           (kScenarios / "examples" / "asymmetric_hexapod.yaml").string() +
+                           "\nparameters:\n  plus_minus: {translation_mm: 1, rotation_deg: 0.1}\n  commands: [rigid]\n";
+  const ResultSet r = parseScenario(text, (dir_ / "m.yaml").string()).job->run();
+  const ResultTable& t = r.table("moves");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    EXPECT_EQ(t.cell(i, "meets_requirements").text, kNoRequirement);
+    EXPECT_TRUE(std::isnan(t.cell(i, "required_um").number));
+  }
+  EXPECT_THAT(r.summary, HasSubstr(kNoRequirement));
+  EXPECT_THAT(r.table("moves_explained").notes, ::testing::Not(HasSubstr("reference")));
+}
+
+}  // namespace
+}  // namespace hexbench::sim
