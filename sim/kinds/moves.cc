@@ -146,28 +146,28 @@ class MovesJob : public ScenarioJob {
     t.title = variant == Variant::kSpiral     ? what + " with the passive-spiral correction"
               : variant == Variant::kNoSpiral ? "The same moves commanded without the passive-spiral correction"
                                               : "The same moves compensated for the structure's compliance";
-    // Tolerances, about ten times the residual a tighter re-solve measures (--update-golden): the
-    // rigid commands' errors move by at most 2e-10 um and 7e-11 arcsec (the last printed digit),
-    // so 2e-9. A compensated residual is only known to within the compensation's own tolerance (1
-    // nm, 0.001 arcsec) and its low digits follow the Newton path: measured dx 2.4e-5, dy 6.7e-6,
-    // dz 1.2e-5 um; dalpha 2.0e-6, dbeta 1.5e-6, dgamma 3.0e-7, error 5.4e-9 arcsec.
+    // Tolerances, about ten times the residual a tighter re-solve measures (--update-golden) over
+    // the default suite's table3 and moves: the rigid commands' errors move by at most 2e-10 um and
+    // 7e-11 arcsec (the last printed digit), so 2e-9; their safety factors by 7e-10. A compensated
+    // residual is only known to within the compensation's own tolerance (1 nm, 0.001 arcsec) and
+    // its low digits follow the Newton path: measured dx 2.4e-5, dy 6.7e-6, dz 4.1e-5 um; dalpha
+    // 2.0e-6, dbeta 5.8e-6, dgamma 2.4e-6, error 1.6e-6 arcsec; safety factor 2.2e-7.
     const bool compensated = variant == Variant::kCompensated;
     const auto tol = [&](double compensated_tolerance) { return compensated ? compensated_tolerance : 2e-9; };
     t.columns = startColumns();
     const std::vector<Column> rest = {{"dx_um", 4, tol(5e-4)},
                                       {"dy_um", 4, tol(1e-4)},
-                                      {"dz_um", 4, tol(2e-4)},
+                                      {"dz_um", 4, tol(5e-4)},
                                       {"dalpha_arcsec", 4, tol(5e-5)},
-                                      {"dbeta_arcsec", 4, tol(2e-5)},
-                                      {"dgamma_arcsec", 4, tol(5e-6)},
+                                      {"dbeta_arcsec", 4, tol(5e-5)},
+                                      {"dgamma_arcsec", 4, tol(2e-5)},
                                       {"error_um", 4, tol(5e-4)},
-                                      {"error_arcsec", 4, tol(1e-7)},
-                                      {"parasitic_um", 4, tol(2e-4)},
-                                      {"parasitic_arcsec", 4, tol(5e-6)},
+                                      {"error_arcsec", 4, tol(2e-5)},
+                                      {"parasitic_um", 4, tol(5e-4)},
+                                      {"parasitic_arcsec", 4, tol(2e-5)},
                                       {"required_um", 2},
                                       {"required_arcsec", 2},
-                                      // Measured 1e-10 (2e-8 compensated).
-                                      {"min_safety_factor_at_pose", 3, compensated ? 2e-7 : 1e-9},
+                                      {"min_safety_factor_at_pose", 3, compensated ? 2e-6 : 1e-8},
                                       {"safety_factor_at_stop", 3, 1e-12, 1e-12},
                                       {"required_min_safety_factor", 2},
                                       {"meets_requirements", 0}};
