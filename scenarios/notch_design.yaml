@@ -3,11 +3,11 @@ schema_version: 1
 kind: notch_design
 description: >-
   Circular-notch hinge (Paros & Weisbord 1965) with the hexapod file's bending and axial
-  stiffness, stress checked at the 2.5 deg stop against yield / 1.4, in 17-4 PH and Ti-6Al-4V.
+  stiffness, stress checked at the stop against yield over the required safety factor, in 17-4 PH and Ti-6Al-4V.
 hexapod: hexapod.yaml
 parameters:
-  # bending_stiffness_Nm_per_rad, axial_stiffness_N_per_m, stop_angle_deg and
-  # required_safety_factor default to the hexapod file's hinge and the paper's 1.4.
+  # bending_stiffness_Nm_per_rad, axial_stiffness_N_per_m and stop_angle_deg default to the
+  # hexapod file's hinge, required_safety_factor to its requirements.hinge_safety_factor_min.
   radius_min_mm: 1
   radius_max_mm: 50
   thickness_min_mm: 0.2

@@ -10,6 +10,7 @@ add_custom_target(hexbench_build_info
 
 add_library(hexbench_sim_app
   build_info.cc
+  hexapod_template.cc
   result_folder.cc
   runner.cc
   shards.cc)
@@ -27,6 +28,7 @@ add_library(hexbench_commands STATIC
   commands/command_support.cc
   commands/compare_command.cc
   commands/fk_command.cc
+  commands/init_command.cc
   commands/ik_command.cc
   commands/list_command.cc
   commands/merge_command.cc

@@ -54,7 +54,14 @@ std::string reportDescription(const Scenario& scenario) {
           : "Poses are those of the pivot C, at [" + formatNumber(hexapod.pivot.x() / units::kMm) + ", " +
                 formatNumber(hexapod.pivot.y() / units::kMm) + ", " + formatNumber(hexapod.pivot.z() / units::kMm) +
                 "] mm in P, with P's axes; rotations turn about it.";
-  return scenario.context.description + "\n\n" + point;
+  const std::string which = hexapod.source == scenario.context.source ? "the scenario's own (inline)" : hexapod.source;
+  std::string text = scenario.context.description + "\n\n" + point + " Hexapod: " + which + ".";
+  if (!hexapod.inherited.empty()) {
+    text += "\n\nAssumptions inherited from the default hexapod (this hexapod changes its geometry or hinges but keeps "
+            "these values, which were calibrated for the hexapod it includes):";
+    for (const Assumption& a : hexapod.inherited) text += "\n- " + a.key + ": " + a.reason;
+  }
+  return text;
 }
 
 std::string plotHeading(const Scenario& scenario) {

@@ -137,6 +137,10 @@ struct HexapodConfig {
   /// m, resolution of the magnetic scale, an absolute leg-length reading; 0 = no scale.
   double magnetic_scale_resolution = 0.0;
   std::vector<Assumption> assumptions;  // values marked as assumptions, with their reasons
+  /// Values an including file keeps from the file it includes although they were calibrated for
+  /// that file's hexapod (its hinge's stress and section, torsion and shear, the bodies, the
+  /// calibrated height) while it changes the geometry or the hinges: reports list them.
+  std::vector<Assumption> inherited;
   /// What the file declares this hexapod must meet, and the published figures it compares with.
   Requirements requirements;
 

@@ -84,6 +84,17 @@ void rejectKeys(YamlDocument& document, YamlMap& map, const std::vector<std::str
   }
 }
 
+// An including file's own form replaces an included file's other form: when a key of `form`
+// is written in the document's own file, the keys of `others` that came from an included file are
+// set aside (a joints-form hexapod can include the symmetric default without removing its keys).
+void replaceIncludedForm(const YamlDocument& document, YamlMap& map, const std::vector<std::string>& form,
+                         const std::vector<std::string>& others) {
+  const auto own = [&](const std::string& key) { return document.fileOf(map.pathOf(key)) == document.file(); };
+  if (std::none_of(form.begin(), form.end(), [&](const std::string& k) { return map.has(k) && own(k); })) return;
+  for (const std::string& key : others)
+    if (map.has(key) && !own(key)) map.setAside(key);
+}
+
 // `notch:` — two alike orthogonal circular notches (hinge_model/notch_flexure.h).
 hinge::CircularNotch readNotch(YamlMap map) {
   hinge::CircularNotch n;
@@ -255,6 +266,16 @@ std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMa
 // its inputs (readLegs).
 std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map, HingeInputs& in) {
   const std::size_t problems_before = document.problems().size();
+  // The including file's form of the stiffness replaces an included one's (a notch its stiffness
+  // and stress keys; a matrix or the four values a notch or each other).
+  std::vector<std::string> not_notch = kStiffnessKeys;
+  not_notch.push_back("stiffness_matrix_SI");
+  not_notch.insert(not_notch.end(), kStressKeys.begin(), kStressKeys.end());
+  std::vector<std::string> not_matrix = kStiffnessKeys;
+  not_matrix.push_back("notch");
+  replaceIncludedForm(document, map, {"notch"}, not_notch);
+  replaceIncludedForm(document, map, {"stiffness_matrix_SI"}, not_matrix);
+  replaceIncludedForm(document, map, kStiffnessKeys, {"stiffness_matrix_SI", "notch"});
   readHingeInputs(document, map, in, false);
   if (!map.usable() || document.problems().size() != problems_before) return std::nullopt;
   return buildHinge(document, map, in);
@@ -304,12 +325,14 @@ const std::vector<std::string> kSymmetricKeys = {"base_radius_mm",           "pl
 
 void readGeometry(YamlDocument& document, YamlMap& geometry, HexapodConfig& c) {
   if (!geometry.usable()) return;
+  replaceIncludedForm(document, geometry, {"joints"}, kSymmetricKeys);
+  replaceIncludedForm(document, geometry, kSymmetricKeys, {"joints"});
   bool symmetric = false;
   for (const std::string& key : kSymmetricKeys) symmetric = symmetric || geometry.has(key);
   if (geometry.has("joints")) {
     rejectKeys(document, geometry, kSymmetricKeys,
-               "give the geometry either as joints or as the symmetric layout, not both (an override removes the "
-               "included form's keys with ~)");
+               "give the geometry either as joints or as the symmetric layout, not both (a file that includes "
+               "another replaces the included form with its own)");
     YamlMap joints = geometry.map("joints");
     const Range length = kPosition_mm;
     const Range component = Range::physical(-1e6, 1e6, "an axis direction, any length up to 1e6 (it is normalised)");
@@ -487,6 +510,62 @@ void addGeometryProblem(YamlDocument& document, YamlMap& geometry, YamlMap& actu
   }
 }
 
+// The values a hexapod file calibrates for its own hexapod, and what they were calibrated for.
+struct Calibrated {
+  const char* section;
+  const char* key;
+  const char* why;
+};
+const Calibrated kCalibrated[] = {
+    {"hinge", "stress_at_limit_MPa", "the stress at the stop of the included file's hinge (its FEA)"},
+    {"hinge", "throat_area_mm2", "the throat of the included file's hinge"},
+    {"hinge", "torsion_section_modulus_mm3", "the throat of the included file's hinge"},
+    {"hinge", "torsion_stiffness_Nm_per_rad", "the torsion of the included file's hinge"},
+    {"hinge", "shear_stiffness_N_per_m", "the shear of the included file's hinge"},
+    {"hinge", "stop_stiffness_Nm_per_rad", "a multiple of the included file's hinge's bending stiffness"},
+    {"geometry", "height_mm", "the included file's layout (the default's calibrated to its lateral stiffness)"},
+    {"platform", "mass_kg", "the included file's platform"},
+    {"platform", "center_of_mass_mm", "the included file's platform"},
+    {"platform", "principal_inertia_kg_m2", "the included file's platform"},
+    {"leg_bodies", "housing_mass_kg", "the included file's legs"},
+    {"leg_bodies", "screw_mass_kg", "the included file's legs"},
+    {"leg_bodies", "nut_mass_kg", "the included file's legs"},
+};
+
+// The calibrated values `root` keeps from an included file while its own file changes the
+// geometry, the hinge or a leg: each with what it was calibrated for and the included file's
+// reason, when it gave one.
+// A hinge given by its notch has no stress or stiffness keys in use, a joints-form geometry no
+// height: those are not kept, whatever the included file says.
+std::vector<Assumption> inheritedAssumptions(const YamlDocument& document, YamlMap& root, bool notch, bool joints) {
+  std::vector<Assumption> out;
+  const auto own = [&](const std::string& path) { return document.fileOf(path) == document.file(); };
+  bool changed = false;
+  for (const char* section : {"geometry", "hinge", "legs"}) {
+    if (!root.has(section)) continue;
+    if (own(root.pathOf(section)) && std::string(section) == "legs") changed = true;
+    if (root.isScalar(section) || std::string(section) == "legs") continue;
+    YamlMap map = root.map(section);
+    map.claimAll();
+    for (const std::string& key : map.keys()) changed = changed || own(map.pathOf(key));
+  }
+  if (!changed) return out;
+  for (const Calibrated& c : kCalibrated) {
+    const std::string section = c.section, key = c.key;
+    if ((section == "hinge" && notch && key != "stop_stiffness_Nm_per_rad") || (section == "geometry" && joints)) continue;
+    if (!root.has(c.section) || root.isScalar(c.section)) continue;
+    YamlMap map = root.map(c.section);
+    map.claimAll();
+    if (!map.has(c.key) || own(map.pathOf(c.key))) continue;
+    const std::string path = map.pathOf(c.key);
+    std::string reason = std::string("kept from ") + document.fileOf(path) + ", calibrated for " + c.why;
+    for (const Assumption& a : document.assumptions())
+      if (a.key == path) reason += " (" + a.reason + ")";
+    out.push_back({path, reason});
+  }
+  return out;
+}
+
 }  // namespace
 
 HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
@@ -549,6 +628,7 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   std::map<std::string, int> replaced;
   if (root.has("legs")) readLegs(document, root, shared_hinge, hinge_read, c, leg_maps, replaced);
   c.requirements = readRequirements(document, root);
+  c.inherited = inheritedAssumptions(document, root, shared_hinge.form == HingeInputs::Form::kNotch, c.joints.has_value());
   root.claim("requirements");  // known, so that a misspelt key is told they exist
   root.claim("references");
   root.finish();

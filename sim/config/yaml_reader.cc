@@ -438,8 +438,14 @@ YAML::Mark YamlMap::valueMarkOf(const std::string& key) const {
   return mark_;
 }
 
+void YamlMap::setAside(const std::string& key) {
+  known_.insert(key);
+  set_aside_.insert(key);
+  if (node_.IsMap()) node_.remove(key);
+}
+
 bool YamlMap::has(const std::string& key) const {
-  if (!node_.IsMap()) return false;
+  if (!node_.IsMap() || set_aside_.count(key) > 0) return false;
   for (const auto& entry : node_)
     if (entry.first.IsScalar() && entry.first.Scalar() == key) return true;
   return false;
@@ -447,7 +453,10 @@ bool YamlMap::has(const std::string& key) const {
 
 std::optional<YAML::Node> YamlMap::valueOf(const std::string& key, bool required) {
   known_.insert(key);
-  if (!node_.IsMap()) return std::nullopt;
+  if (!node_.IsMap() || set_aside_.count(key) > 0) {
+    if (required && node_.IsMap()) document_->addProblem(mark_, pathOf(key), "", "missing required key");
+    return std::nullopt;
+  }
   for (const auto& entry : node_) {
     if (!entry.first.IsScalar() || entry.first.Scalar() != key) continue;
     const YAML::Node value = entry.second;
@@ -578,14 +587,14 @@ std::string YamlMap::text(const std::string& key) {
 }
 
 bool YamlMap::isScalar(const std::string& key) const {
-  if (!node_.IsMap()) return false;
+  if (!node_.IsMap() || set_aside_.count(key) > 0) return false;
   for (const auto& entry : node_)
     if (entry.first.IsScalar() && entry.first.Scalar() == key) return entry.second.IsScalar();
   return false;
 }
 
 bool YamlMap::holdsList(const std::string& key) const {
-  if (!node_.IsMap()) return false;
+  if (!node_.IsMap() || set_aside_.count(key) > 0) return false;
   for (const auto& entry : node_)
     if (entry.first.IsScalar() && entry.first.Scalar() == key) {
       const YAML::Node value = entry.second.IsMap() && entry.second["value"] ? entry.second["value"] : entry.second;
@@ -603,7 +612,7 @@ std::vector<std::string> YamlMap::keys() const {
   std::vector<std::string> names;
   if (!node_.IsMap()) return names;
   for (const auto& entry : node_)
-    if (entry.first.IsScalar()) names.push_back(entry.first.Scalar());
+    if (entry.first.IsScalar() && set_aside_.count(entry.first.Scalar()) == 0) names.push_back(entry.first.Scalar());
   return names;
 }
 
@@ -803,7 +812,7 @@ std::vector<std::string> YamlMap::choiceList(const std::string& key, const std::
 
 YamlMap YamlMap::map(const std::string& key) {
   known_.insert(key);
-  if (node_.IsMap()) {
+  if (node_.IsMap() && set_aside_.count(key) == 0) {
     for (const auto& entry : node_) {
       if (!entry.first.IsScalar() || entry.first.Scalar() != key) continue;
       if (entry.second.IsMap()) {

@@ -202,6 +202,10 @@ class YamlMap {
   bool empty() const { return !node_.IsMap() || node_.size() == 0; }
   /// Marks `key` as known without reading it (for a key already reported otherwise).
   void claim(const std::string& key) { known_.insert(key); }
+  /// Removes `key` from the document's resolved tree (so that a record or a tree rebuilt from it
+  /// has it no more) and treats it as absent from now on, not unknown: an included file's key that
+  /// the including file's own form replaces.
+  void setAside(const std::string& key);
   /// Reports keys that were never asked for, and duplicated keys.
   void finish();
 
@@ -233,6 +237,7 @@ class YamlMap {
   std::string path_;
   YAML::Mark mark_;
   std::set<std::string> known_;
+  std::set<std::string> set_aside_;
   bool sources_allowed_ = false;
 };
 

@@ -227,8 +227,9 @@ class HingeSweepJob : public ScenarioJob {
       if (std::isfinite(found_crossings.cell(r, "at_factor").number)) {
         if (found++ == 0) first = found_crossings.cell(r, "crossing").text;
       }
-    result.summary = std::to_string(total) + " hinge variants, " + std::to_string(found) + " bound crossings" +
-                     (first.empty() ? "" : ": " + first);
+    result.summary = std::to_string(total) + " hinge variants, " +
+                     (config_.requirements.empty() ? std::string(kNoRequirement)
+                                                   : std::to_string(found) + " requirement crossings" + (first.empty() ? "" : ": " + first));
     return result;
   }
 

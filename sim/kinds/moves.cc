@@ -375,9 +375,13 @@ class MovesJob : public ScenarioJob {
           for (char& ch : label)
             if (ch == '"' || ch == '\\' || ch == '\'' || static_cast<unsigned char>(ch) < 0x20) ch = '_';
           if (!std::isfinite(bound)) unbounded.back() = true;
+          // No requirement: a quoted "-", which gnuplot skips as no number and which does not make
+          // the line a failed solve's.
+          char bound_text[32] = "\"-\"";
+          if (std::isfinite(bound)) std::snprintf(bound_text, sizeof bound_text, "%.9g", bound);
           char line[320];
-          std::snprintf(line, sizeof line, "%zu \"%s\" %.9g %.9g %.9g %d\n", i, label.c_str(), whole, std::min(home, whole),
-                        bound, std::isfinite(bound) ? (whole <= bound ? 1 : 0) : 2);
+          std::snprintf(line, sizeof line, "%zu \"%s\" %.9g %.9g %s %d\n", i, label.c_str(), whole, std::min(home, whole),
+                        bound_text, std::isfinite(bound) ? (whole <= bound ? 1 : 0) : 2);
           p.data += line;
         }
         p.data += "\n\n";

@@ -3,9 +3,9 @@
 //
 // Tests: tests/sim/app/runner_test.cc (NotchDesign...) and tests/hinge_model/notch_test.cc.
 #include <cmath>
+#include <optional>
 #include <cstdio>
 
-#include "common/paper.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "hinge_model/notch_design.h"
@@ -23,6 +23,7 @@ struct NotchDesignParameters {
   hinge::NotchDesignTarget target;  // material filled per row
   hinge::NotchDesignBounds bounds;
   int radii = 12;
+  std::string safety_source;  // where the required safety factor comes from, for the notes
 };
 
 class NotchDesignJob : public ScenarioJob {
@@ -91,11 +92,10 @@ class NotchDesignJob : public ScenarioJob {
     best.notes = "Targets: bending " + formatNumber(p_.target.bending_stiffness, 4) + " N·m/rad about each axis, axial " +
                  formatNumber(p_.target.axial_stiffness, 4) + " N/m for the two notches in series, stress checked at " +
                  formatNumber(p_.target.stop_angle / kDeg, 3) + " deg against yield / " +
-                 formatNumber(p_.target.required_safety, 2) +
-                 ". Stress is the beam value 6M/(b·t²) at the throat, without a notch stress-concentration factor (a "
+                 formatNumber(p_.target.required_safety, 2) + " (" + p_.safety_source +
+                 "). Stress is the beam value 6M/(b·t²) at the throat, without a notch stress-concentration factor (a "
                  "factor above 1 would lower every safety factor here). For comparison, the hexapod file's hinge "
-                 "reaches " + formatNumber(std::round(current_stress_ / units::kMPa), 6) + " MPa at its stop (the paper's FEA: " +
-                 paper::kHingeStressAtLimit.printed + " MPa at " + paper::kHingeRotationLimit.printed + " deg in 17-4 PH).";
+                 "reaches " + formatNumber(std::round(current_stress_ / units::kMPa), 6) + " MPa at its stop.";
     if (!at_largest_radius.empty())
       best.notes += " Best design at the largest radius allowed (" + at_largest_radius +
                     "): the safety factor is highest at the upper radius bound, so a larger bound (a longer "
@@ -156,8 +156,19 @@ ScenarioKind notchDesignKind() {
                                            .value_or(hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial));
             p.target.stop_angle =
                 in.parameters.optionalQuantity("stop_angle_deg", kStopAngleRange_deg).value_or(hinge.parameters().stop.limit());
-            p.target.required_safety =
-                in.parameters.optionalQuantity("required_safety_factor", Range::physical(1.0, 100, "a safety factor between 1 and 100")).value_or(hinge::kRequiredSafetyFactor);
+            // The safety factor to design for: the scenario's, else the hexapod's requirement.
+            const std::optional<double> required =
+                in.parameters.optionalQuantity("required_safety_factor", Range::physical(1.0, 100, "a safety factor between 1 and 100"));
+            const Requirement* declared = in.context.hexapod.requirements.find(Quantity::kHingeSafetyFactor, LoadCase::kWithPayload);
+            if (required) p.target.required_safety = *required;
+            else if (declared != nullptr) p.target.required_safety = declared->value;
+            else
+              in.problem(in.parameters, "", "",
+                         "a notch is designed for a safety factor: give required_safety_factor, or declare the hexapod's "
+                         "requirements.hinge_safety_factor_min");
+            p.safety_source = required ? "the scenario's required_safety_factor"
+                              : declared != nullptr ? "the hexapod's requirement" + (declared->source.empty() ? "" : " (" + declared->source + ")")
+                                                    : "";
             const char* bound_keys[6] = {"radius_min_mm", "radius_max_mm", "thickness_min_mm",
                                          "thickness_max_mm", "width_min_mm", "width_max_mm"};
             double bounds[6];

@@ -163,12 +163,23 @@ Json Scenario::record() const {
   hexapod["leg_bodies"] = {{"housing_mass_kg", h.leg_bodies.housing_mass},
                            {"screw_mass_kg", h.leg_bodies.screw_mass},
                            {"nut_mass_kg", h.leg_bodies.nut_mass}};
+  Json requirements = Json::array();
+  for (const Requirement& q : h.requirements.bounds)
+    requirements.push_back({{"key", q.key}, {"value", q.reported()}, {"unit", q.info().unit}, {"source", q.source}});
+  hexapod["requirements"] = requirements;
+  Json references = Json::array();
+  for (const Reference& q : h.requirements.references)
+    references.push_back({{"key", q.key}, {"value", q.reported()}, {"source", q.source}});
+  hexapod["references"] = references;
   r["inputs"] = {{"hexapod", hexapod}, {"parameters", job->inputs()}};
   // What the run can be rebuilt from: `hexbench run record.json` reads this and nothing else.
   r["input"] = {{"format", "yaml"}, {"document", context.resolved_document}};
   Json list = Json::array();
   for (const Assumption& a : assumptions) list.push_back({{"key", a.key}, {"reason", a.reason}});
   r["assumptions"] = list;
+  Json inherited = Json::array();
+  for (const Assumption& a : context.hexapod.inherited) inherited.push_back({{"key", a.key}, {"reason", a.reason}});
+  r["inherited_assumptions"] = inherited;
   return r;
 }
 
@@ -196,9 +207,10 @@ namespace {
 // resolved tree (for the record's document).
 bool readHexapodFile(YamlDocument& document, const std::string& file, ScenarioContext& c, YAML::Node& tree) {
   YamlDocument hexapod_document = YamlDocument::load(file);
-  tree = YAML::Clone(hexapod_document.resolved());
   YamlMap hexapod_root = hexapod_document.root();
   c.hexapod = readHexapodConfig(hexapod_document, hexapod_root);
+  // After reading: the tree without the keys an including file's own form set aside.
+  tree = YAML::Clone(hexapod_document.resolved());
   document.addProblems(hexapod_document.problems());
   for (const Assumption& a : hexapod_document.assumptions()) document.addAssumption(a);
   for (RangeRead r : hexapod_document.rangesRead()) {

@@ -1,4 +1,4 @@
-// One hexbench command (ik, fk, run, merge, slurm, check, list, compare): its options, the checks
+// One hexbench command (ik, fk, run, merge, slurm, check, list, compare, init): its options, the checks
 // across them, and what it does. hexbench_main.cc only puts the commands into one program, parses
 // and dispatches; each command lives in its own file here.
 #pragma once
@@ -44,6 +44,7 @@ std::unique_ptr<Command> makeSlurmCommand();
 std::unique_ptr<Command> makeCheckCommand();
 std::unique_ptr<Command> makeListCommand();
 std::unique_ptr<Command> makeCompareCommand();
+std::unique_ptr<Command> makeInitCommand();
 
 // ---- What several commands share (command_support.cc) ----
 

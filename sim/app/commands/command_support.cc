@@ -35,6 +35,7 @@ std::vector<std::unique_ptr<Command>> allCommands() {
   commands.push_back(makeCheckCommand());
   commands.push_back(makeListCommand());
   commands.push_back(makeCompareCommand());
+  commands.push_back(makeInitCommand());
   return commands;
 }
 

@@ -57,3 +57,9 @@ hexbench_add_test(signals_test
   LIBS hexbench::common GTest::gmock)
 target_compile_definitions(signals_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
 add_dependencies(signals_test hexbench)
+
+hexbench_add_test(init_test
+  SOURCES init_test.cc
+  LIBS hexbench::sim_app GTest::gmock)
+target_compile_definitions(init_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
+add_dependencies(init_test hexbench)

@@ -206,7 +206,7 @@ TEST(Cli, BadArgumentsExitWithTwo) {
                         Case{"fk", "--lengths-mm, --delta-mm or --delta-um is required"},
                         Case{"fk --delta-mm 1,2,3", "--delta-mm: At least 6 required but received 3"},
                         Case{"fk --delta-mm 1,1,1,1,1,1 --lengths-mm 1,1,1,1,1,1", "excludes"},
-                        Case{"frobnicate", "unknown command 'frobnicate' (commands: ik, fk, run, merge, slurm, check, list, compare)"},
+                        Case{"frobnicate", "unknown command 'frobnicate' (commands: ik, fk, run, merge, slurm, check, list, compare, init)"},
                         Case{"--bogus", "unknown option '--bogus' (options follow a command: ik, fk, run"},
                         Case{"run scenarios --jobs abc", "--jobs: 'abc' is not a whole number"},
                         Case{"run scenarios --jobs 0", "--jobs: Value 0 not in range 1 to 256"}}) {

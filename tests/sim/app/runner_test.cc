@@ -193,7 +193,7 @@ TEST_F(Runner, InlineHexapodOverridesAnIncludedFile) {
   }
 }
 
-TEST_F(Runner, ANotchHingeReplacesTheIncludedStiffnessWhenItsKeysAreRemoved) {
+TEST_F(Runner, ANotchHingeReplacesTheIncludedStiffness) {
   // The README's example: the Ti-6Al-4V notch hinge that notch_design finds, over the default file.
   const std::string head = "schema_version: 1\nkind: stiffness\nhexapod:\n  include: " +
                            (kSource / "scenarios/hexapod.yaml").string() +
@@ -212,12 +212,17 @@ TEST_F(Runner, ANotchHingeReplacesTheIncludedStiffnessWhenItsKeysAreRemoved) {
   EXPECT_EQ(h.parameters().material.name, "Ti-6Al-4V");
   EXPECT_NEAR(h.vonMisesAtStop() / 1e6, 536.4, 0.5);  // notch_design's figure for this hinge
 
-  // Without removing them the included keys conflict with the notch, each reported.
+  // Without removing them: the including file's notch replaces the included stiffness and stress
+  // keys all the same (issue 25), to the same hinge.
+  const Scenario kept = loadScenario(write("kept.yaml", head + tail));
+  EXPECT_EQ(kept.context.hexapod.hinge.parameters().stiffness.matrix(), h.parameters().stiffness.matrix());
+  EXPECT_EQ(kept.context.hexapod.hinge.vonMisesAtStop(), h.vonMisesAtStop());
+  // In one file, a notch and a stiffness key conflict, each reported.
   try {
-    loadScenario(write("conflict.yaml", head + tail));
+    loadScenario(write("conflict.yaml", head + "    shear_stiffness_N_per_m: 1.0e8\n    stress_at_limit_MPa: 574\n" + tail));
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.problems().size(), 7u);
+    EXPECT_EQ(e.problems().size(), 2u);
     EXPECT_THAT(e.what(), HasSubstr("give either notch or this key, not both"));
   }
 }
@@ -246,7 +251,7 @@ TEST_F(Runner, NotchDesignFindsTheTitaniumHingeAndSaysWhySteelFails) {
   ASSERT_EQ(r.plots.size(), 1u);
   // The notes are whole (they were once cut at 640 bytes): the last sentence of the comparison
   // with the paper is there, and so is the one about the radius bound that follows it.
-  EXPECT_THAT(best.notes, HasSubstr("(the paper's FEA: 574 MPa at 2.5 deg in 17-4 PH)."));
+  EXPECT_THAT(best.notes, HasSubstr("against yield / 1.4 (the hexapod's requirement (paper section 3))"));
   EXPECT_THAT(best.notes, HasSubstr("Best design at the largest radius allowed (17-4PH, Ti-6Al-4V)"));
   // Bounds where no radius meets the stiffness: every row says why, and there is no plot.
   std::string text = readText(scenario("notch_design.yaml"));
@@ -378,7 +383,11 @@ TEST_F(Runner, CompareJustTheScenariosPresent) {
   std::vector<std::string> notes;
   std::vector<TableComparison> summary;
   EXPECT_TRUE(compareWithGolden(options.out_dir, golden, &notes, &summary, true).empty());
-  EXPECT_THAT(notes, ::testing::Contains("14 scenarios of " + golden + " not in " + options.out_dir + ", not compared (--present)"));
+  // Every golden scenario but the one run.
+  std::size_t scenarios = 0;
+  for (const auto& entry : fs::directory_iterator(golden)) scenarios += entry.is_directory() ? 1u : 0u;
+  EXPECT_THAT(notes, ::testing::Contains(std::to_string(scenarios - 1) + " scenarios of " + golden + " not in " + options.out_dir +
+                                         ", not compared (--present)"));
   ASSERT_EQ(summary.size(), 3u);
   EXPECT_EQ(summary[0].table, "stiffness/stiffness.csv");
   const auto run = testing::runHexbench("compare --present " + options.out_dir + " " + golden, kSource.string());

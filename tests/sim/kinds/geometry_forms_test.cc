@@ -40,9 +40,9 @@ std::string point(const Eigen::Vector3d& p, double unit) {
   return "[" + number(p.x() / unit) + ", " + number(p.y() / unit) + ", " + number(p.z() / unit) + "]";
 }
 
-// An inline hexapod: the default file with its symmetric keys removed and its twelve hinge
-// centres given as joints (axes and P's origin left to their defaults), plus `extra` lines in
-// the geometry map.
+// An inline hexapod: the default file with its twelve hinge centres given as joints (axes and
+// P's origin left to their defaults), plus `extra` lines in the geometry map. The joints replace
+// the included file's symmetric keys (issue 25: no `~` lines).
 std::string defaultAsJoints(const std::string& extra = "") {
   const HexapodConfig c = loadHexapodConfig((kScenarios / "hexapod.yaml").string());
   const kinematics::ExplicitParameters e = c.coordinates();
@@ -52,8 +52,6 @@ std::string defaultAsJoints(const std::string& extra = "") {
     platform += std::string(i == 0 ? "" : ", ") + point(e.home_pose.head<3>() + e.p_PoAi_P[i], units::kMm);
   }
   return "hexapod:\n  include: hexapod.yaml\n  geometry:\n"
-         "    base_radius_mm: ~\n    platform_radius_mm: ~\n    base_pair_separation_deg: ~\n"
-         "    platform_pair_separation_deg: ~\n    height_mm: ~\n    azimuth_offset_deg: ~\n"
          "    joints:\n      base_mm: [" + base + "]\n      platform_mm: [" + platform + "]\n" + extra;
 }
 
@@ -121,7 +119,7 @@ TEST(GeometryForms, TheSymmetricHexapodWrittenAsJointsGivesTheSameResultsInEvery
     worst = std::max(worst, difference);
     ++kinds;
   }
-  EXPECT_EQ(kinds, 15);
+  EXPECT_EQ(kinds, 16);  // every scenario of the default suite
   std::printf("largest difference, relative to its column: %.3g\n", worst);
 }
 
@@ -157,9 +155,10 @@ TEST(GeometryForms, EitherFormButNotBothAndTheJointsAreChecked) {
     }
     return std::string("accepted");
   };
-  // Both forms: the symmetric keys are named where they are.
+  // Both forms in one file: the symmetric keys are named where they are. (The joints of an
+  // including file replace an included file's symmetric keys: defaultAsJoints.)
   std::string both = defaultAsJoints();
-  both.replace(both.find("    base_radius_mm: ~\n"), 22, "");
+  both.replace(both.find("    joints:"), 0, "    base_radius_mm: 550\n");
   EXPECT_THAT(problem(both), HasSubstr("geometry.base_radius_mm: give the geometry either as joints or as the symmetric layout"));
   // Neither.
   EXPECT_THAT(problem("hexapod:\n  include: hexapod.yaml\n  geometry:\n    base_radius_mm: ~\n    platform_radius_mm: ~\n"
@@ -256,6 +255,40 @@ TEST(GeometryForms, VerdictsAndReferencesComeFromTheHexapodsOwnFile) {
   HexapodConfig heavier = loadHexapodConfig((kScenarios / "hexapod.yaml").string());
   heavier.payload.mass = 1500.0;
   EXPECT_EQ(heavier.payloadLabel(), "1.5 t payload");
+}
+
+// A hexapod that includes the default and changes its hinges keeps values the default calibrated
+// for its own hinge and bodies: they are listed as inherited, with what they were calibrated for;
+// a hinge given by its notch replaces the included stiffness and stress keys without `~` lines,
+// and keeps none of them.
+TEST(GeometryForms, AssumptionsInheritedFromTheIncludedHexapodAreListed) {
+  const fs::path file = kScenarios / "stiffness.yaml";
+  const std::string text = readFile(file.string()).value();
+  const auto keys = [](const HexapodConfig& h) {
+    std::vector<std::string> k;
+    for (const Assumption& a : h.inherited) k.push_back(a.key);
+    return k;
+  };
+  const HexapodConfig softer =
+      parseScenario(withHexapod(text, "hexapod:\n  include: hexapod.yaml\n  hinge:\n    bending_stiffness_Nm_per_rad: 600\n"),
+                    file.string())
+          .context.hexapod;
+  EXPECT_THAT(keys(softer), ::testing::IsSupersetOf({"hexapod.hinge.stress_at_limit_MPa", "hexapod.hinge.torsion_stiffness_Nm_per_rad",
+                                                     "hexapod.hinge.shear_stiffness_N_per_m", "hexapod.platform.mass_kg",
+                                                     "hexapod.leg_bodies.housing_mass_kg", "hexapod.geometry.height_mm"}));
+  EXPECT_THAT(softer.inherited.front().reason, HasSubstr("kept from"));
+  EXPECT_THAT(softer.inherited.front().reason, HasSubstr("hexapod.yaml, calibrated for"));
+  // The notch replaces the included stiffness and stress keys: none of those is inherited.
+  const HexapodConfig notched = parseScenario(withHexapod(text, "hexapod:\n  include: hexapod.yaml\n  hinge:\n"
+                                                               "    notch: {radius_mm: 20, min_thickness_mm: 3.363, width_mm: 17.76}\n"),
+                                              file.string())
+                                    .context.hexapod;
+  EXPECT_THAT(keys(notched), Not(::testing::Contains("hexapod.hinge.stress_at_limit_MPa")));
+  EXPECT_THAT(keys(notched), ::testing::Contains("hexapod.platform.mass_kg"));
+  // The default itself, and a hexapod that changes neither geometry nor hinges, inherit nothing.
+  EXPECT_TRUE(parseScenario(text, file.string()).context.hexapod.inherited.empty());
+  EXPECT_TRUE(parseScenario(withHexapod(text, "hexapod:\n  include: hexapod.yaml\n  payload: {mass_kg: 300}\n"), file.string())
+                  .context.hexapod.inherited.empty());
 }
 
 // Rodrigues: the rotation by the vector v (rad).
