@@ -139,6 +139,10 @@ drive:      # per leg: torque motor -> harmonic drive -> roller screw, increment
   # servo_stiffness_Nm_per_rad: the position loop's stiffness at the motor, for the modes (leave
   #   out and the screws are held, as in the statics); rotor_inertia_kg_m2 with it: the rotor's inertia
 
+# telescope:
+#   elevation_axis: [0, 1, 0]   # the axis of B gravity turns about with elevation: at 90 deg (zenith)
+#                               # gravity is along -z of B, at 0 deg along -(axis x z); default B's y
+
 leg_bodies:
   housing_mass_kg:
     value: 12

@@ -110,6 +110,11 @@ kinematics::Vector6d HexapodConfig::legAxialStiffness() const {
   return k;
 }
 
+Eigen::Vector3d HexapodConfig::gravityDirection(double elevation) const {
+  const Eigen::Vector3d horizon = elevation_axis.cross(Eigen::Vector3d::UnitZ());  // x for the axis y
+  return -(std::cos(elevation) * horizon + std::sin(elevation) * Eigen::Vector3d::UnitZ());
+}
+
 std::string HexapodConfig::payloadLabel() const { return formatNumber(payload.mass / 1000.0, 4) + " t payload"; }
 
 RigidBodyConfig HexapodConfig::inPivotFrame(const RigidBodyConfig& body) const {

@@ -133,6 +133,11 @@ struct HexapodConfig {
   /// Drive train shared by the legs (see legDrive()). Its pitch is not used: the rig takes it
   /// from each leg's lead and hand (kinematics::signedPitch), as the model does.
   DriveTrainParameters drive;
+  /// The telescope's elevation axis in B (unit, perpendicular to B's z): gravity turns about it
+  /// with elevation, along −z of B at zenith (90°) and along −(axis × z) at the horizon (0°).
+  Eigen::Vector3d elevation_axis = Eigen::Vector3d::UnitY();
+  /// Gravity's direction in B at `elevation` (rad), a unit vector.
+  Eigen::Vector3d gravityDirection(double elevation) const;
   double homing_repeatability = 0.0;  // m, 1σ of the hall-switch home position per leg
   /// m, resolution of the magnetic scale, an absolute leg-length reading; 0 = no scale.
   double magnetic_scale_resolution = 0.0;

@@ -627,6 +627,23 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   std::array<std::optional<YamlMap>, kinematics::kNumLegs> leg_maps;
   std::map<std::string, int> replaced;
   if (root.has("legs")) readLegs(document, root, shared_hinge, hinge_read, c, leg_maps, replaced);
+  // telescope: the elevation axis gravity turns about (optional; default B's y).
+  root.claim("telescope");
+  if (root.has("telescope")) {
+    YamlMap telescope = root.map("telescope");
+    const std::optional<Eigen::Vector3d> axis =
+        telescope.optionalVector3("elevation_axis", Range::physical(-1e6, 1e6, "an axis direction, any length (it is normalised)"));
+    telescope.finish();
+    if (axis && axis->allFinite()) {
+      const std::string written = "[" + formatNumber((*axis)[0]) + ", " + formatNumber((*axis)[1]) + ", " + formatNumber((*axis)[2]) + "]";
+      if (axis->norm() == 0.0 || std::abs(axis->z()) > 1e-9 * axis->norm())
+        document.addProblem(telescope.valueMarkOf("elevation_axis"), telescope.pathOf("elevation_axis"), written,
+                            "must be a direction perpendicular to the base's z (zenith is along z at every azimuth of "
+                            "the axis), e.g. [0, 1, 0]");
+      else
+        c.elevation_axis = axis->normalized();
+    }
+  }
   c.requirements = readRequirements(document, root);
   c.inherited = inheritedAssumptions(document, root, shared_hinge.form == HingeInputs::Form::kNotch, c.joints.has_value());
   root.claim("requirements");  // known, so that a misspelt key is told they exist

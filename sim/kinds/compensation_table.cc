@@ -28,6 +28,7 @@ struct TableParameters {
   double from = 0.0, to = 90.0 * kDeg, step = 5.0 * kDeg;  // rad
   bool payload = true;
   int max_order = 4, order = 3;
+  bool harmonic = false;  // the table written: a harmonic series in elevation, else a polynomial
   double mass_percent = 5.0, com_mm = 10.0, stiffness_percent = 10.0;
 };
 
@@ -97,44 +98,54 @@ class CompensationTableJob : public ScenarioJob {
       result.summary = "no table: some elevations did not converge";
       return result;
     }
-    // Fits, orders 1..max, per axis.
-    std::vector<double> x;
-    for (double e : elevations) x.push_back(e / kDeg);
+    // Fits per axis in both bases: polynomials in elevation of orders 1..max, and harmonic series
+    // of orders 1..max (as many as the elevations allow).
+    std::vector<double> x, e_rad;
+    for (double e : elevations) x.push_back(e / kDeg), e_rad.push_back(e);
     ResultTable fits;
     fits.name = "fit_residuals";
-    fits.title = "Largest fit residual at the computed elevations, per polynomial order and axis";
-    fits.columns = {{"order", 0}};
+    fits.title = "Largest fit residual at the computed elevations, per basis, order and axis";
+    fits.columns = {{"basis", 0}, {"order", 0}};
     for (int k = 0; k < 6; ++k)
       fits.columns.push_back({std::string(kTableAxes[k]) + std::string(units::poseAxisUnit(k).suffix), 6, k < 3 ? 2e-4 : 5e-5});
-    std::vector<std::array<Eigen::VectorXd, 6>> coefficients(std::size_t(p_.max_order + 1));
-    for (int n = 1; n <= p_.max_order; ++n) {
-      std::vector<Cell> cells{Cell::of(n)};
-      for (int k = 0; k < 6; ++k) {
-        std::vector<double> y;
-        for (const kinematics::Vector6d& o : offsets) y.push_back(o[k] / tableUnit(k));
-        const Eigen::VectorXd c = fitPolynomial(x, y, n);
-        coefficients[std::size_t(n)][std::size_t(k)] = c;
-        double worst = 0.0;
-        for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(evaluatePolynomial(c, x[i]) - y[i]));
-        cells.push_back(Cell::of(k < 3 ? worst : worst * kDeg / kArcsec));
+    std::array<Eigen::VectorXd, 6> table;
+    const int max_harmonic = std::min(p_.max_order, int(elevations.size() - 1) / 2);
+    for (const bool harmonic : {false, true}) {
+      for (int n = 1; n <= (harmonic ? max_harmonic : p_.max_order); ++n) {
+        std::vector<Cell> cells{Cell::of(std::string(harmonic ? "harmonic" : "power")), Cell::of(n)};
+        for (int k = 0; k < 6; ++k) {
+          std::vector<double> y;
+          for (const kinematics::Vector6d& o : offsets) y.push_back(o[k] / tableUnit(k));
+          const Eigen::VectorXd c = harmonic ? fitHarmonic(e_rad, y, n) : fitPolynomial(x, y, n);
+          if (harmonic == p_.harmonic && n == p_.order) table[std::size_t(k)] = c;
+          double worst = 0.0;
+          for (std::size_t i = 0; i < x.size(); ++i)
+            worst = std::max(worst, std::abs((harmonic ? evaluateHarmonic(c, e_rad[i]) : evaluatePolynomial(c, x[i])) - y[i]));
+          cells.push_back(Cell::of(k < 3 ? worst : worst * kDeg / kArcsec));
+        }
+        fits.addRow(std::move(cells));
       }
-      fits.addRow(std::move(cells));
     }
-    fits.notes = "One least-squares polynomial in elevation (deg) per axis, offset = sum c_i el^i; x, y, z in um, u, v, w "
-                 "in deg (shown here in arcsec). The table written (elevation_table.yaml) has order " +
-                 std::to_string(p_.order) + ".";
+    fits.notes = "Per axis, least squares over the computed elevations: power, offset = sum c_i el^i with el in deg; "
+                 "harmonic, offset = c0 + sum a_k cos(k el) + b_k sin(k el), the physics' own form (gravity in the base "
+                 "frame is g (cos(el) h + sin(el) z) about the elevation axis, so a response linear in gravity is exactly "
+                 "the first harmonic, and its residual is the structure's nonlinearity). x, y, z in um, u, v, w in deg "
+                 "(shown here in arcsec). The table written (elevation_table.yaml) is the " +
+                 std::string(p_.harmonic ? "harmonic" : "power") + " one of order " + std::to_string(p_.order) + ".";
     result.tables.push_back(std::move(fits));
-    const std::array<Eigen::VectorXd, 6>& table = coefficients[std::size_t(p_.order)];
     const auto offsetAt = [&](double elevation) {
       kinematics::Vector6d o;
-      for (int k = 0; k < 6; ++k) o[k] = evaluatePolynomial(table[std::size_t(k)], elevation / kDeg) * tableUnit(k);
+      for (int k = 0; k < 6; ++k)
+        o[k] = (p_.harmonic ? evaluateHarmonic(table[std::size_t(k)], elevation)
+                            : evaluatePolynomial(table[std::size_t(k)], elevation / kDeg)) *
+               tableUnit(k);
       return o;
     };
     // The table checked: pose + table(el) commanded through the compliant model, at the
     // computed elevations and halfway between them.
     ResultTable check;
     check.name = "table_check";
-    check.title = "The order-" + std::to_string(p_.order) + " table commanded through the compliant model";
+    check.title = "The order-" + std::to_string(p_.order) + " " + basisName() + " table commanded through the compliant model";
     check.columns = {{"elevation_deg", 2, 1e-9}, {"between_fitted", 0}, {"uncompensated_um", 4, 5e-9},
                      {"uncompensated_arcsec", 4, 2e-9}, {"with_table_um", 4, 5e-4}, {"with_table_arcsec", 4, 5e-5}};
     std::string plot_data;
@@ -154,7 +165,7 @@ class CompensationTableJob : public ScenarioJob {
       int at = std::snprintf(line, sizeof line, "%.9g", elevations[i] / kDeg);
       for (int k = 0; k < 6; ++k)
         at += std::snprintf(line + at, sizeof line - std::size_t(at), " %.9g %.9g", offsets[i][k] / tableUnit(k),
-                            evaluatePolynomial(table[std::size_t(k)], elevations[i] / kDeg));
+                            offsetAt(elevations[i])[k] / tableUnit(k));
       plot_data += std::string(line) + "\n";
     }
     check.notes = "Largest pose error over the axes: uncompensated is the rigid command alone; with_table adds the "
@@ -165,8 +176,8 @@ class CompensationTableJob : public ScenarioJob {
     result.files.push_back({"elevation_table.yaml", tableYaml(table, offsets.size())});
     result.plots.push_back(plot(plot_data));
     char line[200];
-    std::snprintf(line, sizeof line, "order-%d table: largest residual %.3g um and %.3g arcsec over %zu elevations and between",
-                  p_.order, worst_um, worst_arcsec, elevations.size());
+    std::snprintf(line, sizeof line, "order-%d %s table: largest residual %.3g um and %.3g arcsec over %zu elevations and between",
+                  p_.order, basisName().c_str(), worst_um, worst_arcsec, elevations.size());
     result.summary = line;
     return result;
   }
@@ -194,6 +205,7 @@ class CompensationTableJob : public ScenarioJob {
     return o;
   }
   std::string payloadText() const { return p_.payload ? config_.payloadLabel() : std::string("platform alone"); }
+  std::string basisName() const { return p_.harmonic ? "harmonic" : "power"; }
 
   // The desired pose commanded by the rigid IK alone and with `offset` added, on `hexapod`.
   Residual residualWith(const HexapodConfig& hexapod, double elevation, const kinematics::Vector6d& offset,
@@ -271,7 +283,7 @@ class CompensationTableJob : public ScenarioJob {
       if (status != "ok") worst_um = worst_arcsec = at = raw = std::nan("");
       t.addRow({Cell::of(c.name), Cell::of(worst_um), Cell::of(worst_arcsec), Cell::of(at), Cell::of(raw)}, status);
     }
-    t.notes = "The order-" + std::to_string(p_.order) +
+    t.notes = "The order-" + std::to_string(p_.order) + " " + basisName() +
               " table computed on the nominal hexapod, commanded on a hexapod with one value changed, at every computed "
               "elevation: the largest remaining error, where it occurs, and the uncompensated error for scale. It tells "
               "how well the payload and hinges must be known for a model-based table to reach a given accuracy.";
@@ -292,8 +304,10 @@ class CompensationTableJob : public ScenarioJob {
     std::string text =
         "# Elevation look-up table of pose offsets from hexbench (kind compensation_table), order " + std::to_string(p_.order) +
         ", fitted to " + std::to_string(points) + " elevations from " + formatNumber(p_.from / kDeg) + " to " +
-        formatNumber(p_.to / kDeg) + " deg, " + payloadText() + ".\n"
-        "# offset = sum_i c_i * el^i with el the elevation in deg; x, y, z in um; u, v, w in deg.\n"
+        formatNumber(p_.to / kDeg) + " deg, " + payloadText() + ".\n" +
+        (p_.harmonic ? "# offset = c0 + sum_k a_k cos(k el) + b_k sin(k el), coefficients [c0, a1, b1, a2, b2, ...], el the\n"
+                       "# elevation (its cosine and sine: the coefficients hold in any angle unit); x, y, z in um; u, v, w in deg.\n"
+                     : "# offset = sum_i c_i * el^i with el the elevation in deg; x, y, z in um; u, v, w in deg.\n") +
         "# The offset is added to the commanded pose of " + config_.posePointName() +
         " before the rigid inverse kinematics: u, v, w to hexbench's alpha, beta, gamma, the angles of\n"
         "# R = Rz(gamma) Ry(beta) Rx(alpha) about the base's fixed x, y, z axes (eq. 4 of the paper).\n"
@@ -302,10 +316,10 @@ class CompensationTableJob : public ScenarioJob {
         formatNumber(p_.pose.offset[1] / units::kMm, 17) + ", z_mm: " + formatNumber(p_.pose.offset[2] / units::kMm, 17) +
         ", alpha_deg: " + formatNumber(p_.pose.offset[3] / kDeg, 17) + ", beta_deg: " + formatNumber(p_.pose.offset[4] / kDeg, 17) +
         ", gamma_deg: " + formatNumber(p_.pose.offset[5] / kDeg, 17) + "}\n" +
-        "payload: " + (p_.payload ? "on" : "off") + "\n" + "order: " + std::to_string(p_.order) + "\n" +
+        "payload: " + (p_.payload ? "on" : "off") + "\n" + "basis: " + basisName() + "\n" + "order: " + std::to_string(p_.order) + "\n" +
         "elevation_range_deg: [" + formatNumber(p_.from / kDeg) + ", " + formatNumber(p_.to / kDeg) + "]\n" +
-        "units: {elevation: deg, x: um, y: um, z: um, u: deg, v: deg, w: deg}\n"
-        "elevation_coeffs:\n";
+        "units: {elevation: deg, x: um, y: um, z: um, u: deg, v: deg, w: deg}\n" +
+        (p_.harmonic ? "elevation_harmonics:\n" : "elevation_coeffs:\n");
     for (int k = 0; k < 6; ++k) {
       text += std::string("  ") + kTableAxes[k] + ": [";
       for (Eigen::Index i = 0; i < table[std::size_t(k)].size(); ++i)
@@ -319,7 +333,7 @@ class CompensationTableJob : public ScenarioJob {
     Plot p;
     p.name = "elevation_table";
     p.title = "Elevation table, " + payloadText() + ": offsets that cancel the deflection, computed (points) and the order-" +
-              std::to_string(p_.order) + " fit (lines)";
+              std::to_string(p_.order) + " " + basisName() + " fit (lines)";
     p.data = data;
     p.height = 900;
     std::string script = "set multiplot layout 2,1 title TITLE\nset grid\nset xlabel 'elevation (deg)'\nset key inside top right\n"
@@ -364,6 +378,7 @@ ScenarioKind compensationTableKind() {
             p.payload = in.parameters.choice("payload", {"on", "off"}) == "on";
             p.max_order = in.parameters.integer("max_order", Range::closed(1, 8));
             p.order = in.parameters.integer("order", Range::closed(1, 8));
+            p.harmonic = in.parameters.has("basis") && in.parameters.choice("basis", {"power", "harmonic"}) == "harmonic";
             if (in.clean() && p.order > p.max_order)
               in.problem(in.parameters, "order", std::to_string(p.order), "must be at most max_order (" + std::to_string(p.max_order) + ")");
             int points = in.clean() ? int(std::floor((p.to - p.from) / p.step + 1e-9)) + 1 : 0;
@@ -371,6 +386,10 @@ ScenarioKind compensationTableKind() {
             if (in.clean() && points <= p.max_order)
               in.problem(in.parameters, "max_order", std::to_string(p.max_order),
                          "needs more elevations than its order: the range gives " + std::to_string(points));
+            if (in.clean() && p.harmonic && points <= 2 * p.order + 1)
+              in.problem(in.parameters, "order", std::to_string(p.order),
+                         "a harmonic table of this order has " + std::to_string(2 * p.order + 1) +
+                             " coefficients per axis and needs more elevations: the range gives " + std::to_string(points));
             YamlMap perturbations = in.parameters.map("perturbations");
             // The payload's perturbations need the payload on; without it they would change nothing.
             if (p.payload) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/text.h"
 #include "common/units.h"
 #include "sim/report/progress.h"
 #include "sim/kinds/kinds.h"
@@ -61,7 +62,10 @@ class ElevationSweepJob : public ScenarioJob {
                     e[3] / kArcsec, e[4] / kArcsec);
       data += line;
     }
-    t.notes = "Gravity turns about the base's y axis with elevation (90 deg = zenith, gravity along -z of the base); "
+    const Eigen::Vector3d& axis = config_.elevation_axis;
+    t.notes = "Gravity turns about the hexapod's elevation axis [" + formatNumber(axis.x(), 4) + ", " + formatNumber(axis.y(), 4) +
+              ", " + formatNumber(axis.z(), 4) + "] of the base (telescope.elevation_axis; 90 deg = zenith, gravity along -z of "
+              "the base); "
               "decentre, piston and tilt are the platform's offsets from home under the home command (the tilts as "
               "components of the rotation vector). The first mode and the first platform mode (one that is not the "
               "legs' own) are those at the equilibrium of each row (kind modes). min_safety_factor_at_home is the smallest "

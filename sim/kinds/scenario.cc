@@ -158,6 +158,7 @@ Json Scenario::record() const {
   hexapod["legs"] = legsJson(h);
   hexapod["homing_repeatability_um"] = h.homing_repeatability / units::kUm;
   hexapod["magnetic_scale_resolution_um"] = h.magnetic_scale_resolution / units::kUm;
+  hexapod["telescope"] = {{"elevation_axis", {h.elevation_axis.x(), h.elevation_axis.y(), h.elevation_axis.z()}}};
   hexapod["platform"] = bodyJson(h.platform);
   hexapod["payload"] = bodyJson(h.payload);
   hexapod["leg_bodies"] = {{"housing_mass_kg", h.leg_bodies.housing_mass},

@@ -67,6 +67,27 @@ double evaluatePolynomial(const Eigen::VectorXd& c, double x) {
   return y;
 }
 
+Eigen::VectorXd fitHarmonic(const std::vector<double>& e, const std::vector<double>& y, int order) {
+  const Eigen::Index n = Eigen::Index(e.size());
+  Eigen::MatrixXd A(n, 2 * order + 1);
+  Eigen::VectorXd b(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    A(i, 0) = 1.0;
+    for (int k = 1; k <= order; ++k) {
+      A(i, 2 * k - 1) = std::cos(k * e[std::size_t(i)]);
+      A(i, 2 * k) = std::sin(k * e[std::size_t(i)]);
+    }
+    b[i] = y[std::size_t(i)];
+  }
+  return A.colPivHouseholderQr().solve(b);
+}
+
+double evaluateHarmonic(const Eigen::VectorXd& c, double e) {
+  double y = c[0];
+  for (Eigen::Index k = 1; 2 * k < c.size(); ++k) y += c[2 * k - 1] * std::cos(double(k) * e) + c[2 * k] * std::sin(double(k) * e);
+  return y;
+}
+
 kinematics::Vector6d thermalScrewAngles(const CompliantModel& model, double temperature_offset) {
   kinematics::Vector6d angles;
   for (int i = 0; i < kinematics::kNumLegs; ++i)

@@ -55,6 +55,13 @@ kinematics::Pose rigidPoseOf(const CompliantModel& model, const kinematics::Vect
 Eigen::VectorXd fitPolynomial(const std::vector<double>& x, const std::vector<double>& y, int order);
 double evaluatePolynomial(const Eigen::VectorXd& c, double x);
 
+/// Least-squares harmonic series of `order` in the elevation e (rad): y = c0 + Σ_k a_k cos(k e) +
+/// b_k sin(k e), returned as [c0, a1, b1, a2, b2, ...]. Gravity in B is g (cos e h + sin e ẑ)
+/// with h horizontal, so a response linear in gravity is c0 + a1 cos e + b1 sin e exactly: one
+/// harmonic is the physics' own form.
+Eigen::VectorXd fitHarmonic(const std::vector<double>& e, const std::vector<double>& y, int order);
+double evaluateHarmonic(const Eigen::VectorXd& c, double e);
+
 /// The screw-angle equivalent of each leg's thermal lengthening at `temperature_offset` K (what
 /// the drive train adds to the model's screw angle, sim/rig/drive_train.cc).
 kinematics::Vector6d thermalScrewAngles(const CompliantModel& model, double temperature_offset);

@@ -112,8 +112,9 @@ CompliantModel::Impl::Impl(const HexapodConfig& c, const ModelOptions& o)
     platform_hinges[leg] = top;
   }
   if (o.gravity) {
-    // Elevation e about the base's y axis: zenith (π/2) puts gravity along −z of B.
-    const Vec3 g = o.gravity_magnitude * Vec3(-std::cos(o.elevation), 0.0, -std::sin(o.elevation));
+    // Elevation e about the hexapod's elevation axis (default B's y): zenith (π/2) puts gravity
+    // along −z of B.
+    const Vec3 g = o.gravity_magnitude * toVec3(c.gravityDirection(o.elevation));
     Force::Gravity(forces, matter, g);
   }
   auto* platform_load = new PlatformLoad(forces, platform);

@@ -270,7 +270,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownKey", "  nut_mass_kg:", "  nut_mas_kg: 3\n  nut_mass_kg:",
                 "leg_bodies.nut_mas_kg: unknown key (known here: housing_mass_kg, nut_mass_kg, screw_mass_kg)"},
         BadCase{"UnknownSection", "schema_version: 1\n", "thermal: {}\nschema_version: 1\n",
-                "thermal: unknown key (known here: actuator, drive, geometry, hinge, leg_bodies, legs, payload, platform, references, requirements, schema_version)"},
+                "thermal: unknown key (known here: actuator, drive, geometry, hinge, leg_bodies, legs, payload, platform, references, requirements, schema_version, telescope)"},
         BadCase{"SchemaVersion", "schema_version: 1\n", "schema_version: 2\n",
                 "schema_version = 2: this hexbench reads schema version 1"},
         BadCase{"EmptyAssumption", "    assumption: stroke not given; ±10 mm covers the 6 mm moves of Table 3 with margin\n  stroke_max_mm",

@@ -291,6 +291,51 @@ TEST(GeometryForms, AssumptionsInheritedFromTheIncludedHexapodAreListed) {
                   .context.hexapod.inherited.empty());
 }
 
+// The elevation axis is the telescope's (issue 25), checked by symmetry: the whole hexapod turned
+// 90 deg about z (its layout's azimuth offset) under gravity turned with it (the elevation axis
+// turned too) deflects as the default does, turned. The payload and platform are axisymmetric.
+TEST(GeometryForms, GravityTurnsAboutTheDeclaredElevationAxis) {
+  const fs::path file = kScenarios / "stiffness.yaml";
+  const std::string text = readFile(file.string()).value();
+  const HexapodConfig plain = loadHexapodConfig((kScenarios / "hexapod.yaml").string());
+  const HexapodConfig turned =
+      parseScenario(withHexapod(text, "hexapod:\n  include: hexapod.yaml\n  geometry: {azimuth_offset_deg: 90}\n"
+                                      "  telescope: {elevation_axis: [-2, 0, 0]}\n"),
+                    file.string())
+          .context.hexapod;
+  EXPECT_LT((turned.elevation_axis - Eigen::Vector3d(-1, 0, 0)).norm(), 1e-15);  // normalised
+  EXPECT_LT((plain.gravityDirection(0.0) - Eigen::Vector3d(-1, 0, 0)).norm(), 1e-15);  // the default: about y
+  EXPECT_LT((turned.gravityDirection(0.0) - Eigen::Vector3d(0, -1, 0)).norm(), 1e-15);
+  const auto deflection = [](const HexapodConfig& h) {
+    ModelOptions o;
+    o.elevation = 30 * units::kDeg;
+    const CompliantModel model(h, o);
+    ModelWorkspace workspace(model);
+    const kinematics::Pose home = model.geometry().homePose();
+    const StaticSolution s = workspace.solve(model.motorAngles(home, true), home);
+    EXPECT_TRUE(s.converged());
+    return kinematics::Vector6d(kinematics::poseError(s.pose, home));
+  };
+  const kinematics::Vector6d d = deflection(plain), e = deflection(turned);
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(90 * units::kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double off_um = (e.head<3>() - Rz * d.head<3>()).norm() / units::kUm;
+  const double off_arcsec = (e.tail<3>() - Rz * d.tail<3>()).norm() / units::kArcsec;
+  std::printf("turned hexapod against the default turned: %.3g um, %.3g arcsec (of %.3g um)\n", off_um, off_arcsec,
+              d.head<3>().norm() / units::kUm);
+  // Measured 1.7e-10 um and 3.2e-11 arcsec (the solver's steps) of a 79.7 um deflection, mostly
+  // along x: an axis ignored would leave it there, 80 um off. 2e-9 is about ten times the residual.
+  EXPECT_LT(off_um, 2e-9);
+  EXPECT_LT(off_arcsec, 5e-10);
+  // An axis with a z component is refused where it is written.
+  try {
+    parseScenario(withHexapod(text, "hexapod:\n  include: hexapod.yaml\n  telescope: {elevation_axis: [0, 1, 0.5]}\n"),
+                  file.string());
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("hexapod.telescope.elevation_axis = [0, 1, 0.5]: must be a direction perpendicular"));
+  }
+}
+
 // Rodrigues: the rotation by the vector v (rad).
 Eigen::Matrix3d rotationOf(const Eigen::Vector3d& v) {
   const double angle = v.norm();
