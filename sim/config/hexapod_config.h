@@ -12,6 +12,7 @@
 #include "common/paper.h"
 #include "common/units.h"
 #include "hinge_model/hinge_model.h"
+#include "hinge_model/notch_flexure.h"
 #include "kinematics/geometry.h"
 #include "kinematics/stiffness.h"
 #include "sim/config/assumption.h"
@@ -94,6 +95,9 @@ struct HexapodConfig {
   double actuator_stiffness = std::numeric_limits<double>::infinity();
   /// The hinge shared by the twelve (a leg's own in `legs` replaces it for that hinge).
   hinge::HingeModel hinge = hinge::HingeModel::paperDefault();
+  /// The shared hinge's notch, when the file describes it by its notch geometry (its stiffness and
+  /// stress follow from it): what a study of the notch varies.
+  std::optional<hinge::CircularNotch> hinge_notch;
   /// Per leg (legs 1..6 in code order): what the hexapod file's `legs:` gives it.
   std::array<LegOverrides, kinematics::kNumLegs> legs;
   /// Leg i's values as used: its own where `legs` gives one, the shared one otherwise.

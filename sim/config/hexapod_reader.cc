@@ -652,6 +652,7 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
 
   // Cross-field checks of the geometry, once every field read cleanly.
   if (hinge_model) c.hinge = *hinge_model;
+  if (hinge_model && shared_hinge.form == HingeInputs::Form::kNotch) c.hinge_notch = shared_hinge.notch;
   if (document.problems().empty()) {
     try {
       (void)c.geometry();

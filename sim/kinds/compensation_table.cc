@@ -147,7 +147,18 @@ class CompensationTableJob : public ScenarioJob {
     check.name = "table_check";
     check.title = "The order-" + std::to_string(p_.order) + " " + basisName() + " table commanded through the compliant model";
     check.columns = {{"elevation_deg", 2, 1e-9}, {"between_fitted", 0}, {"uncompensated_um", 4, 5e-9},
-                     {"uncompensated_arcsec", 4, 2e-9}, {"with_table_um", 4, 5e-4}, {"with_table_arcsec", 4, 5e-5}};
+                     {"uncompensated_arcsec", 4, 2e-9}, {"with_table_um", 4, 5e-4}, {"with_table_arcsec", 4, 5e-5},
+                     {"required_um", 4}, {"required_arcsec", 4}, {"meets_requirement", 0}};
+    // What compensation may leave, of the load case the table is for (the tightest over the axes).
+    const LoadCase load = loadCaseOf(p_.payload);
+    const auto tightest = [&](Quantity q, int first) {
+      double best = std::nan("");
+      for (int k = first; k < first + 3; ++k)
+        if (const Requirement* r = config_.requirements.find(q, load, k)) best = std::isnan(best) ? r->reported() : std::min(best, r->reported());
+      return best;
+    };
+    const double required_um = tightest(Quantity::kCompensatedTranslation, 0),
+                 required_arcsec = tightest(Quantity::kCompensatedRotation, 3);
     std::string plot_data;
     double worst_um = 0.0, worst_arcsec = 0.0;
     for (std::size_t i = 0; i < elevations.size(); ++i) {
@@ -157,8 +168,12 @@ class CompensationTableJob : public ScenarioJob {
         const Residual r = residualWith(config_, e, offsetAt(e), result);
         worst_um = std::max(worst_um, r.with_um);
         worst_arcsec = std::max(worst_arcsec, r.with_arcsec);
+        const bool declared = std::isfinite(required_um) || std::isfinite(required_arcsec);
+        const bool meets = !(r.with_um > required_um) && !(r.with_arcsec > required_arcsec);  // NaN bounds pass
         check.addRow({Cell::of(e / kDeg), Cell::of(std::string(between ? "yes" : "no")), Cell::of(r.without_um),
-                      Cell::of(r.without_arcsec), Cell::of(r.with_um), Cell::of(r.with_arcsec)},
+                      Cell::of(r.without_arcsec), Cell::of(r.with_um), Cell::of(r.with_arcsec), Cell::of(required_um),
+                      Cell::of(required_arcsec),
+                      Cell::of(std::string(!declared ? kNoRequirement : r.status != "ok" ? "-" : meets ? "yes" : "no"))},
                      r.status);
       }
       char line[400];
@@ -169,7 +184,9 @@ class CompensationTableJob : public ScenarioJob {
       plot_data += std::string(line) + "\n";
     }
     check.notes = "Largest pose error over the axes: uncompensated is the rigid command alone; with_table adds the "
-                  "table's offset to the commanded pose before the rigid IK.";
+                  "table's offset to the commanded pose before the rigid IK. required_um and required_arcsec are what "
+                  "compensation may leave (the tightest over the axes). " +
+                  requirementsSentence(config_.requirements, {Quantity::kCompensatedTranslation, Quantity::kCompensatedRotation});
     result.tables.push_back(std::move(check));
     // How good is a table computed on the nominal hexapod when the hexapod is not the nominal one.
     result.tables.push_back(robustness(offsetAt, elevations, result));

@@ -36,17 +36,24 @@ constexpr StiffnessKind kStiffnesses[] = {{"bending", {hinge::kBendX, hinge::kBe
                                           {"axial", {hinge::kAxial, -1}, false},
                                           {"shear", {hinge::kShearX, hinge::kShearY}, false}};
 
-// One swept set: which stiffnesses, and the values (absolute, in SI, or factors on each hinge's own).
+// A dimension of the hinges' notch that can be swept (hinge_model/notch_flexure.h).
+constexpr const char* kNotchParts[] = {"radius", "min_thickness", "width"};
+double& notchPart(hinge::CircularNotch& n, int part) { return part == 0 ? n.radius : part == 1 ? n.min_thickness : n.width; }
+
+// One swept set: which stiffnesses, and the values (absolute, in SI, or factors on each hinge's
+// own); or one dimension of the hinges' notch (values in m), stiffness and stress following it.
 struct Sweep {
   std::vector<int> stiffnesses;  // indices into kStiffnesses
+  int notch = -1;                // index into kNotchParts, or −1
   bool absolute = false;
   std::vector<double> values;
   std::string label() const {
+    if (notch >= 0) return std::string("notch ") + kNotchParts[notch];
     std::string s;
     for (const int k : stiffnesses) s += (s.empty() ? "" : "+") + std::string(kStiffnesses[k].name);
     return s;
   }
-  bool rotational() const { return kStiffnesses[stiffnesses.front()].rotational; }
+  bool rotational() const { return notch < 0 && kStiffnesses[stiffnesses.front()].rotational; }
 };
 
 // What one hinge variant gives at one load.
@@ -145,6 +152,7 @@ class HingeSweepJob : public ScenarioJob {
                  {"factor", 6, 1e-12, 1e-12},
                  {"value_Nm_per_rad", 6, 1e-9, 1e-12},
                  {"value_N_per_m", 6, 1e-3, 1e-12},
+                 {"value_mm", 6, 1e-12, 1e-12},
                  {"load", 0},
                  {"max_translation_error_um", 4, um},
                  {"max_parasitic_rotation_arcsec", 4, arcsec},
@@ -166,6 +174,7 @@ class HingeSweepJob : public ScenarioJob {
                          {"at_factor", 6, 0.0, 1e-3},
                          {"at_Nm_per_rad", 6, 0.0, 1e-3},
                          {"at_N_per_m", 6, 0.0, 1e-3},
+                         {"at_mm", 6, 0.0, 1e-3},
                          {"crossing", 0}};
     const std::size_t total = [&] {
       std::size_t n = 0;
@@ -187,7 +196,9 @@ class HingeSweepJob : public ScenarioJob {
       for (std::size_t l = 0; l < loads_.size(); ++l) findCrossings(crossings, sweep, l, grid[l], result);
       result.plots.push_back(plot(sweep, w, grid, crossings));
     }
-    t.notes = "Each row sets the named stiffness of all twelve hinges (a leg's own hinges too): an absolute value "
+    t.notes = "A notch sweep sets one dimension of the twelve hinges' notch (value_mm; factor on the hexapod's), and the "
+              "notch model gives their stiffness and their stress together. Otherwise each row sets the named stiffness of "
+              "all twelve hinges (a leg's own hinges too): an absolute value "
               "replaces each hinge's (bending and shear set both axes), a factor multiplies each hinge's own. The "
               "factor and value columns are given against the hexapod's shared hinge and the first stiffness named "
               "(where legs have hinges of their own, their factor on them is the one applied). The "
@@ -235,7 +246,9 @@ class HingeSweepJob : public ScenarioJob {
 
   Json inputs() const override {
     Json sweeps = Json::array();
-    for (const Sweep& s : sweeps_) sweeps.push_back({{"stiffness", s.label()}, {"absolute", s.absolute}, {"values_SI_or_factor", s.values}});
+    for (const Sweep& s : sweeps_)
+      sweeps.push_back(s.notch >= 0 ? Json{{"notch", kNotchParts[s.notch]}, {"values_m", s.values}}
+                                    : Json{{"stiffness", s.label()}, {"absolute", s.absolute}, {"values_SI_or_factor", s.values}});
     Json loads = Json::array();
     for (const bool l : loads_) loads.push_back(l ? "on" : "off");
     return {{"sweep", sweeps}, {"spacing", log_ ? "log" : "linear"}, {"payload", loads},
@@ -246,6 +259,20 @@ class HingeSweepJob : public ScenarioJob {
   // The hexapod with the swept stiffnesses at `value` (absolute SI, or a factor).
   HexapodConfig variant(const Sweep& sweep, double value) const {
     HexapodConfig c = config_;
+    if (sweep.notch >= 0) {
+      // The notch with one dimension changed: its stiffness and its stress at a bend, together
+      // (the reader checked that every hinge is the shared notch).
+      hinge::CircularNotch n = *config_.hinge_notch;
+      notchPart(n, sweep.notch) = value;
+      c.hinge_notch = n;
+      c.changeEveryHinge([&](const hinge::HingeModel& h) {
+        hinge::HingeModelParameters p = h.parameters();
+        p.stiffness = hinge::HingeStiffness::diagonal(hinge::notchHingeStiffness({n, n, p.material}));
+        p.stress = hinge::StressModel(hinge::notchStressParameters(n, p.material, p.stop.limit()));
+        return hinge::HingeModel(p);
+      });
+      return c;
+    }
     c.changeEveryHinge([&](const hinge::HingeModel& h) {
       hinge::HingeModelParameters p = h.parameters();
       hinge::Vector6d scale = hinge::Vector6d::Ones();
@@ -330,19 +357,23 @@ class HingeSweepJob : public ScenarioJob {
   }
 
   // The swept value as the table writes it: factor, N·m/rad, N/m (the absolute one that applies).
-  std::array<double, 3> valueCells(const Sweep& sweep, double value) const {
+  std::array<double, 4> valueCells(const Sweep& sweep, double value) const {
+    if (sweep.notch >= 0) {
+      hinge::CircularNotch n = *config_.hinge_notch;
+      return {value / notchPart(n, sweep.notch), kNaN, kNaN, value / kMm};
+    }
     const auto& shared = config_.hinge.parameters().stiffness;
     const int index = kStiffnesses[sweep.stiffnesses.front()].coordinates[0];
     const double factor = sweep.absolute ? value / shared(index, index) : value;
     const double si = sweep.absolute ? value : value * shared(index, index);
     // An absolute sweep has one unit; factors on several stiffnesses have none in common.
     const bool one = sweep.absolute || sweep.stiffnesses.size() == 1;
-    return {factor, one && sweep.rotational() ? si : kNaN, one && !sweep.rotational() ? si : kNaN};
+    return {factor, one && sweep.rotational() ? si : kNaN, one && !sweep.rotational() ? si : kNaN, kNaN};
   }
 
   void addRow(ResultTable& t, const Sweep& sweep, double value, bool loaded, const Metrics& m) const {
-    const std::array<double, 3> v = valueCells(sweep, value);
-    t.addRow({Cell::of(sweep.label()), Cell::of(v[0]), Cell::of(v[1]), Cell::of(v[2]),
+    const std::array<double, 4> v = valueCells(sweep, value);
+    t.addRow({Cell::of(sweep.label()), Cell::of(v[0]), Cell::of(v[1]), Cell::of(v[2]), Cell::of(v[3]),
               Cell::of(loaded ? config_.payloadLabel() : std::string("platform alone")), Cell::of(worstOf(m, Quantity::kTranslationError)),
               Cell::of(worstOf(m, Quantity::kParasiticRotation)), Cell::of(worstOf(m, Quantity::kRotationError)),
               Cell::of(worstOf(m, Quantity::kParasiticTranslation)), Cell::of(m.safety_at_stop), Cell::of(m.safety),
@@ -390,14 +421,14 @@ class HingeSweepJob : public ScenarioJob {
       if (failed > 0 && !outside) {
         // A crossing may hide next to a point that failed: the table says what was not searched.
         std::vector<Cell> cells = start();
-        for (const double nan : {kNaN, kNaN, kNaN}) cells.push_back(Cell::of(nan));
+        for (const double nan : {kNaN, kNaN, kNaN, kNaN}) cells.push_back(Cell::of(nan));
         cells.push_back(Cell::of(std::to_string(failed) + " of " + std::to_string(grid.size()) +
                                  " grid points did not converge; the intervals beside them were not searched"));
         crossings.addRow(std::move(cells), "not converged: " + std::to_string(failed) + " grid points");
       }
       if (outside) {
         std::vector<Cell> cells = start();
-        for (const double nan : {kNaN, kNaN, kNaN}) cells.push_back(Cell::of(nan));
+        for (const double nan : {kNaN, kNaN, kNaN, kNaN}) cells.push_back(Cell::of(nan));
         cells.push_back(Cell::of(what + " is outside its requirement (" + b.requirement->bound() + ") over the whole range (" +
                                  formatNumber(lo, 4) + " to " + formatNumber(hi, 4) + unit + ")"));
         crossings.addRow(std::move(cells));
@@ -408,13 +439,14 @@ class HingeSweepJob : public ScenarioJob {
         const bool below0 = b.valueOf(grid[k]) < bound, below1 = b.valueOf(grid[k + 1]) < bound;
         if (below0 == below1) continue;
         const double at = bisect(sweep, load, b, sweep.values[k], sweep.values[k + 1], below0, result);
-        const std::array<double, 3> v = valueCells(sweep, at);
+        const std::array<double, 4> v = valueCells(sweep, at);
         // "passes" when the quantity leaves the side the requirement allows as the stiffness
         // rises, "comes within" when it reaches it.
         const bool leaves = b.upper() ? below0 : !below0;
         const std::string where =
-            sweep.absolute ? sweep.label() + " stiffness " + formatNumber(at, 3) + (sweep.rotational() ? " N·m/rad" : " N/m")
-                : sweep.label() + " stiffness " + formatNumber(v[0], 3) + " times the hexapod's";
+            sweep.notch >= 0 ? sweep.label() + " " + formatNumber(at / kMm, 4) + " mm"
+            : sweep.absolute ? sweep.label() + " stiffness " + formatNumber(at, 3) + (sweep.rotational() ? " N·m/rad" : " N/m")
+                             : sweep.label() + " stiffness " + formatNumber(v[0], 3) + " times the hexapod's";
         std::string text = std::isfinite(at) ? what + (leaves ? " passes " : " comes within ") + formatNumber(bound, 4) + unit +
                                                    " at " + where + " (" + load_name +
                                                    (leaves ? "; within it below" : "; within it above") + ")"
@@ -434,12 +466,12 @@ class HingeSweepJob : public ScenarioJob {
             const ResultTable& crossings) const {
     Plot p;
     p.name = sweeps_.size() == 1 ? "hinge_sweep" : "hinge_sweep_" + std::to_string(index + 1);
-    p.title = "Hinge study: " + sweep.label() + " stiffness against Table 3, safety, lateral stiffness and sag";
+    p.title = "Hinge study: " + sweep.label() + (sweep.notch >= 0 ? "" : " stiffness") + " against Table 3, safety, lateral stiffness and sag";
     std::string data;
     for (std::size_t l = 0; l < loads_.size(); ++l) {
       for (std::size_t k = 0; k < sweep.values.size(); ++k) {
         const Metrics& m = grid[l][k];
-        const double x = sweep.values[k];  // absolute SI or factor, as the x axis says
+        const double x = sweep.notch >= 0 ? sweep.values[k] / kMm : sweep.values[k];  // as the x axis says
         char line[360];
         std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", x,
                       worstOf(m, Quantity::kTranslationError), worstOf(m, Quantity::kParasiticTranslation),
@@ -468,7 +500,7 @@ class HingeSweepJob : public ScenarioJob {
     for (std::size_t r = 0; r < crossings.rows.size(); ++r) {
       if (crossings.cell(r, "sweep").text != label || crossings.status[r] != "ok") continue;
       const double x =
-          crossings.cell(r, !sweep.absolute ? "at_factor" : sweep.rotational() ? "at_Nm_per_rad" : "at_N_per_m").number;
+          crossings.cell(r, sweep.notch >= 0 ? "at_mm" : !sweep.absolute ? "at_factor" : sweep.rotational() ? "at_Nm_per_rad" : "at_N_per_m").number;
       for (const bool loaded : loads_)
         for (const Bounded& b : checked(config_.requirements, loaded))
           if (crossings.cell(r, "quantity").text == b.what() && panelOf(b.requirement->quantity) >= 0)
@@ -478,14 +510,15 @@ class HingeSweepJob : public ScenarioJob {
     for (const std::string& m : marks) data += (m.empty() ? "nan nan\n" : m) + "\n\n";
     const std::size_t marks_at = loads_.size();
     const std::string xlabel =
-        sweep.absolute
-            ? sweep.label() + " stiffness of every hinge (" + (sweep.rotational() ? "N m/rad" : "N/m") + ")"
-            : sweep.label() + " stiffness, factor on each hinge value";
+        sweep.notch >= 0 ? sweep.label() + " of every hinge (mm)"
+        : sweep.absolute ? sweep.label() + " stiffness of every hinge (" + (sweep.rotational() ? "N m/rad" : "N/m") + ")"
+                         : sweep.label() + " stiffness, factor on each hinge value";
+    const double x_scale = sweep.notch >= 0 ? 1.0 / kMm : 1.0;
     p.width = 1500;
     p.height = 1150;
     std::string s = "set multiplot layout 2,2 title TITLE font ',14'\nset grid\n"
                     "set key outside below left Left reverse maxrows 4 font ',9' samplen 2\n"
-                    "set xrange [" + formatNumber(sweep.values.front(), 9) + ":" + formatNumber(sweep.values.back(), 9) + "]\n"
+                    "set xrange [" + formatNumber(sweep.values.front() * x_scale, 9) + ":" + formatNumber(sweep.values.back() * x_scale, 9) + "]\n"
                     "set yrange [0:*]\n";  // from zero, so that every requirement line shows
     if (log_) s += "set logscale x\n";
     s += "set xlabel " + gnuplotString(xlabel) + "\n";
@@ -574,8 +607,9 @@ class HingeSweepJob : public ScenarioJob {
 
 ScenarioKind hingeSweepKind() {
   return {"hinge_sweep",
-          "the hinge study: named hinge stiffnesses swept (absolute or factors, linear or log, payload on/off/both) "
-          "against Table 3 errors, safety, lateral stiffness, sag and first modes, with each bound's crossing",
+          "the hinge study: named hinge stiffnesses or the notch's dimensions swept (absolute or factors, linear or log, "
+          "payload on/off/both) against Table 3 errors, safety, lateral stiffness, sag and first modes, with each "
+          "requirement's crossing",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
             YamlMap& parameters = in.parameters;
             const int points = parameters.integer("points", Range::closed(2, 200));
@@ -588,6 +622,36 @@ ScenarioKind hingeSweepKind() {
             std::vector<Sweep> sweeps;
             for (YamlMap& entry : parameters.mapList("sweep")) {
               Sweep sweep;
+              // A dimension of the notch: stiffness and stress follow the geometry together.
+              if (entry.has("notch")) {
+                const std::string part = entry.choice("notch", {"radius", "min_thickness", "width"});
+                for (int k = 0; k < 3; ++k)
+                  if (part == kNotchParts[k]) sweep.notch = k;
+                const HexapodConfig& h = in.context.hexapod;
+                bool own_hinges = false;
+                for (const LegOverrides& leg : h.legs) own_hinges = own_hinges || leg.base_hinge || leg.platform_hinge;
+                if (!h.hinge_notch || own_hinges)
+                  in.problem(entry, "notch", part,
+                             "sweeps the notch of a hexapod whose twelve hinges are the shared hinge given by its notch "
+                             "(hinge.notch: {radius_mm, min_thickness_mm, width_mm}); this hexapod's " +
+                                 std::string(!h.hinge_notch ? "hinge gives its stiffness values instead" : "legs have hinges of their own"));
+                const Range range = Range::physical(0.001, 1e3, "a notch dimension between 1 um and 1 m");
+                const double from = entry.quantity("from_mm", range), to = entry.quantity("to_mm", range);
+                if (entry.has("stiffness")) {
+                  entry.claim("stiffness");
+                  in.problem(entry, "stiffness", "", "an entry sweeps a stiffness or a notch dimension, not both");
+                }
+                entry.finish();
+                if (std::isfinite(from) && std::isfinite(to) && !(to > from))
+                  in.problem(entry, "to_mm", formatNumber(to / kMm), "the range must rise: to above from (" + formatNumber(from / kMm) + ")");
+                else if (std::isfinite(from) && std::isfinite(to))
+                  for (int k = 0; k < points; ++k) {
+                    const double s = double(k) / (points - 1);
+                    sweep.values.push_back(spacing == "log" ? from * std::pow(to / from, s) : from + (to - from) * s);
+                  }
+                sweeps.push_back(std::move(sweep));
+                continue;
+              }
               std::vector<std::string> names;
               std::vector<std::string> options;
               for (const StiffnessKind& k : kStiffnesses) options.push_back(k.name);

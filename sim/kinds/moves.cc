@@ -196,7 +196,8 @@ class MovesJob : public ScenarioJob {
             r = summarize(workspace.solve(model.motorAngles(desired, corrected), desired), desired, m.offset);
           }
           const AxisBounds bound = moveBounds(config_.requirements, load, m.offset);
-          const MoveVerdict verdict = checkMove(config_.requirements, load, m.offset, r.error, r.min_safety_factor);
+          MoveVerdict verdict = checkMove(config_.requirements, load, m.offset, r.error, r.min_safety_factor);
+          if (compensated) checkCompensated(config_.requirements, load, r.error, verdict);
           const Requirement* safety = config_.requirements.find(Quantity::kHingeSafetyFactor, load);
           const double nan_unless = r.converged ? 1.0 : kNaN;
           std::vector<Cell> cells = rowStart(m, elevation, loaded);
@@ -239,12 +240,14 @@ class MovesJob : public ScenarioJob {
               "(along each commanded axis its error requirement; the rotations a translation move does not command "
               "against its parasitic-rotation requirement, the translations a rotation move does not command against its "
               "parasitic-translation requirement; the smallest hinge safety factor at the pose against the safety "
-              "requirement). min_safety_factor_at_pose is the smallest over the twelve hinges at the commanded pose "
+              "requirement; a compensated move's every component against what compensation may leave). "
+              "min_safety_factor_at_pose is the smallest over the twelve hinges at the commanded pose "
               "(eq. 2); safety_factor_at_stop the smallest with each hinge bent to its stop, the design case (the same on "
               "every row: it depends on the hinges alone). " +
               requirementsSentence(config_.requirements, {Quantity::kTranslationError, Quantity::kParasiticRotation,
                                                           Quantity::kRotationError, Quantity::kParasiticTranslation,
-                                                          Quantity::kHingeSafetyFactor}) +
+                                                          Quantity::kHingeSafetyFactor, Quantity::kCompensatedTranslation,
+                                                          Quantity::kCompensatedRotation}) +
               " The z errors include the sag of the structure under its weight.";
     return t;
   }

@@ -85,6 +85,25 @@ MoveVerdict checkMove(const Requirements& requirements, LoadCase load, const kin
   return v;
 }
 
+void checkCompensated(const Requirements& requirements, LoadCase load, const kinematics::Vector6d& error, MoveVerdict& verdict) {
+  for (const int first : {0, 3}) {
+    const Quantity q = first == 0 ? Quantity::kCompensatedTranslation : Quantity::kCompensatedRotation;
+    std::vector<RequirementCheck> checks;  // one per requirement, the worst of its components
+    for (int k = first; k < first + 3; ++k) {
+      const Requirement* r = requirements.find(q, load, k);
+      if (r == nullptr) continue;
+      const double measured = std::abs(error[k]) / r->info().to_si;
+      auto same = std::find_if(checks.begin(), checks.end(), [&](const RequirementCheck& c) { return c.requirement == r; });
+      if (same == checks.end()) checks.push_back({r, measured, true, k});
+      else if (measured > same->measured) same->measured = measured, same->axis = k;
+    }
+    for (RequirementCheck& c : checks) {
+      c.met = c.requirement->met(c.measured * c.requirement->info().to_si);
+      verdict.checks.push_back(c);
+    }
+  }
+}
+
 std::string requirementsSentence(const Requirements& requirements, const std::vector<Quantity>& quantities) {
   std::string s;
   for (const Requirement& r : requirements.bounds)

@@ -58,6 +58,12 @@ MoveVerdict checkMove(const Requirements& requirements, LoadCase load, const kin
                       const kinematics::Vector6d& error,
                       double safety_factor = std::numeric_limits<double>::quiet_NaN());
 
+/// Adds to `verdict` the checks of a compensated move's `error` against the requirements on what
+/// compensation leaves (compensated_translation_max_um, compensated_rotation_max_arcsec): each
+/// component against its axis's requirement, the largest of the components one requirement
+/// covers against it.
+void checkCompensated(const Requirements& requirements, LoadCase load, const kinematics::Vector6d& error, MoveVerdict& verdict);
+
 /// The sentence a report gives its hexapod's requirements: "Requirements of this hexapod: ..." or
 /// that it declares none.
 std::string requirementsSentence(const Requirements& requirements, const std::vector<Quantity>& quantities);

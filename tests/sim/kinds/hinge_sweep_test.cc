@@ -6,6 +6,10 @@
 #include <string>
 
 #include "common/config_error.h"
+#include "common/units.h"
+#include "hinge_model/hinge_stress.h"
+#include "hinge_model/material.h"
+#include "hinge_model/notch_flexure.h"
 #include "sim/kinds/scenario.h"
 
 namespace hexbench::sim {
@@ -49,6 +53,55 @@ TEST(HingeSweep, ACrossingIsWhereTheTable3KindSeesTheBoundCrossed) {
   }
 }
 
+// A requirement that is not the paper's, and a notch dimension swept (issue 25): the crossing of a
+// 0.5 arcsec parasitic-rotation requirement by the notch's throat, checked by the table3 kind on a
+// hexapod file with that notch written in, 0.5 % either side; and the safety factor at the stop
+// follows the notch (its stress changes with the geometry), against the notch model directly.
+TEST(HingeSweep, ANotchSweepCrossesTheHexapodsOwnRequirement) {
+  const std::string hexapod = "hexapod:\n  include: " + kScenarios + "hexapod.yaml\n  hinge:\n"
+                              "    notch: {radius_mm: 20, min_thickness_mm: 3.363, width_mm: 17.76}\n"
+                              "  requirements: {platform_alone: {parasitic_rotation_max_arcsec: 0.5}}\n";
+  const std::string study = "schema_version: 1\nkind: hinge_sweep\n" + hexapod +
+                            "parameters:\n  sweep: [{notch: min_thickness, from_mm: 3.5, to_mm: 5.5}]\n  points: 3\n"
+                            "  spacing: linear\n  payload: off\n  translation_mm: 6\n  rotation_deg: 0.6\n";
+  const ResultSet r = parseScenario(study, kScenarios + "probe.yaml").job->run();
+  const ResultTable& crossings = r.table("hinge_sweep_crossings");
+  double at = std::nan("");
+  for (std::size_t k = 0; k < crossings.rows.size(); ++k)
+    if (crossings.cell(k, "quantity").text == "parasitic rotation") {
+      at = crossings.cell(k, "at_mm").number;
+      EXPECT_EQ(crossings.cell(k, "requirement").number, 0.5);
+    }
+  ASSERT_TRUE(std::isfinite(at));
+  std::printf("parasitic rotation passes 0.5 arcsec at a throat of %.4f mm\n", at);
+  for (const double side : {0.995, 1.005}) {
+    std::string h = hexapod;
+    h.replace(h.find("3.363"), 5, std::to_string(at * side));
+    const ResultSet t = parseScenario("schema_version: 1\nkind: table3\n" + h + "parameters: {translation_mm: 6, rotation_deg: 0.6}\n",
+                                      kScenarios + "probe.yaml")
+                            .job->run();
+    const ResultTable& moves = t.table("table3");
+    double worst = 0.0;
+    for (std::size_t row = 0; row < moves.rows.size(); ++row) {  // the unloaded translation moves
+      const char axis = moves.cell(row, "move").text.front();
+      if (moves.cell(row, "load").text == "platform alone" && (axis == 'x' || axis == 'y' || axis == 'z'))
+        worst = std::max(worst, moves.cell(row, "parasitic_arcsec").number);
+    }
+    if (side < 1.0) EXPECT_LT(worst, 0.5) << at * side;
+    else EXPECT_GT(worst, 0.5) << at * side;
+  }
+  // The safety factor at the stop of each grid point is the notch model's for that throat.
+  const ResultTable& t = r.table("hinge_sweep");
+  for (std::size_t row = 0; row < t.rows.size(); ++row) {
+    const hinge::CircularNotch n{20e-3, t.cell(row, "value_mm").number * 1e-3, 17.76e-3};
+    const hinge::Material steel = hinge::materialByName("17-4PH");
+    const hinge::StressModel stress(hinge::notchStressParameters(n, steel, 2.5 * units::kDeg));
+    const double at_stop = hinge::StressModel::safetyFactor(stress.vonMises(2.5 * units::kDeg, 0, 0, 0, steel), steel);
+    EXPECT_NEAR(t.cell(row, "safety_factor_at_stop").number, at_stop, 1e-12 * at_stop) << row;
+  }
+  EXPECT_LT(t.cell(2, "safety_factor_at_stop").number, t.cell(0, "safety_factor_at_stop").number);  // a thicker throat: more stress
+}
+
 TEST(HingeSweep, BadInputIsSaidWithItsKey) {
   const auto problems = [](const std::string& parameters) {
     try {
@@ -69,6 +122,9 @@ TEST(HingeSweep, BadInputIsSaidWithItsKey) {
   EXPECT_THAT(problems("  sweep: [{stiffness: [torsion, torsion], from_factor: 1, to_factor: 2}]\n"), HasSubstr("is named twice"));
   EXPECT_THAT(problems("  sweep: [{stiffness: axial, from_Nm_per_rad: 1, to_Nm_per_rad: 2}]\n"), HasSubstr("from_N_per_m"));
   EXPECT_EQ(problems("  sweep: [{stiffness: [torsion, bending], from_Nm_per_rad: 100, to_Nm_per_rad: 2000}]\n"), "");
+  // A notch sweep needs a hexapod whose hinge is given by its notch.
+  EXPECT_THAT(problems("  sweep: [{notch: radius, from_mm: 10, to_mm: 30}]\n"),
+              HasSubstr("parameters.sweep[0].notch = radius: sweeps the notch of a hexapod whose twelve hinges are the shared hinge"));
 }
 
 }  // namespace
