@@ -54,11 +54,7 @@ class HelixJob : public ScenarioJob {
       std::vector<kinematics::Vector6d> errors;
       for (int k = 0; k <= steps_; ++k) {
         const double s = double(k) / steps_;
-        // eq. 14: x = −2cos(2πt), y = 2sin(2πt), z = 20t/7 (mm), no rotation.
-        Pose desired = home;
-        desired[0] += -2.0 * kMm * std::cos(2.0 * units::kPi * s);
-        desired[1] += 2.0 * kMm * std::sin(2.0 * units::kPi * s);
-        desired[2] += 20.0 / 7.0 * kMm * s;
+        const Pose desired = home + helixOffset(s);  // eq. 14
         const MoveResult r = summarize(workspace.solve(model.motorAngles(desired, true), desired), desired, -1);
         // A solve that did not converge has no error: every cell of it stays empty.
         const kinematics::Vector6d e = r.converged ? r.error : kinematics::Vector6d::Constant(nan);

@@ -366,6 +366,14 @@ ResultTable MonteCarloJob::summaryTable(const std::vector<std::vector<double>>& 
             "requirements are the hexapod's own (requirement_declared says which applies, with its source); a Table 3 "
             "figure whose requirement is given per axis is one metric per axis (alone_z_translation_error_um), else the "
             "worst of its three (alone_max_...). A metric without a requirement has no yield.";
+  // How a varied hinge stiffness reaches the stress: only through the bends, unless a notch gives both.
+  const bool stiffness_varied = std::any_of(s_.inputs.begin(), s_.inputs.end(), [](const Input& in) {
+    return in.path.find("hinge") != std::string::npos && in.path.find("stiffness") != std::string::npos;
+  });
+  if (chosen("safety") && stiffness_varied)
+    t.notes += " The varied hinge stiffnesses change the stiffness only: the stress model keeps its stress per degree of "
+               "bend (stress_at_limit_MPa at the stop), so safety_factor_at_stop does not follow them and the safety at the "
+               "moves follows the bends alone; a hinge given by its notch would change both together.";
   if (chosen("table3") || chosen("table3_compensated") || chosen("safety"))
     t.notes += " Table 3 moves: " + formatNumber(s_.translation / kMm) + " mm and " + formatNumber(s_.rotation / kDeg) +
                " deg from home at zenith, commanded as a controller that knows only the nominal hexapod would: its rigid "

@@ -678,13 +678,21 @@ std::vector<Move> gridMoves(KindInput& in, YamlMap map) {
   return moves;
 }
 
-// `trajectory: {poses | csv, steps_between}`: waypoints in order, with `steps_between` poses
-// interpolated linearly between neighbours.
+// `trajectory: {poses | csv | helix_points, steps_between}`: waypoints in order, with
+// `steps_between` poses interpolated linearly between neighbours.
 std::vector<Move> trajectoryMoves(KindInput& in, YamlMap map) {
   std::vector<Move> waypoints;
-  if (map.has("poses") == map.has("csv")) {
-    in.problem(map, "", "", "give the waypoints as poses: [...] or csv: FILE (one of the two)");
+  const int sources = (map.has("poses") ? 1 : 0) + (map.has("csv") ? 1 : 0) + (map.has("helix_points") ? 1 : 0);
+  if (sources != 1) {
+    in.problem(map, "", "", "give the waypoints as poses: [...], csv: FILE or helix_points: N (the helix of eq. 14), one of them");
     map.claimAll();
+  } else if (map.has("helix_points")) {
+    // The helix kind's path as a trajectory: N points of eq. 14 from t = 0 to 1.
+    const int n = map.integer("helix_points", Range::closed(2, int(kMaxMoves)));
+    for (int k = 0; k < n; ++k) {
+      const double t = double(k) / (n - 1);
+      waypoints.push_back({"helix t " + formatNumber(t, 4), helixOffset(t)});
+    }
   } else {
     waypoints = map.has("poses") ? listedMoves(map, "poses") : csvMoves(in, map, "csv");
   }

@@ -2,6 +2,7 @@
 //  a pose).
 #include "sim/kinds/pose_input.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "common/files.h"
@@ -149,6 +150,15 @@ std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& pa
   else if (poses.empty() && document.problems().size() == problems_before)
     document.addProblemIn(path, markAt(number, 1), "", "", "has a header but no pose");
   return poses;
+}
+
+kinematics::Vector6d helixOffset(double t) {
+  kinematics::Vector6d d = kinematics::Vector6d::Zero();
+  // eq. 14
+  d[0] = -2.0 * units::kMm * std::cos(2.0 * units::kPi * t);
+  d[1] = 2.0 * units::kMm * std::sin(2.0 * units::kPi * t);
+  d[2] = 20.0 / 7.0 * units::kMm * t;
+  return d;
 }
 
 Json poseJson(const NamedPose& pose) {

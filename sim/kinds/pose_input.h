@@ -34,6 +34,10 @@ NamedPose readPose(YamlMap& map, bool named);
 /// column, the column's name as the key. At most `max_poses` poses.
 std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& path, std::size_t max_poses);
 
+/// The helix of eq. 14 at t in [0, 1], as a displacement from home: x = −2 cos(2πt), y =
+/// 2 sin(2πt), z = 20t/7 (mm), no rotation (the helix kind, and the moves kind's helix trajectory).
+kinematics::Vector6d helixOffset(double t);
+
 /// A kind's optional `pose` parameter (a displacement from home, checked to be reachable); home
 /// when it is absent.
 NamedPose readOptionalPose(KindInput& input);

@@ -171,6 +171,29 @@ TEST_F(Moves, ATrajectoryIsItsWaypointsWithStepsBetween) {
   EXPECT_THAT(problemsOf("  payload: on\n"), HasSubstr("gives no moves"));
 }
 
+// The helix of eq. 14 as a trajectory: the same poses as the helix kind, solved by the moves
+// kind's code, give the helix kind's errors.
+TEST_F(Moves, TheHelixIsATrajectory) {
+  const ResultSet helix = parseScenario("schema_version: 1\nkind: helix\nhexapod: " + (kScenarios / "hexapod.yaml").string() +
+                                            "\nparameters: {steps: 100}\n",
+                                        (dir_ / "h.yaml").string())
+                              .job->run();
+  const ResultSet moves =
+      scenario("  trajectory: {helix_points: 101}\n  payload: off\n  commands: [rigid]\n").job->run();
+  const ResultTable& a = helix.table("helix_platform_alone");
+  const ResultTable& b = moves.table("moves");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  double largest = 0.0;
+  for (std::size_t r = 0; r < a.rows.size(); ++r)
+    for (const auto& [ha, mb] : {std::pair{"ex_um", "dx_um"}, std::pair{"ey_um", "dy_um"}, std::pair{"ez_um", "dz_um"},
+                                 std::pair{"ealpha_arcsec", "dalpha_arcsec"}, std::pair{"egamma_arcsec", "dgamma_arcsec"}})
+      largest = std::max(largest, std::abs(a.cell(r, ha).number - b.cell(r, mb).number));
+  std::printf("moves' helix trajectory against the helix kind: largest difference %.3g um or arcsec\n", largest);
+  // The same solves in the same order: measured 0; 2e-9 (the kinds' tolerance) allows a reordering.
+  EXPECT_LT(largest, 2e-9);
+  EXPECT_TRUE(moves.plots.front().script.find("with lines") != std::string::npos);  // a trajectory is drawn as lines
+}
+
 // On a hexapod without requirements every row says so, and the summary too.
 TEST_F(Moves, AHexapodWithoutRequirementsGetsNoVerdict) {
   const std::string text = "schema_version: 1\nkind: moves\nhexapod: " +
