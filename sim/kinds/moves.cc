@@ -327,7 +327,10 @@ class MovesJob : public ScenarioJob {
             const RequirementCheck& a = verdict_added.checks[c];
             const std::string unit = std::string(" ") + check.requirement->info().unit;
             if (!why.empty()) why += "; ";
-            why += std::string(check.requirement->info().name) + " " + formatNumber(check.measured, 3) + unit + " > " +
+            // Three digits, or as many as tell the figure from its bound.
+            int digits = 3;
+            while (digits < 9 && formatNumber(check.measured, digits) == formatNumber(check.requirement->reported(), digits)) ++digits;
+            why += std::string(check.requirement->info().name) + " " + formatNumber(check.measured, digits) + unit + " > " +
                    formatNumber(check.requirement->reported(), 4) + unit + ": at home the structure already " +
                    (h.axis < 3 ? "sags " : "tilts ") + formatNumber(h.measured, 3) + unit + " (" +
                    kinematics::kPoseAxisNames[std::size_t(h.axis)] + ", under " +
