@@ -8,6 +8,7 @@
 
 #include "common/units.h"
 #include "sim/kinds/scenario.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/model/compensation.h"
 
 namespace hexbench::sim {
@@ -111,10 +112,9 @@ TEST(CompensationTable, OneHarmonicIsThePhysicsOwnForm) {
     o.elevation = elevation_deg * units::kDeg;
     const CompliantModel model(h, o);
     ModelWorkspace workspace(model);
-    const kinematics::Pose home = model.geometry().homePose();
-    const StaticSolution s = workspace.solve(model.motorAngles(home, true), home);
-    EXPECT_TRUE(s.converged());
-    return kinematics::Vector6d(kinematics::poseError(s.pose, home));
+    const MoveResult home = solveMove(workspace, -1, 0.0, true);  // the rigid home command
+    EXPECT_TRUE(home.converged);
+    return home.error;
   };
   const kinematics::Vector6d d0 = deflection(0), d90 = deflection(90), d45 = deflection(45);
   const kinematics::Vector6d predicted = d0 * std::cos(45 * units::kDeg) + d90 * std::sin(45 * units::kDeg);

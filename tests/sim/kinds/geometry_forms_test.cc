@@ -20,6 +20,7 @@
 #include "kinematics/stiffness.h"
 #include "sim/config/hexapod_reader.h"
 #include "sim/kinds/scenario.h"
+#include "sim/kinds/table3_moves.h"
 #include "sim/model/compliant_model.h"
 
 namespace hexbench::sim {
@@ -311,10 +312,9 @@ TEST(GeometryForms, GravityTurnsAboutTheDeclaredElevationAxis) {
     o.elevation = 30 * units::kDeg;
     const CompliantModel model(h, o);
     ModelWorkspace workspace(model);
-    const kinematics::Pose home = model.geometry().homePose();
-    const StaticSolution s = workspace.solve(model.motorAngles(home, true), home);
-    EXPECT_TRUE(s.converged());
-    return kinematics::Vector6d(kinematics::poseError(s.pose, home));
+    const MoveResult home = solveMove(workspace, -1, 0.0, true);  // the rigid home command
+    EXPECT_TRUE(home.converged);
+    return home.error;
   };
   const kinematics::Vector6d d = deflection(plain), e = deflection(turned);
   const Eigen::Matrix3d Rz = Eigen::AngleAxisd(90 * units::kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
