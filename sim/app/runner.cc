@@ -57,8 +57,8 @@ std::string reportDescription(const Scenario& scenario) {
   const std::string which = hexapod.source == scenario.context.source ? "the scenario's own (inline)" : hexapod.source;
   std::string text = scenario.context.description + "\n\n" + point + " Hexapod: " + which + ".";
   if (!hexapod.inherited.empty()) {
-    text += "\n\nAssumptions inherited from the default hexapod (this hexapod changes its geometry or hinges but keeps "
-            "these values, which were calibrated for the hexapod it includes):";
+    text += "\n\nAssumptions inherited from the default hexapod, or whichever file this hexapod includes (it changes that "
+            "hexapod but keeps these values, calibrated or declared for it):";
     for (const Assumption& a : hexapod.inherited) text += "\n- " + a.key + ": " + a.reason;
   }
   return text;

@@ -646,6 +646,42 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   }
   c.requirements = readRequirements(document, root);
   c.inherited = inheritedAssumptions(document, root, shared_hinge.form == HingeInputs::Form::kNotch, c.joints.has_value());
+  // Requirements and references from an included file, when this file changes the hexapod: the
+  // requirements stay (an error budget may well carry over) and are listed; the references, the
+  // included hexapod's published figures, are not this hexapod's and are not quoted.
+  {
+    const auto own = [&](const std::string& path) { return document.fileOf(path) == document.file(); };
+    bool differs = false;
+    // The sections that describe the hexapod (not a key the reader does not know: that is said as unknown).
+    for (const std::string section : {"geometry", "actuator", "hinge", "platform", "payload", "drive", "leg_bodies", "legs",
+                                      "telescope"}) {
+      if (!root.has(section)) continue;
+      if (own(root.pathOf(section))) {
+        // A section the file writes itself, wholly or in part.
+        if (!root.isScalar(section) && !root.holdsList(section)) {
+          YamlMap map = root.map(section);
+          map.claimAll();
+          for (const std::string& key : map.keys()) differs = differs || own(map.pathOf(key));
+        } else {
+          differs = true;
+        }
+      }
+    }
+    bool included = false;
+    for (const Requirement& r : c.requirements.bounds) included = included || !own(r.key);
+    for (const Reference& r : c.requirements.references) included = included || !own(r.key);
+    if (differs && included) {
+      for (const Requirement& r : c.requirements.bounds)
+        if (!own(r.key)) c.inherited.push_back({r.key, "kept from " + document.fileOf(r.key) + ", a requirement declared for the hexapod it describes"});
+      std::vector<Reference> kept;
+      for (const Reference& r : c.requirements.references) {
+        if (own(r.key)) kept.push_back(r);
+        else c.inherited.push_back({r.key, "not quoted: a figure published for the hexapod of " + document.fileOf(r.key) +
+                                               ", which this one changes"});
+      }
+      c.requirements.references = kept;
+    }
+  }
   root.claim("requirements");  // known, so that a misspelt key is told they exist
   root.claim("references");
   root.finish();

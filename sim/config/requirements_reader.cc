@@ -72,10 +72,17 @@ Requirements readRequirements(YamlDocument& document, YamlMap& root) {
   if (root.has("requirements")) {
     YamlMap map = root.map("requirements");
     map.allowSources();
+    // Every key it could hold is known, so that a misspelt one is told them all.
+    for (const QuantityInfo& q : requirementQuantities())
+      if (!map.has(q.key)) map.claim(q.key);
+    for (const char* load : {"platform_alone", "with_payload"})
+      if (!map.has(load)) map.claim(load);
     for (const QuantityInfo& q : requirementQuantities()) readBound(document, map, q, std::nullopt, out);
     for (const LoadCase load : {LoadCase::kPlatformAlone, LoadCase::kWithPayload}) {
       if (!map.has(loadKey(load))) continue;
       YamlMap section = map.map(loadKey(load));
+      for (const QuantityInfo& q : requirementQuantities())
+        if (q.per_load && !section.has(q.key)) section.claim(q.key);
       for (const QuantityInfo& q : requirementQuantities()) {
         if (q.per_load) {
           readBound(document, section, q, load, out);
@@ -94,6 +101,7 @@ Requirements readRequirements(YamlDocument& document, YamlMap& root) {
     YamlMap map = root.map("references");
     map.allowSources();
     for (const ReferenceInfo& info : referenceQuantities()) {
+      if (!map.has(info.key)) map.claim(info.key);
       const std::optional<double> v =
           map.optionalQuantity(info.key, Range::physical(1e-9, 1e9, "a published figure in the key's unit"));
       if (!v || !std::isfinite(*v)) continue;

@@ -168,8 +168,11 @@ class CompensationTableJob : public ScenarioJob {
         const Residual r = residualWith(config_, e, offsetAt(e), result);
         worst_um = std::max(worst_um, r.with_um);
         worst_arcsec = std::max(worst_arcsec, r.with_arcsec);
-        const bool declared = std::isfinite(required_um) || std::isfinite(required_arcsec);
-        const bool meets = !(r.with_um > required_um) && !(r.with_arcsec > required_arcsec);  // NaN bounds pass
+        // Each component against its own axis's requirement.
+        MoveVerdict verdict;
+        checkCompensated(config_.requirements, load, r.with, verdict);
+        const bool declared = verdict.declared();
+        const bool meets = verdict.met();
         check.addRow({Cell::of(e / kDeg), Cell::of(std::string(between ? "yes" : "no")), Cell::of(r.without_um),
                       Cell::of(r.without_arcsec), Cell::of(r.with_um), Cell::of(r.with_arcsec), Cell::of(required_um),
                       Cell::of(required_arcsec),
@@ -185,7 +188,8 @@ class CompensationTableJob : public ScenarioJob {
     }
     check.notes = "Largest pose error over the axes: uncompensated is the rigid command alone; with_table adds the "
                   "table's offset to the commanded pose before the rigid IK. required_um and required_arcsec are what "
-                  "compensation may leave (the tightest over the axes). " +
+                  "compensation may leave (the tightest over the axes); meets_requirement checks each component against "
+                  "its own axis's. " +
                   requirementsSentence(config_.requirements, {Quantity::kCompensatedTranslation, Quantity::kCompensatedRotation});
     result.tables.push_back(std::move(check));
     // How good is a table computed on the nominal hexapod when the hexapod is not the nominal one.
@@ -212,6 +216,7 @@ class CompensationTableJob : public ScenarioJob {
  private:
   struct Residual {
     double without_um = std::nan(""), without_arcsec = std::nan(""), with_um = std::nan(""), with_arcsec = std::nan("");
+    kinematics::Vector6d with = kinematics::Vector6d::Constant(std::nan(""));  // the error with the table, SI
     std::string status = "ok";
   };
 
@@ -241,6 +246,7 @@ class CompensationTableJob : public ScenarioJob {
     const kinematics::Vector6d a = kinematics::poseError(without.pose, desired), b = kinematics::poseError(with.pose, desired);
     r.without_um = a.head<3>().cwiseAbs().maxCoeff() / kUm;
     r.without_arcsec = a.tail<3>().cwiseAbs().maxCoeff() / kArcsec;
+    r.with = b;
     r.with_um = b.head<3>().cwiseAbs().maxCoeff() / kUm;
     r.with_arcsec = b.tail<3>().cwiseAbs().maxCoeff() / kArcsec;
     return r;

@@ -106,7 +106,16 @@ std::vector<Metric> metricsOf(const std::vector<std::string>& groups, const Requ
           m.figure = c.quantity;
           m.axis = axis;
           m.loaded = loaded;
-          bind(m, requirements.find(c.quantity, load, axis));
+          const Requirement* r = requirements.find(c.quantity, load, axis);
+          if (compensated) {
+            // A compensated move meets the move's requirement and what compensation may leave of
+            // every component of its kind: the tighter of the two bounds the figure.
+            const bool translation = c.quantity == Quantity::kTranslationError || c.quantity == Quantity::kParasiticTranslation;
+            const Quantity left = translation ? Quantity::kCompensatedTranslation : Quantity::kCompensatedRotation;
+            for (int k = translation ? 0 : 3; k < (translation ? 3 : 6); ++k)
+              if (const Requirement* q = requirements.find(left, load, k); q != nullptr && (r == nullptr || q->value < r->value)) r = q;
+          }
+          bind(m, r);
           out.push_back(m);
         }
       }

@@ -243,7 +243,8 @@ class MovesJob : public ScenarioJob {
               "requirement; a compensated move's every component against what compensation may leave). "
               "min_safety_factor_at_pose is the smallest over the twelve hinges at the commanded pose "
               "(eq. 2); safety_factor_at_stop the smallest with each hinge bent to its stop, the design case (the same on "
-              "every row: it depends on the hinges alone). " +
+              "every row: it depends on the hinges alone; the summary says when it is below the requirement, which "
+              "meets_requirements, a verdict on the move, leaves out). " +
               requirementsSentence(config_.requirements, {Quantity::kTranslationError, Quantity::kParasiticRotation,
                                                           Quantity::kRotationError, Quantity::kParasiticTranslation,
                                                           Quantity::kHingeSafetyFactor, Quantity::kCompensatedTranslation,
@@ -542,6 +543,13 @@ class MovesJob : public ScenarioJob {
                       total.c_str(), worst_um, worst_arcsec);
       s += (s.empty() ? "" : "; ") + std::string(line);
     }
+    // The hinges' design case, the same for every move: their safety factor at the stop.
+    if (const Requirement* safety = config_.requirements.find(Quantity::kHingeSafetyFactor, LoadCase::kWithPayload)) {
+      const double at_stop = safetyFactorAtStop(config_);
+      if (!safety->met(at_stop))
+        s += "; the hinges' safety factor at the stop, " + formatNumber(at_stop, 3) + ", is below the requirement of " +
+             formatNumber(safety->reported(), 3);
+    }
     if (plan_.rigid) {
       const ResultTable& explained_table = result.table(plan_.prefix + "_explained");
       int from_home = 0, declared = 0;
@@ -599,9 +607,14 @@ std::vector<Move> csvMoves(KindInput& in, YamlMap& map, const std::string& key) 
   const std::string name = map.text(key);
   std::vector<Move> moves;
   if (name.empty()) return moves;
-  const std::filesystem::path path = std::filesystem::path(in.context.source).parent_path() / name;
-  for (const NamedPose& p : readPoseCsv(in.document, path.lexically_normal().string(), kMaxMoves))
-    moves.push_back({p.name, p.offset});
+  const std::filesystem::path path = (std::filesystem::path(in.context.source).parent_path() / name).lexically_normal();
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) {
+    in.problem(map, key, name, "no such pose file: " + path.string() + " (a path is relative to the scenario file)");
+    return moves;
+  }
+  const kinematics::HexapodGeometry geometry = in.context.hexapod.geometry();
+  for (const NamedPose& p : readPoseCsv(in.document, path.string(), kMaxMoves, &geometry)) moves.push_back({p.name, p.offset});
   return moves;
 }
 
@@ -648,7 +661,10 @@ std::vector<Move> gridMoves(KindInput& in, YamlMap map) {
   std::size_t total = 1;
   for (int k = 0; k < 6; ++k) {
     const std::string key = kPoseKeys[std::size_t(k)];
-    if (!map.has(key)) continue;
+    if (!map.has(key)) {
+      map.claim(key);  // known, so that a misspelt axis is told them all
+      continue;
+    }
     YamlMap axis = map.map(key);
     const Range range = k < 3 ? Range::closed(-1e4, 1e4) : Range::closed(-180, 180);
     const double from = axis.quantity("from", range, key), to = axis.quantity("to", range, key);

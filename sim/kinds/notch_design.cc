@@ -160,6 +160,10 @@ ScenarioKind notchDesignKind() {
             const std::optional<double> required =
                 in.parameters.optionalQuantity("required_safety_factor", Range::physical(1.0, 100, "a safety factor between 1 and 100"));
             const Requirement* declared = in.context.hexapod.requirements.find(Quantity::kHingeSafetyFactor, LoadCase::kWithPayload);
+            if (required && declared != nullptr && std::isfinite(*required) && std::abs(*required - declared->value) > 1e-12 * declared->value)
+              in.problem(in.parameters, "required_safety_factor", formatNumber(*required),
+                         "differs from the hexapod's requirement hinge_safety_factor_min " + formatNumber(declared->value) +
+                             ": remove this key to design for the requirement, or change one of them");
             if (required) p.target.required_safety = *required;
             else if (declared != nullptr) p.target.required_safety = declared->value;
             else

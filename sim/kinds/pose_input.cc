@@ -62,7 +62,8 @@ YAML::Mark markAt(int line, int column) {
 
 }  // namespace
 
-std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& path, std::size_t max_poses) {
+std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& path, std::size_t max_poses,
+                                   const kinematics::HexapodGeometry* geometry) {
   std::vector<NamedPose> poses;
   std::string problem;
   const std::optional<std::string> text = readRegularFile(path, kMaxConfigFileSize, "a pose file", problem);
@@ -103,14 +104,19 @@ std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& pa
             if (k < 3 ? length : angle) c.axis = k, c.to_si = unit->to_si;
           }
         }
-        const bool repeated = std::any_of(columns.begin(), columns.end(), [&](const PoseColumn& o) { return o.name == cell; });
+        // Each axis (and the name) once, whatever unit its column is in.
+        const bool repeated =
+            c.axis != -2 && std::any_of(columns.begin(), columns.end(), [&](const PoseColumn& o) { return o.axis == c.axis; });
         if (c.axis == -2 || repeated)
           document.addProblemIn(path, markAt(number, at), "header", cell,
-                                repeated ? "this column is named twice"
+                                repeated ? "this axis (or the name) has a column already"
                                          : "is not a pose column: give name, or x, y, z with a length unit (x_mm, y_um) "
                                            "and alpha, beta, gamma with an angle unit (alpha_deg, beta_arcsec)");
         columns.push_back(c);
       }
+      if (std::none_of(columns.begin(), columns.end(), [](const PoseColumn& c) { return c.axis >= 0; }))
+        document.addProblemIn(path, markAt(number, 1), "header", line,
+                              "names no pose axis: give at least one of x, y, z, alpha, beta, gamma with its unit");
       continue;
     }
     if (cells.size() != columns.size()) {
@@ -143,6 +149,12 @@ std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& pa
         continue;
       }
       pose.offset[c.axis] = v * c.to_si;
+    }
+    if (geometry != nullptr) {
+      const kinematics::LimitReport limits = kinematics::checkLimits(*geometry, geometry->homePose() + pose.offset);
+      if (!limits.withinLimits())
+        document.addProblemIn(path, markAt(number, 1), "line " + std::to_string(number), "",
+                              "the pose '" + pose.name + "' is outside the hexapod's limits: " + limits.violations[0].describe());
     }
     poses.push_back(pose);
   }

@@ -31,8 +31,10 @@ NamedPose readPose(YamlMap& map, bool named);
 /// (optional) and any of x, y, z, alpha, beta, gamma with a unit the key table knows (x_mm,
 /// y_um, alpha_deg, beta_arcsec, gamma_rad, ...), an axis without a column at 0; blank lines and
 /// lines starting with # are skipped. Every problem goes to `document` at the file's line and
-/// column, the column's name as the key. At most `max_poses` poses.
-std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& path, std::size_t max_poses);
+/// column, the column's name as the key. At most `max_poses` poses. With `geometry`, a pose
+/// outside its limits is a problem at its line.
+std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& path, std::size_t max_poses,
+                                   const kinematics::HexapodGeometry* geometry = nullptr);
 
 /// The helix of eq. 14 at t in [0, 1], as a displacement from home: x = −2 cos(2πt), y =
 /// 2 sin(2πt), z = 20t/7 (mm), no rotation (the helix kind, and the moves kind's helix trajectory).

@@ -248,8 +248,10 @@ class ResolutionJob : public ExperimentJob {
     const auto verdictOf = [&](int axis, double step, bool resolved_step) -> std::string {
       const Requirement* r = requirementOn(Quantity::kResolutionTranslation, Quantity::kResolutionRotation, axis);
       if (r == nullptr) return kNoRequirement;
-      if (!r->met(step)) return resolved_step ? "not shown: the step is above the requirement" : "no";
-      return resolved_step ? "yes" : "no";
+      // A resolved step no larger than the requirement shows it met; a step at the requirement
+      // that is not resolved shows it missed; any other outcome shows neither.
+      if (resolved_step) return r->met(step) ? "yes" : "not shown: the step is above the requirement";
+      return std::abs(step - r->value) <= 1e-9 * r->value ? "no" : "not shown: a step other than the requirement was not resolved";
     };
     Plot steps, errors;
     steps.name = "resolution_steps";

@@ -5,15 +5,18 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <system_error>
 
-#include "common/config_error.h"
 #include "common/files.h"
+#include "common/text.h"
 #include "sim/app/commands/command.h"
 #include "sim/app/exit_codes.h"
 #include "sim/app/hexapod_template.h"
@@ -35,25 +38,34 @@ class InitCommand : public Command {
   }
 
   int run(const Invocation&) override {
-    const fs::path folder = fs::path(name_).lexically_normal();
-    std::error_code error;
-    if (fs::exists(fs::symlink_status(folder, error)))
-      throw ConfigError({{"", 0, 0, "name", name_, "already exists: init writes a new folder and never replaces one"}});
+    std::string given = name_;
+    while (given.size() > 1 && given.back() == '/') given.pop_back();  // "my_m2/" is the folder my_m2
+    const fs::path folder = fs::path(given).lexically_normal();
     const std::string stem = folder.filename().string();
-    if (stem.empty() || stem == "." || stem == "..")
-      throw ConfigError({{"", 0, 0, "name", name_, "names no folder to create"}});
+    const auto refuse = [&](const std::string& why) {
+      std::cerr << "hexbench init: " << terminalEscaped(name_) << ": " << why << "\n";
+      return kExitBadInput;
+    };
+    // The folder's name goes into the files' comments: letters, digits and . _ - only.
+    if (stem.empty() || stem == "." || stem == ".." ||
+        !std::all_of(stem.begin(), stem.end(), [](unsigned char ch) { return std::isalnum(ch) || ch == '.' || ch == '_' || ch == '-'; }))
+      return refuse("a new folder's name, of letters, digits and . _ - (the path before it may be anything)");
+    std::error_code error;
+    if (fs::exists(fs::symlink_status(folder, error))) return refuse("already exists: init writes a new folder and never replaces one");
+    const fs::path parent = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
+    if (!fs::is_directory(parent, error)) return refuse("its parent folder " + parent.string() + " does not exist (init creates one folder)");
     const std::vector<TemplateFile> files = templateFiles(stem, joints_, std::string(HEXBENCH_SOURCE_DIR) + "/scenarios");
     // Written in a staging folder beside it and renamed whole: a new folder complete, or none.
-    const fs::path staging = folder.parent_path() / ("." + stem + ".init-" + std::to_string(::getpid()));
-    fs::create_directories(staging);
+    const fs::path staging = parent / ("." + stem + ".init-" + std::to_string(::getpid()));
+    if (!fs::create_directory(staging, error)) return refuse("cannot write in " + parent.string() + ": " + error.message());
     try {
       for (const TemplateFile& f : files) writeFileAtomically((staging / f.name).string(), f.text);
       // Never over a folder that appeared meanwhile (a plain rename would replace an empty one).
       if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, folder.c_str(), RENAME_NOREPLACE) != 0)
-        throw ConfigError({{"", 0, 0, "name", name_, std::string("cannot create it: ") + std::strerror(errno)}});
-    } catch (...) {
+        throw std::runtime_error(std::string("cannot create it: ") + std::strerror(errno));
+    } catch (const std::exception& e) {
       fs::remove_all(staging, error);
-      throw;
+      return refuse(e.what());
     }
     std::cout << "wrote " << folder.string() << "/: hexapod.yaml (" << (joints_ ? "joints" : "symmetric")
               << " form; every value a template value marked as an assumption) and " << files.size() - 1

@@ -122,6 +122,19 @@ TEST_F(Init, WritesANewFolderWhoseScenariosRunAndNeverReplacesOne) {
   EXPECT_THAT(readFile((folder / "hexapod.yaml").string()).value(), HasSubstr("joints:"));
   EXPECT_EQ(runHexbench({"init", (dir_ / "x").string(), "--joints", "--symmetric"}).exit_code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "x"));
+  // A trailing slash names the same folder; a name that is no plain folder name, a missing parent
+  // or an unwritable one is refused with exit 2 and leaves nothing behind.
+  EXPECT_EQ(runHexbench({"init", (dir_ / "slash").string() + "/"}).exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir_ / "slash" / "hexapod.yaml"));
+  for (const std::string& bad : {(dir_ / "a\nb").string(), (dir_ / "no" / "such" / "m2").string(), std::string("/proc/m2")}) {
+    const auto refused = runHexbench({"init", bad});
+    EXPECT_EQ(refused.exit_code, 2) << bad << ": " << refused.output;
+    EXPECT_THAT(refused.output, HasSubstr("hexbench init: ")) << bad;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "no"));
+  std::size_t left = 0;  // no staging folder left behind
+  for (const auto& entry : fs::directory_iterator(dir_)) left += entry.path().filename().string().rfind(".", 0) == 0 ? 1u : 0u;
+  EXPECT_EQ(left, 0u);
 }
 
 }  // namespace

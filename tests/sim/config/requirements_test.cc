@@ -99,7 +99,8 @@ TEST(Requirements, BadOnesAreSaidWithFileLineKeyValueAndUnit) {
   EXPECT_THAT(r.problems[2], HasSubstr("r.yaml:3:35: requirements.lateral_stiffness_min_N_per_um = [...]: expected a number"));
   EXPECT_THAT(r.problems[3], HasSubstr("requirements.platform_alone.hinge_safety_factor_min: the hinge safety factor "
                                        "requirement is one for both load cases"));
-  EXPECT_THAT(r.problems[4], HasSubstr("r.yaml:4:3: requirements.translation_eror_max_um: unknown key"));
+  EXPECT_THAT(r.problems[4], HasSubstr("r.yaml:4:3: requirements.translation_eror_max_um: unknown key (known here: "
+                                       "compensated_rotation_max_arcsec, compensated_translation_max_um, first_mode_min_Hz"));
   EXPECT_THAT(r.problems[5], HasSubstr("r.yaml:9:41: references.lateral_stiffness_simulated_N_per_um = 139.71: a reference "
                                        "says where it was published"));
 }

@@ -15,6 +15,7 @@
 
 #include "common/config_error.h"
 #include "common/files.h"
+#include "common/text.h"
 #include "common/units.h"
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/stiffness.h"
@@ -52,7 +53,13 @@ std::string defaultAsJoints(const std::string& extra = "") {
     base += std::string(i == 0 ? "" : ", ") + point(e.p_BoBi_B[i], units::kMm);
     platform += std::string(i == 0 ? "" : ", ") + point(e.home_pose.head<3>() + e.p_PoAi_P[i], units::kMm);
   }
-  return "hexapod:\n  include: hexapod.yaml\n  geometry:\n"
+  // The references restated: a file that changes the included hexapod does not quote the included
+  // file's published figures (these are the same hexapod's, in another form).
+  std::string references = "  references:\n";
+  for (const Reference& r : c.requirements.references)
+    references += "    " + r.key.substr(r.key.rfind('.') + 1) + ": {value: " + formatNumber(r.reported(), 17) + ", source: \"" +
+                  r.source + "\"}\n";
+  return "hexapod:\n  include: hexapod.yaml\n" + references + "  geometry:\n"
          "    joints:\n      base_mm: [" + base + "]\n      platform_mm: [" + platform + "]\n" + extra;
 }
 
@@ -286,10 +293,29 @@ TEST(GeometryForms, AssumptionsInheritedFromTheIncludedHexapodAreListed) {
                                     .context.hexapod;
   EXPECT_THAT(keys(notched), Not(::testing::Contains("hexapod.hinge.stress_at_limit_MPa")));
   EXPECT_THAT(keys(notched), ::testing::Contains("hexapod.platform.mass_kg"));
-  // The default itself, and a hexapod that changes neither geometry nor hinges, inherit nothing.
-  EXPECT_TRUE(parseScenario(text, file.string()).context.hexapod.inherited.empty());
-  EXPECT_TRUE(parseScenario(withHexapod(text, "hexapod:\n  include: hexapod.yaml\n  payload: {mass_kg: 300}\n"), file.string())
-                  .context.hexapod.inherited.empty());
+  // The included file's requirements stay and are listed; its references (the paper's figures
+  // for its own hexapod) are not this hexapod's and are not quoted.
+  EXPECT_THAT(keys(softer), ::testing::Contains("hexapod.requirements.lateral_stiffness_min_N_per_um"));
+  EXPECT_THAT(keys(softer), ::testing::Contains("hexapod.references.lateral_stiffness_simulated_N_per_um"));
+  EXPECT_TRUE(softer.requirements.references.empty());
+  EXPECT_NE(softer.requirements.find(Quantity::kLateralStiffness, LoadCase::kWithPayload), nullptr);
+  // The default itself inherits nothing and keeps its references; a hexapod that changes only its
+  // payload keeps the calibrated values without listing them (they were not calibrated for the
+  // payload) but not the references.
+  const HexapodConfig own = parseScenario(text, file.string()).context.hexapod;
+  EXPECT_TRUE(own.inherited.empty());
+  EXPECT_EQ(own.requirements.references.size(), 7u);
+  const HexapodConfig lighter =
+      parseScenario(withHexapod(text, "hexapod:\n  include: hexapod.yaml\n  payload: {mass_kg: 300}\n"), file.string()).context.hexapod;
+  EXPECT_THAT(keys(lighter), Not(::testing::Contains("hexapod.platform.mass_kg")));
+  EXPECT_TRUE(lighter.requirements.references.empty());
+  // Declaring its own requirements only changes nothing else: the references stay.
+  const HexapodConfig budget = parseScenario(withHexapod(text, "hexapod:\n  include: hexapod.yaml\n  requirements: "
+                                                               "{lateral_stiffness_min_N_per_um: 100}\n"),
+                                             file.string())
+                                   .context.hexapod;
+  EXPECT_EQ(budget.requirements.references.size(), 7u);
+  EXPECT_TRUE(budget.inherited.empty());
 }
 
 // The elevation axis is the telescope's (issue 25), checked by symmetry: the whole hexapod turned

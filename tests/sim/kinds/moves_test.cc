@@ -141,10 +141,16 @@ TEST_F(Moves, ABadCsvIsSaidAtItsLineAndColumn) {
   const std::string p = problemsOf("  csv: bad.csv\n");
   EXPECT_THAT(p, HasSubstr("bad.csv:2:3: alpha_deg = abc: must be a number within 180 deg of home"));
   EXPECT_THAT(p, HasSubstr("bad.csv:3:1: line 3: has 1 cells; the header names 2 columns"));
-  EXPECT_THAT(problemsOf("  csv: missing.csv\n"), HasSubstr("missing.csv"));
-  // A pose beyond the hexapod's limits is refused before anything runs.
-  write("far.csv", "z_mm\n50\n");
-  EXPECT_THAT(problemsOf("  csv: far.csv\n"), HasSubstr("the move 'line 2' is outside the hexapod's limits"));
+  // A pose beyond the hexapod's limits is refused at its line before anything runs.
+  write("far.csv", "z_mm\n1\n50\n");
+  EXPECT_THAT(problemsOf("  csv: far.csv\n"), HasSubstr("far.csv:3:1: line 3: the pose 'line 3' is outside the hexapod's limits"));
+  // One column per axis, whatever its unit; at least one axis.
+  write("twice.csv", "name,x_um,x_mm\na,1,2\n");
+  EXPECT_THAT(problemsOf("  csv: twice.csv\n"), HasSubstr("twice.csv:1:11: header = x_mm: this axis (or the name) has a column already"));
+  write("names.csv", "name\na\n");
+  EXPECT_THAT(problemsOf("  csv: names.csv\n"), HasSubstr("names no pose axis"));
+  // A missing file is said at the key that names it.
+  EXPECT_THAT(problemsOf("  csv: nothere.csv\n"), HasSubstr("moves.yaml:5:3: parameters.csv = nothere.csv: no such pose file"));
 }
 
 TEST_F(Moves, AGridIsEveryCombinationTheFirstAxisSlowest) {
@@ -192,6 +198,51 @@ TEST_F(Moves, TheHelixIsATrajectory) {
   // The same solves in the same order: measured 0; 2e-9 (the kinds' tolerance) allows a reordering.
   EXPECT_LT(largest, 2e-9);
   EXPECT_TRUE(moves.plots.front().script.find("with lines") != std::string::npos);  // a trajectory is drawn as lines
+}
+
+// The hinges' design case: a safety factor at the stop below the requirement is said in the
+// summary (the same for every move, so not in a move's verdict); notch_design refuses a required
+// safety factor that contradicts the hexapod's; the Monte Carlo's compensated metrics take the
+// tighter of the move's requirement and what compensation may leave.
+TEST_F(Moves, TheSafetyAtTheStopAndTheCompensatedResidualAreJudged) {
+  const std::string hexapod = "hexapod:\n  include: " + (kScenarios / "hexapod.yaml").string() +
+                              "\n  requirements: {hinge_safety_factor_min: 2, compensated_translation_max_um: 0.005}\n";
+  const ResultSet r = parseScenario("schema_version: 1\nkind: moves\n" + hexapod +
+                                        "parameters:\n  plus_minus: {translation_mm: 1, axes: [x]}\n  payload: off\n",
+                                    (dir_ / "m.yaml").string())
+                          .job->run();
+  EXPECT_THAT(r.summary, HasSubstr("the hinges' safety factor at the stop, 1.92, is below the requirement of 2"));
+  // The compensated x moves leave under 1 nm of every component (the compensation's tolerance),
+  // the sag included: they meet 5 nm, and not 1 pm (measured: 5e-6 um at most for x 1 mm).
+  const ResultTable& c = r.table("moves_compensated");
+  for (std::size_t row = 0; row < c.rows.size(); ++row) EXPECT_EQ(c.cell(row, "meets_requirements").text, "yes") << row;
+  std::string tight = hexapod;
+  tight.replace(tight.find("0.005"), 5, "0.000001");
+  const ResultSet t = parseScenario("schema_version: 1\nkind: moves\n" + tight +
+                                        "parameters:\n  plus_minus: {translation_mm: 1, axes: [x]}\n  payload: off\n  commands: [compensated]\n",
+                                    (dir_ / "t.yaml").string())
+                          .job->run();
+  EXPECT_EQ(t.table("moves_compensated").cell(0, "meets_requirements").text, "no");
+  try {
+    parseScenario("schema_version: 1\nkind: notch_design\n" + hexapod +
+                      "parameters: {required_safety_factor: 1.4, radius_min_mm: 1, radius_max_mm: 50, thickness_min_mm: 0.2, "
+                      "thickness_max_mm: 20, width_min_mm: 1, width_max_mm: 100, radii: 3}\n",
+                  (dir_ / "n.yaml").string());
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("parameters.required_safety_factor = 1.4: differs from the hexapod's requirement"));
+  }
+  const Scenario mc = parseScenario("schema_version: 1\nkind: monte_carlo\n" + hexapod +
+                                        "parameters:\n  samples: 2\n  metrics: [table3_compensated]\n  vary:\n"
+                                        "    - {key: 'payload.mass_kg', distribution: normal, sigma_kg: 10}\n",
+                                    (dir_ / "mc.yaml").string());
+  const ResultTable summary = mc.job->run().table("summary");
+  for (std::size_t row = 0; row < summary.rows.size(); ++row) {
+    const std::string metric = summary.cell(row, "metric").text;
+    const bool translation = metric.find("translation") != std::string::npos;
+    if (translation) EXPECT_DOUBLE_EQ(summary.cell(row, "requirement").number, 0.005) << metric;
+    else EXPECT_GT(summary.cell(row, "requirement").number, 0.1) << metric;  // the move's, in arcsec
+  }
 }
 
 // On a hexapod without requirements every row says so, and the summary too.
