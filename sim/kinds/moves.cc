@@ -542,6 +542,13 @@ class MovesJob : public ScenarioJob {
         std::snprintf(line, sizeof line, "compensated: %d of %s converged, largest residual %.2g um and %.2g arcsec", done,
                       total.c_str(), worst_um, worst_arcsec);
       s += (s.empty() ? "" : "; ") + std::string(line);
+      int met = 0, declared = 0;
+      for (std::size_t r = 0; r < compensated.rows.size(); ++r) {
+        const std::string v = compensated.cell(r, "meets_requirements").text;
+        met += v == "yes" ? 1 : 0;
+        declared += v == "yes" || v == "no" ? 1 : 0;
+      }
+      if (declared > 0) s += ", " + std::to_string(met) + " of " + std::to_string(declared) + " meet the requirements";
     }
     // The hinges' design case, the same for every move: their safety factor at the stop.
     if (const Requirement* safety = config_.requirements.find(Quantity::kHingeSafetyFactor, LoadCase::kWithPayload)) {

@@ -108,7 +108,8 @@ std::string requirementsSentence(const Requirements& requirements, const std::ve
   std::string s;
   for (const Requirement& r : requirements.bounds)
     if (std::find(quantities.begin(), quantities.end(), r.quantity) != quantities.end())
-      s += (s.empty() ? "" : "; ") + r.whatAndLoad() + " " + r.bound();
+      s += (s.empty() ? "" : "; ") + r.whatAndLoad() + (r.load || !r.info().per_load ? "" : " (both load cases, unless one gives its own)") + " " +
+           r.bound();
   return s.empty() ? std::string("This hexapod declares no requirement on these results (") + kNoRequirement + ")."
                    : "This hexapod's requirements: " + s + ".";
 }
