@@ -532,6 +532,24 @@ const Calibrated kCalibrated[] = {
     {"leg_bodies", "nut_mass_kg", "the included file's legs"},
 };
 
+// Whether the document's own file (not one it includes) writes any key of `sections` of `root`:
+// a key of a map section, or a list or plain section itself.
+bool writesOwn(const YamlDocument& document, YamlMap& root, const std::vector<std::string>& sections) {
+  const auto own = [&](const std::string& path) { return document.fileOf(path) == document.file(); };
+  for (const std::string& section : sections) {
+    if (!root.has(section)) continue;
+    if (root.isScalar(section) || root.holdsList(section)) {
+      if (own(root.pathOf(section))) return true;
+      continue;
+    }
+    YamlMap map = root.map(section);
+    map.claimAll();
+    for (const std::string& key : map.keys())
+      if (own(map.pathOf(key))) return true;
+  }
+  return false;
+}
+
 // The calibrated values `root` keeps from an included file while its own file changes the
 // geometry, the hinge or a leg: each with what it was calibrated for and the included file's
 // reason, when it gave one.
@@ -540,16 +558,7 @@ const Calibrated kCalibrated[] = {
 std::vector<Assumption> inheritedAssumptions(const YamlDocument& document, YamlMap& root, bool notch, bool joints) {
   std::vector<Assumption> out;
   const auto own = [&](const std::string& path) { return document.fileOf(path) == document.file(); };
-  bool changed = false;
-  for (const char* section : {"geometry", "hinge", "legs"}) {
-    if (!root.has(section)) continue;
-    if (own(root.pathOf(section)) && std::string(section) == "legs") changed = true;
-    if (root.isScalar(section) || std::string(section) == "legs") continue;
-    YamlMap map = root.map(section);
-    map.claimAll();
-    for (const std::string& key : map.keys()) changed = changed || own(map.pathOf(key));
-  }
-  if (!changed) return out;
+  if (!writesOwn(document, root, {"geometry", "hinge", "legs"})) return out;
   for (const Calibrated& c : kCalibrated) {
     const std::string section = c.section, key = c.key;
     if ((section == "hinge" && notch && key != "stop_stiffness_Nm_per_rad") || (section == "geometry" && joints)) continue;
@@ -651,22 +660,9 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
   // included hexapod's published figures, are not this hexapod's and are not quoted.
   {
     const auto own = [&](const std::string& path) { return document.fileOf(path) == document.file(); };
-    bool differs = false;
-    // The sections that describe the hexapod (not a key the reader does not know: that is said as unknown).
-    for (const std::string section : {"geometry", "actuator", "hinge", "platform", "payload", "drive", "leg_bodies", "legs",
-                                      "telescope"}) {
-      if (!root.has(section)) continue;
-      if (own(root.pathOf(section))) {
-        // A section the file writes itself, wholly or in part.
-        if (!root.isScalar(section) && !root.holdsList(section)) {
-          YamlMap map = root.map(section);
-          map.claimAll();
-          for (const std::string& key : map.keys()) differs = differs || own(map.pathOf(key));
-        } else {
-          differs = true;
-        }
-      }
-    }
+    // Any section that describes the hexapod (not a key the reader does not know: that is said as unknown).
+    const bool differs = writesOwn(document, root, {"geometry", "actuator", "hinge", "platform", "payload", "drive",
+                                                    "leg_bodies", "legs", "telescope"});
     bool included = false;
     for (const Requirement& r : c.requirements.bounds) included = included || !own(r.key);
     for (const Reference& r : c.requirements.references) included = included || !own(r.key);

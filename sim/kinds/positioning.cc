@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include "common/text.h"
 #include "common/units.h"
@@ -151,15 +152,18 @@ class ExperimentJob : public ScenarioJob {
   }
 
   // One row: sources, axis, unit, step, then the measured values (empty when a reading left the
-  // sensor's range or a solve failed: `failure` says why), the references, and the verdict ("-"
-  // without a result).
+  // sensor's range or a solve failed: `failure` says why), a finding in words when the
+  // experiment has one (resolution's "resolved"), the references, and the verdict ("-" without a
+  // result, for the finding too).
   void addRow(ResultTable& t, const ExperimentRun& run, const std::vector<double>& measured,
-              const std::vector<double>& references, const std::string& verdict, const std::string& failure = "") const {
+              const std::vector<double>& references, const std::string& verdict, const std::string& failure = "",
+              const std::optional<std::string>& finding = std::nullopt) const {
     const std::string problem = failure.empty() ? rangeStatus(run.rig, setup_.sensors) : failure;
     const double unit = units::poseAxisUnit(run.axis).to_si;
     std::vector<Cell> cells{Cell::of(run.label), Cell::of(std::string(axisName(run.axis))),
                             Cell::of(std::string(units::poseAxisUnit(run.axis).name())), Cell::of(run.step / unit)};
     for (const double v : measured) cells.push_back(Cell::of(problem.empty() ? v : std::numeric_limits<double>::quiet_NaN()));
+    if (finding) cells.push_back(Cell::of(problem.empty() ? *finding : std::string("-")));
     for (const double v : references) cells.push_back(Cell::of(v));
     cells.push_back(Cell::of(problem.empty() ? verdict : std::string("-")));
     t.addRow(std::move(cells), problem.empty() ? "ok" : problem);
@@ -308,10 +312,10 @@ class ResolutionJob : public ExperimentJob {
       }
       const StepEstimate e = estimateStep(segments, theoretical, step);
       const bool resolved = e.lower() > 0.0 && std::abs(e.step - step) < 0.5 * step;
-      addResolutionRow(t, run, {e.step / unit, e.lower() / unit, e.upper() / unit, double(e.rejected)}, resolved,
-                       extra(axis), verdictOf(axis, step, resolved));
+      addRow(t, run, {e.step / unit, e.lower() / unit, e.upper() / unit, double(e.rejected)}, extra(axis),
+             verdictOf(axis, step, resolved), "", std::string(resolved ? "yes" : "no"));
     }, [&](const ExperimentRun& run, const std::string& why) {
-      addResolutionRow(t, run, {nan, nan, nan, nan}, false, extra(run.axis), "-", why);
+      addRow(t, run, {nan, nan, nan, nan}, extra(run.axis), "-", why, std::string("no"));
       if (run.plotted()) {
         steps.data.resize(steps_mark);
         errors.data.resize(errors_mark);
@@ -354,21 +358,6 @@ class ResolutionJob : public ExperimentJob {
   }
 
  private:
-  // One row: the measured values, "yes"/"no" for resolved, the reference and the requirement
-  // (`extra`), and the verdict.
-  void addResolutionRow(ResultTable& t, const ExperimentRun& run, std::vector<double> measured, bool resolved,
-                        const std::vector<double>& extra, const std::string& verdict, const std::string& failure = "") const {
-    const std::string problem = failure.empty() ? rangeStatus(run.rig, setup_.sensors) : failure;
-    const double unit = units::poseAxisUnit(run.axis).to_si;
-    std::vector<Cell> cells{Cell::of(run.label), Cell::of(std::string(axisName(run.axis))),
-                            Cell::of(std::string(units::poseAxisUnit(run.axis).name())), Cell::of(run.step / unit)};
-    for (const double v : measured) cells.push_back(Cell::of(problem.empty() ? v : std::numeric_limits<double>::quiet_NaN()));
-    cells.push_back(Cell::of(std::string(problem.empty() ? (resolved ? "yes" : "no") : "-")));
-    for (const double v : extra) cells.push_back(Cell::of(v));
-    cells.push_back(Cell::of(problem.empty() ? verdict : std::string("-")));
-    t.addRow(std::move(cells), problem.empty() ? "ok" : problem);
-  }
-
   int segments_;
 };
 
