@@ -11,8 +11,9 @@ cd "$(dirname "$0")"
 
 PACKAGES=(cmake make g++ libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev
           libbenchmark-dev libcli11-dev nlohmann-json3-dev gnuplot-nox)
-# The tests also start a one-node Slurm cluster (tests/slurm/cluster.sh).
-TEST_PACKAGES=(slurm-wlm munge)
+# The tests also start a one-node Slurm cluster (tests/slurm/cluster.sh) and open the run index in
+# a headless browser (tests/sim/app/index_browser_test.cc).
+TEST_PACKAGES=(slurm-wlm munge chromium)
 
 install_missing() {  # install_missing [extra packages...]
   local missing=()

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -191,7 +192,7 @@ std::vector<std::string> resultFileNames(const ResultSet& results) {
 }
 
 bool isReservedResultName(const std::string& name) {
-  return name == "golden" || name.empty() || name[0] == '.' || name.find('/') != std::string::npos;
+  return name == "golden" || name == "index.html" || name.empty() || name[0] == '.' || name.find('/') != std::string::npos;
 }
 
 bool isReservedScenarioName(const std::string& name) {
@@ -266,6 +267,12 @@ OutputFolder::OutputFolder(std::string path, bool (*cancelled)()) : path_(std::m
         !removeResultFolder(entry.path(), remove_error))
       std::cerr << "hexbench: cannot remove " << entry.path().string() << ", left by an earlier run: "
                 << remove_error.message() << "\n";
+    // The temporary file of an index a killed run was writing (writeFileAtomically's name for it).
+    const std::string index_temporary = ".index.html.tmp";
+    if (name.rfind(index_temporary, 0) == 0 && name.size() > index_temporary.size() &&
+        name.find_first_not_of("0123456789", index_temporary.size()) == std::string::npos &&
+        fs::is_regular_file(entry.symlink_status(remove_error)))
+      fs::remove(entry.path(), remove_error);
   }
 }
 
@@ -357,6 +364,45 @@ void OutputFolder::checkNames(const std::vector<std::string>& names, const std::
   checkResultNames(path_, names, sources);
 }
 
+void OutputFolder::checkIndex() const {
+  const fs::path index = fs::path(path_) / "index.html";
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(index, error);
+  if (!fs::exists(status)) return;
+  bool ours = false;
+  if (fs::is_regular_file(status)) {
+    // The generator mark is in the first line of hexbench's index.
+    std::ifstream in(index);
+    std::string head(512, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(std::size_t(in.gcount()));
+    ours = head.find(kIndexGenerator) != std::string::npos;
+  }
+  if (!ours)
+    throw ConfigError({{index.string(), 0, 0, "", "",
+                        "refusing to replace it: hexbench did not write it (its run index carries " + std::string(kIndexGenerator) +
+                            "); move it away or choose another --out"}});
+}
+
+void OutputFolder::writeIndex(const std::string& html) const {
+  checkIndex();
+  writeFileAtomically((fs::path(path_) / "index.html").string(), html);
+}
+
+std::vector<std::string> OutputFolder::resultFolders() const {
+  std::vector<std::string> names;
+  std::error_code error;
+  for (auto it = fs::directory_iterator(path_, error); !error && it != fs::directory_iterator(); it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    std::string scenario;
+    if (!isReservedScenarioName(name) && fs::is_directory(it->symlink_status(error)) && readMarker(it->path() / kResultMarker, scenario) &&
+        scenario == name)
+      names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 void checkOutputFolderPlace(const std::string& out) { refuseInsideResultFolder(out); }
 
 void checkScenarioNames(const std::vector<std::string>& names, const std::vector<std::string>& sources) {
@@ -378,7 +424,7 @@ void checkResultNames(const std::string& out, const std::vector<std::string>& na
     if (isReservedResultName(name)) {
       problems.push_back({sources[i], 0, 0, "", "",
                           "its results would go to " + target.string() +
-                              ", a name hexbench reserves (golden, or a name starting with '.'); rename the file"});
+                              ", a name hexbench reserves (golden, index.html, or a name starting with '.'); rename the file"});
       continue;
     }
     // The staging folder's name is the longest: the prefix, the name, a dot and 16 hex digits;
@@ -415,7 +461,8 @@ void checkResultNames(const std::string& out, const std::vector<std::string>& na
   if (!problems.empty()) throw ConfigError(problems);
 }
 
-std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*cancelled)()) const {
+std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*cancelled)(),
+                                             std::shared_ptr<const ScenarioPage>* page) const {
   std::vector<std::string> notes;
   const fs::path out(path_);
   const fs::path final_dir = out / files.scenario;
@@ -428,11 +475,11 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
     writeFileAtomically((staging / kResultMarker).string(), marker);
     for (const TextFile& f : files.results->files) writeFileAtomically((staging / f.name).string(), f.text);
     for (const ResultTable& t : files.results->tables) writeFileAtomically((staging / (t.name + ".csv")).string(), toCsv(t));
-    writeFileAtomically((staging / "report.md").string(), toMarkdown(files.scenario, files.description, files.results->tables));
     writeFileAtomically((staging / "record.json").string(), files.record_json);
     if (!gnuplotAvailable() && !files.results->plots.empty())
       notes.push_back(std::to_string(files.results->plots.size()) +
                       " plot(s) not drawn: gnuplot is not installed (the tables are complete)");
+    std::vector<std::string> drawn;
     if (gnuplotAvailable()) {
       for (const Plot& p : files.results->plots) {
         // gnuplot instances started at the same moment can trip over each other (font cache);
@@ -443,8 +490,13 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
           plot = renderPlot(p, staging.string(), files.plot_heading);
         if (plot.status == PlotOutcome::Status::kFailed) throw std::runtime_error(plot.message);
         if (plot.status == PlotOutcome::Status::kNoData) notes.push_back(plot.message);
+        else drawn.push_back(p.name);
       }
     }
+    // The report after the plots: it links those that were drawn.
+    auto made = std::make_shared<const ScenarioPage>(
+        scenarioPage(files.scenario, files.kind, files.hexapod, files.description, *files.results, drawn));
+    writeFileAtomically((staging / "report.md").string(), toMarkdown(*made));
     syncFolder(staging);
     if (cancelled != nullptr && cancelled()) {
       std::error_code ignored;
@@ -465,6 +517,7 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
     if (renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, final_dir.c_str(), exists ? RENAME_EXCHANGE : RENAME_NOREPLACE) != 0)
       throw std::runtime_error("cannot put " + final_dir.string() + " in place: " + std::strerror(errno));
     syncFolder(out);
+    if (page != nullptr) *page = std::move(made);
   } catch (...) {
     std::error_code ignored;
     removeResultFolder(staging, ignored);

@@ -15,10 +15,12 @@
 // complete old folder or the complete new one.
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sim/report/report_page.h"
 #include "sim/report/results.h"
 
 namespace hexbench::sim {
@@ -32,6 +34,7 @@ struct ResultFiles {
   std::string record_json;  // record.json, complete
   const ResultSet* results = nullptr;
   std::string plot_heading;  // second line of every plot's title: the scenario and the hexapod
+  std::string kind = "", hexapod = "";  // for the report's "what was run"
 };
 
 /// Thrown when a run that waits for the lock is asked to stop (a signal with `cancelled` true).
@@ -63,8 +66,18 @@ class OutputFolder {
   /// Throws std::runtime_error when a file cannot be written completely or gnuplot, when
   /// installed, fails to draw a plot; the old folder then stays as it was. Without gnuplot the
   /// tables are written without plots (said once per run). With `cancelled` returning true before the exchange, nothing is
-  /// replaced and the staging folder is removed.
-  std::vector<std::string> write(const ResultFiles& files, bool (*cancelled)() = nullptr) const;
+  /// replaced and the staging folder is removed. `page`, when given, receives the page report.md
+  /// was made from (for the run's index).
+  std::vector<std::string> write(const ResultFiles& files, bool (*cancelled)() = nullptr,
+                                 std::shared_ptr<const ScenarioPage>* page = nullptr) const;
+
+  /// Refuses (ConfigError) an <out>/index.html that hexbench did not write: anything but a
+  /// regular file whose head holds kIndexGenerator.
+  void checkIndex() const;
+  /// Writes <out>/index.html atomically, after checking it again as checkIndex does.
+  void writeIndex(const std::string& html) const;
+  /// The names of the result folders in the output folder (those with hexbench's marker).
+  std::vector<std::string> resultFolders() const;
 
   const std::string& path() const { return path_; }
 
@@ -79,7 +92,8 @@ class OutputFolder {
 /// The files of a result folder (its marker lists them, and so does its record.json).
 std::vector<std::string> resultFileNames(const ResultSet& results);
 
-/// Names hexbench uses itself in an output folder, which no scenario may take.
+/// Names hexbench uses itself in an output folder, which no scenario may take (golden,
+/// index.html, names starting with '.').
 bool isReservedResultName(const std::string& name);
 /// The same for a scenario's name, which also may not be one of the folders hexbench makes for a
 /// scenario's shards and Slurm scripts (<name>.shard-K-of-N, <name>.slurm, <name>.shards).

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -18,6 +19,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/app/build_info.h"
+#include "sim/app/exit_codes.h"
 #include "sim/app/result_folder.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/kinds/scenario.h"
@@ -292,6 +294,52 @@ void checkGoldenFolder(const std::string& golden_dir, const std::string& out_dir
   }
 }
 
+IndexRow indexRow(const ScenarioOutcome& o) {
+  IndexRow row;
+  row.name = o.name;
+  row.file = o.file;
+  row.seconds = o.seconds;
+  row.summary = o.summary;
+  row.page = o.page;
+  if (o.ok && o.failed_solves > 0) row.status = "incomplete", row.exit_code = kExitFailedSolves;
+  else if (o.ok) row.status = "ok", row.exit_code = kExitOk;
+  else if (o.interrupted) row.status = "stopped", row.exit_code = 128 + std::max(1, stopSignal());
+  else if (o.user_error) row.status = "bad input", row.exit_code = kExitBadInput;
+  else row.status = "internal error", row.exit_code = kExitInternal;
+  return row;
+}
+
+namespace {
+
+// <out>/index.html for the scenarios of this run. A run that could not write it still wrote its
+// scenarios' folders: said on stderr, and the outcomes stand.
+void writeRunIndex(const OutputFolder& out, const RunOptions& options, const std::vector<ScenarioOutcome>& outcomes) {
+  RunInfo run;
+  run.command_line = options.command_line;
+  std::error_code error;
+  run.working_directory = fs::current_path(error).string();
+  run.out_dir = options.out_dir;
+  run.versions = versionsJson();
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S UTC", &utc);
+  run.finished_utc = stamp;
+  std::vector<IndexRow> rows;
+  for (const ScenarioOutcome& o : outcomes) rows.push_back(indexRow(o));
+  for (const std::string& name : out.resultFolders())
+    if (std::none_of(outcomes.begin(), outcomes.end(), [&](const ScenarioOutcome& o) { return o.name == name; }))
+      run.earlier.push_back(name);
+  try {
+    out.writeIndex(indexHtml(run, rows));
+  } catch (const std::exception& e) {
+    std::cerr << "hexbench: " << out.path() << "/index.html not written: " << e.what() << "\n";
+  }
+}
+
+}  // namespace
+
 void requestStop(int signal_number) { stop_signal.store(signal_number); }
 int stopSignal() { return stop_signal.load(); }
 
@@ -307,6 +355,8 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
     names.push_back(options.shards > 0 ? shardFolderName(name, options.shard, options.shards) : name);
   out.checkNames(names, files);
   if (options.update_golden) checkGoldenFolder(options.golden_dir, out.path(), names);
+  const bool index = options.shards == 0;
+  if (index) out.checkIndex();
   std::vector<ScenarioOutcome> outcomes(files.size());
   // gnuplot is probed once, before the workers start, and said once when it is missing.
   if (!gnuplotAvailable()) std::cerr << "hexbench: gnuplot not found; writing every result but the plots\n";
@@ -355,8 +405,8 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
       ResultSet results = sampled ? sampled->assemble(sampled->sampleRows(0, sampled->sampleCount(), threads)) : scenario.job->run();
       applyDeclaredTolerances(scenario.context, results);
       o.warnings = out.write({scenario.context.name, reportDescription(scenario), recordJson(scenario, results, options.command_line),
-                              &results, plotHeading(scenario)},
-                             [] { return stopSignal() != 0; });
+                              &results, plotHeading(scenario), scenario.kind->name(), scenario.context.hexapod.source},
+                             [] { return stopSignal() != 0; }, &o.page);
       if (stopSignal() != 0) {
         o.interrupted = true;
         o.summary = "not written: the run was stopped";
@@ -415,6 +465,7 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
     o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
   progress.clear();
+  if (index) writeRunIndex(out, options, outcomes);
   return outcomes;
 }
 

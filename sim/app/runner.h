@@ -9,12 +9,14 @@
 // replaced.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "sim/kinds/scenario.h"
 #include "sim/report/record.h"
+#include "sim/report/report_page.h"
 
 namespace hexbench::sim {
 
@@ -29,6 +31,7 @@ struct ScenarioOutcome {
   double seconds = 0.0;
   std::vector<std::string> golden_changes;  // with RunOptions::golden_dir: what changed there
   std::vector<std::string> warnings;        // plots with nothing to draw (no solve of them converged)
+  std::shared_ptr<const ScenarioPage> page;  // what its report.md shows; null when nothing was written
 };
 
 struct RunOptions {
@@ -75,8 +78,14 @@ void checkGoldenFolder(const std::string& golden_dir, const std::string& out_dir
 std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& arguments);
 
 /// Throws ConfigError, before computing anything, for a result folder name that is reserved, taken
-/// twice, or held by something hexbench did not write.
+/// twice, or held by something hexbench did not write, and for an <out>/index.html hexbench did not
+/// write. After the scenarios (unless the run is of shards) writes <out>/index.html: a row per
+/// scenario of the run and each one's page (report_page.h).
+
 std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files, const RunOptions& options);
+
+/// The row of the run index for `o`: its status and the exit code it alone would give.
+IndexRow indexRow(const ScenarioOutcome& o);
 
 /// Asks a running batch to stop (async-signal-safe: for SIGINT and SIGTERM handlers).
 void requestStop(int signal_number);

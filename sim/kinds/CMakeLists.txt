@@ -6,6 +6,7 @@ add_library(hexbench_sim_kinds
   helix.cc
   hinge_sweep.cc
   ik_table.cc
+  key_figures.cc
   kinematics_report.cc
   lateral_stiffness.cc
   modes.cc

@@ -9,6 +9,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/report/progress.h"
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
@@ -161,6 +162,7 @@ class CompensationTableJob : public ScenarioJob {
                  required_arcsec = tightest(Quantity::kCompensatedRotation, 3);
     std::string plot_data;
     double worst_um = 0.0, worst_arcsec = 0.0;
+    RequirementTally residuals("with the table", "elevations");
     for (std::size_t i = 0; i < elevations.size(); ++i) {
       for (const bool between : {false, true}) {
         if (between && i + 1 == elevations.size()) continue;
@@ -173,6 +175,7 @@ class CompensationTableJob : public ScenarioJob {
         checkCompensated(config_.requirements, load, r.with, verdict);
         const bool declared = verdict.declared();
         const bool meets = verdict.met();
+        if (r.status == "ok") residuals.add(verdict, formatNumber(e / kDeg) + " deg elevation", load);
         check.addRow({Cell::of(e / kDeg), Cell::of(std::string(between ? "yes" : "no")), Cell::of(r.without_um),
                       Cell::of(r.without_arcsec), Cell::of(r.with_um), Cell::of(r.with_arcsec), Cell::of(required_um),
                       Cell::of(required_arcsec),
@@ -200,6 +203,12 @@ class CompensationTableJob : public ScenarioJob {
     std::snprintf(line, sizeof line, "order-%d %s table: largest residual %.3g um and %.3g arcsec over %zu elevations and between",
                   p_.order, basisName().c_str(), worst_um, worst_arcsec, elevations.size());
     result.summary = line;
+    residuals.appendTo(result.figures);
+    if (residuals.empty()) {
+      const std::string on = std::string(", ") + loadText(load) + ", with the table";
+      result.figures.push_back(checkedFigure("largest translation left" + on, worst_um, "um", nullptr));
+      result.figures.push_back(checkedFigure("largest rotation left" + on, worst_arcsec, "arcsec", nullptr));
+    }
     return result;
   }
 

@@ -9,6 +9,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/report/progress.h"
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/table3_moves.h"
 
@@ -38,6 +39,15 @@ class ElevationSweepJob : public ScenarioJob {
                  {"first_mode_Hz", 3, 1e-5}, {"first_mode", 0},
                  {"first_platform_mode_Hz", 3, 1e-5}, {"first_platform_mode", 0}};
     std::string data;
+    // The home command at every elevation against the requirements on the hinges' safety and the
+    // modes (with the payload, as the model here carries it), and the sag's largest offsets.
+    const LoadCase load = LoadCase::kWithPayload;
+    const Requirement* safety = config_.requirements.find(Quantity::kHingeSafetyFactor, load);
+    const Requirement* first_mode = config_.requirements.find(Quantity::kFirstMode, load);
+    const Requirement* platform_mode = config_.requirements.find(Quantity::kFirstPlatformMode, load);
+    RequirementTally checked("home command", "elevations");
+    double largest_decentre = std::nan(""), largest_tilt = std::nan("");
+    std::string decentre_at, tilt_at;
     const int count = int(std::floor(90.0 * kDeg / step_ + 1e-9));
     for (int k = 0; k <= count; ++k) {
       reportProgress(std::size_t(k), std::size_t(count + 1));
@@ -52,6 +62,15 @@ class ElevationSweepJob : public ScenarioJob {
       // A solve that did not converge has no offsets: its cells stay empty.
       const kinematics::Vector6d e = r.converged ? r.error : kinematics::Vector6d::Constant(std::nan(""));
       const auto offset = [&](int axis) { return Cell::of(e[axis] / units::poseAxisUnit(axis).to_si); };
+      if (r.converged) {
+        const std::string at = formatNumber(elevation / kDeg) + " deg";
+        if (safety != nullptr) checked.add(*safety, r.min_safety_factor, at);
+        if (first_mode != nullptr) checked.add(*first_mode, modes.frequency, at);
+        if (platform_mode != nullptr) checked.add(*platform_mode, modes.platform_frequency, at);
+        const double decentre = std::hypot(e[0], e[1]) / kUm, tilt = std::hypot(e[3], e[4]) / kArcsec;
+        if (!(decentre <= largest_decentre)) largest_decentre = decentre, decentre_at = at;
+        if (!(tilt <= largest_tilt)) largest_tilt = tilt, tilt_at = at;
+      }
       t.addRow({Cell::of(elevation / kDeg), offset(0), offset(1), offset(2), offset(3), offset(4), Cell::of(r.max_stress / units::kMPa),
                 Cell::of(r.min_safety_factor), Cell::of(modes.frequency), Cell::of(modes.name.empty() ? std::string("-") : modes.name),
                 Cell::of(modes.platform_frequency),
@@ -87,6 +106,13 @@ class ElevationSweepJob : public ScenarioJob {
                   "lt 5 title 'tilt beta (about y)'\nunset multiplot\n";
     result.plots.push_back(std::move(plot));
     result.summary = std::to_string(count + 1) + " elevations from 0 to 90 deg";
+    checked.appendTo(result.figures);
+    if (std::isfinite(largest_decentre)) {
+      result.figures.push_back(informativeFigure("largest decentre under the home command",
+                                                 formatNumber(largest_decentre, 4) + " um (" + decentre_at + ")"));
+      result.figures.push_back(informativeFigure("largest tilt under the home command",
+                                                 formatNumber(largest_tilt, 4) + " arcsec (" + tilt_at + ")"));
+    }
     return result;
   }
   Json inputs() const override { return {{"step_deg", step_ / kDeg}}; }

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "common/units.h"
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
@@ -129,6 +130,9 @@ class HelixJob : public ScenarioJob {
       return std::string(text);
     };
     result.summary = "largest position error " + largest(worst[0]) + " alone, " + largest(worst[1]) + " with the payload";
+    // No requirement bounds a trajectory's error as a whole (the move requirements bound single moves).
+    result.figures.push_back(informativeFigure("largest position error along the helix, platform alone", largest(worst[0])));
+    result.figures.push_back(informativeFigure("largest position error along the helix, with the payload", largest(worst[1])));
     return result;
   }
   Json inputs() const override { return {{"steps", steps_}}; }

@@ -12,6 +12,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "sim/config/hexapod_reader.h"
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
 #include "sim/report/plot.h"
 #include "sim/kinds/table3_moves.h"
@@ -237,6 +238,10 @@ class HingeSweepJob : public ScenarioJob {
     for (std::size_t r = 0; r < found_crossings.rows.size(); ++r)
       if (std::isfinite(found_crossings.cell(r, "at_factor").number)) {
         if (found++ == 0) first = found_crossings.cell(r, "crossing").text;
+        // A study's key figures are where its requirements are crossed, no pass or fail.
+        result.figures.push_back(informativeFigure(
+            found_crossings.cell(r, "sweep").text + " sweep, " + found_crossings.cell(r, "quantity").text,
+            found_crossings.cell(r, "crossing").text));
       }
     result.summary = std::to_string(total) + " hinge variants, " +
                      (config_.requirements.empty() ? std::string(kNoRequirement)

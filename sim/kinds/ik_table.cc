@@ -2,6 +2,7 @@
 //
 // Tests: tests/sim/kinds/key_coverage_test.cc, geometry_forms_test.cc and the golden_regression
 //  test.
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/kinematics_report.h"
 #include "sim/kinds/pose_input.h"
@@ -22,6 +23,8 @@ class IkTableJob : public ScenarioJob {
                  "tabulates no leg lengths, so there is no paper figure to set beside these.";
     result.tables.push_back(std::move(legs));
     result.summary = std::to_string(poses_.size()) + " poses, all within the limits";
+    result.figures.push_back(informativeFigure("poses within the stroke and the hinge stops",
+                                               "all " + std::to_string(poses_.size())));
     return result;
   }
   Json inputs() const override {

@@ -8,6 +8,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "kinematics/stiffness.h"
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
 #include "sim/report/plot.h"
 #include "sim/kinds/table3_moves.h"
@@ -193,6 +194,8 @@ class LateralStiffnessJob : public ScenarioJob {
     script += "\n";
     plot.script = script;
     result.plots.push_back(std::move(plot));
+    addLateralFigures(result.figures, config_.requirements, stiffness[0], stiffness[1],
+                      config_.posePointName() + (payload_ ? ", with the payload" : ", platform alone"));
     result.summary = "x " + figure(stiffness[0]) + ", y " + figure(stiffness[1]) +
                      lateralVerdict(config_.requirements, stiffness[0], stiffness[1]);
     return result;

@@ -9,6 +9,7 @@
 
 #include "common/text.h"
 #include "common/units.h"
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
@@ -92,6 +93,7 @@ class ModesJob : public ScenarioJob {
     result.tables.push_back(std::move(response));
     addPlots(result, modal, drawn);
     result.summary = summaryLine(modal, on_stop);
+    addModeFigures(result, modal);
     return result;
   }
 
@@ -336,6 +338,24 @@ class ModesJob : public ScenarioJob {
     return std::string(line) + (on_stop ? " (a hinge is on its stop)" : "") +
            (p_.count > int(modal.modes.size()) ? "; " + std::to_string(modal.modes.size()) + " modes exist, all shown" : "") +
            modeVerdicts(first.frequency, platform ? platform->frequency : std::nan(""));
+  }
+
+  // The first mode and the first platform mode against their requirements at this load case.
+  void addModeFigures(ResultSet& result, const ModalAnalysis& modal) const {
+    const LoadCase load = loadCaseOf(p_.payload);
+    const Mode* platform = nullptr;
+    for (const Mode& m : modal.modes)
+      if (m.platformMode() && platform == nullptr) platform = &m;
+    const std::string at = std::string(", ") + loadText(load);
+    KeyFigure first = checkedFigure("first natural frequency" + at, modal.modes.front().frequency, "Hz",
+                                    config_.requirements.find(Quantity::kFirstMode, load));
+    first.value += " (" + modal.modes.front().name + ")";
+    result.figures.push_back(std::move(first));
+    KeyFigure lowest = checkedFigure("first platform mode" + at, platform ? platform->frequency : std::nan(""), "Hz",
+                                     config_.requirements.find(Quantity::kFirstPlatformMode, load));
+    if (platform != nullptr) lowest.value += " (" + platform->name + ")";
+    else lowest.value = "none among the modes computed";
+    result.figures.push_back(std::move(lowest));
   }
 
   // "; the first natural frequency meets its requirement, at least 40 Hz (...)" for each mode

@@ -509,6 +509,26 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
               formatNumber(summary.cell(m, "within_requirement_percent").number, 3) + " % within)";
   }
   result.summary = line + headline;
+  // The key figures: each bounded metric at the 95th percentile of its bad side (P95 of an error,
+  // P5 of a stiffness, safety factor or frequency), with the share of the samples within.
+  for (std::size_t m = 0; m < n_m; ++m) {
+    const Metric& metric = s_.metrics[m];
+    if (!std::isfinite(metric.bound)) continue;
+    KeyFigure f;
+    f.what = metric.name + (metric.upper ? " at P95" : " at P5");
+    const double value = summary.cell(m, metric.upper ? "p95" : "p5").number;
+    f.required = metric.requirement;
+    if (summary.status[m] != "ok" || !std::isfinite(value)) {
+      f.value = "not computed: " + summary.status[m];
+      f.verdict = KeyFigure::Verdict::kFails;
+    } else {
+      f.value = formatNumber(value, 4);
+      f.verdict = (metric.upper ? value <= metric.bound : value >= metric.bound) ? KeyFigure::Verdict::kMeets
+                                                                                  : KeyFigure::Verdict::kFails;
+      f.detail = formatNumber(summary.cell(m, "within_requirement_percent").number, 3) + " % of the samples within";
+    }
+    result.figures.push_back(std::move(f));
+  }
   return result;
 }
 

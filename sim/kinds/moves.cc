@@ -17,6 +17,7 @@
 #include "kinematics/limits.h"
 #include "sim/config/hexapod_reader.h"
 #include "sim/kinds/kinds.h"
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/pose_input.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/model/compensation.h"
@@ -172,7 +173,14 @@ class MovesJob : public ScenarioJob {
                                       {"required_min_safety_factor", 2},
                                       {"meets_requirements", 0}};
     t.columns.insert(t.columns.end(), rest.begin(), rest.end());
+    t.worst_by = "error_um";
     const double safety_at_stop = safetyFactorAtStop(config_);
+    // The key figures: each requirement's worst move, of the commands the telescope would use
+    // (the rigid IK with the spiral correction, and compensated); the uncorrected commands are
+    // the paper's comparison and give none.
+    const bool figures = variant != Variant::kNoSpiral;
+    RequirementTally checked(compensated ? "compensated commands" : "rigid commands", "moves");
+    std::array<double, 2> worst_um{kNaN, kNaN}, worst_arcsec{kNaN, kNaN};
     for (const double elevation : plan_.elevations) {
       for (const bool loaded : plan_.loads) {
         ModelOptions options;
@@ -208,6 +216,13 @@ class MovesJob : public ScenarioJob {
             cells.push_back(Cell::of(v));
           cells.push_back(Cell::of(std::string(!r.converged ? "-" : verdict.text())));
           t.addRow(std::move(cells), r.status);
+          if (figures && r.converged) {
+            const std::string where = m.label + (severalElevations() ? " at " + formatNumber(elevation / kDeg) + " deg" : "");
+            checked.add(verdict, where, load);
+            const std::size_t l = loaded ? 1 : 0;
+            if (std::isfinite(r.error_um) && !(r.error_um <= worst_um[l])) worst_um[l] = r.error_um;
+            if (std::isfinite(r.error_arcsec) && !(r.error_arcsec <= worst_arcsec[l])) worst_arcsec[l] = r.error_arcsec;
+          }
           solved_moves.push_back(r);
         }
         if (solved != nullptr) {
@@ -228,6 +243,23 @@ class MovesJob : public ScenarioJob {
                                         : "motor angles compensated for the compliant structure at the same elevation and load "
                                           "(Newton on the screw angles until the equilibrium is the desired pose to 1 nm and "
                                           "0.001 arcsec): what remains of the errors above once the model is used to command.";
+    if (figures) {
+      checked.appendTo(result.figures);
+      // Without requirements, the largest errors, marked as bounded by none.
+      for (const bool loaded : plan_.loads) {
+        if (!config_.requirements.empty()) break;
+        const std::size_t l = loaded ? 1 : 0;
+        const std::string how = std::string(", ") + (loaded ? "with the payload" : "platform alone") + ", " +
+                                (compensated ? "compensated commands" : "rigid commands");
+        if (std::isfinite(worst_um[l])) result.figures.push_back(checkedFigure("largest translation error" + how, worst_um[l], "um", nullptr));
+        if (std::isfinite(worst_arcsec[l]))
+          result.figures.push_back(checkedFigure("largest rotation error" + how, worst_arcsec[l], "arcsec", nullptr));
+      }
+      if (!compensated) {
+        const Requirement* safety = config_.requirements.find(Quantity::kHingeSafetyFactor, LoadCase::kWithPayload);
+        result.figures.push_back(checkedFigure("hinge safety factor at the stop (the design case)", safety_at_stop, "", safety, 3));
+      }
+    }
     std::string elevations;
     for (const double e : plan_.elevations) elevations += (elevations.empty() ? "" : ", ") + formatNumber(e / kDeg);
     t.notes = std::string("Output minus desired pose at static equilibrium under gravity (elevation ") + elevations +

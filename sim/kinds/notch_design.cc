@@ -116,7 +116,20 @@ class NotchDesignJob : public ScenarioJob {
       result.plots.push_back(std::move(plot));
     }
     int found = 0;
-    for (const std::string& status : result.table("notch_design").status) found += status == "ok";
+    const ResultTable& designs = result.table("notch_design");
+    for (std::size_t r = 0; r < designs.rows.size(); ++r) {
+      found += designs.status[r] == "ok";
+      // Each material's best design: its safety factor at the stop against the one required.
+      KeyFigure f;
+      f.what = "best design's safety factor at the stop, " + designs.cell(r, "material").text;
+      const double safety = designs.cell(r, "safety_factor").number;
+      f.value = std::isfinite(safety) ? formatNumber(safety, 3) + " (notch radius " + formatNumber(designs.cell(r, "radius_mm").number, 3) +
+                                            " mm, throat " + formatNumber(designs.cell(r, "min_thickness_mm").number, 3) + " mm)"
+                                      : "no design: " + designs.status[r];
+      f.required = "at least " + formatNumber(p_.target.required_safety, 3) + " (" + p_.safety_source + ")";
+      f.verdict = std::isfinite(safety) && safety >= p_.target.required_safety ? KeyFigure::Verdict::kMeets : KeyFigure::Verdict::kFails;
+      result.figures.push_back(std::move(f));
+    }
     result.summary = std::to_string(found) + " of " + std::to_string(hinge::knownMaterials().size()) +
                      " materials reach the required safety factor with circular notches";
     return result;

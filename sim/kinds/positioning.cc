@@ -13,6 +13,7 @@
 #include "common/units.h"
 #include "sim/report/plot.h"
 #include "sim/report/progress.h"
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
@@ -189,7 +190,34 @@ class ExperimentJob : public ScenarioJob {
     return twoAxisPlotScript(xlabel, quantity, setup_.translation_axis, setup_.rotation_axis, plot);
   }
 
-  ResultSet result(ResultSet r, ResultTable table, std::vector<Plot> plots, const std::string& experiment) const {
+  // The table, plots and summary of an experiment, with its key figures: each tested axis with
+  // every error source on, in `measured` (the column of the figure), against the requirement on
+  // `translation` or `rotation`.
+  ResultSet result(ResultSet r, ResultTable table, std::vector<Plot> plots, const std::string& experiment, Quantity translation,
+                   Quantity rotation, const std::string& measured) const {
+    for (std::size_t row = 0; row < table.rows.size(); ++row) {
+      if (table.cell(row, "sources").text != "all sources") continue;
+      const std::string axis = table.cell(row, "axis").text, unit = table.cell(row, "unit").text;
+      const int index = axisIndex(axis);
+      const Requirement* req = requirementOn(translation, rotation, index);
+      KeyFigure f;
+      f.what = experiment + " along " + axis + ", every error source on";
+      const Cell& value = table.cell(row, measured);
+      const std::string step = formatNumber(table.cell(row, "step").number, 3) + " " + unit;
+      const bool resolution = measured == "estimated_step";
+      if (table.status[row] != "ok") f.value = "not measured: " + table.status[row];
+      else if (resolution)
+        f.value = "a " + step + " step " + (table.cell(row, "resolved").text == "yes" ? "resolved" : "not resolved") +
+                  " (estimated " + formatNumber(value.number, 3) + " " + unit + ")";
+      else f.value = "+-" + formatNumber(value.number, 3) + " " + unit + " (moves of " + step + ")";
+      f.required = req != nullptr ? req->bound() : kNoRequirement;
+      const std::string verdict = table.cell(row, "meets_requirement").text;
+      if (req == nullptr) f.verdict = KeyFigure::Verdict::kUndeclared;
+      else if (verdict == "yes") f.verdict = KeyFigure::Verdict::kMeets;
+      else if (verdict == "no" || table.status[row] != "ok") f.verdict = KeyFigure::Verdict::kFails;
+      else f.detail = verdict;  // neither shown met nor missed
+      r.figures.push_back(std::move(f));
+    }
     r.tables.push_back(std::move(table));
     r.plots = std::move(plots);
     r.summary = experiment + " with " + std::to_string(configurations().size()) + " error-source configurations";
@@ -347,7 +375,8 @@ class ResolutionJob : public ExperimentJob {
                                         "title 'commanded'";
                                });
     steps.height = errors.height = 900;
-    return result(std::move(out), std::move(t), {std::move(steps), std::move(errors)}, "resolution");
+    return result(std::move(out), std::move(t), {std::move(steps), std::move(errors)}, "resolution", Quantity::kResolutionTranslation,
+                  Quantity::kResolutionRotation, "estimated_step");
   }
   Json inputs() const override {
     Json json = setupInputs();
@@ -481,7 +510,8 @@ class RepeatabilityJob : public ExperimentJob {
                                       "', " + formatNumber(-b) + " with lines lt 7 dt 2 notitle";
                              });
     plot.height = 900;
-    return result(std::move(out), std::move(t), {std::move(plot)}, "repeatability");
+    return result(std::move(out), std::move(t), {std::move(plot)}, "repeatability", Quantity::kRepeatabilityTranslation,
+                  Quantity::kRepeatabilityRotation, "repeatability_plus_minus");
   }
   Json inputs() const override {
     Json json = setupInputs();

@@ -9,6 +9,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "kinematics/stiffness.h"
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
@@ -102,6 +103,10 @@ class StiffnessJob : public ScenarioJob {
     char line[160];
     std::snprintf(line, sizeof line, "lateral %.2f / %.2f N/um, vertical %.1f N/um", s.lateral_x / units::kNPerUm,
                   s.lateral_y / units::kNPerUm, s.vertical / units::kNPerUm);
+    addLateralFigures(result.figures, requirements_, s.lateral_x / units::kNPerUm, s.lateral_y / units::kNPerUm,
+                      "analytic, ideal hinges");
+    result.figures.push_back(informativeFigure("vertical stiffness, analytic, ideal hinges",
+                                               formatNumber(s.vertical / units::kNPerUm, 4) + " N/um"));
     result.summary = line + lateralVerdict(requirements_, s.lateral_x / units::kNPerUm, s.lateral_y / units::kNPerUm);
     return result;
   }

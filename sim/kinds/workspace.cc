@@ -8,6 +8,7 @@
 #include "common/units.h"
 #include "kinematics/limits.h"
 #include "sim/report/progress.h"
+#include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/kinds/pose_input.h"
@@ -115,7 +116,19 @@ class WorkspaceJob : public ScenarioJob {
                       Cell::of(axis->steps), Cell::of(r != nullptr ? r->value / unit : std::nan("")),
                       Cell::of(std::string(r == nullptr ? kNoRequirement : reaches(axis->coordinate, r->value) ? "yes" : "no"))},
                      count == 0 ? "nothing reachable along this axis" : "ok");
+      // The key figure: the reach along the axis on the grid, and the requirement checked on its own.
+      const std::string unit_name(units::poseAxisInputUnit(axis->coordinate).name());
+      KeyFigure f;
+      f.what = std::string("reach along ") + axis->key() + " through home";
+      f.value = count == 0 ? "nothing reachable"
+                           : "from " + formatNumber(lowest, 4) + " to " + formatNumber(highest, 4) + " " + unit_name + " on the grid";
+      f.required = r == nullptr ? kNoRequirement : r->bound() + " both ways";
+      f.verdict = r == nullptr                          ? KeyFigure::Verdict::kUndeclared
+                  : reaches(axis->coordinate, r->value) ? KeyFigure::Verdict::kMeets
+                                                        : KeyFigure::Verdict::kFails;
+      result.figures.push_back(std::move(f));
     }
+    result.figures.push_back(informativeFigure("grid points reachable", std::to_string(reachable) + " of " + std::to_string(total)));
     summary.notes = "Each axis alone, the other grid coordinate at zero (plus the fixed offsets). The reach requirement is "
                     "checked on its own, not on the grid: every pose from minus to plus the required reach along the axis "
                     "(201 poses) within the stroke and the hinge stops. " +

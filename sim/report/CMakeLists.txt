@@ -5,6 +5,7 @@ add_library(hexbench_sim_report
   plot.cc
   progress.cc
   record.cc
+  report_page.cc
   results.cc)
 add_library(hexbench::sim_report ALIAS hexbench_sim_report)
 target_include_directories(hexbench_sim_report PUBLIC ${PROJECT_SOURCE_DIR})

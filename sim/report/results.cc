@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
 #include <stdexcept>
 
@@ -64,17 +65,13 @@ std::string toCsv(const ResultTable& table) {
   return out;
 }
 
-namespace {
-
-std::string formatted(const Cell& cell, int digits) {
+std::string formattedCell(const Cell& cell, int digits) {
   if (cell.is_text) return cell.text;
   if (!std::isfinite(cell.number)) return "-";
   char buffer[48];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, cell.number);
   return buffer;
 }
-
-}  // namespace
 
 std::string toText(const ResultTable& table) {
   std::vector<std::vector<std::string>> grid;
@@ -84,7 +81,7 @@ std::string toText(const ResultTable& table) {
   grid.push_back(header);
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     std::vector<std::string> line;
-    for (std::size_t k = 0; k < table.rows[r].size(); ++k) line.push_back(formatted(table.rows[r][k], table.columns[k].digits));
+    for (std::size_t k = 0; k < table.rows[r].size(); ++k) line.push_back(formattedCell(table.rows[r][k], table.columns[k].digits));
     line.push_back(table.status[r]);
     grid.push_back(line);
   }
@@ -102,32 +99,79 @@ std::string toText(const ResultTable& table) {
   return out;
 }
 
-std::string toMarkdown(const std::string& scenario, const std::string& description,
-                       const std::vector<ResultTable>& tables) {
-  std::string out = "# " + scenario + "\n\n";
-  if (!description.empty()) out += description + "\n\n";
-  for (const ResultTable& t : tables) {
-    if (!t.in_report) {
-      out += "## " + t.title + "\n\n" + std::to_string(t.rows.size()) + " rows: see " + t.name + ".csv.\n\n";
-      continue;
-    }
-    out += "## " + t.title + "\n\n|";
-    for (const Column& c : t.columns) out += " " + c.name + " |";
-    out += " status |\n|";
-    for (std::size_t k = 0; k <= t.columns.size(); ++k) out += "---|";
-    out += "\n";
-    for (std::size_t r = 0; r < t.rows.size(); ++r) {
-      const bool flagged = t.status[r] != "ok";
-      out += "|";
-      for (std::size_t k = 0; k < t.rows[r].size(); ++k) {
-        out += " " + formatted(t.rows[r][k], t.columns[k].digits) + " |";
-      }
-      out += flagged ? " **" + t.status[r] + "** |\n" : " ok |\n";
-    }
-    if (!t.notes.empty()) out += "\n" + t.notes + "\n";
-    out += "\n";
+const char* verdictText(KeyFigure::Verdict verdict) {
+  switch (verdict) {
+    case KeyFigure::Verdict::kMeets: return "meets";
+    case KeyFigure::Verdict::kFails: return "fails";
+    case KeyFigure::Verdict::kUndeclared: return "no requirement declared";
+    case KeyFigure::Verdict::kInformative: break;
   }
-  return out;
+  return "-";
+}
+
+std::string ResultSet::verdict() const {
+  std::size_t checked = 0, failed = 0;
+  const KeyFigure* first_failure = nullptr;
+  for (const KeyFigure& f : figures) {
+    if (f.verdict != KeyFigure::Verdict::kMeets && f.verdict != KeyFigure::Verdict::kFails) continue;
+    ++checked;
+    if (f.verdict == KeyFigure::Verdict::kFails) {
+      ++failed;
+      if (first_failure == nullptr) first_failure = &f;
+    }
+  }
+  std::string first;
+  if (checked == 0) {
+    const bool undeclared = std::any_of(figures.begin(), figures.end(), [](const KeyFigure& f) {
+      return f.verdict == KeyFigure::Verdict::kUndeclared;
+    });
+    first = undeclared ? "No requirement checked: the hexapod declares none on these figures."
+                       : "No requirement applies to what this scenario computes.";
+  } else if (failed == 0) {
+    first = checked == 1 ? "Its one figure checked meets its requirement."
+                         : "All " + std::to_string(checked) + " figures checked meet their requirements.";
+  } else {
+    first = std::to_string(failed) + " of " + std::to_string(checked) + " figures checked " + (failed == 1 ? "fails its" : "fail their") + " requirements, the first: " +
+            first_failure->what + " " + first_failure->value + ", required " + first_failure->required + ".";
+  }
+  // A summary that did not converge everywhere says so first, and is never a pass.
+  if (failed_solves > 0) first = "Incomplete: " + std::to_string(failed_solves) + " of " + std::to_string(solves) +
+                                 " solves did not converge, and their figures are missing. " + first;
+  std::string second = summary;
+  if (!second.empty()) {
+    second[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(second[0])));
+    if (second.back() != '.') second += '.';
+  }
+  return second.empty() ? first : first + " " + second;
+}
+
+bool shownWhole(const ResultTable& table) { return table.in_report && table.rows.size() <= kReportRowLimit; }
+
+std::vector<std::size_t> reportRows(const ResultTable& table) {
+  std::vector<std::size_t> rows;
+  if (shownWhole(table)) {
+    for (std::size_t r = 0; r < table.rows.size(); ++r) rows.push_back(r);
+    return rows;
+  }
+  std::vector<char> chosen(table.rows.size(), 0);
+  std::size_t count = 0;
+  for (std::size_t r = 0; r < table.rows.size() && count < kReportWorstRows; ++r)
+    if (table.status[r] != "ok") chosen[r] = 1, ++count;
+  std::vector<std::size_t> order;
+  for (std::size_t r = 0; r < table.rows.size(); ++r)
+    if (!chosen[r]) order.push_back(r);
+  if (!table.worst_by.empty()) {
+    const std::size_t c = table.columnIndex(table.worst_by);
+    const auto magnitude = [&](std::size_t r) {
+      const Cell& cell = table.rows[r][c];
+      return cell.is_text || !std::isfinite(cell.number) ? -1.0 : std::abs(cell.number);
+    };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return magnitude(a) > magnitude(b); });
+  }
+  for (std::size_t k = 0; k < order.size() && count < kReportWorstRows; ++k) chosen[order[k]] = 1, ++count;
+  for (std::size_t r = 0; r < table.rows.size(); ++r)
+    if (chosen[r]) rows.push_back(r);
+  return rows;
 }
 
 }  // namespace hexbench::sim

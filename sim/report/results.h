@@ -46,7 +46,10 @@ struct ResultTable {
   std::vector<std::vector<Cell>> rows;
   std::vector<std::string> status;  // per row: "ok" or what is wrong
   std::string notes;  // Markdown paragraph under the table (paper figures, assumptions)
-  bool in_report = true;  // false for tables too long for people: CSV and JSON only
+  bool in_report = true;  // false for tables too long for people: a summary in the report, rows in CSV and JSON only
+  /// The column whose largest magnitudes are the worst rows, which the report shows of a table
+  /// too long to show whole (empty: the rows whose status is not "ok", then the first).
+  std::string worst_by = "";
 
   void addRow(std::vector<Cell> cells, std::string row_status = "ok");
   /// The index of the column named `column_name`. A name the table does not have is a bug in
@@ -74,15 +77,37 @@ struct TextFile {
   std::string text;
 };
 
+/// One figure of a run against the requirement it is held to: the report's first table and the
+/// run index's key figures.
+struct KeyFigure {
+  enum class Verdict {
+    kMeets,          // the requirement holds
+    kFails,          // it does not
+    kUndeclared,     // a requirement could bound it, and the hexapod declares none
+    kInformative,    // no requirement bounds such a figure (a sag, a count)
+  };
+  std::string what;      // "translation error of the x moves, with the payload (rigid commands)"
+  std::string value;     // with its unit and where it is worst: "20.14 um (z 6 mm)"
+  std::string required;  // "at most 17.2 um (paper section 5)"; kNoRequirement's text; "" when informative
+  Verdict verdict = Verdict::kInformative;
+  std::string detail;    // "3 of 6 moves fail"; may be empty
+};
+/// "meets", "fails", "no requirement declared", "-".
+const char* verdictText(KeyFigure::Verdict verdict);
+
 struct ResultSet {
   std::vector<ResultTable> tables;
   std::vector<Plot> plots;
   std::vector<TextFile> files;
   std::string summary;  // one line for the end-of-run summary
+  std::vector<KeyFigure> figures;  // the key figures against the requirements, worst first within a kind's order
   int solves = 0;         // static equilibria the scenario asked for
   int failed_solves = 0;  // of which did not converge (their outputs are empty, never numbers)
   /// The summary line, with "k of n solves did not converge" when some did not.
   std::string fullSummary() const;
+  /// The verdict that opens the report: whether the key figures meet their requirements (how
+  /// many fail, and the first that does), then fullSummary(). One or two sentences.
+  std::string verdict() const;
   /// The table named `name`; std::logic_error (a bug of the asking code) when there is none.
   const ResultTable& table(const std::string& name) const;
 };
@@ -90,9 +115,20 @@ struct ResultSet {
 std::string toCsv(const ResultTable& table);
 /// A CSV cell: quoted when it holds a comma, a quote or a newline.
 std::string csvText(const std::string& text);
+/// A cell as reports show it: a text as it is, a number with `digits` decimals, "-" for one that
+/// is not finite (an empty cell: a solve that did not converge).
+std::string formattedCell(const Cell& cell, int digits);
 /// Plain text with aligned columns, for a terminal.
 std::string toText(const ResultTable& table);
-std::string toMarkdown(const std::string& scenario, const std::string& description,
-                       const std::vector<ResultTable>& tables);
+
+/// Tables longer than this are summarised in reports (counts and their worst rows), whole in CSV.
+inline constexpr std::size_t kReportRowLimit = 200;
+/// The rows of `table` a report shows: all of them up to kReportRowLimit; of a longer table (or one
+/// not in_report) at most kReportWorstRows: those whose status is not "ok", then the largest by
+/// worst_by (or the first), in table order.
+inline constexpr std::size_t kReportWorstRows = 20;
+std::vector<std::size_t> reportRows(const ResultTable& table);
+/// Whether the report shows `table` whole.
+bool shownWhole(const ResultTable& table);
 
 }  // namespace hexbench::sim

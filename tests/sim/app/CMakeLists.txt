@@ -63,3 +63,11 @@ hexbench_add_test(init_test
   LIBS hexbench::sim_app GTest::gmock)
 target_compile_definitions(init_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
 add_dependencies(init_test hexbench)
+
+# The run index in a real browser (Debian's chromium, headless): renders without console messages,
+# every image and link resolves, a row per scenario, sorting works; leaves index_screenshot.png.
+hexbench_add_test(index_browser_test
+  SOURCES index_browser_test.cc
+  LIBS hexbench::common GTest::gmock)
+target_compile_definitions(index_browser_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
+add_dependencies(index_browser_test hexbench)

@@ -117,6 +117,16 @@ class Reliability : public ::testing::Test {
     for (const auto& entry : fs::directory_iterator(out)) {
       const std::string name = entry.path().filename().string();
       if (name == ".hexbench.lock") continue;
+      if (name == "index.html") {  // the run index: complete, or absent (a run killed before it)
+        EXPECT_THAT(readFile(entry.path().string()).value_or(""), ::testing::EndsWith("</html>\n"));
+        continue;
+      }
+      // The temporary file of an index being written when the run was killed: the next run removes it.
+      if (name.rfind(".index.html.tmp", 0) == 0) {
+        EXPECT_TRUE(staging_allowed) << "left behind: " << name;
+        ++staging;
+        continue;
+      }
       if (name.rfind(kStaging, 0) == 0) {
         ++staging;
         std::string inside;

@@ -54,16 +54,6 @@ TEST(Results, CellsAreReadByColumnName) {
               ::testing::ThrowsMessage<std::logic_error>(HasSubstr("table sample has no column length_um")));
 }
 
-TEST(Results, MarkdownMarksRowsThatAreNotOk) {
-  const std::string md = toMarkdown("demo", "A demo.", {sample()});
-  EXPECT_THAT(md, HasSubstr("# demo\n\nA demo.\n\n## Sample\n\n| label | length_mm | status |"));
-  EXPECT_THAT(md, HasSubstr("| b | -0.000 | **limit: leg 2: stroke 12 mm is outside [-10, 10] mm** |"));
-  EXPECT_THAT(md, HasSubstr("| c | - | **not converged** |"));  // never a plain number
-  ResultTable big = sample();
-  big.in_report = false;
-  EXPECT_THAT(toMarkdown("demo", "", {big}), HasSubstr("3 rows: see sample.csv."));
-}
-
 TEST(Results, TextAlignsColumns) {
   EXPECT_EQ(toText(sample()).substr(0, 42), "      label  length_mm  status\na, \"quoted\"");
 }
