@@ -11,13 +11,14 @@ add_custom_target(hexbench_build_info
 add_library(hexbench_sim_app
   build_info.cc
   hexapod_template.cc
+  record_diff.cc
   result_folder.cc
   runner.cc
   shards.cc)
 add_library(hexbench::sim_app ALIAS hexbench_sim_app)
 add_dependencies(hexbench_sim_app hexbench_build_info)
 target_include_directories(hexbench_sim_app PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(hexbench_sim_app PUBLIC hexbench::sim_kinds hexbench::sim_report Threads::Threads
+target_link_libraries(hexbench_sim_app PUBLIC hexbench::sim_kinds hexbench::sim_report hexbench::sim_config Threads::Threads
   PRIVATE hexbench_warnings)
 target_compile_definitions(hexbench_sim_app PRIVATE HEXBENCH_YAML_CPP_VERSION="${yaml-cpp_VERSION}"
   HEXBENCH_NLOHMANN_JSON_VERSION="${nlohmann_json_VERSION}" HEXBENCH_SIMBODY_VERSION="${Simbody_VERSION}")

@@ -404,8 +404,9 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
       }
       ResultSet results = sampled ? sampled->assemble(sampled->sampleRows(0, sampled->sampleCount(), threads)) : scenario.job->run();
       applyDeclaredTolerances(scenario.context, results);
-      o.warnings = out.write({scenario.context.name, reportDescription(scenario), recordJson(scenario, results, options.command_line),
-                              &results, plotHeading(scenario), scenario.kind->name(), scenario.context.hexapod.source},
+      const std::string record = recordJson(scenario, results, options.command_line);
+      o.warnings = out.write({scenario.context.name, reportDescription(scenario), record, &results, plotHeading(scenario),
+                              scenario.kind->name(), scenario.context.hexapod.source},
                              [] { return stopSignal() != 0; }, &o.page);
       if (stopSignal() != 0) {
         o.interrupted = true;
@@ -430,7 +431,13 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
           // A failed solve in the second run leaves cells empty: residuals would be measured on
           // the rest only, so they are not measured at all.
           const bool measured = resolved.failed_solves == 0;
-          o.golden_changes = updateGolden(options.golden_dir, o.name, results.tables, measured ? &resolved.tables : nullptr);
+          // The references keep the record of the run they come from, without its tables (their CSV is beside it).
+          Json kept = Json::parse(record);
+          kept.erase("tables");
+          kept.erase("files");
+          const std::string kept_text = recordText(kept);
+          o.golden_changes =
+              updateGolden(options.golden_dir, o.name, results.tables, measured ? &resolved.tables : nullptr, &kept_text);
           if (!measured)
             o.golden_changes.push_back("residuals not measured: " + std::to_string(resolved.failed_solves) + " of " +
                                        std::to_string(resolved.solves) + " solves of the tighter re-solve did not converge");

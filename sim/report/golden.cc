@@ -406,6 +406,51 @@ std::string comparisonSummary(const std::vector<TableComparison>& summary) {
   return out;
 }
 
+std::string comparisonLines(const std::vector<TableComparison>& summary) {
+  std::string out;
+  std::size_t within = 0, identical = 0;
+  for (const TableComparison& t : summary) {
+    if (!t.problem.empty()) {
+      out += t.table + ": " + t.problem + "\n";
+      continue;
+    }
+    std::vector<const ColumnComparison*> beyond;
+    bool same = true;
+    for (const ColumnComparison& c : t.columns) {
+      if (c.beyond > 0) beyond.push_back(&c);
+      if (c.max_abs != 0.0 || c.beyond > 0) same = false;
+    }
+    if (beyond.empty()) {
+      ++within;
+      identical += same ? 1 : 0;
+      continue;
+    }
+    // The worst column: a text or exact column that differs first, else the largest multiple of its tolerance.
+    const auto worse = [](const ColumnComparison* a, const ColumnComparison* b) {
+      const double fa = a->has_tolerance ? a->max_fraction : 1e300, fb = b->has_tolerance ? b->max_fraction : 1e300;
+      return fa > fb;
+    };
+    std::sort(beyond.begin(), beyond.end(), worse);
+    const ColumnComparison& w = *beyond.front();
+    std::string names;
+    for (std::size_t k = 0; k < beyond.size() && k < 4; ++k) names += (k > 0 ? ", " : "") + beyond[k]->column;
+    if (beyond.size() > 4) names += ", ...";
+    std::string largest = "largest " + w.column + ": ";
+    if (!w.has_tolerance) largest += w.max_abs > 0.0 ? "differs by " + formatNumber(w.max_abs, 3) + ", compared exactly"
+                                                     : "a text differs";
+    else
+      largest += formatNumber(w.max_abs, 3) + " against a tolerance of " + formatNumber(w.abs_tolerance, 3) +
+                 (w.rel_tolerance > 0.0 ? " + " + formatNumber(w.rel_tolerance, 3) + " relative" : "") + " (" +
+                 formatNumber(w.max_fraction, 3) + " times it)";
+    out += t.table + ": " + std::to_string(beyond.size()) + " of " + std::to_string(t.columns.size()) +
+           " columns beyond tolerance (" + names + "); " + largest + "\n";
+  }
+  if (within > 0)
+    out += std::to_string(within) + " table" + (within == 1 ? "" : "s") + " within tolerance (" + std::to_string(identical) +
+           " of them identical)\n";
+  return out;
+}
+
 namespace {
 
 bool ownedByHexbench(const ToleranceLine& t) { return t.source == "kind" || t.source.rfind("scenario ", 0) == 0; }
@@ -580,7 +625,7 @@ constexpr const char* kGoldenMarkerHeader = "golden references written by hexben
 // ConfigError, before anything is written, when the folder is not hexbench's (a link, a file,
 // a marker that is not one or names another scenario) or a file `tables` would replace is not.
 std::vector<std::string> ownedGoldenFiles(const fs::path& folder, const std::string& scenario,
-                                          const std::vector<ResultTable>& tables) {
+                                          const std::vector<ResultTable>& tables, bool record) {
   const auto refuse = [](const fs::path& where, const std::string& why) {
     throw ConfigError({{where.string(), 0, 0, "", "", why + "; the golden references were not updated"}});
   };
@@ -635,22 +680,30 @@ std::vector<std::string> ownedGoldenFiles(const fs::path& folder, const std::str
       if (legacy && !isListed(name)) listed.push_back(name);
     }
   }
+  // The record: only one the marker lists is replaced.
+  const fs::file_status kept = fs::symlink_status(folder / kGoldenRecord, error);
+  if (record && fs::exists(kept) && (!fs::is_regular_file(kept) || !isListed(kGoldenRecord)))
+    refuse(folder / kGoldenRecord, std::string("refusing to replace it: hexbench did not write it (not listed in ") + kGoldenMarker +
+                                       "); move it away or name another --golden folder");
   return listed;
 }
 
 }  // namespace
 
 std::vector<std::string> updateGolden(const std::string& golden_dir, const std::string& scenario,
-                                      const std::vector<ResultTable>& tables, const std::vector<ResultTable>* resolved) {
+                                      const std::vector<ResultTable>& tables, const std::vector<ResultTable>* resolved,
+                                      const std::string* record) {
   std::vector<std::string> changes;
   const fs::path folder = fs::path(golden_dir) / scenario;
   // Everything is checked before anything is written: the folder and each file this update
   // would replace must be hexbench's.
-  std::vector<std::string> listed = ownedGoldenFiles(folder, scenario, tables);
+  std::vector<std::string> listed = ownedGoldenFiles(folder, scenario, tables, record != nullptr);
   fs::create_directories(folder);
-  for (const ResultTable& t : tables)
-    for (const std::string& name : {t.name + ".csv", t.name + ".tolerances.csv"})
-      if (std::find(listed.begin(), listed.end(), name) == listed.end()) listed.push_back(name);
+  std::vector<std::string> writes;
+  for (const ResultTable& t : tables) writes.insert(writes.end(), {t.name + ".csv", t.name + ".tolerances.csv"});
+  if (record != nullptr) writes.push_back(kGoldenRecord);
+  for (const std::string& name : writes)
+    if (std::find(listed.begin(), listed.end(), name) == listed.end()) listed.push_back(name);
   std::string marker = kGoldenMarkerHeader + scenario + "\n";
   for (const std::string& name : listed) marker += name + "\n";
   // The marker first, with every file this update writes: a run killed halfway leaves only
@@ -700,6 +753,15 @@ std::vector<std::string> updateGolden(const std::string& golden_dir, const std::
     changes.insert(changes.end(), notes.begin(), notes.end());
     writeFileAtomically(csv.string(), fresh);
     writeFileAtomically(tolerance_file.string(), tolerances);
+  }
+  if (record != nullptr) {
+    const fs::path kept = folder / kGoldenRecord;
+    std::error_code error;
+    const bool had = fs::exists(fs::symlink_status(kept, error));
+    changes.push_back((fs::path(scenario) / kGoldenRecord).string() + ": " +
+                      (had ? "the inputs and build these references were made from, replaced"
+                           : "new: the inputs and build these references were made from"));
+    writeFileAtomically(kept.string(), *record);
   }
   return changes;
 }

@@ -67,6 +67,11 @@ std::vector<std::string> compareWithGolden(const std::string& results_dir, const
 /// relative differences against their tolerance, and a count of the identical ones.
 std::string comparisonSummary(const std::vector<TableComparison>& summary);
 
+/// The summary in one line per table that differs beyond tolerance (or could not be compared):
+/// how many of its columns are beyond tolerance and which, and its largest difference against its
+/// tolerance; then one line counting the tables within tolerance.
+std::string comparisonLines(const std::vector<TableComparison>& summary);
+
 /// The tolerance file of a table, from its columns' declared tolerances, with each column's
 /// measured residual when `residuals` has one.
 std::string tolerancesCsv(const ResultTable& table, const std::vector<ColumnComparison>& residuals = {});
@@ -85,8 +90,13 @@ inline constexpr const char* kGoldenMarker = ".hexbench-golden";
 /// folder's marker (kGoldenMarker) lists it, or, in a folder from before the marker, when it is a
 /// table with a tolerance file of hexbench's beside it (or that file); a symbolic link, a folder
 /// of another scenario's or any other file is refused (ConfigError) before anything is written.
+/// With `record` (the run's record.json without its tables), the folder keeps it as record.json:
+/// the inputs and build its tables were made from, which `compare` sets against the results'.
 std::vector<std::string> updateGolden(const std::string& golden_dir, const std::string& scenario,
                                       const std::vector<ResultTable>& tables,
-                                      const std::vector<ResultTable>* resolved = nullptr);
+                                      const std::vector<ResultTable>* resolved = nullptr, const std::string* record = nullptr);
+
+/// The name of the record a golden folder keeps.
+inline constexpr const char* kGoldenRecord = "record.json";
 
 }  // namespace hexbench::sim

@@ -71,3 +71,7 @@ hexbench_add_test(index_browser_test
   LIBS hexbench::common GTest::gmock)
 target_compile_definitions(index_browser_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
 add_dependencies(index_browser_test hexbench)
+
+hexbench_add_test(record_diff_test
+  SOURCES record_diff_test.cc
+  LIBS hexbench::sim_app GTest::gmock)

@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include "common/files.h"
 #include "sim/app/result_folder.h"
 #include "sim/kinds/scenario.h"
 #include "sim/report/golden.h"
@@ -372,6 +373,54 @@ TEST_F(Runner, AScenarioDeclaresItsOwnTolerances) {
   }
 }
 
+// compare begins with what differs in the inputs and the build, from the records the result
+// folder and the references keep: an input change by its key path and values, a build change as
+// such, and says which of them it is; then one line per table.
+TEST_F(Runner, CompareNamesTheInputOrBuildThatChanged) {
+  const fs::path in = dir_ / "in";
+  fs::create_directories(in);
+  fs::copy_file(scenario("stiffness.yaml"), in / "stiffness.yaml");
+  fs::copy_file(scenario("hexapod.yaml"), in / "hexapod.yaml");
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  options.update_golden = true;
+  options.golden_dir = (dir_ / "golden").string();
+  ASSERT_TRUE(runScenarios({(in / "stiffness.yaml").string()}, options).front().ok);
+  ASSERT_TRUE(fs::exists(dir_ / "golden" / "stiffness" / "record.json"));
+  const std::string compare = "compare " + options.out_dir + " " + options.golden_dir;
+  auto run = testing::runHexbench(compare);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("inputs and build: the same as the references' (the records of 1 scenario compared)"));
+
+  // Another hexapod height: its key path and both values, and that the inputs differ.
+  std::string hexapod = readFile((in / "hexapod.yaml").string()).value();
+  const std::size_t at = hexapod.find("    value: 541.3\n");
+  ASSERT_NE(at, std::string::npos);
+  hexapod.replace(at, 16, "    value: 545.0");
+  writeFileAtomically((in / "hexapod.yaml").string(), hexapod);
+  options.update_golden = false;
+  ASSERT_TRUE(runScenarios({(in / "stiffness.yaml").string()}, options).front().ok);
+  run = testing::runHexbench(compare);
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("hexapod.geometry.height_mm 541.3 \u2192 545.0  (every scenario)"));
+  EXPECT_THAT(run.output, HasSubstr("the inputs differ, the build is the same"));
+  EXPECT_THAT(run.output, HasSubstr("stiffness/stiffness.csv: 1 of 7 columns beyond tolerance (hexbench_N_per_um); largest "
+                                    "hexbench_N_per_um: "));
+
+  // The same inputs from another build: said to be the build's alone.
+  hexapod.replace(at, 16, "    value: 541.3");
+  writeFileAtomically((in / "hexapod.yaml").string(), hexapod);
+  ASSERT_TRUE(runScenarios({(in / "stiffness.yaml").string()}, options).front().ok);
+  const fs::path kept = dir_ / "golden" / "stiffness" / "record.json";
+  Json record = Json::parse(readFile(kept.string()).value());
+  record["versions"]["git_revision"] = "0123456789ab";
+  writeFileAtomically(kept.string(), record.dump(1));
+  run = testing::runHexbench(compare);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("hexbench build 0123456789ab \u2192 "));
+  EXPECT_THAT(run.output, HasSubstr("only the build differs, the inputs are the same"));
+}
+
 // compare --present: a run of some scenarios against the whole suite's references compares
 // those and says how many it left out; the summary has a line per table.
 TEST_F(Runner, CompareJustTheScenariosPresent) {
@@ -392,7 +441,7 @@ TEST_F(Runner, CompareJustTheScenariosPresent) {
   EXPECT_EQ(summary[0].table, "stiffness/stiffness.csv");
   const auto run = testing::runHexbench("compare --present " + options.out_dir + " " + golden, kSource.string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("stiffness/stiffness_matrix_forces.csv: "));
+  EXPECT_THAT(run.output, HasSubstr("3 tables within tolerance"));
   fs::remove_all(dir_ / "out" / "stiffness");
   std::ofstream(dir_ / "out" / "note.txt") << "x";
   EXPECT_THAT(compareWithGolden(options.out_dir, golden, nullptr, nullptr, true),
