@@ -40,6 +40,77 @@ struct ModesParameters {
 
 double phaseDeg(std::complex<double> z) { return std::arg(z) / kDeg; }
 
+// The lines of a mode's picture, in mm: per leg the housing (base hinge to its top) and the screw
+// to the nut at the platform hinge, and the platform's polygon through its hinges; undeformed,
+// then deformed with the shape scaled so that its largest displacement of a drawn point is
+// `largest` (m). Two data blocks for gnuplot's splot.
+struct ShapePicture {
+  std::string undeformed, deformed;
+};
+ShapePicture shapePicture(const ModalAnalysis& modal, const Mode& mode, double largest) {
+  struct Point {
+    Eigen::Vector3d at, moved;
+  };
+  const auto pointOn = [&](std::size_t b, const Eigen::Vector3d& p) {
+    const kinematics::Vector6d& m = mode.bodies[b].motion;
+    return Point{p, m.head<3>() + m.tail<3>().cross(p - modal.bodies[b].origin)};
+  };
+  const auto find = [&](const char* name, int leg) {
+    for (std::size_t b = 0; b < modal.bodies.size(); ++b)
+      if (modal.bodies[b].name == name && modal.bodies[b].leg == leg) return b;
+    return std::size_t(0);
+  };
+  std::vector<std::vector<Point>> lines, ticks;
+  std::vector<Point> platform, base;
+  for (int leg = 0; leg < 6; ++leg) {
+    const std::size_t housing = find("housing", leg), nut = find("nut", leg);
+    const Linearization::Body& h = modal.bodies[housing];
+    const Linearization::Body& n = modal.bodies[nut];
+    const Point foot = pointOn(housing, h.origin);
+    const Point top = pointOn(housing, h.origin + h.R_BF.col(2) * 0.25);  // the housing's 250 mm
+    const Point end = pointOn(nut, n.origin);
+    lines.push_back({foot, top});
+    lines.push_back({top, end});
+    // A tick across the housing's top and one across the nut: they show a body turning about its leg.
+    ticks.push_back({top, pointOn(housing, top.at + 0.08 * h.R_BF.col(0))});
+    const Eigen::Vector3d on_nut = n.origin - 0.1 * n.R_BF.col(2);
+    ticks.push_back({pointOn(nut, on_nut), pointOn(nut, on_nut + 0.08 * n.R_BF.col(0))});
+    platform.push_back(pointOn(0, n.origin));  // the platform's hinge there
+    base.push_back({h.origin, Eigen::Vector3d::Zero()});  // the base, which does not move
+  }
+  platform.push_back(platform.front());
+  base.push_back(base.front());
+  lines.push_back(platform);
+  // The scale from the structure's points; a tick's end is then held to 60 mm of its 80, so that
+  // a turning body is seen to turn without its tick spinning round.
+  double most = 0.0;
+  for (const auto& line : lines)
+    for (const Point& p : line) most = std::max(most, p.moved.norm());
+  const double scale = most > 0.0 ? largest / most : 0.0;
+  for (auto& tick : ticks) {
+    const Eigen::Vector3d turn = scale * (tick[1].moved - tick[0].moved);
+    if (turn.norm() > 0.06) tick[1].moved = tick[0].moved + (0.06 / turn.norm()) * (tick[1].moved - tick[0].moved);
+    lines.push_back(tick);
+  }
+  // One row per segment, its start and its extent (splot's vectors: no grid is made of the rows).
+  ShapePicture out;
+  char text[160];
+  const auto segment = [&](std::string& block, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    std::snprintf(text, sizeof text, "%.6g %.6g %.6g %.6g %.6g %.6g\n", a.x(), a.y(), a.z(), b.x() - a.x(), b.y() - a.y(),
+                  b.z() - a.z());
+    block += text;
+  };
+  for (const auto& line : lines)
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      const Point& p = line[k - 1];
+      const Point& q = line[k];
+      segment(out.undeformed, p.at / units::kMm, q.at / units::kMm);
+      segment(out.deformed, (p.at + scale * p.moved) / units::kMm, (q.at + scale * q.moved) / units::kMm);
+    }
+  for (std::size_t k = 1; k < base.size(); ++k) segment(out.undeformed, base[k - 1].at / units::kMm, base[k].at / units::kMm);
+  return out;
+}
+
 class ModesJob : public ScenarioJob {
  public:
   ModesJob(HexapodConfig config, StaticOptions solver, ModesParameters p)
@@ -92,6 +163,8 @@ class ModesJob : public ScenarioJob {
     result.tables.push_back(std::move(checks));
     result.tables.push_back(std::move(response));
     addPlots(result, modal, drawn);
+    result.tables.push_back(bodiesTable(modal, drawn.shown, row_status));
+    addShapePlots(result, modal, drawn.shown);
     result.summary = summaryLine(modal, on_stop);
     addModeFigures(result, modal);
     return result;
@@ -114,6 +187,7 @@ class ModesJob : public ScenarioJob {
   struct Drawn {
     int shown = 0;                                                // modes tabulated
     kinematics::Vector6d shown_mass = kinematics::Vector6d::Zero();  // their effective mass
+    kinematics::Vector6d shown_platform_mass = kinematics::Vector6d::Zero();  // and its platform-only form
     std::string mass_data;  // the first 24 modes' effective masses over the platform's
     std::string bode;       // per frequency: |H| and phase of each translation response
   };
@@ -177,8 +251,11 @@ class ModesJob : public ScenarioJob {
                               Cell::of(std::string(m.character()))};
       for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(scale * m.pivot[k] / kShapeUnit[k]));
       for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(m.effective_mass[k]));
+      for (int k = 0; k < 6; ++k) cells.push_back(Cell::of(m.platform_effective_mass[k]));
+      cells.push_back(Cell::of(m.description));
       t.addRow(std::move(cells), row_status);
       drawn.shown_mass += m.effective_mass;
+      drawn.shown_platform_mass += m.platform_effective_mass;
       char line[200];
       if (i < 24) {  // the plot shows the first 24, labelled with their frequencies
         std::snprintf(line, sizeof line, "%d %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", i + 1, m.frequency,
@@ -194,9 +271,14 @@ class ModesJob : public ScenarioJob {
               "), screws held at their commanded angles. Shape: the pivot's motion in B when its largest component "
               "is 1 um (rotations in urad, weighed by L = " + formatNumber(length / kMm, 4) +
               " mm, the platform hinges' mean distance from the pivot). meff: effective modal mass per pivot "
-              "direction, (phi^T M r)^2 with r the unit rigid motion of the platform alone; over all " +
-              std::to_string(modal.modes.size()) + " modes it adds up to the platform's mass and inertia about the "
-              "pivot. platform_energy: the share of the mode's kinetic energy in the platform; character: platform "
+              "direction as finite-element codes give it (NASTRAN, Abaqus), (phi^T M r)^2 with r the rigid motion of "
+              "a base motion along the direction, every body moving with the base (rotations about the pivot); over "
+              "all " + std::to_string(modal.modes.size()) + " modes it adds up to the whole mobile mass (" +
+              formatNumber(modal.total_mass[0], 5) + " kg) and its inertia about the pivot. platform_meff: the same "
+              "with r the unit rigid motion of the platform alone, the legs still (adds up to the platform's and "
+              "payload's " + formatNumber(modal.platform_total_mass[0], 5) + " kg). moving: the bodies' shares of the "
+              "mode's kinetic energy and how they move (a leg body turning about the leg, sliding along it or "
+              "swaying); mode_bodies gives each body's motion. platform_energy: the share of the mode's kinetic energy in the platform; character: platform "
               "at " + formatNumber(Mode::kPlatformMode) + " or more, leg-local below " + formatNumber(Mode::kLegLocal) +
               ", coupled between (the legs' motion carrying some of the platform's).";
     return t;
@@ -210,11 +292,16 @@ class ModesJob : public ScenarioJob {
       const char* unit = k < 3 ? "kg" : "kg*m^2";
       checks.addRow({Cell::of(std::string("meff ") + kAxes[k] + ", first " + std::to_string(drawn.shown) + " modes"),
                      Cell::of(drawn.shown_mass[k]), Cell::of(std::string(unit))});
-      checks.addRow({Cell::of(std::string("platform mass/inertia ") + kAxes[k] + " about the pivot"), Cell::of(modal.total_mass[k]),
+      checks.addRow({Cell::of(std::string("mobile mass/inertia ") + kAxes[k] + " about the pivot"), Cell::of(modal.total_mass[k]),
                      Cell::of(std::string(unit))});
+      checks.addRow({Cell::of(std::string("platform_meff ") + kAxes[k] + ", first " + std::to_string(drawn.shown) + " modes"),
+                     Cell::of(drawn.shown_platform_mass[k]), Cell::of(std::string(unit))});
+      checks.addRow({Cell::of(std::string("platform mass/inertia ") + kAxes[k] + " about the pivot"),
+                     Cell::of(modal.platform_total_mass[k]), Cell::of(std::string(unit))});
     }
     checks.notes = "Over all " + std::to_string(modal.modes.size()) +
-                   " modes the effective masses add up to the platform's. The tangent stiffness comes from central "
+                   " modes meff adds up to the mobile mass (platform, payload and legs) and platform_meff to the "
+                   "platform's and payload's. The tangent stiffness comes from central "
                    "differences of the generalized forces (q <- q + N dx); before it was symmetrized its asymmetry "
                    "max|K - K^T| / max|K| was " + formatNumber(modal.asymmetry, 3) +
                    " (the differencing error and any non-conservative part of the load), and the modes are "
@@ -283,12 +370,12 @@ class ModesJob : public ScenarioJob {
     const std::string title = conditionsTitle();
     Plot mass;
     mass.name = "modal_mass";
-    mass.title = title + ": effective modal mass of the first modes, over the platform's mass or inertia";
+    mass.title = title + ": effective modal mass of the first modes (every body moving with the base), over the mobile mass or inertia";
     mass.data = drawn.mass_data;
     // The six directions in the palette's order of distinguishable colours.
     constexpr int kAxisColour[6] = {0, 1, 2, 5, 3, 4};
     mass.script = "set xlabel 'mode: frequency'\n"
-                  "set ylabel 'effective mass / platform (-)'\nset yrange [0:1.05]\nset grid\nset key top left\n"
+                  "set ylabel 'effective mass / mobile mass (-)'\nset yrange [0:1.05]\nset grid\nset key top left\n"
                   "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
                   "set boxwidth 0.9\nset xtics rotate by -45\nset bmargin 8\nplot ";
     for (int k = 0; k < 6; ++k)
@@ -338,6 +425,98 @@ class ModesJob : public ScenarioJob {
     return std::string(line) + (on_stop ? " (a hinge is on its stop)" : "") +
            (p_.count > int(modal.modes.size()) ? "; " + std::to_string(modal.modes.size()) + " modes exist, all shown" : "") +
            modeVerdicts(first.frequency, platform ? platform->frequency : std::nan(""));
+  }
+
+  // Each body's motion in each mode shown, the shape scaled so that the largest displacement of a
+  // body's origin is 1 mm, and its share of the mode's kinetic energy.
+  ResultTable bodiesTable(const ModalAnalysis& modal, int shown, const std::string& row_status) const {
+    ResultTable t;
+    t.name = "mode_bodies";
+    t.title = "Each body's motion in the modes";
+    // Tolerances about ten times what a tighter re-solve moves (--update-golden): translations,
+    // normalised to a largest of 1 mm, less than 2e-5 mm; energy shares 2.6e-4 %; rotations 0.035
+    // mrad (a housing turning about its leg in a leg-local mode turns by radians per mm of the
+    // largest translation, and its low digits follow the solver).
+    t.columns = {{"mode", 0}, {"frequency_Hz", 4, 5e-6}, {"body", 0}, {"leg", 0}, {"energy_percent", 4, 3e-3}, {"motion", 0}};
+    for (const char* c : {"dx_mm", "dy_mm", "dz_mm"}) t.columns.push_back({c, 4, 2e-4});
+    for (const char* c : {"rx_mrad", "ry_mrad", "rz_mrad"}) t.columns.push_back({c, 4, 0.4});
+    t.worst_by = "energy_percent";
+    for (int i = 0; i < shown; ++i) {
+      const Mode& m = modal.modes[std::size_t(i)];
+      double most = 0.0;
+      for (const BodyInMode& b : m.bodies) most = std::max(most, b.motion.head<3>().norm());
+      const double scale = most > 0.0 ? units::kMm / most : 0.0;
+      for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+        const Linearization::Body& body = modal.bodies[b];
+        const BodyInMode& in = m.bodies[b];
+        std::vector<Cell> cells{Cell::of(i + 1), Cell::of(m.frequency), Cell::of(body.name),
+                                body.leg < 0 ? Cell::of(std::string("-")) : Cell::of(body.leg + 1), Cell::of(100.0 * in.energy),
+                                Cell::of(std::string(body.leg < 0 ? "-" : in.how()))};
+        for (int k = 0; k < 3; ++k) cells.push_back(Cell::of(scale * in.motion[k] / units::kMm));
+        for (int k = 3; k < 6; ++k) cells.push_back(Cell::of(scale * in.motion[k] / 1e-3));
+        t.addRow(std::move(cells), row_status);
+      }
+    }
+    t.notes = "Per mode, every body's motion in B: its origin's translation (the platform's origin is the pivot; a "
+              "housing's is its base hinge, a nut's its platform hinge) and its rotation, the shape scaled so that the "
+              "largest translation of a body's origin is 1 mm. energy_percent: the body's share of the mode's kinetic "
+              "energy, from its own velocity and inertia. motion: where most of a leg body's own energy is, turning "
+              "about the leg, sliding along it, or swaying (the rest).";
+    return t;
+  }
+
+  // The pictures: every mode shown (up to twelve) in one grid, and the first two platform modes
+  // on their own; grey the structure at rest, coloured the mode's shape.
+  void addShapePlots(ResultSet& result, const ModalAnalysis& modal, int shown) const {
+    // The drawn shape's largest displacement: a fifth of the platform hinges' mean distance from the pivot.
+    const double largest = 0.2 * config_.geometry().characteristicLength();
+    const std::string style = "set view 62, 28\nset view equal xyz\nunset key\nset xyplane at 0\n"
+                              "set xtics font ',7'\nset ytics font ',7'\nset ztics font ',7'\n";
+    const auto panel = [&](const Mode& m, int index, int block, bool named) {
+      std::string title = "mode " + std::to_string(index + 1) + ", " + formatNumber(m.frequency, 4) + " Hz";
+      if (named) title += ": " + m.name + "\n" + m.description;
+      return "set title " + gnuplotString(title) + " font '," + (named ? "10" : "9") + "'\nsplot 'DATA' index " +
+             std::to_string(2 * block) + " using 1:2:3:4:5:6 with vectors nohead lw 1 lc " + gnuplotColour(kPlotGrey) +
+             ", '' index " + std::to_string(2 * block + 1) + " using 1:2:3:4:5:6 with vectors nohead lw 2 lc " +
+             gnuplotColour(kPlotColours[m.platformMode() ? 0 : 3]) + "\n";
+    };
+    const int drawn = std::min(shown, 12);
+    Plot grid;
+    grid.name = "mode_shapes";
+    grid.title = conditionsTitle() + ": the first " + std::to_string(drawn) +
+                 " mode shapes (blue platform modes, vermillion the legs' own and coupled), grey at rest";
+    const int columns = drawn <= 4 ? drawn : drawn <= 9 ? 3 : 4, rows = (drawn + columns - 1) / columns;
+    grid.width = 420 * columns;
+    grid.height = 400 * rows + 60;
+    grid.script = "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) + " title TITLE\n" + style +
+                  "unset xtics\nunset ytics\nunset ztics\nunset border\n";
+    for (int i = 0; i < drawn; ++i) {
+      const ShapePicture p = shapePicture(modal, modal.modes[std::size_t(i)], largest);
+      grid.data += p.undeformed + "\n\n" + p.deformed + "\n\n";
+      grid.script += panel(modal.modes[std::size_t(i)], i, i, false);
+    }
+    grid.script += "unset multiplot\n";
+    result.plots.push_back(std::move(grid));
+    std::vector<int> platform;
+    for (int i = 0; i < int(modal.modes.size()) && platform.size() < 2; ++i)
+      if (modal.modes[std::size_t(i)].platformMode()) platform.push_back(i);
+    if (platform.empty()) return;
+    Plot first;
+    first.name = "platform_modes";
+    first.title = conditionsTitle() + ": the first platform modes' shapes (mm; the shape drawn " +
+                  formatNumber(largest / units::kMm, 3) + " mm at its largest), grey at rest";
+    first.width = 700 * int(platform.size());
+    first.height = 720;
+    first.script = "set multiplot layout 1," + std::to_string(platform.size()) + " title TITLE\n" + style +
+                   "set xlabel 'x (mm)' font ',8'\nset ylabel 'y (mm)' font ',8'\nset zlabel 'z (mm)' font ',8' rotate\n";
+    for (std::size_t k = 0; k < platform.size(); ++k) {
+      const Mode& m = modal.modes[std::size_t(platform[k])];
+      const ShapePicture p = shapePicture(modal, m, largest);
+      first.data += p.undeformed + "\n\n" + p.deformed + "\n\n";
+      first.script += panel(m, platform[k], int(k), true);
+    }
+    first.script += "unset multiplot\n";
+    result.plots.push_back(std::move(first));
   }
 
   // The first mode and the first platform mode against their requirements at this load case.
@@ -418,6 +597,9 @@ class ModesJob : public ScenarioJob {
     // Effective masses: up to 2.5e-5 kg and 3.3e-6 kg*m^2.
     for (int k = 0; k < 6; ++k)
       t.columns.push_back({std::string("meff_") + kAxes[k] + (k < 3 ? "_kg" : "_kg_m2"), 3, k < 3 ? 5e-4 : 5e-5});
+    for (int k = 0; k < 6; ++k)
+      t.columns.push_back({std::string("platform_meff_") + kAxes[k] + (k < 3 ? "_kg" : "_kg_m2"), 3, k < 3 ? 5e-4 : 5e-5});
+    t.columns.push_back({"moving", 0});
     return t;
   }
   // The hexapod and the conditions, for plot titles.

@@ -129,6 +129,21 @@ struct Linearization {
   Eigen::Matrix<double, 6, Eigen::Dynamic> pivot_motion;
   /// The leg (0..5) each coordinate belongs to, −1 for the platform's.
   std::vector<int> leg_of;
+  /// The pivot's position in B at the equilibrium (the platform's inboard frame), m.
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+  /// Each body's motion per unit generalized speed and its mass, for the mode shapes body by body.
+  struct Body {
+    std::string name;  // "platform", "housing", "screw", "nut", "rod"
+    int leg = -1;      // 0..5; −1 for the platform
+    /// Columns per coordinate: [v of the body's origin; ω] in B (m/s, rad/s per unit speed).
+    Eigen::Matrix<double, 6, Eigen::Dynamic> motion;
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // in B at the equilibrium, m
+    Eigen::Matrix3d R_BF = Eigen::Matrix3d::Identity();  // its axes in B (a leg body's z is along the leg)
+    double mass = 0.0;
+    Eigen::Vector3d p_origin_com = Eigen::Vector3d::Zero();  // in B, m
+    Eigen::Matrix3d central_inertia = Eigen::Matrix3d::Zero();  // about its centre of mass, in B
+  };
+  std::vector<Body> bodies;
   /// With linearize(step, true): each hinge's own part of the stiffness, ∂(−f_h)/∂x of its
   /// generalized force alone (not symmetrized), base hinges of legs 1..6 then platform hinges 1..6.
   /// Their sum is K but for gravity's and the actuators' parts.

@@ -131,6 +131,45 @@ Linearization ModelWorkspace::linearize(double step, bool per_hinge) {
   const Eigen::Matrix3d R_GF = toEigen(m.platform.getInboardFrame(w.state).R());
   lin.pivot_motion.block<3, 3>(0, 3) = R_GF;
   lin.pivot_motion.block<3, 3>(3, 0) = R_GF;
+  lin.pivot = toEigen(m.platform.getInboardFrame(w.state).p());
+  // Every body's spatial velocity per unit generalized speed (the system Jacobian, column by
+  // column), with its mass properties in B: the mode shapes body by body.
+  std::vector<SimTK::MobilizedBodyIndex> index;
+  const auto body = [&](const SimTK::MobilizedBody& b, const char* name, int leg) {
+    index.push_back(b.getMobilizedBodyIndex());
+    Linearization::Body out;
+    out.name = name;
+    out.leg = leg;
+    out.origin = toEigen(b.getBodyOriginLocation(w.state));
+    out.R_BF = toEigen(b.getBodyRotation(w.state));
+    const SimTK::MassProperties& mp = b.getBodyMassProperties(w.state);
+    out.mass = mp.getMass();
+    out.p_origin_com = out.R_BF * toEigen(mp.getMassCenter());
+    const SimTK::Mat33 central = mp.calcCentralInertia().toMat33();
+    Eigen::Matrix3d I;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) I(r, c) = central(r, c);
+    out.central_inertia = out.R_BF * I * out.R_BF.transpose();
+    out.motion.resize(6, n);
+    lin.bodies.push_back(std::move(out));
+  };
+  body(m.platform, "platform", -1);
+  for (std::size_t leg = 0; leg < 6; ++leg) {
+    body(m.housings[leg], "housing", int(leg));
+    body(m.screws[leg], "screw", int(leg));
+    body(m.nuts[leg], "nut", int(leg));
+    if (m.rods[leg].isInSubsystem()) body(m.rods[leg], "rod", int(leg));
+  }
+  for (Eigen::Index c = 0; c < n; ++c) {
+    SimTK::Vector u(w.state.getNU(), 0.0);
+    u[coords[std::size_t(c)]] = 1.0;
+    SimTK::Vector_<SimTK::SpatialVec> V;
+    m.matter.multiplyBySystemJacobian(w.state, u, V);
+    for (std::size_t b = 0; b < index.size(); ++b) {
+      const SimTK::SpatialVec& v = V[index[b]];
+      lin.bodies[b].motion.col(c) << v[1][0], v[1][1], v[1][2], v[0][0], v[0][1], v[0][2];
+    }
+  }
   return lin;
 }
 

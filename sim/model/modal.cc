@@ -45,7 +45,91 @@ std::string nameOf(const kinematics::Vector6d& pivot, double length) {
   return name;
 }
 
+// The rigid motion of every body with the base along each pivot direction, rotations about the
+// pivot: the base-motion influence vectors (about B's origin) with the translation a rotation
+// about the origin gives the pivot taken back out (ω × (p − c) = ω × p − ω × c).
+Eigen::Matrix<double, Eigen::Dynamic, 6> baseMotionAboutPivot(const Linearization& lin) {
+  Eigen::Matrix<double, Eigen::Dynamic, 6> r = lin.base_motion;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d shift = Eigen::Vector3d::Unit(k).cross(lin.pivot);  // ω × c for ω = e_k
+    for (int j = 0; j < 3; ++j) r.col(3 + k) -= shift[j] * lin.base_motion.col(j);
+  }
+  return r;
+}
+
+// Each body's motion and energy in `shape`, and how a body moves.
+std::vector<BodyInMode> bodiesIn(const Linearization& lin, const Eigen::VectorXd& shape) {
+  std::vector<BodyInMode> out;
+  for (const Linearization::Body& b : lin.bodies) {
+    BodyInMode m;
+    m.motion = b.motion * shape;
+    const Eigen::Vector3d v = m.motion.head<3>(), w = m.motion.tail<3>();
+    const Eigen::Vector3d v_com = v + w.cross(b.p_origin_com);
+    const double energy = 0.5 * (b.mass * v_com.squaredNorm() + w.dot(b.central_inertia * w));
+    m.energy = 2.0 * energy;  // of ½φᵀMφ = ½
+    if (energy > 0.0) {
+      const Eigen::Vector3d axis = b.R_BF.col(2);
+      const Eigen::Vector3d w_axis = w.dot(axis) * axis;
+      m.turning = 0.5 * w_axis.dot(b.central_inertia * w_axis) / energy;
+      m.sliding = 0.5 * b.mass * std::pow(v_com.dot(axis), 2) / energy;
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+// "legs 1, 3, 5" or "all legs".
+std::string legList(const std::vector<int>& legs) {
+  if (legs.size() == 6) return "all legs";
+  std::string s = legs.size() == 1 ? "leg " : "legs ";
+  for (std::size_t k = 0; k < legs.size(); ++k) s += (k > 0 ? ", " : "") + std::to_string(legs[k] + 1);
+  return s;
+}
+
+// Which bodies move and how, the largest shares first: the platform, then per kind of leg body
+// and way of moving the legs whose body of that kind holds at least a tenth of the largest.
+std::string describe(const Linearization& lin, const std::vector<BodyInMode>& bodies) {
+  struct Part {
+    std::string what;
+    double energy = 0.0;
+    std::vector<int> legs;
+    double largest = 0.0;
+  };
+  std::vector<Part> parts;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const Linearization::Body& body = lin.bodies[b];
+    const BodyInMode& m = bodies[b];
+    const std::string what = body.leg < 0 ? std::string("platform") : body.name + "s " + m.how();
+    auto it = std::find_if(parts.begin(), parts.end(), [&](const Part& p) { return p.what == what; });
+    if (it == parts.end()) {
+      parts.push_back({what, 0.0, {}, 0.0});
+      it = parts.end() - 1;
+    }
+    it->energy += m.energy;
+    it->largest = std::max(it->largest, m.energy);
+  }
+  for (Part& p : parts)
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const Linearization::Body& body = lin.bodies[b];
+      if (body.leg >= 0 && p.what == body.name + "s " + bodies[b].how() && bodies[b].energy >= 0.1 * p.largest)
+        p.legs.push_back(body.leg);
+    }
+  std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.energy > b.energy; });
+  std::string s;
+  for (const Part& p : parts) {
+    if (p.energy < 0.005 && !s.empty()) continue;  // below half a percent, unless nothing else moves
+    s += (s.empty() ? "" : "; ") + p.what + " " + formatNumber(100.0 * p.energy, 3) + " %" +
+         (p.legs.empty() ? "" : " (" + legList(p.legs) + ")");
+  }
+  return s;
+}
+
 }  // namespace
+
+const char* BodyInMode::how() const {
+  const double swaying = 1.0 - turning - sliding;
+  return turning >= sliding && turning >= swaying ? "turning" : sliding >= swaying ? "sliding" : "swaying";
+}
 
 ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
   const Eigen::Index n = lin.stiffness.rows();
@@ -62,7 +146,11 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
   a.base_motion = lin.base_motion;
   const Eigen::MatrixXd& Phi = solver.eigenvectors();
   a.orthonormality_error = (Phi.transpose() * lin.mass * Phi - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff();
-  const Eigen::Matrix<double, Eigen::Dynamic, 6> r = platformMotion(lin);
+  a.bodies = lin.bodies;
+  const Eigen::Matrix<double, Eigen::Dynamic, 6> r_platform = platformMotion(lin);
+  const Eigen::Matrix<double, Eigen::Dynamic, 6> Mr_platform = lin.mass * r_platform;
+  a.platform_total_mass = (r_platform.transpose() * Mr_platform).diagonal();
+  const Eigen::Matrix<double, Eigen::Dynamic, 6> r = baseMotionAboutPivot(lin);
   const Eigen::Matrix<double, Eigen::Dynamic, 6> Mr = lin.mass * r;
   a.total_mass = (r.transpose() * Mr).diagonal();
   const Eigen::Matrix<double, Eigen::Dynamic, 6> M_base = lin.mass * lin.base_motion;
@@ -112,6 +200,9 @@ ModalAnalysis modalAnalysis(const Linearization& lin, double length) {
       mode.pivot = -mode.pivot;
     }
     mode.effective_mass = (mode.shape.transpose() * Mr).transpose().cwiseAbs2();
+    mode.platform_effective_mass = (mode.shape.transpose() * Mr_platform).transpose().cwiseAbs2();
+    mode.bodies = bodiesIn(lin, mode.shape);
+    mode.description = describe(lin, mode.bodies);
     mode.base_participation = mode.shape.transpose() * M_base;
     // Kinetic energy ½φᵀMφ = ½; M is block diagonal between the platform's tree and the legs'.
     mode.platform_energy = platformEnergy(mode.shape);

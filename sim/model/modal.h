@@ -2,10 +2,14 @@
 // linearization about a static equilibrium (compliant_model.h, ModelWorkspace::linearize).
 //
 // Modes solve K·φ = ω²·M·φ (Eigen's generalized self-adjoint solver), M-orthonormal. Each mode is
-// described by the pivot's motion in it, [x, y, z, rx, ry, rz] in B (m, rad), and by its
-// effective modal mass per pivot direction d: Γ_d² with Γ_d = φᵀ·M·r_d, r_d the unit rigid motion
-// of the platform alone along d. Over all modes these add up to r_dᵀ·M·r_d, the platform's and
-// payload's mass (translations) or their moment of inertia about the pivot (rotations).
+// described by the pivot's motion in it, [x, y, z, rx, ry, rz] in B (m, rad), by every body's
+// motion and share of the kinetic energy (which bodies move, and how: a leg body turning about
+// the leg, sliding along it or swaying), and by its effective modal mass per pivot direction d:
+// Γ_d² with Γ_d = φᵀ·M·r_d. As finite-element codes give it (NASTRAN, Abaqus), r_d is the rigid
+// motion of a base motion along d, in which every body moves with the base (rotations about the
+// pivot); over all modes these add up to r_dᵀ·M·r_d, the whole mobile mass (translations) or its
+// moment of inertia about the pivot (rotations). The platform-only form, r_d the unit rigid motion
+// of the platform alone with the legs still, adds up to the platform's and payload's mass.
 //
 // Frequency responses are sums over the modes with a damping ratio per mode (ModalDamping):
 // the compliance from a wrench at a platform point to the pivot's motion, and the
@@ -23,12 +27,29 @@
 
 namespace hexbench::sim {
 
+/// One body's motion in a mode (Linearization::bodies, in their order).
+struct BodyInMode {
+  kinematics::Vector6d motion = kinematics::Vector6d::Zero();  // [v of its origin; ω] in B for φ
+  double energy = 0.0;  // its share of the mode's kinetic energy (0..1)
+  /// Of its own kinetic energy (0..1): in its rotation about its z axis (the leg, for a leg body:
+  /// turning), in its centre of mass's motion along that axis (sliding); the rest is swaying.
+  double turning = 0.0, sliding = 0.0;
+  /// "turning", "sliding" or "swaying", whichever holds the most of its energy.
+  const char* how() const;
+};
+
 struct Mode {
   double frequency = 0.0;          // Hz
   Eigen::VectorXd shape;           // φ, M-orthonormal, sign such that the pivot's dominant component is positive
   kinematics::Vector6d pivot = kinematics::Vector6d::Zero();  // the pivot's motion in φ (m, rad)
-  /// Γ_d² per pivot direction x, y, z (kg) and rx, ry, rz (kg·m²).
+  /// Γ_d² per pivot direction x, y, z (kg) and rx, ry, rz (kg·m²), every body moving with the
+  /// base (the finite-element convention).
   kinematics::Vector6d effective_mass = kinematics::Vector6d::Zero();
+  /// The same with only the platform (and payload) moving rigidly, the legs still.
+  kinematics::Vector6d platform_effective_mass = kinematics::Vector6d::Zero();
+  std::vector<BodyInMode> bodies;
+  /// Which bodies move and how: "platform 97 %; housings swaying 2.1 % (all legs)".
+  std::string description;
   /// φᵀ·M·r for the base-motion influence vectors r (Linearization::base_motion).
   Eigen::Matrix<double, 1, 6> base_participation = Eigen::Matrix<double, 1, 6>::Zero();
   double platform_energy = 0.0;  // share of the mode's kinetic energy in the platform (0..1)
@@ -48,8 +69,12 @@ struct ModalAnalysis {
   double asymmetry = 0.0;   // of the tangent stiffness before symmetrizing (Linearization)
   /// max |ΦᵀMΦ − I|: how M-orthonormal the modes came out.
   double orthonormality_error = 0.0;
-  /// r_dᵀ·M·r_d per pivot direction: what the effective masses of all modes add up to.
+  /// r_dᵀ·M·r_d per pivot direction: what the effective masses of all modes add up to, the whole
+  /// mobile mass and its inertia about the pivot; and the platform-only form's.
   kinematics::Vector6d total_mass = kinematics::Vector6d::Zero();
+  kinematics::Vector6d platform_total_mass = kinematics::Vector6d::Zero();
+  /// The bodies of the linearization, for the shapes' pictures and tables.
+  std::vector<Linearization::Body> bodies;
   /// Pivot motion from generalized speeds (Linearization::pivot_motion) and the base-motion
   /// influence vectors, kept for the responses.
   Eigen::Matrix<double, 6, Eigen::Dynamic> pivot_motion;

@@ -126,16 +126,60 @@ TEST(Modes, AreMOrthonormalAndTheirEffectiveMassesAddUpToThePlatforms) {
     const ModalAnalysis a = homeModes(config, o);
     // Measured 3.6e-15: Eigen's solver normalises to rounding.
     EXPECT_LT(a.orthonormality_error, 1e-9);
-    Vector6d sum = Vector6d::Zero();
-    for (const Mode& m : a.modes) sum += m.effective_mass;
-    // The platform's and payload's mass and inertia about the pivot, from the file.
+    Vector6d sum = Vector6d::Zero(), platform_sum = Vector6d::Zero();
+    for (const Mode& m : a.modes) sum += m.effective_mass, platform_sum += m.platform_effective_mass;
+    // The platform-only form: the platform's and payload's mass and inertia about the pivot, from the file.
     const double mass = config.platform.mass + (payload ? config.payload.mass : 0.0);
-    for (int d = 0; d < 3; ++d) EXPECT_NEAR(a.total_mass[d], mass, 1e-9 * mass) << d;
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(a.platform_total_mass[d], mass, 1e-9 * mass) << d;
+    // The finite-element form: every mobile body, its masses from the file (six legs of housing,
+    // screw and nut; 1402 kg with the payload).
+    const double mobile = mass + 6.0 * (config.leg_bodies.housing_mass + config.leg_bodies.screw_mass + config.leg_bodies.nut_mass);
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(a.total_mass[d], mobile, 1e-9 * mobile) << d;
+    if (payload) {
+      EXPECT_NEAR(a.total_mass[0], 1402.0, 1e-6);
+    }
     // Measured 4e-16 relative; the issue asks 1e-6.
     EXPECT_LT(((sum - a.total_mass).cwiseQuotient(a.total_mass)).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT(((platform_sum - a.platform_total_mass).cwiseQuotient(a.platform_total_mass)).cwiseAbs().maxCoeff(), 1e-9);
+    // The bodies' kinetic energies, from their own velocities and inertias, add up to the mode's
+    // (phi^T M phi = 1): an independent construction of the mass matrix. Measured 2e-15.
+    for (const Mode& m : a.modes) {
+      double energy = 0.0;
+      for (const BodyInMode& b : m.bodies) energy += b.energy;
+      EXPECT_NEAR(energy, 1.0, 1e-9) << m.frequency;
+      // The platform body's share is the platform energy computed from M's platform block.
+      EXPECT_NEAR(m.bodies.front().energy, m.platform_energy, 1e-9) << m.frequency;
+    }
     // The tangent stiffness is symmetric to its differencing error (measured 1.05e-8).
     EXPECT_LT(a.asymmetry, 1e-7);
   }
+}
+
+// Which bodies move: the default hexapod's six lowest modes are its housings turning about their
+// legs (the hinges' torsion, the softest), the seventh the platform shifting along x; the
+// description says so, body by body. The finite-element effective mass of mode 7 along x counts the
+// legs moving with it: 1250 kg, against 1196 kg with the platform alone moving rigidly.
+TEST(Modes, SayWhichBodiesMoveAndHow) {
+  ModelOptions o;
+  o.payload = true;
+  const ModalAnalysis a = homeModes(loadHexapodConfig(kHexapod), o);
+  ASSERT_GE(a.modes.size(), 7u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Mode& m = a.modes[i];
+    double housings = 0.0;
+    for (std::size_t b = 0; b < m.bodies.size(); ++b)
+      if (a.bodies[b].name == "housing") {
+        housings += m.bodies[b].energy;
+        if (m.bodies[b].energy > 0.05) {
+          EXPECT_STREQ(m.bodies[b].how(), "turning") << i;
+        }
+      }
+    EXPECT_GT(housings, 0.9) << i;
+    EXPECT_EQ(m.description.rfind("housings turning", 0), 0u) << m.description;
+  }
+  EXPECT_EQ(a.modes[6].description.rfind("platform 97", 0), 0u) << a.modes[6].description;
+  EXPECT_NEAR(a.modes[6].effective_mass[0], 1249.85, 0.05);
+  EXPECT_NEAR(a.modes[6].platform_effective_mass[0], 1196.02, 0.05);
 }
 
 TEST(Modes, AServoScrewCarriesItsRotorsInertia) {
