@@ -66,6 +66,23 @@ struct Metrics {
   FirstModes modes;
 };
 
+// The y range of a panel whose values need not start at zero: the data's own range, widened about
+// its middle to at least `share` of the largest magnitude and `least` (in the axis's unit).
+struct AxisSpan {
+  double low = kNaN, high = kNaN;
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    low = std::isnan(low) ? v : std::min(low, v);
+    high = std::isnan(high) ? v : std::max(high, v);
+  }
+  std::string range(double share, double least) const {
+    if (std::isnan(low)) return "set yrange [*:*]\n";
+    const double span = std::max({high - low, share * std::max(std::abs(low), std::abs(high)), least});
+    const double middle = 0.5 * (low + high);
+    return "set yrange [" + formatNumber(middle - 0.55 * span, 9) + ":" + formatNumber(middle + 0.55 * span, 9) + "]\n";
+  }
+};
+
 // The quantities of the requirements this study evaluates.
 bool evaluated(Quantity q) {
   switch (q) {
@@ -471,23 +488,27 @@ class HingeSweepJob : public ScenarioJob {
             const ResultTable& crossings) const {
     Plot p;
     p.name = sweeps_.size() == 1 ? "hinge_sweep" : "hinge_sweep_" + std::to_string(index + 1);
-    p.title = "Hinge study: " + sweep.label() + (sweep.notch >= 0 ? "" : " stiffness") + " against Table 3, safety, lateral stiffness and sag";
+    p.title = "Hinge study: " + sweep.label() + (sweep.notch >= 0 ? "" : " stiffness") +
+              " against Table 3, safety, lateral stiffness, the first modes and sag";
     std::string data;
+    AxisSpan sag, modes;
     for (std::size_t l = 0; l < loads_.size(); ++l) {
       for (std::size_t k = 0; k < sweep.values.size(); ++k) {
         const Metrics& m = grid[l][k];
         const double x = sweep.notch >= 0 ? sweep.values[k] / kMm : sweep.values[k];  // as the x axis says
-        char line[360];
-        std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", x,
+        char line[400];
+        std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", x,
                       worstOf(m, Quantity::kTranslationError), worstOf(m, Quantity::kParasiticTranslation),
                       worstOf(m, Quantity::kRotationError), worstOf(m, Quantity::kParasiticRotation), m.lateral_N_per_um,
-                      m.sag_um, m.safety, m.safety_at_stop);
+                      m.sag_um, m.safety, m.safety_at_stop, m.modes.frequency, m.modes.platform_frequency);
         data += line;
+        for (const double v : {m.sag_um}) sag.add(v);
+        for (const double v : {m.modes.frequency, m.modes.platform_frequency}) modes.add(v);
       }
       data += "\n\n";
     }
     // The panel a requirement's line and crossings go to: 0 um, 1 arcsec, 2 lateral stiffness, 3
-    // safety; −1 none (the modes are in the table only).
+    // safety, 4 the modes; −1 none.
     const auto panelOf = [](Quantity q) {
       switch (q) {
         case Quantity::kTranslationError:
@@ -496,11 +517,13 @@ class HingeSweepJob : public ScenarioJob {
         case Quantity::kParasiticRotation: return 1;
         case Quantity::kLateralStiffness: return 2;
         case Quantity::kHingeSafetyFactor: return 3;
+        case Quantity::kFirstMode:
+        case Quantity::kFirstPlatformMode: return 4;
         default: return -1;
       }
     };
     // Crossings: one block per panel (x, requirement).
-    std::string marks[4];
+    std::string marks[5];
     const std::string label = sweep.label();
     for (std::size_t r = 0; r < crossings.rows.size(); ++r) {
       if (crossings.cell(r, "sweep").text != label || crossings.status[r] != "ok") continue;
@@ -520,8 +543,8 @@ class HingeSweepJob : public ScenarioJob {
                          : sweep.label() + " stiffness, factor on each hinge value";
     const double x_scale = sweep.notch >= 0 ? 1.0 / kMm : 1.0;
     p.width = 1500;
-    p.height = 1150;
-    std::string s = "set multiplot layout 2,2 title TITLE font ',14'\nset grid\n"
+    p.height = 1650;
+    std::string s = "set multiplot layout 3,2 title TITLE font ',14'\nset grid\n"
                     "set key outside below left Left reverse maxrows 4 font ',9' samplen 2\n"
                     "set xrange [" + formatNumber(sweep.values.front() * x_scale, 9) + ":" + formatNumber(sweep.values.back() * x_scale, 9) + "]\n"
                     "set yrange [0:*]\n";  // from zero, so that every requirement line shows
@@ -576,15 +599,12 @@ class HingeSweepJob : public ScenarioJob {
     s += errorPanel(1, "Table 3: largest rotation error and parasitic rotation", "arcsec", 4, "rotation error",
                     Quantity::kRotationError, "parasitic rotation");
     const auto byLoad = [&](const Bounded&, std::size_t l) { return l == 0 ? kBlue : kVermillion; };
-    // Panel 3: lateral stiffness (left) and payload sag (right).
-    s += "set title 'lateral stiffness (left axis) and payload sag (right axis)'\nset ylabel 'lateral stiffness (N/um)'\n"
-         "set y2label 'payload sag (um)'\nset y2tics\nset ytics nomirror\nset y2range [*:*]\nplot ";
+    // Panel 3: lateral stiffness.
+    s += "set title 'lateral stiffness at the pivot'\nset ylabel 'lateral stiffness (N/um)'\nplot ";
     for (std::size_t l = 0; l < loads_.size(); ++l)
       s += std::string(l ? ", " : "") + block(l) + " using 1:6 with linespoints" + solid(l == 0 ? kBlue : kVermillion) +
            " title 'lateral stiffness, " + loadName(l) + "'";
-    s += requirementLines(2, byLoad) + ", " + block(0) + " using 1:7 axes x1y2 with linespoints" + solid(kGreen) +
-         " title 'payload sag'" + crossingMarks(2) + "\n";
-    s += "unset y2label\nunset y2tics\nset ytics mirror\n";
+    s += requirementLines(2, byLoad) + crossingMarks(2) + "\n";
     // Panel 4: safety factor at the moves, and at the stop.
     s += "set title 'smallest hinge safety factor (eq. 2): at the moves, and at the stop'\nset ylabel 'safety factor'\nplot ";
     for (std::size_t l = 0; l < loads_.size(); ++l)
@@ -593,7 +613,24 @@ class HingeSweepJob : public ScenarioJob {
     s += ", " + block(0) + " using 1:9 with linespoints" + solid(kGreen) + " title 'at the stop'";
     // One line for the safety requirement (checked twice, at the stop and at the moves).
     std::string safety_lines = requirementLines(3, byLoad);
-    s += safety_lines + crossingMarks(3) + "\nunset multiplot\n";
+    s += safety_lines + crossingMarks(3) + "\n";
+    // Panel 5: the first mode and the first platform mode at home, per load. Its axis, and the
+    // sag's, span at least 5 % of their values, so that a change the eye cannot use (a few
+    // thousandths of a hertz, a hundredth of a micrometre) is not drawn across the whole panel.
+    s += "set title 'first mode and first platform mode at home'\nset ylabel 'frequency (Hz)'\n" + modes.range(0.05, 0.0) + "plot ";
+    for (std::size_t l = 0; l < loads_.size(); ++l)
+      s += std::string(l ? ", " : "") + block(l) + " using 1:10 with linespoints" + solid(l == 0 ? kBlue : kVermillion) +
+           " title 'first mode, " + loadName(l) + "', " + block(l) + " using 1:11 with linespoints" +
+           solid(l == 0 ? kOrange : kPurple) + " title 'first platform mode, " + loadName(l) + "'";
+    s += requirementLines(4, [&](const Bounded& b, std::size_t l) {
+      const bool first = b.requirement->quantity == Quantity::kFirstMode;
+      return l == 0 ? (first ? kBlue : kOrange) : (first ? kVermillion : kPurple);
+    });
+    s += crossingMarks(4) + "\n";
+    // Panel 6: the payload's sag at home.
+    s += "set title 'payload sag at home (the loaded home minus the unloaded)'\nset ylabel 'payload sag (um)'\n" +
+         sag.range(0.05, 0.1) + "plot " + block(0) + " using 1:7 with linespoints" + solid(kGreen) + " title 'payload sag'\n";
+    s += "unset multiplot\n";
     p.data = data;
     p.script = s;
     return p;
