@@ -8,6 +8,7 @@ add_library(hexbench_common
   process.cc
   random.cc
   sample_statistics.cc
+  sha256.cc
   terminal.cc
   text.cc)
 add_library(hexbench::common ALIAS hexbench_common)

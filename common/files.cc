@@ -56,6 +56,10 @@ std::optional<std::string> readRegularFile(const std::string& path, std::uintmax
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {
+  writeFileAtomically(path, [&](const TextSink& sink) { sink(content); });
+}
+
+void writeFileAtomically(const std::string& path, const std::function<void(const TextSink&)>& produce) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
@@ -68,16 +72,41 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   const int fd = open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("create");
   // Every byte written (a full disk stops short), then flushed to disk, then closed: each checked.
-  for (std::size_t done = 0; done < content.size();) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      if (n == 0) errno = ENOSPC;
-      close(fd);
-      fail("write");
+  const auto writeAll = [&](std::string_view bytes) {
+    for (std::size_t done = 0; done < bytes.size();) {
+      const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        if (n == 0) errno = ENOSPC;
+        close(fd);
+        fail("write");
+      }
+      done += static_cast<std::size_t>(n);
     }
-    done += static_cast<std::size_t>(n);
+  };
+  // Small pieces gathered to a megabyte before each write; a large one written as it is.
+  std::string buffer;
+  try {
+    produce([&](std::string_view piece) {
+      if (piece.size() >= (1u << 20)) {
+        writeAll(buffer);
+        buffer.clear();
+        writeAll(piece);
+        return;
+      }
+      buffer.append(piece.data(), piece.size());
+      if (buffer.size() >= (1u << 20)) {
+        writeAll(buffer);
+        buffer.clear();
+      }
+    });
+  } catch (...) {
+    close(fd);
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
   }
+  writeAll(buffer);
   if (fsync(fd) != 0) {
     close(fd);
     fail("flush");

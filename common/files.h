@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace hexbench {
 
@@ -23,5 +25,12 @@ std::optional<std::string> readRegularFile(const std::string& path, std::uintmax
 /// before the rename. Throws std::runtime_error on any failure (a full disk among them), leaving
 /// `path` as it was.
 void writeFileAtomically(const std::string& path, const std::string& content);
+
+/// Something that takes a file's content piece by piece.
+using TextSink = std::function<void(std::string_view)>;
+/// The same with the content given in pieces: `produce` calls its sink with each, so that a table
+/// of a million rows is never one string in memory. An exception from `produce` leaves `path` as
+/// it was.
+void writeFileAtomically(const std::string& path, const std::function<void(const TextSink&)>& produce);
 
 }  // namespace hexbench

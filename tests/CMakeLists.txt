@@ -15,6 +15,7 @@ hexbench_add_test(common_test
     common/process_test.cc
     common/random_test.cc
     common/sample_statistics_test.cc
+    common/sha256_test.cc
     common/text_test.cc
   LIBS hexbench::common GTest::gmock)
 

@@ -474,7 +474,8 @@ std::vector<std::string> OutputFolder::write(const ResultFiles& files, bool (*ca
     for (const std::string& name : resultFileNames(*files.results)) marker += name + "\n";
     writeFileAtomically((staging / kResultMarker).string(), marker);
     for (const TextFile& f : files.results->files) writeFileAtomically((staging / f.name).string(), f.text);
-    for (const ResultTable& t : files.results->tables) writeFileAtomically((staging / (t.name + ".csv")).string(), toCsv(t));
+    for (const ResultTable& t : files.results->tables)
+      writeFileAtomically((staging / (t.name + ".csv")).string(), [&](const TextSink& sink) { writeCsv(t, sink); });
     writeFileAtomically((staging / "record.json").string(), files.record_json);
     if (!gnuplotAvailable() && !files.results->plots.empty())
       notes.push_back(std::to_string(files.results->plots.size()) +

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/sha256.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "kinematics/limits.h"
@@ -621,10 +622,16 @@ std::string labelOf(const Vector6d& offset) {
   return s.empty() ? "home" : s;
 }
 
+// The moves as the record lists them; more than 200 (a pose table) as their count, the first ten
+// and the SHA-256 of the whole list's JSON, so that a record stays a record and not a copy of its
+// input (which its input document names).
 Json movesJson(const std::vector<Move>& moves) {
   Json list = Json::array();
   for (const Move& m : moves) list.push_back(poseJson({m.label, m.offset}));
-  return list;
+  if (moves.size() <= 200) return list;
+  Json first = Json::array();
+  for (std::size_t k = 0; k < 10; ++k) first.push_back(list[k]);
+  return {{"count", moves.size()}, {"first", first}, {"sha256", sha256Hex(list.dump())}};
 }
 
 // Every move from `from` on within the hexapod's limits, or the first one outside said at `key`

@@ -60,7 +60,8 @@ class WorkspaceJob : public ScenarioJob {
         const kinematics::LimitCheck* binding = limits.tightest();
         const bool ok = limits.withinLimits();
         reachable += ok ? 1 : 0;
-        points.addRow({Cell::of(a_.at(i) / unit_a), Cell::of(b_.at(j) / unit_b), Cell::of(ok ? 1.0 : 0.0),
+        // Kept as CSV lines: a 1000 x 1000 grid as cells would take six times the memory of its file.
+        points.addCsvRow({Cell::of(a_.at(i) / unit_a), Cell::of(b_.at(j) / unit_b), Cell::of(ok ? 1.0 : 0.0),
                        Cell::of(binding != nullptr ? binding->leg : 0),
                        Cell::of(std::string(binding != nullptr ? kinematics::toString(binding->quantity) : "-")),
                        Cell::of(stroke_margin / kMm), Cell::of(hinge_margin / kDeg)},

@@ -732,7 +732,7 @@ std::vector<std::string> updateGolden(const std::string& golden_dir, const std::
         fs::exists(fs::symlink_status(tolerance_file, error)) ? std::optional<std::string>(readTable(tolerance_file)) : std::nullopt;
     const std::string tolerances = mergedTolerances(t, residuals, old_tolerances, tolerance_file.string(), notes);
     if (!fs::exists(csv)) {
-      changes.push_back(label + ": new reference (" + std::to_string(t.rows.size()) + " rows)");
+      changes.push_back(label + ": new reference (" + std::to_string(t.rowCount()) + " rows)");
     } else {
       const std::string old = readTable(csv);
       const auto header = [](const std::string& text) { return text.substr(0, text.find('\n')); };

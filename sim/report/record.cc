@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "common/sha256.h"
 #include "common/text.h"
 
 namespace hexbench::sim {
@@ -32,6 +33,13 @@ Json tablesJson(const std::vector<ResultTable>& tables) {
     Json columns = Json::array();
     for (const Column& c : t.columns) columns.push_back(c.name);
     columns.push_back("status");
+    if (t.rowCount() > kRecordRowLimit || !t.csv_rows.empty()) {
+      Sha256 hash;
+      writeCsv(t, [&](std::string_view piece) { hash.update(piece); });
+      list.push_back({{"name", t.name}, {"title", t.title}, {"columns", columns}, {"csv", t.name + ".csv"},
+                      {"sha256", hash.hexDigest()}, {"row_count", t.rowCount()}, {"notes", t.notes}});
+      continue;
+    }
     Json rows = Json::array();
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
       Json row = Json::array();

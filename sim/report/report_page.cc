@@ -23,6 +23,7 @@ std::string figureVerdict(const KeyFigure& f) {
 std::string excerptSentence(const TableExcerpt& e) {
   std::string s = std::to_string(e.total_rows) + " rows";
   if (e.not_ok_rows > 0) s += ", " + std::to_string(e.not_ok_rows) + " of them not ok";
+  if (e.table.rows.empty()) return s + ", too many to show here. Every row is in " + csvName(e.table) + ".";
   s += "; the " + std::to_string(e.table.rows.size()) + " shown are ";
   if (e.not_ok_rows > 0) s += "those not ok, then ";
   s += e.table.worst_by.empty() ? "the first" : "the largest by " + e.table.worst_by;
@@ -263,8 +264,8 @@ ScenarioPage scenarioPage(const std::string& scenario, const std::string& kind, 
     if (std::find(drawn.begin(), drawn.end(), p.name) != drawn.end()) page.plots.push_back({p.name, p.title});
   for (const ResultTable& t : results.tables) {
     TableExcerpt e;
-    e.total_rows = t.rows.size();
-    e.not_ok_rows = std::size_t(std::count_if(t.status.begin(), t.status.end(), [](const std::string& s) { return s != "ok"; }));
+    e.total_rows = t.rowCount();
+    e.not_ok_rows = t.csv_not_ok + std::size_t(std::count_if(t.status.begin(), t.status.end(), [](const std::string& s) { return s != "ok"; }));
     e.whole = shownWhole(t);
     e.table.name = t.name;
     e.table.title = t.title;

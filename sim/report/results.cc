@@ -32,6 +32,21 @@ std::string csvText(const std::string& original) {
   return out + "\"";
 }
 
+namespace {
+
+void appendCsvLine(std::string& out, const std::vector<Cell>& cells, const std::string& status) {
+  for (const Cell& cell : cells) out += (cell.is_text ? csvText(cell.text) : csvNumber(cell.number)) + ",";
+  out += csvText(status) + "\n";
+}
+
+}  // namespace
+
+void ResultTable::addCsvRow(const std::vector<Cell>& cells, const std::string& row_status) {
+  appendCsvLine(csv_rows, cells, row_status);
+  ++csv_row_count;
+  if (row_status != "ok") ++csv_not_ok;
+}
+
 void ResultTable::addRow(std::vector<Cell> cells, std::string row_status) {
   rows.push_back(std::move(cells));
   status.push_back(std::move(row_status));
@@ -54,14 +69,22 @@ std::string ResultSet::fullSummary() const {
   return std::to_string(failed_solves) + " of " + std::to_string(solves) + " solves did not converge; " + summary;
 }
 
+void writeCsv(const ResultTable& table, const std::function<void(std::string_view)>& sink) {
+  std::string line;
+  for (const Column& c : table.columns) line += c.name + ",";
+  line += "status\n";
+  sink(line);
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    line.clear();
+    appendCsvLine(line, table.rows[r], table.status[r]);
+    sink(line);
+  }
+  if (!table.csv_rows.empty()) sink(table.csv_rows);
+}
+
 std::string toCsv(const ResultTable& table) {
   std::string out;
-  for (const Column& c : table.columns) out += c.name + ",";
-  out += "status\n";
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    for (const Cell& cell : table.rows[r]) out += (cell.is_text ? csvText(cell.text) : csvNumber(cell.number)) + ",";
-    out += csvText(table.status[r]) + "\n";
-  }
+  writeCsv(table, [&](std::string_view piece) { out.append(piece.data(), piece.size()); });
   return out;
 }
 
@@ -145,7 +168,9 @@ std::string ResultSet::verdict() const {
   return second.empty() ? first : first + " " + second;
 }
 
-bool shownWhole(const ResultTable& table) { return table.in_report && table.rows.size() <= kReportRowLimit; }
+bool shownWhole(const ResultTable& table) {
+  return table.in_report && table.csv_row_count == 0 && table.rows.size() <= kReportRowLimit;
+}
 
 std::vector<std::size_t> reportRows(const ResultTable& table) {
   std::vector<std::size_t> rows;

@@ -6,7 +6,9 @@
 // is not "ok" (a limit crossed, a solve that did not converge) is marked so in every format.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hexbench::sim {
@@ -51,7 +53,17 @@ struct ResultTable {
   /// too long to show whole (empty: the rows whose status is not "ok", then the first).
   std::string worst_by = "";
 
+  /// For a table too long to hold as cells (a grid of a million points): its rows already as CSV
+  /// lines, without the header, each as toCsv would write it; `rows` and `status` then stay empty.
+  /// About a sixth of the memory of cells, and the same file.
+  std::string csv_rows = "";
+  std::size_t csv_row_count = 0, csv_not_ok = 0;
+
   void addRow(std::vector<Cell> cells, std::string row_status = "ok");
+  /// A row kept as its CSV line (csv_rows).
+  void addCsvRow(const std::vector<Cell>& cells, const std::string& row_status = "ok");
+  /// Its rows, as cells or as CSV lines.
+  std::size_t rowCount() const { return rows.size() + csv_row_count; }
   /// The index of the column named `column_name`. A name the table does not have is a bug in
   /// the code that asks, never a user's error: std::logic_error, which fails that scenario as an
   /// internal error and leaves the others of the run alone.
@@ -113,6 +125,8 @@ struct ResultSet {
 };
 
 std::string toCsv(const ResultTable& table);
+/// The same CSV given to `sink` row by row (common/files.h), never as one string.
+void writeCsv(const ResultTable& table, const std::function<void(std::string_view)>& sink);
 /// A CSV cell: quoted when it holds a comma, a quote or a newline.
 std::string csvText(const std::string& text);
 /// A cell as reports show it: a text as it is, a number with `digits` decimals, "-" for one that

@@ -13,6 +13,7 @@
 
 #include "common/config_error.h"
 #include "common/files.h"
+#include "common/sha256.h"
 #include "sim/report/golden.h"
 #include "common/text.h"
 #include "sim/report/record.h"
@@ -476,6 +477,44 @@ TEST(Record, EveryStringIsMadeValidUtf8SoThatAnyFileNameParses) {
   const Json parsed = Json::parse(text);  // throws on invalid UTF-8
   EXPECT_EQ(parsed["source"], utf8Escaped(name));
   EXPECT_TRUE(parsed[utf8Escaped(name)][1].is_null());
+}
+
+}  // namespace
+}  // namespace hexbench::sim
+
+namespace hexbench::sim {
+namespace {
+
+// A table kept as CSV lines writes the same file as one kept as cells, and is counted the same.
+TEST(Results, RowsKeptAsCsvLinesWriteTheSameFile) {
+  ResultTable cells = sample(), lines = sample();
+  lines.rows.clear();
+  lines.status.clear();
+  const ResultTable original = sample();
+  for (std::size_t r = 0; r < original.rows.size(); ++r) lines.addCsvRow(original.rows[r], original.status[r]);
+  EXPECT_EQ(toCsv(lines), toCsv(cells));
+  EXPECT_EQ(lines.rowCount(), 3u);
+  EXPECT_EQ(lines.csv_not_ok, 2u);
+  std::string streamed;
+  writeCsv(cells, [&](std::string_view piece) { streamed.append(piece.data(), piece.size()); });
+  EXPECT_EQ(streamed, toCsv(cells));
+}
+
+// A record embeds a table up to kRecordRowLimit rows; a longer one (or one kept as CSV lines) it
+// names by its CSV, with that file's SHA-256 and its row count.
+TEST(Results, RecordsNameLongTablesByTheirCsvAndItsSha256) {
+  ResultTable big;
+  big.name = "big";
+  big.title = "Big";
+  big.columns = {{"i", 0}};
+  for (std::size_t k = 0; k <= kRecordRowLimit; ++k) big.addRow({Cell::of(int(k))});
+  const Json json = tablesJson({sample(), big});
+  ASSERT_EQ(json.size(), 2u);
+  EXPECT_TRUE(json[0].contains("rows"));
+  EXPECT_FALSE(json[1].contains("rows"));
+  EXPECT_EQ(json[1]["csv"], "big.csv");
+  EXPECT_EQ(json[1]["row_count"], kRecordRowLimit + 1);
+  EXPECT_EQ(json[1]["sha256"], sha256Hex(toCsv(big)));
 }
 
 }  // namespace
