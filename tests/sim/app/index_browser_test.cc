@@ -10,7 +10,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -97,18 +96,21 @@ TEST(IndexBrowser, TheIndexOfAFreshRunRendersWithEveryImageAndLinkAndSorts) {
   const auto checked = chromium(dir / "profile", {"--allow-file-access-from-files", "--virtual-time-budget=20000", "--dump-dom",
                                                   "file://" + (dir / "check.html").string()});
   ASSERT_TRUE(checked.succeeded()) << checked.output;
-  std::smatch found;
-  ASSERT_TRUE(std::regex_search(checked.output, found, std::regex("<pre id=\"result\">([^<]*)</pre>"))) << checked.output;
-  const std::string report = found[1];
+  const std::string open = "<pre id=\"result\">";
+  const std::size_t at = checked.output.find(open);
+  ASSERT_NE(at, std::string::npos) << checked.output;
+  const std::size_t end = checked.output.find("</pre>", at);
+  ASSERT_NE(end, std::string::npos) << checked.output;
+  const std::string report = checked.output.substr(at + open.size(), end - at - open.size());
   ASSERT_NE(report, "pending") << "the harness never finished: " << checked.output;
   for (const std::string& s : scenarios) EXPECT_THAT(report, HasSubstr("\"" + s + "\"")) << "no row for " << s;
   EXPECT_THAT(report, HasSubstr("\"broken_images\":[]"));
   EXPECT_THAT(report, HasSubstr("\"broken_links\":[]"));
   EXPECT_THAT(report, HasSubstr("\"sorted\":true"));
   EXPECT_THAT(report, HasSubstr("\"sorted_down\":true"));
-  std::smatch images;
-  ASSERT_TRUE(std::regex_search(report, images, std::regex("\"images\":([0-9]+)")));
-  EXPECT_GE(std::stoi(images[1]), int(scenarios.size())) << "fewer images than scenarios: " << report;
+  const std::size_t images = report.find("\"images\":");
+  ASSERT_NE(images, std::string::npos) << report;
+  EXPECT_GE(std::stoi(report.substr(images + 9)), int(scenarios.size())) << "fewer images than scenarios: " << report;
 
   // The index on its own: not one console message (an error, a warning, a log line).
   const auto opened = chromium(dir / "profile", {"--enable-logging=stderr", "--v=0", "--virtual-time-budget=5000", "--dump-dom",
