@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -72,14 +73,14 @@ void writeFileAtomically(const std::string& path, const std::function<void(const
   const int fd = open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("create");
   // Every byte written (a full disk stops short), then flushed to disk, then closed: each checked.
+  // A failed write throws; the one close of the descriptor is below, on every way out.
   const auto writeAll = [&](std::string_view bytes) {
     for (std::size_t done = 0; done < bytes.size();) {
       const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) {
         if (n == 0) errno = ENOSPC;
-        close(fd);
-        fail("write");
+        throw std::system_error(errno, std::generic_category());
       }
       done += static_cast<std::size_t>(n);
     }
@@ -100,13 +101,17 @@ void writeFileAtomically(const std::string& path, const std::function<void(const
         buffer.clear();
       }
     });
+    writeAll(buffer);
+  } catch (const std::system_error& e) {
+    close(fd);
+    errno = e.code().value();
+    fail("write");
   } catch (...) {
     close(fd);
     std::error_code ignored;
     fs::remove(temporary, ignored);
     throw;
   }
-  writeAll(buffer);
   if (fsync(fd) != 0) {
     close(fd);
     fail("flush");

@@ -109,6 +109,13 @@ class YamlDocument {
   /// The source a `{value, source}` wrapper gave the key at `path`, or "".
   std::string sourceOf(const std::string& path) const;
   void addSource(const std::string& path, std::string source) { sources_[path] = std::move(source); }
+  /// A data file the document's values name (a pose table), with the SHA-256 of what was read:
+  /// the record keeps them, so that compare can tell when one changed.
+  struct DataFile {
+    std::string path, sha256;
+  };
+  void addDataFile(std::string path, std::string sha256) { data_files_.push_back({std::move(path), std::move(sha256)}); }
+  const std::vector<DataFile>& dataFiles() const { return data_files_; }
   /// Takes over the problems of another document (a file this one refers to).
   void addProblems(const std::vector<ConfigProblem>& problems) {
     problems_.insert(problems_.end(), problems.begin(), problems.end());
@@ -144,6 +151,7 @@ class YamlDocument {
   std::vector<ConfigProblem> problems_;
   std::vector<Assumption> assumptions_;
   std::map<std::string, std::string> sources_;  // dotted key path → the source its wrapper gave
+  std::vector<DataFile> data_files_;
 };
 
 /// One map of a document. Each accessor marks its key as known; finish() reports the rest.

@@ -45,6 +45,7 @@ class HelixJob : public ScenarioJob {
       const Pose home = model.geometry().homePose();
       ResultTable t;
       t.name = loaded ? "helix_payload" : "helix_platform_alone";
+      t.worst_by = "position_error_um";
       t.title = std::string("Helix of eq. 14, ") + (loaded ? config_.payloadLabel() : "platform alone");
       const double tol = 5e-9;  // ten times a tighter re-solve's residual: 3e-10 um, 9e-11 arcsec
       t.columns = {{"t", 3, 1e-12},          {"x_mm", 4, 1e-9},      {"y_mm", 4, 1e-9},       {"z_mm", 4, 1e-9},

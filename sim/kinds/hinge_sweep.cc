@@ -617,6 +617,9 @@ class HingeSweepJob : public ScenarioJob {
     // Panel 5: the first mode and the first platform mode at home, per load. Its axis, and the
     // sag's, span at least 5 % of their values, so that a change the eye cannot use (a few
     // thousandths of a hertz, a hundredth of a micrometre) is not drawn across the whole panel.
+    for (const bool loaded : loads_)  // the requirements' lines stay inside the range
+      for (const Bounded& b : checked(config_.requirements, loaded))
+        if (panelOf(b.requirement->quantity) == 4) modes.add(b.bound());
     s += "set title 'first mode and first platform mode at home'\nset ylabel 'frequency (Hz)'\n" + modes.range(0.05, 0.0) + "plot ";
     for (std::size_t l = 0; l < loads_.size(); ++l)
       s += std::string(l ? ", " : "") + block(l) + " using 1:10 with linespoints" + solid(l == 0 ? kBlue : kVermillion) +

@@ -17,7 +17,6 @@ const char* loadText(LoadCase load) { return load == LoadCase::kWithPayload ? "w
 
 void RequirementTally::add(const Requirement& requirement, double measured, const std::string& where,
                            std::optional<LoadCase> load) {
-  if (std::isnan(measured)) return;
   if (requirement.load) load.reset();  // its own name says its load case
   Entry* entry = nullptr;
   for (Entry& e : entries_)
@@ -26,6 +25,11 @@ void RequirementTally::add(const Requirement& requirement, double measured, cons
     entries_.push_back({&requirement, load, measured, where});
     entry = &entries_.back();
   }
+  if (std::isnan(measured)) {  // a row whose solve did not converge: counted, never a value
+    ++entry->missing;
+    return;
+  }
+  if (entry->checked == 0) entry->worst = measured, entry->where = where;
   ++entry->checked;
   entry->failed += requirement.met(measured * requirement.info().to_si) ? 0 : 1;
   const bool worse = requirement.upper() ? measured > entry->worst : measured < entry->worst;
@@ -43,10 +47,18 @@ void RequirementTally::appendTo(std::vector<KeyFigure>& figures) const {
     f.what = r.whatAndLoad() + (e.load ? std::string(", ") + loadText(*e.load) : "") + (context_.empty() ? "" : ", " + context_);
     f.value = withUnit(e.worst, r.info().unit) + (e.where.empty() ? "" : " (" + e.where + ")");
     f.required = r.bound();
+    if (e.checked == 0) {
+      f.value = "not computed";
+      f.verdict = KeyFigure::Verdict::kNotShown;
+      f.detail = "no " + rows_ + " converged";
+      figures.push_back(std::move(f));
+      continue;
+    }
     f.verdict = e.failed > 0 ? KeyFigure::Verdict::kFails : KeyFigure::Verdict::kMeets;
     if (e.checked > 1)
       f.detail = e.failed > 0 ? std::to_string(e.failed) + " of " + std::to_string(e.checked) + " " + rows_ + " fail"
                               : "all " + std::to_string(e.checked) + " " + rows_;
+    if (e.missing > 0) f.detail += (f.detail.empty() ? "" : "; ") + std::to_string(e.missing) + " not converged";
     figures.push_back(std::move(f));
   }
 }
@@ -61,9 +73,9 @@ KeyFigure checkedFigure(const std::string& what, double measured, const char* un
     f.verdict = KeyFigure::Verdict::kUndeclared;
   } else {
     f.required = requirement->bound();
-    f.verdict = std::isfinite(measured) && requirement->met(measured * requirement->info().to_si)
-                    ? KeyFigure::Verdict::kMeets
-                    : KeyFigure::Verdict::kFails;
+    f.verdict = !std::isfinite(measured)                                ? KeyFigure::Verdict::kNotShown
+                : requirement->met(measured * requirement->info().to_si) ? KeyFigure::Verdict::kMeets
+                                                                          : KeyFigure::Verdict::kFails;
   }
   return f;
 }

@@ -20,7 +20,8 @@ class RequirementTally {
   explicit RequirementTally(std::string context = "", std::string rows = "rows")
       : context_(std::move(context)), rows_(std::move(rows)) {}
   /// One check of `requirement` on a row named `where`, `measured` in its report unit; `load`
-  /// names the load case when the requirement itself is for both. A NaN is not counted.
+  /// names the load case when the requirement itself is for both. A NaN (a solve that did not
+  /// converge) is counted as missing; a requirement with no value at all is "not shown".
   void add(const Requirement& requirement, double measured, const std::string& where,
            std::optional<LoadCase> load = std::nullopt);
   void add(const MoveVerdict& verdict, const std::string& where, LoadCase load);
@@ -34,7 +35,7 @@ class RequirementTally {
     std::optional<LoadCase> load;
     double worst;
     std::string where;
-    int checked = 0, failed = 0;
+    int checked = 0, failed = 0, missing = 0;
   };
   std::string context_, rows_;
   std::vector<Entry> entries_;

@@ -475,6 +475,7 @@ class ModesJob : public ScenarioJob {
     const auto panel = [&](const Mode& m, int index, int block, bool named) {
       std::string title = "mode " + std::to_string(index + 1) + ", " + formatNumber(m.frequency, 4) + " Hz";
       if (named) title += ": " + m.name + "\n" + m.description;
+      else title += "\n" + m.description.substr(0, m.description.find(';'));  // what moves most
       return "set title " + gnuplotString(title) + " font '," + (named ? "10" : "9") + "'\nsplot 'DATA' index " +
              std::to_string(2 * block) + " using 1:2:3:4:5:6 with vectors nohead lw 1 lc " + gnuplotColour(kPlotGrey) +
              ", '' index " + std::to_string(2 * block + 1) + " using 1:2:3:4:5:6 with vectors nohead lw 2 lc " +
@@ -484,7 +485,8 @@ class ModesJob : public ScenarioJob {
     Plot grid;
     grid.name = "mode_shapes";
     grid.title = conditionsTitle() + ": the first " + std::to_string(drawn) +
-                 " mode shapes (blue platform modes, vermillion the legs' own and coupled), grey at rest";
+                 " mode shapes (blue platform modes, vermillion the legs' own and coupled), grey at rest; each scaled to its drawn "
+                 "points' largest displacement, the ticks across housings and nuts show them turning about their legs";
     const int columns = drawn <= 4 ? drawn : drawn <= 9 ? 3 : 4, rows = (drawn + columns - 1) / columns;
     grid.width = 420 * columns;
     grid.height = 400 * rows + 60;
@@ -564,6 +566,7 @@ class ModesJob : public ScenarioJob {
   static ResultTable responseTable() {
     ResultTable t;
     t.name = "frequency_response";
+    t.worst_by = "compliance_x_um_per_N";  // the report shows the rows about the resonances
     t.title = "Compliance at the pivot and base transmissibility";
     t.in_report = false;
     t.columns = {{"frequency_Hz", 6, 0.0, 1e-9}};

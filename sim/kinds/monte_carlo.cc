@@ -451,6 +451,7 @@ ResultSet MonteCarloJob::assemble(const Json& rows) const {
     for (std::size_t m = 0; m < n_m; ++m) rho[k][m] = spearman(ok_inputs[m][k], ok_metrics[m]);
   ResultTable sensitivity;
   sensitivity.name = "sensitivity";
+  sensitivity.worst_by = "spearman_rho";  // the report shows the strongest correlations
   sensitivity.title = "Rank correlation (Spearman) of each input with each metric";
   sensitivity.in_report = false;
   // Rank correlations change only when two samples' metrics swap order, which values within their

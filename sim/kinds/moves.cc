@@ -217,6 +217,12 @@ class MovesJob : public ScenarioJob {
             cells.push_back(Cell::of(v));
           cells.push_back(Cell::of(std::string(!r.converged ? "-" : verdict.text())));
           t.addRow(std::move(cells), r.status);
+          if (figures && !r.converged) {
+            // Every requirement the move would have been checked on, counted as not computed.
+            MoveVerdict none = checkMove(config_.requirements, load, m.offset, Vector6d::Constant(kNaN), kNaN);
+            if (compensated) checkCompensated(config_.requirements, load, Vector6d::Constant(kNaN), none);
+            checked.add(none, m.label, load);
+          }
           if (figures && r.converged) {
             const std::string where = m.label + (severalElevations() ? " at " + formatNumber(elevation / kDeg) + " deg" : "");
             checked.add(verdict, where, load);

@@ -126,7 +126,7 @@ class NotchDesignJob : public ScenarioJob {
       f.value = std::isfinite(safety) ? formatNumber(safety, 3) + " (notch radius " + formatNumber(designs.cell(r, "radius_mm").number, 3) +
                                             " mm, throat " + formatNumber(designs.cell(r, "min_thickness_mm").number, 3) + " mm)"
                                       : "no design: " + designs.status[r];
-      f.required = "at least " + formatNumber(p_.target.required_safety, 3) + " (" + p_.safety_source + ")";
+      f.required = "at least " + formatNumber(p_.target.required_safety, 3) + ", " + p_.safety_source;
       f.verdict = std::isfinite(safety) && safety >= p_.target.required_safety ? KeyFigure::Verdict::kMeets : KeyFigure::Verdict::kFails;
       result.figures.push_back(std::move(f));
     }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/files.h"
+#include "common/sha256.h"
 #include "common/text.h"
 #include "common/units.h"
 #include "kinematics/limits.h"
@@ -71,6 +72,7 @@ std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& pa
     document.addProblemIn(path, YAML::Mark::null_mark(), "", "", problem);
     return poses;
   }
+  document.addDataFile(path, sha256Hex(*text));
   // Per column of the header: the pose axis (0 to 5), −1 for the name, and the unit's factor.
   struct PoseColumn {
     int axis = -2;

@@ -214,8 +214,8 @@ class ExperimentJob : public ScenarioJob {
       const std::string verdict = table.cell(row, "meets_requirement").text;
       if (req == nullptr) f.verdict = KeyFigure::Verdict::kUndeclared;
       else if (verdict == "yes") f.verdict = KeyFigure::Verdict::kMeets;
-      else if (verdict == "no" || table.status[row] != "ok") f.verdict = KeyFigure::Verdict::kFails;
-      else f.detail = verdict;  // neither shown met nor missed
+      else if (verdict == "no") f.verdict = KeyFigure::Verdict::kFails;
+      else f.verdict = KeyFigure::Verdict::kNotShown, f.detail = verdict;  // not measured, or neither met nor missed
       r.figures.push_back(std::move(f));
     }
     r.tables.push_back(std::move(table));

@@ -175,6 +175,9 @@ Json Scenario::record() const {
   r["inputs"] = {{"hexapod", hexapod}, {"parameters", job->inputs()}};
   // What the run can be rebuilt from: `hexbench run record.json` reads this and nothing else.
   r["input"] = {{"format", "yaml"}, {"document", context.resolved_document}};
+  Json files = Json::array();
+  for (const YamlDocument::DataFile& f : context.data_files) files.push_back({{"path", f.path}, {"sha256", f.sha256}});
+  r["input"]["files"] = files;
   Json list = Json::array();
   for (const Assumption& a : assumptions) list.push_back({{"key", a.key}, {"reason", a.reason}});
   r["assumptions"] = list;
@@ -340,6 +343,7 @@ Scenario readScenario(YamlDocument& document, const std::string& path, const Loa
   YAML::Node tree = YAML::Clone(document.resolved());
   if (hexapod_tree.IsMap()) tree["hexapod"] = hexapod_tree;
   c.resolved_document = YAML::Dump(tree) + "\n";
+  c.data_files = document.dataFiles();
   if (!scenario.job) throw ConfigError({{path, 0, 0, "", "", "the scenario could not be prepared"}});
   return scenario;
 }

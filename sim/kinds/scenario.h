@@ -55,6 +55,8 @@ struct ScenarioContext {
   /// The scenario as read, includes resolved and its hexapod inline (the run's --hexapod when
   /// given), as YAML text: what a record rebuilds the run from.
   std::string resolved_document;
+  /// The data files its values name (a pose table), with the SHA-256 of what was read.
+  std::vector<YamlDocument::DataFile> data_files;
   /// The hexapod description as read (includes resolved), for kinds that vary its keys.
   YAML::Node hexapod_tree;
   // Every number the scenario's reading checked, with its range (a hexapod file's under hexapod.).

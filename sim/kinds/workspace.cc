@@ -120,7 +120,7 @@ class WorkspaceJob : public ScenarioJob {
       // The key figure: the reach along the axis on the grid, and the requirement checked on its own.
       const std::string unit_name(units::poseAxisInputUnit(axis->coordinate).name());
       KeyFigure f;
-      f.what = std::string("reach along ") + axis->key() + " through home";
+      f.what = std::string("reach along ") + kinematics::kPoseAxisNames[std::size_t(axis->coordinate)] + " through home";
       f.value = count == 0 ? "nothing reachable"
                            : "from " + formatNumber(lowest, 4) + " to " + formatNumber(highest, 4) + " " + unit_name + " on the grid";
       f.required = r == nullptr ? kNoRequirement : r->bound() + " both ways";

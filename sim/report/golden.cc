@@ -439,9 +439,9 @@ std::string comparisonLines(const std::vector<TableComparison>& summary) {
     if (!w.has_tolerance) largest += w.max_abs > 0.0 ? "differs by " + formatNumber(w.max_abs, 3) + ", compared exactly"
                                                      : "a text differs";
     else
-      largest += formatNumber(w.max_abs, 3) + " against a tolerance of " + formatNumber(w.abs_tolerance, 3) +
-                 (w.rel_tolerance > 0.0 ? " + " + formatNumber(w.rel_tolerance, 3) + " relative" : "") + " (" +
-                 formatNumber(w.max_fraction, 3) + " times it)";
+      largest += "up to " + formatNumber(w.max_fraction, 3) + " times its tolerance (abs " + formatNumber(w.abs_tolerance, 3) +
+                 (w.rel_tolerance > 0.0 ? " + rel " + formatNumber(w.rel_tolerance, 3) : "") + "), largest difference " +
+                 formatNumber(w.max_abs, 3);
     out += t.table + ": " + std::to_string(beyond.size()) + " of " + std::to_string(t.columns.size()) +
            " columns beyond tolerance (" + names + "); " + largest + "\n";
   }

@@ -24,9 +24,12 @@ std::string excerptSentence(const TableExcerpt& e) {
   std::string s = std::to_string(e.total_rows) + " rows";
   if (e.not_ok_rows > 0) s += ", " + std::to_string(e.not_ok_rows) + " of them not ok";
   if (e.table.rows.empty()) return s + ", too many to show here. Every row is in " + csvName(e.table) + ".";
-  s += "; the " + std::to_string(e.table.rows.size()) + " shown are ";
-  if (e.not_ok_rows > 0) s += "those not ok, then ";
-  s += e.table.worst_by.empty() ? "the first" : "the largest by " + e.table.worst_by;
+  const std::size_t shown = e.table.rows.size();
+  const std::string by = e.table.worst_by.empty() ? "" : " with the largest " + e.table.worst_by;
+  s += "; the " + std::to_string(shown) + " shown are ";
+  if (e.not_ok_rows >= shown) s += "rows not ok" + by;
+  else if (e.not_ok_rows > 0) s += "the rows not ok, then the others" + by;
+  else s += e.table.worst_by.empty() ? "the first" : "those" + by;
   return s + ". Every row is in " + csvName(e.table) + ".";
 }
 
@@ -107,6 +110,7 @@ const char* verdictClass(KeyFigure::Verdict v) {
     case KeyFigure::Verdict::kMeets: return "meets";
     case KeyFigure::Verdict::kFails: return "fails";
     case KeyFigure::Verdict::kUndeclared: return "none";
+    case KeyFigure::Verdict::kNotShown: return "fails";
     case KeyFigure::Verdict::kInformative: break;
   }
   return "info";
@@ -147,6 +151,7 @@ std::string tableHtml(const TableExcerpt& e, const std::string& folder) {
   std::string out = "<h4>" + htmlEscaped(t.title) + " <a class=\"csv\" href=\"" + folder + urlSegment(csvName(t)) + "\">" +
                     htmlEscaped(csvName(t)) + "</a></h4>\n";
   if (!e.whole) out += "<p class=\"excerpt\">" + htmlEscaped(excerptSentence(e)) + "</p>\n";
+  if (t.rows.empty() && !e.whole) return out + (t.notes.empty() ? "" : "<div class=\"notes\">" + blockHtml(t.notes) + "</div>\n");
   out += "<div class=\"scroll\"><table class=\"sortable\"><thead><tr>";
   for (const Column& c : t.columns) out += "<th>" + htmlEscaped(c.name) + "</th>";
   out += "<th>status</th></tr></thead><tbody>\n";
@@ -185,7 +190,7 @@ td.num{text-align:right;font-variant-numeric:tabular-nums}td.empty{text-align:ce
 .fails{color:#B24000;font-weight:bold}.meets{color:#007A55}.none,.info{color:#555}.more{color:#888}
 p.verdict{font-size:1.1em;padding:.5em .8em;border-left:5px solid #888;background:#f6f6f6}
 p.verdict.fails{border-color:#D55E00;font-weight:normal;color:#222}p.verdict.meets{border-color:#009E73;color:#222}
-.scroll{overflow-x:auto}.scroll td{white-space:nowrap}figure{display:inline-block;margin:.5em 1em .5em 0}figure img{max-width:48em;width:100%;border:1px solid #ddd}
+.scroll{overflow-x:auto}.scroll td{white-space:nowrap}figure{display:inline-block;margin:.5em 1em .5em 0;max-width:100%}figure img{max-width:100%;border:1px solid #ddd}
 figcaption{font-size:.85em;color:#555}.notes{font-size:.85em;color:#333;max-width:90em}a.csv{font-size:.75em;font-weight:normal}
 code{background:#f2f2f2;padding:0 .2em}#scenarios td:nth-child(5){text-align:right})";
 
@@ -256,10 +261,12 @@ ScenarioPage scenarioPage(const std::string& scenario, const std::string& kind, 
                                  [](const KeyFigure& f) { return f.verdict == KeyFigure::Verdict::kFails; });
   const bool meets = std::any_of(results.figures.begin(), results.figures.end(),
                                  [](const KeyFigure& f) { return f.verdict == KeyFigure::Verdict::kMeets; });
-  page.overall = results.failed_solves > 0 ? PageVerdict::kIncomplete
-                 : fails                   ? PageVerdict::kFails
-                 : meets                   ? PageVerdict::kMeets
-                                           : PageVerdict::kNothingChecked;
+  const bool not_shown = std::any_of(results.figures.begin(), results.figures.end(),
+                                     [](const KeyFigure& f) { return f.verdict == KeyFigure::Verdict::kNotShown; });
+  page.overall = fails                                    ? PageVerdict::kFails
+                 : results.failed_solves > 0 || not_shown ? PageVerdict::kIncomplete
+                 : meets                                  ? PageVerdict::kMeets
+                                                          : PageVerdict::kNothingChecked;
   for (const Plot& p : results.plots)
     if (std::find(drawn.begin(), drawn.end(), p.name) != drawn.end()) page.plots.push_back({p.name, p.title});
   for (const ResultTable& t : results.tables) {
@@ -305,6 +312,10 @@ std::string toMarkdown(const ScenarioPage& page) {
     out += "## " + t.title + "\n\n";
     out += e.whole ? "All rows, also in [" + csvName(t) + "](" + urlSegment(csvName(t)) + ").\n\n"
                    : excerptSentence(e) + " ([" + csvName(t) + "](" + urlSegment(csvName(t)) + "))\n\n";
+    if (t.rows.empty() && !e.whole) {
+      if (!t.notes.empty()) out += t.notes + "\n\n";
+      continue;
+    }
     out += "|";
     for (const Column& c : t.columns) out += " " + c.name + " |";
     out += " status |\n|";
@@ -336,7 +347,7 @@ std::string indexHtml(const RunInfo& run, const std::vector<IndexRow>& rows) {
          std::to_string(failing) + " fail some, " + std::to_string(rows.size() - meeting - failing - broken) +
          " check none, " + std::to_string(broken) + " did not run or did not complete. <a href=\"#run\">The run's record</a>.</p>\n";
   out += "<table id=\"scenarios\" class=\"sortable\"><thead><tr><th>scenario</th><th>kind</th><th>verdict</th>"
-         "<th>key figures</th><th>time_s</th><th>exit status</th><th>summary</th></tr></thead><tbody>\n";
+         "<th>key figures</th><th>time_s</th><th>run (exit code)</th><th>summary</th></tr></thead><tbody>\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const IndexRow& r = rows[i];
     const std::string anchor = "s" + std::to_string(i + 1);

@@ -127,6 +127,7 @@ const char* verdictText(KeyFigure::Verdict verdict) {
     case KeyFigure::Verdict::kMeets: return "meets";
     case KeyFigure::Verdict::kFails: return "fails";
     case KeyFigure::Verdict::kUndeclared: return "no requirement declared";
+    case KeyFigure::Verdict::kNotShown: return "not shown";
     case KeyFigure::Verdict::kInformative: break;
   }
   return "-";
@@ -143,28 +144,33 @@ std::string ResultSet::verdict() const {
       if (first_failure == nullptr) first_failure = &f;
     }
   }
+  const auto count = [&](KeyFigure::Verdict v) {
+    return std::size_t(std::count_if(figures.begin(), figures.end(), [&](const KeyFigure& f) { return f.verdict == v; }));
+  };
+  const std::size_t not_shown = count(KeyFigure::Verdict::kNotShown);
   std::string first;
-  if (checked == 0) {
-    const bool undeclared = std::any_of(figures.begin(), figures.end(), [](const KeyFigure& f) {
-      return f.verdict == KeyFigure::Verdict::kUndeclared;
-    });
-    first = undeclared ? "No requirement checked: the hexapod declares none on these figures."
-                       : "No requirement applies to what this scenario computes.";
+  if (checked == 0 && not_shown == 0) {
+    first = count(KeyFigure::Verdict::kUndeclared) > 0 ? "No requirement checked: the hexapod declares none on these figures."
+            : figures.empty() ? "No key figures: nothing here is checked against a requirement."
+                              : "Nothing here is checked as pass or fail: these figures are a study's, or no requirement bounds them.";
   } else if (failed == 0) {
-    first = checked == 1 ? "Its one figure checked meets its requirement."
-                         : "All " + std::to_string(checked) + " figures checked meet their requirements.";
+    first = checked == 0         ? std::string("No figure checked could be shown to meet or miss its requirement.")
+            : checked == 1       ? std::string("The one figure checked meets its requirement.")
+                                 : "All " + std::to_string(checked) + " figures checked meet their requirements.";
   } else {
-    first = std::to_string(failed) + " of " + std::to_string(checked) + " figures checked " + (failed == 1 ? "fails its" : "fail their") + " requirements, the first: " +
-            first_failure->what + " " + first_failure->value + ", required " + first_failure->required + ".";
+    first = std::to_string(failed) + " of " + std::to_string(checked) + " figures checked " +
+            (failed == 1 ? "fails its requirement" : "fail their requirements") + ", the first: " + first_failure->what + " " +
+            first_failure->value + ", required " + first_failure->required + ".";
   }
-  // A summary that did not converge everywhere says so first, and is never a pass.
-  if (failed_solves > 0) first = "Incomplete: " + std::to_string(failed_solves) + " of " + std::to_string(solves) +
-                                 " solves did not converge, and their figures are missing. " + first;
+  if (not_shown > 0)
+    first += " " + std::to_string(not_shown) + (not_shown == 1 ? " requirement" : " requirements") +
+             " could not be shown either way (not shown in the table below).";
+  // A run that did not converge everywhere says so first, and is never a pass.
+  if (failed_solves > 0)
+    first = "Incomplete: " + std::to_string(failed_solves) + " of " + std::to_string(solves) +
+            " solves did not converge; the figures are those of the solves that did. " + first;
   std::string second = summary;
-  if (!second.empty()) {
-    second[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(second[0])));
-    if (second.back() != '.') second += '.';
-  }
+  if (!second.empty() && second.back() != '.') second += '.';
   return second.empty() ? first : first + " " + second;
 }
 
@@ -178,22 +184,22 @@ std::vector<std::size_t> reportRows(const ResultTable& table) {
     for (std::size_t r = 0; r < table.rows.size(); ++r) rows.push_back(r);
     return rows;
   }
-  std::vector<char> chosen(table.rows.size(), 0);
-  std::size_t count = 0;
-  for (std::size_t r = 0; r < table.rows.size() && count < kReportWorstRows; ++r)
-    if (table.status[r] != "ok") chosen[r] = 1, ++count;
+  // The rows not ok first, then the others; each group by worst_by's magnitude when there is one.
   std::vector<std::size_t> order;
-  for (std::size_t r = 0; r < table.rows.size(); ++r)
-    if (!chosen[r]) order.push_back(r);
-  if (!table.worst_by.empty()) {
-    const std::size_t c = table.columnIndex(table.worst_by);
-    const auto magnitude = [&](std::size_t r) {
-      const Cell& cell = table.rows[r][c];
-      return cell.is_text || !std::isfinite(cell.number) ? -1.0 : std::abs(cell.number);
-    };
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return magnitude(a) > magnitude(b); });
-  }
-  for (std::size_t k = 0; k < order.size() && count < kReportWorstRows; ++k) chosen[order[k]] = 1, ++count;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) order.push_back(r);
+  const std::size_t c = table.worst_by.empty() ? 0 : table.columnIndex(table.worst_by);
+  const auto magnitude = [&](std::size_t r) {
+    if (table.worst_by.empty()) return 0.0;
+    const Cell& cell = table.rows[r][c];
+    return cell.is_text || !std::isfinite(cell.number) ? -1.0 : std::abs(cell.number);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const bool a_bad = table.status[a] != "ok", b_bad = table.status[b] != "ok";
+    if (a_bad != b_bad) return a_bad;
+    return magnitude(a) > magnitude(b);
+  });
+  std::vector<char> chosen(table.rows.size(), 0);
+  for (std::size_t k = 0; k < order.size() && k < kReportWorstRows; ++k) chosen[order[k]] = 1;
   for (std::size_t r = 0; r < table.rows.size(); ++r)
     if (chosen[r]) rows.push_back(r);
   return rows;

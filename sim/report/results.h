@@ -97,6 +97,7 @@ struct KeyFigure {
     kFails,          // it does not
     kUndeclared,     // a requirement could bound it, and the hexapod declares none
     kInformative,    // no requirement bounds such a figure (a sag, a count)
+    kNotShown,       // a requirement bounds it, and the run could not show either way (no solve converged, a test inconclusive)
   };
   std::string what;      // "translation error of the x moves, with the payload (rigid commands)"
   std::string value;     // with its unit and where it is worst: "20.14 um (z 6 mm)"
@@ -104,7 +105,7 @@ struct KeyFigure {
   Verdict verdict = Verdict::kInformative;
   std::string detail;    // "3 of 6 moves fail"; may be empty
 };
-/// "meets", "fails", "no requirement declared", "-".
+/// "meets", "fails", "no requirement declared", "-", "not shown".
 const char* verdictText(KeyFigure::Verdict verdict);
 
 struct ResultSet {

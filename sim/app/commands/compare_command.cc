@@ -33,12 +33,12 @@ class CompareCommand : public Command {
   // What differs in the inputs and the build, from the records of the results and of the references
   // (each scenario's record.json): one line per difference, with the scenarios it is in, then what
   // that means for the differences below.
-  void printInputDifferences() const {
+  void printInputDifferences(bool tables_differ) const {
     namespace fs = std::filesystem;
     std::map<std::string, std::vector<std::string>> where;  // a difference's text -> its scenarios
     std::vector<std::string> order;
     std::vector<std::string> without_record;
-    bool inputs = false, build = false;
+    bool inputs = false, build = false, texts = false;
     std::size_t compared = 0;
     std::error_code error;
     std::vector<fs::path> folders;
@@ -64,7 +64,7 @@ class CompareCommand : public Command {
       }
       ++compared;
       for (const InputDifference& d : inputDifferences(a, b)) {
-        (d.build ? build : inputs) = true;
+        (d.kind == InputDifference::Kind::kBuild ? build : d.kind == InputDifference::Kind::kText ? texts : inputs) = true;
         const std::string text = d.text();
         if (where.count(text) == 0) order.push_back(text);
         where[text].push_back(name);
@@ -84,24 +84,30 @@ class CompareCommand : public Command {
           if (in.size() != compared && in.size() > 4) scenarios += ", ...";
           std::cout << "  " << terminalEscaped(text) << "  (" << terminalEscaped(scenarios) << ")\n";
         }
-        if (!inputs)
-          std::cout << "only the build differs, the inputs are the same: a difference below comes from the code or its libraries\n";
-        else if (!build)
-          std::cout << "the inputs differ, the build is the same: a difference below comes from the inputs\n";
+        const std::string below = tables_differ ? ": a difference below comes from " : " (and no table differs beyond tolerance)";
+        const std::string texts_too = texts ? "; texts that describe the inputs (assumptions, sources) differ too" : "";
+        if (!inputs && build)
+          std::cout << "only the build differs, the inputs' values are the same" << below
+                    << (tables_differ ? "the code or its libraries" : "") << texts_too << "\n";
+        else if (inputs && !build)
+          std::cout << "the inputs differ, the build is the same" << below << (tables_differ ? "the inputs" : "") << texts_too << "\n";
+        else if (inputs && build)
+          std::cout << "both the inputs and the build differ" << texts_too << "\n";
         else
-          std::cout << "both the inputs and the build differ\n";
+          std::cout << "only texts that describe the inputs differ (assumptions, sources), no value, file or build\n";
       }
     }
     if (!without_record.empty())
-      std::cout << without_record.size() << " reference folders keep no record.json (written before references kept one; "
-                << "--update-golden adds it), so their inputs were not compared\n";
+      std::cout << without_record.size() << (without_record.size() == 1 ? " reference folder keeps" : " reference folders keep")
+                << " no record.json (--update-golden writes one), so " << (without_record.size() == 1 ? "its" : "their")
+                << " inputs were not compared\n";
   }
 
   int run(const Invocation&) override {
     std::vector<std::string> notes;
     std::vector<TableComparison> summary;
     const std::vector<std::string> differences = compareWithGolden(results_, golden_, &notes, &summary, present_only_);
-    printInputDifferences();
+    printInputDifferences(!differences.empty());
     for (const std::string& n : notes) std::cout << n << "\n";
     std::cout << (columns_ ? comparisonSummary(summary) : comparisonLines(summary));
     // Each cell beyond tolerance with --cells; otherwise the per-table summary says where they

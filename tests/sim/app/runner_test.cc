@@ -414,11 +414,12 @@ TEST_F(Runner, CompareNamesTheInputOrBuildThatChanged) {
   const fs::path kept = dir_ / "golden" / "stiffness" / "record.json";
   Json record = Json::parse(readFile(kept.string()).value());
   record["versions"]["git_revision"] = "0123456789ab";
+  record["versions"]["dirty"] = false;
   writeFileAtomically(kept.string(), record.dump(1));
   run = testing::runHexbench(compare);
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("hexbench build 0123456789ab \u2192 "));
-  EXPECT_THAT(run.output, HasSubstr("only the build differs, the inputs are the same"));
+  EXPECT_THAT(run.output, HasSubstr("only the build differs, the inputs' values are the same (and no table differs beyond tolerance)"));
 }
 
 // compare --present: a run of some scenarios against the whole suite's references compares

@@ -35,8 +35,8 @@ TEST(ReportPage, MarkdownPutsTheVerdictFirstThenFiguresPlotsAndTables) {
   const ScenarioPage page = scenarioPage("demo", "moves", "h.yaml", "What ran.", sample(), {"sample_plot"});
   EXPECT_EQ(page.overall, PageVerdict::kFails);
   const std::string md = toMarkdown(page);
-  EXPECT_EQ(md.rfind("# demo\n\n**Verdict: fails.** 1 of 2 figures checked fails its requirements, the first: error of x 5 um "
-                     "(x 6 mm), required at most 4 um (budget). Two rows.\n\n## Figures against the requirements\n",
+  EXPECT_EQ(md.rfind("# demo\n\n**Verdict: fails.** 1 of 2 figures checked fails its requirement, the first: error of x 5 um "
+                     "(x 6 mm), required at most 4 um (budget). two rows.\n\n## Figures against the requirements\n",
                      0),
             0u)
       << md;
@@ -55,7 +55,7 @@ TEST(ReportPage, MarkdownPutsTheVerdictFirstThenFiguresPlotsAndTables) {
 TEST(ReportPage, VerdictsSayWhatWasCheckedAndNeverPassAnIncompleteRun) {
   ResultSet r = sample();
   r.figures[0].verdict = KeyFigure::Verdict::kMeets;
-  EXPECT_EQ(r.verdict(), "All 2 figures checked meet their requirements. Two rows.");
+  EXPECT_EQ(r.verdict(), "All 2 figures checked meet their requirements. two rows.");
   EXPECT_EQ(scenarioPage("d", "k", "h", "", r, {}).overall, PageVerdict::kMeets);
   r.failed_solves = 1;
   r.solves = 4;
@@ -65,7 +65,12 @@ TEST(ReportPage, VerdictsSayWhatWasCheckedAndNeverPassAnIncompleteRun) {
   for (KeyFigure& f : r.figures) f.verdict = KeyFigure::Verdict::kUndeclared;
   EXPECT_THAT(r.verdict(), HasSubstr("the hexapod declares none"));
   for (KeyFigure& f : r.figures) f.verdict = KeyFigure::Verdict::kInformative;
-  EXPECT_THAT(r.verdict(), HasSubstr("No requirement applies"));
+  EXPECT_THAT(r.verdict(), HasSubstr("Nothing here is checked as pass or fail"));
+  // A requirement no row could show either way makes the page incomplete, never a pass.
+  r.figures[0].verdict = KeyFigure::Verdict::kMeets;
+  r.figures[1].verdict = KeyFigure::Verdict::kNotShown;
+  EXPECT_EQ(scenarioPage("d", "k", "h", "", r, {}).overall, PageVerdict::kIncomplete);
+  EXPECT_THAT(r.verdict(), HasSubstr("1 requirement could not be shown either way"));
 }
 
 // A table longer than kReportRowLimit is summarised: its rows not ok, then its worst by the
@@ -91,8 +96,8 @@ TEST(ReportPage, LongTablesAreSummarisedByTheirWorstRows) {
   EXPECT_FALSE(page.tables[0].whole);
   EXPECT_EQ(page.tables[0].total_rows, n);
   EXPECT_EQ(page.tables[0].not_ok_rows, 1u);
-  EXPECT_THAT(toMarkdown(page), HasSubstr("250 rows, 1 of them not ok; the 20 shown are those not ok, then the largest by "
-                                          "error_um. Every row is in long.csv."));
+  EXPECT_THAT(toMarkdown(page), HasSubstr("250 rows, 1 of them not ok; the 20 shown are the rows not ok, then the others "
+                                          "with the largest error_um. Every row is in long.csv."));
 }
 
 // The index: escaped names and texts, one row per scenario with its anchor, the page of a
