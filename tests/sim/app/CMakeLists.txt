@@ -1,26 +1,21 @@
-# Runs the built `hexbench` program as a user would and checks its output and exit codes.
-hexbench_add_test(cli_test
-  SOURCES cli_test.cc
-  LIBS hexbench::common GTest::gmock)
-target_compile_definitions(cli_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
-add_dependencies(cli_test hexbench)
+# A test that runs the built `hexbench` program (HEXBENCH_BINARY) as a user would.
+function(hexbench_add_program_test name source)
+  hexbench_add_test(${name} SOURCES ${source} LIBS hexbench::common GTest::gmock)
+  target_compile_definitions(${name} PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
+  add_dependencies(${name} hexbench)
+endfunction()
+
+# Checks the program's output and exit codes.
+hexbench_add_program_test(cli_test cli_test.cc)
 
 # The default suite against the golden references, as CI runs it.
 add_test(NAME golden_regression
   COMMAND ${CMAKE_COMMAND} -DHEXBENCH=$<TARGET_FILE:hexbench> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/regression_results -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_regression.cmake)
 
-hexbench_add_test(shards_test
-  SOURCES shards_test.cc
-  LIBS hexbench::common GTest::gmock)
-target_compile_definitions(shards_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
-add_dependencies(shards_test hexbench)
+hexbench_add_program_test(shards_test shards_test.cc)
 
-hexbench_add_test(bad_scenarios_test
-  SOURCES bad_scenarios_test.cc
-  LIBS hexbench::common GTest::gmock)
-target_compile_definitions(bad_scenarios_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
-add_dependencies(bad_scenarios_test hexbench)
+hexbench_add_program_test(bad_scenarios_test bad_scenarios_test.cc)
 
 hexbench_add_test(runner_test
   SOURCES runner_test.cc
@@ -45,18 +40,10 @@ add_test(NAME slurm_cluster COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/slurm_test
 set_tests_properties(slurm_cluster PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
 # Hostile names through a file name, a record and a merge: nothing reaches a shell.
-hexbench_add_test(hostile_names_test
-  SOURCES hostile_names_test.cc
-  LIBS hexbench::common GTest::gmock)
-target_compile_definitions(hostile_names_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
-add_dependencies(hostile_names_test hexbench)
+hexbench_add_program_test(hostile_names_test hostile_names_test.cc)
 
 # Signals and pipes around a run, and the run lock.
-hexbench_add_test(signals_test
-  SOURCES signals_test.cc
-  LIBS hexbench::common GTest::gmock)
-target_compile_definitions(signals_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
-add_dependencies(signals_test hexbench)
+hexbench_add_program_test(signals_test signals_test.cc)
 
 hexbench_add_test(init_test
   SOURCES init_test.cc
@@ -66,11 +53,7 @@ add_dependencies(init_test hexbench)
 
 # The run index in a real browser (Debian's chromium, headless): renders without console messages,
 # every image and link resolves, a row per scenario, sorting works; leaves index_screenshot.png.
-hexbench_add_test(index_browser_test
-  SOURCES index_browser_test.cc
-  LIBS hexbench::common GTest::gmock)
-target_compile_definitions(index_browser_test PRIVATE HEXBENCH_BINARY="$<TARGET_FILE:hexbench>")
-add_dependencies(index_browser_test hexbench)
+hexbench_add_program_test(index_browser_test index_browser_test.cc)
 
 hexbench_add_test(record_diff_test
   SOURCES record_diff_test.cc
