@@ -56,6 +56,18 @@ std::optional<std::string> readRegularFile(const std::string& path, std::uintmax
   return text;
 }
 
+namespace {
+
+std::string temporaryPrefix(const std::string& file_name) { return "." + file_name + ".tmp"; }
+
+}  // namespace
+
+bool isAtomicWriteTemporary(const std::string& name, const std::string& file_name) {
+  const std::string prefix = temporaryPrefix(file_name);
+  return name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0 &&
+         name.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+}
+
 void writeFileAtomically(const std::string& path, const std::string& content) {
   writeFileAtomically(path, [&](const TextSink& sink) { sink(content); });
 }
@@ -63,7 +75,7 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 void writeFileAtomically(const std::string& path, const std::function<void(const TextSink&)>& produce) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+  const fs::path temporary = target.parent_path() / (temporaryPrefix(target.filename().string()) + std::to_string(getpid()));
   const auto fail = [&](const std::string& what) {
     const std::string reason = std::strerror(errno);
     std::error_code ignored;

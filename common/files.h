@@ -26,6 +26,10 @@ std::optional<std::string> readRegularFile(const std::string& path, std::uintmax
 /// `path` as it was.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
+/// Whether `name` is the temporary file writeFileAtomically writes for the file `file_name` beside
+/// it (".<file_name>.tmp<pid>"): what a killed writer leaves.
+bool isAtomicWriteTemporary(const std::string& name, const std::string& file_name);
+
 /// Something that takes a file's content piece by piece.
 using TextSink = std::function<void(std::string_view)>;
 /// The same with the content given in pieces: `produce` calls its sink with each, so that a table

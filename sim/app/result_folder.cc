@@ -267,11 +267,8 @@ OutputFolder::OutputFolder(std::string path, bool (*cancelled)()) : path_(std::m
         !removeResultFolder(entry.path(), remove_error))
       std::cerr << "hexbench: cannot remove " << entry.path().string() << ", left by an earlier run: "
                 << remove_error.message() << "\n";
-    // The temporary file of an index a killed run was writing (writeFileAtomically's name for it).
-    const std::string index_temporary = ".index.html.tmp";
-    if (name.rfind(index_temporary, 0) == 0 && name.size() > index_temporary.size() &&
-        name.find_first_not_of("0123456789", index_temporary.size()) == std::string::npos &&
-        fs::is_regular_file(entry.symlink_status(remove_error)))
+    // The temporary file of an index a killed run was writing.
+    if (isAtomicWriteTemporary(name, "index.html") && fs::is_regular_file(entry.symlink_status(remove_error)))
       fs::remove(entry.path(), remove_error);
   }
 }

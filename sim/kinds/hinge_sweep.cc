@@ -502,8 +502,9 @@ class HingeSweepJob : public ScenarioJob {
                       worstOf(m, Quantity::kRotationError), worstOf(m, Quantity::kParasiticRotation), m.lateral_N_per_um,
                       m.sag_um, m.safety, m.safety_at_stop, m.modes.frequency, m.modes.platform_frequency);
         data += line;
-        for (const double v : {m.sag_um}) sag.add(v);
-        for (const double v : {m.modes.frequency, m.modes.platform_frequency}) modes.add(v);
+        sag.add(m.sag_um);
+        modes.add(m.modes.frequency);
+        modes.add(m.modes.platform_frequency);
       }
       data += "\n\n";
     }

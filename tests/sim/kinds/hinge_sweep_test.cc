@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "common/config_error.h"
@@ -19,6 +20,14 @@ using ::testing::HasSubstr;
 
 const std::string kScenarios = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/";
 
+// The row of the crossings table for `quantity` (its last, as the tests below read it), or none.
+std::optional<std::size_t> crossingOf(const ResultTable& crossings, const std::string& quantity) {
+  std::optional<std::size_t> row;
+  for (std::size_t k = 0; k < crossings.rows.size(); ++k)
+    if (crossings.cell(k, "quantity").text == quantity) row = k;
+  return row;
+}
+
 // The engineer's question, "how stiff may the bending be before the parasitic rotation passes
 // 0.65 arcsec with the payload?", answered by bisection; then checked by the table3 kind on the
 // hexapod with that bending stiffness written into its YAML, 0.5 % below and above the crossing:
@@ -31,9 +40,9 @@ TEST(HingeSweep, ACrossingIsWhereTheTable3KindSeesTheBoundCrossed) {
                             "  rotation_deg: 0.6\n";
   const ResultSet r = parseScenario(study, kScenarios + "probe.yaml").job->run();
   const ResultTable& crossings = r.table("hinge_sweep_crossings");
-  double at = std::nan("");
-  for (std::size_t k = 0; k < crossings.rows.size(); ++k)
-    if (crossings.cell(k, "quantity").text == "parasitic rotation") at = crossings.cell(k, "at_Nm_per_rad").number;
+  const std::optional<std::size_t> crossing = crossingOf(crossings, "parasitic rotation");
+  ASSERT_TRUE(crossing.has_value());
+  const double at = crossings.cell(*crossing, "at_Nm_per_rad").number;
   ASSERT_TRUE(std::isfinite(at));
   EXPECT_NEAR(at, 3190.0, 30.0);  // the default suite's figure, to the grid's independence
   for (const double side : {0.995, 1.005}) {
@@ -66,12 +75,10 @@ TEST(HingeSweep, ANotchSweepCrossesTheHexapodsOwnRequirement) {
                             "  spacing: linear\n  payload: off\n  translation_mm: 6\n  rotation_deg: 0.6\n";
   const ResultSet r = parseScenario(study, kScenarios + "probe.yaml").job->run();
   const ResultTable& crossings = r.table("hinge_sweep_crossings");
-  double at = std::nan("");
-  for (std::size_t k = 0; k < crossings.rows.size(); ++k)
-    if (crossings.cell(k, "quantity").text == "parasitic rotation") {
-      at = crossings.cell(k, "at_mm").number;
-      EXPECT_EQ(crossings.cell(k, "requirement").number, 0.5);
-    }
+  const std::optional<std::size_t> crossing = crossingOf(crossings, "parasitic rotation");
+  ASSERT_TRUE(crossing.has_value());
+  const double at = crossings.cell(*crossing, "at_mm").number;
+  EXPECT_EQ(crossings.cell(*crossing, "requirement").number, 0.5);
   ASSERT_TRUE(std::isfinite(at));
   std::printf("parasitic rotation passes 0.5 arcsec at a throat of %.4f mm\n", at);
   for (const double side : {0.995, 1.005}) {
