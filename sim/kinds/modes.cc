@@ -370,7 +370,7 @@ class ModesJob : public ScenarioJob {
     const std::string title = conditionsTitle();
     Plot mass;
     mass.name = "modal_mass";
-    mass.title = title + ": effective modal mass of the first modes (every body moving with the base), over the mobile mass or inertia";
+    mass.title = title + ": effective modal mass (FE convention) over the mobile mass or inertia";
     mass.data = drawn.mass_data;
     // The six directions in the palette's order of distinguishable colours.
     constexpr int kAxisColour[6] = {0, 1, 2, 5, 3, 4};
@@ -485,8 +485,8 @@ class ModesJob : public ScenarioJob {
     Plot grid;
     grid.name = "mode_shapes";
     grid.title = conditionsTitle() + ": the first " + std::to_string(drawn) +
-                 " mode shapes (blue platform modes, vermillion the legs' own and coupled), grey at rest; each scaled to its drawn "
-                 "points' largest displacement, the ticks across housings and nuts show them turning about their legs";
+                 " mode shapes (blue platform modes, vermillion the legs' own and coupled), grey at rest\neach scaled to "
+                 "its drawn points' largest displacement; the ticks across housings and nuts show them turning";
     const int columns = drawn <= 4 ? drawn : drawn <= 9 ? 3 : 4, rows = (drawn + columns - 1) / columns;
     grid.width = 420 * columns;
     grid.height = 400 * rows + 60;
