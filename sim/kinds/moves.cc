@@ -23,6 +23,7 @@
 #include "sim/kinds/table3_moves.h"
 #include "sim/model/compensation.h"
 #include "sim/report/plot.h"
+#include "sim/report/record.h"
 
 namespace hexbench::sim {
 namespace {
@@ -89,13 +90,37 @@ class MovesJob : public ScenarioJob {
   ResultSet run() const override {
     ResultSet result;
     Solved solved;
+    // Each table's part of the summary (and the plot) is read from its cells as it is made; then a
+    // long table is kept as CSV lines, so that a pose table of ten thousand long-named moves is
+    // never held as cells in more than one table at a time.
+    const auto keep = [&](ResultTable t) {
+      if (t.rowCount() > kRecordRowLimit) t.keepAsCsv();
+      result.tables.push_back(std::move(t));
+    };
+    std::string moves_summary, compensated_summary, explained_summary;
     const std::vector<Variant> variants = chosenVariants();
-    for (const Variant v : variants) result.tables.push_back(table(v, result, v == Variant::kSpiral ? &solved : nullptr));
-    if (plan_.rigid) {
-      result.tables.push_back(explained(solved));
-      result.plots.push_back(plot(result.tables.back()));
+    for (const Variant v : variants) {
+      ResultTable t = table(v, result, v == Variant::kSpiral ? &solved : nullptr);
+      if (v == Variant::kCompensated) compensated_summary = compensatedSummary(t);
+      else if (v == variants.front()) moves_summary = movesSummary(t);
+      keep(std::move(t));
     }
-    result.summary = summary(result);
+    if (plan_.rigid) {
+      ResultTable t = explained(solved);
+      result.plots.push_back(plot(t));
+      explained_summary = explainedSummary(t);
+      keep(std::move(t));
+    }
+    // The hinges' design case, the same for every move: their safety factor at the stop.
+    std::string safety_summary;
+    if (const Requirement* safety = config_.requirements.find(Quantity::kHingeSafetyFactor, LoadCase::kWithPayload)) {
+      const double at_stop = safetyFactorAtStop(config_);
+      if (!safety->met(at_stop))
+        safety_summary = "the hinges' safety factor at the stop, " + formatNumber(at_stop, 3) + ", is below the requirement of " +
+                         formatNumber(safety->reported(), 3);
+    }
+    for (const std::string* part : {&moves_summary, &compensated_summary, &safety_summary, &explained_summary})
+      if (!part->empty()) result.summary += (result.summary.empty() ? "" : "; ") + *part;
     return result;
   }
 
@@ -425,10 +450,11 @@ class MovesJob : public ScenarioJob {
           // the line a failed solve's.
           char bound_text[32] = "\"-\"";
           if (std::isfinite(bound)) std::snprintf(bound_text, sizeof bound_text, "%.9g", bound);
-          char line[320];
-          std::snprintf(line, sizeof line, "%zu \"%s\" %.9g %.9g %s %d\n", i, label.c_str(), whole, std::min(home, whole),
-                        bound_text, std::isfinite(bound) ? (whole <= bound ? 1 : 0) : 2);
-          p.data += line;
+          // The label is as long as the move's name (a pose table's may be kilobytes): no fixed buffer.
+          char numbers[160];
+          std::snprintf(numbers, sizeof numbers, " %.9g %.9g %s %d\n", whole, std::min(home, whole), bound_text,
+                        std::isfinite(bound) ? (whole <= bound ? 1 : 0) : 2);
+          p.data += std::to_string(i) + " \"" + (bars ? label : std::string("-")) + "\"" + numbers;  // lines have no tics
         }
         p.data += "\n\n";
       }
@@ -538,77 +564,67 @@ class MovesJob : public ScenarioJob {
     return note + ".";
   }
 
-  std::string summary(const ResultSet& result) const {
-    const std::string first = tableName(chosenVariants().front());
-    const ResultTable& main = result.table(first);
+  // The summary's part of the moves (the first table of rigid commands, with or without the
+  // spiral correction): how many converged moves meet the requirements.
+  std::string movesSummary(const ResultTable& main) const {
     const std::size_t rows = main.rows.size();
-    std::string s;
-    if (plan_.rigid || plan_.without_spiral) {
-      int met = 0, converged = 0, declared = 0;
-      for (std::size_t r = 0; r < rows; ++r) {
-        if (main.status[r].rfind("not converged", 0) == 0) continue;
-        ++converged;
-        const std::string v = main.cell(r, "meets_requirements").text;
-        declared += v != kNoRequirement ? 1 : 0;
-        met += v == "yes" ? 1 : 0;
-      }
-      const std::string how = plan_.rigid ? " (with the passive-spiral correction)" : " (without the passive-spiral correction)";
-      if (converged == 0) s = "no move converged" + how;
-      else if (declared == 0) s = std::to_string(converged) + " of " + std::to_string(rows) + " moves converged" + how + "; " + kNoRequirement;
-      else s = std::to_string(met) + " of " + std::to_string(converged) + " converged moves meet this hexapod's requirements" + how;
+    int met = 0, converged = 0, declared = 0;
+    for (std::size_t r = 0; r < rows; ++r) {
+      if (main.status[r].rfind("not converged", 0) == 0) continue;
+      ++converged;
+      const std::string v = main.cell(r, "meets_requirements").text;
+      declared += v != kNoRequirement ? 1 : 0;
+      met += v == "yes" ? 1 : 0;
     }
-    if (plan_.compensated) {
-      // What compensation leaves: the largest residual over the compensated moves that converged.
-      const ResultTable& compensated = result.table(tableName(Variant::kCompensated));
-      double worst_um = 0.0, worst_arcsec = 0.0;
-      int done = 0;
-      for (std::size_t r = 0; r < compensated.rows.size(); ++r) {
-        if (compensated.status[r].rfind("not converged", 0) == 0) continue;
-        ++done;
-        for (int k = 0; k < 6; ++k) {
-          const std::string column = std::string("d") + kinematics::kPoseAxisNames[std::size_t(k)] +
-                                     std::string(units::poseAxisUnit(k).suffix);
-          double& worst = k < 3 ? worst_um : worst_arcsec;
-          worst = std::max(worst, std::abs(compensated.cell(r, column).number));
-        }
+    const std::string how = plan_.rigid ? " (with the passive-spiral correction)" : " (without the passive-spiral correction)";
+    if (converged == 0) return "no move converged" + how;
+    if (declared == 0) return std::to_string(converged) + " of " + std::to_string(rows) + " moves converged" + how + "; " + kNoRequirement;
+    return std::to_string(met) + " of " + std::to_string(converged) + " converged moves meet this hexapod's requirements" + how;
+  }
+
+  // What compensation leaves: the largest residual over the compensated moves that converged.
+  std::string compensatedSummary(const ResultTable& compensated) const {
+    double worst_um = 0.0, worst_arcsec = 0.0;
+    int done = 0;
+    for (std::size_t r = 0; r < compensated.rows.size(); ++r) {
+      if (compensated.status[r].rfind("not converged", 0) == 0) continue;
+      ++done;
+      for (int k = 0; k < 6; ++k) {
+        const std::string column = std::string("d") + kinematics::kPoseAxisNames[std::size_t(k)] +
+                                   std::string(units::poseAxisUnit(k).suffix);
+        double& worst = k < 3 ? worst_um : worst_arcsec;
+        worst = std::max(worst, std::abs(compensated.cell(r, column).number));
       }
-      const std::string total = std::to_string(compensated.rows.size());
-      // Over no converged move there is no largest residual: said so, not printed as 0.
-      char line[200];
-      if (done == 0)
-        std::snprintf(line, sizeof line, "compensated: none of %s converged", total.c_str());
-      else
-        std::snprintf(line, sizeof line, "compensated: %d of %s converged, largest residual %.2g um and %.2g arcsec", done,
-                      total.c_str(), worst_um, worst_arcsec);
-      s += (s.empty() ? "" : "; ") + std::string(line);
-      int met = 0, declared = 0;
-      for (std::size_t r = 0; r < compensated.rows.size(); ++r) {
-        const std::string v = compensated.cell(r, "meets_requirements").text;
-        met += v == "yes" ? 1 : 0;
-        declared += v == "yes" || v == "no" ? 1 : 0;
-      }
-      if (declared > 0) s += ", " + std::to_string(met) + " of " + std::to_string(declared) + " meet the requirements";
     }
-    // The hinges' design case, the same for every move: their safety factor at the stop.
-    if (const Requirement* safety = config_.requirements.find(Quantity::kHingeSafetyFactor, LoadCase::kWithPayload)) {
-      const double at_stop = safetyFactorAtStop(config_);
-      if (!safety->met(at_stop))
-        s += "; the hinges' safety factor at the stop, " + formatNumber(at_stop, 3) + ", is below the requirement of " +
-             formatNumber(safety->reported(), 3);
+    const std::string total = std::to_string(compensated.rows.size());
+    // Over no converged move there is no largest residual: said so, not printed as 0.
+    char line[200];
+    if (done == 0)
+      std::snprintf(line, sizeof line, "compensated: none of %s converged", total.c_str());
+    else
+      std::snprintf(line, sizeof line, "compensated: %d of %s converged, largest residual %.2g um and %.2g arcsec", done,
+                    total.c_str(), worst_um, worst_arcsec);
+    std::string s = line;
+    int met = 0, declared = 0;
+    for (std::size_t r = 0; r < compensated.rows.size(); ++r) {
+      const std::string v = compensated.cell(r, "meets_requirements").text;
+      met += v == "yes" ? 1 : 0;
+      declared += v == "yes" || v == "no" ? 1 : 0;
     }
-    if (plan_.rigid) {
-      const ResultTable& explained_table = result.table(plan_.prefix + "_explained");
-      int from_home = 0, declared = 0;
-      for (std::size_t r = 0; r < explained_table.rows.size(); ++r) {
-        const std::string v = explained_table.cell(r, "meets_from_sagged_home").text;
-        from_home += v == "yes" ? 1 : 0;
-        declared += v == "yes" || v == "no" ? 1 : 0;
-      }
-      if (declared > 0)
-        s += "; " + std::to_string(from_home) + " of " + std::to_string(explained_table.rows.size()) +
-             " meet them measured from the sagged home";
-    }
+    if (declared > 0) s += ", " + std::to_string(met) + " of " + std::to_string(declared) + " meet the requirements";
     return s;
+  }
+
+  // How many moves meet the requirements measured from the sagged home.
+  static std::string explainedSummary(const ResultTable& explained_table) {
+    int from_home = 0, declared = 0;
+    for (std::size_t r = 0; r < explained_table.rows.size(); ++r) {
+      const std::string v = explained_table.cell(r, "meets_from_sagged_home").text;
+      from_home += v == "yes" ? 1 : 0;
+      declared += v == "yes" || v == "no" ? 1 : 0;
+    }
+    if (declared == 0) return "";
+    return std::to_string(from_home) + " of " + std::to_string(explained_table.rows.size()) + " meet them measured from the sagged home";
   }
 
   HexapodConfig config_;

@@ -280,6 +280,7 @@ ScenarioPage scenarioPage(const std::string& scenario, const std::string& kind, 
     e.table.notes = t.notes;
     e.table.worst_by = t.worst_by;
     for (const std::size_t r : reportRows(t)) e.table.addRow(t.rows[r], t.status[r]);
+    for (std::size_t r = 0; r < t.excerpt_rows.size(); ++r) e.table.addRow(t.excerpt_rows[r], t.excerpt_status[r]);
     page.tables.push_back(std::move(e));
   }
   return page;

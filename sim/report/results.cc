@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cctype>
 #include <cstdio>
+#include <iterator>
 #include <stdexcept>
 
 namespace hexbench::sim {
@@ -39,12 +40,47 @@ void appendCsvLine(std::string& out, const std::vector<Cell>& cells, const std::
   out += csvText(status) + "\n";
 }
 
+// Appends a line to the last piece, or to a new one where it would not fit: no piece ever grows.
+void appendCsvPiece(std::vector<std::string>& pieces, const std::vector<Cell>& cells, const std::string& status) {
+  std::string line;
+  appendCsvLine(line, cells, status);
+  if (pieces.empty() || pieces.back().size() + line.size() > pieces.back().capacity()) {
+    pieces.emplace_back();
+    pieces.back().reserve(std::max(ResultTable::kCsvPiece, line.size()));
+  }
+  pieces.back() += line;
+}
+
 }  // namespace
 
 void ResultTable::addCsvRow(const std::vector<Cell>& cells, const std::string& row_status) {
-  appendCsvLine(csv_rows, cells, row_status);
+  appendCsvPiece(csv_rows, cells, row_status);
   ++csv_row_count;
   if (row_status != "ok") ++csv_not_ok;
+}
+
+void ResultTable::keepAsCsv() {
+  if (rows.empty()) return;
+  const std::vector<std::size_t> shown = reportRows(*this);
+  // Each row's cells are freed once its line is written, so that the cells and their lines are
+  // never all held at once. The rows come before any lines already kept, as writeCsv has them.
+  std::vector<std::string> lines;
+  std::size_t next = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (next < shown.size() && shown[next] == r) {
+      excerpt_rows.push_back(rows[r]);
+      excerpt_status.push_back(status[r]);
+      ++next;
+    }
+    appendCsvPiece(lines, rows[r], status[r]);
+    if (status[r] != "ok") ++csv_not_ok;
+    std::vector<Cell>().swap(rows[r]);
+  }
+  csv_row_count += rows.size();
+  lines.insert(lines.end(), std::make_move_iterator(csv_rows.begin()), std::make_move_iterator(csv_rows.end()));
+  csv_rows.swap(lines);
+  std::vector<std::vector<Cell>>().swap(rows);
+  std::vector<std::string>().swap(status);
 }
 
 void ResultTable::addRow(std::vector<Cell> cells, std::string row_status) {
@@ -79,7 +115,7 @@ void writeCsv(const ResultTable& table, const std::function<void(std::string_vie
     appendCsvLine(line, table.rows[r], table.status[r]);
     sink(line);
   }
-  if (!table.csv_rows.empty()) sink(table.csv_rows);
+  for (const std::string& piece : table.csv_rows) sink(piece);
 }
 
 std::string toCsv(const ResultTable& table) {

@@ -55,13 +55,25 @@ struct ResultTable {
 
   /// For a table too long to hold as cells (a grid of a million points): its rows already as CSV
   /// lines, without the header, each as toCsv would write it; `rows` and `status` then stay empty.
-  /// About a sixth of the memory of cells, and the same file.
-  std::string csv_rows = "";
+  /// About a sixth of the memory of cells, and the same file. The lines are kept in pieces of
+  /// about kCsvPiece bytes: one string grown by doubling would hold up to twice its length, and
+  /// three times while it is copied to grow.
+  std::vector<std::string> csv_rows = {};
+  static constexpr std::size_t kCsvPiece = 64 * 1024;
   std::size_t csv_row_count = 0, csv_not_ok = 0;
+  /// Of a table turned into CSV lines by keepAsCsv: the rows its report shows (reportRows' choice,
+  /// made while they were cells) and their status, in table order.
+  std::vector<std::vector<Cell>> excerpt_rows = {};
+  std::vector<std::string> excerpt_status = {};
 
   void addRow(std::vector<Cell> cells, std::string row_status = "ok");
   /// A row kept as its CSV line (csv_rows).
   void addCsvRow(const std::vector<Cell>& cells, const std::string& row_status = "ok");
+  /// Turns the rows into CSV lines (csv_rows), keeping those a report shows as the excerpt: the
+  /// same files and report from a fraction of the memory (a pose table's long move names are no
+  /// longer held in a cell per row). For a long table whose cells have been read; the rows are
+  /// gone afterwards. A no-op on a table already kept as CSV lines.
+  void keepAsCsv();
   /// Its rows, as cells or as CSV lines.
   std::size_t rowCount() const { return rows.size() + csv_row_count; }
   /// The index of the column named `column_name`. A name the table does not have is a bug in

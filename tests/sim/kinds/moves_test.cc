@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "common/config_error.h"
@@ -132,6 +133,29 @@ TEST_F(Moves, PosesFromACsvFileInAnyUnitOfTheirAxis) {
   EXPECT_EQ(moves[1]["name"], "line 5");  // a pose without a name is named by its line
   EXPECT_DOUBLE_EQ(moves[1]["gamma_deg"].get<double>(), 0.1);
   EXPECT_EQ(s.job->run().table("moves").rows.size(), 2u);
+}
+
+// A move's name may be as long as a CSV cell allows: the plot's data line keeps its numbers after
+// the whole name (a fixed line buffer once cut them off, and the plot was not drawn).
+TEST_F(Moves, ALongMoveNameKeepsThePlotsNumbers) {
+  const std::string name(1200, 'p');
+  write("long.csv", "name,x_um\n" + name + ",500\nshort,-500\n");
+  const ResultSet r = scenario("  csv: long.csv\n  payload: off\n  commands: [rigid]\n").job->run();
+  ASSERT_EQ(r.plots.size(), 1u);
+  std::size_t lines = 0;
+  std::istringstream data(r.plots[0].data);
+  for (std::string line; std::getline(data, line);) {
+    if (line.empty()) continue;
+    ++lines;
+    // index "label" whole home bound verdict: the verdict is the last field, 0, 1 or 2.
+    ASSERT_GE(line.size(), 2u);
+    EXPECT_TRUE(line.substr(line.size() - 2) == " 0" || line.substr(line.size() - 2) == " 1" || line.substr(line.size() - 2) == " 2")
+        << line.substr(0, 40);
+    if (line.rfind("0 ", 0) == 0) {
+      EXPECT_THAT(line, HasSubstr(name + " "));
+    }
+  }
+  EXPECT_EQ(lines, 4u);  // two moves, in two panels (um and arcsec) of the one load
 }
 
 TEST_F(Moves, ABadCsvIsSaidAtItsLineAndColumn) {

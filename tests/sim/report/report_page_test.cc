@@ -100,6 +100,57 @@ TEST(ReportPage, LongTablesAreSummarisedByTheirWorstRows) {
                                           "with the largest error_um. Every row is in long.csv."));
 }
 
+// A long table kept as CSV lines once its cells were read (keepAsCsv) writes the same CSV and the
+// same report and index section as the table kept as cells: its excerpt is the rows reportRows
+// chose, and its counts are the same.
+TEST(ReportPage, ALongTableKeptAsCsvLinesReportsTheSameAsItsCells) {
+  ResultTable t;
+  t.name = "long";
+  t.title = "Long";
+  t.columns = {{"name", 0}, {"error_um", 3}};
+  t.worst_by = "error_um";
+  const std::size_t n = kReportRowLimit + 50;
+  for (std::size_t k = 0; k < n; ++k)
+    t.addRow({Cell::of("move " + std::to_string(k)), Cell::of(k == 11 ? -50.0 : double(k % 30))}, k == 5 ? "not converged" : "ok");
+  ResultSet cells, lines;
+  cells.tables.push_back(t);
+  lines.tables.push_back(t);
+  lines.tables[0].keepAsCsv();
+  const ResultTable& kept = lines.tables[0];
+  EXPECT_TRUE(kept.rows.empty());
+  EXPECT_TRUE(kept.status.empty());
+  EXPECT_EQ(kept.rowCount(), n);
+  EXPECT_EQ(kept.csv_not_ok, 1u);
+  EXPECT_EQ(kept.excerpt_rows.size(), kReportWorstRows);
+  EXPECT_EQ(toCsv(kept), toCsv(t));
+  const ScenarioPage from_cells = scenarioPage("d", "k", "h", "", cells, {});
+  const ScenarioPage from_lines = scenarioPage("d", "k", "h", "", lines, {});
+  EXPECT_EQ(toMarkdown(from_lines), toMarkdown(from_cells));
+  EXPECT_THAT(toMarkdown(from_lines), HasSubstr("| move 11 |"));
+  RunInfo run{{"hexbench", "run"}, "/work", "results", "2026-12-21 00:00:00 UTC", {}, {}};
+  const auto row = [](const ScenarioPage& page) {
+    return IndexRow{"d", "d.yaml", "ok", 0, 1.0, "", std::make_shared<const ScenarioPage>(page)};
+  };
+  EXPECT_EQ(indexHtml(run, {row(from_lines)}), indexHtml(run, {row(from_cells)}));
+  // A second call changes nothing; lines added before the rows are turned keep their place after them.
+  lines.tables[0].keepAsCsv();
+  EXPECT_EQ(toCsv(lines.tables[0]), toCsv(t));
+  ResultTable mixed = t;
+  mixed.rows.resize(10);
+  mixed.status.resize(10);
+  ResultTable rest = t;
+  rest.rows.erase(rest.rows.begin(), rest.rows.begin() + 10);
+  rest.status.erase(rest.status.begin(), rest.status.begin() + 10);
+  rest.keepAsCsv();
+  mixed.csv_rows = rest.csv_rows;
+  mixed.csv_row_count = rest.csv_row_count;
+  mixed.csv_not_ok = rest.csv_not_ok;
+  mixed.keepAsCsv();
+  EXPECT_EQ(toCsv(mixed), toCsv(t));
+  EXPECT_EQ(mixed.rowCount(), n);
+  EXPECT_EQ(mixed.csv_not_ok, 1u);
+}
+
 // The index: escaped names and texts, one row per scenario with its anchor, the page of a
 // scenario that wrote one, the run's record; no script or resource from elsewhere.
 TEST(ReportPage, IndexHoldsARowPerScenarioAndEscapesEveryText) {
