@@ -13,7 +13,7 @@ PACKAGES=(cmake make g++ libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-d
           libbenchmark-dev libcli11-dev nlohmann-json3-dev gnuplot-nox)
 # The tests also start a one-node Slurm cluster (tests/slurm/cluster.sh) and open the run index in
 # a headless browser (tests/sim/app/index_browser_test.cc).
-TEST_PACKAGES=(slurm-wlm munge chromium)
+TEST_PACKAGES=(slurm-wlm munge chromium gmsh calculix-ccx)
 
 install_missing() {  # install_missing [extra packages...]
   local missing=()

@@ -37,7 +37,7 @@ std::string findProgram(const std::string& name) {
 }  // namespace
 
 ProgramResult runProgram(const std::vector<std::string>& argv, const std::string& working_directory, double timeout,
-                         int timeout_signal, double grace) {
+                         int timeout_signal, double grace, const std::vector<std::string>& environment) {
   ProgramResult result;
   if (argv.empty()) return result;
   int pipe_fds[2];
@@ -48,6 +48,20 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const std::string
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // The environment, built here for the same reason: this process's variables but those that
+  // `environment` sets, then those.
+  std::vector<std::string> variables;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string variable = *e;
+    const std::string name = variable.substr(0, variable.find('=') + 1);
+    const bool replaced = std::any_of(environment.begin(), environment.end(),
+                                      [&](const std::string& v) { return v.compare(0, name.size(), name) == 0; });
+    if (!replaced) variables.push_back(variable);
+  }
+  variables.insert(variables.end(), environment.begin(), environment.end());
+  std::vector<char*> envp;
+  for (std::string& v : variables) envp.push_back(v.data());
+  envp.push_back(nullptr);
   const int null_fd = open("/dev/null", O_RDONLY | O_CLOEXEC);
   const pid_t parent = getpid();
   const pid_t pid = program.empty() || null_fd < 0 ? -1 : fork();
@@ -62,7 +76,7 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const std::string
     // Signals this process ignores (SIGPIPE, SIGXFSZ) would stay ignored across exec.
     signal(SIGPIPE, SIG_DFL);
     signal(SIGXFSZ, SIG_DFL);
-    execve(program.c_str(), args.data(), environ);
+    execve(program.c_str(), args.data(), envp.data());
     _exit(127);
   }
   if (null_fd >= 0) close(null_fd);

@@ -23,7 +23,10 @@ struct ProgramResult {
 /// the current one), standard input from /dev/null, and waits for it. After `timeout` seconds it
 /// is sent `timeout_signal`; a program that handles that signal (SIGINT, SIGTERM) is then given
 /// up to `grace` seconds more to stop, with its output still read, before it is killed.
+/// `environment` adds variables ("NAME=value") to this process's own, replacing those of the
+/// same name (a solver's thread count).
 ProgramResult runProgram(const std::vector<std::string>& argv, const std::string& working_directory = "",
-                         double timeout = 120.0, int timeout_signal = SIGKILL, double grace = 30.0);
+                         double timeout = 120.0, int timeout_signal = SIGKILL, double grace = 30.0,
+                         const std::vector<std::string>& environment = {});
 
 }  // namespace hexbench

@@ -6,6 +6,9 @@ add_library(hexbench_hinge_model
   material.cc
   mechanical_stop.cc
   notch_design.cc
+  fea_files.cc
+  fea_hinge.cc
+  hinge_geometry.cc
   notch_flexure.cc
   pivot.cc)
 add_library(hexbench::hinge_model ALIAS hexbench_hinge_model)

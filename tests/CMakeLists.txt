@@ -33,9 +33,17 @@ hexbench_add_test(kinematics_test
 
 hexbench_add_test(hinge_model_test
   SOURCES
+    hinge_model/fea_files_test.cc
+    hinge_model/hinge_geometry_test.cc
     hinge_model/hinge_model_test.cc
     hinge_model/hinge_stiffness_test.cc
     hinge_model/notch_test.cc
+  LIBS hexbench::hinge_model GTest::gmock)
+
+# The hinge FEA runs gmsh and ccx (minutes of CPU): a program of its own, labelled fea.
+hexbench_add_test(fea_test
+  SOURCES
+    hinge_model/fea_hinge_test.cc
   LIBS hexbench::hinge_model GTest::gmock)
 
 add_subdirectory(sim)

@@ -4,11 +4,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <sys/wait.h>
 #include <thread>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 namespace hexbench {
 namespace {
@@ -31,6 +33,22 @@ TEST(Process, ExitStatusWorkingDirectoryAndAMissingProgram) {
   const ProgramResult missing = runProgram({"hexbench-no-such-program"});
   EXPECT_FALSE(missing.started);
   EXPECT_FALSE(missing.succeeded());
+}
+
+// Variables given to the program replace this process's of the same name and add new ones; the
+// rest of the environment reaches it as it is.
+TEST(Process, TheProgramGetsTheEnvironmentWithTheVariablesGiven) {
+  ::setenv("HEXBENCH_PROCESS_TEST_KEPT", "kept", 1);
+  ::setenv("HEXBENCH_PROCESS_TEST_REPLACED", "old", 1);
+  const ProgramResult r = runProgram({"env"}, "", 30.0, SIGKILL, 30.0,
+                                     {"HEXBENCH_PROCESS_TEST_REPLACED=new", "HEXBENCH_PROCESS_TEST_ADDED=a b"});
+  ASSERT_TRUE(r.succeeded()) << r.output;
+  EXPECT_NE(r.output.find("HEXBENCH_PROCESS_TEST_KEPT=kept\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("HEXBENCH_PROCESS_TEST_REPLACED=new\n"), std::string::npos);
+  EXPECT_EQ(r.output.find("HEXBENCH_PROCESS_TEST_REPLACED=old"), std::string::npos);
+  EXPECT_NE(r.output.find("HEXBENCH_PROCESS_TEST_ADDED=a b\n"), std::string::npos);
+  ::unsetenv("HEXBENCH_PROCESS_TEST_KEPT");
+  ::unsetenv("HEXBENCH_PROCESS_TEST_REPLACED");
 }
 
 TEST(Process, AProgramThatHangsIsKilledAtItsTimeout) {

@@ -1,0 +1,431 @@
+// Tests: tests/hinge_model/fea_files_test.cc (parsers on hand-written files, the deck's cards,
+//  the Jacobian check); tests/hinge_model/fea_hinge_test.cc runs gmsh and ccx.
+#include "hinge_model/fea_files.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include <Eigen/LU>
+
+#include "common/text.h"
+#include "common/units.h"
+
+namespace hexbench::hinge {
+namespace {
+
+// A number for gmsh's parser and CalculiX's cards: CalculiX reads at most 20 characters a field.
+std::string number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.13g", value);
+  return buffer;
+}
+
+constexpr int kArcElementsPerLevel = 6;
+
+[[noreturn]] void fail(const std::string& file, std::size_t line, const std::string& what) {
+  throw FeaFileError(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what);
+}
+
+// Shape-function derivatives of the 10-node tetrahedron (C3D10 order) at natural coordinates
+// (r, s, t), L0 = 1 − r − s − t; rows d/dr, d/ds, d/dt.
+Eigen::Matrix<double, 3, 10> quadraticTetDerivatives(double r, double s, double t) {
+  const double l0 = 1.0 - r - s - t;
+  Eigen::Matrix<double, 3, 10> d = Eigen::Matrix<double, 3, 10>::Zero();
+  // Corners: N0 = L0(2L0−1), N1 = r(2r−1), N2 = s(2s−1), N3 = t(2t−1).
+  for (int k = 0; k < 3; ++k) d(k, 0) = -(4.0 * l0 - 1.0);
+  d(0, 1) = 4.0 * r - 1.0;
+  d(1, 2) = 4.0 * s - 1.0;
+  d(2, 3) = 4.0 * t - 1.0;
+  // Mid-side: N4 = 4 L0 r (0-1), N5 = 4 r s (1-2), N6 = 4 s L0 (2-0), N7 = 4 L0 t (0-3),
+  // N8 = 4 r t (1-3), N9 = 4 s t (2-3).
+  d(0, 4) = 4.0 * (l0 - r);
+  d(1, 4) = -4.0 * r;
+  d(2, 4) = -4.0 * r;
+  d(0, 5) = 4.0 * s;
+  d(1, 5) = 4.0 * r;
+  d(0, 6) = -4.0 * s;
+  d(1, 6) = 4.0 * (l0 - s);
+  d(2, 6) = -4.0 * s;
+  d(0, 7) = -4.0 * t;
+  d(1, 7) = -4.0 * t;
+  d(2, 7) = 4.0 * (l0 - t);
+  d(0, 8) = 4.0 * t;
+  d(2, 8) = 4.0 * r;
+  d(1, 9) = 4.0 * t;
+  d(2, 9) = 4.0 * s;
+  return d;
+}
+
+}  // namespace
+
+double throatElementSize(const HingeGeometry& g, const MeshLevel& mesh) { return g.throat / mesh.level; }
+
+double maxElementSize(const HingeGeometry& g, const MeshLevel& mesh) {
+  if (mesh.max_size > 0.0) return mesh.max_size;
+  const double smaller = g.twoAxis() ? g.thickness : std::min(g.width, g.thickness);
+  return std::max(smaller / 3.0, throatElementSize(g, mesh));
+}
+
+std::string gmshScript(const HingeGeometry& g, const MeshLevel& mesh, int optimize_high_order) {
+  validate(g);
+  const double L = g.length(), R = g.radius, t = g.throat;
+  const double offset = 0.5 * t + R;  // the notch cylinders' axes from the part's axis
+  std::ostringstream s;
+  s << "// hexbench: a " << g.kindName() << " hinge, level " << mesh.level << "\n"
+    << "SetFactory(\"OpenCASCADE\");\n"
+    << "General.NumThreads = 1;\n"
+    << "L = " << number(L) << ";\n";
+  // The cutters reach past the blank on both sides, so that no face of theirs lies on one of its.
+  double reach = 0.0;
+  if (g.kind == HingeGeometry::Kind::kSingleNotch) {
+    s << "Box(1) = {" << number(-0.5 * g.width) << ", " << number(-0.5 * g.thickness) << ", " << number(-0.5 * L) << ", "
+      << number(g.width) << ", " << number(g.thickness) << ", " << number(L) << "};\n";
+    reach = g.width + 2.0 * R;
+  } else if (g.kind == HingeGeometry::Kind::kTwoAxisSquare) {
+    s << "Box(1) = {" << number(-0.5 * g.thickness) << ", " << number(-0.5 * g.thickness) << ", " << number(-0.5 * L) << ", "
+      << number(g.thickness) << ", " << number(g.thickness) << ", " << number(L) << "};\n";
+    reach = g.thickness + 2.0 * R;
+  } else {
+    s << "Cylinder(1) = {0, 0, " << number(-0.5 * L) << ", 0, 0, " << number(L) << ", " << number(0.5 * g.thickness) << "};\n";
+    reach = g.thickness + 2.0 * R;
+  }
+  const std::vector<double> centres = g.notchCentres();
+  int tag = 2;
+  for (std::size_t k = 0; k < centres.size(); ++k) {
+    const double z = centres[k];
+    for (const double side : {1.0, -1.0}) {
+      // The first notch's cylinders run along x (it bends about x), the second's along y.
+      if (k == 0)
+        s << "Cylinder(" << tag++ << ") = {" << number(-0.5 * reach) << ", " << number(side * offset) << ", " << number(z) << ", "
+          << number(reach) << ", 0, 0, " << number(R) << "};\n";
+      else
+        s << "Cylinder(" << tag++ << ") = {" << number(side * offset) << ", " << number(-0.5 * reach) << ", " << number(z)
+          << ", 0, " << number(reach) << ", 0, " << number(R) << "};\n";
+    }
+  }
+  s << "v() = BooleanDifference{ Volume{1}; Delete; }{ Volume{2:" << tag - 1 << "}; Delete; };\n"
+    << "If (#v() != 1)\n  Error(\"hexbench: the cut left %g volumes, not one\", #v());\n  Exit;\nEndIf\n"
+    << "eps = " << number(0.01 * g.land) << ";\n"  // well over OpenCASCADE's bounding-box tolerance
+    << "big = " << number(2.0 * reach) << ";\n"
+    << "fix() = Surface In BoundingBox{-big, -big, -L/2 - eps, big, big, -L/2 + eps};\n"
+    << "tie() = Surface In BoundingBox{-big, -big, L/2 - eps, big, big, L/2 + eps};\n"
+    << "If (#fix() < 1 || #tie() < 1)\n  Error(\"hexbench: no end face found\");\n  Exit;\nEndIf\n"
+    << "Physical Surface(\"FIX\", 1) = {fix()};\n"
+    << "Physical Surface(\"TIE\", 2) = {tie()};\n"
+    << "Physical Volume(\"SOLID\", 3) = {v()};\n";
+  // The size: the local thickness over the level, between t/level (> 0) and the largest size.
+  std::string thickness;
+  for (const double z : centres) {
+    const std::string u = "(z - (" + number(z) + "))";
+    const std::string one = number(t + 2.0 * R) + " - 2 * Sqrt(Max(0, " + number(R * R) + " - " + u + " * " + u + "))";
+    thickness = thickness.empty() ? one : "Min(" + thickness + ", " + one + ")";
+  }
+  s << "Field[1] = MathEval;\n"
+    << "Field[1].F = \"Max(" << number(throatElementSize(g, mesh)) << ", Min(" << number(maxElementSize(g, mesh)) << ", ("
+    << thickness << ") / " << mesh.level << "))\";\n"
+    << "Background Field = 1;\n"
+    << "Mesh.MeshSizeExtendFromBoundary = 0;\n"
+    << "Mesh.MeshSizeFromPoints = 0;\n"
+    // The notch arcs in 6·level elements around the circle: coarser arcs curve into inverted
+    // elements (the default notch at level 2 without it), and the whole mesh refines with the level.
+    << "Mesh.MeshSizeFromCurvature = " << kArcElementsPerLevel * mesh.level << ";\n"
+    << "Mesh.ElementOrder = 2;\n"
+    << "Mesh.HighOrderOptimize = " << optimize_high_order << ";\n"
+    << "Mesh.Optimize = 1;\n"
+    << "Mesh.RandomSeed = 1;\n";
+  return s.str();
+}
+
+// The size field of gmshScript at height z: the thinnest notch's thickness over the level, between
+// t/level and the largest size.
+double sizeAt(const HingeGeometry& g, const MeshLevel& mesh, double z) {
+  double thickness = g.throat + 2.0 * g.radius;
+  for (const double zc : g.notchCentres()) {
+    const double u = z - zc;
+    thickness = std::min(thickness, g.throat + 2.0 * g.radius - 2.0 * std::sqrt(std::max(0.0, g.radius * g.radius - u * u)));
+  }
+  double size = std::clamp(thickness / mesh.level, throatElementSize(g, mesh), maxElementSize(g, mesh));
+  for (const double zc : g.notchCentres())
+    if (std::abs(z - zc) <= g.radius) size = std::min(size, 2.0 * units::kPi * g.radius / (kArcElementsPerLevel * mesh.level));
+  return size;
+}
+
+double estimatedNodes(const HingeGeometry& g, const MeshLevel& mesh) {
+  validate(g);
+  // Measured on gmsh 4.8.4 meshes of single notches and two-axis rods at levels 2 to 6 (see
+  // tests/hinge_model/fea_hinge_test.cc, which prints the ratio): about 4.6 tetrahedra per s³ of
+  // volume and 1.6 nodes per second-order tetrahedron; within 30 % of the count gmsh makes.
+  constexpr double kTetrahedraPerCube = 4.6, kNodesPerTetrahedron = 1.6;
+  const int slices = 4000;
+  const double L = g.length(), dz = L / slices;
+  double count = 0.0;
+  for (int k = 0; k < slices; ++k) {
+    const double z = -0.5 * L + (k + 0.5) * dz;
+    count += hingeSection(g, z).area / std::pow(sizeAt(g, mesh, z), 3) * dz;
+  }
+  return kTetrahedraPerCube * kNodesPerTetrahedron * count;
+}
+
+int FeaMesh::largestNodeId() const { return node_ids.empty() ? 0 : *std::max_element(node_ids.begin(), node_ids.end()); }
+
+FeaMesh readGmshMesh(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  std::string line;
+  std::size_t line_number = 0;
+  const auto next = [&]() {
+    if (!std::getline(in, line)) fail(file, line_number, "ends early");
+    ++line_number;
+    return line;
+  };
+  FeaMesh mesh;
+  std::vector<std::pair<std::string, int>> physical;  // name, tag
+  bool format = false, nodes = false, elements = false;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line == "$MeshFormat") {
+      std::istringstream f(next());
+      double version = 0.0;
+      int binary = -1;
+      f >> version >> binary;
+      if (!(version >= 2.0 && version < 3.0) || binary != 0) fail(file, line_number, "not an ASCII MSH 2 file: " + line);
+      format = true;
+    } else if (line == "$PhysicalNames") {
+      const long count = std::strtol(next().c_str(), nullptr, 10);
+      for (long k = 0; k < count; ++k) {
+        std::istringstream f(next());
+        int dimension = 0, tag = 0;
+        std::string name;
+        if (!(f >> dimension >> tag >> name)) fail(file, line_number, "a physical name that does not read: " + line);
+        if (name.size() >= 2 && name.front() == '"' && name.back() == '"') name = name.substr(1, name.size() - 2);
+        physical.emplace_back(name, tag);
+      }
+    } else if (line == "$Nodes") {
+      const long count = std::strtol(next().c_str(), nullptr, 10);
+      if (count <= 0) fail(file, line_number, "no nodes");
+      mesh.node_ids.reserve(std::size_t(count));
+      mesh.positions.reserve(std::size_t(count));
+      for (long k = 0; k < count; ++k) {
+        std::istringstream f(next());
+        int id = 0;
+        double x = 0.0, y = 0.0, z = 0.0;
+        if (!(f >> id >> x >> y >> z) || id <= 0 || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+          fail(file, line_number, "a node that does not read: " + line);
+        mesh.node_ids.push_back(id);
+        mesh.positions.emplace_back(x, y, z);
+      }
+      nodes = true;
+    } else if (line == "$Elements") {
+      const auto tagOf = [&](const char* name) {
+        for (const auto& [n, tag] : physical)
+          if (n == name) return tag;
+        fail(file, line_number, std::string("no physical group ") + name);
+      };
+      const int fix_tag = tagOf("FIX"), tie_tag = tagOf("TIE");
+      const long count = std::strtol(next().c_str(), nullptr, 10);
+      for (long k = 0; k < count; ++k) {
+        std::istringstream f(next());
+        int id = 0, type = 0, tags = 0;
+        if (!(f >> id >> type >> tags) || tags < 1) fail(file, line_number, "an element that does not read: " + line);
+        int group = 0;
+        for (int j = 0; j < tags; ++j) {
+          int value = 0;
+          f >> value;
+          if (j == 0) group = value;
+        }
+        const int count_nodes = type == 11 ? 10 : type == 9 ? 6 : 0;
+        if (count_nodes == 0) continue;  // points, lines, first-order elements: not the model's
+        std::array<int, 10> n{};
+        for (int j = 0; j < count_nodes; ++j)
+          if (!(f >> n[std::size_t(j)]) || n[std::size_t(j)] <= 0) fail(file, line_number, "an element's node that does not read: " + line);
+        if (type == 11) {
+          std::swap(n[8], n[9]);  // gmsh's edges (2,3) and (1,3) are C3D10's (1,3) and (2,3)
+          mesh.tetrahedra.push_back(n);
+        } else if (group == fix_tag || group == tie_tag) {
+          std::vector<int>& set = group == fix_tag ? mesh.fixed : mesh.tied;
+          set.insert(set.end(), n.begin(), n.begin() + 6);
+        }
+      }
+      elements = true;
+    }
+  }
+  if (!format || !nodes || !elements) fail(file, 0, "no $MeshFormat, $Nodes or $Elements section");
+  if (mesh.tetrahedra.empty()) fail(file, 0, "no second-order tetrahedra (type 11)");
+  for (std::vector<int>* set : {&mesh.fixed, &mesh.tied}) {
+    std::sort(set->begin(), set->end());
+    set->erase(std::unique(set->begin(), set->end()), set->end());
+  }
+  if (mesh.fixed.empty() || mesh.tied.empty()) fail(file, 0, "no nodes on the end face FIX or TIE");
+  return mesh;
+}
+
+namespace {
+
+// Node id to index into the mesh's positions; −1 for an id it lacks.
+std::vector<int> nodeIndex(const FeaMesh& mesh) {
+  std::vector<int> index(std::size_t(mesh.largestNodeId()) + 1, -1);
+  for (std::size_t k = 0; k < mesh.node_ids.size(); ++k) index[std::size_t(mesh.node_ids[k])] = int(k);
+  return index;
+}
+
+// The ten nodes' positions of element e as rows; false when one of them is not in the mesh.
+bool elementNodes(const FeaMesh& mesh, const std::vector<int>& index, std::size_t e, Eigen::Matrix<double, 10, 3>& x) {
+  for (int j = 0; j < 10; ++j) {
+    const int id = mesh.tetrahedra[e][std::size_t(j)];
+    if (id <= 0 || id >= int(index.size()) || index[std::size_t(id)] < 0) return false;
+    x.row(j) = mesh.positions[std::size_t(index[std::size_t(id)])].transpose();
+  }
+  return true;
+}
+
+}  // namespace
+
+double meshVolume(const FeaMesh& mesh) {
+  // Keast's five points: the centroid with weight −4/5, and (1/2, 1/6, 1/6) and its permutations
+  // (with the fourth barycentric coordinate) with 9/20 each, times the reference volume 1/6.
+  static const std::array<std::array<double, 4>, 5> rule{
+      {{0.25, 0.25, 0.25, -0.8}, {0.5, 1.0 / 6, 1.0 / 6, 0.45}, {1.0 / 6, 0.5, 1.0 / 6, 0.45}, {1.0 / 6, 1.0 / 6, 0.5, 0.45},
+       {1.0 / 6, 1.0 / 6, 1.0 / 6, 0.45}}};
+  static const std::array<Eigen::Matrix<double, 3, 10>, 5> derivatives = [] {
+    std::array<Eigen::Matrix<double, 3, 10>, 5> d;
+    for (std::size_t p = 0; p < rule.size(); ++p) d[p] = quadraticTetDerivatives(rule[p][0], rule[p][1], rule[p][2]);
+    return d;
+  }();
+  const std::vector<int> index = nodeIndex(mesh);
+  double volume = 0.0;
+  Eigen::Matrix<double, 10, 3> x;
+  for (std::size_t e = 0; e < mesh.tetrahedra.size(); ++e) {
+    if (!elementNodes(mesh, index, e, x)) continue;
+    for (std::size_t p = 0; p < rule.size(); ++p) volume += rule[p][3] / 6.0 * (derivatives[p] * x).determinant();
+  }
+  return volume;
+}
+
+std::vector<std::size_t> invertedTetrahedra(const FeaMesh& mesh) {
+  const std::vector<int> index = nodeIndex(mesh);
+  static const std::array<std::array<double, 3>, 5> points{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.25, 0.25, 0.25}}};
+  static const std::array<Eigen::Matrix<double, 3, 10>, 5> derivatives = [] {
+    std::array<Eigen::Matrix<double, 3, 10>, 5> d;
+    for (std::size_t p = 0; p < points.size(); ++p) d[p] = quadraticTetDerivatives(points[p][0], points[p][1], points[p][2]);
+    return d;
+  }();
+  std::vector<std::size_t> inverted;
+  for (std::size_t e = 0; e < mesh.tetrahedra.size(); ++e) {
+    Eigen::Matrix<double, 10, 3> x;
+    bool bad = !elementNodes(mesh, index, e, x);
+    for (std::size_t p = 0; p < derivatives.size() && !bad; ++p) bad = !((derivatives[p] * x).determinant() > 0.0);
+    if (bad) inverted.push_back(e);
+  }
+  return inverted;
+}
+
+ReferenceNodes referenceNodes(const FeaMesh& mesh) {
+  const int last = mesh.largestNodeId();
+  return {last + 1, last + 2};
+}
+
+std::string calculixDeck(const FeaMesh& mesh, const Material& m, const std::vector<int>& steps) {
+  const ReferenceNodes refs = referenceNodes(mesh);
+  std::string deck = "** hexbench: a hinge's compliance at its centre, one unit load per step\n*NODE, NSET=NALL\n";
+  deck.reserve(mesh.positions.size() * 64 + mesh.tetrahedra.size() * 80);
+  for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
+    const Eigen::Vector3d& p = mesh.positions[k];
+    deck += std::to_string(mesh.node_ids[k]) + ", " + number(p.x()) + ", " + number(p.y()) + ", " + number(p.z()) + "\n";
+  }
+  deck += "*NODE, NSET=REFS\n" + std::to_string(refs.reference) + ", 0, 0, 0\n" + std::to_string(refs.rotation) + ", 0, 0, 0\n";
+  deck += "*ELEMENT, TYPE=C3D10, ELSET=EALL\n";
+  for (std::size_t e = 0; e < mesh.tetrahedra.size(); ++e) {
+    deck += std::to_string(e + 1);
+    for (const int n : mesh.tetrahedra[e]) deck += ", " + std::to_string(n);
+    deck += "\n";
+  }
+  const auto set = [&](const char* name, const std::vector<int>& ids) {
+    deck += std::string("*NSET, NSET=") + name + "\n";
+    for (std::size_t k = 0; k < ids.size(); ++k) deck += std::to_string(ids[k]) + (k % 8 == 7 || k + 1 == ids.size() ? ",\n" : ", ");
+  };
+  set("FIX", mesh.fixed);
+  set("TIE", mesh.tied);
+  deck += "*MATERIAL, NAME=HINGE\n*ELASTIC\n" + number(m.youngs_modulus) + ", " + number(m.poisson_ratio) + "\n" +
+          "*SOLID SECTION, ELSET=EALL, MATERIAL=HINGE\n" + "*RIGID BODY, NSET=TIE, REF NODE=" + std::to_string(refs.reference) +
+          ", ROT NODE=" + std::to_string(refs.rotation) + "\n*BOUNDARY\nFIX, 1, 3\n";
+  for (const int step : steps) {
+    // Moments on the rotation node's translations, forces on the reference node's.
+    const int node = step < 3 ? refs.rotation : refs.reference;
+    deck += "*STEP\n*STATIC\n*CLOAD, OP=NEW\n" + std::to_string(node) + ", " + std::to_string(step % 3 + 1) +
+            ", 1.0\n*NODE PRINT, NSET=REFS\nU\n*EL FILE\nS\n*END STEP\n";
+  }
+  return deck;
+}
+
+std::vector<Eigen::Matrix<double, 6, 1>> readCalculixDisplacements(const std::string& text, const ReferenceNodes& nodes,
+                                                                   const std::string& file) {
+  std::vector<Eigen::Matrix<double, 6, 1>> steps;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.find("displacements (vx,vy,vz) for set REFS") == std::string::npos) continue;
+    Eigen::Matrix<double, 6, 1> column = Eigen::Matrix<double, 6, 1>::Constant(std::nan(""));
+    int found = 0;
+    while (found < 2 && std::getline(in, line)) {
+      ++line_number;
+      std::istringstream f(line);
+      int id = 0;
+      double v[3];
+      if (!(f >> id)) continue;  // the blank line after the heading
+      if (!(f >> v[0] >> v[1] >> v[2])) fail(file, line_number, "a displacement that does not read: " + line);
+      const int offset = id == nodes.rotation ? 0 : id == nodes.reference ? 3 : -1;
+      if (offset < 0) fail(file, line_number, "a node not of the tie: " + line);
+      for (int k = 0; k < 3; ++k) column(offset + k) = v[k];
+      ++found;
+    }
+    if (found < 2 || !column.allFinite()) fail(file, line_number, "a displacement block without both reference nodes");
+    steps.push_back(column);
+  }
+  return steps;
+}
+
+std::vector<PeakStress> readCalculixPeakStresses(const std::string& text, const std::function<bool(int)>& counted,
+                                                 const std::string& file) {
+  std::vector<PeakStress> steps;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t line_number = 0;
+  bool in_stress = false;
+  const auto field = [&](std::size_t at, std::size_t width) {
+    if (line.size() < at + width) fail(file, line_number, "a stress record shorter than its fields: " + line);
+    const std::string piece = line.substr(at, width);
+    char* end = nullptr;
+    const double value = std::strtod(piece.c_str(), &end);
+    if (end == piece.c_str() || !std::isfinite(value)) fail(file, line_number, "a stress that does not read: " + line);
+    return value;
+  };
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.rfind(" -4  STRESS", 0) == 0) {
+      in_stress = true;
+      steps.push_back({});
+      continue;
+    }
+    if (!in_stress) continue;
+    if (line.rfind(" -3", 0) == 0) {
+      in_stress = false;
+      continue;
+    }
+    if (line.rfind(" -1", 0) != 0) continue;  // the -5 component headers
+    // -1, the node (I10), then SXX SYY SZZ SXY SYZ SZX (6E12.5).
+    const int node = int(field(3, 10));
+    if (!counted(node)) continue;
+    double s[6];
+    for (std::size_t k = 0; k < 6; ++k) s[k] = field(13 + 12 * k, 12);
+    const double von_mises = std::sqrt(0.5 * ((s[0] - s[1]) * (s[0] - s[1]) + (s[1] - s[2]) * (s[1] - s[2]) + (s[2] - s[0]) * (s[2] - s[0])) +
+                                       3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+    if (von_mises > steps.back().von_mises) steps.back() = {von_mises, node};
+  }
+  return steps;
+}
+
+}  // namespace hexbench::hinge

@@ -1,0 +1,110 @@
+// The files of the hinge's finite-element analysis: the gmsh geometry script hexbench writes, the
+// mesh gmsh writes back (MSH 2.2, ASCII), the CalculiX input deck, and what ccx writes (the .dat
+// displacement blocks, the .frd nodal stresses). Small parsers of our own: gmsh and CalculiX are
+// GPL programs, run apart (fea_hinge.h) and never linked.
+//
+// The model (docs/physics.md, "Hinges from their geometry"): second-order tetrahedra (C3D10),
+// the end face at z = −length/2 clamped, the face at +length/2 tied by *RIGID BODY to a reference
+// node at the hinge centre O (its translations) and a rotation node (whose translations are the
+// rotations), and six load steps: a unit moment about x, y, z, then a unit force along x, y, z, at
+// O. Each step's displacements of the two nodes are one column of the compliance, in
+// hinge_stiffness.h's order [θx, θy, θz, ux, uy, uz].
+#pragma once
+
+#include <array>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hinge_model/hinge_geometry.h"
+#include "hinge_model/material.h"
+
+namespace hexbench::hinge {
+
+/// What a file of the pipeline says that cannot be read as what it should be: the file, and
+/// where and what in it.
+class FeaFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// How fine the mesh is: `level` second-order elements through the throat's thickness, the size
+/// growing with the local thickness (thickness / level) up to `max_size` away from the notches.
+struct MeshLevel {
+  int level = 3;
+  double max_size = 0.0;  // m; 0: a third of the blank's smaller side
+};
+/// The element size at the throat, t / level, and the largest one.
+double throatElementSize(const HingeGeometry& geometry, const MeshLevel& mesh);
+double maxElementSize(const HingeGeometry& geometry, const MeshLevel& mesh);
+
+/// The gmsh script (.geo, OpenCASCADE kernel) of the part: blank minus the notch cylinders, the
+/// physical surfaces FIX (z = −length/2) and TIE (z = +length/2), the volume SOLID, and a size
+/// field of the local thickness over `level`, never below t/level (so never zero: gmsh would loop
+/// on a zero size). When the cut does not leave one volume it stops with an error
+/// "hexbench: …" (gmsh 4.8's Exit takes no status; Error makes it exit 1). Single-threaded
+/// (General.NumThreads = 1: with more, gmsh's mesh differs from run to run). `optimize_high_order`
+/// sets Mesh.HighOrderOptimize, the fallback for curved elements that invert.
+std::string gmshScript(const HingeGeometry& geometry, const MeshLevel& mesh, int optimize_high_order = 0);
+
+/// An estimate of the second-order mesh's node count from the size field: ∫ A(z)/s(z)³ dz over
+/// the part, the tetrahedra per unit volume of a mesh of size s, and the nodes per tetrahedron of
+/// a quadratic mesh (the two constants measured on gmsh 4.8 meshes of these parts: fea_hinge.cc).
+double estimatedNodes(const HingeGeometry& geometry, const MeshLevel& mesh);
+
+struct FeaMesh {
+  std::vector<int> node_ids;                 // as gmsh numbered them
+  std::vector<Eigen::Vector3d> positions;    // m, of node_ids[k]
+  std::vector<std::array<int, 10>> tetrahedra;  // node ids in CalculiX's C3D10 order
+  std::vector<int> fixed, tied;              // node ids on FIX and TIE, sorted, unique
+  int largestNodeId() const;
+};
+
+/// Reads gmsh's MSH 2.2 ASCII file: its nodes, its 10-node tetrahedra (type 11, reordered to
+/// C3D10: gmsh's last two mid-side nodes swapped) and the nodes of the 6-node triangles (type 9)
+/// of the physical surfaces FIX and TIE. Other elements are left out (gmsh's own surface
+/// elements would be taken as plane-stress elements by ccx). Throws FeaFileError.
+FeaMesh readGmshMesh(const std::string& text, const std::string& file_name);
+
+/// The tetrahedra whose Jacobian is not positive at one of their four corners or centroid (a
+/// curved element turned inside out), as indices into mesh.tetrahedra.
+std::vector<std::size_t> invertedTetrahedra(const FeaMesh& mesh);
+
+/// The mesh's volume with its curved elements, m³ (Keast's degree-3 rule on each element's
+/// Jacobian, exact for second-order tetrahedra). Nodes the elements name but the mesh lacks count
+/// as nothing (invertedTetrahedra reports those elements).
+double meshVolume(const FeaMesh& mesh);
+
+/// The reference node (O's translations) and the rotation node of the tie: the two ids after the
+/// mesh's largest.
+struct ReferenceNodes {
+  int reference = 0, rotation = 0;
+};
+ReferenceNodes referenceNodes(const FeaMesh& mesh);
+
+/// The CalculiX input deck: the mesh, the material (linear elastic), the clamp, the tie to the
+/// reference nodes at O, and the six unit load steps (each replacing the last: OP=NEW), each
+/// printing the two nodes' displacements to the .dat and the nodal stresses to the .frd.
+/// `steps` lists the load cases (0–5, the coordinates) this deck runs, in order.
+std::string calculixDeck(const FeaMesh& mesh, const Material& material, const std::vector<int>& steps);
+
+/// The .dat's "displacements (vx,vy,vz) for set REFS" blocks: per step, the rotation node's and
+/// the reference node's displacements, [θx, θy, θz, ux, uy, uz]. Throws FeaFileError for a block
+/// that lacks a node or a number that does not read.
+std::vector<Eigen::Matrix<double, 6, 1>> readCalculixDisplacements(const std::string& text, const ReferenceNodes& nodes,
+                                                                   const std::string& file_name);
+
+/// The .frd's nodal stress blocks (-4 STRESS, fixed-width records -1 I10 6E12.5): per step, the
+/// largest von Mises stress over the nodes `counted` accepts (the notches: the clamp's corners
+/// carry a singular stress no part has), Pa, and the node where it is. Throws FeaFileError.
+struct PeakStress {
+  double von_mises = 0.0;
+  int node = 0;
+};
+std::vector<PeakStress> readCalculixPeakStresses(const std::string& text, const std::function<bool(int node)>& counted,
+                                                 const std::string& file_name);
+
+}  // namespace hexbench::hinge

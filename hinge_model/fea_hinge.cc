@@ -1,0 +1,455 @@
+// Tests: tests/hinge_model/fea_hinge_test.cc (runs gmsh and ccx; skipped, saying so, where they
+//  are not installed).
+#include "hinge_model/fea_hinge.h"
+
+#include <stdlib.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "common/files.h"
+#include "common/parallel.h"
+#include "common/process.h"
+#include "common/sha256.h"
+#include "common/text.h"
+#include "common/units.h"
+
+namespace hexbench::hinge {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Bumped whenever the model the files describe changes (mesh, deck, checks), so that no cached
+// result of an older pipeline is read as this one's.
+constexpr int kPipelineVersion = 1;
+constexpr const char* kPackages = "Debian's gmsh and calculix-ccx packages (apt-get install gmsh calculix-ccx)";
+
+// A folder of our own under the system's temporary folder (or `under`), removed with all it holds
+// when done: nothing else is ever deleted.
+class TemporaryFolder {
+ public:
+  explicit TemporaryFolder(const std::string& under) {
+    const fs::path root = under.empty() ? fs::temp_directory_path() : fs::path(under);
+    std::string name = (root / "hexbench-fea-XXXXXX").string();
+    if (mkdtemp(name.data()) == nullptr) throw FeaFailed("cannot make a temporary folder in " + root.string(), "");
+    path_ = name;
+  }
+  ~TemporaryFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// The last lines of a program's output, for a failure's message.
+std::string tail(const std::string& output, std::size_t lines = 15) {
+  std::size_t at = output.size();
+  for (std::size_t k = 0; k <= lines && at > 0; ++k) {
+    const std::size_t previous = output.rfind('\n', at - 1);
+    if (previous == std::string::npos) return output;
+    at = previous;
+  }
+  return output.substr(at + 1);
+}
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+std::string readOrFail(const fs::path& path, const std::string& log) {
+  const std::optional<std::string> text = readFile(path.string());
+  if (!text) throw FeaFailed("the solver wrote no " + path.filename().string(), tail(log));
+  return *text;
+}
+
+// The mesh fills the part: its volume is within 1 % of the beam model's ∫A dz (measured within
+// 0.05 % on the default notch at levels 2 to 4). A mesh with a missing piece or a doubled one is
+// far outside.
+void checkVolume(const HingeGeometry& g, const FeaMesh& mesh, const std::string& log) {
+  const double ratio = meshVolume(mesh) / partVolume(g);
+  if (!(std::abs(ratio - 1.0) < 0.01))
+    throw FeaFailed("the mesh's volume is " + formatNumber(ratio, 4) + " times the part's: gmsh did not mesh the part as drawn",
+                    tail(log));
+}
+
+// Meshes the part in `folder`: gmsh, then the Jacobian check; where curved elements invert, gmsh
+// again with its high-order optimisation (fast curving, then the elastic one).
+FeaMesh meshPart(const HingeGeometry& g, const MeshLevel& level, const FeaSettings& settings, const fs::path& folder,
+                 int& reoptimised) {
+  const std::vector<int> optimisations{0, 4, 2};
+  std::size_t inverted = 0;
+  for (std::size_t attempt = 0; attempt < optimisations.size(); ++attempt) {
+    writeFileAtomically((folder / "hinge.geo").string(), gmshScript(g, level, optimisations[attempt]));
+    const ProgramResult r = runProgram({"gmsh", "hinge.geo", "-3", "-nt", "1", "-format", "msh2", "-o", "hinge.msh"},
+                                       folder.string(), settings.mesh_timeout);
+    if (!r.started) throw FeaUnavailable(std::string("gmsh could not be started: install ") + kPackages);
+    if (r.timed_out)
+      throw FeaFailed("gmsh ran past its timeout of " + formatNumber(settings.mesh_timeout) + " s meshing the " + g.kindName() +
+                          " at level " + std::to_string(level.level),
+                      tail(r.output));
+    const std::size_t own = r.output.find("Error   : hexbench: ");
+    if (own != std::string::npos)
+      throw FeaFailed("gmsh: " + r.output.substr(own + 20, r.output.find('\n', own) - own - 20), tail(r.output));
+    // gmsh's optimisers report "Error" where they fall short of their own targets and still
+    // write a usable mesh: what decides is the exit status, then the mesh's own checks below.
+    if (r.exit_code != 0) throw FeaFailed("gmsh failed (exit " + std::to_string(r.exit_code) + ")", tail(r.output));
+    FeaMesh mesh = readGmshMesh(readOrFail(folder / "hinge.msh", r.output), "hinge.msh");
+    checkVolume(g, mesh, r.output);
+    inverted = invertedTetrahedra(mesh).size();
+    if (inverted == 0) {
+      reoptimised = attempt > 0 ? 1 : 0;
+      return mesh;
+    }
+  }
+  throw FeaFailed(std::to_string(inverted) + " curved elements stay inverted after gmsh's high-order optimisation", "");
+}
+
+// The compliance's checks that need no beam model.
+void checkCompliance(const Matrix6d& C, double& asymmetry, const std::string& log) {
+  if (!C.allFinite()) throw FeaFailed("the compliance has entries that are not numbers", tail(log));
+  asymmetry = 0.0;
+  for (int r = 0; r < 6; ++r) {
+    if (!(C(r, r) > 0.0)) throw FeaFailed("the compliance's diagonal term " + std::to_string(r) + " is not positive", tail(log));
+    for (int c = 0; c < r; ++c) asymmetry = std::max(asymmetry, std::abs(C(r, c) - C(c, r)) / std::sqrt(C(r, r) * C(c, c)));
+  }
+  // The tie's printed displacements have seven digits: an asymmetry of a few 1e-7 is their rounding.
+  constexpr double kSymmetry = 1e-6;
+  if (asymmetry > kSymmetry)
+    throw FeaFailed("the compliance is not symmetric: " + formatNumber(asymmetry, 3) + " of the diagonal, over " +
+                        formatNumber(kSymmetry) + " (a solver that did not converge, or a constraint missing)",
+                    tail(log));
+  const Vector6d d = C.diagonal().cwiseSqrt().cwiseInverse();
+  const Matrix6d scaled = d.asDiagonal() * (0.5 * (C + C.transpose())) * d.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(scaled);
+  if (!(eigen.eigenvalues().minCoeff() > 1e-9))
+    throw FeaFailed("the compliance is not positive definite (smallest scaled eigenvalue " +
+                        formatNumber(eigen.eigenvalues().minCoeff(), 3) + ")",
+                    tail(log));
+}
+
+// Against the beam model: a part held as it should be is within a factor of 2 of it on bending,
+// axial and shear (a singular model comes out many orders of magnitude off). Torsion is left out:
+// the beam's section constant omits the throat's warping restraint, which stiffens it by more.
+void checkAgainstBeam(const Matrix6d& C, const Matrix6d& beam, const std::string& log) {
+  for (const int k : {int(kBendX), int(kBendY), int(kShearX), int(kShearY), int(kAxial)}) {
+    const double ratio = C(k, k) / beam(k, k);
+    if (!(ratio > 0.5 && ratio < 2.0))
+      throw FeaFailed(std::string("the ") + coordinateName(k) + " compliance is " + formatNumber(ratio, 3) +
+                          " times the beam model's, outside a factor of 2: the model is not held as meant",
+                      tail(log));
+  }
+}
+
+FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_number, const FeaSettings& settings) {
+  validate(g);
+  if (level_number < 1) throw std::invalid_argument("an FEA level below 1");
+  const MeshLevel level{level_number, 0.0};
+  FeaLevelResult result;
+  result.level = level_number;
+  result.estimated_nodes = estimatedNodes(g, level);
+  if (result.estimated_nodes > settings.max_nodes)
+    throw InvalidHinge({"the " + std::string(g.kindName()) + " at FEA level " + std::to_string(level_number) + " would need about " +
+                        formatNumber(result.estimated_nodes, 3) + " nodes, over the limit of " + formatNumber(settings.max_nodes, 3) +
+                        " (a thicker throat, a smaller part or a coarser level)"});
+  const TemporaryFolder folder(settings.work_folder);
+  auto start = std::chrono::steady_clock::now();
+  FeaMesh mesh = meshPart(g, level, settings, folder.path(), result.reoptimised);
+  result.mesh_seconds = seconds(start);
+  result.nodes = double(mesh.positions.size());
+  result.tetrahedra = double(mesh.tetrahedra.size());
+  // The stress counts in the notches only: the clamp's edges carry a singular stress.
+  std::vector<char> in_notch(std::size_t(mesh.largestNodeId()) + 1, 0);
+  for (std::size_t k = 0; k < mesh.positions.size(); ++k)
+    for (const double zc : g.notchCentres())
+      if (std::abs(mesh.positions[k].z() - zc) <= g.radius) in_notch[std::size_t(mesh.node_ids[k])] = 1;
+  const ReferenceNodes refs = referenceNodes(mesh);
+  // The six load cases split between the processes, each single-threaded when there are several.
+  const int processes = std::clamp(settings.processes, 1, 6);
+  std::vector<std::vector<int>> groups(static_cast<std::size_t>(processes));
+  for (int step = 0; step < 6; ++step) groups[std::size_t(step * processes / 6)].push_back(step);
+  const std::string threads = std::to_string(processes == 1 ? 2 : 1);
+  std::vector<std::vector<Eigen::Matrix<double, 6, 1>>> columns(groups.size());
+  std::vector<std::vector<PeakStress>> stresses(groups.size());
+  std::vector<std::string> logs(groups.size());
+  start = std::chrono::steady_clock::now();
+  parallelFor(0, groups.size(), processes, [&](std::size_t k, int) {
+    const fs::path job = folder.path() / ("ccx" + std::to_string(k));
+    fs::create_directory(job);
+    writeFileAtomically((job / "job.inp").string(), calculixDeck(mesh, m, groups[k]));
+    const ProgramResult r = runProgram({"ccx", "-i", "job"}, job.string(), settings.solve_timeout, SIGKILL, 30.0,
+                                       {"OMP_NUM_THREADS=" + threads, "CCX_NPROC_STIFFNESS=" + threads,
+                                        "CCX_NPROC_EQUATION_SOLVER=" + threads});
+    logs[k] = r.output;
+    if (!r.started) throw FeaUnavailable(std::string("ccx could not be started: install ") + kPackages);
+    if (r.timed_out)
+      throw FeaFailed("ccx ran past its timeout of " + formatNumber(settings.solve_timeout) + " s at level " +
+                          std::to_string(level_number) + " (" + formatNumber(result.nodes) + " nodes)",
+                      tail(r.output));
+    // ccx exits 0 on some errors and 201 on warnings: its log is read as well.
+    if (r.exit_code != 0 || r.output.find("*ERROR") != std::string::npos)
+      throw FeaFailed("ccx failed (exit " + std::to_string(r.exit_code) + ")", tail(r.output));
+    columns[k] = readCalculixDisplacements(readOrFail(job / "job.dat", r.output), refs, "job.dat");
+    stresses[k] = readCalculixPeakStresses(readOrFail(job / "job.frd", r.output),
+                                           [&](int node) { return node > 0 && node < int(in_notch.size()) && in_notch[std::size_t(node)]; },
+                                           "job.frd");
+    if (columns[k].size() != groups[k].size() || stresses[k].size() != groups[k].size())
+      throw FeaFailed("ccx wrote " + std::to_string(columns[k].size()) + " displacement and " + std::to_string(stresses[k].size()) +
+                          " stress blocks for " + std::to_string(groups[k].size()) + " load steps",
+                      tail(r.output));
+  });
+  result.solve_seconds = seconds(start);
+  for (std::size_t k = 0; k < groups.size(); ++k)
+    for (std::size_t j = 0; j < groups[k].size(); ++j) {
+      const int step = groups[k][j];
+      result.compliance.col(step) = columns[k][j];
+      if (step < 3) result.unit_moment_stress(step) = stresses[k][j].von_mises;
+    }
+  std::string log;
+  for (const std::string& l : logs) log += l;
+  checkCompliance(result.compliance, result.asymmetry, log);
+  checkAgainstBeam(result.compliance, beamCompliance(g, m), log);
+  return result;
+}
+
+std::vector<int> studyLevels(const FeaSettings& settings) {
+  const int coarser = std::max(2, settings.coarser_levels);
+  if (settings.level - coarser < 1)
+    throw std::invalid_argument("an FEA convergence study needs levels from " + std::to_string(settings.level - coarser) +
+                                ", below 1");
+  std::vector<int> levels;
+  for (int l = settings.level - coarser; l <= settings.level; ++l) levels.push_back(l);
+  return levels;
+}
+
+// The quantities derived from the levels' solves.
+void derive(FeaHingeResult& r) {
+  const FeaLevelResult& last = r.levels.back();
+  r.compliance = 0.5 * (last.compliance + last.compliance.transpose());
+  r.stiffness = r.compliance.inverse();
+  r.stiffness = 0.5 * (r.stiffness + r.stiffness.transpose());
+  const Matrix6d& C = r.compliance;
+  r.beam_compliance = beamCompliance(r.geometry, r.material);
+  const std::vector<double> centres = r.geometry.notchCentres();
+  // Bent to the stop by a pure moment about x: M = stop / C_θxθx; the stress is linear in M.
+  r.stop_stress_x = last.unit_moment_stress(0) * r.stop_angle / C(0, 0);
+  const HingeSection first = hingeSection(r.geometry, centres.front());
+  r.stress_concentration_x = last.unit_moment_stress(0) / (0.5 * first.extent_y / first.inertia_x);
+  if (r.geometry.twoAxis()) {
+    const HingeSection second = hingeSection(r.geometry, centres.back());
+    r.stop_stress_y = last.unit_moment_stress(1) * r.stop_angle / C(1, 1);
+    r.stress_concentration_y = last.unit_moment_stress(1) / (0.5 * second.extent_x / second.inertia_y);
+  } else {
+    r.stop_stress_y = r.stress_concentration_y = kNaN;  // a single notch does not bend about y
+  }
+  // Under a pure moment about x, O moves by u and the part turns by θ; the axis point (0, 0, c)
+  // stays where u + θ × (0, 0, c) = 0: c = u_y/θx (about y: c = −u_x/θy).
+  r.bending_centre_x = C(kShearY, kBendX) / C(kBendX, kBendX);
+  r.bending_centre_y = -C(kShearX, kBendY) / C(kBendY, kBendY);
+  r.centre_drift.col(0) = C.col(kBendX).tail<3>() / C(kBendX, kBendX);
+  r.centre_drift.col(1) = C.col(kBendY).tail<3>() / C(kBendY, kBendY);
+  // The elastic centre: the point r whose compliance's rotation–force block, C_θF + C_θθ·[r]×
+  // (the compliance referred to r), is least in the Frobenius norm: linear least squares in r.
+  const Eigen::Matrix3d C_tt = C.topLeftCorner<3, 3>(), C_tf = C.topRightCorner<3, 3>();
+  Eigen::Matrix<double, 9, 3> M;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
+    S << 0, -e.z(), e.y(), e.z(), 0, -e.x(), -e.y(), e.x(), 0;
+    const Eigen::Matrix3d column = C_tt * S;
+    M.col(k) = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(column.data());
+  }
+  const Eigen::Matrix<double, 9, 1> b = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(C_tf.data());
+  r.elastic_centre = -(M.transpose() * M).ldlt().solve(M.transpose() * b);
+  // Convergence of each stiffness term and of the stresses over the levels.
+  std::vector<int> levels;
+  for (const FeaLevelResult& l : r.levels) levels.push_back(l.level);
+  r.convergence.clear();
+  for (int k = 0; k < 6; ++k) {
+    std::vector<double> values;
+    for (const FeaLevelResult& l : r.levels) values.push_back(Matrix6d(l.compliance).inverse()(k, k));
+    r.convergence.push_back(convergenceOf(std::string(coordinateName(k)) + " stiffness", k < 3 ? "N m/rad" : "N/m", levels, values));
+  }
+  for (int k = 0; k < (r.geometry.twoAxis() ? 2 : 1); ++k) {
+    std::vector<double> values;
+    for (const FeaLevelResult& l : r.levels) values.push_back(l.unit_moment_stress(k) * r.stop_angle / l.compliance(k, k));
+    r.convergence.push_back(convergenceOf(std::string("peak stress at the stop, bend about ") + (k == 0 ? "x" : "y"), "Pa", levels, values));
+  }
+}
+
+// The cache file: a line per level, its numbers at full precision.
+std::string cacheText(const FeaHingeResult& r, const std::string& key_text) {
+  std::ostringstream out;
+  out << "hexbench FEA cache " << kPipelineVersion << "\n" << key_text << "levels " << r.levels.size() << "\n";
+  char buffer[40];
+  const auto put = [&](double v) {
+    std::snprintf(buffer, sizeof buffer, " %.17g", v);
+    out << buffer;
+  };
+  for (const FeaLevelResult& l : r.levels) {
+    out << "level " << l.level;
+    for (int k = 0; k < 36; ++k) put(l.compliance(k % 6, k / 6));
+    for (int k = 0; k < 3; ++k) put(l.unit_moment_stress(k));
+    for (const double v : {l.nodes, l.tetrahedra, l.estimated_nodes, double(l.reoptimised), l.asymmetry, l.mesh_seconds, l.solve_seconds})
+      put(v);
+    out << "\n";
+  }
+  return out.str();
+}
+
+// The levels a cache file holds; nothing when it is not one this pipeline wrote for this key.
+std::optional<std::vector<FeaLevelResult>> readCache(const std::string& text, const std::string& key_text) {
+  const std::string head = "hexbench FEA cache " + std::to_string(kPipelineVersion) + "\n" + key_text;
+  if (text.compare(0, head.size(), head) != 0) return std::nullopt;
+  std::istringstream in(text.substr(head.size()));
+  std::string word;
+  std::size_t count = 0;
+  if (!(in >> word >> count) || word != "levels" || count == 0 || count > 20) return std::nullopt;
+  std::vector<FeaLevelResult> levels(count);
+  for (FeaLevelResult& l : levels) {
+    if (!(in >> word >> l.level) || word != "level") return std::nullopt;
+    for (int k = 0; k < 36; ++k)
+      if (!(in >> l.compliance(k % 6, k / 6))) return std::nullopt;
+    for (int k = 0; k < 3; ++k)
+      if (!(in >> l.unit_moment_stress(k))) return std::nullopt;
+    double reoptimised = 0.0;
+    if (!(in >> l.nodes >> l.tetrahedra >> l.estimated_nodes >> reoptimised >> l.asymmetry >> l.mesh_seconds >> l.solve_seconds))
+      return std::nullopt;
+    l.reoptimised = int(reoptimised);
+    if (!l.compliance.allFinite()) return std::nullopt;
+  }
+  return levels;
+}
+
+std::string versionIn(const std::string& output, const std::string& after) {
+  const std::size_t at = after.empty() ? 0 : output.find(after);
+  if (at == std::string::npos) return "";
+  std::size_t start = at + after.size();
+  while (start < output.size() && output[start] == ' ') ++start;
+  std::size_t end = start;
+  while (end < output.size() && (std::isdigit(static_cast<unsigned char>(output[end])) || output[end] == '.')) ++end;
+  return output.substr(start, end - start);
+}
+
+}  // namespace
+
+FeaTools findFeaTools() {
+  FeaTools tools;
+  const ProgramResult gmsh = runProgram({"gmsh", "--version"}, "", 30.0);
+  if (!gmsh.started) throw FeaUnavailable(std::string("gmsh is not installed: a hinge given by its geometry needs ") + kPackages);
+  tools.gmsh_version = versionIn(gmsh.output, "");
+  // ccx -v prints "This is Version 2.20".
+  const ProgramResult ccx = runProgram({"ccx", "-v"}, "", 30.0);
+  if (!ccx.started) throw FeaUnavailable(std::string("ccx is not installed: a hinge given by its geometry needs ") + kPackages);
+  tools.ccx_version = versionIn(ccx.output, "Version");
+  if (tools.gmsh_version.empty() || tools.ccx_version.empty())
+    throw FeaUnavailable("gmsh or ccx did not say its version (gmsh: " + tail(gmsh.output, 2) + "; ccx: " + tail(ccx.output, 2) +
+                         "); " + kPackages + " are the ones hexbench knows");
+  return tools;
+}
+
+FeaConvergence convergenceOf(std::string quantity, std::string unit, const std::vector<int>& levels, const std::vector<double>& values) {
+  FeaConvergence c;
+  c.quantity = std::move(quantity);
+  c.unit = std::move(unit);
+  c.values = values;
+  c.order = c.extrapolated = kNaN;
+  const std::size_t n = values.size();
+  if (n < 2) return c;
+  c.error = std::abs(values[n - 1] - values[n - 2]) / std::abs(values[n - 1]);
+  if (n < 3) return c;
+  // Sizes h ∝ 1/level: (f1 − f2)/(f2 − f3) = (h1^p − h2^p)/(h2^p − h3^p), solved for p by bisection.
+  const double h1 = 1.0 / levels[n - 3], h2 = 1.0 / levels[n - 2], h3 = 1.0 / levels[n - 1];
+  const double f1 = values[n - 3], f2 = values[n - 2], f3 = values[n - 1];
+  const double ratio = (f1 - f2) / (f2 - f3);
+  if (!(std::isfinite(ratio) && ratio > 0.0)) return c;  // not monotone, or no change at all
+  const auto g = [&](double p) { return (std::pow(h1, p) - std::pow(h2, p)) / (std::pow(h2, p) - std::pow(h3, p)) - ratio; };
+  double lo = 0.05, hi = 12.0;
+  if (!(g(lo) * g(hi) < 0.0)) return c;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (g(lo) * g(mid) <= 0.0 ? hi : lo) = mid;
+  }
+  c.order = 0.5 * (lo + hi);
+  c.extrapolated = f3 + (f3 - f2) / (std::pow(h2 / h3, c.order) - 1.0);
+  c.error = std::abs(f3 - c.extrapolated) / std::abs(c.extrapolated);
+  c.converging = true;
+  return c;
+}
+
+std::string feaCacheText(const HingeGeometry& g, const Material& m, const FeaSettings& settings, const FeaTools& tools) {
+  std::ostringstream out;
+  char buffer[40];
+  const auto put = [&](const char* name, double v) {
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    out << name << " " << buffer << "\n";
+  };
+  out << "pipeline " << kPipelineVersion << "\nkind " << g.kindName() << "\n";
+  put("radius_m", g.radius);
+  put("throat_m", g.throat);
+  put("width_m", g.width);
+  put("thickness_m", g.thickness);
+  put("notch_distance_m", g.notch_distance);
+  put("land_m", g.land);
+  put("youngs_modulus_Pa", m.youngs_modulus);
+  put("poisson_ratio", m.poisson_ratio);
+  out << "levels";
+  for (const int l : studyLevels(settings)) out << " " << l;
+  out << "\ngmsh " << tools.gmsh_version << "\nccx " << tools.ccx_version << "\n";
+  return out.str();
+}
+
+FeaLevelResult solveLevel(const HingeGeometry& g, const Material& m, int level, const FeaSettings& settings) {
+  (void)findFeaTools();
+  return solveWith(g, m, level, settings);
+}
+
+FeaHingeResult analyseHinge(const HingeGeometry& g, const Material& m, double stop_angle, const FeaSettings& settings) {
+  validate(g);
+  FeaHingeResult r;
+  r.geometry = g;
+  r.material = m;
+  r.stop_angle = stop_angle;
+  r.tools = findFeaTools();
+  const std::string key_text = feaCacheText(g, m, settings, r.tools);
+  r.cache_key = sha256Hex(key_text);
+  const fs::path cached = settings.cache_folder.empty() ? fs::path() : fs::path(settings.cache_folder) / ("fea-" + r.cache_key + ".txt");
+  if (!cached.empty()) {
+    if (const std::optional<std::string> text = readFile(cached.string())) {
+      if (std::optional<std::vector<FeaLevelResult>> levels = readCache(*text, key_text)) {
+        r.levels = std::move(*levels);
+        r.from_cache = true;
+        derive(r);
+        return r;
+      }
+    }
+  }
+  // Each level checks its own estimate before meshing; the finest first, so that a part over
+  // the limit is refused before any time is spent.
+  const std::vector<int> levels = studyLevels(settings);
+  const double finest = estimatedNodes(g, MeshLevel{levels.back(), 0.0});
+  if (finest > settings.max_nodes) (void)solveWith(g, m, levels.back(), settings);  // throws InvalidHinge
+  for (const int level : levels) r.levels.push_back(solveWith(g, m, level, settings));
+  derive(r);
+  if (!cached.empty()) {
+    std::error_code ignored;
+    fs::create_directories(settings.cache_folder, ignored);
+    writeFileAtomically(cached.string(), cacheText(r, key_text));
+  }
+  return r;
+}
+
+}  // namespace hexbench::hinge

@@ -1,0 +1,126 @@
+// Hinges by their geometry (issue 27): the checks before meshing and the 1-D beam model, against
+// the notch formulas and beam theory.
+#include "hinge_model/hinge_geometry.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/units.h"
+#include "hinge_model/notch_flexure.h"
+
+namespace hexbench::hinge {
+namespace {
+
+using ::testing::HasSubstr;
+constexpr double kMm = units::kMm;
+
+HingeGeometry singleNotch() {
+  HingeGeometry g;
+  g.kind = HingeGeometry::Kind::kSingleNotch;
+  g.radius = 5 * kMm;
+  g.throat = 1 * kMm;
+  g.width = 10 * kMm;
+  g.thickness = 11 * kMm;
+  g.land = 5 * kMm;
+  return g;
+}
+
+HingeGeometry twoAxisRod() {
+  HingeGeometry g;
+  g.kind = HingeGeometry::Kind::kTwoAxisRod;
+  g.radius = 5 * kMm;
+  g.throat = 1.2 * kMm;
+  g.thickness = 8 * kMm;
+  g.notch_distance = 14 * kMm;
+  g.land = 6 * kMm;
+  return g;
+}
+
+std::string problems(const HingeGeometry& g) {
+  std::string all;
+  for (const std::string& p : geometryProblems(g)) all += p + "\n";
+  return all;
+}
+
+// What cannot be meshed is refused before meshing, each problem with its value and unit.
+TEST(HingeGeometry, WhatCannotBeMeshedIsRefusedWithItsValue) {
+  EXPECT_EQ(problems(singleNotch()), "");
+  EXPECT_EQ(problems(twoAxisRod()), "");
+  HingeGeometry g = singleNotch();
+  g.throat = 0.0;
+  EXPECT_THAT(problems(g), HasSubstr("throat = 0 mm: must be positive"));
+  g = singleNotch();
+  g.land = 0.0;
+  EXPECT_THAT(problems(g), HasSubstr("land = 0 mm: must be positive"));
+  g = singleNotch();
+  g.throat = 12 * kMm;
+  EXPECT_THAT(problems(g), HasSubstr("throat = 12 mm: must be thinner than the blank's thickness 11 mm"));
+  g = singleNotch();
+  g.thickness = 12 * kMm;
+  EXPECT_THAT(problems(g), HasSubstr("a hole, not a notch"));
+  g = twoAxisRod();
+  g.notch_distance = 9 * kMm;
+  EXPECT_THAT(problems(g), HasSubstr("notch distance = 9 mm: the notches cross; at least 2 radius = 10 mm"));
+  EXPECT_THROW(validate(g), InvalidHinge);
+  EXPECT_NEAR(twoAxisRod().length(), (12 + 10 + 14) * kMm, 1e-15);
+}
+
+// The single notch's bending and axial compliance are the notch formulas' (Paros & Weisbord)
+// plus the two lands as prisms; the S-bending adds ∫ z²/(E·Ix) to the shear compliance.
+TEST(HingeGeometry, TheBeamModelOfASingleNotchIsTheNotchFormulasPlusItsLands) {
+  const HingeGeometry g = singleNotch();
+  const Material m = material17_4PH();
+  const Matrix6d C = beamCompliance(g, m);
+  const CircularNotch notch{g.radius, g.throat, g.width};
+  const double E = m.youngs_modulus;
+  const double land_bending = 2.0 * g.land * 12.0 / (E * g.width * std::pow(g.thickness, 3));
+  const double land_axial = 2.0 * g.land / (E * g.width * g.thickness);
+  // Both sides are quadratures of the same integrals: agreement to 1e-9 (measured 1e-13).
+  EXPECT_NEAR(C(kBendX, kBendX) / (1.0 / notchBendingStiffness(notch, m) + land_bending), 1.0, 1e-9);
+  EXPECT_NEAR(C(kAxial, kAxial) / (1.0 / notchAxialStiffness(notch, m) + land_axial), 1.0, 1e-9);
+  // Symmetric about O: no coupling of bending about x with shear along y.
+  EXPECT_NEAR(C(kBendX, kShearY) / std::sqrt(C(kBendX, kBendX) * C(kShearY, kShearY)), 0.0, 1e-12);
+  // The shear compliance is more than Timoshenko's shear alone (the notch formula): the throat's
+  // S-bending under a force at O.
+  EXPECT_GT(C(kShearY, kShearY), 1.5 / notchShearStiffness(notch, m));
+  EXPECT_TRUE(C.isApprox(C.transpose(), 1e-14));
+}
+
+// A two-axis hinge bends about x mostly at its first notch, at z = −d/2: a moment about x turns
+// it about the compliance-weighted mean of z, c = ∫ z/(E·Ix) / ∫ 1/(E·Ix), which moves O by
+// −θx·c along y. The other notch and the rod bend a little too, which pulls c toward O: for this
+// rod c = −0.887·d/2 (the beam model's own figure, checked here against the weighted mean).
+TEST(HingeGeometry, ATwoAxisHingeBendsAtItsNotches) {
+  const HingeGeometry g = twoAxisRod();
+  const Matrix6d C = beamCompliance(g, material17_4PH());
+  const double half = 0.5 * g.notch_distance;
+  EXPECT_NEAR(C(kShearY, kBendX) / C(kBendX, kBendX), -0.887 * half, 0.001 * half);
+  EXPECT_NEAR(C(kShearX, kBendY) / C(kBendY, kBendY), -0.887 * half, 0.001 * half);  // about y at +d/2: u_x = −θy·c
+  // The same by a plain midpoint sum of the weighted mean.
+  double weight = 0.0, moment = 0.0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const double z = -0.5 * g.length() + (k + 0.5) * g.length() / n;
+    const double w = 1.0 / hingeSection(g, z).inertia_x;
+    weight += w;
+    moment += w * z;
+  }
+  const double residual = std::abs(C(kShearY, kBendX) / C(kBendX, kBendX) - moment / weight) / half;
+  std::printf("bending centre, beam quadrature against a midpoint sum: %.2g of d/2\n", residual);
+  EXPECT_LT(residual, 3e-7);  // measured 2.6e-8 (the midpoint sum's own error at 200000 slices)
+  EXPECT_NEAR(C(kBendX, kBendX) / C(kBendY, kBendY), 1.0, 1e-9);  // alike notches
+  // An uncut rod's section is a circle: its torsion constant is the polar moment.
+  const HingeSection s = hingeSection(g, -0.5 * g.length() + 0.5 * g.land);
+  EXPECT_NEAR(s.area / (units::kPi * 0.25 * g.thickness * g.thickness), 1.0, 1e-12);
+  EXPECT_NEAR(s.torsion_constant / (units::kPi * std::pow(0.5 * g.thickness, 4) / 2.0), 1.0, 1e-12);
+  // At the first throat the section is the rod cut to |y| ≤ t/2: nearly a t × D strip.
+  const HingeSection throat = hingeSection(g, -half);
+  EXPECT_NEAR(throat.extent_y, g.throat, 1e-15);
+  EXPECT_NEAR(throat.area / (g.throat * g.thickness), 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace hexbench::hinge
