@@ -57,13 +57,14 @@ class TemporaryFolder {
 
 // The last lines of a program's output, for a failure's message.
 std::string tail(const std::string& output, std::size_t lines = 15) {
-  std::size_t at = output.size();
-  for (std::size_t k = 0; k <= lines && at > 0; ++k) {
-    const std::size_t previous = output.rfind('\n', at - 1);
-    if (previous == std::string::npos) return output;
-    at = previous;
+  std::size_t at = output.size(), found = 0;
+  while (at > 0) {
+    const std::size_t newline = output.rfind('\n', at - 1);
+    if (newline == std::string::npos) break;
+    if (++found > lines) return output.substr(newline + 1);
+    at = newline;
   }
-  return output.substr(at + 1);
+  return output;
 }
 
 double seconds(std::chrono::steady_clock::time_point since) {
@@ -278,9 +279,12 @@ void derive(FeaHingeResult& r) {
   std::vector<int> levels;
   for (const FeaLevelResult& l : r.levels) levels.push_back(l.level);
   r.convergence.clear();
+  // Each term as an engineer quotes it: the load over the displacement it makes alone (1/C_kk, a
+  // pure moment's bending stiffness), not K_kk, which holds the other five still and, for a
+  // two-axis hinge whose bends are centred at its notches, is several times stiffer.
   for (int k = 0; k < 6; ++k) {
     std::vector<double> values;
-    for (const FeaLevelResult& l : r.levels) values.push_back(Matrix6d(l.compliance).inverse()(k, k));
+    for (const FeaLevelResult& l : r.levels) values.push_back(1.0 / l.compliance(k, k));
     r.convergence.push_back(convergenceOf(std::string(coordinateName(k)) + " stiffness", k < 3 ? "N m/rad" : "N/m", levels, values));
   }
   for (int k = 0; k < (r.geometry.twoAxis() ? 2 : 1); ++k) {
@@ -445,9 +449,17 @@ FeaHingeResult analyseHinge(const HingeGeometry& g, const Material& m, double st
   for (const int level : levels) r.levels.push_back(solveWith(g, m, level, settings));
   derive(r);
   if (!cached.empty()) {
-    std::error_code ignored;
-    fs::create_directories(settings.cache_folder, ignored);
-    writeFileAtomically(cached.string(), cacheText(r, key_text));
+    // A file of that name that this pipeline did not write is left as it is, and nothing cached.
+    const std::optional<std::string> there = readFile(cached.string());
+    if (!there || there->rfind("hexbench FEA cache ", 0) == 0) {
+      std::error_code ignored;
+      fs::create_directories(settings.cache_folder, ignored);
+      try {
+        writeFileAtomically(cached.string(), cacheText(r, key_text));
+      } catch (const std::exception&) {
+        // A cache that cannot be written costs time, not results.
+      }
+    }
   }
   return r;
 }

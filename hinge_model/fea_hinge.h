@@ -78,7 +78,8 @@ struct FeaLevelResult {
   double mesh_seconds = 0.0, solve_seconds = 0.0;
 };
 
-/// One quantity over the levels: its values, the observed order of convergence p (from the last
+/// One quantity over the levels (a stiffness term as 1/C_kk: the load over the displacement it
+/// alone makes): its values, the observed order of convergence p (from the last
 /// three), the Richardson extrapolation f∞ and the result's relative error |f − f∞| / |f∞|.
 /// `converging` is false where the last three do not approach monotonically (p and f∞ then NaN,
 /// the error estimated by the last change).

@@ -121,4 +121,10 @@ Matrix6d HingeDamping::matrix(const HingeStiffness& stiffness) const {
   return Matrix6d::Zero();
 }
 
+HingeStiffness turnedEndForEnd(const HingeStiffness& stiffness) {
+  Vector6d t;
+  t << 1, -1, -1, 1, -1, -1;
+  return HingeStiffness::fromMatrix(t.asDiagonal() * stiffness.matrix() * t.asDiagonal());
+}
+
 }  // namespace hexbench::hinge

@@ -66,6 +66,12 @@ class HingeStiffness {
   Matrix6d K_;
 };
 
+/// The stiffness of the same part turned end for end, by half a turn about its x axis: its ends
+/// swap along the leg (a two-axis hinge's first notch moves to the other end) and its axes keep
+/// their lines: K' = T·K·T with T = diag(1, −1, −1, 1, −1, −1) (θ and u both turn as vectors).
+/// A hinge whose first axis belongs to the platform is a base hinge turned so.
+HingeStiffness turnedEndForEnd(const HingeStiffness& stiffness);
+
 /// Damping for time-domain runs. Either stiffness-proportional with a given damping ratio at a
 /// reference frequency (C = 2ζ/ω_ref·K, so every mode at ω_ref has ratio ζ), or explicit values
 /// per coordinate (N·m·s/rad for rotations, N·s/m for translations).

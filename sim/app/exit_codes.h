@@ -8,7 +8,7 @@ enum ExitCode : int {
   kExitInternal = 1,      // an internal error (a bug, or the machine: a file that cannot be written)
   kExitBadInput = 2,      // bad input: arguments, YAML, a pose outside the limits, lengths no pose has, an --out that cannot be written
   kExitDifferences = 3,   // compare: differences beyond tolerance, a missing table or one without a reference
-  kExitFailedSolves = 4,  // a scenario ran but some of its solves did not converge (their cells are empty); fk out of iterations
+  kExitFailedSolves = 4,  // a scenario ran but some of its solves did not converge (their cells are empty); fk out of iterations; a hinge's FEA failed
 };
 
 /// The table above as one line for --help.

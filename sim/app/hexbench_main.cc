@@ -16,6 +16,7 @@
 #include "kinematics/geometry.h"
 #include "sim/app/commands/command.h"
 #include "sim/app/exit_codes.h"
+#include "sim/config/fea_hinges.h"
 #include "sim/app/result_folder.h"
 #include "sim/app/runner.h"
 
@@ -74,6 +75,9 @@ int runCommand(Command& command, const hexbench::sim::commands::Invocation& invo
   } catch (const hexbench::kinematics::InvalidGeometry& e) {
     std::cerr << e.what() << "\n";
     return hexbench::sim::kExitBadInput;
+  } catch (const hexbench::sim::FeaHingeFailed& e) {
+    std::cerr << e.what() << "\nhexbench: no stiffness was taken from it; nothing was written\n";
+    return hexbench::sim::kExitFailedSolves;
   } catch (const std::exception& e) {
     std::cerr << "hexbench: internal error: " << e.what() << "\n";
     return hexbench::sim::kExitInternal;

@@ -20,6 +20,7 @@
 #include "common/units.h"
 #include "sim/app/build_info.h"
 #include "sim/app/exit_codes.h"
+#include "sim/config/fea_hinges.h"
 #include "sim/app/result_folder.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/kinds/scenario.h"
@@ -305,6 +306,7 @@ IndexRow indexRow(const ScenarioOutcome& o) {
   else if (o.ok) row.status = "ok", row.exit_code = kExitOk;
   else if (o.interrupted) row.status = "stopped", row.exit_code = 128 + std::max(1, stopSignal());
   else if (o.user_error) row.status = "bad input", row.exit_code = kExitBadInput;
+  else if (o.fea_failed) row.status = "FEA failed", row.exit_code = kExitFailedSolves;
   else row.status = "internal error", row.exit_code = kExitInternal;
   return row;
 }
@@ -458,6 +460,9 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
       o.failed_solves = results.failed_solves;
     } catch (const ConfigError& e) {
       o.user_error = true;
+      o.summary = e.what();
+    } catch (const FeaHingeFailed& e) {
+      o.fea_failed = true;
       o.summary = e.what();
     } catch (const std::exception& e) {
       if (stopSignal() != 0) {  // a job that ended early because the run was stopped

@@ -25,6 +25,7 @@ struct ScenarioOutcome {
   std::string name;
   bool ok = false;
   bool user_error = false;  // the scenario file is bad (exit code 2), not hexbench
+  bool fea_failed = false;  // a hinge given by its geometry could not be solved by FEA (exit code 4)
   std::string summary;      // one line: what came out, or what went wrong
   int solves = 0, failed_solves = 0;  // static equilibria asked for, and those that did not converge
   bool interrupted = false;  // not run, or not written, because the run was stopped

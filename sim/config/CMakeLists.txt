@@ -10,6 +10,7 @@ target_link_libraries(hexbench_sim_hexapod PUBLIC hexbench::kinematics hexbench:
   PRIVATE hexbench_warnings)
 
 add_library(hexbench_sim_config
+  fea_hinges.cc
   hexapod_reader.cc
   hexapod_variation.cc
   requirements_reader.cc

@@ -7,10 +7,13 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "common/paper.h"
 #include "common/units.h"
+#include "hinge_model/fea_hinge.h"
 #include "hinge_model/hinge_model.h"
 #include "hinge_model/notch_flexure.h"
 #include "kinematics/geometry.h"
@@ -98,6 +101,16 @@ struct HexapodConfig {
   /// The shared hinge's notch, when the file describes it by its notch geometry (its stiffness and
   /// stress follow from it): what a study of the notch varies.
   std::optional<hinge::CircularNotch> hinge_notch;
+  /// The shared hinge as the platform holds it, where that differs from `hinge` (the base's): a
+  /// hinge given by its geometry has its first notch toward the body its frame is fixed to, the
+  /// base for a base hinge and the platform for a platform hinge, so its FEA stiffness is mirrored
+  /// turned end for end (hinge::turnedEndForEnd).
+  std::optional<hinge::HingeModel> hinge_platform_side;
+  /// The hinges given by their geometry and their FEA, each with where the file gives it
+  /// ("hinge", "legs[3].hinge_base"), for the record.
+  std::vector<std::pair<std::string, std::shared_ptr<const hinge::FeaHingeResult>>> fea_hinges;
+  /// The shared hinge at the platform: hinge_platform_side when there is one, else `hinge`.
+  const hinge::HingeModel& sharedPlatformHinge() const { return hinge_platform_side ? *hinge_platform_side : hinge; }
   /// Per leg (legs 1..6 in code order): what the hexapod file's `legs:` gives it.
   std::array<LegOverrides, kinematics::kNumLegs> legs;
   /// Leg i's values as used: its own where `legs` gives one, the shared one otherwise.
@@ -115,7 +128,7 @@ struct HexapodConfig {
   }
   const hinge::HingeModel& platformHinge(int leg) const {
     const std::optional<hinge::HingeModel>& own = legs[std::size_t(leg)].platform_hinge;
-    return own ? *own : hinge;
+    return own ? *own : sharedPlatformHinge();
   }
   /// Whether leg i uses a value other than the shared one (a value given equal to the shared
   /// one is not other).
@@ -126,6 +139,7 @@ struct HexapodConfig {
   template <typename Change>
   void changeEveryHinge(const Change& change) {
     hinge = change(hinge);
+    if (hinge_platform_side) hinge_platform_side = change(*hinge_platform_side);
     for (LegOverrides& leg : legs) {
       if (leg.base_hinge) leg.base_hinge = change(*leg.base_hinge);
       if (leg.platform_hinge) leg.platform_hinge = change(*leg.platform_hinge);

@@ -7,7 +7,9 @@
 #include <map>
 #include <optional>
 
+#include "hinge_model/fea_hinge.h"
 #include "hinge_model/notch_flexure.h"
+#include "sim/config/fea_hinges.h"
 #include "sim/config/requirements_reader.h"
 #include "common/text.h"
 #include "common/units.h"
@@ -105,12 +107,14 @@ hinge::CircularNotch readNotch(YamlMap map) {
   return n;
 }
 
-// What the hinge keys say: the stiffness in one of its three forms, and the rest.
+// What the hinge keys say: the stiffness in one of its four forms, and the rest.
 struct HingeInputs {
-  enum class Form { kValues, kMatrix, kNotch };
+  enum class Form { kValues, kMatrix, kNotch, kGeometry };
   Form form = Form::kValues;
   std::string material;
   hinge::CircularNotch notch;
+  hinge::HingeGeometry geometry;  // the part as drawn, whose FEA gives stiffness and stress
+  int fea_level = hinge::kDefaultFeaLevel;
   Eigen::Matrix<double, 6, 6> matrix = Eigen::Matrix<double, 6, 6>::Zero();
   hinge::DiagonalStiffness k;
   hinge::StressParameters stress;  // its anchor_stress, throat_area and torsion_section_modulus
@@ -120,8 +124,36 @@ struct HingeInputs {
   double damping_ratio = 0.0, damping_frequency = 0.0;
 };
 
+// `geometry:` — the hinge as drawn (hinge_model/hinge_geometry.h), every key of its kind given.
+void readHingeGeometry(YamlDocument& document, YamlMap map, HingeInputs& in) {
+  const std::size_t problems_before = document.problems().size();
+  hinge::HingeGeometry& g = in.geometry;
+  const std::string kind = map.choice("kind", {"single_notch", "two_axis_rod", "two_axis_square"});
+  g.kind = kind == "two_axis_rod"      ? hinge::HingeGeometry::Kind::kTwoAxisRod
+           : kind == "two_axis_square" ? hinge::HingeGeometry::Kind::kTwoAxisSquare
+                                       : hinge::HingeGeometry::Kind::kSingleNotch;
+  const Range size = Range::physical(0.001, 1e3, "a hinge dimension between 1 um and 1 m");
+  g.radius = map.quantity("radius_mm", size);
+  g.throat = map.quantity("throat_mm", size);
+  g.land = map.quantity("land_mm", size);
+  if (g.kind == hinge::HingeGeometry::Kind::kSingleNotch) {
+    g.width = map.quantity("width_mm", size);
+    g.thickness = map.quantity("thickness_mm", size);
+  } else {
+    g.thickness = map.quantity(g.kind == hinge::HingeGeometry::Kind::kTwoAxisRod ? "diameter_mm" : "side_mm", size);
+    g.notch_distance = map.quantity("notch_distance_mm", size);
+  }
+  // Three levels of the convergence study end at this one: the coarsest is fea_level − 2.
+  in.fea_level = map.has("fea_level") ? map.integer("fea_level", Range::closed(3, 12)) : hinge::kDefaultFeaLevel;
+  const YAML::Mark mark = map.mark();
+  const std::string path = map.path();
+  map.finish();
+  if (document.problems().size() == problems_before)
+    for (const std::string& problem : hinge::geometryProblems(g)) document.addProblem(mark, path, "", problem);
+}
+
 const std::vector<std::string> kHingeKeys = {
-    "material", "notch", "stiffness_matrix_SI", "axial_stiffness_N_per_m", "shear_stiffness_N_per_m",
+    "material", "notch", "geometry", "stiffness_matrix_SI", "axial_stiffness_N_per_m", "shear_stiffness_N_per_m",
     "bending_stiffness_Nm_per_rad", "torsion_stiffness_Nm_per_rad", "stress_at_limit_MPa", "throat_area_mm2",
     "torsion_section_modulus_mm3", "rotation_limit_deg", "stop_stiffness_Nm_per_rad", "pivot_drift_along_m_per_rad",
     "pivot_drift_across_m_per_rad", "damping_ratio", "damping_reference_frequency_Hz"};
@@ -167,7 +199,17 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
   for (const hinge::Material& m : hinge::knownMaterials()) material_names.push_back(m.name);
   if (!own || map.has("material")) in.material = map.choice("material", material_names);
   const Form before = in.form;
-  if (map.has("notch")) {
+  // A shared hinge whose stress comes from its geometry (a notch, or a part by FEA).
+  const bool before_drawn = before == Form::kNotch || before == Form::kGeometry;
+  if (map.has("geometry")) {
+    in.form = Form::kGeometry;
+    readHingeGeometry(document, map.map("geometry"), in);
+    const std::string message =
+        "the hinge's geometry gives its stiffness and stress (by FEA); give either geometry or this key, not both";
+    rejectKeys(document, map, {"stiffness_matrix_SI", "notch"}, message);
+    rejectKeys(document, map, kStiffnessKeys, message);
+    rejectKeys(document, map, kStressKeys, message);
+  } else if (map.has("notch")) {
     in.form = Form::kNotch;
     YamlMap notch = map.map("notch");
     const std::string missing =
@@ -197,7 +239,7 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
       const bool all = !own || before != Form::kValues;
       if (!own || before == Form::kValues ||
           complete(kStiffnessKeys, std::string("the shared hinge's stiffness is ") +
-                                       (before == Form::kNotch ? "a notch" : "a matrix") +
+                                       (before == Form::kNotch ? "a notch" : before == Form::kGeometry ? "its geometry's FEA" : "a matrix") +
                                        ", which a leg's stiffness values replace whole")) {
         in.form = Form::kValues;
         take(kStiffnessKeys[0], kStiffness_N_per_m, in.k.axial, all);
@@ -208,15 +250,17 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
         in.k.bending_y = in.k.bending_x;
       }
     }
-    const bool leaves_notch = own && before == Form::kNotch && (values_given || map.has("stiffness_matrix_SI"));
-    if (in.form == Form::kNotch && !leaves_notch) {
+    const bool leaves_notch = own && before_drawn && (values_given || map.has("stiffness_matrix_SI"));
+    if ((in.form == Form::kNotch || in.form == Form::kGeometry) && !leaves_notch) {
       rejectKeys(document, map, kStressKeys,
-                 "the shared hinge's notch gives this hinge's stress; give the stiffness (four values or "
-                 "stiffness_matrix_SI) with it, or a notch of its own");
+                 std::string("the shared hinge's ") + (in.form == Form::kNotch ? "notch" : "geometry") +
+                     " gives this hinge's stress; give the stiffness (four values or stiffness_matrix_SI) with it, or a " +
+                     (in.form == Form::kNotch ? "notch" : "geometry") + " of its own");
     } else {
-      const bool all = !own || before == Form::kNotch;
-      if (!own || before != Form::kNotch ||
-          complete(kStressKeys, "the shared hinge is a notch, whose stress model a leg's own stiffness leaves")) {
+      const bool all = !own || before_drawn;
+      if (!own || !before_drawn ||
+          complete(kStressKeys, std::string("the shared hinge is ") + (before == Form::kNotch ? "a notch" : "given by its geometry") +
+                                    ", whose stress model a leg's own stiffness leaves")) {
         take(kStressKeys[0], kStress_MPa, in.stress.anchor_stress, all);
         take(kStressKeys[1], kArea_mm2, in.stress.throat_area, all);
         take(kStressKeys[2], kSectionModulus_mm3, in.stress.torsion_section_modulus, all);
@@ -236,8 +280,25 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
   map.finish();
 }
 
+// The stress model of a hinge given by its geometry, from its FEA: anchored at the stop to the
+// larger of the two bends' peak stresses, the throat's section for the axial stress, and the
+// torsion section modulus the FEA's peak stress under a unit torque gives (τ = σ_vm/√3).
+hinge::StressParameters feaStressParameters(const hinge::FeaHingeResult& fea) {
+  hinge::StressParameters stress;
+  stress.anchor_angle = fea.stop_angle;
+  stress.anchor_stress = std::isfinite(fea.stop_stress_y) ? std::max(fea.stop_stress_x, fea.stop_stress_y) : fea.stop_stress_x;
+  stress.anchor_youngs_modulus = fea.material.youngs_modulus;
+  stress.throat_area = hinge::hingeSection(fea.geometry, fea.geometry.notchCentres().front()).area;
+  stress.torsion_section_modulus = std::sqrt(3.0) / fea.levels.back().unit_moment_stress(2);
+  return stress;
+}
+
 // The hinge the inputs describe; nothing when they cannot (the problem is recorded at `map`).
-std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMap& map, const HingeInputs& in) {
+// `platform_side`: the hinge as the platform holds it (a part given by its geometry turned end
+// for end). A hinge given by its geometry runs its FEA here (or finds it cached); `fea` gets it.
+std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMap& map, const HingeInputs& in,
+                                            bool platform_side = false,
+                                            std::shared_ptr<const hinge::FeaHingeResult>* fea = nullptr) {
   using Form = HingeInputs::Form;
   try {
     const hinge::Material material = hinge::materialByName(in.material);
@@ -249,9 +310,26 @@ std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMa
       k = hinge::notchHingeStiffness({in.notch, in.notch, material});
       stress = hinge::notchStressParameters(in.notch, material, in.limit);
     }
-    const hinge::HingeStiffness stiffness =
-        in.form == Form::kMatrix ? hinge::HingeStiffness::fromMatrix(in.matrix) : hinge::HingeStiffness::diagonal(k);
-    return hinge::HingeModel({stiffness, hinge::HingeDamping::ratio(in.damping_ratio, in.damping_frequency),
+    std::optional<hinge::HingeStiffness> stiffness;
+    if (in.form == Form::kGeometry) {
+      std::shared_ptr<const hinge::FeaHingeResult> result;
+      try {
+        result = feaHinge(in.geometry, material, in.limit, in.fea_level);
+      } catch (const hinge::FeaUnavailable& e) {
+        document.addProblem(map.mark(), map.pathOf("geometry"), "", e.what());
+        return std::nullopt;
+      } catch (const hinge::FeaFailed& e) {
+        throw FeaHingeFailed(document.fileOf(map.path()) + ":" + std::to_string(map.mark().line + 1) + ": " + map.pathOf("geometry") +
+                             ": the hinge's FEA failed: " + e.what() + (e.logTail().empty() ? "" : "\n" + e.logTail()));
+      }
+      if (fea != nullptr) *fea = result;
+      const hinge::HingeStiffness base_side = hinge::HingeStiffness::fromMatrix(result->stiffness);
+      stiffness = platform_side ? hinge::turnedEndForEnd(base_side) : base_side;
+      stress = feaStressParameters(*result);
+    } else {
+      stiffness = in.form == Form::kMatrix ? hinge::HingeStiffness::fromMatrix(in.matrix) : hinge::HingeStiffness::diagonal(k);
+    }
+    return hinge::HingeModel({*stiffness, hinge::HingeDamping::ratio(in.damping_ratio, in.damping_frequency),
                               hinge::MechanicalStop(in.limit, in.stop_stiffness), hinge::StressModel(stress), material,
                               in.pivot});
   } catch (const hexbench::InvalidParameters& e) {
@@ -264,21 +342,32 @@ std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMa
 // anchor and section (from the notch when one is given), pivot drift and damping. Nothing when
 // a value is bad (the problem is recorded). The shared hinge; a leg's own hinge is read on top of
 // its inputs (readLegs).
-std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map, HingeInputs& in) {
+std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map, HingeInputs& in, HexapodConfig& c) {
   const std::size_t problems_before = document.problems().size();
   // The including file's form of the stiffness replaces an included one's (a notch its stiffness
   // and stress keys; a matrix or the four values a notch or each other).
   std::vector<std::string> not_notch = kStiffnessKeys;
   not_notch.push_back("stiffness_matrix_SI");
   not_notch.insert(not_notch.end(), kStressKeys.begin(), kStressKeys.end());
+  std::vector<std::string> not_geometry = not_notch;
+  not_geometry.push_back("notch");
+  not_notch.push_back("geometry");
   std::vector<std::string> not_matrix = kStiffnessKeys;
   not_matrix.push_back("notch");
+  not_matrix.push_back("geometry");
   replaceIncludedForm(document, map, {"notch"}, not_notch);
+  replaceIncludedForm(document, map, {"geometry"}, not_geometry);
   replaceIncludedForm(document, map, {"stiffness_matrix_SI"}, not_matrix);
-  replaceIncludedForm(document, map, kStiffnessKeys, {"stiffness_matrix_SI", "notch"});
+  replaceIncludedForm(document, map, kStiffnessKeys, {"stiffness_matrix_SI", "notch", "geometry"});
   readHingeInputs(document, map, in, false);
   if (!map.usable() || document.problems().size() != problems_before) return std::nullopt;
-  return buildHinge(document, map, in);
+  std::shared_ptr<const hinge::FeaHingeResult> fea;
+  std::optional<hinge::HingeModel> model = buildHinge(document, map, in, false, &fea);
+  if (model && fea) {
+    c.fea_hinges.emplace_back("hinge", fea);
+    c.hinge_platform_side = buildHinge(document, map, in, true);
+  }
+  return model;
 }
 
 // The drive keys a leg may give its own (all but homing_repeatability_um and
@@ -447,23 +536,28 @@ void readLegs(YamlDocument& document, YamlMap& root, const HingeInputs& shared_h
       readHingeInputs(document, *h, inputs, true);
       // A hinge on a shared hinge with problems of its own is checked, not built.
       std::optional<hinge::HingeModel> model;
-      if (hinge_read && h->usable() && document.problems().size() == before) model = buildHinge(document, *h, inputs);
-      (std::string(key) == "hinge_base" ? own.base_hinge : own.platform_hinge) = model;
+      const bool platform_side = std::string(key) == "hinge_platform";
+      std::shared_ptr<const hinge::FeaHingeResult> fea;
+      if (hinge_read && h->usable() && document.problems().size() == before) model = buildHinge(document, *h, inputs, platform_side, &fea);
+      (platform_side ? own.platform_hinge : own.base_hinge) = model;
       if (!valid) continue;
+      if (fea) c.fea_hinges.emplace_back("legs[" + std::to_string(number) + "]." + key, fea);
       count(*h, "hinge.", kHingeKeys);
       // A form of its own replaces the shared form's keys.
       const bool own_values =
           std::any_of(kStiffnessKeys.begin(), kStiffnessKeys.end(), [&](const std::string& k) { return h->has(k); });
       std::vector<std::string> gone;
-      if (h->has("notch")) {
+      if (h->has("notch") || h->has("geometry")) {
         gone = kStiffnessKeys;
         gone.push_back("stiffness_matrix_SI");
+        gone.push_back(h->has("notch") ? "geometry" : "notch");
         gone.insert(gone.end(), kStressKeys.begin(), kStressKeys.end());
       } else if (h->has("stiffness_matrix_SI")) {
         gone = kStiffnessKeys;
         gone.push_back("notch");
+        gone.push_back("geometry");
       } else if (own_values && shared_hinge.form != HingeInputs::Form::kValues) {
-        gone = {"stiffness_matrix_SI", "notch"};
+        gone = {"stiffness_matrix_SI", "notch", "geometry"};
       }
       for (const std::string& k : gone)
         if (!h->has(k)) ++replaced["hinge." + k];
@@ -614,7 +708,7 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
 
   YamlMap hinge = root.map("hinge");
   HingeInputs shared_hinge;
-  std::optional<hinge::HingeModel> hinge_model = readHinge(document, hinge, shared_hinge);
+  std::optional<hinge::HingeModel> hinge_model = readHinge(document, hinge, shared_hinge, c);
   const bool hinge_read = hinge_model.has_value();
 
   c.platform = readBody(document, root.map("platform"), false);

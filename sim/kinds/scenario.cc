@@ -104,6 +104,43 @@ Json hingeJson(const hinge::HingeModel& model) {
           {"pivot_drift_across_m_per_rad", p.pivot.across}};
 }
 
+// A hinge given by its geometry: the part, its FEA's 6×6 and stress, the levels' convergence and
+// the cache key (hinge_model/fea_hinge.h).
+Json feaJson(const std::string& where, const hinge::FeaHingeResult& r) {
+  const hinge::HingeGeometry& g = r.geometry;
+  const auto mm = [](double m) { return m / units::kMm; };
+  Json geometry = {{"kind", g.kindName()}, {"radius_mm", mm(g.radius)}, {"throat_mm", mm(g.throat)}, {"land_mm", mm(g.land)}};
+  if (g.twoAxis()) {
+    geometry[g.kind == hinge::HingeGeometry::Kind::kTwoAxisRod ? "diameter_mm" : "side_mm"] = mm(g.thickness);
+    geometry["notch_distance_mm"] = mm(g.notch_distance);
+  } else {
+    geometry["width_mm"] = mm(g.width);
+    geometry["thickness_mm"] = mm(g.thickness);
+  }
+  Json levels = Json::array();
+  for (const hinge::FeaLevelResult& l : r.levels)
+    levels.push_back({{"level", l.level}, {"nodes", l.nodes}, {"tetrahedra", l.tetrahedra}, {"mesh_s", l.mesh_seconds},
+                      {"solve_s", l.solve_seconds}, {"asymmetry", l.asymmetry}});
+  Json convergence = Json::array();
+  const auto finite = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+  for (const hinge::FeaConvergence& c : r.convergence)
+    convergence.push_back({{"quantity", c.quantity}, {"unit", c.unit}, {"values", c.values}, {"observed_order", finite(c.order)},
+                           {"extrapolated", finite(c.extrapolated)}, {"relative_error", c.error}, {"converging", c.converging}});
+  return {{"where", where},
+          {"geometry", geometry},
+          {"material", r.material.name},
+          {"stiffness_matrix_SI", matrixJson(r.stiffness)},
+          {"stop_angle_deg", r.stop_angle / units::kDeg},
+          {"stop_stress_MPa", {finite(r.stop_stress_x / units::kMPa), finite(r.stop_stress_y / units::kMPa)}},
+          {"stress_concentration", {finite(r.stress_concentration_x), finite(r.stress_concentration_y)}},
+          {"bending_centres_mm", {mm(r.bending_centre_x), mm(r.bending_centre_y)}},
+          {"levels", levels},
+          {"convergence", convergence},
+          {"gmsh", r.tools.gmsh_version},
+          {"ccx", r.tools.ccx_version},
+          {"cache_key", r.cache_key}};
+}
+
 // Every leg's values as used: its own where `legs:` gives one, the shared ones otherwise; an
 // actuator stiffness of null is a rigid actuator.
 Json legsJson(const HexapodConfig& h) {
@@ -156,6 +193,11 @@ Json Scenario::record() const {
     hexapod["replaces_the_scenarios"] = context.hexapod_replaced.empty() ? Json(nullptr) : Json(context.hexapod_replaced);
   hexapod["geometry"] = geometryJson(h);
   hexapod["legs"] = legsJson(h);
+  if (!h.fea_hinges.empty()) {
+    Json fea = Json::array();
+    for (const auto& [where, result] : h.fea_hinges) fea.push_back(feaJson(where, *result));
+    hexapod["hinges_by_fea"] = fea;
+  }
   hexapod["homing_repeatability_um"] = h.homing_repeatability / units::kUm;
   hexapod["magnetic_scale_resolution_um"] = h.magnetic_scale_resolution / units::kUm;
   hexapod["telescope"] = {{"elevation_axis", {h.elevation_axis.x(), h.elevation_axis.y(), h.elevation_axis.z()}}};

@@ -5,7 +5,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <filesystem>
 
 #include <Eigen/LU>
@@ -38,17 +42,17 @@ bool toolsMissing() {
 }
 
 void print(const FeaLevelResult& l) {
-  const Matrix6d K = l.compliance.inverse();
+  const Matrix6d K = l.compliance.cwiseInverse();  // each term alone: 1/C_kk
   std::printf("level %d: %.0f nodes (estimated %.0f), %.0f tetrahedra, mesh %.1f s, solve %.1f s, asymmetry %.2g\n", l.level, l.nodes,
               l.estimated_nodes, l.tetrahedra, l.mesh_seconds, l.solve_seconds, l.asymmetry);
-  std::printf("  K diagonal: %.6g %.6g %.6g N m/rad, %.6g %.6g %.6g N/m; stress per N m %.6g %.6g %.6g Pa\n", K(0, 0), K(1, 1), K(2, 2),
+  std::printf("  1/C diagonal: %.6g %.6g %.6g N m/rad, %.6g %.6g %.6g N/m; stress per N m %.6g %.6g %.6g Pa\n", K(0, 0), K(1, 1), K(2, 2),
               K(3, 3), K(4, 4), K(5, 5), l.unit_moment_stress(0), l.unit_moment_stress(1), l.unit_moment_stress(2));
 }
 
 TEST(FeaHinge, TheDefaultNotchConvergesAndMeetsItsChecks) {
   if (toolsMissing()) GTEST_SKIP() << "gmsh or ccx not installed";
   FeaSettings settings;
-  settings.level = 4;
+  settings.level = 3;  // coarse for CI (levels 1 to 3); the default level is measured apart
   FeaHingeResult r;
   try {
     r = analyseHinge(defaultNotch(), material17_4PH(), 2.5 * units::kDeg, settings);
@@ -67,6 +71,61 @@ TEST(FeaHinge, TheDefaultNotchConvergesAndMeetsItsChecks) {
               r.elastic_centre.z() / kMm);
   EXPECT_GT(r.stress_concentration_x, 1.0);
   EXPECT_LT(r.stress_concentration_x, 1.2);
+}
+
+// A stand-in for ccx on PATH (a script of the test's own, run as a program like the real one): it
+// says the real version and then does what ccx is known to do wrong without saying so.
+class FakeCcx {
+ public:
+  explicit FakeCcx(const std::string& behaviour) : folder_(std::filesystem::temp_directory_path() / ("hexbench_fake_ccx_" + std::to_string(getpid()))) {
+    std::filesystem::create_directories(folder_);
+    std::ofstream script(folder_ / "ccx");
+    script << "#!/bin/sh\nif [ \"$1\" = -v ]; then echo 'This is Version 2.20'; exit 0; fi\n" << behaviour << "\n";
+    script.close();
+    std::filesystem::permissions(folder_ / "ccx", std::filesystem::perms::owner_all);
+    const char* path = std::getenv("PATH");
+    saved_ = path != nullptr ? path : "";
+    ::setenv("PATH", (folder_.string() + ":" + saved_).c_str(), 1);
+  }
+  ~FakeCcx() {
+    ::setenv("PATH", saved_.c_str(), 1);
+    std::filesystem::remove_all(folder_);
+  }
+
+ private:
+  std::filesystem::path folder_;
+  std::string saved_;
+};
+
+std::string failureOf(const std::string& behaviour) {
+  const FakeCcx fake(behaviour);
+  FeaSettings settings;
+  try {
+    (void)solveLevel(defaultNotch(), material17_4PH(), 1, settings);
+  } catch (const FeaFailed& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// ccx exits 0 on a missing include (an *ERROR in its log, an empty .dat), 0 on a singular model
+// (displacements of 1e10) and 201 on warnings: none of them gives a stiffness.
+TEST(FeaHinge, NothingTheSolverSaysIsTakenUnchecked) {
+  if (toolsMissing()) GTEST_SKIP() << "gmsh or ccx not installed";
+  using ::testing::HasSubstr;
+  EXPECT_THAT(failureOf("echo ' *ERROR in readinput: cannot open file'; : > job.dat; : > job.frd; exit 0"), HasSubstr("ccx failed (exit 0)"));
+  EXPECT_THAT(failureOf("echo 'warning only'; exit 201"), HasSubstr("ccx failed (exit 201)"));
+  EXPECT_THAT(failureOf(": > job.frd; exit 0"), HasSubstr("the solver wrote no job.dat"));
+  // Six blocks of displacements of 1e10, each load moving only along itself, as a model without
+  // support gives: symmetric and positive definite, and 1e13 times the beam model's compliance.
+  const std::string singular =
+      "ref=$(grep -A1 '^\\*NODE, NSET=REFS' job.inp | tail -1 | cut -d, -f1); rot=$((ref + 1)); : > job.dat; : > job.frd; "
+      "grep -A1 '^\\*CLOAD' job.inp | grep -v -e CLOAD -e '^--' | while IFS=', ' read node dof one; do "
+      "case $dof in 1) x='1E+10 0 0';; 2) x='0 1E+10 0';; *) x='0 0 1E+10';; esac; r='0 0 0'; t='0 0 0'; "
+      "if [ $node = $rot ]; then t=$x; else r=$x; fi; "
+      "printf ' displacements (vx,vy,vz) for set REFS and time 1\\n\\n %d %s\\n %d %s\\n' $ref \"$r\" $rot \"$t\" >> job.dat; "
+      "printf ' -4  STRESS      6    1\\n -3\\n' >> job.frd; done; exit 0";
+  EXPECT_THAT(failureOf(singular), HasSubstr("outside a factor of 2"));
 }
 
 }  // namespace

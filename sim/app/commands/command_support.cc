@@ -126,7 +126,7 @@ std::string signalName(int signal_number) {
 }
 
 int reportOutcomes(const std::vector<ScenarioOutcome>& outcomes, bool ran, bool quiet) {
-  int failed_user = 0, failed_internal = 0, partial = 0, stopped = 0;
+  int failed_user = 0, failed_internal = 0, failed_fea = 0, partial = 0, stopped = 0;
   for (const auto& o : outcomes) {
     if (o.ok) {
       char seconds[32];
@@ -142,18 +142,18 @@ int reportOutcomes(const std::vector<ScenarioOutcome>& outcomes, bool ran, bool 
       ++stopped;
       std::cout << "stopped " << terminalEscaped(o.name) << ": " << o.summary << "\n";
     } else {
-      (o.user_error ? failed_user : failed_internal)++;
+      (o.user_error ? failed_user : o.fea_failed ? failed_fea : failed_internal)++;
       std::cout << "FAILED  " << terminalEscaped(o.name) << "\n";
       std::cerr << o.summary << "\n";
     }
   }
-  std::cout << outcomes.size() - static_cast<std::size_t>(failed_user + failed_internal + stopped) << " of " << outcomes.size()
+  std::cout << outcomes.size() - static_cast<std::size_t>(failed_user + failed_internal + failed_fea + stopped) << " of " << outcomes.size()
             << " scenarios " << (ran ? "ran" : "are valid");
   if (partial > 0) std::cout << ", " << partial << " of them with solves that did not converge";
   std::cout << "\n";
   if (failed_internal > 0) return kExitInternal;
   if (failed_user > 0) return kExitBadInput;
-  return partial > 0 ? kExitFailedSolves : kExitOk;
+  return partial > 0 || failed_fea > 0 ? kExitFailedSolves : kExitOk;
 }
 
 }  // namespace hexbench::sim::commands
