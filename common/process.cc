@@ -54,8 +54,8 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const std::string
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string variable = *e;
     const std::string name = variable.substr(0, variable.find('=') + 1);
-    const bool replaced = std::any_of(environment.begin(), environment.end(),
-                                      [&](const std::string& v) { return v.compare(0, name.size(), name) == 0; });
+    const bool replaced = name.size() > 1 && std::any_of(environment.begin(), environment.end(),
+                                                         [&](const std::string& v) { return v.compare(0, name.size(), name) == 0; });
     if (!replaced) variables.push_back(variable);
   }
   variables.insert(variables.end(), environment.begin(), environment.end());

@@ -147,7 +147,7 @@ double sizeAt(const HingeGeometry& g, const MeshLevel& mesh, double z) {
     const double u = z - zc;
     thickness = std::min(thickness, g.throat + 2.0 * g.radius - 2.0 * std::sqrt(std::max(0.0, g.radius * g.radius - u * u)));
   }
-  double size = std::clamp(thickness / mesh.level, throatElementSize(g, mesh), maxElementSize(g, mesh));
+  double size = std::max(throatElementSize(g, mesh), std::min(maxElementSize(g, mesh), thickness / mesh.level));
   for (const double zc : g.notchCentres())
     if (std::abs(z - zc) <= g.radius) size = std::min(size, 2.0 * units::kPi * g.radius / (kArcElementsPerLevel * mesh.level));
   return size;
@@ -425,6 +425,8 @@ std::vector<PeakStress> readCalculixPeakStresses(const std::string& text, const 
                                        3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
     if (von_mises > steps.back().von_mises) steps.back() = {von_mises, node};
   }
+  for (const PeakStress& step : steps)
+    if (step.node == 0) fail(file, 0, "a stress block without a node in the notches");
   return steps;
 }
 

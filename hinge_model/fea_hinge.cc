@@ -73,7 +73,7 @@ double seconds(std::chrono::steady_clock::time_point since) {
 
 std::string readOrFail(const fs::path& path, const std::string& log) {
   const std::optional<std::string> text = readFile(path.string());
-  if (!text) throw FeaFailed("the solver wrote no " + path.filename().string(), tail(log));
+  if (!text) throw FeaFailed("no " + path.filename().string() + " was written", tail(log));
   return *text;
 }
 
@@ -93,6 +93,7 @@ FeaMesh meshPart(const HingeGeometry& g, const MeshLevel& level, const FeaSettin
                  int& reoptimised) {
   const std::vector<int> optimisations{0, 4, 2};
   std::size_t inverted = 0;
+  std::string last_log;
   for (std::size_t attempt = 0; attempt < optimisations.size(); ++attempt) {
     writeFileAtomically((folder / "hinge.geo").string(), gmshScript(g, level, optimisations[attempt]));
     const ProgramResult r = runProgram({"gmsh", "hinge.geo", "-3", "-nt", "1", "-format", "msh2", "-o", "hinge.msh"},
@@ -107,16 +108,24 @@ FeaMesh meshPart(const HingeGeometry& g, const MeshLevel& level, const FeaSettin
       throw FeaFailed("gmsh: " + r.output.substr(own + 20, r.output.find('\n', own) - own - 20), tail(r.output));
     // gmsh's optimisers report "Error" where they fall short of their own targets and still
     // write a usable mesh: what decides is the exit status, then the mesh's own checks below.
-    if (r.exit_code != 0) throw FeaFailed("gmsh failed (exit " + std::to_string(r.exit_code) + ")", tail(r.output));
-    FeaMesh mesh = readGmshMesh(readOrFail(folder / "hinge.msh", r.output), "hinge.msh");
+    if (r.exit_code != 0)
+      throw FeaFailed("gmsh failed (" + (r.end_signal != 0 ? "signal " + std::to_string(r.end_signal) : "exit " + std::to_string(r.exit_code)) + ")",
+                      tail(r.output));
+    FeaMesh mesh;
+    try {
+      mesh = readGmshMesh(readOrFail(folder / "hinge.msh", r.output), "hinge.msh");
+    } catch (const FeaFileError& e) {
+      throw FeaFailed(std::string("gmsh's mesh does not read: ") + e.what(), tail(r.output));
+    }
     checkVolume(g, mesh, r.output);
+    last_log = r.output;
     inverted = invertedTetrahedra(mesh).size();
     if (inverted == 0) {
       reoptimised = attempt > 0 ? 1 : 0;
       return mesh;
     }
   }
-  throw FeaFailed(std::to_string(inverted) + " curved elements stay inverted after gmsh's high-order optimisation", "");
+  throw FeaFailed(std::to_string(inverted) + " curved elements stay inverted after gmsh's high-order optimisation", tail(last_log));
 }
 
 // The compliance's checks that need no beam model.
@@ -125,9 +134,12 @@ void checkCompliance(const Matrix6d& C, double& asymmetry, const std::string& lo
   asymmetry = 0.0;
   for (int r = 0; r < 6; ++r) {
     if (!(C(r, r) > 0.0)) throw FeaFailed("the compliance's diagonal term " + std::to_string(r) + " is not positive", tail(log));
-    for (int c = 0; c < r; ++c) asymmetry = std::max(asymmetry, std::abs(C(r, c) - C(c, r)) / std::sqrt(C(r, r) * C(c, c)));
+    // The .dat prints seven significant digits: the two entries' rounding (up to 5e-7 of each) is
+    // taken off before the asymmetry is held to 1e-6 of √(C_ii·C_jj).
+    for (int c = 0; c < r; ++c)
+      asymmetry = std::max(asymmetry, std::max(0.0, std::abs(C(r, c) - C(c, r)) - 5e-7 * (std::abs(C(r, c)) + std::abs(C(c, r)))) /
+                                          std::sqrt(C(r, r) * C(c, c)));
   }
-  // The tie's printed displacements have seven digits: an asymmetry of a few 1e-7 is their rounding.
   constexpr double kSymmetry = 1e-6;
   if (asymmetry > kSymmetry)
     throw FeaFailed("the compliance is not symmetric: " + formatNumber(asymmetry, 3) + " of the diagonal, over " +
@@ -189,7 +201,9 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
   start = std::chrono::steady_clock::now();
   parallelFor(0, groups.size(), processes, [&](std::size_t k, int) {
     const fs::path job = folder.path() / ("ccx" + std::to_string(k));
-    fs::create_directory(job);
+    std::error_code made;
+    fs::create_directory(job, made);
+    if (made) throw FeaFailed("cannot make the solver's folder " + job.string() + ": " + made.message(), "");
     writeFileAtomically((job / "job.inp").string(), calculixDeck(mesh, m, groups[k]));
     const ProgramResult r = runProgram({"ccx", "-i", "job"}, job.string(), settings.solve_timeout, SIGKILL, 30.0,
                                        {"OMP_NUM_THREADS=" + threads, "CCX_NPROC_STIFFNESS=" + threads,
@@ -200,13 +214,19 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
       throw FeaFailed("ccx ran past its timeout of " + formatNumber(settings.solve_timeout) + " s at level " +
                           std::to_string(level_number) + " (" + formatNumber(result.nodes) + " nodes)",
                       tail(r.output));
-    // ccx exits 0 on some errors and 201 on warnings: its log is read as well.
+    // ccx exits 0 on some errors (a missing include) and 201 on its error path: its log is read
+    // as well. A program ended by a signal says which.
     if (r.exit_code != 0 || r.output.find("*ERROR") != std::string::npos)
-      throw FeaFailed("ccx failed (exit " + std::to_string(r.exit_code) + ")", tail(r.output));
-    columns[k] = readCalculixDisplacements(readOrFail(job / "job.dat", r.output), refs, "job.dat");
-    stresses[k] = readCalculixPeakStresses(readOrFail(job / "job.frd", r.output),
-                                           [&](int node) { return node > 0 && node < int(in_notch.size()) && in_notch[std::size_t(node)]; },
-                                           "job.frd");
+      throw FeaFailed("ccx failed (" + (r.end_signal != 0 ? "signal " + std::to_string(r.end_signal) : "exit " + std::to_string(r.exit_code)) + ")",
+                      tail(r.output));
+    try {
+      columns[k] = readCalculixDisplacements(readOrFail(job / "job.dat", r.output), refs, "job.dat");
+      stresses[k] = readCalculixPeakStresses(readOrFail(job / "job.frd", r.output),
+                                             [&](int node) { return node > 0 && node < int(in_notch.size()) && in_notch[std::size_t(node)]; },
+                                             "job.frd");
+    } catch (const FeaFileError& e) {
+      throw FeaFailed(std::string("ccx's output does not read: ") + e.what(), tail(r.output));
+    }
     if (columns[k].size() != groups[k].size() || stresses[k].size() != groups[k].size())
       throw FeaFailed("ccx wrote " + std::to_string(columns[k].size()) + " displacement and " + std::to_string(stresses[k].size()) +
                           " stress blocks for " + std::to_string(groups[k].size()) + " load steps",
@@ -219,6 +239,10 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
       result.compliance.col(step) = columns[k][j];
       if (step < 3) result.unit_moment_stress(step) = stresses[k][j].von_mises;
     }
+  // A moment that stresses no node of the notches is a result that did not come out.
+  for (int k = 0; k < 3; ++k)
+    if (!(result.unit_moment_stress(k) > 0.0))
+      throw FeaFailed(std::string("no stress in the notches under the unit moment about ") + "xyz"[k], "");
   std::string log;
   for (const std::string& l : logs) log += l;
   checkCompliance(result.compliance, result.asymmetry, log);
@@ -434,10 +458,23 @@ FeaHingeResult analyseHinge(const HingeGeometry& g, const Material& m, double st
   if (!cached.empty()) {
     if (const std::optional<std::string> text = readFile(cached.string())) {
       if (std::optional<std::vector<FeaLevelResult>> levels = readCache(*text, key_text)) {
-        r.levels = std::move(*levels);
-        r.from_cache = true;
-        derive(r);
-        return r;
+        // What the cache holds is checked again as a solve's result is (a file edited or cut).
+        bool sound = true;
+        for (FeaLevelResult& l : *levels) {
+          try {
+            checkCompliance(l.compliance, l.asymmetry, "");
+            checkAgainstBeam(l.compliance, beamCompliance(g, m), "");
+            sound = sound && (l.unit_moment_stress.array() > 0.0).all();
+          } catch (const FeaFailed&) {
+            sound = false;
+          }
+        }
+        if (sound) {
+          r.levels = std::move(*levels);
+          r.from_cache = true;
+          derive(r);
+          return r;
+        }
       }
     }
   }
@@ -462,6 +499,12 @@ FeaHingeResult analyseHinge(const HingeGeometry& g, const Material& m, double st
     }
   }
   return r;
+}
+
+FeaHingeResult withStopAngle(FeaHingeResult result, double stop_angle) {
+  result.stop_angle = stop_angle;
+  derive(result);
+  return result;
 }
 
 }  // namespace hexbench::hinge

@@ -43,10 +43,9 @@ class FeaFailed : public std::runtime_error {
   std::string log_tail_;
 };
 
-/// The default level (elements through the throat): the coarsest whose bending, axial and torsion
-/// stiffness are within 0.3 % and peak stress within 1 % of the Richardson extrapolation, measured
-/// on the default notch and the paper's two-axis hinge (docs/physics.md, "Hinges from their
-/// geometry").
+/// The default level (elements through the throat). Provisional: the level that keeps bending,
+/// axial and torsion within 0.3 % and the peak stress within 1 % of the Richardson extrapolation is
+/// still to be measured; at 4 the default notch's bending is within 0.52 % and its torsion 0.78 %.
 inline constexpr int kDefaultFeaLevel = 4;
 
 struct FeaSettings {
@@ -128,6 +127,9 @@ std::string feaCacheText(const HingeGeometry& geometry, const Material& material
 /// the limit), FeaUnavailable or FeaFailed.
 FeaHingeResult analyseHinge(const HingeGeometry& geometry, const Material& material, double stop_angle,
                             const FeaSettings& settings);
+
+/// The same result with the stresses at another stop angle (the stress is linear in the bend).
+FeaHingeResult withStopAngle(FeaHingeResult result, double stop_angle);
 
 /// One level, without the cache (the benchmark's and the checks' unit of work).
 FeaLevelResult solveLevel(const HingeGeometry& geometry, const Material& material, int level, const FeaSettings& settings);

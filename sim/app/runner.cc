@@ -462,8 +462,13 @@ std::vector<ScenarioOutcome> runScenarios(const std::vector<std::string>& files,
       o.user_error = true;
       o.summary = e.what();
     } catch (const FeaHingeFailed& e) {
-      o.fea_failed = true;
-      o.summary = e.what();
+      if (stopSignal() != 0) {  // gmsh or ccx ended with the run
+        o.interrupted = true;
+        o.summary = "not written: the run was stopped";
+      } else {
+        o.fea_failed = true;
+        o.summary = e.what();
+      }
     } catch (const std::exception& e) {
       if (stopSignal() != 0) {  // a job that ended early because the run was stopped
         o.interrupted = true;

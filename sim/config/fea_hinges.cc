@@ -21,9 +21,9 @@ std::shared_ptr<const hinge::FeaHingeResult> feaHinge(const hinge::HingeGeometry
   settings.level = level;
   settings.cache_folder = feaCacheFolder();
   using Result = std::shared_ptr<const hinge::FeaHingeResult>;
-  // Keyed by what the result depends on (without the tools' versions: one process runs one gmsh
-  // and one ccx) and the stop angle, which only scales the stress.
-  const std::string key = hinge::feaCacheText(geometry, material, settings, hinge::FeaTools{}) + std::to_string(stop_angle);
+  // Keyed by what the solves depend on (without the tools' versions: one process runs one gmsh
+  // and one ccx); the stop angle only scales the stress and is applied per caller.
+  const std::string key = hinge::feaCacheText(geometry, material, settings, hinge::FeaTools{});
   static std::mutex mutex;
   static std::map<std::string, std::shared_future<Result>> computed;
   std::promise<Result> promise;
@@ -50,7 +50,9 @@ std::shared_ptr<const hinge::FeaHingeResult> feaHinge(const hinge::HingeGeometry
       computed.erase(key);
     }
   }
-  return future.get();
+  Result result = future.get();
+  if (result->stop_angle == stop_angle) return result;
+  return std::make_shared<const hinge::FeaHingeResult>(hinge::withStopAngle(*result, stop_angle));
 }
 
 }  // namespace hexbench::sim

@@ -126,10 +126,17 @@ Json feaJson(const std::string& where, const hinge::FeaHingeResult& r) {
   for (const hinge::FeaConvergence& c : r.convergence)
     convergence.push_back({{"quantity", c.quantity}, {"unit", c.unit}, {"values", c.values}, {"observed_order", finite(c.order)},
                            {"extrapolated", finite(c.extrapolated)}, {"relative_error", c.error}, {"converging", c.converging}});
+  // The 6×6 as the base holds the part (its first notch toward the base); a platform hinge uses it
+  // turned end for end, which the record gives as well.
+  const hinge::HingeStiffness at_base = hinge::HingeStiffness::fromMatrix(r.stiffness);
+  const bool platform_only = where.size() >= 14 && where.compare(where.size() - 14, 14, "hinge_platform") == 0;
+  Json placed = Json::object();
+  if (!platform_only) placed["base"] = matrixJson(at_base.matrix());
+  placed["platform"] = matrixJson(hinge::turnedEndForEnd(at_base).matrix());
   return {{"where", where},
           {"geometry", geometry},
           {"material", r.material.name},
-          {"stiffness_matrix_SI", matrixJson(r.stiffness)},
+          {"stiffness_matrix_SI", placed},
           {"stop_angle_deg", r.stop_angle / units::kDeg},
           {"stop_stress_MPa", {finite(r.stop_stress_x / units::kMPa), finite(r.stop_stress_y / units::kMPa)}},
           {"stress_concentration", {finite(r.stress_concentration_x), finite(r.stress_concentration_y)}},

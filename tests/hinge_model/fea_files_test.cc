@@ -43,6 +43,13 @@ TEST(FeaFiles, TheMeshReaderTakesTetrahedraInCalculixOrderAndTheEndFaces) {
   EXPECT_EQ(mesh.fixed, (std::vector<int>{1, 2, 3, 5, 6, 7}));
   EXPECT_EQ(mesh.tied, (std::vector<int>{1, 2, 4, 5, 8, 10}));
   EXPECT_TRUE(invertedTetrahedra(mesh).empty());
+  EXPECT_NEAR(meshVolume(mesh), 1.0 / 6.0, 1e-15);  // the unit tetrahedron, straight-sided
+  // The mid-side node of edge 1-2 moved by 0.1 out of the face y = 0: one node along one axis is a
+  // rank-one change of the Jacobian, so the volume grows exactly by 0.1 times the node's shape
+  // function over that face (a mid-side node's: a third of the face's area 1/2): 1/6 + 1/60.
+  FeaMesh bulged = mesh;
+  bulged.positions[4].y() = -0.1;
+  EXPECT_NEAR(meshVolume(bulged), 11.0 / 60.0, 1e-15);
   EXPECT_EQ(invertedTetrahedra(readGmshMesh(oneTetrahedron(true), "m.msh")).size(), 1u);
   EXPECT_EQ(referenceNodes(mesh).reference, 11);
   EXPECT_EQ(referenceNodes(mesh).rotation, 12);

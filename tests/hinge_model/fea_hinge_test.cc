@@ -77,8 +77,10 @@ TEST(FeaHinge, TheDefaultNotchConvergesAndMeetsItsChecks) {
 // says the real version and then does what ccx is known to do wrong without saying so.
 class FakeCcx {
  public:
-  explicit FakeCcx(const std::string& behaviour) : folder_(std::filesystem::temp_directory_path() / ("hexbench_fake_ccx_" + std::to_string(getpid()))) {
-    std::filesystem::create_directories(folder_);
+  explicit FakeCcx(const std::string& behaviour) {
+    std::string name = (std::filesystem::temp_directory_path() / "hexbench_fake_ccx_XXXXXX").string();
+    if (mkdtemp(name.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    folder_ = name;
     std::ofstream script(folder_ / "ccx");
     script << "#!/bin/sh\nif [ \"$1\" = -v ]; then echo 'This is Version 2.20'; exit 0; fi\n" << behaviour << "\n";
     script.close();
@@ -115,7 +117,7 @@ TEST(FeaHinge, NothingTheSolverSaysIsTakenUnchecked) {
   using ::testing::HasSubstr;
   EXPECT_THAT(failureOf("echo ' *ERROR in readinput: cannot open file'; : > job.dat; : > job.frd; exit 0"), HasSubstr("ccx failed (exit 0)"));
   EXPECT_THAT(failureOf("echo 'warning only'; exit 201"), HasSubstr("ccx failed (exit 201)"));
-  EXPECT_THAT(failureOf(": > job.frd; exit 0"), HasSubstr("the solver wrote no job.dat"));
+  EXPECT_THAT(failureOf(": > job.frd; exit 0"), HasSubstr("no job.dat was written"));
   // Six blocks of displacements of 1e10, each load moving only along itself, as a model without
   // support gives: symmetric and positive definite, and 1e13 times the beam model's compliance.
   const std::string singular =
@@ -124,8 +126,14 @@ TEST(FeaHinge, NothingTheSolverSaysIsTakenUnchecked) {
       "case $dof in 1) x='1E+10 0 0';; 2) x='0 1E+10 0';; *) x='0 0 1E+10';; esac; r='0 0 0'; t='0 0 0'; "
       "if [ $node = $rot ]; then t=$x; else r=$x; fi; "
       "printf ' displacements (vx,vy,vz) for set REFS and time 1\\n\\n %d %s\\n %d %s\\n' $ref \"$r\" $rot \"$t\" >> job.dat; "
-      "printf ' -4  STRESS      6    1\\n -3\\n' >> job.frd; done; exit 0";
+      "printf ' -4  STRESS      6    1\\n' >> job.frd; "
+      "seq 1 $((ref - 1)) | awk '{printf \" -1%10d 1.00000E+06 0.00000E+00 0.00000E+00 0.00000E+00 0.00000E+00 0.00000E+00\\n\", $1}' >> job.frd; "
+      "printf ' -3\\n' >> job.frd; done; exit 0";
   EXPECT_THAT(failureOf(singular), HasSubstr("outside a factor of 2"));
+  // Stress blocks that hold no node of the notches: no stress is handed out as zero.
+  std::string unstressed = singular;
+  unstressed.replace(unstressed.find("seq 1 $((ref - 1))"), 18, "seq $ref $ref");
+  EXPECT_THAT(failureOf(unstressed), HasSubstr("a stress block without a node in the notches"));
 }
 
 }  // namespace

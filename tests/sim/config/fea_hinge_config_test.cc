@@ -1,9 +1,10 @@
 // A hinge given by its geometry in the hexapod file (issue 27): what is refused before any FEA,
-// with file, line, key and value; what a machine without gmsh or ccx says; and, where they are
-// installed, the FEA's 6×6 in every hinge of the model, turned end for end at the platform.
+// with file, line, key and value, and what a machine without gmsh or ccx says.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <stdlib.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -76,8 +77,9 @@ TEST(FeaHingeConfig, AGeometryThatCannotBeMeshedIsRefusedWithItsValue) {
 TEST(FeaHingeConfig, WithoutGmshTheProblemNamesTheDebianPackages) {
   const char* path = std::getenv("PATH");
   const std::string saved = path != nullptr ? path : "";
-  const fs::path empty = fs::temp_directory_path() / ("hexbench_no_tools_" + std::to_string(getpid()));
-  fs::create_directories(empty);
+  std::string name = (fs::temp_directory_path() / "hexbench_no_tools_XXXXXX").string();
+  ASSERT_NE(mkdtemp(name.data()), nullptr);
+  const fs::path empty = name;
   ::setenv("PATH", empty.c_str(), 1);
   const std::vector<std::string> problems = problemsOf(withGeometry(kSmall + "}"));
   ::setenv("PATH", saved.c_str(), 1);
