@@ -6,23 +6,13 @@
 #include <gtest/gtest.h>
 
 #include "common/units.h"
+#include "tests/hinge_model/test_geometries.h"
 
 namespace hexbench::hinge {
 namespace {
 
 using ::testing::HasSubstr;
-using ::testing::Not;
-constexpr double kMm = units::kMm;
-
-HingeGeometry notch() {
-  HingeGeometry g;
-  g.radius = 5 * kMm;
-  g.throat = 1 * kMm;
-  g.width = 10 * kMm;
-  g.thickness = 11 * kMm;
-  g.land = 5 * kMm;
-  return g;
-}
+using testing::defaultNotch;
 
 // One straight tetrahedron with its mid-side nodes, in gmsh's order (edges 01 12 20 03 32 13),
 // and the two end faces as 6-node triangles on the physical surfaces 1 (FIX) and 2 (TIE).
@@ -84,18 +74,18 @@ TEST(FeaFiles, TheDeckHasTheTieTheClampAndOneUnitLoadPerStepEachReplacingTheLast
 }
 
 TEST(FeaFiles, TheScriptIsSingleThreadedGuardedAndItsSizeNeverZero) {
-  const std::string script = gmshScript(notch(), MeshLevel{3, 0.0});
+  const std::string script = gmshScript(defaultNotch(), MeshLevel{3, 0.0});
   EXPECT_THAT(script, HasSubstr("General.NumThreads = 1;"));
   EXPECT_THAT(script, HasSubstr("If (#v() != 1)"));
   EXPECT_THAT(script, HasSubstr("Error(\"hexbench: the cut left %g volumes, not one\", #v());\n  Exit;"));
   EXPECT_THAT(script, HasSubstr("Mesh.ElementOrder = 2;"));
   // The size field's floor is the throat over the level, never 0.
   EXPECT_THAT(script, HasSubstr("Field[1].F = \"Max(0.0003333333333333"));
-  HingeGeometry bad = notch();
+  HingeGeometry bad = defaultNotch();
   bad.throat = -1e-3;
   EXPECT_THROW((void)gmshScript(bad, MeshLevel{3, 0.0}), InvalidHinge);
   // The estimate grows with the level about as its cube.
-  const double coarse = estimatedNodes(notch(), MeshLevel{2, 0.0}), fine = estimatedNodes(notch(), MeshLevel{4, 0.0});
+  const double coarse = estimatedNodes(defaultNotch(), MeshLevel{2, 0.0}), fine = estimatedNodes(defaultNotch(), MeshLevel{4, 0.0});
   EXPECT_GT(fine / coarse, 4.0);
   EXPECT_LT(fine / coarse, 9.0);
 }

@@ -15,21 +15,13 @@
 #include <Eigen/LU>
 
 #include "common/units.h"
+#include "tests/hinge_model/test_geometries.h"
 
 namespace hexbench::hinge {
 namespace {
 
 constexpr double kMm = units::kMm;
-
-HingeGeometry defaultNotch() {
-  HingeGeometry g;
-  g.radius = 5 * kMm;
-  g.throat = 1 * kMm;
-  g.width = 10 * kMm;
-  g.thickness = 11 * kMm;
-  g.land = 5 * kMm;
-  return g;
-}
+using testing::defaultNotch;
 
 bool toolsMissing() {
   try {

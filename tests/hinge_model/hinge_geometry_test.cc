@@ -10,34 +10,15 @@
 
 #include "common/units.h"
 #include "hinge_model/notch_flexure.h"
+#include "tests/hinge_model/test_geometries.h"
 
 namespace hexbench::hinge {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::defaultNotch;
+using testing::twoAxisRod;
 constexpr double kMm = units::kMm;
-
-HingeGeometry singleNotch() {
-  HingeGeometry g;
-  g.kind = HingeGeometry::Kind::kSingleNotch;
-  g.radius = 5 * kMm;
-  g.throat = 1 * kMm;
-  g.width = 10 * kMm;
-  g.thickness = 11 * kMm;
-  g.land = 5 * kMm;
-  return g;
-}
-
-HingeGeometry twoAxisRod() {
-  HingeGeometry g;
-  g.kind = HingeGeometry::Kind::kTwoAxisRod;
-  g.radius = 5 * kMm;
-  g.throat = 1.2 * kMm;
-  g.thickness = 8 * kMm;
-  g.notch_distance = 14 * kMm;
-  g.land = 6 * kMm;
-  return g;
-}
 
 std::string problems(const HingeGeometry& g) {
   std::string all;
@@ -47,18 +28,18 @@ std::string problems(const HingeGeometry& g) {
 
 // What cannot be meshed is refused before meshing, each problem with its value and unit.
 TEST(HingeGeometry, WhatCannotBeMeshedIsRefusedWithItsValue) {
-  EXPECT_EQ(problems(singleNotch()), "");
+  EXPECT_EQ(problems(defaultNotch()), "");
   EXPECT_EQ(problems(twoAxisRod()), "");
-  HingeGeometry g = singleNotch();
+  HingeGeometry g = defaultNotch();
   g.throat = 0.0;
   EXPECT_THAT(problems(g), HasSubstr("throat = 0 mm: must be positive"));
-  g = singleNotch();
+  g = defaultNotch();
   g.land = 0.0;
   EXPECT_THAT(problems(g), HasSubstr("land = 0 mm: must be positive"));
-  g = singleNotch();
+  g = defaultNotch();
   g.throat = 12 * kMm;
   EXPECT_THAT(problems(g), HasSubstr("throat = 12 mm: must be thinner than the blank's thickness 11 mm"));
-  g = singleNotch();
+  g = defaultNotch();
   g.thickness = 12 * kMm;
   EXPECT_THAT(problems(g), HasSubstr("a hole, not a notch"));
   g = twoAxisRod();
@@ -71,7 +52,7 @@ TEST(HingeGeometry, WhatCannotBeMeshedIsRefusedWithItsValue) {
 // The single notch's bending and axial compliance are the notch formulas' (Paros & Weisbord)
 // plus the two lands as prisms; the S-bending adds ∫ z²/(E·Ix) to the shear compliance.
 TEST(HingeGeometry, TheBeamModelOfASingleNotchIsTheNotchFormulasPlusItsLands) {
-  const HingeGeometry g = singleNotch();
+  const HingeGeometry g = defaultNotch();
   const Material m = material17_4PH();
   const Matrix6d C = beamCompliance(g, m);
   const CircularNotch notch{g.radius, g.throat, g.width};
