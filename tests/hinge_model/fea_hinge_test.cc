@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -63,6 +64,24 @@ TEST(FeaHinge, TheDefaultNotchConvergesAndMeetsItsChecks) {
               r.elastic_centre.z() / kMm);
   EXPECT_GT(r.stress_concentration_x, 1.0);
   EXPECT_LT(r.stress_concentration_x, 1.2);
+  // References of this test's own at level 3 (gmsh 4.8.4, ccx 2.20, measured 2026-12-21), held to
+  // 1 %: a mesh changes with gmsh's version by more than the solver's own error.
+  const Matrix6d& C = r.compliance;
+  EXPECT_NEAR(1.0 / C(kBendX, kBendX) / 62.6861, 1.0, 0.01);
+  EXPECT_NEAR(1.0 / C(kAxial, kAxial) / 2.92242e8, 1.0, 0.01);
+  EXPECT_NEAR(1.0 / C(kTorsion, kTorsion) / 341.31, 1.0, 0.01);
+  EXPECT_NEAR(r.stop_stress_x / 1650e6, 1.0, 0.01);
+  // Symmetric about O: the bend turns about O and the elastic centre is O (measured 4e-4 mm and
+  // 1.3e-3 mm; held to 10 times that).
+  EXPECT_LT(std::abs(r.bending_centre_x), 5e-3 * kMm);
+  EXPECT_LT(r.elastic_centre.norm(), 0.02 * kMm);
+  // The study says whether it converged: bending and axial do (orders 2.9 and 1.9 from levels
+  // 1-3), with a Richardson error under 1 % (measured 0.35 % and 0.12 %).
+  ASSERT_GE(r.convergence.size(), 6u);
+  for (const int k : {int(kBendX), int(kAxial)}) {
+    EXPECT_TRUE(r.convergence[std::size_t(k)].converging) << r.convergence[std::size_t(k)].quantity;
+    EXPECT_LT(r.convergence[std::size_t(k)].error, 0.01) << r.convergence[std::size_t(k)].quantity;
+  }
 }
 
 // A stand-in for ccx on PATH (a script of the test's own, run as a program like the real one): it
