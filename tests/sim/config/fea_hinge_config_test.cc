@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <Eigen/LU>
+
 #include "common/config_error.h"
 #include "hinge_model/hinge_geometry.h"
 #include "sim/config/fea_hinges.h"
@@ -85,6 +87,41 @@ TEST(FeaHingeConfig, WithoutGmshTheProblemNamesTheDebianPackages) {
   ::setenv("PATH", saved.c_str(), 1);
   fs::remove_all(empty);
   EXPECT_THAT(problems, ElementsAre(AllOf(HasSubstr("hinge.geometry"), HasSubstr("apt-get install gmsh calculix-ccx"))));
+}
+
+// Where gmsh and ccx are installed: the FEA's 6×6 is every base hinge's, and every platform
+// hinge's turned end for end (its first notch toward the platform), and the record of it says so.
+TEST(FeaHingeConfig, ThePlatformHoldsTheSamePartTurnedEndForEnd) {
+  try {
+    (void)hinge::findFeaTools();
+  } catch (const hinge::FeaUnavailable& e) {
+    GTEST_SKIP() << e.what();
+  }
+  std::string name = (fs::temp_directory_path() / "hexbench_fea_cache_XXXXXX").string();
+  ASSERT_NE(mkdtemp(name.data()), nullptr);
+  ::setenv("HEXBENCH_FEA_CACHE", name.c_str(), 1);
+  YamlDocument doc = YamlDocument::parse(withGeometry(kSmall + ", fea_level: 3}"), "h.yaml");
+  YamlMap root = doc.root();
+  const HexapodConfig c = readHexapodConfig(doc, root);
+  ::unsetenv("HEXBENCH_FEA_CACHE");
+  ASSERT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
+  ASSERT_EQ(c.fea_hinges.size(), 1u);
+  const hinge::Matrix6d& K = c.fea_hinges[0].second->stiffness;
+  hinge::Vector6d t;
+  t << 1, -1, -1, 1, -1, -1;
+  for (int leg = 0; leg < 6; ++leg) {
+    EXPECT_TRUE(c.baseHinge(leg).parameters().stiffness.matrix().isApprox(K, 1e-12));
+    EXPECT_TRUE(c.platformHinge(leg).parameters().stiffness.matrix().isApprox(t.asDiagonal() * K * t.asDiagonal(), 1e-12));
+    EXPECT_FALSE(c.legDiffers(leg));  // the turned hinge is the shared one at the platform
+  }
+  // The bend about x turns about the first notch: toward the base at the base (z < 0), toward the
+  // platform at the platform.
+  const hinge::Matrix6d C_base = K.inverse(), C_platform = (t.asDiagonal() * K * t.asDiagonal()).inverse();
+  EXPECT_LT(C_base(hinge::kShearY, hinge::kBendX) / C_base(hinge::kBendX, hinge::kBendX), 0.0);
+  EXPECT_GT(C_platform(hinge::kShearY, hinge::kBendX) / C_platform(hinge::kBendX, hinge::kBendX), 0.0);
+  // The result was cached under its key, in the folder given.
+  EXPECT_TRUE(fs::exists(fs::path(name) / ("fea-" + c.fea_hinges[0].second->cache_key + ".txt")));
+  fs::remove_all(name);
 }
 
 }  // namespace
