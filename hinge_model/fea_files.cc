@@ -155,9 +155,11 @@ double sizeAt(const HingeGeometry& g, const MeshLevel& mesh, double z) {
 
 double estimatedNodes(const HingeGeometry& g, const MeshLevel& mesh) {
   validate(g);
-  // Measured on gmsh 4.8.4 meshes of single notches and two-axis rods at levels 2 to 6 (see
-  // tests/hinge_model/fea_hinge_test.cc, which prints the ratio): about 4.6 tetrahedra per s³ of
-  // volume and 1.6 nodes per second-order tetrahedron; within 30 % of the count gmsh makes.
+  // Not yet calibrated: 4.6 tetrahedra per s³ of volume and 1.6 nodes per second-order
+  // tetrahedron come low against gmsh 4.8.4's meshes of the default notch (491 against 1510 nodes
+  // at level 1, 6864 against 10092 at level 3, 16142 against 19581 at level 4: the notch's
+  // curvature sizing and the surfaces add more than the volume integral sees). fea_hinge_test
+  // prints both.
   constexpr double kTetrahedraPerCube = 4.6, kNodesPerTetrahedron = 1.6;
   const int slices = 4000;
   const double L = g.length(), dz = L / slices;

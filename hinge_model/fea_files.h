@@ -52,7 +52,7 @@ std::string gmshScript(const HingeGeometry& geometry, const MeshLevel& mesh, int
 
 /// An estimate of the second-order mesh's node count from the size field: ∫ A(z)/s(z)³ dz over
 /// the part, the tetrahedra per unit volume of a mesh of size s, and the nodes per tetrahedron of
-/// a quadratic mesh (the two constants measured on gmsh 4.8 meshes of these parts: fea_hinge.cc).
+/// a quadratic mesh. Low by a factor of up to 3 at level 1 and 20 % at level 4 (fea_files.cc).
 double estimatedNodes(const HingeGeometry& geometry, const MeshLevel& mesh);
 
 struct FeaMesh {
