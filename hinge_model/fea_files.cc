@@ -17,11 +17,7 @@ namespace hexbench::hinge {
 namespace {
 
 // A number for gmsh's parser and CalculiX's cards: CalculiX reads at most 20 characters a field.
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.13g", value);
-  return buffer;
-}
+std::string number(double value) { return formatNumber(value, 13); }
 
 constexpr int kArcElementsPerLevel = 6;
 

@@ -55,6 +55,11 @@ class TemporaryFolder {
   fs::path path_;
 };
 
+// "exit 3" or "signal 9": how a program that failed ended.
+std::string howItEnded(const ProgramResult& r) {
+  return r.end_signal != 0 ? "signal " + std::to_string(r.end_signal) : "exit " + std::to_string(r.exit_code);
+}
+
 // The last lines of a program's output, for a failure's message.
 std::string tail(const std::string& output, std::size_t lines = 15) {
   std::size_t at = output.size(), found = 0;
@@ -109,8 +114,7 @@ FeaMesh meshPart(const HingeGeometry& g, const MeshLevel& level, const FeaSettin
     // gmsh's optimisers report "Error" where they fall short of their own targets and still
     // write a usable mesh: what decides is the exit status, then the mesh's own checks below.
     if (r.exit_code != 0)
-      throw FeaFailed("gmsh failed (" + (r.end_signal != 0 ? "signal " + std::to_string(r.end_signal) : "exit " + std::to_string(r.exit_code)) + ")",
-                      tail(r.output));
+      throw FeaFailed("gmsh failed (" + howItEnded(r) + ")", tail(r.output));
     FeaMesh mesh;
     try {
       mesh = readGmshMesh(readOrFail(folder / "hinge.msh", r.output), "hinge.msh");
@@ -167,6 +171,17 @@ void checkAgainstBeam(const Matrix6d& C, const Matrix6d& beam, const std::string
   }
 }
 
+// Every check of a level's result, a solve's or the cache's: the stresses, then the compliance
+// alone and against the beam model. Sets the level's asymmetry.
+void checkLevel(const HingeGeometry& g, const Material& m, FeaLevelResult& level, const std::string& log) {
+  // A moment that stresses no node of the notches is a result that did not come out.
+  for (int k = 0; k < 3; ++k)
+    if (!(level.unit_moment_stress(k) > 0.0))
+      throw FeaFailed(std::string("no stress in the notches under the unit moment about ") + "xyz"[k], "");
+  checkCompliance(level.compliance, level.asymmetry, log);
+  checkAgainstBeam(level.compliance, beamCompliance(g, m), log);
+}
+
 FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_number, const FeaSettings& settings) {
   validate(g);
   if (level_number < 1) throw std::invalid_argument("an FEA level below 1");
@@ -217,8 +232,7 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
     // ccx exits 0 on some errors (a missing include) and 201 on its error path: its log is read
     // as well. A program ended by a signal says which.
     if (r.exit_code != 0 || r.output.find("*ERROR") != std::string::npos)
-      throw FeaFailed("ccx failed (" + (r.end_signal != 0 ? "signal " + std::to_string(r.end_signal) : "exit " + std::to_string(r.exit_code)) + ")",
-                      tail(r.output));
+      throw FeaFailed("ccx failed (" + howItEnded(r) + ")", tail(r.output));
     try {
       columns[k] = readCalculixDisplacements(readOrFail(job / "job.dat", r.output), refs, "job.dat");
       stresses[k] = readCalculixPeakStresses(readOrFail(job / "job.frd", r.output),
@@ -239,14 +253,9 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
       result.compliance.col(step) = columns[k][j];
       if (step < 3) result.unit_moment_stress(step) = stresses[k][j].von_mises;
     }
-  // A moment that stresses no node of the notches is a result that did not come out.
-  for (int k = 0; k < 3; ++k)
-    if (!(result.unit_moment_stress(k) > 0.0))
-      throw FeaFailed(std::string("no stress in the notches under the unit moment about ") + "xyz"[k], "");
   std::string log;
   for (const std::string& l : logs) log += l;
-  checkCompliance(result.compliance, result.asymmetry, log);
-  checkAgainstBeam(result.compliance, beamCompliance(g, m), log);
+  checkLevel(g, m, result, log);
   return result;
 }
 
@@ -322,11 +331,7 @@ void derive(FeaHingeResult& r) {
 std::string cacheText(const FeaHingeResult& r, const std::string& key_text) {
   std::ostringstream out;
   out << "hexbench FEA cache " << kPipelineVersion << "\n" << key_text << "levels " << r.levels.size() << "\n";
-  char buffer[40];
-  const auto put = [&](double v) {
-    std::snprintf(buffer, sizeof buffer, " %.17g", v);
-    out << buffer;
-  };
+  const auto put = [&](double v) { out << " " << formatNumber(v, 17); };
   for (const FeaLevelResult& l : r.levels) {
     out << "level " << l.level;
     for (int k = 0; k < 36; ++k) put(l.compliance(k % 6, k / 6));
@@ -420,11 +425,7 @@ FeaConvergence convergenceOf(std::string quantity, std::string unit, const std::
 
 std::string feaCacheText(const HingeGeometry& g, const Material& m, const FeaSettings& settings, const FeaTools& tools) {
   std::ostringstream out;
-  char buffer[40];
-  const auto put = [&](const char* name, double v) {
-    std::snprintf(buffer, sizeof buffer, "%.17g", v);
-    out << name << " " << buffer << "\n";
-  };
+  const auto put = [&](const char* name, double v) { out << name << " " << formatNumber(v, 17) << "\n"; };
   out << "pipeline " << kPipelineVersion << "\nkind " << g.kindName() << "\n";
   put("radius_m", g.radius);
   put("throat_m", g.throat);
@@ -462,9 +463,7 @@ FeaHingeResult analyseHinge(const HingeGeometry& g, const Material& m, double st
         bool sound = true;
         for (FeaLevelResult& l : *levels) {
           try {
-            checkCompliance(l.compliance, l.asymmetry, "");
-            checkAgainstBeam(l.compliance, beamCompliance(g, m), "");
-            sound = sound && (l.unit_moment_stress.array() > 0.0).all();
+            checkLevel(g, m, l, "");
           } catch (const FeaFailed&) {
             sound = false;
           }
