@@ -250,8 +250,8 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
         in.k.bending_y = in.k.bending_x;
       }
     }
-    const bool leaves_notch = own && before_drawn && (values_given || map.has("stiffness_matrix_SI"));
-    if ((in.form == Form::kNotch || in.form == Form::kGeometry) && !leaves_notch) {
+    const bool leaves_drawn = own && before_drawn && (values_given || map.has("stiffness_matrix_SI"));
+    if ((in.form == Form::kNotch || in.form == Form::kGeometry) && !leaves_drawn) {
       rejectKeys(document, map, kStressKeys,
                  std::string("the shared hinge's ") + (in.form == Form::kNotch ? "notch" : "geometry") +
                      " gives this hinge's stress; give the stiffness (four values or stiffness_matrix_SI) with it, or a " +
