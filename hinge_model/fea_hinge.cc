@@ -182,17 +182,23 @@ void checkLevel(const HingeGeometry& g, const Material& m, FeaLevelResult& level
   checkAgainstBeam(level.compliance, beamCompliance(g, m), log);
 }
 
+// The estimated node count at `level`; InvalidHinge when it is over the settings' limit.
+double checkedNodeEstimate(const HingeGeometry& g, int level, const FeaSettings& settings) {
+  const double nodes = estimatedNodes(g, MeshLevel{level, 0.0});
+  if (nodes > settings.max_nodes)
+    throw InvalidHinge({"the " + std::string(g.kindName()) + " at FEA level " + std::to_string(level) + " would need about " +
+                        formatNumber(nodes, 3) + " nodes, over the limit of " + formatNumber(settings.max_nodes, 3) +
+                        " (a thicker throat, a smaller part or a coarser level)"});
+  return nodes;
+}
+
 FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_number, const FeaSettings& settings) {
   validate(g);
   if (level_number < 1) throw std::invalid_argument("an FEA level below 1");
   const MeshLevel level{level_number, 0.0};
   FeaLevelResult result;
   result.level = level_number;
-  result.estimated_nodes = estimatedNodes(g, level);
-  if (result.estimated_nodes > settings.max_nodes)
-    throw InvalidHinge({"the " + std::string(g.kindName()) + " at FEA level " + std::to_string(level_number) + " would need about " +
-                        formatNumber(result.estimated_nodes, 3) + " nodes, over the limit of " + formatNumber(settings.max_nodes, 3) +
-                        " (a thicker throat, a smaller part or a coarser level)"});
+  result.estimated_nodes = checkedNodeEstimate(g, level_number, settings);
   const TemporaryFolder folder(settings.work_folder);
   auto start = std::chrono::steady_clock::now();
   FeaMesh mesh = meshPart(g, level, settings, folder.path(), result.reoptimised);
@@ -480,8 +486,7 @@ FeaHingeResult analyseHinge(const HingeGeometry& g, const Material& m, double st
   // Each level checks its own estimate before meshing; the finest first, so that a part over
   // the limit is refused before any time is spent.
   const std::vector<int> levels = studyLevels(settings);
-  const double finest = estimatedNodes(g, MeshLevel{levels.back(), 0.0});
-  if (finest > settings.max_nodes) (void)solveWith(g, m, levels.back(), settings);  // throws InvalidHinge
+  (void)checkedNodeEstimate(g, levels.back(), settings);
   for (const int level : levels) r.levels.push_back(solveWith(g, m, level, settings));
   derive(r);
   if (!cached.empty()) {
