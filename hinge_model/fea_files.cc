@@ -62,10 +62,10 @@ double throatElementSize(const HingeGeometry& g, const MeshLevel& mesh) { return
 double maxElementSize(const HingeGeometry& g, const MeshLevel& mesh) {
   if (mesh.max_size > 0.0) return mesh.max_size;
   const double smaller = g.twoAxis() ? g.thickness : std::min(g.width, g.thickness);
-  return std::max(smaller / 3.0, throatElementSize(g, mesh));
+  return std::max(smaller / mesh.level, throatElementSize(g, mesh));
 }
 
-std::string gmshScript(const HingeGeometry& g, const MeshLevel& mesh, int optimize_high_order) {
+std::string gmshScript(const HingeGeometry& g, const MeshLevel& mesh) {
   validate(g);
   const double L = g.length(), R = g.radius, t = g.throat;
   const double offset = 0.5 * t + R;  // the notch cylinders' axes from the part's axis
@@ -103,15 +103,23 @@ std::string gmshScript(const HingeGeometry& g, const MeshLevel& mesh, int optimi
     }
   }
   s << "v() = BooleanDifference{ Volume{1}; Delete; }{ Volume{2:" << tag - 1 << "}; Delete; };\n"
-    << "If (#v() != 1)\n  Error(\"hexbench: the cut left %g volumes, not one\", #v());\n  Exit;\nEndIf\n"
     << "eps = " << number(0.01 * g.land) << ";\n"  // well over OpenCASCADE's bounding-box tolerance
-    << "big = " << number(2.0 * reach) << ";\n"
+    << "big = " << number(2.0 * reach) << ";\n";
+  // The quarter x ≥ 0, y ≥ 0: a box whose faces x = 0 and y = 0 cut the part, the others outside it.
+  s << "Box(" << tag << ") = {0, 0, -L, big, big, 2 * L};\n"
+      << "v() = BooleanIntersection{ Volume{v()}; Delete; }{ Volume{" << tag << "}; Delete; };\n";
+  s << "If (#v() != 1)\n  Error(\"hexbench: the cut left %g volumes, not one\", #v());\n  Exit;\nEndIf\n"
     << "fix() = Surface In BoundingBox{-big, -big, -L/2 - eps, big, big, -L/2 + eps};\n"
     << "tie() = Surface In BoundingBox{-big, -big, L/2 - eps, big, big, L/2 + eps};\n"
     << "If (#fix() < 1 || #tie() < 1)\n  Error(\"hexbench: no end face found\");\n  Exit;\nEndIf\n"
     << "Physical Surface(\"FIX\", 1) = {fix()};\n"
-    << "Physical Surface(\"TIE\", 2) = {tie()};\n"
-    << "Physical Volume(\"SOLID\", 3) = {v()};\n";
+    << "Physical Surface(\"TIE\", 2) = {tie()};\n";
+  s << "symx() = Surface In BoundingBox{-eps, -big, -L, eps, big, L};\n"
+      << "symy() = Surface In BoundingBox{-big, -eps, -L, big, eps, L};\n"
+      << "If (#symx() < 1 || #symy() < 1)\n  Error(\"hexbench: no plane of symmetry found\");\n  Exit;\nEndIf\n"
+      << "Physical Surface(\"SYMX\", 4) = {symx()};\n"
+      << "Physical Surface(\"SYMY\", 5) = {symy()};\n";
+  s << "Physical Volume(\"SOLID\", 3) = {v()};\n";
   // The size: the local thickness over the level, between t/level (> 0) and the largest size.
   std::string thickness;
   for (const double z : centres) {
@@ -129,7 +137,6 @@ std::string gmshScript(const HingeGeometry& g, const MeshLevel& mesh, int optimi
     // elements (the default notch at level 2 without it), and the whole mesh refines with the level.
     << "Mesh.MeshSizeFromCurvature = " << kArcElementsPerLevel * mesh.level << ";\n"
     << "Mesh.ElementOrder = 2;\n"
-    << "Mesh.HighOrderOptimize = " << optimize_high_order << ";\n"
     << "Mesh.Optimize = 1;\n"
     << "Mesh.RandomSeed = 1;\n";
   return s.str();
@@ -151,11 +158,11 @@ double sizeAt(const HingeGeometry& g, const MeshLevel& mesh, double z) {
 
 double estimatedNodes(const HingeGeometry& g, const MeshLevel& mesh) {
   validate(g);
-  // Not yet calibrated: 4.6 tetrahedra per s³ of volume and 1.6 nodes per second-order
-  // tetrahedron come low against gmsh 4.8.4's meshes of the default notch (491 against 1510 nodes
-  // at level 1, 6864 against 10092 at level 3, 16142 against 19581 at level 4: the notch's
-  // curvature sizing and the surfaces add more than the volume integral sees). fea_hinge_test
-  // prints both.
+  // Not calibrated: 4.6 tetrahedra per s³ of volume and 1.6 nodes per second-order tetrahedron
+  // come low against gmsh 4.8.4's quarters of the default notch: 64 against 508 nodes at level 1,
+  // 1716 against 3155 at 3, 7945 against 10573 at 5, 32541 against 36383 at 8. The surfaces' nodes,
+  // which the volume integral leaves out, dominate coarse meshes; the limit it serves bites at fine
+  // ones. fea_hinge_test prints both.
   constexpr double kTetrahedraPerCube = 4.6, kNodesPerTetrahedron = 1.6;
   const int slices = 4000;
   const double L = g.length(), dz = L / slices;
@@ -164,7 +171,7 @@ double estimatedNodes(const HingeGeometry& g, const MeshLevel& mesh) {
     const double z = -0.5 * L + (k + 0.5) * dz;
     count += hingeSection(g, z).area / std::pow(sizeAt(g, mesh, z), 3) * dz;
   }
-  return kTetrahedraPerCube * kNodesPerTetrahedron * count;
+  return kTetrahedraPerCube * kNodesPerTetrahedron * count / 4.0;  // the quarter
 }
 
 int FeaMesh::largestNodeId() const { return node_ids.empty() ? 0 : *std::max_element(node_ids.begin(), node_ids.end()); }
@@ -222,6 +229,8 @@ FeaMesh readGmshMesh(const std::string& text, const std::string& file) {
         fail(file, line_number, std::string("no physical group ") + name);
       };
       const int fix_tag = tagOf("FIX"), tie_tag = tagOf("TIE");
+      const bool quarter = std::any_of(physical.begin(), physical.end(), [](const auto& p) { return p.first == "SYMX"; });
+      const int symx_tag = quarter ? tagOf("SYMX") : -1, symy_tag = quarter ? tagOf("SYMY") : -1;
       const long count = std::strtol(next().c_str(), nullptr, 10);
       for (long k = 0; k < count; ++k) {
         std::istringstream f(next());
@@ -241,9 +250,13 @@ FeaMesh readGmshMesh(const std::string& text, const std::string& file) {
         if (type == 11) {
           std::swap(n[8], n[9]);  // gmsh's edges (2,3) and (1,3) are C3D10's (1,3) and (2,3)
           mesh.tetrahedra.push_back(n);
-        } else if (group == fix_tag || group == tie_tag) {
-          std::vector<int>& set = group == fix_tag ? mesh.fixed : mesh.tied;
-          set.insert(set.end(), n.begin(), n.begin() + 6);
+        } else {
+          std::vector<int>* set = group == fix_tag    ? &mesh.fixed
+                                  : group == tie_tag  ? &mesh.tied
+                                  : group == symx_tag ? &mesh.symmetry_x
+                                  : group == symy_tag ? &mesh.symmetry_y
+                                                      : nullptr;
+          if (set != nullptr) set->insert(set->end(), n.begin(), n.begin() + 6);
         }
       }
       elements = true;
@@ -251,11 +264,12 @@ FeaMesh readGmshMesh(const std::string& text, const std::string& file) {
   }
   if (!format || !nodes || !elements) fail(file, 0, "no $MeshFormat, $Nodes or $Elements section");
   if (mesh.tetrahedra.empty()) fail(file, 0, "no second-order tetrahedra (type 11)");
-  for (std::vector<int>* set : {&mesh.fixed, &mesh.tied}) {
+  for (std::vector<int>* set : {&mesh.fixed, &mesh.tied, &mesh.symmetry_x, &mesh.symmetry_y}) {
     std::sort(set->begin(), set->end());
     set->erase(std::unique(set->begin(), set->end()), set->end());
   }
   if (mesh.fixed.empty() || mesh.tied.empty()) fail(file, 0, "no nodes on the end face FIX or TIE");
+  if (mesh.symmetry_x.empty() != mesh.symmetry_y.empty()) fail(file, 0, "nodes on one plane of symmetry (SYMX or SYMY) only");
   return mesh;
 }
 
@@ -319,6 +333,92 @@ std::vector<std::size_t> invertedTetrahedra(const FeaMesh& mesh) {
   return inverted;
 }
 
+FeaMesh mirroredQuarter(const FeaMesh& q) {
+  if (!q.quarter()) throw std::invalid_argument("a mesh to mirror that is not a quarter's");
+  const int copy = q.largestNodeId();
+  std::vector<char> on_x(std::size_t(copy) + 1, 0), on_y(std::size_t(copy) + 1, 0);
+  for (const int id : q.symmetry_x) on_x[std::size_t(id)] = 1;
+  for (const int id : q.symmetry_y) on_y[std::size_t(id)] = 1;
+  // Copy k mirrors x when k is odd and y when k ≥ 2; a node on a mirrored plane stays itself.
+  const auto id_in = [&](int k, int id) {
+    const int mx = (k & 1) && !on_x[std::size_t(id)] ? 1 : 0, my = (k & 2) && !on_y[std::size_t(id)] ? 2 : 0;
+    return id + (mx + my) * copy;
+  };
+  FeaMesh whole;
+  for (int k = 0; k < 4; ++k) {
+    for (std::size_t n = 0; n < q.node_ids.size(); ++n) {
+      const int id = q.node_ids[n];
+      if (id_in(k, id) != id + k * copy) continue;  // a node on a plane this copy mirrors: the first copy's
+      Eigen::Vector3d p = q.positions[n];
+      if (k & 1) p.x() = -p.x();
+      if (k & 2) p.y() = -p.y();
+      whole.node_ids.push_back(id + k * copy);
+      whole.positions.push_back(p);
+    }
+    for (const std::array<int, 10>& t : q.tetrahedra) {
+      std::array<int, 10> m;
+      for (std::size_t j = 0; j < 10; ++j) m[j] = id_in(k, t[j]);
+      // One mirror turns an element inside out: corners 1 and 2 change places, with their edges.
+      if (k == 1 || k == 2) m = {m[0], m[2], m[1], m[3], m[6], m[5], m[4], m[7], m[9], m[8]};
+      whole.tetrahedra.push_back(m);
+    }
+    for (const int id : q.fixed) whole.fixed.push_back(id_in(k, id));
+    for (const int id : q.tied) whole.tied.push_back(id_in(k, id));
+  }
+  for (std::vector<int>* set : {&whole.fixed, &whole.tied}) {
+    std::sort(set->begin(), set->end());
+    set->erase(std::unique(set->begin(), set->end()), set->end());
+  }
+  return whole;
+}
+
+int straightenInverted(FeaMesh& mesh) {
+  // C3D10's mid-side nodes 4–9 and the corners of their edges.
+  static const std::array<std::array<int, 3>, 6> edges{{{4, 0, 1}, {5, 1, 2}, {6, 0, 2}, {7, 0, 3}, {8, 1, 3}, {9, 2, 3}}};
+  const std::vector<int> index = nodeIndex(mesh);
+  std::vector<char> straightened(mesh.tetrahedra.size(), 0);
+  int count = 0;
+  // A pass straightens what is inverted; a neighbour whose shared node moved may invert in turn.
+  for (int pass = 0; pass < 10; ++pass) {
+    const std::vector<std::size_t> inverted = invertedTetrahedra(mesh);
+    bool moved = false;
+    for (const std::size_t e : inverted) {
+      if (straightened[e]) continue;  // straight and still inverted: its corners are, no fix of ours
+      straightened[e] = 1;
+      ++count;
+      const std::array<int, 10>& n = mesh.tetrahedra[e];
+      for (const auto& [mid, a, b] : edges) {
+        const auto at = [&](int j) -> Eigen::Vector3d* {
+          const int id = n[std::size_t(j)];
+          if (id <= 0 || id >= int(index.size()) || index[std::size_t(id)] < 0) return nullptr;
+          return &mesh.positions[std::size_t(index[std::size_t(id)])];
+        };
+        Eigen::Vector3d *m = at(mid), *pa = at(a), *pb = at(b);
+        if (m == nullptr || pa == nullptr || pb == nullptr) continue;
+        *m = 0.5 * (*pa + *pb);
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  return count;
+}
+
+SymmetryClass symmetryClass(int load_case) {
+  switch (load_case) {
+    case 0: case 4: return {false, true};   // Mx, Fy
+    case 1: case 3: return {true, false};   // My, Fx
+    case 2: return {true, true};            // Mz
+    case 5: return {false, false};          // Fz
+    default: throw std::invalid_argument("a load case outside 0 to 5: " + std::to_string(load_case));
+  }
+}
+
+std::vector<std::vector<int>> deckGroups(const FeaMesh& mesh) {
+  if (!mesh.quarter()) return {{0, 1, 2, 3, 4, 5}};
+  return {{0, 4}, {1, 3}, {2}, {5}};
+}
+
 ReferenceNodes referenceNodes(const FeaMesh& mesh) {
   const int last = mesh.largestNodeId();
   return {last + 1, last + 2};
@@ -347,12 +447,40 @@ std::string calculixDeck(const FeaMesh& mesh, const Material& m, const std::vect
   set("TIE", mesh.tied);
   deck += "*MATERIAL, NAME=HINGE\n*ELASTIC\n" + number(m.youngs_modulus) + ", " + number(m.poisson_ratio) + "\n" +
           "*SOLID SECTION, ELSET=EALL, MATERIAL=HINGE\n" + "*RIGID BODY, NSET=TIE, REF NODE=" + std::to_string(refs.reference) +
-          ", ROT NODE=" + std::to_string(refs.rotation) + "\n*BOUNDARY\nFIX, 1, 3\n";
+          ", ROT NODE=" + std::to_string(refs.rotation) + "\n";
+  std::string boundary = "*BOUNDARY\nFIX, 1, 3\n";
+  double load = 1.0;
+  if (mesh.quarter()) {
+    if (steps.empty()) throw std::invalid_argument("a quarter's deck without a load case");
+    const SymmetryClass c = symmetryClass(steps.front());
+    for (const int step : steps)
+      if (!(symmetryClass(step) == c)) throw std::invalid_argument("a quarter's deck with load cases of two symmetry classes");
+    // The planes' nodes, but those of the clamp (held already) and of the tie (the rigid body's:
+    // a constraint on them as well would be one too many; the reference nodes hold the class).
+    const auto free = [&](const std::vector<int>& plane) {
+      std::vector<int> kept;
+      for (const int id : plane)
+        if (!std::binary_search(mesh.fixed.begin(), mesh.fixed.end(), id) && !std::binary_search(mesh.tied.begin(), mesh.tied.end(), id))
+          kept.push_back(id);
+      return kept;
+    };
+    set("SYMX", free(mesh.symmetry_x));
+    set("SYMY", free(mesh.symmetry_y));
+    // Symmetric about x = 0: no u_x on it, and O neither moves along x nor turns about y or z.
+    // Antisymmetric: no u_y, u_z on it, and O neither moves along y, z nor turns about x. Likewise
+    // about y = 0. (The rotation node's translations are the rotations.)
+    const std::string ref = std::to_string(refs.reference), rot = std::to_string(refs.rotation);
+    boundary += c.antisymmetric_x ? "SYMX, 2, 3\n" + ref + ", 2, 3\n" + rot + ", 1, 1\n" : "SYMX, 1, 1\n" + ref + ", 1, 1\n" + rot + ", 2, 3\n";
+    boundary += c.antisymmetric_y ? "SYMY, 1, 1\nSYMY, 3, 3\n" + ref + ", 1, 1\n" + ref + ", 3, 3\n" + rot + ", 2, 2\n"
+                              : "SYMY, 2, 2\n" + ref + ", 2, 2\n" + rot + ", 1, 1\n" + rot + ", 3, 3\n";
+    load = 0.25;  // the quarter's share of the unit load
+  }
+  deck += boundary;  // after every *NSET: a card ends the block before it
   for (const int step : steps) {
     // Moments on the rotation node's translations, forces on the reference node's.
     const int node = step < 3 ? refs.rotation : refs.reference;
-    deck += "*STEP\n*STATIC\n*CLOAD, OP=NEW\n" + std::to_string(node) + ", " + std::to_string(step % 3 + 1) +
-            ", 1.0\n*NODE PRINT, NSET=REFS\nU\n*EL FILE\nS\n*END STEP\n";
+    deck += "*STEP\n*STATIC\n*CLOAD, OP=NEW\n" + std::to_string(node) + ", " + std::to_string(step % 3 + 1) + ", " + number(load) +
+            "\n*NODE PRINT, NSET=REFS\nU\n*EL FILE\nS\n*END STEP\n";
   }
   return deck;
 }

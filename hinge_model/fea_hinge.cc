@@ -15,6 +15,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include "common/files.h"
 #include "common/parallel.h"
@@ -30,7 +31,11 @@ namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Bumped whenever the model the files describe changes (mesh, deck, checks), so that no cached
 // result of an older pipeline is read as this one's.
-constexpr int kPipelineVersion = 1;
+constexpr int kPipelineVersion = 2;  // 2: the quarter model, inverted elements straightened
+// The order of convergence the extrapolation assumes: the default notch's torsion converges as
+// h^2.0 over levels 6 to 8 and its bending as h^3 (the slower of the two, so that the estimate errs
+// large for bending).
+constexpr double kAssumedOrder = 2.0;
 constexpr const char* kPackages = "Debian's gmsh and calculix-ccx packages (apt-get install gmsh calculix-ccx)";
 
 // A folder of our own under the system's temporary folder (or `under`), removed with all it holds
@@ -86,50 +91,41 @@ std::string readOrFail(const fs::path& path, const std::string& log) {
 // 0.05 % on the default notch at levels 2 to 4). A mesh with a missing piece or a doubled one is
 // far outside.
 void checkVolume(const HingeGeometry& g, const FeaMesh& mesh, const std::string& log) {
-  const double ratio = meshVolume(mesh) / partVolume(g);
+  const double ratio = meshVolume(mesh) * (mesh.quarter() ? 4.0 : 1.0) / partVolume(g);
   if (!(std::abs(ratio - 1.0) < 0.01))
     throw FeaFailed("the mesh's volume is " + formatNumber(ratio, 4) + " times the part's: gmsh did not mesh the part as drawn",
                     tail(log));
 }
 
-// Meshes the part in `folder`: gmsh, then the Jacobian check; where curved elements invert, gmsh
-// again with its high-order optimisation (fast curving, then the elastic one).
+// Meshes the part in `folder`: gmsh, then the Jacobian check; curved elements that invert are
+// made straight (fea_files.h, straightenInverted).
 FeaMesh meshPart(const HingeGeometry& g, const MeshLevel& level, const FeaSettings& settings, const fs::path& folder,
-                 int& reoptimised) {
-  const std::vector<int> optimisations{0, 4, 2};
-  std::size_t inverted = 0;
-  std::string last_log;
-  for (std::size_t attempt = 0; attempt < optimisations.size(); ++attempt) {
-    writeFileAtomically((folder / "hinge.geo").string(), gmshScript(g, level, optimisations[attempt]));
-    const ProgramResult r = runProgram({"gmsh", "hinge.geo", "-3", "-nt", "1", "-format", "msh2", "-o", "hinge.msh"},
-                                       folder.string(), settings.mesh_timeout);
-    if (!r.started) throw FeaUnavailable(std::string("gmsh could not be started: install ") + kPackages);
-    if (r.timed_out)
-      throw FeaFailed("gmsh ran past its timeout of " + formatNumber(settings.mesh_timeout) + " s meshing the " + g.kindName() +
-                          " at level " + std::to_string(level.level),
-                      tail(r.output));
-    const std::size_t own = r.output.find("Error   : hexbench: ");
-    if (own != std::string::npos)
-      throw FeaFailed("gmsh: " + r.output.substr(own + 20, r.output.find('\n', own) - own - 20), tail(r.output));
-    // gmsh's optimisers report "Error" where they fall short of their own targets and still
-    // write a usable mesh: what decides is the exit status, then the mesh's own checks below.
-    if (r.exit_code != 0)
-      throw FeaFailed("gmsh failed (" + howItEnded(r) + ")", tail(r.output));
-    FeaMesh mesh;
-    try {
-      mesh = readGmshMesh(readOrFail(folder / "hinge.msh", r.output), "hinge.msh");
-    } catch (const FeaFileError& e) {
-      throw FeaFailed(std::string("gmsh's mesh does not read: ") + e.what(), tail(r.output));
-    }
-    checkVolume(g, mesh, r.output);
-    last_log = r.output;
-    inverted = invertedTetrahedra(mesh).size();
-    if (inverted == 0) {
-      reoptimised = attempt > 0 ? 1 : 0;
-      return mesh;
-    }
+                 int& straightened) {
+  writeFileAtomically((folder / "hinge.geo").string(), gmshScript(g, level));
+  const ProgramResult r = runProgram({"gmsh", "hinge.geo", "-3", "-nt", "1", "-format", "msh2", "-o", "hinge.msh"},
+                                     folder.string(), settings.mesh_timeout);
+  if (!r.started) throw FeaUnavailable(std::string("gmsh could not be started: install ") + kPackages);
+  if (r.timed_out)
+    throw FeaFailed("gmsh ran past its timeout of " + formatNumber(settings.mesh_timeout) + " s meshing the " + g.kindName() +
+                        " at level " + std::to_string(level.level),
+                    tail(r.output));
+  const std::size_t own = r.output.find("Error   : hexbench: ");
+  if (own != std::string::npos)
+    throw FeaFailed("gmsh: " + r.output.substr(own + 20, r.output.find('\n', own) - own - 20), tail(r.output));
+  if (r.exit_code != 0) throw FeaFailed("gmsh failed (" + howItEnded(r) + ")", tail(r.output));
+  FeaMesh mesh;
+  try {
+    mesh = readGmshMesh(readOrFail(folder / "hinge.msh", r.output), "hinge.msh");
+  } catch (const FeaFileError& e) {
+    throw FeaFailed(std::string("gmsh's mesh does not read: ") + e.what(), tail(r.output));
   }
-  throw FeaFailed(std::to_string(inverted) + " curved elements stay inverted after gmsh's high-order optimisation", tail(last_log));
+  if (!mesh.quarter()) throw FeaFailed("gmsh's mesh has no planes of symmetry (SYMX, SYMY)", tail(r.output));
+  straightened = straightenInverted(mesh);
+  const std::size_t inverted = invertedTetrahedra(mesh).size();
+  if (inverted > 0)
+    throw FeaFailed(std::to_string(inverted) + " elements stay inverted with straight edges: their corners are", tail(r.output));
+  checkVolume(g, mesh, r.output);
+  return mesh;
 }
 
 // The compliance's checks that need no beam model.
@@ -201,7 +197,8 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
   result.estimated_nodes = checkedNodeEstimate(g, level_number, settings);
   const TemporaryFolder folder(settings.work_folder);
   auto start = std::chrono::steady_clock::now();
-  FeaMesh mesh = meshPart(g, level, settings, folder.path(), result.reoptimised);
+  FeaMesh mesh = meshPart(g, level, settings, folder.path(), result.straightened);
+  if (!settings.quarter) mesh = mirroredQuarter(mesh);
   result.mesh_seconds = seconds(start);
   result.nodes = double(mesh.positions.size());
   result.tetrahedra = double(mesh.tetrahedra.size());
@@ -211,10 +208,10 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
     for (const double zc : g.notchCentres())
       if (std::abs(mesh.positions[k].z() - zc) <= g.radius) in_notch[std::size_t(mesh.node_ids[k])] = 1;
   const ReferenceNodes refs = referenceNodes(mesh);
-  // The six load cases split between the processes, each single-threaded when there are several.
-  const int processes = std::clamp(settings.processes, 1, 6);
-  std::vector<std::vector<int>> groups(static_cast<std::size_t>(processes));
-  for (int step = 0; step < 6; ++step) groups[std::size_t(step * processes / 6)].push_back(step);
+  // The decks (the whole part's six load cases, or a quarter's four symmetry classes) split
+  // between the processes, each single-threaded when there are several.
+  const std::vector<std::vector<int>> groups = deckGroups(mesh);
+  const int processes = std::clamp(settings.processes, 1, int(groups.size()));
   const std::string threads = std::to_string(processes == 1 ? 2 : 1);
   std::vector<std::vector<Eigen::Matrix<double, 6, 1>>> columns(groups.size());
   std::vector<std::vector<PeakStress>> stresses(groups.size());
@@ -266,12 +263,12 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
 }
 
 std::vector<int> studyLevels(const FeaSettings& settings) {
-  const int coarser = std::max(2, settings.coarser_levels);
-  if (settings.level - coarser < 1)
-    throw std::invalid_argument("an FEA convergence study needs levels from " + std::to_string(settings.level - coarser) +
-                                ", below 1");
+  const int first = std::max(1, settings.level - std::max(2, settings.coarser_levels));
+  if (settings.level - first < 2)
+    throw std::invalid_argument("an FEA convergence study needs three levels: level " + std::to_string(settings.level) + " has " +
+                                std::to_string(std::max(0, settings.level - first + 1)));
   std::vector<int> levels;
-  for (int l = settings.level - coarser; l <= settings.level; ++l) levels.push_back(l);
+  for (int l = first; l <= settings.level; ++l) levels.push_back(l);
   return levels;
 }
 
@@ -342,7 +339,7 @@ std::string cacheText(const FeaHingeResult& r, const std::string& key_text) {
     out << "level " << l.level;
     for (int k = 0; k < 36; ++k) put(l.compliance(k % 6, k / 6));
     for (int k = 0; k < 3; ++k) put(l.unit_moment_stress(k));
-    for (const double v : {l.nodes, l.tetrahedra, l.estimated_nodes, double(l.reoptimised), l.asymmetry, l.mesh_seconds, l.solve_seconds})
+    for (const double v : {l.nodes, l.tetrahedra, l.estimated_nodes, double(l.straightened), l.asymmetry, l.mesh_seconds, l.solve_seconds})
       put(v);
     out << "\n";
   }
@@ -364,10 +361,10 @@ std::optional<std::vector<FeaLevelResult>> readCache(const std::string& text, co
       if (!(in >> l.compliance(k % 6, k / 6))) return std::nullopt;
     for (int k = 0; k < 3; ++k)
       if (!(in >> l.unit_moment_stress(k))) return std::nullopt;
-    double reoptimised = 0.0;
-    if (!(in >> l.nodes >> l.tetrahedra >> l.estimated_nodes >> reoptimised >> l.asymmetry >> l.mesh_seconds >> l.solve_seconds))
+    double straightened = 0.0;
+    if (!(in >> l.nodes >> l.tetrahedra >> l.estimated_nodes >> straightened >> l.asymmetry >> l.mesh_seconds >> l.solve_seconds))
       return std::nullopt;
-    l.reoptimised = int(reoptimised);
+    l.straightened = int(straightened);
     if (!l.compliance.allFinite()) return std::nullopt;
   }
   return levels;
@@ -405,15 +402,30 @@ FeaConvergence convergenceOf(std::string quantity, std::string unit, const std::
   c.quantity = std::move(quantity);
   c.unit = std::move(unit);
   c.values = values;
-  c.order = c.extrapolated = kNaN;
+  c.order = c.extrapolated = c.scatter = kNaN;
   const std::size_t n = values.size();
-  if (n < 2) return c;
+  if (n < 2 || levels.size() != n) return c;
   c.error = std::abs(values[n - 1] - values[n - 2]) / std::abs(values[n - 1]);
   if (n < 3) return c;
-  // Sizes h ∝ 1/level: (f1 − f2)/(f2 − f3) = (h1^p − h2^p)/(h2^p − h3^p), solved for p by bisection.
+  // f∞ and a from the least-squares fit f = f∞ + a·h^2 over every level, h = 1/level: unstructured
+  // meshes scatter about their trend by some 0.1 % from one level to the next, more than three
+  // levels' Richardson extrapolation can tell from convergence (it took the default notch's
+  // torsion at levels 3 to 5 to be of order 9, its error 0.01 %; it is 0.24 % against levels 6 to 8).
+  Eigen::MatrixXd A(Eigen::Index(n), 2);
+  Eigen::VectorXd f(static_cast<Eigen::Index>(n));
+  for (std::size_t k = 0; k < n; ++k) {
+    A(Eigen::Index(k), 0) = 1.0;
+    A(Eigen::Index(k), 1) = std::pow(1.0 / levels[k], kAssumedOrder);
+    f(Eigen::Index(k)) = values[k];
+  }
+  const Eigen::Vector2d fit = A.colPivHouseholderQr().solve(f);
+  c.extrapolated = fit(0);
+  c.error = std::abs(values[n - 1] - c.extrapolated) / std::abs(c.extrapolated);
+  c.scatter = std::sqrt((A * fit - f).squaredNorm() / double(n)) / std::abs(c.extrapolated);
+  // The observed order of the last three, reported beside it: (f1 − f2)/(f2 − f3) =
+  // (h1^p − h2^p)/(h2^p − h3^p), solved for p by bisection.
   const double h1 = 1.0 / levels[n - 3], h2 = 1.0 / levels[n - 2], h3 = 1.0 / levels[n - 1];
-  const double f1 = values[n - 3], f2 = values[n - 2], f3 = values[n - 1];
-  const double ratio = (f1 - f2) / (f2 - f3);
+  const double ratio = (values[n - 3] - values[n - 2]) / (values[n - 2] - values[n - 1]);
   if (!(std::isfinite(ratio) && ratio > 0.0)) return c;  // not monotone, or no change at all
   const auto g = [&](double p) { return (std::pow(h1, p) - std::pow(h2, p)) / (std::pow(h2, p) - std::pow(h3, p)) - ratio; };
   double lo = 0.05, hi = 12.0;
@@ -423,8 +435,6 @@ FeaConvergence convergenceOf(std::string quantity, std::string unit, const std::
     (g(lo) * g(mid) <= 0.0 ? hi : lo) = mid;
   }
   c.order = 0.5 * (lo + hi);
-  c.extrapolated = f3 + (f3 - f2) / (std::pow(h2 / h3, c.order) - 1.0);
-  c.error = std::abs(f3 - c.extrapolated) / std::abs(c.extrapolated);
   c.converging = true;
   return c;
 }
@@ -432,7 +442,7 @@ FeaConvergence convergenceOf(std::string quantity, std::string unit, const std::
 std::string feaCacheText(const HingeGeometry& g, const Material& m, const FeaSettings& settings, const FeaTools& tools) {
   std::ostringstream out;
   const auto put = [&](const char* name, double v) { out << name << " " << formatNumber(v, 17) << "\n"; };
-  out << "pipeline " << kPipelineVersion << "\nkind " << g.kindName() << "\n";
+  out << "pipeline " << kPipelineVersion << "\nkind " << g.kindName() << "\nmodel " << (settings.quarter ? "quarter" : "whole") << "\n";
   put("radius_m", g.radius);
   put("throat_m", g.throat);
   put("width_m", g.width);

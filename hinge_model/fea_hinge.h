@@ -10,8 +10,8 @@
 // axial and shear terms. A failure throws FeaFailed with the log's tail; no stiffness comes out.
 //
 // Every result comes with its mesh convergence: the same part at three or more levels (elements
-// through the throat), the observed order and a Richardson estimate of each stiffness term's and
-// the stress's discretisation error. Results are cached by a SHA-256 of what they depend on.
+// through the throat), the observed order and an extrapolation of each stiffness term and the
+// stress, from which their discretisation error is estimated. Results are cached by a SHA-256 of what they depend on.
 #pragma once
 
 #include <stdexcept>
@@ -43,18 +43,22 @@ class FeaFailed : public std::runtime_error {
   std::string log_tail_;
 };
 
-/// The default level (elements through the throat). Provisional: the level that keeps bending,
-/// axial and torsion within 0.3 % and the peak stress within 1 % of the Richardson extrapolation is
-/// still to be measured; at 4 the default notch's bending is within 0.52 % and its torsion 0.78 %.
-inline constexpr int kDefaultFeaLevel = 4;
+/// The default level (elements through the throat): the coarsest that keeps bending, axial and
+/// torsion within 0.3 % and the peak stress within 1 % of their extrapolation, measured on the
+/// default notch and the tests' two-axis rod with levels 1 to 8 (docs/physics.md): at level 4 the
+/// notch's torsion is 0.31 % off, at 5 it is 0.24 % and its bending 0.13 %; the rod's stiffness
+/// terms are within 0.2 % at 5 and its stress 0.53 %.
+inline constexpr int kDefaultFeaLevel = 5;
 
 struct FeaSettings {
   int level = kDefaultFeaLevel;  // the result's level
-  int coarser_levels = 2;        // the convergence study: level − k … level (at least 3 levels)
-  int processes = 2;             // ccx processes at once, the load cases split between them
+  int coarser_levels = 3;        // the convergence study: levels max(1, level − k) … level (at least 3)
+  int processes = 2;             // ccx processes at once, the decks (fea_files.h, deckGroups) split between them
+  bool quarter = true;           // the quarter model (fea_files.h); false: its mesh mirrored and solved whole, to check it
   double mesh_timeout = 600.0;   // s, per gmsh run
   double solve_timeout = 1800.0;  // s, per ccx run
-  double max_nodes = 150000.0;   // a part whose estimated node count is larger is refused
+  double max_nodes = 80000.0;    // a quarter whose estimated node count is larger is refused (ccx takes
+                                 // about 4 GB per process at 80000 nodes)
   std::string cache_folder;      // where results are kept by their key; empty: none
   std::string work_folder;       // where the temporary folders go; empty: the system's
 };
@@ -72,21 +76,22 @@ struct FeaLevelResult {
   Matrix6d compliance = Matrix6d::Zero();  // at O, [θx, θy, θz, ux, uy, uz] per [Mx, My, Mz, Fx, Fy, Fz]
   Eigen::Vector3d unit_moment_stress = Eigen::Vector3d::Zero();  // Pa: peak von Mises in the notches per N·m about x, y, z
   double nodes = 0.0, tetrahedra = 0.0, estimated_nodes = 0.0;
-  int reoptimised = 0;  // 1 when curved elements inverted and gmsh's high-order optimisation was needed
+  int straightened = 0;  // curved elements that inverted and were made straight (fea_files.h)
   double asymmetry = 0.0;  // max |C_ij − C_ji| / √(C_ii·C_jj)
   double mesh_seconds = 0.0, solve_seconds = 0.0;
 };
 
 /// One quantity over the levels (a stiffness term as 1/C_kk: the load over the displacement it
-/// alone makes): its values, the observed order of convergence p (from the last
-/// three), the Richardson extrapolation f∞ and the result's relative error |f − f∞| / |f∞|.
-/// `converging` is false where the last three do not approach monotonically (p and f∞ then NaN,
-/// the error estimated by the last change).
+/// alone makes): its values, the extrapolation f∞ of a least-squares fit f = f∞ + a·h² over all
+/// the levels (h = 1/level; fea_hinge.cc says why not Richardson's from the last three), the
+/// result's relative error |f − f∞| / |f∞| and the fit's rms scatter relative to f∞. `order` is
+/// the observed order of the last three; `converging` is false where they do not approach
+/// monotonically (order NaN then).
 struct FeaConvergence {
   std::string quantity;  // "bending x stiffness", "peak stress, bend about x" …
   std::string unit;
   std::vector<double> values;
-  double order = 0.0, extrapolated = 0.0, error = 0.0;
+  double order = 0.0, extrapolated = 0.0, error = 0.0, scatter = 0.0;
   bool converging = false;
 };
 
@@ -134,7 +139,7 @@ FeaHingeResult withStopAngle(FeaHingeResult result, double stop_angle);
 /// One level, without the cache (the benchmark's and the checks' unit of work).
 FeaLevelResult solveLevel(const HingeGeometry& geometry, const Material& material, int level, const FeaSettings& settings);
 
-/// Richardson extrapolation of values at meshes of size ∝ 1/levels (the last three used).
+/// The convergence of values at meshes of size ∝ 1/levels (FeaConvergence).
 FeaConvergence convergenceOf(std::string quantity, std::string unit, const std::vector<int>& levels,
                              const std::vector<double>& values);
 

@@ -143,7 +143,7 @@ void readHingeGeometry(YamlDocument& document, YamlMap map, HingeInputs& in) {
     g.thickness = map.quantity(g.kind == hinge::HingeGeometry::Kind::kTwoAxisRod ? "diameter_mm" : "side_mm", size);
     g.notch_distance = map.quantity("notch_distance_mm", size);
   }
-  // Three levels of the convergence study end at this one: the coarsest is fea_level − 2.
+  // The convergence study's levels end at this one, from max(1, fea_level − 3): at least three.
   in.fea_level = map.has("fea_level") ? map.integer("fea_level", Range::closed(3, 12)) : hinge::kDefaultFeaLevel;
   const YAML::Mark mark = map.mark();
   const std::string path = map.path();

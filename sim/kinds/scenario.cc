@@ -120,12 +120,13 @@ Json feaJson(const std::string& where, const hinge::FeaHingeResult& r) {
   Json levels = Json::array();
   for (const hinge::FeaLevelResult& l : r.levels)
     levels.push_back({{"level", l.level}, {"nodes", l.nodes}, {"tetrahedra", l.tetrahedra}, {"mesh_s", l.mesh_seconds},
-                      {"solve_s", l.solve_seconds}, {"asymmetry", l.asymmetry}});
+                      {"solve_s", l.solve_seconds}, {"asymmetry", l.asymmetry}, {"straightened_elements", l.straightened}});
   Json convergence = Json::array();
   const auto finite = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
   for (const hinge::FeaConvergence& c : r.convergence)
     convergence.push_back({{"quantity", c.quantity}, {"unit", c.unit}, {"values", c.values}, {"observed_order", finite(c.order)},
-                           {"extrapolated", finite(c.extrapolated)}, {"relative_error", c.error}, {"converging", c.converging}});
+                           {"extrapolated", finite(c.extrapolated)}, {"relative_error", c.error}, {"scatter", finite(c.scatter)},
+                           {"converging", c.converging}});
   // The 6×6 as the base holds the part (its first notch toward the base); a platform hinge uses it
   // turned end for end, which the record gives as well.
   const hinge::HingeStiffness at_base = hinge::HingeStiffness::fromMatrix(r.stiffness);

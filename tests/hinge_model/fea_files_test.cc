@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "common/units.h"
 #include "tests/hinge_model/test_geometries.h"
 
@@ -62,8 +64,9 @@ TEST(FeaFiles, TheDeckHasTheTieTheClampAndOneUnitLoadPerStepEachReplacingTheLast
   EXPECT_THAT(deck, HasSubstr("*RIGID BODY, NSET=TIE, REF NODE=11, ROT NODE=12\n"));
   EXPECT_THAT(deck, HasSubstr("*BOUNDARY\nFIX, 1, 3\n"));
   EXPECT_THAT(deck, HasSubstr("*ELEMENT, TYPE=C3D10, ELSET=EALL\n1, 1, 2, 3, 4, 5, 6, 7, 8, 10, 9\n"));
-  EXPECT_THAT(deck, HasSubstr("*CLOAD, OP=NEW\n12, 1, 1.0\n"));  // a moment about x: the rotation node
-  EXPECT_THAT(deck, HasSubstr("*CLOAD, OP=NEW\n11, 3, 1.0\n"));  // a force along z: the reference node
+  EXPECT_THAT(deck, HasSubstr("*CLOAD, OP=NEW\n12, 1, 1\n"));  // a moment about x: the rotation node
+  EXPECT_THAT(deck, HasSubstr("*CLOAD, OP=NEW\n11, 3, 1\n"));  // a force along z: the reference node
+  EXPECT_THAT(deck, ::testing::Not(HasSubstr("SYMX")));  // the whole part: no plane is held
   std::size_t steps = 0;
   for (std::size_t at = deck.find("*STEP"); at != std::string::npos; at = deck.find("*STEP", at + 1)) ++steps;
   EXPECT_EQ(steps, 6u);
@@ -73,12 +76,102 @@ TEST(FeaFiles, TheDeckHasTheTieTheClampAndOneUnitLoadPerStepEachReplacingTheLast
     EXPECT_LE(end - at, 21u) << cards.substr(at, end - at);
 }
 
+// The same tetrahedron as a quarter's mesh: its face x = 0 (nodes 1 3 4 7 8 9) on SYMX, its face
+// y = 0 (1 2 4 5 8 10) on SYMY, z = 0 clamped and the slanted face (2 3 4 6 9 10) tied.
+std::string oneQuarterTetrahedron() {
+  return "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n5\n2 1 \"FIX\"\n2 2 \"TIE\"\n3 3 \"SOLID\"\n2 4 \"SYMX\"\n"
+         "2 5 \"SYMY\"\n$EndPhysicalNames\n$Nodes\n10\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n5 0.5 0 0\n6 0.5 0.5 0\n7 0 0.5 0\n"
+         "8 0 0 0.5\n9 0 0.5 0.5\n10 0.5 0 0.5\n$EndNodes\n$Elements\n5\n1 9 2 1 1 1 2 3 5 6 7\n2 9 2 2 2 2 3 4 6 9 10\n"
+         "3 9 2 4 4 1 3 4 7 9 8\n4 9 2 5 5 1 2 4 5 10 8\n5 11 2 3 1 1 2 3 4 5 6 7 8 9 10\n$EndElements\n";
+}
+
+TEST(FeaFiles, AQuartersDeckHoldsItsPlanesByTheLoadsSymmetryAndCarriesAQuarterOfTheLoad) {
+  const FeaMesh mesh = readGmshMesh(oneQuarterTetrahedron(), "q.msh");
+  ASSERT_TRUE(mesh.quarter());
+  EXPECT_EQ(mesh.symmetry_x, (std::vector<int>{1, 3, 4, 7, 8, 9}));
+  EXPECT_EQ(mesh.symmetry_y, (std::vector<int>{1, 2, 4, 5, 8, 10}));
+  EXPECT_FALSE(readGmshMesh(oneTetrahedron(false), "m.msh").quarter());
+  // Each load's mirror images: a moment is an axial vector, a force a polar one.
+  EXPECT_EQ(symmetryClass(0), (SymmetryClass{false, true}));  // Mx
+  EXPECT_EQ(symmetryClass(4), (SymmetryClass{false, true}));  // Fy
+  EXPECT_EQ(symmetryClass(1), (SymmetryClass{true, false}));  // My
+  EXPECT_EQ(symmetryClass(3), (SymmetryClass{true, false}));  // Fx
+  EXPECT_EQ(symmetryClass(2), (SymmetryClass{true, true}));   // Mz
+  EXPECT_EQ(symmetryClass(5), (SymmetryClass{false, false}));  // Fz
+  EXPECT_THROW((void)symmetryClass(6), std::invalid_argument);
+  EXPECT_EQ(deckGroups(mesh), (std::vector<std::vector<int>>{{0, 4}, {1, 3}, {2}, {5}}));
+  // Mx and Fy: no u_x across x = 0 and no u_x, u_z within y = 0; O does not move along x or z
+  // nor turn about y or z. The planes' sets leave out the clamp's and the tie's nodes (all but 8
+  // here), and come before *BOUNDARY, whose block a *NSET card would end.
+  const std::string deck = calculixDeck(mesh, material17_4PH(), {0, 4});
+  EXPECT_THAT(deck, HasSubstr("*NSET, NSET=SYMX\n8,\n*NSET, NSET=SYMY\n8,\n"));
+  EXPECT_THAT(deck, HasSubstr("*BOUNDARY\nFIX, 1, 3\nSYMX, 1, 1\n11, 1, 1\n12, 2, 3\nSYMY, 1, 1\nSYMY, 3, 3\n11, 1, 1\n11, 3, 3\n12, 2, 2\n*STEP"));
+  EXPECT_THAT(deck, HasSubstr("*CLOAD, OP=NEW\n12, 1, 0.25\n"));
+  EXPECT_THAT(deck, HasSubstr("*CLOAD, OP=NEW\n11, 2, 0.25\n"));
+  // Fz: symmetric about both planes.
+  EXPECT_THAT(calculixDeck(mesh, material17_4PH(), {5}),
+              HasSubstr("*BOUNDARY\nFIX, 1, 3\nSYMX, 1, 1\n11, 1, 1\n12, 2, 3\nSYMY, 2, 2\n11, 2, 2\n12, 1, 1\n12, 3, 3\n*STEP"));
+  // Mz: antisymmetric about both.
+  EXPECT_THAT(calculixDeck(mesh, material17_4PH(), {2}),
+              HasSubstr("*BOUNDARY\nFIX, 1, 3\nSYMX, 2, 3\n11, 2, 3\n12, 1, 1\nSYMY, 1, 1\nSYMY, 3, 3\n11, 1, 1\n11, 3, 3\n12, 2, 2\n*STEP"));
+  EXPECT_THROW((void)calculixDeck(mesh, material17_4PH(), {0, 1}), std::invalid_argument);
+  // A reader's file with one plane only is not a quarter's.
+  std::string one_plane = oneQuarterTetrahedron();
+  one_plane.replace(one_plane.find("4 9 2 5 5"), 9, "4 9 2 3 3");
+  EXPECT_THROW((void)readGmshMesh(one_plane, "q.msh"), FeaFileError);
+}
+
+TEST(FeaFiles, AQuarterMirroredIsTheWholePartWithItsPlanesNodesShared) {
+  const FeaMesh whole = mirroredQuarter(readGmshMesh(oneQuarterTetrahedron(), "q.msh"));
+  // 10 nodes, 6 on each plane, 3 on both (the axis): 10 + 4 + 4 + 1.
+  EXPECT_EQ(whole.positions.size(), 19u);
+  ASSERT_EQ(whole.tetrahedra.size(), 4u);
+  EXPECT_FALSE(whole.quarter());
+  EXPECT_TRUE(invertedTetrahedra(whole).empty());  // the mirrored ones reordered
+  EXPECT_NEAR(meshVolume(whole), 4.0 / 6.0, 1e-15);
+  // Node 2 (1, 0, 0) is on y = 0: mirrored in x it is copy 1's node 12 at (−1, 0, 0), and copy 3
+  // (both mirrors) shares it.
+  const auto at = [&](int id) {
+    const auto it = std::find(whole.node_ids.begin(), whole.node_ids.end(), id);
+    EXPECT_NE(it, whole.node_ids.end()) << id;
+    return whole.positions[std::size_t(it - whole.node_ids.begin())];
+  };
+  EXPECT_EQ(at(12), Eigen::Vector3d(-1, 0, 0));
+  EXPECT_EQ(whole.tetrahedra[3][1], 12);  // copy 3's corner 1 (two mirrors keep the order)
+  EXPECT_EQ(at(23), Eigen::Vector3d(0, -1, 0));  // node 3 mirrored in y: copy 2
+  // The clamp is all four copies' z = 0 faces, the planes' nodes once.
+  EXPECT_EQ(whole.fixed.size(), 13u);
+  EXPECT_THROW((void)mirroredQuarter(whole), std::invalid_argument);
+}
+
+TEST(FeaFiles, CurvedElementsThatInvertAreMadeStraightAndInvertedCornersAreNot) {
+  FeaMesh mesh = readGmshMesh(oneTetrahedron(false), "m.msh");
+  const Eigen::Vector3d midpoint = mesh.positions[4];  // node 5, the middle of edge 1-2
+  mesh.positions[4] = Eigen::Vector3d(0.5, 0.9, 0.9);  // pulled far into the element: it folds
+  ASSERT_EQ(invertedTetrahedra(mesh).size(), 1u);
+  EXPECT_EQ(straightenInverted(mesh), 1);
+  EXPECT_TRUE(invertedTetrahedra(mesh).empty());
+  EXPECT_EQ(mesh.positions[4], midpoint);
+  EXPECT_NEAR(meshVolume(mesh), 1.0 / 6.0, 1e-15);
+  FeaMesh valid = readGmshMesh(oneTetrahedron(false), "m.msh");
+  EXPECT_EQ(straightenInverted(valid), 0);
+  // Corners turned inside out: straight edges do not mend it, and it is still reported.
+  FeaMesh inside_out = readGmshMesh(oneTetrahedron(true), "m.msh");
+  EXPECT_EQ(straightenInverted(inside_out), 1);
+  EXPECT_EQ(invertedTetrahedra(inside_out).size(), 1u);
+}
+
 TEST(FeaFiles, TheScriptIsSingleThreadedGuardedAndItsSizeNeverZero) {
   const std::string script = gmshScript(defaultNotch(), MeshLevel{3, 0.0});
   EXPECT_THAT(script, HasSubstr("General.NumThreads = 1;"));
   EXPECT_THAT(script, HasSubstr("If (#v() != 1)"));
   EXPECT_THAT(script, HasSubstr("Error(\"hexbench: the cut left %g volumes, not one\", #v());\n  Exit;"));
   EXPECT_THAT(script, HasSubstr("Mesh.ElementOrder = 2;"));
+  // The quarter: cut by a box at x = 0, y = 0, with both planes' physical surfaces.
+  EXPECT_THAT(script, HasSubstr("v() = BooleanIntersection{ Volume{v()}; Delete; }"));
+  EXPECT_THAT(script, HasSubstr("Physical Surface(\"SYMX\", 4) = {symx()};"));
+  EXPECT_THAT(script, HasSubstr("Physical Surface(\"SYMY\", 5) = {symy()};"));
+
   // The size field's floor is the throat over the level, never 0.
   EXPECT_THAT(script, HasSubstr("Field[1].F = \"Max(0.0003333333333333"));
   HingeGeometry bad = defaultNotch();

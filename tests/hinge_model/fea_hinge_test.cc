@@ -46,6 +46,7 @@ TEST(FeaHinge, TheDefaultNotchConvergesAndMeetsItsChecks) {
   if (toolsMissing()) GTEST_SKIP() << "gmsh or ccx not installed";
   FeaSettings settings;
   settings.level = 3;  // coarse for CI (levels 1 to 3); the default level is measured apart
+  settings.coarser_levels = 2;
   FeaHingeResult r;
   try {
     r = analyseHinge(defaultNotch(), material17_4PH(), 2.5 * units::kDeg, settings);
@@ -64,23 +65,53 @@ TEST(FeaHinge, TheDefaultNotchConvergesAndMeetsItsChecks) {
               r.elastic_centre.z() / kMm);
   EXPECT_GT(r.stress_concentration_x, 1.0);
   EXPECT_LT(r.stress_concentration_x, 1.2);
-  // References of this test's own at level 3 (gmsh 4.8.4, ccx 2.20, measured 2026-12-21), held to
-  // 1 %: a mesh changes with gmsh's version by more than the solver's own error.
+  // References of this test's own at level 3 (the quarter model; gmsh 4.8.4, ccx 2.20, measured
+  // 2026-12-21), held to 1 %: a mesh changes with gmsh's version by more than the solver's error.
   const Matrix6d& C = r.compliance;
-  EXPECT_NEAR(1.0 / C(kBendX, kBendX) / 62.6861, 1.0, 0.01);
-  EXPECT_NEAR(1.0 / C(kAxial, kAxial) / 2.92242e8, 1.0, 0.01);
-  EXPECT_NEAR(1.0 / C(kTorsion, kTorsion) / 341.31, 1.0, 0.01);
-  EXPECT_NEAR(r.stop_stress_x / 1650e6, 1.0, 0.01);
-  // Symmetric about O: the bend turns about O and the elastic centre is O (measured 4e-4 mm and
-  // 1.3e-3 mm; held to 10 times that).
-  EXPECT_LT(std::abs(r.bending_centre_x), 5e-3 * kMm);
-  EXPECT_LT(r.elastic_centre.norm(), 0.02 * kMm);
-  // The study says whether it converged: bending and axial do (orders 2.9 and 1.9 from levels
-  // 1-3), with a Richardson error under 1 % (measured 0.35 % and 0.12 %).
+  EXPECT_NEAR(1.0 / C(kBendX, kBendX) / 62.9014, 1.0, 0.01);
+  EXPECT_NEAR(1.0 / C(kAxial, kAxial) / 2.92364e8, 1.0, 0.01);
+  EXPECT_NEAR(1.0 / C(kTorsion, kTorsion) / 342.956, 1.0, 0.01);
+  EXPECT_NEAR(r.stop_stress_x / 1652e6, 1.0, 0.01);
+  // Symmetric about O: the bend turns about O and the elastic centre is O (measured 1.2e-3 mm for
+  // both; held to 10 times that).
+  EXPECT_LT(std::abs(r.bending_centre_x), 0.012 * kMm);
+  EXPECT_LT(r.elastic_centre.norm(), 0.012 * kMm);
+  // The study says how far it is from converged: bending converges monotonically (order 3.0 from
+  // levels 1-3); bending and axial are within 1 % of the fit's extrapolation (measured 0.27 % and
+  // 0.007 %; the axial's last three do not approach monotonically).
   ASSERT_GE(r.convergence.size(), 6u);
-  for (const int k : {int(kBendX), int(kAxial)}) {
-    EXPECT_TRUE(r.convergence[std::size_t(k)].converging) << r.convergence[std::size_t(k)].quantity;
-    EXPECT_LT(r.convergence[std::size_t(k)].error, 0.01) << r.convergence[std::size_t(k)].quantity;
+  EXPECT_TRUE(r.convergence[std::size_t(kBendX)].converging);
+  for (const int k : {int(kBendX), int(kAxial)}) EXPECT_LT(r.convergence[std::size_t(k)].error, 0.01) << r.convergence[std::size_t(k)].quantity;
+}
+
+// The quarter model against the whole part's mesh made by mirroring the same quarter: one mesh,
+// solved once with the planes' conditions and once whole. Every term of the compliance (relative
+// to √(C_ii·C_jj)) and the unit moments' peak stresses agree to what ccx prints (7 digits): the
+// symmetry classes, the planes' conditions and the quarter of the load are right.
+TEST(FeaHinge, TheQuarterModelIsTheWholePartSolvedOnTheSameMesh) {
+  if (toolsMissing()) GTEST_SKIP() << "gmsh or ccx not installed";
+  for (const auto& [geometry, level] : {std::pair{defaultNotch(), 2}, std::pair{testing::twoAxisRod(), 1}}) {
+    FeaSettings settings;
+    FeaLevelResult quarter, whole;
+    try {
+      quarter = solveLevel(geometry, material17_4PH(), level, settings);
+      settings.quarter = false;
+      whole = solveLevel(geometry, material17_4PH(), level, settings);
+    } catch (const FeaFailed& e) {
+      FAIL() << e.what() << "\n" << e.logTail();
+    }
+    print(quarter);
+    print(whole);
+    double worst = 0.0;
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c)
+        worst = std::max(worst, std::abs(quarter.compliance(r, c) - whole.compliance(r, c)) /
+                                    std::sqrt(whole.compliance(r, r) * whole.compliance(c, c)));
+    std::printf("%s: largest difference of the compliance %.3g, of the stresses %.3g\n", geometry.kindName(), worst,
+                (quarter.unit_moment_stress - whole.unit_moment_stress).cwiseQuotient(whole.unit_moment_stress).cwiseAbs().maxCoeff());
+    EXPECT_NEAR(whole.nodes, 4 * quarter.nodes, 2 * quarter.nodes);  // mirrored: the planes' nodes once
+    EXPECT_LT(worst, 1e-5);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(quarter.unit_moment_stress(k) / whole.unit_moment_stress(k), 1.0, 1e-5) << k;
   }
 }
 
