@@ -14,3 +14,4 @@ hexbench_add_benchmark(compliant_benchmark hexbench::sim_app hexbench::sim_model
 hexbench_add_benchmark(modal_benchmark hexbench::sim_model hexbench::sim_config)
 hexbench_add_benchmark(compensation_benchmark hexbench::sim_model hexbench::sim_config)
 hexbench_add_benchmark(monte_carlo_benchmark hexbench::sim_kinds)
+hexbench_add_benchmark(fea_benchmark hexbench::hinge_model)
