@@ -57,12 +57,13 @@ Eigen::Matrix<double, 3, 10> quadraticTetDerivatives(double r, double s, double 
 
 }  // namespace
 
-double throatElementSize(const HingeGeometry& g, const MeshLevel& mesh) { return g.throat / mesh.level; }
+double throatElementSize(const HingeGeometry& g, const MeshLevel& mesh) {
+  return (g.plain() ? g.smallerSide() : g.throat) / mesh.level;  // a plain bar: `level` across its smaller side
+}
 
 double maxElementSize(const HingeGeometry& g, const MeshLevel& mesh) {
   if (mesh.max_size > 0.0) return mesh.max_size;
-  const double smaller = g.twoAxis() ? g.thickness : std::min(g.width, g.thickness);
-  return std::max(smaller / mesh.level, throatElementSize(g, mesh));
+  return std::max(g.smallerSide() / mesh.level, throatElementSize(g, mesh));
 }
 
 std::string gmshScript(const HingeGeometry& g, const MeshLevel& mesh) {
@@ -76,15 +77,15 @@ std::string gmshScript(const HingeGeometry& g, const MeshLevel& mesh) {
     << "L = " << number(L) << ";\n";
   // The cutters reach past the blank on both sides, so that no face of theirs lies on one of its.
   double reach = 0.0;
-  if (g.kind == HingeGeometry::Kind::kSingleNotch) {
+  if (g.kind == HingeGeometry::Kind::kSingleNotch || g.kind == HingeGeometry::Kind::kPlainPrism) {
     s << "Box(1) = {" << number(-0.5 * g.width) << ", " << number(-0.5 * g.thickness) << ", " << number(-0.5 * L) << ", "
       << number(g.width) << ", " << number(g.thickness) << ", " << number(L) << "};\n";
-    reach = g.width + 2.0 * R;
+    reach = std::max(g.width, g.thickness) + 2.0 * R;
   } else if (g.kind == HingeGeometry::Kind::kTwoAxisSquare) {
     s << "Box(1) = {" << number(-0.5 * g.thickness) << ", " << number(-0.5 * g.thickness) << ", " << number(-0.5 * L) << ", "
       << number(g.thickness) << ", " << number(g.thickness) << ", " << number(L) << "};\n";
     reach = g.thickness + 2.0 * R;
-  } else {
+  } else {  // a rod or a plain cylinder
     s << "Cylinder(1) = {0, 0, " << number(-0.5 * L) << ", 0, 0, " << number(L) << ", " << number(0.5 * g.thickness) << "};\n";
     reach = g.thickness + 2.0 * R;
   }
@@ -102,8 +103,11 @@ std::string gmshScript(const HingeGeometry& g, const MeshLevel& mesh) {
           << ", 0, " << number(reach) << ", 0, " << number(R) << "};\n";
     }
   }
-  s << "v() = BooleanDifference{ Volume{1}; Delete; }{ Volume{2:" << tag - 1 << "}; Delete; };\n"
-    << "eps = " << number(0.01 * g.land) << ";\n"  // well over OpenCASCADE's bounding-box tolerance
+  if (tag > 2)
+    s << "v() = BooleanDifference{ Volume{1}; Delete; }{ Volume{2:" << tag - 1 << "}; Delete; };\n";
+  else
+    s << "v() = {1};\n";  // a plain bar
+  s << "eps = " << number(0.01 * g.land) << ";\n"  // well over OpenCASCADE's bounding-box tolerance
     << "big = " << number(2.0 * reach) << ";\n";
   // The quarter x ≥ 0, y ≥ 0: a box whose faces x = 0 and y = 0 cut the part, the others outside it.
   s << "Box(" << tag << ") = {0, 0, -L, big, big, 2 * L};\n"
@@ -127,6 +131,7 @@ std::string gmshScript(const HingeGeometry& g, const MeshLevel& mesh) {
     const std::string one = number(t + 2.0 * R) + " - 2 * Sqrt(Max(0, " + number(R * R) + " - " + u + " * " + u + "))";
     thickness = thickness.empty() ? one : "Min(" + thickness + ", " + one + ")";
   }
+  if (thickness.empty()) thickness = number(g.smallerSide());  // a plain bar: one size
   s << "Field[1] = MathEval;\n"
     << "Field[1].F = \"Max(" << number(throatElementSize(g, mesh)) << ", Min(" << number(maxElementSize(g, mesh)) << ", ("
     << thickness << ") / " << mesh.level << "))\";\n"
@@ -424,7 +429,7 @@ ReferenceNodes referenceNodes(const FeaMesh& mesh) {
   return {last + 1, last + 2};
 }
 
-std::string calculixDeck(const FeaMesh& mesh, const Material& m, const std::vector<int>& steps) {
+std::string calculixDeck(const FeaMesh& mesh, const Material& m, const std::vector<int>& steps, double load) {
   const ReferenceNodes refs = referenceNodes(mesh);
   std::string deck = "** hexbench: a hinge's compliance at its centre, one unit load per step\n*NODE, NSET=NALL\n";
   deck.reserve(mesh.positions.size() * 64 + mesh.tetrahedra.size() * 80);
@@ -449,7 +454,6 @@ std::string calculixDeck(const FeaMesh& mesh, const Material& m, const std::vect
           "*SOLID SECTION, ELSET=EALL, MATERIAL=HINGE\n" + "*RIGID BODY, NSET=TIE, REF NODE=" + std::to_string(refs.reference) +
           ", ROT NODE=" + std::to_string(refs.rotation) + "\n";
   std::string boundary = "*BOUNDARY\nFIX, 1, 3\n";
-  double load = 1.0;
   if (mesh.quarter()) {
     if (steps.empty()) throw std::invalid_argument("a quarter's deck without a load case");
     const SymmetryClass c = symmetryClass(steps.front());
@@ -473,7 +477,7 @@ std::string calculixDeck(const FeaMesh& mesh, const Material& m, const std::vect
     boundary += c.antisymmetric_x ? "SYMX, 2, 3\n" + ref + ", 2, 3\n" + rot + ", 1, 1\n" : "SYMX, 1, 1\n" + ref + ", 1, 1\n" + rot + ", 2, 3\n";
     boundary += c.antisymmetric_y ? "SYMY, 1, 1\nSYMY, 3, 3\n" + ref + ", 1, 1\n" + ref + ", 3, 3\n" + rot + ", 2, 2\n"
                               : "SYMY, 2, 2\n" + ref + ", 2, 2\n" + rot + ", 1, 1\n" + rot + ", 3, 3\n";
-    load = 0.25;  // the quarter's share of the unit load
+    load *= 0.25;  // the quarter's share
   }
   deck += boundary;  // after every *NSET: a card ends the block before it
   for (const int step : steps) {

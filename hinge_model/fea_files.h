@@ -127,7 +127,8 @@ std::vector<std::vector<int>> deckGroups(const FeaMesh& mesh);
 /// they must share a symmetry class (throws std::invalid_argument): the planes hold the class's
 /// mirror conditions (symmetric: no motion across the plane; antisymmetric: none within it), the
 /// reference nodes the motions it excludes, and each load is a quarter of the unit load.
-std::string calculixDeck(const FeaMesh& mesh, const Material& material, const std::vector<int>& steps);
+/// `load` scales every load (N, N·m): the linear check, halving it halves the displacements.
+std::string calculixDeck(const FeaMesh& mesh, const Material& material, const std::vector<int>& steps, double load = 1.0);
 
 /// The .dat's "displacements (vx,vy,vz) for set REFS" blocks: per step, the rotation node's and
 /// the reference node's displacements, [θx, θy, θz, ux, uy, uz]. Throws FeaFileError for a block

@@ -202,11 +202,15 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
   result.mesh_seconds = seconds(start);
   result.nodes = double(mesh.positions.size());
   result.tetrahedra = double(mesh.tetrahedra.size());
-  // The stress counts in the notches only: the clamp's edges carry a singular stress.
+  // The stress counts in the notches only (a plain bar's middle half): the clamp's edges carry a
+  // singular stress.
   std::vector<char> in_notch(std::size_t(mesh.largestNodeId()) + 1, 0);
-  for (std::size_t k = 0; k < mesh.positions.size(); ++k)
-    for (const double zc : g.notchCentres())
-      if (std::abs(mesh.positions[k].z() - zc) <= g.radius) in_notch[std::size_t(mesh.node_ids[k])] = 1;
+  for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
+    const double z = mesh.positions[k].z();
+    bool counted = g.plain() && std::abs(z) <= 0.25 * g.length();
+    for (const double zc : g.notchCentres()) counted = counted || std::abs(z - zc) <= g.radius;
+    if (counted) in_notch[std::size_t(mesh.node_ids[k])] = 1;
+  }
   const ReferenceNodes refs = referenceNodes(mesh);
   // The decks (the whole part's six load cases, or a quarter's four symmetry classes) split
   // between the processes, each single-threaded when there are several.
@@ -222,7 +226,7 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
     std::error_code made;
     fs::create_directory(job, made);
     if (made) throw FeaFailed("cannot make the solver's folder " + job.string() + ": " + made.message(), "");
-    writeFileAtomically((job / "job.inp").string(), calculixDeck(mesh, m, groups[k]));
+    writeFileAtomically((job / "job.inp").string(), calculixDeck(mesh, m, groups[k], settings.load));
     const ProgramResult r = runProgram({"ccx", "-i", "job"}, job.string(), settings.solve_timeout, SIGKILL, 30.0,
                                        {"OMP_NUM_THREADS=" + threads, "CCX_NPROC_STIFFNESS=" + threads,
                                         "CCX_NPROC_EQUATION_SOLVER=" + threads});
@@ -253,8 +257,8 @@ FeaLevelResult solveWith(const HingeGeometry& g, const Material& m, int level_nu
   for (std::size_t k = 0; k < groups.size(); ++k)
     for (std::size_t j = 0; j < groups[k].size(); ++j) {
       const int step = groups[k][j];
-      result.compliance.col(step) = columns[k][j];
-      if (step < 3) result.unit_moment_stress(step) = stresses[k][j].von_mises;
+      result.compliance.col(step) = columns[k][j] / settings.load;
+      if (step < 3) result.unit_moment_stress(step) = stresses[k][j].von_mises / settings.load;
     }
   std::string log;
   for (const std::string& l : logs) log += l;
@@ -280,13 +284,12 @@ void derive(FeaHingeResult& r) {
   r.stiffness = 0.5 * (r.stiffness + r.stiffness.transpose());
   const Matrix6d& C = r.compliance;
   r.beam_compliance = beamCompliance(r.geometry, r.material);
-  const std::vector<double> centres = r.geometry.notchCentres();
   // Bent to the stop by a pure moment about x: M = stop / C_θxθx; the stress is linear in M.
   r.stop_stress_x = last.unit_moment_stress(0) * r.stop_angle / C(0, 0);
-  const HingeSection first = hingeSection(r.geometry, centres.front());
+  const HingeSection first = hingeSection(r.geometry, r.geometry.thinnestAboutX());
   r.stress_concentration_x = last.unit_moment_stress(0) / (0.5 * first.extent_y / first.inertia_x);
-  if (r.geometry.twoAxis()) {
-    const HingeSection second = hingeSection(r.geometry, centres.back());
+  if (r.geometry.bendsAboutY()) {
+    const HingeSection second = hingeSection(r.geometry, r.geometry.thinnestAboutY());
     r.stop_stress_y = last.unit_moment_stress(1) * r.stop_angle / C(1, 1);
     r.stress_concentration_y = last.unit_moment_stress(1) / (0.5 * second.extent_x / second.inertia_y);
   } else {
@@ -323,7 +326,7 @@ void derive(FeaHingeResult& r) {
     for (const FeaLevelResult& l : r.levels) values.push_back(1.0 / l.compliance(k, k));
     r.convergence.push_back(convergenceOf(std::string(coordinateName(k)) + " stiffness", k < 3 ? "N m/rad" : "N/m", levels, values));
   }
-  for (int k = 0; k < (r.geometry.twoAxis() ? 2 : 1); ++k) {
+  for (int k = 0; k < (r.geometry.bendsAboutY() ? 2 : 1); ++k) {
     std::vector<double> values;
     for (const FeaLevelResult& l : r.levels) values.push_back(l.unit_moment_stress(k) * r.stop_angle / l.compliance(k, k));
     r.convergence.push_back(convergenceOf(std::string("peak stress at the stop, bend about ") + (k == 0 ? "x" : "y"), "Pa", levels, values));

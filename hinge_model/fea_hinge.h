@@ -55,6 +55,7 @@ struct FeaSettings {
   int coarser_levels = 3;        // the convergence study: levels max(1, level − k) … level (at least 3)
   int processes = 2;             // ccx processes at once, the decks (fea_files.h, deckGroups) split between them
   bool quarter = true;           // the quarter model (fea_files.h); false: its mesh mirrored and solved whole, to check it
+  double load = 1.0;             // N, N·m: each load case's; compliance and stress are per unit load whatever it is
   double mesh_timeout = 600.0;   // s, per gmsh run
   double solve_timeout = 1800.0;  // s, per ccx run
   double max_nodes = 80000.0;    // a quarter whose estimated node count is larger is refused (ccx takes

@@ -15,7 +15,11 @@ namespace hexbench::hinge {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kShearCoefficient = 5.0 / 6.0;  // κ of a rectangle, taken for every section
+// Cowper's shear coefficients (1966): a rectangle's 10(1+ν)/(12+11ν), a circle's 6(1+ν)/(7+6ν),
+// the latter taken for a rod's cut sections too.
+double shearCoefficient(const HingeGeometry& g, double nu) {
+  return g.round() ? 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu) : 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu);
+}
 
 std::string mm(double metres) { return formatNumber(metres / units::kMm, 6) + " mm"; }
 
@@ -108,11 +112,22 @@ void lengthQuadrature(const HingeGeometry& g, const std::function<void(double z,
 
 }  // namespace
 
-double HingeGeometry::length() const { return 2.0 * land + 2.0 * radius + (twoAxis() ? notch_distance : 0.0); }
+double HingeGeometry::length() const {
+  if (plain()) return 2.0 * land;
+  return 2.0 * land + 2.0 * radius + (twoAxis() ? notch_distance : 0.0);
+}
 
 std::vector<double> HingeGeometry::notchCentres() const {
+  if (plain()) return {};
   if (!twoAxis()) return {0.0};
   return {-0.5 * notch_distance, 0.5 * notch_distance};
+}
+
+double HingeGeometry::thinnestAboutX() const { return plain() ? 0.0 : notchCentres().front(); }
+double HingeGeometry::thinnestAboutY() const { return plain() ? 0.0 : notchCentres().back(); }
+
+double HingeGeometry::smallerSide() const {
+  return kind == Kind::kSingleNotch || kind == Kind::kPlainPrism ? std::min(width, thickness) : thickness;
 }
 
 const char* HingeGeometry::kindName() const {
@@ -120,6 +135,8 @@ const char* HingeGeometry::kindName() const {
     case Kind::kSingleNotch: return "single notch";
     case Kind::kTwoAxisRod: return "two-axis rod";
     case Kind::kTwoAxisSquare: return "two-axis square bar";
+    case Kind::kPlainPrism: return "plain prism";
+    case Kind::kPlainCylinder: return "plain cylinder";
   }
   return "hinge";
 }
@@ -131,13 +148,18 @@ std::vector<std::string> geometryProblems(const HingeGeometry& g) {
     problems.push_back(std::string(name) + " = " + mm(value) + ": must be positive");
     return false;
   };
-  const bool dimensions = positive("radius", g.radius) & positive("throat", g.throat) &
-                          positive(g.kind == HingeGeometry::Kind::kTwoAxisRod ? "diameter" : g.twoAxis() ? "side" : "thickness",
-                                   g.thickness) &
-                          (g.twoAxis() || positive("width", g.width));
+  const std::string blank = g.round() ? "diameter" : g.twoAxis() ? "side" : "thickness";
+  const bool has_width = g.kind == HingeGeometry::Kind::kSingleNotch || g.kind == HingeGeometry::Kind::kPlainPrism;
+  if (g.plain()) {
+    positive(blank.c_str(), g.thickness);
+    if (has_width) positive("width", g.width);
+    positive("land", g.land);
+    return problems;
+  }
+  const bool dimensions = positive("radius", g.radius) & positive("throat", g.throat) & positive(blank.c_str(), g.thickness) &
+                          (!has_width || positive("width", g.width));
   positive("land", g.land);
   if (!dimensions) return problems;
-  const std::string blank = g.kind == HingeGeometry::Kind::kTwoAxisRod ? "diameter" : g.twoAxis() ? "side" : "thickness";
   if (g.throat >= g.thickness)
     problems.push_back("throat = " + mm(g.throat) + ": must be thinner than the blank's " + blank + " " + mm(g.thickness));
   // Cylinders centred at ±(t/2 + R) reach the blank's side only when it is within t/2 + R.
@@ -156,6 +178,8 @@ void validate(const HingeGeometry& g) {
 }
 
 HingeSection hingeSection(const HingeGeometry& g, double z) {
+  if (g.kind == HingeGeometry::Kind::kPlainPrism) return rectangleSection(g.width, g.thickness);
+  if (g.kind == HingeGeometry::Kind::kPlainCylinder) return rodSection(0.5 * g.thickness, 0.5 * g.thickness, 0.5 * g.thickness);
   const std::vector<double> centres = g.notchCentres();
   if (!g.twoAxis()) return rectangleSection(g.width, std::min(g.thickness, notchThicknessAt(g, centres[0], z)));
   // The first notch thins the blank in y, the second in x.
@@ -173,7 +197,7 @@ double partVolume(const HingeGeometry& g) {
 
 Matrix6d beamCompliance(const HingeGeometry& g, const Material& m) {
   validate(g);
-  const double E = m.youngs_modulus, G = m.shearModulus();
+  const double E = m.youngs_modulus, G = m.shearModulus(), kappa = shearCoefficient(g, m.poisson_ratio);
   Matrix6d C = Matrix6d::Zero();
   lengthQuadrature(g, [&](double z, double weight) {
     // The section's resultants from a unit wrench at O (statics): Mx(z) = Mx + z·Fy,
@@ -184,7 +208,7 @@ Matrix6d beamCompliance(const HingeGeometry& g, const Material& m) {
     const HingeSection s = hingeSection(g, z);
     Vector6d flexibility;
     flexibility << 1.0 / (E * s.inertia_x), 1.0 / (E * s.inertia_y), 1.0 / (G * s.torsion_constant),
-        1.0 / (kShearCoefficient * G * s.area), 1.0 / (kShearCoefficient * G * s.area), 1.0 / (E * s.area);
+        1.0 / (kappa * G * s.area), 1.0 / (kappa * G * s.area), 1.0 / (E * s.area);
     C += weight * B.transpose() * flexibility.asDiagonal() * B;
   });
   return C;
@@ -193,7 +217,7 @@ Matrix6d beamCompliance(const HingeGeometry& g, const Material& m) {
 double beamPeakStress(const HingeGeometry& g, const Material& m, double angle) {
   const Matrix6d C = beamCompliance(g, m);
   const double moment = angle / C(kBendX, kBendX);
-  const HingeSection throat = hingeSection(g, g.notchCentres().front());
+  const HingeSection throat = hingeSection(g, g.thinnestAboutX());
   return moment * 0.5 * throat.extent_y / throat.inertia_x;
 }
 

@@ -9,6 +9,9 @@
 // - the two-axis hinge: a rod of diameter D (or a square bar of side a) with two such notch
 //   pairs, the first at z = −d/2 cut in y (bending about x), the second at z = +d/2 cut in x
 //   (bending about y): `notch_distance` d between their centres.
+// Two plain bars, without notches, are the pipeline's reference checks against beam theory (not
+// offered in the hexapod file): a prism (width b along x, thickness H along y) and a cylinder
+// (diameter in `thickness`), each of length 2·land.
 // `land` is the straight blank between each end face and the nearest notch. The end at −z (the
 // side of the first notch) is the side the compliant model's hinge frame is fixed to (the base
 // for a base hinge: its first axis n_i); the stiffness is that of the +z face, referred to O,
@@ -24,7 +27,7 @@
 namespace hexbench::hinge {
 
 struct HingeGeometry {
-  enum class Kind { kSingleNotch, kTwoAxisRod, kTwoAxisSquare };
+  enum class Kind { kSingleNotch, kTwoAxisRod, kTwoAxisSquare, kPlainPrism, kPlainCylinder };
   Kind kind = Kind::kSingleNotch;
   double radius = 0.0;          // m, R of every notch
   double throat = 0.0;          // m, t: the thinnest section
@@ -33,12 +36,23 @@ struct HingeGeometry {
   double notch_distance = 0.0;  // m, d between the two notches' centres (two-axis hinges)
   double land = 0.0;            // m, straight blank between an end face and the nearest notch
 
-  bool twoAxis() const { return kind != Kind::kSingleNotch; }
-  /// The blank's length along z: 2·land + 2R, plus d for a two-axis hinge.
+  bool twoAxis() const { return kind == Kind::kTwoAxisRod || kind == Kind::kTwoAxisSquare; }
+  bool plain() const { return kind == Kind::kPlainPrism || kind == Kind::kPlainCylinder; }
+  /// Round in section: a rod or a cylinder (`thickness` its diameter).
+  bool round() const { return kind == Kind::kTwoAxisRod || kind == Kind::kPlainCylinder; }
+  /// Bends about y as a hinge does (all but the single notch, which is stiff about y).
+  bool bendsAboutY() const { return kind != Kind::kSingleNotch; }
+  /// The blank's length along z: 2·land + 2R, plus d for a two-axis hinge; 2·land for a plain bar.
   double length() const;
-  /// z of each notch's centre: {0}, or {−d/2, +d/2}.
+  /// z of each notch's centre: {0}, {−d/2, +d/2}, or none for a plain bar.
   std::vector<double> notchCentres() const;
-  /// "single notch", "two-axis rod", "two-axis square bar".
+  /// Where the part is thinnest about x and about y: the first and the last notch, z = 0 for a
+  /// plain bar.
+  double thinnestAboutX() const;
+  double thinnestAboutY() const;
+  /// The blank's smaller side (a rod's or cylinder's diameter).
+  double smallerSide() const;
+  /// "single notch", "two-axis rod", "two-axis square bar", "plain prism", "plain cylinder".
   const char* kindName() const;
 };
 
@@ -65,7 +79,8 @@ double partVolume(const HingeGeometry& geometry);
 /// includes what a notch formula leaves out (the throat's S-bending under a shear force, the
 /// coupling of a two-axis hinge's bending at its notches with shear at O), and omits what no
 /// beam has: the throat's warping restraint in torsion and the notch's stress concentration.
-/// Compliance, in hinge_stiffness.h's order; κ = 5/6.
+/// Compliance, in hinge_stiffness.h's order; κ is Cowper's (a rectangle's, or a circle's for round
+/// sections).
 Matrix6d beamCompliance(const HingeGeometry& geometry, const Material& material);
 
 /// The peak bending stress at the throat that beam theory gives for a bend `angle` about x (the

@@ -288,7 +288,7 @@ hinge::StressParameters feaStressParameters(const hinge::FeaHingeResult& fea) {
   stress.anchor_angle = fea.stop_angle;
   stress.anchor_stress = std::isfinite(fea.stop_stress_y) ? std::max(fea.stop_stress_x, fea.stop_stress_y) : fea.stop_stress_x;
   stress.anchor_youngs_modulus = fea.material.youngs_modulus;
-  stress.throat_area = hinge::hingeSection(fea.geometry, fea.geometry.notchCentres().front()).area;
+  stress.throat_area = hinge::hingeSection(fea.geometry, fea.geometry.thinnestAboutX()).area;
   stress.torsion_section_modulus = std::sqrt(3.0) / fea.levels.back().unit_moment_stress(2);
   return stress;
 }

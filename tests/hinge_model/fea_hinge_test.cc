@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <filesystem>
+#include <tuple>
 
 #include <Eigen/LU>
 
@@ -113,6 +114,96 @@ TEST(FeaHinge, TheQuarterModelIsTheWholePartSolvedOnTheSameMesh) {
     EXPECT_LT(worst, 1e-5);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(quarter.unit_moment_stress(k) / whole.unit_moment_stress(k), 1.0, 1e-5) << k;
   }
+}
+
+// Beam theory of a uniform bar of length L clamped at one end, its other end rigid, the wrench at
+// its middle O: θ = M·L/(E·I) and L/(G·J), u_z = F·L/(E·A), and under a force at O the bending of
+// a moment that changes sign at O with Timoshenko's shear, u = F·(L³/(12·E·I) + L/(κ·G·A)), with
+// Cowper's shear coefficients κ = 10(1+ν)/(12+11ν) for a rectangle and 6(1+ν)/(7+6ν) for a circle.
+// Built here from the section alone, apart from the pipeline's beam model.
+Vector6d beamTheory(double L, double A, double Ix, double Iy, double J, double kappa, const Material& m) {
+  const double E = m.youngs_modulus, G = m.shearModulus();
+  Vector6d c;
+  c << L / (E * Ix), L / (E * Iy), L / (G * J), L * L * L / (12 * E * Iy) + L / (kappa * G * A),
+      L * L * L / (12 * E * Ix) + L / (kappa * G * A), L / (E * A);
+  return c;
+}
+
+// Saint-Venant's torsion constant of a b × h rectangle (h ≤ b) by its series.
+double rectangleTorsion(double b, double h) {
+  double sum = 0.0;
+  for (int n = 1; n < 200; n += 2) sum += std::tanh(n * units::kPi * b / (2 * h)) / std::pow(n, 5);
+  return b * h * h * h / 3.0 * (1.0 - 192.0 / std::pow(units::kPi, 5) * h / b * sum);
+}
+
+// A plain prism and a plain cylinder between the same clamp and tie as every hinge, at the default
+// level, against beam theory: bending, axial and torsion within 1 %, the shear term within 1 %
+// with Cowper's κ, and the stress of a pure moment M·c/I in the middle.
+TEST(FeaHinge, PlainBarsAgreeWithBeamTheory) {
+  if (toolsMissing()) GTEST_SKIP() << "gmsh or ccx not installed";
+  const Material steel = material17_4PH();
+  const double nu = steel.poisson_ratio;
+  HingeGeometry prism;
+  prism.kind = HingeGeometry::Kind::kPlainPrism;
+  prism.width = 10 * kMm;
+  prism.thickness = 6 * kMm;
+  prism.land = 100 * kMm;  // 200 mm long
+  HingeGeometry cylinder;
+  cylinder.kind = HingeGeometry::Kind::kPlainCylinder;
+  cylinder.thickness = 8 * kMm;
+  cylinder.land = 100 * kMm;
+  const double b = prism.width, h = prism.thickness, D = cylinder.thickness, L = 200 * kMm;
+  const Vector6d prism_beam = beamTheory(L, b * h, b * h * h * h / 12, h * b * b * b / 12, rectangleTorsion(b, h),
+                                         10 * (1 + nu) / (12 + 11 * nu), steel);
+  const double I = units::kPi * std::pow(D, 4) / 64;
+  const Vector6d cylinder_beam = beamTheory(L, units::kPi * D * D / 4, I, I, 2 * I, 6 * (1 + nu) / (7 + 6 * nu), steel);
+  for (const auto& [bar, beam, c] : {std::tuple{prism, prism_beam, h / 2}, std::tuple{cylinder, cylinder_beam, D / 2}}) {
+    FeaLevelResult l;
+    try {
+      l = solveLevel(bar, steel, kDefaultFeaLevel, FeaSettings{});
+    } catch (const FeaFailed& e) {
+      FAIL() << e.what() << "\n" << e.logTail();
+    }
+    print(l);
+    std::printf("%s, FE / beam theory:", bar.kindName());
+    for (int k = 0; k < 6; ++k) std::printf(" %.5f", l.compliance(k, k) / beam(k));
+    const double stress_ratio = l.unit_moment_stress(0) / (c / (bar.kind == HingeGeometry::Kind::kPlainPrism ? b * h * h * h / 12 : I));
+    std::printf("; stress %.5f\n", stress_ratio);
+    // The 1 %. What is left is the ends' restraint, which beam theory does not have
+    // (measured 2026-12-21, FE / beam compliance): the clamp's hold on Poisson's contraction
+    // (axial 0.998, bending 0.998-0.999), the moment's largest at the ends under a force (shear
+    // terms 0.994-0.996), and in the prism's torsion the warping held at both ends (0.992; 0.982 at
+    // 80 mm long: an end effect, ∝ 1/L).
+    for (int k = 0; k < 6; ++k) EXPECT_NEAR(l.compliance(k, k) / beam(k), 1.0, 0.01) << bar.kindName() << " " << coordinateName(k);
+    EXPECT_NEAR(stress_ratio, 1.0, 0.01) << bar.kindName();  // measured 0.99999 and 1.0024
+    // A cylinder does not warp: its torsion is Saint-Venant's (measured within 5e-6).
+    if (bar.round()) {
+      EXPECT_NEAR(l.compliance(kTorsion, kTorsion) / beam(kTorsion), 1.0, 1e-4);
+    }
+  }
+}
+
+// Linear: half the load, half the displacements. The compliance and the stress per unit load come
+// out the same to what ccx prints (measured 3.4e-7 in the compliance, held to 1e-6).
+TEST(FeaHinge, HalvingTheLoadHalvesTheDisplacement) {
+  if (toolsMissing()) GTEST_SKIP() << "gmsh or ccx not installed";
+  FeaSettings settings;
+  FeaLevelResult unit, half;
+  try {
+    unit = solveLevel(defaultNotch(), material17_4PH(), 2, settings);
+    settings.load = 0.5;
+    half = solveLevel(defaultNotch(), material17_4PH(), 2, settings);
+  } catch (const FeaFailed& e) {
+    FAIL() << e.what() << "\n" << e.logTail();
+  }
+  double worst = 0.0;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c)
+      worst = std::max(worst, std::abs(unit.compliance(r, c) - half.compliance(r, c)) / std::sqrt(unit.compliance(r, r) * unit.compliance(c, c)));
+  std::printf("largest difference per unit load: %.3g\n", worst);
+  EXPECT_LT(worst, 1e-6);
+  // The .frd prints stresses to 6 digits (E12.5): measured within 2.6e-6, held to 3e-5.
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(half.unit_moment_stress(k) / unit.unit_moment_stress(k), 1.0, 3e-5);
 }
 
 // A stand-in for ccx on PATH (a script of the test's own, run as a program like the real one): it
