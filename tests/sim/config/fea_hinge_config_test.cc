@@ -124,5 +124,43 @@ TEST(FeaHingeConfig, ThePlatformHoldsTheSamePartTurnedEndForEnd) {
   fs::remove_all(name);
 }
 
+// One leg's base hinge given by its geometry: that hinge alone takes the FEA's 6×6 (the same
+// part and level as the test above, so the process's memo solves it once), the other eleven keep
+// the shared stiffness, and the record lists it under the leg's key.
+TEST(FeaHingeConfig, OneLegsHingeGivenByItsGeometryIsThatHingesAlone) {
+  try {
+    (void)hinge::findFeaTools();
+  } catch (const hinge::FeaUnavailable& e) {
+    GTEST_SKIP() << e.what();
+  }
+  std::ifstream in(kDefaultPath);
+  std::ostringstream read;
+  read << in.rdbuf();
+  const std::string text = read.str() + "legs:\n  - leg: 3\n    hinge_base: {geometry: " + kSmall + ", fea_level: 3}}\n";
+  std::string name = (fs::temp_directory_path() / "hexbench_fea_cache_XXXXXX").string();
+  ASSERT_NE(mkdtemp(name.data()), nullptr);
+  ::setenv("HEXBENCH_FEA_CACHE", name.c_str(), 1);
+  YamlDocument doc = YamlDocument::parse(text, "h.yaml");
+  YamlMap root = doc.root();
+  const HexapodConfig c = readHexapodConfig(doc, root);
+  ::unsetenv("HEXBENCH_FEA_CACHE");
+  fs::remove_all(name);
+  ASSERT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
+  ASSERT_EQ(c.fea_hinges.size(), 1u);
+  EXPECT_THAT(c.fea_hinges[0].first, HasSubstr("hinge_base"));
+  const hinge::Matrix6d& K = c.fea_hinges[0].second->stiffness;
+  EXPECT_TRUE(c.baseHinge(2).parameters().stiffness.matrix().isApprox(K, 1e-12));
+  EXPECT_TRUE(c.legDiffers(2));
+  const hinge::Matrix6d shared = c.baseHinge(0).parameters().stiffness.matrix();
+  EXPECT_FALSE(shared.isApprox(K, 1e-3));
+  for (int leg = 0; leg < 6; ++leg) {
+    EXPECT_TRUE(c.platformHinge(leg).parameters().stiffness.matrix().isApprox(shared, 1e-12)) << leg;
+    if (leg != 2) {
+      EXPECT_TRUE(c.baseHinge(leg).parameters().stiffness.matrix().isApprox(shared, 1e-12)) << leg;
+      EXPECT_FALSE(c.legDiffers(leg)) << leg;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hexbench::sim
