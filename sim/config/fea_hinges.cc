@@ -1,6 +1,8 @@
 // Tests: tests/sim/config/fea_hinge_config_test.cc.
 #include "sim/config/fea_hinges.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <future>
 #include <map>
@@ -53,6 +55,24 @@ std::shared_ptr<const hinge::FeaHingeResult> feaHinge(const hinge::HingeGeometry
   Result result = future.get();
   if (result->stop_angle == stop_angle) return result;
   return std::make_shared<const hinge::FeaHingeResult>(hinge::withStopAngle(*result, stop_angle));
+}
+
+hinge::StressParameters feaStressParameters(const hinge::FeaHingeResult& fea) {
+  hinge::StressParameters stress;
+  stress.anchor_angle = fea.stop_angle;
+  stress.anchor_stress = std::isfinite(fea.stop_stress_y) ? std::max(fea.stop_stress_x, fea.stop_stress_y) : fea.stop_stress_x;
+  stress.anchor_youngs_modulus = fea.material.youngs_modulus;
+  stress.throat_area = hinge::hingeSection(fea.geometry, fea.geometry.thinnestAboutX()).area;
+  stress.torsion_section_modulus = std::sqrt(3.0) / fea.levels.back().unit_moment_stress(2);
+  return stress;
+}
+
+hinge::HingeModel withFea(const hinge::HingeModel& like, const hinge::FeaHingeResult& fea, bool platform_side) {
+  hinge::HingeModelParameters p = like.parameters();
+  const hinge::HingeStiffness base_side = hinge::HingeStiffness::fromMatrix(fea.stiffness);
+  p.stiffness = platform_side ? hinge::turnedEndForEnd(base_side) : base_side;
+  p.stress = hinge::StressModel(feaStressParameters(fea));
+  return hinge::HingeModel(p);
 }
 
 }  // namespace hexbench::sim

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "hinge_model/fea_hinge.h"
+#include "hinge_model/hinge_model.h"
 
 namespace hexbench::sim {
 
@@ -31,5 +32,15 @@ std::string feaCacheFolder();
 /// hinge::FeaFailed.
 std::shared_ptr<const hinge::FeaHingeResult> feaHinge(const hinge::HingeGeometry& geometry, const hinge::Material& material,
                                                       double stop_angle, int level);
+
+/// The stress model of a hinge given by its geometry, from its FEA: anchored at the stop to the
+/// larger of the two bends' peak stresses, the throat's section for the axial stress, and the
+/// torsion section modulus the FEA's peak stress under a unit torque gives (τ = σ_vm/√3).
+hinge::StressParameters feaStressParameters(const hinge::FeaHingeResult& fea);
+
+/// `like` (its damping, stop, material and pivot drift) with the FEA's stiffness and stress: the
+/// part as the base holds it, or turned end for end as the platform does (its first notch toward
+/// the platform).
+hinge::HingeModel withFea(const hinge::HingeModel& like, const hinge::FeaHingeResult& fea, bool platform_side);
 
 }  // namespace hexbench::sim

@@ -280,19 +280,6 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
   map.finish();
 }
 
-// The stress model of a hinge given by its geometry, from its FEA: anchored at the stop to the
-// larger of the two bends' peak stresses, the throat's section for the axial stress, and the
-// torsion section modulus the FEA's peak stress under a unit torque gives (τ = σ_vm/√3).
-hinge::StressParameters feaStressParameters(const hinge::FeaHingeResult& fea) {
-  hinge::StressParameters stress;
-  stress.anchor_angle = fea.stop_angle;
-  stress.anchor_stress = std::isfinite(fea.stop_stress_y) ? std::max(fea.stop_stress_x, fea.stop_stress_y) : fea.stop_stress_x;
-  stress.anchor_youngs_modulus = fea.material.youngs_modulus;
-  stress.throat_area = hinge::hingeSection(fea.geometry, fea.geometry.thinnestAboutX()).area;
-  stress.torsion_section_modulus = std::sqrt(3.0) / fea.levels.back().unit_moment_stress(2);
-  return stress;
-}
-
 // The hinge the inputs describe; nothing when they cannot (the problem is recorded at `map`).
 // `platform_side`: the hinge as the platform holds it (a part given by its geometry turned end
 // for end). A hinge given by its geometry runs its FEA here (or finds it cached); `fea` gets it.

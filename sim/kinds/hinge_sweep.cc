@@ -11,6 +11,8 @@
 
 #include "common/text.h"
 #include "common/units.h"
+#include "hinge_model/hinge_geometry.h"
+#include "sim/config/fea_hinges.h"
 #include "sim/config/hexapod_reader.h"
 #include "sim/kinds/key_figures.h"
 #include "sim/kinds/kinds.h"
@@ -41,21 +43,41 @@ constexpr StiffnessKind kStiffnesses[] = {{"bending", {hinge::kBendX, hinge::kBe
 constexpr const char* kNotchParts[] = {"radius", "min_thickness", "width"};
 double& notchPart(hinge::CircularNotch& n, int part) { return part == 0 ? n.radius : part == 1 ? n.min_thickness : n.width; }
 
+// A dimension of a hinge given by its geometry (hinge_model/hinge_geometry.h), its FEA giving
+// stiffness and stress at each value.
+constexpr const char* kGeometryParts[] = {"radius", "throat", "width", "thickness", "notch_distance", "land"};
+double& geometryPart(hinge::HingeGeometry& g, int part) {
+  double* parts[] = {&g.radius, &g.throat, &g.width, &g.thickness, &g.notch_distance, &g.land};
+  return *parts[part];
+}
+
 // One swept set: which stiffnesses, and the values (absolute, in SI, or factors on each hinge's
-// own); or one dimension of the hinges' notch (values in m), stiffness and stress following it.
+// own); or one dimension of the hinges' notch or geometry (values in m), stiffness and stress
+// following it.
 struct Sweep {
   std::vector<int> stiffnesses;  // indices into kStiffnesses
   int notch = -1;                // index into kNotchParts, or −1
+  int geometry = -1;             // index into kGeometryParts, or −1
+  std::shared_ptr<const hinge::FeaHingeResult> part;  // with `geometry`: the shared hinge's FEA, whose part it varies
   bool absolute = false;
   std::vector<double> values;
+  bool dimension() const { return notch >= 0 || geometry >= 0; }
   std::string label() const {
     if (notch >= 0) return std::string("notch ") + kNotchParts[notch];
+    if (geometry >= 0) return std::string("geometry ") + kGeometryParts[geometry];
     std::string s;
     for (const int k : stiffnesses) s += (s.empty() ? "" : "+") + std::string(kStiffnesses[k].name);
     return s;
   }
-  bool rotational() const { return notch < 0 && kStiffnesses[stiffnesses.front()].rotational; }
+  bool rotational() const { return !dimension() && kStiffnesses[stiffnesses.front()].rotational; }
 };
+
+// The FEA of the hexapod's shared hinge, when it is given by its geometry; null otherwise.
+std::shared_ptr<const hinge::FeaHingeResult> sharedFea(const HexapodConfig& h) {
+  for (const auto& [where, result] : h.fea_hinges)
+    if (where == "hinge") return result;
+  return nullptr;
+}
 
 // What one hinge variant gives at one load.
 struct Metrics {
@@ -269,8 +291,9 @@ class HingeSweepJob : public ScenarioJob {
   Json inputs() const override {
     Json sweeps = Json::array();
     for (const Sweep& s : sweeps_)
-      sweeps.push_back(s.notch >= 0 ? Json{{"notch", kNotchParts[s.notch]}, {"values_m", s.values}}
-                                    : Json{{"stiffness", s.label()}, {"absolute", s.absolute}, {"values_SI_or_factor", s.values}});
+      sweeps.push_back(s.notch >= 0      ? Json{{"notch", kNotchParts[s.notch]}, {"values_m", s.values}}
+                       : s.geometry >= 0 ? Json{{"geometry", kGeometryParts[s.geometry]}, {"values_m", s.values}}
+                                         : Json{{"stiffness", s.label()}, {"absolute", s.absolute}, {"values_SI_or_factor", s.values}});
     Json loads = Json::array();
     for (const bool l : loads_) loads.push_back(l ? "on" : "off");
     return {{"sweep", sweeps}, {"spacing", log_ ? "log" : "linear"}, {"payload", loads},
@@ -281,6 +304,25 @@ class HingeSweepJob : public ScenarioJob {
   // The hexapod with the swept stiffnesses at `value` (absolute SI, or a factor).
   HexapodConfig variant(const Sweep& sweep, double value) const {
     HexapodConfig c = config_;
+    if (sweep.geometry >= 0) {
+      // The part with one dimension changed, solved by FEA (once per value and process, and
+      // cached): every hinge is the shared one, the base's as it holds it, the platform's turned.
+      const std::shared_ptr<const hinge::FeaHingeResult>& shared = sweep.part;
+      hinge::HingeGeometry g = shared->geometry;
+      geometryPart(g, sweep.geometry) = value;
+      std::shared_ptr<const hinge::FeaHingeResult> fea;
+      try {
+        fea = feaHinge(g, shared->material, config_.hinge.parameters().stop.limit(), shared->levels.back().level);
+      } catch (const hinge::FeaFailed& e) {
+        throw FeaHingeFailed("the hinge study's FEA at " + sweep.label() + " " + formatNumber(value / kMm) + " mm failed: " + e.what() +
+                             (e.logTail().empty() ? "" : "\n" + e.logTail()));
+      } catch (const std::exception& e) {
+        throw FeaHingeFailed("the hinge study's FEA at " + sweep.label() + " " + formatNumber(value / kMm) + " mm failed: " + e.what());
+      }
+      c.hinge = withFea(config_.hinge, *fea, false);
+      c.hinge_platform_side = withFea(config_.sharedPlatformHinge(), *fea, true);
+      return c;
+    }
     if (sweep.notch >= 0) {
       // The notch with one dimension changed: its stiffness and its stress at a bend, together
       // (the reader checked that every hinge is the shared notch).
@@ -380,6 +422,10 @@ class HingeSweepJob : public ScenarioJob {
 
   // The swept value as the table writes it: factor, N·m/rad, N/m (the absolute one that applies).
   std::array<double, 4> valueCells(const Sweep& sweep, double value) const {
+    if (sweep.geometry >= 0) {
+      hinge::HingeGeometry g = sweep.part->geometry;
+      return {value / geometryPart(g, sweep.geometry), kNaN, kNaN, value / kMm};
+    }
     if (sweep.notch >= 0) {
       hinge::CircularNotch n = *config_.hinge_notch;
       return {value / notchPart(n, sweep.notch), kNaN, kNaN, value / kMm};
@@ -466,7 +512,7 @@ class HingeSweepJob : public ScenarioJob {
         // rises, "comes within" when it reaches it.
         const bool leaves = b.upper() ? below0 : !below0;
         const std::string where =
-            sweep.notch >= 0 ? sweep.label() + " " + formatNumber(at / kMm, 4) + " mm"
+            sweep.dimension() ? sweep.label() + " " + formatNumber(at / kMm, 4) + " mm"
             : sweep.absolute ? sweep.label() + " stiffness " + formatNumber(at, 3) + (sweep.rotational() ? " N·m/rad" : " N/m")
                              : sweep.label() + " stiffness " + formatNumber(v[0], 3) + " times the hexapod's";
         std::string text = std::isfinite(at) ? what + (leaves ? " passes " : " comes within ") + formatNumber(bound, 4) + unit +
@@ -488,14 +534,14 @@ class HingeSweepJob : public ScenarioJob {
             const ResultTable& crossings) const {
     Plot p;
     p.name = sweeps_.size() == 1 ? "hinge_sweep" : "hinge_sweep_" + std::to_string(index + 1);
-    p.title = "Hinge study: " + sweep.label() + (sweep.notch >= 0 ? "" : " stiffness") +
+    p.title = "Hinge study: " + sweep.label() + (sweep.dimension() ? "" : " stiffness") +
               " against Table 3, safety, lateral stiffness, the first modes and sag";
     std::string data;
     AxisSpan sag, modes;
     for (std::size_t l = 0; l < loads_.size(); ++l) {
       for (std::size_t k = 0; k < sweep.values.size(); ++k) {
         const Metrics& m = grid[l][k];
-        const double x = sweep.notch >= 0 ? sweep.values[k] / kMm : sweep.values[k];  // as the x axis says
+        const double x = sweep.dimension() ? sweep.values[k] / kMm : sweep.values[k];  // as the x axis says
         char line[400];
         std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", x,
                       worstOf(m, Quantity::kTranslationError), worstOf(m, Quantity::kParasiticTranslation),
@@ -529,7 +575,7 @@ class HingeSweepJob : public ScenarioJob {
     for (std::size_t r = 0; r < crossings.rows.size(); ++r) {
       if (crossings.cell(r, "sweep").text != label || crossings.status[r] != "ok") continue;
       const double x =
-          crossings.cell(r, sweep.notch >= 0 ? "at_mm" : !sweep.absolute ? "at_factor" : sweep.rotational() ? "at_Nm_per_rad" : "at_N_per_m").number;
+          crossings.cell(r, sweep.dimension() ? "at_mm" : !sweep.absolute ? "at_factor" : sweep.rotational() ? "at_Nm_per_rad" : "at_N_per_m").number;
       for (const bool loaded : loads_)
         for (const Bounded& b : checked(config_.requirements, loaded))
           if (crossings.cell(r, "quantity").text == b.what() && panelOf(b.requirement->quantity) >= 0)
@@ -539,10 +585,10 @@ class HingeSweepJob : public ScenarioJob {
     for (const std::string& m : marks) data += (m.empty() ? "nan nan\n" : m) + "\n\n";
     const std::size_t marks_at = loads_.size();
     const std::string xlabel =
-        sweep.notch >= 0 ? sweep.label() + " of every hinge (mm)"
+        sweep.dimension() ? sweep.label() + " of every hinge (mm)"
         : sweep.absolute ? sweep.label() + " stiffness of every hinge (" + (sweep.rotational() ? "N m/rad" : "N/m") + ")"
                          : sweep.label() + " stiffness, factor on each hinge value";
-    const double x_scale = sweep.notch >= 0 ? 1.0 / kMm : 1.0;
+    const double x_scale = sweep.dimension() ? 1.0 / kMm : 1.0;
     p.width = 1500;
     p.height = 1650;
     std::string s = "set multiplot layout 3,2 title TITLE font ',14'\nset grid\n"
@@ -668,6 +714,49 @@ ScenarioKind hingeSweepKind() {
             std::vector<Sweep> sweeps;
             for (YamlMap& entry : parameters.mapList("sweep")) {
               Sweep sweep;
+              // A dimension of the part, by FEA at each value.
+              if (entry.has("geometry")) {
+                const std::string part = entry.choice("geometry", {std::begin(kGeometryParts), std::end(kGeometryParts)});
+                for (int k = 0; k < int(std::size(kGeometryParts)); ++k)
+                  if (part == kGeometryParts[k]) sweep.geometry = k;
+                const HexapodConfig& h = in.context.hexapod;
+                bool own_hinges = false;
+                for (const LegOverrides& leg : h.legs) own_hinges = own_hinges || leg.base_hinge || leg.platform_hinge;
+                const std::shared_ptr<const hinge::FeaHingeResult> shared = sharedFea(h);
+                sweep.part = shared;
+                if (!shared || own_hinges)
+                  in.problem(entry, "geometry", part,
+                             "sweeps the geometry of a hexapod whose twelve hinges are the shared hinge given by its geometry "
+                             "(hinge.geometry); this hexapod's " +
+                                 std::string(!shared ? "hinge is not given by its geometry" : "legs have hinges of their own"));
+                const Range range = Range::physical(0.001, 1e3, "a hinge dimension between 1 um and 1 m");
+                const double from = entry.quantity("from_mm", range), to = entry.quantity("to_mm", range);
+                for (const char* other : {"stiffness", "notch"})
+                  if (entry.has(other)) {
+                    entry.claim(other);
+                    in.problem(entry, other, "", "an entry sweeps one of a stiffness, a notch dimension or a geometry dimension");
+                  }
+                entry.finish();
+                if (std::isfinite(from) && std::isfinite(to) && !(to > from)) {
+                  in.problem(entry, "to_mm", formatNumber(to / kMm), "the range must rise: to above from (" + formatNumber(from / kMm) + ")");
+                } else if (std::isfinite(from) && std::isfinite(to)) {
+                  for (int k = 0; k < points; ++k) {
+                    const double s = double(k) / (points - 1);
+                    sweep.values.push_back(spacing == "log" ? from * std::pow(to / from, s) : from + (to - from) * s);
+                  }
+                  // Every value must make a part that can be meshed: said here, before any FEA.
+                  if (shared && sweep.geometry >= 0) {
+                    for (const double v : {sweep.values.front(), sweep.values.back()}) {
+                      hinge::HingeGeometry g = shared->geometry;
+                      geometryPart(g, sweep.geometry) = v;
+                      for (const std::string& problem : hinge::geometryProblems(g))
+                        in.problem(entry, v == sweep.values.front() ? "from_mm" : "to_mm", formatNumber(v / kMm), "the hinge it makes: " + problem);
+                    }
+                  }
+                }
+                sweeps.push_back(std::move(sweep));
+                continue;
+              }
               // A dimension of the notch: stiffness and stress follow the geometry together.
               if (entry.has("notch")) {
                 const std::string part = entry.choice("notch", {"radius", "min_thickness", "width"});

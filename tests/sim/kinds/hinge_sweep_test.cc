@@ -2,7 +2,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <stdlib.h>
+
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -11,6 +14,7 @@
 #include "hinge_model/hinge_stress.h"
 #include "hinge_model/material.h"
 #include "hinge_model/notch_flexure.h"
+#include "sim/config/fea_hinges.h"
 #include "sim/kinds/scenario.h"
 
 namespace hexbench::sim {
@@ -109,6 +113,75 @@ TEST(HingeSweep, ANotchSweepCrossesTheHexapodsOwnRequirement) {
   EXPECT_LT(t.cell(2, "safety_factor_at_stop").number, t.cell(0, "safety_factor_at_stop").number);  // a thicker throat: more stress
 }
 
+// A dimension of a hinge given by its geometry (issue 27): each point's hinges are the FEA of
+// that part. Checked through the reader: the hexapod file with the middle point's throat written
+// in gives the same lateral stiffness and safety factor at the stop, and every point's safety
+// factor at the stop is the stress model of that part's own FEA. A small square bar at level 3
+// (about 2 s a part), cached in a folder of the test's own.
+TEST(HingeSweep, AGeometrySweepSolvesEachPartByFea) {
+  try {
+    (void)hinge::findFeaTools();
+  } catch (const hinge::FeaUnavailable& e) {
+    GTEST_SKIP() << e.what();
+  }
+  std::string cache = (std::filesystem::temp_directory_path() / "hexbench_sweep_cache_XXXXXX").string();
+  ASSERT_NE(mkdtemp(cache.data()), nullptr);
+  ::setenv("HEXBENCH_FEA_CACHE", cache.c_str(), 1);
+  const auto hexapod = [](const std::string& throat) {
+    return "hexapod:\n  include: " + kScenarios + "examples/fea_hinge_hexapod.yaml\n  hinge:\n    geometry: {kind: two_axis_square, "
+           "radius_mm: 4, throat_mm: " + throat + ", side_mm: 6, notch_distance_mm: 10, land_mm: 3, fea_level: 3}\n";
+  };
+  const std::string study = "schema_version: 1\nkind: hinge_sweep\n" + hexapod("1.5") +
+                            "parameters:\n  sweep: [{geometry: throat, from_mm: 1.2, to_mm: 1.8}]\n  points: 3\n"
+                            "  spacing: linear\n  payload: off\n  translation_mm: 6\n  rotation_deg: 0.6\n";
+  ResultSet r, direct;
+  try {
+    r = parseScenario(study, kScenarios + "probe.yaml").job->run();
+    direct = parseScenario("schema_version: 1\nkind: lateral_stiffness\n" + hexapod("1.5") +
+                               "parameters: {max_force_N: 1000, steps: 2, payload: off}\n",
+                           kScenarios + "probe.yaml")
+                 .job->run();
+  } catch (const std::exception& e) {
+    ::unsetenv("HEXBENCH_FEA_CACHE");
+    std::filesystem::remove_all(cache);
+    FAIL() << e.what();
+  }
+  const ResultTable& t = r.table("hinge_sweep");
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.cell(1, "value_mm").number, 1.5);
+  // The sweep's middle point and the file with its throat: one part, one FEA. The sweep pushes
+  // once and the lateral kind fits a push-pull (measured 4.3e-7 apart; held to 5e-6).
+  const ResultTable& lateral = direct.table("lateral_stiffness");
+  double k_direct = 0.0;
+  for (std::size_t row = 0; row < lateral.rows.size(); ++row)
+    if (lateral.cell(row, "axis").text == "x") k_direct = lateral.cell(row, "hexbench_N_per_um").number;
+  std::printf("lateral stiffness: sweep %.12g, the file %.12g N/um\n", t.cell(1, "lateral_stiffness_N_per_um").number, k_direct);
+  EXPECT_NEAR(t.cell(1, "lateral_stiffness_N_per_um").number / k_direct, 1.0, 5e-6);
+  const hinge::Material steel = hinge::materialByName("17-4PH");
+  for (std::size_t row = 0; row < t.rows.size(); ++row) {
+    hinge::HingeGeometry g;
+    g.kind = hinge::HingeGeometry::Kind::kTwoAxisSquare;
+    g.radius = 4e-3, g.throat = t.cell(row, "value_mm").number * 1e-3, g.thickness = 6e-3, g.notch_distance = 10e-3, g.land = 3e-3;
+    const hinge::StressModel stress(feaStressParameters(*feaHinge(g, steel, 2.5 * units::kDeg, 3)));
+    const double at_stop = hinge::StressModel::safetyFactor(stress.vonMises(2.5 * units::kDeg, 0, 0, 0, steel), steel);
+    EXPECT_NEAR(t.cell(row, "safety_factor_at_stop").number, at_stop, 1e-12 * at_stop) << row;
+  }
+  // A thicker throat: a stiffer hexapod and more stress at the stop.
+  EXPECT_GT(t.cell(2, "lateral_stiffness_N_per_um").number, t.cell(0, "lateral_stiffness_N_per_um").number);
+  EXPECT_LT(t.cell(2, "safety_factor_at_stop").number, t.cell(0, "safety_factor_at_stop").number);
+  // A range that leaves a part that cannot be meshed is refused before any FEA, with its value.
+  std::string bad = study;
+  bad.replace(bad.find("to_mm: 1.8"), 10, "to_mm: 7");
+  try {
+    (void)parseScenario(bad, kScenarios + "probe.yaml");
+    ADD_FAILURE() << "a throat of 7 mm in a 6 mm bar was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("parameters.sweep[0].to_mm = 7: the hinge it makes: throat = 7 mm: must be thinner"));
+  }
+  ::unsetenv("HEXBENCH_FEA_CACHE");
+  std::filesystem::remove_all(cache);
+}
+
 TEST(HingeSweep, BadInputIsSaidWithItsKey) {
   const auto problems = [](const std::string& parameters) {
     try {
@@ -132,6 +205,9 @@ TEST(HingeSweep, BadInputIsSaidWithItsKey) {
   // A notch sweep needs a hexapod whose hinge is given by its notch.
   EXPECT_THAT(problems("  sweep: [{notch: radius, from_mm: 10, to_mm: 30}]\n"),
               HasSubstr("parameters.sweep[0].notch = radius: sweeps the notch of a hexapod whose twelve hinges are the shared hinge"));
+  // A geometry sweep needs a hexapod whose hinge is given by its geometry.
+  EXPECT_THAT(problems("  sweep: [{geometry: throat, from_mm: 3, to_mm: 4}]\n"),
+              HasSubstr("parameters.sweep[0].geometry = throat: sweeps the geometry of a hexapod whose twelve hinges are the shared hinge"));
 }
 
 }  // namespace
