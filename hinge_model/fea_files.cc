@@ -107,7 +107,9 @@ std::string gmshScript(const HingeGeometry& g, const MeshLevel& mesh) {
     s << "v() = BooleanDifference{ Volume{1}; Delete; }{ Volume{2:" << tag - 1 << "}; Delete; };\n";
   else
     s << "v() = {1};\n";  // a plain bar
-  s << "eps = " << number(0.01 * g.land) << ";\n"  // well over OpenCASCADE's bounding-box tolerance
+  // Well over OpenCASCADE's bounding-box tolerance, and far below any face's distance from a
+  // plane or an end face it does not lie on.
+  s << "eps = " << number(0.01 * std::min({g.land, g.smallerSide(), g.plain() ? g.smallerSide() : g.throat})) << ";\n"
     << "big = " << number(2.0 * reach) << ";\n";
   // The quarter x ≥ 0, y ≥ 0: a box whose faces x = 0 and y = 0 cut the part, the others outside it.
   s << "Box(" << tag << ") = {0, 0, -L, big, big, 2 * L};\n"

@@ -14,7 +14,8 @@
 // y ≥ 0: each load case is symmetric or antisymmetric about each plane, and its quarter is held on
 // the planes accordingly (symmetryClass). The quarter carries a quarter of the load, so its
 // displacements are the whole part's under the unit load. Six factorisations of a quarter's size
-// replace six of the whole part's: the default notch's solve at level 5 takes 16 s instead of 106 s.
+// replace six of the whole part's: the default notch's level 5 solves in 7.3 s where the whole
+// part's took 106 s.
 #pragma once
 
 #include <array>
@@ -41,7 +42,7 @@ class FeaFileError : public std::runtime_error {
 /// growing with the local thickness (thickness / level) up to `max_size` away from the notches.
 struct MeshLevel {
   int level = 3;
-  double max_size = 0.0;  // m; 0: a third of the blank's smaller side
+  double max_size = 0.0;  // m; 0: the blank's smaller side over the level
 };
 /// The element size at the throat, t / level, and the largest one.
 double throatElementSize(const HingeGeometry& geometry, const MeshLevel& mesh);

@@ -45,7 +45,7 @@ class FeaFailed : public std::runtime_error {
 
 /// The default level (elements through the throat): the coarsest that keeps bending, axial and
 /// torsion within 0.3 % and the peak stress within 1 % of their extrapolation, measured on the
-/// default notch and the tests' two-axis rod with levels 1 to 8 (docs/physics.md): at level 4 the
+/// default notch (levels 1 to 8) and the tests' two-axis rod (1 to 7; docs/physics.md): at level 4 the
 /// notch's torsion is 0.31 % off, at 5 it is 0.24 % and its bending 0.13 %; the rod's stiffness
 /// terms are within 0.2 % at 5 and its stress 0.53 %.
 inline constexpr int kDefaultFeaLevel = 5;

@@ -237,7 +237,8 @@ class HingeSweepJob : public ScenarioJob {
       result.plots.push_back(plot(sweep, w, grid, crossings));
     }
     t.notes = "A notch sweep sets one dimension of the twelve hinges' notch (value_mm; factor on the hexapod's), and the "
-              "notch model gives their stiffness and their stress together. Otherwise each row sets the named stiffness of "
+              "notch model gives their stiffness and their stress together; a geometry sweep sets one dimension of the "
+              "part (hinge.geometry), and each point's FEA gives its 6x6 and its stress. Otherwise each row sets the named stiffness of "
               "all twelve hinges (a leg's own hinges too): an absolute value "
               "replaces each hinge's (bending and shear set both axes), a factor multiplies each hinge's own. The "
               "factor and value columns are given against the hexapod's shared hinge and the first stiffness named "
@@ -248,12 +249,13 @@ class HingeSweepJob : public ScenarioJob {
               "safety_factor_at_stop the smallest over the hinges bent to their stop, the design case. Without a notch "
               "geometry the stress model is anchored to a stress at the stop angle (stress_at_limit_MPa), so a swept "
               "stiffness leaves the stress per degree, and the safety factor at the stop, as they are; a hinge given by "
-              "its notch changes both with its geometry. The lateral stiffness "
+              "its notch or its geometry changes both with it. The lateral stiffness "
               "is a " + formatNumber(push_) + " N push along x at " + config_.posePointName() + "; the payload sag is the home equilibrium "
               "with the payload minus without it; the first mode and first platform mode are those at the home "
               "command's equilibrium at that load (kind modes).";
     crossings.notes = "A crossing is searched wherever two neighbouring grid points lie on either side of a requirement, "
-                      "and located by bisection on the swept value (in log space for log spacing) to 1e-4 of it; a failed "
+                      "and located by bisection on the swept value (in log space for log spacing) to 1e-4 of it (for a "
+                      "geometry sweep, whose points are FEA solves, by linear interpolation between the two); a failed "
                       "solve at a grid point leaves its two intervals unsearched. One row per crossing of each requirement "
                       "this study evaluates (the move errors, lateral stiffness, hinge safety factor and first modes; a "
                       "requirement per axis on that axis's move, one for every axis on the worst of them), or one saying it "
@@ -506,7 +508,13 @@ class HingeSweepJob : public ScenarioJob {
         if (!grid[k].ok || !grid[k + 1].ok) continue;
         const bool below0 = b.valueOf(grid[k]) < bound, below1 = b.valueOf(grid[k + 1]) < bound;
         if (below0 == below1) continue;
-        const double at = bisect(sweep, load, b, sweep.values[k], sweep.values[k + 1], below0, result);
+        // A geometry sweep's points are FEA solves: the crossing is interpolated linearly between
+        // the two that bracket it (a bisection would solve a part per step, and locate the
+        // crossing finer than the FEA's own scatter of about 0.1 %).
+        const double at = sweep.geometry >= 0
+                              ? sweep.values[k] + (bound - b.valueOf(grid[k])) / (b.valueOf(grid[k + 1]) - b.valueOf(grid[k])) *
+                                                      (sweep.values[k + 1] - sweep.values[k])
+                              : bisect(sweep, load, b, sweep.values[k], sweep.values[k + 1], below0, result);
         const std::array<double, 4> v = valueCells(sweep, at);
         // "passes" when the quantity leaves the side the requirement allows as the stiffness
         // rises, "comes within" when it reaches it.
@@ -699,7 +707,7 @@ class HingeSweepJob : public ScenarioJob {
 
 ScenarioKind hingeSweepKind() {
   return {"hinge_sweep",
-          "the hinge study: named hinge stiffnesses or the notch's dimensions swept (absolute or factors, linear or log, "
+          "the hinge study: named hinge stiffnesses, the notch's dimensions or the part's (by FEA) swept (absolute or factors, linear or log, "
           "payload on/off/both) against Table 3 errors, safety, lateral stiffness, sag and first modes, with each "
           "requirement's crossing",
           [](KindInput& in) -> std::unique_ptr<ScenarioJob> {
@@ -716,16 +724,16 @@ ScenarioKind hingeSweepKind() {
               Sweep sweep;
               // A dimension of the part, by FEA at each value.
               if (entry.has("geometry")) {
-                const std::string part = entry.choice("geometry", {std::begin(kGeometryParts), std::end(kGeometryParts)});
+                const std::string part_name = entry.choice("geometry", {std::begin(kGeometryParts), std::end(kGeometryParts)});
                 for (int k = 0; k < int(std::size(kGeometryParts)); ++k)
-                  if (part == kGeometryParts[k]) sweep.geometry = k;
+                  if (part_name == kGeometryParts[k]) sweep.geometry = k;
                 const HexapodConfig& h = in.context.hexapod;
                 bool own_hinges = false;
                 for (const LegOverrides& leg : h.legs) own_hinges = own_hinges || leg.base_hinge || leg.platform_hinge;
                 const std::shared_ptr<const hinge::FeaHingeResult> shared = sharedFea(h);
                 sweep.part = shared;
                 if (!shared || own_hinges)
-                  in.problem(entry, "geometry", part,
+                  in.problem(entry, "geometry", part_name,
                              "sweeps the geometry of a hexapod whose twelve hinges are the shared hinge given by its geometry "
                              "(hinge.geometry); this hexapod's " +
                                  std::string(!shared ? "hinge is not given by its geometry" : "legs have hinges of their own"));
@@ -744,13 +752,36 @@ ScenarioKind hingeSweepKind() {
                     const double s = double(k) / (points - 1);
                     sweep.values.push_back(spacing == "log" ? from * std::pow(to / from, s) : from + (to - from) * s);
                   }
-                  // Every value must make a part that can be meshed: said here, before any FEA.
+                  // Every value must make a part that can be meshed, in a size the FEA takes: said
+                  // here, before any FEA. Each limit is monotone in one dimension, so the ends
+                  // stand for the range in the geometry's checks; the node count is estimated at
+                  // every value.
                   if (shared && sweep.geometry >= 0) {
+                    const hinge::HingeGeometry part = shared->geometry;
+                    hinge::HingeGeometry as_given = part;
+                    const bool used = geometryPart(as_given, sweep.geometry) > 0.0;
+                    if (!used)
+                      in.problem(entry, "geometry", part_name,
+                                 std::string("the ") + part.kindName() + " has no such dimension: sweeping it changes nothing");
                     for (const double v : {sweep.values.front(), sweep.values.back()}) {
-                      hinge::HingeGeometry g = shared->geometry;
+                      hinge::HingeGeometry g = part;
                       geometryPart(g, sweep.geometry) = v;
                       for (const std::string& problem : hinge::geometryProblems(g))
                         in.problem(entry, v == sweep.values.front() ? "from_mm" : "to_mm", formatNumber(v / kMm), "the hinge it makes: " + problem);
+                    }
+                    const double limit = hinge::FeaSettings{}.max_nodes;
+                    for (const double v : sweep.values) {
+                      hinge::HingeGeometry g = part;
+                      geometryPart(g, sweep.geometry) = v;
+                      if (!used || !hinge::geometryProblems(g).empty()) break;
+                      const double nodes = hinge::estimatedNodes(g, hinge::MeshLevel{shared->levels.back().level, 0.0});
+                      if (nodes > limit) {
+                        in.problem(entry, v > sweep.values.front() ? "to_mm" : "from_mm", formatNumber(v / kMm),
+                                   "at " + formatNumber(v / kMm) + " mm the part would need about " + formatNumber(nodes, 3) +
+                                       " nodes at FEA level " + std::to_string(shared->levels.back().level) + ", over the limit of " +
+                                       formatNumber(limit, 3));
+                        break;
+                      }
                     }
                   }
                 }

@@ -110,7 +110,10 @@ TEST(FeaHinge, TheQuarterModelIsTheWholePartSolvedOnTheSameMesh) {
                                     std::sqrt(whole.compliance(r, r) * whole.compliance(c, c)));
     std::printf("%s: largest difference of the compliance %.3g, of the stresses %.3g\n", geometry.kindName(), worst,
                 (quarter.unit_moment_stress - whole.unit_moment_stress).cwiseQuotient(whole.unit_moment_stress).cwiseAbs().maxCoeff());
-    EXPECT_NEAR(whole.nodes, 4 * quarter.nodes, 2 * quarter.nodes);  // mirrored: the planes' nodes once
+    // Mirrored: four copies with the planes' nodes shared, so fewer than four quarters' nodes and
+    // (the planes' nodes being a small share) more than three.
+    EXPECT_GT(whole.nodes, 3 * quarter.nodes);
+    EXPECT_LT(whole.nodes, 4 * quarter.nodes);
     EXPECT_LT(worst, 1e-5);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(quarter.unit_moment_stress(k) / whole.unit_moment_stress(k), 1.0, 1e-5) << k;
   }
@@ -137,8 +140,10 @@ double rectangleTorsion(double b, double h) {
 }
 
 // A plain prism and a plain cylinder between the same clamp and tie as every hinge, at the default
-// level, against beam theory: bending, axial and torsion within 1 %, the shear term within 1 %
-// with Cowper's κ, and the stress of a pure moment M·c/I in the middle.
+// level, against beam theory: bending, axial and torsion within 1 %, the translation under a
+// force at O within 1 %, and the stress of a pure moment M·c/I in the middle. (At 200 mm the
+// shear's part of that translation is under 1 %, so this does not test κ itself: Cowper's or 5/6
+// move it by 2e-4.)
 TEST(FeaHinge, PlainBarsAgreeWithBeamTheory) {
   if (toolsMissing()) GTEST_SKIP() << "gmsh or ccx not installed";
   const Material steel = material17_4PH();

@@ -178,6 +178,24 @@ TEST(HingeSweep, AGeometrySweepSolvesEachPartByFea) {
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("parameters.sweep[0].to_mm = 7: the hinge it makes: throat = 7 mm: must be thinner"));
   }
+  // A dimension the part has not (a two-axis bar has no width) would change nothing.
+  std::string unused = study;
+  unused.replace(unused.find("geometry: throat"), 16, "geometry: width");
+  try {
+    (void)parseScenario(unused, kScenarios + "probe.yaml");
+    ADD_FAILURE() << "a width sweep of a two-axis bar was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("parameters.sweep[0].geometry = width: the two-axis square bar has no such dimension"));
+  }
+  // A part too fine for the FEA's node limit is refused while reading, at its value.
+  std::string fine = study;
+  fine.replace(fine.find("from_mm: 1.2"), 12, "from_mm: 0.01");
+  try {
+    (void)parseScenario(fine, kScenarios + "probe.yaml");
+    ADD_FAILURE() << "a 10 um throat was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("parameters.sweep[0].from_mm = 0.01: at 0.01 mm the part would need about"));
+  }
   ::unsetenv("HEXBENCH_FEA_CACHE");
   std::filesystem::remove_all(cache);
 }
