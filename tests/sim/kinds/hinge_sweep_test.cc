@@ -169,33 +169,27 @@ TEST(HingeSweep, AGeometrySweepSolvesEachPartByFea) {
   // A thicker throat: a stiffer hexapod and more stress at the stop.
   EXPECT_GT(t.cell(2, "lateral_stiffness_N_per_um").number, t.cell(0, "lateral_stiffness_N_per_um").number);
   EXPECT_LT(t.cell(2, "safety_factor_at_stop").number, t.cell(0, "safety_factor_at_stop").number);
-  // A range that leaves a part that cannot be meshed is refused before any FEA, with its value.
-  std::string bad = study;
-  bad.replace(bad.find("to_mm: 1.8"), 10, "to_mm: 7");
-  try {
-    (void)parseScenario(bad, kScenarios + "probe.yaml");
-    ADD_FAILURE() << "a throat of 7 mm in a 6 mm bar was accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("parameters.sweep[0].to_mm = 7: the hinge it makes: throat = 7 mm: must be thinner"));
-  }
-  // A dimension the part has not (a two-axis bar has no width) would change nothing.
-  std::string unused = study;
-  unused.replace(unused.find("geometry: throat"), 16, "geometry: width");
-  try {
-    (void)parseScenario(unused, kScenarios + "probe.yaml");
-    ADD_FAILURE() << "a width sweep of a two-axis bar was accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("parameters.sweep[0].geometry = width: the two-axis square bar has no such dimension"));
-  }
-  // A part too fine for the FEA's node limit is refused while reading, at its value.
-  std::string fine = study;
-  fine.replace(fine.find("from_mm: 1.2"), 12, "from_mm: 0.01");
-  try {
-    (void)parseScenario(fine, kScenarios + "probe.yaml");
-    ADD_FAILURE() << "a 10 um throat was accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("parameters.sweep[0].from_mm = 0.01: at 0.01 mm the part would need about"));
-  }
+  // What is refused while reading, before any FEA, with its key and value: the study with one
+  // piece of its text replaced.
+  const auto refusal = [&](const std::string& piece, const std::string& by) {
+    std::string text = study;
+    text.replace(text.find(piece), piece.size(), by);
+    try {
+      (void)parseScenario(text, kScenarios + "probe.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // A range that leaves a part that cannot be meshed.
+  EXPECT_THAT(refusal("to_mm: 1.8", "to_mm: 7"),
+              HasSubstr("parameters.sweep[0].to_mm = 7: the hinge it makes: throat = 7 mm: must be thinner"));
+  // A dimension the part has not (a two-axis bar has no width): it would change nothing.
+  EXPECT_THAT(refusal("geometry: throat", "geometry: width"),
+              HasSubstr("parameters.sweep[0].geometry = width: the two-axis square bar has no such dimension"));
+  // A part too fine for the FEA's node limit.
+  EXPECT_THAT(refusal("from_mm: 1.2", "from_mm: 0.01"),
+              HasSubstr("parameters.sweep[0].from_mm = 0.01: at 0.01 mm the part would need about"));
   ::unsetenv("HEXBENCH_FEA_CACHE");
   std::filesystem::remove_all(cache);
 }
