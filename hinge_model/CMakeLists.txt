@@ -10,7 +10,8 @@ add_library(hexbench_hinge_model
   fea_hinge.cc
   hinge_geometry.cc
   notch_flexure.cc
-  pivot.cc)
+  pivot.cc
+  warping_torsion.cc)
 add_library(hexbench::hinge_model ALIAS hexbench_hinge_model)
 target_include_directories(hexbench_hinge_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexbench_hinge_model PUBLIC hexbench::common Eigen3::Eigen PRIVATE hexbench_warnings)

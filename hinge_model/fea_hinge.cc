@@ -87,12 +87,14 @@ std::string readOrFail(const fs::path& path, const std::string& log) {
   return *text;
 }
 
-// The mesh fills the part: its volume is within 1 % of the beam model's ∫A dz (measured within
-// 0.05 % on the default notch at levels 2 to 4). A mesh with a missing piece or a doubled one is
-// far outside.
+// The mesh fills the part: its volume is within 3 % of the beam model's ∫A dz. Measured within
+// 0.05 % on the default notch at levels 2 to 4, and 1.2 % over at level 1 for a notch of R = 50 mm
+// in a 103 × 33 mm blank, where the straight edges of the coarse elements that had to be
+// straightened cut across the concave notch. A mesh with a missing piece (a land is 5 to 10 % of
+// a part) or a doubled one is far outside.
 void checkVolume(const HingeGeometry& g, const FeaMesh& mesh, const std::string& log) {
   const double ratio = meshVolume(mesh) * (mesh.quarter() ? 4.0 : 1.0) / partVolume(g);
-  if (!(std::abs(ratio - 1.0) < 0.01))
+  if (!(std::abs(ratio - 1.0) < 0.03))
     throw FeaFailed("the mesh's volume is " + formatNumber(ratio, 4) + " times the part's: gmsh did not mesh the part as drawn",
                     tail(log));
 }
@@ -154,11 +156,11 @@ void checkCompliance(const Matrix6d& C, double& asymmetry, const std::string& lo
                     tail(log));
 }
 
-// Against the beam model: a part held as it should be is within a factor of 2 of it on bending,
-// axial and shear (a singular model comes out many orders of magnitude off). Torsion is left out:
-// the beam's section constant omits the throat's warping restraint, which stiffens it by more.
+// Against the beam model: a part held as it should be is within a factor of 2 of it in every
+// term (a singular model comes out many orders of magnitude off). Measured within 0.93 to 1.28
+// (docs/physics.md), torsion included now that the beam holds the throat's warping.
 void checkAgainstBeam(const Matrix6d& C, const Matrix6d& beam, const std::string& log) {
-  for (const int k : {int(kBendX), int(kBendY), int(kShearX), int(kShearY), int(kAxial)}) {
+  for (int k = 0; k < 6; ++k) {
     const double ratio = C(k, k) / beam(k, k);
     if (!(ratio > 0.5 && ratio < 2.0))
       throw FeaFailed(std::string("the ") + coordinateName(k) + " compliance is " + formatNumber(ratio, 3) +

@@ -10,6 +10,7 @@
 #include "common/units.h"
 #include "hinge_model/notch_flexure.h"
 #include "hinge_model/quadrature.h"
+#include "hinge_model/warping_torsion.h"
 
 namespace hexbench::hinge {
 namespace {
@@ -18,7 +19,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Cowper's shear coefficients (1966): a rectangle's 10(1+ν)/(12+11ν), a circle's 6(1+ν)/(7+6ν),
 // the latter taken for a rod's cut sections too.
 double shearCoefficient(const HingeGeometry& g, double nu) {
-  return g.round() ? 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu) : 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu);
+  return g.round() ? 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu) : rectangleShearCoefficient(nu);
 }
 
 std::string mm(double metres) { return formatNumber(metres / units::kMm, 6) + " mm"; }
@@ -48,6 +49,7 @@ double gauss(double a, double b, const std::function<double(double)>& f) {
 // to bind.
 HingeSection rodSection(double r, double c, double e) {
   HingeSection s;
+  double xy_squared = 0.0;  // ∫x²y² dA
   const double phi_max = std::asin(std::min(1.0, c / r));
   const double phi_kink = e >= r ? 0.0 : std::acos(e / r);  // below it |x| ≤ e binds
   const auto add = [&](double a, double b) {
@@ -61,6 +63,10 @@ HingeSection rodSection(double r, double c, double e) {
       const double w = 2.0 * std::min(e, r * std::cos(phi));
       return 2.0 * w * w * w / 12.0 * r * std::cos(phi);
     });
+    xy_squared += gauss(a, b, [&](double phi) {
+      const double y = r * std::sin(phi), w = 2.0 * std::min(e, r * std::cos(phi));
+      return 2.0 * y * y * w * w * w / 12.0 * r * std::cos(phi);
+    });
   };
   add(0.0, std::min(phi_kink, phi_max));
   add(std::max(phi_kink, 0.0), phi_max);
@@ -69,6 +75,9 @@ HingeSection rodSection(double r, double c, double e) {
   s.torsion_constant = std::pow(s.area, 4) / (4.0 * units::kPi * units::kPi * polar);
   s.extent_y = 2.0 * std::min(c, r);
   s.extent_x = 2.0 * std::min(e, r);
+  // Γ: a thin strip's warping function is −xy, so Γ ≈ ∫x²y² dA, reduced for a thick section as a
+  // rectangle of the same extents is (its Γ over (b·h)³/144): an approximation for the cut rod.
+  s.warping_constant = xy_squared * rectangleWarpingConstant(s.extent_x, s.extent_y) / (std::pow(s.extent_x * s.extent_y, 3) / 144.0);
   return s;
 }
 
@@ -78,6 +87,7 @@ HingeSection rectangleSection(double along_x, double along_y) {
   s.inertia_x = along_x * std::pow(along_y, 3) / 12.0;
   s.inertia_y = along_y * std::pow(along_x, 3) / 12.0;
   s.torsion_constant = rectangleTorsionConstant(along_x, along_y);
+  s.warping_constant = rectangleWarpingConstant(along_x, along_y);
   s.extent_x = along_x;
   s.extent_y = along_y;
   return s;
@@ -202,14 +212,18 @@ Matrix6d beamCompliance(const HingeGeometry& g, const Material& m) {
   lengthQuadrature(g, [&](double z, double weight) {
     // The section's resultants from a unit wrench at O (statics): Mx(z) = Mx + z·Fy,
     // My(z) = My − z·Fx; torque, shears and axial force as applied.
-    Matrix6d B = Matrix6d::Identity();
-    B(0, kShearY) = z;
-    B(1, kShearX) = -z;
+    const Matrix6d B = wrenchAtSection(z);
     const HingeSection s = hingeSection(g, z);
     Vector6d flexibility;
     flexibility << 1.0 / (E * s.inertia_x), 1.0 / (E * s.inertia_y), 1.0 / (G * s.torsion_constant),
         1.0 / (kappa * G * s.area), 1.0 / (kappa * G * s.area), 1.0 / (E * s.area);
     C += weight * B.transpose() * flexibility.asDiagonal() * B;
+  });
+  // Torsion with the sections' warping held at both end faces (the clamp and the tie), each
+  // notch's throat held by the thick blank beside it (warping_torsion.h).
+  C(kTorsion, kTorsion) = warpingRestrainedTwist(-0.5 * g.length(), 0.5 * g.length(), [&](double z) {
+    const HingeSection s = hingeSection(g, z);
+    return TorsionSection{G * s.torsion_constant, E * s.warping_constant};
   });
   return C;
 }

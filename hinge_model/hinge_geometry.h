@@ -67,6 +67,7 @@ void validate(const HingeGeometry& geometry);
 /// is on the axis by symmetry), torsion constant, and the thickness along y and x.
 struct HingeSection {
   double area = 0.0, inertia_x = 0.0, inertia_y = 0.0, torsion_constant = 0.0;
+  double warping_constant = 0.0;  // m⁶, Γ (warping_torsion.h); approximate for a cut rod's section
   double extent_y = 0.0, extent_x = 0.0;  // m: the section's size along y and along x
 };
 HingeSection hingeSection(const HingeGeometry& geometry, double z);
@@ -76,9 +77,10 @@ double partVolume(const HingeGeometry& geometry);
 /// The 1-D beam model of the part: Timoshenko sections h(z) integrated from the clamped end to the
 /// loaded one, C = ∫ Bᵀ(z) D(z)⁻¹ B(z) dz, where B(z) takes a wrench at O to the section's
 /// moments, torque, shears and axial force, and D = diag(E·Ix, E·Iy, G·J, κGA, κGA, E·A). It
-/// includes what a notch formula leaves out (the throat's S-bending under a shear force, the
-/// coupling of a two-axis hinge's bending at its notches with shear at O), and omits what no
-/// beam has: the throat's warping restraint in torsion and the notch's stress concentration.
+/// includes the throat's S-bending under a shear force and the coupling of a two-axis hinge's
+/// bending at its notches with shear at O. Torsion is Vlasov's, with each section's warping
+/// constant and the warping held at both end faces (warping_torsion.h). It omits the notch's
+/// stress concentration and the sections' departure from plane under axial load.
 /// Compliance, in hinge_stiffness.h's order; κ is Cowper's (a rectangle's, or a circle's for round
 /// sections).
 Matrix6d beamCompliance(const HingeGeometry& geometry, const Material& material);

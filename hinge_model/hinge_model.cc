@@ -11,7 +11,11 @@ HingeModel HingeModel::paperDefault() {
   k.axial = paper::kHingeAxialStiffness.value;                       // FEA
   // Assumptions (not in the paper): torsion and shear of the circular-notch hinge that
   // designNotchHinge finds for the paper's bending and axial stiffness in 17-4 PH with a 20 mm
-  // notch radius (t = 3.36 mm, b = 17.8 mm; tests/hinge_model/notch_test.cc), rounded.
+  // notch radius (t = 3.36 mm, b = 17.8 mm; tests/hinge_model/notch_test.cc), rounded, by the
+  // forms hexbench had then: Saint-Venant's torsion and Timoshenko's shear alone. With the
+  // throat's warping held and its S-bending (issue 27) the same notches give 1.2e3 N·m/rad and
+  // 3.4e7 N/m; the values are kept so that every result stays comparable, and a hexapod file sets
+  // its own.
   k.torsion = 7.7e2;
   k.shear_x = k.shear_y = 1.0e8;
   StressParameters s;

@@ -16,6 +16,13 @@ std::string entry(int r, int c) { return "K(" + std::to_string(r) + "," + std::t
 
 }  // namespace
 
+Matrix6d wrenchAtSection(double z) {
+  Matrix6d B = Matrix6d::Identity();
+  B(kBendX, kShearY) = z;
+  B(kBendY, kShearX) = -z;
+  return B;
+}
+
 const char* coordinateName(int index) {
   static const char* const kNames[6] = {"bending x", "bending y", "torsion", "shear x", "shear y", "axial"};
   return index >= 0 && index < 6 ? kNames[index] : "unknown";

@@ -96,6 +96,11 @@ class HingeDamping {
   Vector6d values_ = Vector6d::Zero();
 };
 
+/// The resultants [Mx, My, T, Vx, Vy, N] at the section z along the leg of a unit wrench at the
+/// hinge centre O, in the coordinates' order (statics: Mx(z) = Mx + z·Fy, My(z) = My − z·Fx, the
+/// rest as applied). A compliance c at that section is Bᵀ·c·B at O.
+Matrix6d wrenchAtSection(double z);
+
 /// The name of a coordinate, for messages: "bending x", "axial", ...
 const char* coordinateName(int index);
 

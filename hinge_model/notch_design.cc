@@ -124,4 +124,61 @@ NotchDesign designNotchAtRadius(const NotchDesignTarget& target, const NotchDesi
   return design;
 }
 
+HingeGeometry notchPart(const CircularNotch& notch, double throat, double land) {
+  HingeGeometry g;
+  g.kind = HingeGeometry::Kind::kSingleNotch;
+  g.radius = notch.radius;
+  g.throat = throat;
+  g.width = notch.width;
+  g.thickness = throat + 2.0 * notch.radius;
+  g.land = land;
+  return g;
+}
+
+NotchFeaRefinement refineNotchByFea(const NotchDesign& design, const NotchDesignTarget& target, double land,
+                                    const std::function<FeaHingeResult(const HingeGeometry&)>& analyse, int max_solves) {
+  if (!(design.notch.radius > 0.0 && design.notch.min_thickness > 0.0 && design.notch.width > 0.0))
+    throw InvalidHinge({"a design without a notch cannot be refined by FEA: " +
+                        (design.reason.empty() ? std::string("no stiffness met") : design.reason)});
+  if (!(std::isfinite(land) && land > 0.0))
+    throw InvalidHinge({"land = " + formatNumber(land) + " m: must be positive and finite"});
+  NotchFeaRefinement r;
+  double throat = design.notch.min_thickness;
+  const double wanted = target.bending_stiffness;
+  while (r.solves < max_solves) {
+    r.part = notchPart(design.notch, throat, land);
+    const FeaHingeResult fea = analyse(r.part);
+    ++r.solves;
+    const double bending = 1.0 / fea.compliance(kBendX, kBendX);
+    r.throats.push_back(throat);
+    r.bending.push_back(bending);
+    if (std::abs(bending / wanted - 1.0) <= kFeaRefinementTolerance) {
+      r.converged = true;
+      r.bending_stiffness = bending;
+      r.axial_stiffness = 1.0 / (2.0 * fea.compliance(kAxial, kAxial));
+      r.torsion_stiffness = 1.0 / (2.0 * fea.compliance(kTorsion, kTorsion));
+      r.shear_stiffness = 1.0 / (fea.compliance(kShearX, kShearX) + fea.compliance(kShearY, kShearY));
+      r.stress_at_stop = fea.stop_stress_x;
+      r.stress_concentration = fea.stress_concentration_x;
+      r.safety_factor = target.material.yield_strength / fea.stop_stress_x;
+      for (const FeaConvergence& c : fea.convergence)
+        if (c.quantity == std::string(coordinateName(kBendX)) + " stiffness") r.error = c.error;
+      return r;
+    }
+    // k ∝ t^p: the exponent through the last two solves once there are two, else 2.5.
+    double p = 2.5;
+    const std::size_t n = r.throats.size();
+    if (n >= 2 && r.throats[n - 1] != r.throats[n - 2]) {
+      const double fitted = std::log(r.bending[n - 1] / r.bending[n - 2]) / std::log(r.throats[n - 1] / r.throats[n - 2]);
+      if (std::isfinite(fitted) && fitted > 0.5 && fitted < 5.0) p = fitted;
+    }
+    throat *= std::pow(wanted / bending, 1.0 / p);
+    if (!(std::isfinite(throat) && throat > 0.0)) break;
+  }
+  r.reason = "the FEA's bending did not meet the target " + formatNumber(wanted, 4) + " N·m/rad within " +
+             formatNumber(100.0 * kFeaRefinementTolerance, 2) + " % in " + std::to_string(r.solves) + " solves (the last: " +
+             formatNumber(r.bending.back(), 5) + " N·m/rad at a throat of " + formatNumber(r.throats.back() * 1e3, 5) + " mm)";
+  return r;
+}
+
 }  // namespace hexbench::hinge

@@ -8,8 +8,11 @@
 // safety factor. If none exists in the bounds, the result says which condition failed.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <vector>
 
+#include "hinge_model/fea_hinge.h"
 #include "hinge_model/hinge_stress.h"
 #include "hinge_model/notch_flexure.h"
 
@@ -49,5 +52,41 @@ NotchDesign designNotchHinge(const NotchDesignTarget& target, const NotchDesignB
 /// reason (no throat in bounds for the stiffness ratio, the width out of bounds, or the safety
 /// factor short). Throws like designNotchHinge, and for a non-positive radius.
 NotchDesign designNotchAtRadius(const NotchDesignTarget& target, const NotchDesignBounds& bounds, double radius);
+
+/// How close the FEA's bending must come to the target for a refined design.
+inline constexpr double kFeaRefinementTolerance = 0.005;
+
+/// A design's notch as the FEA meshes it: a single notch (fea_hinge.h) of the design's radius,
+/// `throat` and width in a blank t + 2R thick, with straight `land`s to its end faces.
+HingeGeometry notchPart(const CircularNotch& notch, double throat, double land);
+
+/// A design refined by FEA: the throat iterated until the FEA's bending stiffness of one notch
+/// part (lands included) meets the target within kFeaRefinementTolerance, the width held; and
+/// what the FEA gives for that part, the hinge being two of them in series.
+struct NotchFeaRefinement {
+  bool converged = false;
+  std::string reason;  // why not, when not converged
+  HingeGeometry part;  // the last geometry solved
+  int solves = 0;
+  std::vector<double> throats, bending;  // each solve's throat (m) and 1/C_θxθx (N·m/rad)
+  double bending_stiffness = 0.0;  // N·m/rad, 1/C_θxθx of one part
+  double axial_stiffness = 0.0;    // N/m, two parts in series: 1/(2·C_zz)
+  double torsion_stiffness = 0.0;  // N·m/rad, two in series: 1/(2·C_θzθz)
+  double shear_stiffness = 0.0;    // N/m, two parts at the centre, one across its throat and one along
+                                   // its width (as notchHingeStiffness): 1/(C_uxux + C_uyuy)
+  double stress_at_stop = 0.0;     // Pa, the FEA's peak von Mises bent to the target's stop about x
+  double stress_concentration = 0.0;  // that over the beam's throat stress
+  double safety_factor = 0.0;      // yield over stress_at_stop
+  double error = 0.0;              // the result's discretisation error in bending (its convergence study)
+};
+
+/// Refines `design` (its notch, from designNotchHinge or designNotchAtRadius) with `analyse`, the
+/// FEA of a part bent to target.stop_angle. The throat's next value comes from a power law
+/// k ∝ t^p through the last two solves (p = 2.5, Paros & Weisbord's thin-notch exponent, after
+/// the first); at most `max_solves`. A throat that would leave the notch no blank or no throat
+/// stops the refinement unconverged. Throws InvalidHinge for a design without a notch or a
+/// non-positive land, and what `analyse` throws.
+NotchFeaRefinement refineNotchByFea(const NotchDesign& design, const NotchDesignTarget& target, double land,
+                                    const std::function<FeaHingeResult(const HingeGeometry&)>& analyse, int max_solves = 8);
 
 }  // namespace hexbench::hinge

@@ -3,9 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "common/units.h"
+#include <Eigen/LU>
+
 #include "hinge_model/quadrature.h"
+#include "hinge_model/warping_torsion.h"
 
 namespace hexbench::hinge {
 
@@ -26,12 +30,17 @@ double notchThickness(const CircularNotch& n, double x) {
 }
 
 double profileIntegral(const CircularNotch& n, const std::function<double(double)>& f) {
+  return profileIntegralAt(n, [&](double, double h) { return f(h); });
+}
+
+double profileIntegralAt(const CircularNotch& n, const std::function<double(double x, double h)>& f) {
   static const GaussLegendre rule;
   // x = R·sin φ removes the square-root end behaviour: dx = R·cos φ dφ. The integrand is even
   // in φ and peaks at the throat with a width of about √(t/R) rad, so [0, π/2] is cut into
   // panels that double in size from that width outward, each integrated with 24 points.
+  // Even in x, so the integral over [−R, R] is twice that over [0, R].
   const auto g = [&](double phi) {
-    return f(n.min_thickness + 2.0 * n.radius * (1.0 - std::cos(phi))) * n.radius * std::cos(phi);
+    return f(n.radius * std::sin(phi), n.min_thickness + 2.0 * n.radius * (1.0 - std::cos(phi))) * n.radius * std::cos(phi);
   };
   const double end = 0.5 * units::kPi;
   double lower = 0.0;
@@ -70,10 +79,26 @@ double notchAxialStiffness(const CircularNotch& n, const Material& m) {
   return 1.0 / compliance;
 }
 
+double rectangleShearCoefficient(double nu) { return 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu); }
+
+namespace {
+
+// The compliance of the notch at its centre to a force across it, along its thin direction
+// (`across_throat`) or along its width: the S-bending of the sections under the moment V·x, and
+// their shear.
+double shearCompliance(const CircularNotch& n, const Material& m, bool across_throat) {
+  const double E = m.youngs_modulus, kGA = rectangleShearCoefficient(m.poisson_ratio) * m.shearModulus() * n.width;
+  return profileIntegralAt(n, [&](double x, double h) {
+    const double inertia = across_throat ? n.width * h * h * h / 12.0 : h * n.width * n.width * n.width / 12.0;
+    return x * x / (E * inertia) + 1.0 / (kGA * h);
+  });
+}
+
+}  // namespace
+
 double notchShearStiffness(const CircularNotch& n, const Material& m) {
   validate(n);
-  const double G = m.shearModulus();
-  return 1.0 / profileIntegral(n, [&](double h) { return 1.2 / (G * n.width * h); });
+  return 1.0 / shearCompliance(n, m, true);
 }
 
 double rectangleTorsionConstant(double b, double h) {
@@ -84,8 +109,37 @@ double rectangleTorsionConstant(double b, double h) {
 
 double notchTorsionStiffness(const CircularNotch& n, const Material& m) {
   validate(n);
+  const double E = m.youngs_modulus, G = m.shearModulus();
+  // The blank either side, b × (t + 2R), holds the throat's warping as far as it can itself: it
+  // is carried on for ten of its own boundary layers √(EΓ/GJ) beyond each end of the notch,
+  // held there, and its free twist over that extra length taken off again, less the one layer
+  // per end the held far end costs (a prismatic bar's (L − 2/μ)/(G·J)); e^−20 is what is left.
+  const double blank = notchThickness(n, n.radius);
+  const TorsionSection blank_section{G * rectangleTorsionConstant(n.width, blank), E * rectangleWarpingConstant(n.width, blank)};
+  const double layer = std::sqrt(blank_section.warping / blank_section.saint_venant), extension = 10.0 * layer;
+  const double twist = warpingRestrainedTwist(-n.radius - extension, n.radius + extension, [&](double x) {
+    if (std::abs(x) >= n.radius) return blank_section;
+    const double h = notchThickness(n, x);
+    return TorsionSection{G * rectangleTorsionConstant(n.width, h), E * rectangleWarpingConstant(n.width, h)};
+  });
+  return 1.0 / (twist - 2.0 * (extension - layer) / blank_section.saint_venant);
+}
+
+double notchSaintVenantTorsionStiffness(const CircularNotch& n, const Material& m) {
+  validate(n);
   const double G = m.shearModulus();
   return 1.0 / profileIntegral(n, [&](double h) { return 1.0 / (G * rectangleTorsionConstant(n.width, h)); });
+}
+
+Matrix6d notchCompliance(const CircularNotch& n, const Material& m) {
+  validate(n);
+  const double E = m.youngs_modulus;
+  Vector6d c;
+  c << 1.0 / notchBendingStiffness(n, m),
+      profileIntegral(n, [&](double h) { return 12.0 / (E * h * n.width * n.width * n.width); }),
+      1.0 / notchTorsionStiffness(n, m), shearCompliance(n, m, false), shearCompliance(n, m, true),
+      1.0 / notchAxialStiffness(n, m);
+  return c.asDiagonal();
 }
 
 double rectangleTorsionModulus(double b, double h) {
@@ -113,15 +167,32 @@ StressParameters notchStressParameters(const CircularNotch& n, const Material& m
 }
 
 DiagonalStiffness notchHingeStiffness(const NotchHinge& h) {
-  auto series = [](double a, double b) { return 1.0 / (1.0 / a + 1.0 / b); };
+  const Matrix6d first = notchCompliance(h.first, h.material), second = notchCompliance(h.second, h.material);
+  // The second notch is the first turned a quarter about z: its x and y swap.
   DiagonalStiffness k;
-  k.bending_x = notchBendingStiffness(h.first, h.material);
-  k.bending_y = notchBendingStiffness(h.second, h.material);
-  k.axial = series(notchAxialStiffness(h.first, h.material), notchAxialStiffness(h.second, h.material));
-  k.torsion = series(notchTorsionStiffness(h.first, h.material), notchTorsionStiffness(h.second, h.material));
-  const double shear = series(notchShearStiffness(h.first, h.material), notchShearStiffness(h.second, h.material));
-  k.shear_x = k.shear_y = shear;
+  k.bending_x = 1.0 / first(kBendX, kBendX);
+  k.bending_y = 1.0 / second(kBendX, kBendX);
+  k.torsion = 1.0 / (first(kTorsion, kTorsion) + second(kTorsion, kTorsion));
+  k.shear_x = 1.0 / (first(kShearX, kShearX) + second(kShearY, kShearY));
+  k.shear_y = 1.0 / (first(kShearY, kShearY) + second(kShearX, kShearX));
+  k.axial = 1.0 / (first(kAxial, kAxial) + second(kAxial, kAxial));
   return k;
+}
+
+Matrix6d notchHingeCompliance(const NotchHinge& h, double d) {
+  if (!(std::isfinite(d) && d >= 0.0))
+    throw InvalidHinge({"notch distance = " + formatNumber(d) + " m: must be zero or positive and finite"});
+  Matrix6d second = notchCompliance(h.second, h.material);
+  // The quarter turn about z: x → y, y → −x; a diagonal compliance only swaps its x and y terms.
+  std::swap(second(kBendX, kBendX), second(kBendY, kBendY));
+  std::swap(second(kShearX, kShearX), second(kShearY, kShearY));
+  const Matrix6d B_first = wrenchAtSection(-0.5 * d), B_second = wrenchAtSection(0.5 * d);
+  return B_first.transpose() * notchCompliance(h.first, h.material) * B_first + B_second.transpose() * second * B_second;
+}
+
+HingeStiffness notchHingeStiffnessMatrix(const NotchHinge& h, double d) {
+  if (d == 0.0) return HingeStiffness::diagonal(notchHingeStiffness(h));
+  return HingeStiffness::fromMatrix(notchHingeCompliance(h, d).inverse());
 }
 
 }  // namespace hexbench::hinge

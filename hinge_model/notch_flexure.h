@@ -1,21 +1,31 @@
 // Designing a hinge from its geometry: two orthogonal circular notches in series along the leg.
 //
 // One circular notch: cut radius R, minimum (throat) thickness t, width b, length 2R along the
-// leg; thickness h(x) = t + 2R − 2√(R² − x²) for |x| ≤ R. Its compliances are the
-// Euler–Bernoulli integrals over that profile, as set up by Paros and Weisbord (1965), "How to
+// leg; thickness h(x) = t + 2R − 2√(R² − x²) for |x| ≤ R. Its compliances at its centre are
+// integrals over that profile, the first two as set up by Paros and Weisbord (1965), "How to
 // design flexure hinges", Machine Design 37:151–156:
-//   bending about the notch axis  θ/M = ∫ 12 / (E·b·h³) dx   — closed form of Paros & Weisbord
-//   axial                          δ/F = ∫ 1 / (E·b·h) dx     — closed form (same integral family)
-//   shear across the throat        δ/V = ∫ (6/5) / (G·b·h) dx — Timoshenko shear only
-//   torsion about the leg          φ/T = ∫ 1 / (G·J(h, b)) dx  — J of a b×h rectangle (Roark)
-// The first two are evaluated in closed form; shear and torsion by Gauss–Legendre quadrature of the
-// same profile (profileIntegral), which also checks the closed forms in the tests.
-// The peak bending stress is the beam value at the throat, 6M/(b·t²), without a notch stress
-// concentration factor.
+//   bending about the notch axis  θ/M = ∫ 12/(E·b·h³) dx            — Paros & Weisbord, closed form
+//   axial                          δ/F = ∫ 1/(E·b·h) dx               — closed form (same family)
+//   shear across the throat        δ/V = ∫ 12x²/(E·b·h³) + 1/(κ·G·b·h) dx
+//                                  — the throat's S-bending under V at the centre, and Timoshenko
+//                                    shear with Cowper's κ
+//   torsion about the leg          Vlasov's non-uniform torsion (warping_torsion.h): Saint-Venant's
+//                                  G·J(h, b) of a b×h rectangle (Roark) with the throat's warping
+//                                  held by the blank beyond x = ±R
+// and, about the axis the notch does not weaken, ∫ 12/(E·h·b³) dx and the matching shear.
+// Measured against the FEA (single notch R 5 mm, b 10 mm, lands 5 mm; docs/physics.md, "The
+// closed forms against the FEA"): bending within 5 % for t/R from 0.05 to 0.3 (20 % stiff at
+// 0.8); shear with S-bending and torsion with warping restraint within 6 % from 0.05 to 0.8
+// (without them, 1.7–11 times too stiff and 1.3–14 times too compliant); axial 8–18 % stiff
+// everywhere (the notch's sections do not stay plane; no correction is offered).
+// The peak bending stress is the beam value at the throat, 6M/(b·t²); the FEA's stress
+// concentration for these notches is 1.0–1.1.
 //
-// In the two-axis hinge the first notch bends about x and the second about y; each is stiff in
-// the other's bending direction, so bending about x is the first notch's alone, and axial,
-// shear and torsion compliances of the two add.
+// In the two-axis hinge the first notch bends about x and the second about y. The coupled 6×6
+// at the hinge's centre (notchHingeCompliance) carries each notch's compliance from its own
+// centre, d/2 either side, to O: bending at a notch is also a translation at O. The diagonal
+// form (notchHingeStiffness) takes both notches at O, with each one's bending about its own axis
+// only.
 #pragma once
 
 #include <functional>
@@ -42,15 +52,26 @@ double notchThickness(const CircularNotch& notch, double x);
 /// ∫_{−R}^{R} f(h(x)) dx by graded Gauss–Legendre quadrature (relative error ~1e-15 for the
 /// smooth integrands used here).
 double profileIntegral(const CircularNotch& notch, const std::function<double(double)>& f);
+/// ∫_{−R}^{R} f(x, h(x)) dx, the same quadrature, for integrands that depend on x as well.
+double profileIntegralAt(const CircularNotch& notch, const std::function<double(double x, double h)>& f);
 
 /// Bending stiffness about the notch axis, N·m/rad (Paros & Weisbord 1965, exact form).
 double notchBendingStiffness(const CircularNotch& notch, const Material& material);
 /// Axial stiffness along the leg, N/m.
 double notchAxialStiffness(const CircularNotch& notch, const Material& material);
-/// Shear stiffness across the throat, N/m.
+/// Shear stiffness across the throat at the notch's centre, S-bending included, N/m.
 double notchShearStiffness(const CircularNotch& notch, const Material& material);
-/// Torsion stiffness about the leg, N·m/rad.
+/// Torsion stiffness about the leg with the throat's warping held by the blank either side (a
+/// long b × (t + 2R) bar beyond x = ±R), N·m/rad.
 double notchTorsionStiffness(const CircularNotch& notch, const Material& material);
+/// Saint-Venant's torsion stiffness ∫ dx/(G·J) alone (warping free), N·m/rad: the form the
+/// FEA shows 1.3 to 14 times too compliant, kept as the lower bound.
+double notchSaintVenantTorsionStiffness(const CircularNotch& notch, const Material& material);
+/// The notch's compliance at its centre, in hinge_stiffness.h's order, bending about x (its
+/// throat thin along y): diagonal, since the notch is symmetric about its centre.
+Matrix6d notchCompliance(const CircularNotch& notch, const Material& material);
+/// Cowper's (1966) shear coefficient of a rectangle, 10(1 + ν)/(12 + 11ν).
+double rectangleShearCoefficient(double poisson_ratio);
 /// Torsion constant of a b×h rectangle (Roark): β·long·short³ with
 /// β = 1/3 − 0.21·(s/l)·(1 − (s/l)⁴/12).
 double rectangleTorsionConstant(double b, double h);
@@ -75,6 +96,20 @@ struct NotchHinge {
   Material material;
 };
 
+/// Both notches at the hinge's centre: bending about x the first notch's alone, about y the
+/// second's; torsion, axial and each shear the two in series (shear with S-bending).
 DiagonalStiffness notchHingeStiffness(const NotchHinge& hinge);
+
+/// The coupled compliance at the centre O of a hinge whose notches are `notch_distance` apart
+/// (the first at z = −d/2, the second at +d/2; z from the fixed end to the loaded one), in
+/// hinge_stiffness.h's order: Σ Bᵀ(z)·C_notch·B(z) with B(z) = wrenchAtSection(z). d = 0 gives
+/// notchHingeStiffness's coupling-free case, with each notch's stiff-axis bending added. Throws
+/// InvalidHinge for a bad notch or a negative distance.
+Matrix6d notchHingeCompliance(const NotchHinge& hinge, double notch_distance);
+
+/// The hinge's stiffness as the compliant model takes it: with notch_distance = 0 the diagonal
+/// notchHingeStiffness (both notches at the centre), else the inverse of notchHingeCompliance,
+/// coupled. Throws InvalidHinge as notchHingeCompliance.
+HingeStiffness notchHingeStiffnessMatrix(const NotchHinge& hinge, double notch_distance);
 
 }  // namespace hexbench::hinge

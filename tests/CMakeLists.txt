@@ -33,6 +33,7 @@ hexbench_add_test(kinematics_test
 
 hexbench_add_test(hinge_model_test
   SOURCES
+    hinge_model/closed_forms_fea_test.cc
     hinge_model/fea_files_test.cc
     hinge_model/hinge_geometry_test.cc
     hinge_model/hinge_model_test.cc

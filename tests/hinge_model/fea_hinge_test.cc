@@ -17,6 +17,7 @@
 #include <Eigen/LU>
 
 #include "common/units.h"
+#include "tests/hinge_model/closed_forms_references.h"
 #include "tests/hinge_model/test_geometries.h"
 
 namespace hexbench::hinge {
@@ -246,6 +247,30 @@ std::string failureOf(const std::string& behaviour) {
     return e.what();
   }
   return "";
+}
+
+// closed_forms_fea_test holds level-4 FE results of the notch over t/R (closed_forms_references.h):
+// they stay the pipeline's. The t/R = 0.4 notch solved again (3 s) is within 1 % of them in every
+// stored term (meshes change with gmsh's version; measured identical on this machine: ccx writes seven
+// digits, as they are stored).
+TEST(FeaHinge, TheStoredLevelFourResultsAreWhatThePipelineGives) {
+  if (toolsMissing()) GTEST_SKIP() << "gmsh or ccx not installed";
+  const testing::FeReference stored = testing::notchReferences()[3];
+  ASSERT_EQ(stored.throat_over_radius, 0.4);
+  FeaLevelResult l;
+  try {
+    l = solveLevel(testing::notchAtRatio(0.4), material17_4PH(), 4, FeaSettings{});
+  } catch (const FeaFailed& e) {
+    FAIL() << e.what() << "\n" << e.logTail();
+  }
+  print(l);
+  double worst = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    worst = std::max(worst, std::abs(l.compliance(k, k) / stored.compliance(k) - 1.0));
+    EXPECT_NEAR(l.compliance(k, k) / stored.compliance(k), 1.0, 0.01) << coordinateName(k);
+  }
+  EXPECT_NEAR(l.unit_moment_stress(0) / stored.stress_per_moment, 1.0, 0.01);
+  std::printf("stored level-4 results, largest difference: %.3e\n", worst);
 }
 
 // ccx exits 0 on a missing include (an *ERROR in its log, an empty .dat), 0 on a singular model

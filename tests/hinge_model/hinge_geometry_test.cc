@@ -10,6 +10,7 @@
 
 #include "common/units.h"
 #include "hinge_model/notch_flexure.h"
+#include "hinge_model/warping_torsion.h"
 #include "tests/hinge_model/test_geometries.h"
 
 namespace hexbench::hinge {
@@ -49,25 +50,71 @@ TEST(HingeGeometry, WhatCannotBeMeshedIsRefusedWithItsValue) {
   EXPECT_NEAR(twoAxisRod().length(), (12 + 10 + 14) * kMm, 1e-15);
 }
 
-// The single notch's bending and axial compliance are the notch formulas' (Paros & Weisbord)
-// plus the two lands as prisms; the S-bending adds ∫ z²/(E·Ix) to the shear compliance.
+// The single notch's compliance is the notch formulas' (Paros & Weisbord's bending and axial,
+// the shear with the throat's S-bending) plus the two lands as prisms at their lever arms; its
+// torsion is the notch's with warping held plus the lands' Saint-Venant twist, less the one
+// boundary layer per end that the held end faces cost.
 TEST(HingeGeometry, TheBeamModelOfASingleNotchIsTheNotchFormulasPlusItsLands) {
   const HingeGeometry g = defaultNotch();
   const Material m = material17_4PH();
   const Matrix6d C = beamCompliance(g, m);
   const CircularNotch notch{g.radius, g.throat, g.width};
-  const double E = m.youngs_modulus;
-  const double land_bending = 2.0 * g.land * 12.0 / (E * g.width * std::pow(g.thickness, 3));
-  const double land_axial = 2.0 * g.land / (E * g.width * g.thickness);
-  // Both sides are quadratures of the same integrals: agreement to 1e-9 (measured 1e-13).
+  const double E = m.youngs_modulus, G = m.shearModulus(), b = g.width, H = g.thickness;
+  const double inertia = b * H * H * H / 12.0, kGA = rectangleShearCoefficient(m.poisson_ratio) * G * b * H;
+  const double land_bending = 2.0 * g.land / (E * inertia);
+  const double land_axial = 2.0 * g.land / (E * b * H);
+  // ∫ z² over both lands, |z| from R to R + land.
+  const double lever = 2.0 * (std::pow(g.radius + g.land, 3) - std::pow(g.radius, 3)) / 3.0;
+  const double land_shear = lever / (E * inertia) + 2.0 * g.land / kGA;
+  // Both sides are quadratures of the same integrals: agreement to 1e-9 (measured 2e-15).
   EXPECT_NEAR(C(kBendX, kBendX) / (1.0 / notchBendingStiffness(notch, m) + land_bending), 1.0, 1e-9);
   EXPECT_NEAR(C(kAxial, kAxial) / (1.0 / notchAxialStiffness(notch, m) + land_axial), 1.0, 1e-9);
+  EXPECT_NEAR(C(kShearY, kShearY) / (1.0 / notchShearStiffness(notch, m) + land_shear), 1.0, 1e-9);
+  // Torsion: the same held-warping model solved over the whole part against the notch's own
+  // construction (a long blank beyond each end) plus the lands: measured 1.1e-5 (the two grids;
+  // the blank's boundary layer is 0.63 mm, the lands 5 mm).
+  const double GJ = G * rectangleTorsionConstant(b, H), layer = std::sqrt(E * rectangleWarpingConstant(b, H) / GJ);
+  EXPECT_NEAR(C(kTorsion, kTorsion) / (1.0 / notchTorsionStiffness(notch, m) + 2.0 * (g.land - layer) / GJ), 1.0, 1e-4);
   // Symmetric about O: no coupling of bending about x with shear along y.
   EXPECT_NEAR(C(kBendX, kShearY) / std::sqrt(C(kBendX, kBendX) * C(kShearY, kShearY)), 0.0, 1e-12);
-  // The shear compliance is more than Timoshenko's shear alone (the notch formula): the throat's
-  // S-bending under a force at O.
-  EXPECT_GT(C(kShearY, kShearY), 1.5 / notchShearStiffness(notch, m));
   EXPECT_TRUE(C.isApprox(C.transpose(), 1e-14));
+}
+
+// The two-notch hinge's coupled 6×6 at its centre from the notch formulas, against the beam
+// model of a square bar whose side is t + 2R and whose notches touch (d = 2R): the bar is then
+// the two notches and its lands, the same integrals in other hands, except for torsion, where
+// the notch formula's blank beyond each notch stands in for the other notch.
+TEST(HingeGeometry, TheTwoNotchFormulasGiveTheSquareBarsCoupledCompliance) {
+  HingeGeometry g;
+  g.kind = HingeGeometry::Kind::kTwoAxisSquare;
+  g.radius = 5 * kMm;
+  g.throat = 1 * kMm;
+  g.thickness = g.throat + 2.0 * g.radius;
+  g.notch_distance = 2.0 * g.radius;
+  g.land = 5 * kMm;
+  const Material m = material17_4PH();
+  const CircularNotch notch{g.radius, g.throat, g.thickness};
+  Matrix6d formulas = notchHingeCompliance({notch, notch, m}, g.notch_distance);
+  // The lands, a × a prisms from |z| = 2R to 2R + land, at their lever arms.
+  const double E = m.youngs_modulus, a = g.thickness, inertia = a * a * a * a / 12.0;
+  const double kGA = rectangleShearCoefficient(m.poisson_ratio) * m.shearModulus() * a * a;
+  const double inner = 0.5 * g.notch_distance + g.radius, outer = inner + g.land;
+  const double lever = 2.0 * (std::pow(outer, 3) - std::pow(inner, 3)) / 3.0;
+  for (const int k : {int(kBendX), int(kBendY)}) formulas(k, k) += 2.0 * g.land / (E * inertia);
+  for (const int k : {int(kShearX), int(kShearY)}) formulas(k, k) += lever / (E * inertia) + 2.0 * g.land / kGA;
+  formulas(kAxial, kAxial) += 2.0 * g.land / (E * a * a);
+  const Matrix6d beam = beamCompliance(g, m);
+  // Measured within 3e-15 of each term's scale, the coupling of bending about x with shear along
+  // y (the notch 5 mm from O) included.
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) {
+      if (r == kTorsion || c == kTorsion) continue;
+      EXPECT_NEAR(formulas(r, c) / std::sqrt(beam(r, r) * beam(c, c)), beam(r, c) / std::sqrt(beam(r, r) * beam(c, c)), 1e-12)
+          << coordinateName(r) << ", " << coordinateName(c);
+    }
+  EXPECT_LT(beam(kBendX, kShearY), -0.5 * std::sqrt(beam(kBendX, kBendX) * beam(kShearY, kShearY)));  // strongly coupled
+  // Torsion: measured 2.4 % apart.
+  EXPECT_NEAR(formulas(kTorsion, kTorsion) / beam(kTorsion, kTorsion), 1.0, 0.05);
 }
 
 // A two-axis hinge bends about x mostly at its first notch, at z = −d/2: a moment about x turns

@@ -2,9 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <tuple>
 
+#include "hinge_model/hinge_geometry.h"
 #include "hinge_model/notch_design.h"
 #include "hinge_model/notch_flexure.h"
+#include "hinge_model/quadrature.h"
+#include "hinge_model/warping_torsion.h"
 
 namespace hexbench::hinge {
 namespace {
@@ -103,6 +108,110 @@ TEST(CircularNotch, InvalidDimensionsAreReported) {
   }
 }
 
+// Saint-Venant's warping function of a b × h rectangle, the series rectangleWarpingConstant sums
+// in closed form, and its x and y derivatives, evaluated here term by term.
+struct Warping {
+  double omega = 0.0, d_dx = 0.0, d_dy = 0.0;
+};
+Warping rectangleWarping(double b, double h, double x, double y) {
+  const double a = 0.5 * b, c = 0.5 * h;
+  Warping w{-x * y, -y, -x};
+  for (int n = 0; n < 60; ++n) {
+    const double k = (2 * n + 1) * M_PI / (2.0 * c);
+    const double A = 4.0 * (n % 2 == 0 ? 1.0 : -1.0) / (k * k * k * c);
+    // sinh(kx)/cosh(ka) and cosh(kx)/cosh(ka) without overflow: |x| ≤ a.
+    const double s = 0.5 * (std::exp(k * (x - a)) - std::exp(-k * (x + a))) / (0.5 * (1.0 + std::exp(-2.0 * k * a)));
+    const double ch = 0.5 * (std::exp(k * (x - a)) + std::exp(-k * (x + a))) / (0.5 * (1.0 + std::exp(-2.0 * k * a)));
+    w.omega += A * s * std::sin(k * y);
+    w.d_dx += A * k * ch * std::sin(k * y);
+    w.d_dy += A * k * s * std::cos(k * y);
+  }
+  return w;
+}
+
+// ∫∫ over the rectangle by Gauss–Legendre in 16 × 16 panels, graded toward the sides x = ±b/2
+// where the series' boundary layer sits.
+template <typename F>
+double overRectangle(double b, double h, F f) {
+  static const GaussLegendre rule;
+  double sum = 0.0;
+  const int panels = 10;
+  for (int i = 0; i < panels; ++i)
+    for (int j = 0; j < panels; ++j) {
+      const double x0 = -0.5 * b + b * i / panels, y0 = -0.5 * h + h * j / panels;
+      for (int p = 0; p < GaussLegendre::kOrder; ++p)
+        for (int q = 0; q < GaussLegendre::kOrder; ++q) {
+          const double x = x0 + 0.5 * b / panels * (1.0 + rule.node[p]), y = y0 + 0.5 * h / panels * (1.0 + rule.node[q]);
+          sum += rule.weight[p] * rule.weight[q] * 0.25 * b * h / (panels * panels) * f(x, y);
+        }
+    }
+  return sum;
+}
+
+TEST(WarpingTorsion, TheRectangleWarpingFunctionGivesTheExactTorsionConstant) {
+  // Checks the warping function itself, from which Γ is built: J = ∫(x² + y² + x·∂ω/∂y −
+  // y·∂ω/∂x) dA must be the exact torsion constant, 0.1406·a⁴ for a square and 0.229·b·h³ at
+  // b/h = 2 (Timoshenko & Goodier's table, three digits; measured within 1.6e-4 and 1.4e-3, the
+  // latter the table's rounding of 0.2287). Then Γ = ∫ω² dA by the same quadrature against the
+  // closed-form sum: measured 9.9e-10 and 1.3e-11 (this series' 60 terms); and the warping
+  // constant does not depend on which side the series runs along.
+  for (const auto& [b, h, exact] : {std::tuple{1.0, 1.0, 0.1406}, std::tuple{2.0, 1.0, 0.229 * 2.0}}) {
+    const double J = overRectangle(b, h, [&](double x, double y) {
+      const Warping w = rectangleWarping(b, h, x, y);
+      return x * x + y * y + x * w.d_dy - y * w.d_dx;
+    });
+    EXPECT_NEAR(J / exact, 1.0, 2e-3) << b << " x " << h;
+    const double gamma = overRectangle(b, h, [&](double x, double y) { return std::pow(rectangleWarping(b, h, x, y).omega, 2); });
+    EXPECT_NEAR(rectangleWarpingConstant(b, h) / gamma, 1.0, 1e-8) << b << " x " << h;
+  }
+  for (const double ratio : {1.5, 3.0, 10.0})  // measured within 7.6e-13 (rounding in the sum at 1:10)
+    EXPECT_NEAR(rectangleWarpingConstant(ratio, 1.0) / rectangleWarpingConstant(1.0, ratio), 1.0, 1e-11) << ratio;
+  // A thin strip's b³h³/144 (measured 1 − 4.8e-4 at 1:100: the layer along the short sides).
+  EXPECT_NEAR(rectangleWarpingConstant(1.0, 0.01) / (1e-6 / 144.0), 1.0, 5e-3);
+  EXPECT_NEAR(rectangleWarpingConstant(1.0, 1.0) * 144.0, 0.01935, 1e-5);  // figure as printed; measured 0.0193539
+}
+
+TEST(WarpingTorsion, APrismaticBarHasTheClosedForm) {
+  // Constant G·J and E·Γ with both ends' warping held: φ/T = (L − 2·tanh(μL/2)/μ)/(G·J), μ² =
+  // G·J/(E·Γ). The finite differences are second order: measured 1.7e-7 at 4001 nodes for μL = 8;
+  // a quarter of that at twice the nodes.
+  const double GJ = 2.0, EG = 0.5, L = 4.0, mu = std::sqrt(GJ / EG);
+  const double exact = (L - 2.0 * std::tanh(0.5 * mu * L) / mu) / GJ;
+  const auto section = [&](double) { return TorsionSection{GJ, EG}; };
+  const double coarse = std::abs(warpingRestrainedTwist(0.0, L, section) / exact - 1.0);
+  const double fine = std::abs(warpingRestrainedTwist(0.0, L, section, 8001) / exact - 1.0);
+  EXPECT_LT(coarse, 1.5e-6);
+  EXPECT_NEAR(coarse / fine, 4.0, 0.1);
+  // Towards free warping: at μL = 200 the held ends cost 1 % of Saint-Venant's L/(G·J), and the
+  // boundary layers, 20 steps deep, are still resolved (measured 3.2e-6).
+  const double EG_thin = GJ * L * L / (200.0 * 200.0), mu_thin = 200.0 / L;
+  const double exact_thin = (L - 2.0 * std::tanh(0.5 * mu_thin * L) / mu_thin) / GJ;
+  EXPECT_NEAR(warpingRestrainedTwist(0.0, L, [&](double) { return TorsionSection{GJ, EG_thin}; }) / exact_thin, 1.0, 3e-5);
+}
+
+TEST(WarpingTorsion, TheNotchIsStifferThanSaintVenantSaysByMoreTheThinnerItsThroat) {
+  // Warping held by the blank stiffens a thin throat most: 14.3 times at t/R = 0.05 and 1.24
+  // at 0.8 for the FEA tests' notch (R 5 mm, b 10 mm); docs/physics.md gives the FEA's.
+  const Material m = material17_4PH();
+  double previous = INFINITY;
+  for (const double ratio : {0.05, 0.1, 0.2, 0.4, 0.8}) {
+    const CircularNotch n{5e-3, ratio * 5e-3, 10e-3};
+    const double gain = notchTorsionStiffness(n, m) / notchSaintVenantTorsionStiffness(n, m);
+    EXPECT_GT(gain, 1.0);
+    EXPECT_LT(gain, previous);
+    previous = gain;
+  }
+  // The finite differences on a notch held at x = ±R, default 4001 nodes against 32001 at t/R =
+  // 0.05: measured 6.1e-7.
+  const CircularNotch thin{5e-3, 0.25e-3, 10e-3};
+  const auto section = [&](double x) {
+    const double h = notchThickness(thin, x);
+    return TorsionSection{m.shearModulus() * rectangleTorsionConstant(thin.width, h), m.youngs_modulus * rectangleWarpingConstant(thin.width, h)};
+  };
+  EXPECT_NEAR(warpingRestrainedTwist(-thin.radius, thin.radius, section) / warpingRestrainedTwist(-thin.radius, thin.radius, section, 32001),
+              1.0, 6e-6);
+}
+
 NotchDesignTarget paperTarget(const Material& m) {
   NotchDesignTarget t;
   t.bending_stiffness = 1.17e3;
@@ -140,13 +249,20 @@ TEST(NotchDesign, TitaniumMeetsTheSameStiffnessWithWiderNotches) {
 TEST(NotchDesign, DefaultTorsionAndShearComeFromTheTwentyMillimetreDesign) {
   // hinge_model.cc takes its assumed torsion (7.7e2 N·m/rad), shear (1.0e8 N/m) and throat
   // (6.0e-5 m²) from this design; it misses the safety factor, which the stress model's own
-  // anchor (the paper's FEA) replaces.
+  // anchor (the paper's FEA) replaces. The torsion and shear are the design's by the forms
+  // before issue 27, Saint-Venant's torsion and Timoshenko's shear alone; with the throat's
+  // warping held and its S-bending the same notches give 1196 N·m/rad and 3.43e7 N/m.
   const NotchDesign d = designNotchHinge(paperTarget(material17_4PH()), {20e-3, 20e-3, 0.2e-3, 20e-3, 1e-3, 100e-3});
   EXPECT_FALSE(d.found);
   EXPECT_NEAR(d.notch.min_thickness * 1e3, 3.363, 0.001);  // figure as printed; measured 1.6e-4
   EXPECT_NEAR(d.notch.width * 1e3, 17.76, 0.01);  // figure as printed; measured 3.0e-3
-  EXPECT_NEAR(d.stiffness.torsion, 772.3, 0.1);  // figure as printed; measured 4.3e-2
-  EXPECT_NEAR(d.stiffness.shear_x, 1.032e8, 0.001e8);  // figure as printed; measured 1.6e4
+  EXPECT_NEAR(d.stiffness.torsion, 1195.8, 0.1);  // figure as printed; measured 1.0e-2
+  EXPECT_NEAR(d.stiffness.shear_x, 3.427e7, 0.001e7);  // figure as printed; measured 4.1e3
+  const Material m = material17_4PH();
+  const double G = m.shearModulus();
+  EXPECT_NEAR(0.5 * notchSaintVenantTorsionStiffness(d.notch, m), 772.3, 0.1);  // figure as printed; measured 4.3e-2
+  const double timoshenko = profileIntegral(d.notch, [&](double h) { return 1.2 / (G * d.notch.width * h); });
+  EXPECT_NEAR(0.5 / timoshenko, 1.032e8, 0.001e8);  // figure as printed; measured 1.6e4
   EXPECT_NEAR(d.notch.width * d.notch.min_thickness, 5.97e-5, 0.01e-5);  // figure as printed; measured 2.0e-8
 }
 
@@ -162,7 +278,7 @@ TEST(NotchDesign, OneRadiusAgreesWithTheScanAndSaysWhatFails) {
   const NotchDesign steel = designNotchAtRadius(paperTarget(material17_4PH()), kBounds, 20e-3);
   EXPECT_FALSE(steel.found);
   EXPECT_THAT(steel.reason, HasSubstr("below the required 1.4"));
-  EXPECT_NEAR(steel.stiffness.torsion, 772.3, 0.1);  // figure as printed; measured 4.3e-2
+  EXPECT_NEAR(steel.stiffness.torsion, 1195.8, 0.1);  // figure as printed; measured 1.0e-2
   NotchDesignBounds thick = kBounds;
   thick.thickness_min = 10e-3;
   EXPECT_THAT(designNotchAtRadius(paperTarget(material17_4PH()), thick, 20e-3).reason,
@@ -189,6 +305,68 @@ TEST(NotchDesign, ImpossibleBoundsSayWhy) {
   } catch (const InvalidHinge& e) {
     EXPECT_EQ(e.problems(), std::vector<std::string>{"radius bounds [0.001, 0.0005] m are empty"});
   }
+}
+
+// A stand-in for the FEA: the part's beam model with its bending made `softer` times as compliant
+// (the FE of a thick notch is more compliant than the integrals) and the beam's throat stress
+// times 1.05.
+FeaHingeResult beamAsFea(const HingeGeometry& part, double softer, double stop_angle) {
+  FeaHingeResult r;
+  r.geometry = part;
+  r.material = material17_4PH();
+  r.compliance = beamCompliance(part, r.material);
+  r.compliance(kBendX, kBendX) *= softer;
+  r.stop_stress_x = 1.05 * beamPeakStress(part, r.material, stop_angle) / softer;
+  r.stress_concentration_x = 1.05;
+  r.convergence.push_back(FeaConvergence{"bending x stiffness", "N m/rad", {}, 2.0, 0.0, 1e-3, 0.0, true});
+  return r;
+}
+
+TEST(NotchDesign, RefinedByFeaTheThroatMeetsTheBendingTarget) {
+  const NotchDesignTarget target = paperTarget(material17_4PH());
+  const NotchDesign design = designNotchAtRadius(target, kBounds, 20e-3);
+  const double land = 5e-3;
+  int calls = 0;
+  const NotchFeaRefinement r = refineNotchByFea(design, target, land, [&](const HingeGeometry& part) {
+    ++calls;
+    return beamAsFea(part, 1.2, target.stop_angle);
+  });
+  ASSERT_TRUE(r.converged) << r.reason;
+  std::printf("refined in %d solves: throat %.4f -> %.4f mm\n", r.solves, design.notch.min_thickness * 1e3, r.part.throat * 1e3);
+  EXPECT_EQ(r.solves, calls);
+  EXPECT_LE(r.solves, 4);  // measured 2: 2.5 is near the exponent of this notch
+  EXPECT_NEAR(r.bending_stiffness / target.bending_stiffness, 1.0, kFeaRefinementTolerance);
+  // A softer part needs a thicker throat; the width stays the design's.
+  EXPECT_GT(r.part.throat, design.notch.min_thickness);
+  EXPECT_EQ(r.part.width, design.notch.width);
+  EXPECT_NEAR(r.part.thickness, r.part.throat + 2.0 * r.part.radius, 1e-15);
+  EXPECT_EQ(r.part.land, land);
+  // What is reported is the last solve's, two parts in series for axial and torsion.
+  const FeaHingeResult last = beamAsFea(r.part, 1.2, target.stop_angle);
+  EXPECT_DOUBLE_EQ(r.axial_stiffness, 0.5 / last.compliance(kAxial, kAxial));
+  EXPECT_DOUBLE_EQ(r.torsion_stiffness, 0.5 / last.compliance(kTorsion, kTorsion));
+  EXPECT_DOUBLE_EQ(r.shear_stiffness, 1.0 / (last.compliance(kShearX, kShearX) + last.compliance(kShearY, kShearY)));
+  EXPECT_DOUBLE_EQ(r.safety_factor, target.material.yield_strength / last.stop_stress_x);
+  EXPECT_EQ(r.error, 1e-3);
+}
+
+TEST(NotchDesign, ARefinementThatCannotMeetTheTargetSaysSo) {
+  const NotchDesignTarget target = paperTarget(material17_4PH());
+  const NotchDesign design = designNotchAtRadius(target, kBounds, 20e-3);
+  // An "FEA" whose bending does not follow the throat never gets there.
+  const NotchFeaRefinement r = refineNotchByFea(design, target, 5e-3, [&](const HingeGeometry& part) {
+    FeaHingeResult fea = beamAsFea(part, 1.0, target.stop_angle);
+    fea.compliance(kBendX, kBendX) = 1.0 / 500.0;
+    return fea;
+  }, 5);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.solves, 5);
+  EXPECT_THAT(r.reason, HasSubstr("did not meet the target 1170 N·m/rad within 0.5 % in 5 solves (the last: 500 N·m/rad"));
+  EXPECT_EQ(r.bending_stiffness, 0.0);
+  EXPECT_THAT([&] { (void)refineNotchByFea(NotchDesign{}, target, 5e-3, [](const HingeGeometry&) { return FeaHingeResult{}; }); },
+              ::testing::ThrowsMessage<InvalidHinge>(HasSubstr("a design without a notch cannot be refined by FEA")));
+  EXPECT_THAT([&] { (void)refineNotchByFea(design, target, 0.0, [](const HingeGeometry&) { return FeaHingeResult{}; }); },
+              ::testing::ThrowsMessage<InvalidHinge>(HasSubstr("land = 0 m: must be positive and finite")));
 }
 
 }  // namespace
