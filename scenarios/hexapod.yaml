@@ -49,10 +49,10 @@ hinge:      # every one of the twelve flexure hinges (hinge_model/); frame: x, y
   bending_stiffness_Nm_per_rad: 1.17e3   # FEA, section 3, about each of the two hinge axes
   torsion_stiffness_Nm_per_rad:
     value: 7.7e2
-    assumption: not in the paper; two circular notches (R 20 mm) sized by hexbench's notch design to the paper's axial and bending stiffness
+    assumption: not in the paper; Saint-Venant torsion of two circular notches (R 20 mm) sized by hexbench's notch design to the paper's axial and bending stiffness; with the throat's warping held the same notches give 1.2e3, and the FEA of a square bar with the paper's stiffness 1.74e3 (docs/physics.md)
   shear_stiffness_N_per_m:
     value: 1.0e8
-    assumption: not in the paper; Timoshenko shear of the same two notches in series
+    assumption: not in the paper; Timoshenko shear of the same two notches in series, without the throats' S-bending (with it, 3.4e7)
   # stiffness_matrix_SI: a full symmetric 6x6 from FEA instead of the four values above, rows
   # and columns in the order [bend x, bend y, torsion, shear x, shear y, axial] (N·m/rad, N/rad, N/m)
   # notch: {radius_mm: 20, min_thickness_mm: 3.363, width_mm: 17.76}

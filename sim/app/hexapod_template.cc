@@ -96,8 +96,8 @@ std::string hexapodTemplate(const std::string& name, bool joints) {
   t += assumed("material", "17-4PH", "the paper's hinge material; 17-4PH or Ti-6Al-4V");
   t += assumed("axial_stiffness_N_per_m", "3.15e8", "the paper's FEA of its hinge");
   t += assumed("bending_stiffness_Nm_per_rad", "1.17e3", "the paper's FEA of its hinge, about each bending axis");
-  t += assumed("torsion_stiffness_Nm_per_rad", "7.7e2", "sized to the paper's hinge by notch design");
-  t += assumed("shear_stiffness_N_per_m", "1.0e8", "sized to the paper's hinge by notch design");
+  t += assumed("torsion_stiffness_Nm_per_rad", "7.7e2", "Saint-Venant torsion of the notch design sized to the paper's hinge (1.2e3 with the throat's warping held)");
+  t += assumed("shear_stiffness_N_per_m", "1.0e8", "Timoshenko shear of the notch design sized to the paper's hinge (3.4e7 with its S-bending)");
   t += assumed("rotation_limit_deg", "2.5", "the paper's mechanical stop");
   t += assumed("stop_stiffness_Nm_per_rad", "1.17e5", "100 times the paper's bending stiffness");
   t += assumed("stress_at_limit_MPa", "574", "the paper's FEA stress of its hinge at its stop: with another hinge this is wrong");

@@ -101,6 +101,7 @@ struct HexapodConfig {
   /// The shared hinge's notch, when the file describes it by its notch geometry (its stiffness and
   /// stress follow from it): what a study of the notch varies.
   std::optional<hinge::CircularNotch> hinge_notch;
+  double hinge_notch_distance = 0.0;  // m between its two notches; 0: both at the hinge's centre
   /// The shared hinge as the platform holds it, where that differs from `hinge` (the base's): a
   /// hinge given by its geometry has its first notch toward the body its frame is fixed to, the
   /// base for a base hinge and the platform for a platform hinge, so its FEA stiffness is mirrored

@@ -97,12 +97,17 @@ void replaceIncludedForm(const YamlDocument& document, YamlMap& map, const std::
     if (map.has(key) && !own(key)) map.setAside(key);
 }
 
-// `notch:` — two alike orthogonal circular notches (hinge_model/notch_flexure.h).
-hinge::CircularNotch readNotch(YamlMap map) {
+// `notch:` — two alike orthogonal circular notches (hinge_model/notch_flexure.h), at the hinge's
+// centre or `notch_distance_mm` apart (the coupled 6×6 at the centre).
+hinge::CircularNotch readNotch(YamlDocument& document, YamlMap map, double& distance) {
   hinge::CircularNotch n;
   n.radius = map.quantity("radius_mm", Range::physical(0.01, 1e3, "a notch radius between 0.01 mm and 1 m"));
   n.min_thickness = map.quantity("min_thickness_mm", Range::physical(0.001, 1e3, "a throat between 1 um and 1 m"));
   n.width = map.quantity("width_mm", Range::physical(0.01, 1e3, "a notch width between 0.01 mm and 1 m"));
+  distance = map.optionalQuantity("notch_distance_mm", Range::physical(0.02, 2e3, "a distance between 0.02 mm and 2 m")).value_or(0.0);
+  if (distance > 0.0 && std::isfinite(n.radius) && distance < 2.0 * n.radius)
+    document.addProblem(map.valueMarkOf("notch_distance_mm"), map.pathOf("notch_distance_mm"), formatNumber(distance / units::kMm) + " mm",
+                        "the notches cross: at least 2 radius = " + formatNumber(2.0 * n.radius / units::kMm) + " mm between their centres");
   map.finish();
   return n;
 }
@@ -113,6 +118,7 @@ struct HingeInputs {
   Form form = Form::kValues;
   std::string material;
   hinge::CircularNotch notch;
+  double notch_distance = 0.0;    // m between the notches' centres; 0: both at the centre
   hinge::HingeGeometry geometry;  // the part as drawn, whose FEA gives stiffness and stress
   int fea_level = hinge::kDefaultFeaLevel;
   Eigen::Matrix<double, 6, 6> matrix = Eigen::Matrix<double, 6, 6>::Zero();
@@ -215,7 +221,7 @@ void readHingeInputs(YamlDocument& document, YamlMap& map, HingeInputs& in, bool
     const std::string missing =
         own && notch.usable() ? missingKeys(notch, {"radius_mm", "min_thickness_mm", "width_mm"}) : "";
     if (missing.empty()) {
-      in.notch = readNotch(notch);
+      in.notch = readNotch(document, notch, in.notch_distance);
     } else {
       document.addProblem(notch.mark(), notch.path(), "",
                           "a leg's notch replaces the shared hinge's stiffness and is not merged with a shared notch: "
@@ -293,11 +299,14 @@ std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMa
     hinge::StressParameters stress = in.stress;
     stress.anchor_youngs_modulus = hinge::material17_4PH().youngs_modulus;  // the paper's FEA
     stress.anchor_angle = in.anchor_angle;
+    std::optional<hinge::HingeStiffness> stiffness;
     if (in.form == Form::kNotch) {
-      k = hinge::notchHingeStiffness({in.notch, in.notch, material});
+      // The first notch (about x) toward the body the hinge's frame is fixed to, as a part given
+      // by its geometry: turned end for end at the platform (only coupling terms change).
+      const hinge::HingeStiffness base_side = hinge::notchHingeStiffnessMatrix({in.notch, in.notch, material}, in.notch_distance);
+      stiffness = platform_side ? hinge::turnedEndForEnd(base_side) : base_side;
       stress = hinge::notchStressParameters(in.notch, material, in.limit);
     }
-    std::optional<hinge::HingeStiffness> stiffness;
     if (in.form == Form::kGeometry) {
       std::shared_ptr<const hinge::FeaHingeResult> result;
       try {
@@ -313,7 +322,7 @@ std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMa
       const hinge::HingeStiffness base_side = hinge::HingeStiffness::fromMatrix(result->stiffness);
       stiffness = platform_side ? hinge::turnedEndForEnd(base_side) : base_side;
       stress = feaStressParameters(*result);
-    } else {
+    } else if (in.form != Form::kNotch) {
       stiffness = in.form == Form::kMatrix ? hinge::HingeStiffness::fromMatrix(in.matrix) : hinge::HingeStiffness::diagonal(k);
     }
     return hinge::HingeModel({*stiffness, hinge::HingeDamping::ratio(in.damping_ratio, in.damping_frequency),
@@ -350,10 +359,10 @@ std::optional<hinge::HingeModel> readHinge(YamlDocument& document, YamlMap& map,
   if (!map.usable() || document.problems().size() != problems_before) return std::nullopt;
   std::shared_ptr<const hinge::FeaHingeResult> fea;
   std::optional<hinge::HingeModel> model = buildHinge(document, map, in, false, &fea);
-  if (model && fea) {
-    c.fea_hinges.emplace_back("hinge", fea);
+  if (model && fea) c.fea_hinges.emplace_back("hinge", fea);
+  // A part whose first notch sits on one side is held the other way round at the platform.
+  if (model && (fea || (in.form == HingeInputs::Form::kNotch && in.notch_distance > 0.0)))
     c.hinge_platform_side = buildHinge(document, map, in, true);
-  }
   return model;
 }
 
@@ -765,7 +774,10 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
 
   // Cross-field checks of the geometry, once every field read cleanly.
   if (hinge_model) c.hinge = *hinge_model;
-  if (hinge_model && shared_hinge.form == HingeInputs::Form::kNotch) c.hinge_notch = shared_hinge.notch;
+  if (hinge_model && shared_hinge.form == HingeInputs::Form::kNotch) {
+    c.hinge_notch = shared_hinge.notch;
+    c.hinge_notch_distance = shared_hinge.notch_distance;
+  }
   if (document.problems().empty()) {
     try {
       (void)c.geometry();

@@ -331,12 +331,15 @@ class HingeSweepJob : public ScenarioJob {
       hinge::CircularNotch n = *config_.hinge_notch;
       notchPart(n, sweep.notch) = value;
       c.hinge_notch = n;
-      c.changeEveryHinge([&](const hinge::HingeModel& h) {
+      const auto with_notch = [&](const hinge::HingeModel& h, bool platform_side) {
         hinge::HingeModelParameters p = h.parameters();
-        p.stiffness = hinge::HingeStiffness::diagonal(hinge::notchHingeStiffness({n, n, p.material}));
+        const hinge::HingeStiffness base_side = hinge::notchHingeStiffnessMatrix({n, n, p.material}, config_.hinge_notch_distance);
+        p.stiffness = platform_side ? hinge::turnedEndForEnd(base_side) : base_side;
         p.stress = hinge::StressModel(hinge::notchStressParameters(n, p.material, p.stop.limit()));
         return hinge::HingeModel(p);
-      });
+      };
+      c.hinge = with_notch(config_.hinge, false);
+      if (config_.hinge_platform_side) c.hinge_platform_side = with_notch(*config_.hinge_platform_side, true);
       return c;
     }
     c.changeEveryHinge([&](const hinge::HingeModel& h) {
@@ -815,6 +818,11 @@ ScenarioKind hingeSweepKind() {
                     const double s = double(k) / (points - 1);
                     sweep.values.push_back(spacing == "log" ? from * std::pow(to / from, s) : from + (to - from) * s);
                   }
+                // Notches a distance apart must not cross at the largest radius swept.
+                if (part == "radius" && h.hinge_notch_distance > 0.0 && std::isfinite(to) && 2.0 * to > h.hinge_notch_distance)
+                  in.problem(entry, "to_mm", formatNumber(to / kMm),
+                             "at this radius the hinge's notches, " + formatNumber(h.hinge_notch_distance / kMm) +
+                                 " mm apart (hinge.notch.notch_distance_mm), cross: at most half that");
                 sweeps.push_back(std::move(sweep));
                 continue;
               }

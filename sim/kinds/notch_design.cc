@@ -9,6 +9,7 @@
 #include "common/text.h"
 #include "common/units.h"
 #include "hinge_model/notch_design.h"
+#include "sim/config/fea_hinges.h"
 #include "sim/config/hexapod_reader.h"
 #include "sim/kinds/kinds.h"
 #include "sim/report/plot.h"
@@ -24,6 +25,103 @@ struct NotchDesignParameters {
   hinge::NotchDesignBounds bounds;
   int radii = 12;
   std::string safety_source;  // where the required safety factor comes from, for the notes
+  bool refine = false;        // refine each material's best design by FEA (the `fea` section)
+  double fea_land = 0.0;      // m, the notch part's lands
+  int fea_level = hinge::kDefaultFeaLevel;
+};
+
+// The FEA's refinement of each material's best design, a table of its own, and its key figures.
+class FeaRefinementTable {
+ public:
+  explicit FeaRefinementTable(const NotchDesignParameters& p) : p_(p) {
+    // FE results change with the mesher's version by up to about 1 % (fea_hinge.h): the tolerance
+    // of every FE column.
+    const double fe = 1e-2;
+    table_.name = "notch_design_fea";
+    table_.title = "Each material's best design refined by FEA: the throat that meets the bending target";
+    table_.columns = {{"material", 0},
+                      {"radius_mm", 3, 0, 1e-11},
+                      {"closed_form_min_thickness_mm", 4, 0, 1e-11},
+                      {"min_thickness_mm", 4, 0, fe},
+                      {"width_mm", 3, 0, 1e-11},
+                      {"land_mm", 3},
+                      {"fea_level", 0},
+                      {"fea_solves", 0},
+                      {"bending_Nm_per_rad", 1, 0, fe},
+                      {"bending_discretisation_error", 5, 1e-3},
+                      {"axial_N_per_m", 0, 0, fe},
+                      {"axial_over_target", 4, 0, fe},
+                      {"torsion_Nm_per_rad", 1, 0, fe},
+                      {"shear_N_per_m", 0, 0, fe},
+                      {"stress_at_stop_MPa", 1, 0, fe},
+                      {"stress_concentration", 3, 0, fe},
+                      {"safety_factor", 3, 0, fe}};
+  }
+
+  /// Refines `d`, the best design in `target.material`, or says why it cannot be.
+  void add(const hinge::NotchDesignTarget& target, const hinge::NotchDesign& d, ResultSet& result) {
+    const double nan = std::nan("");
+    hinge::NotchFeaRefinement r;
+    std::string status;
+    if (!(d.safety_factor > 0.0)) {
+      status = "no design to refine: " + d.reason;
+    } else {
+      ++result.solves;
+      try {
+        r = hinge::refineNotchByFea(d, target, p_.fea_land, [&](const hinge::HingeGeometry& g) {
+          return *feaHinge(g, target.material, target.stop_angle, p_.fea_level);
+        });
+        status = r.converged ? "ok" : r.reason;
+      } catch (const hinge::InvalidHinge& e) {
+        status = std::string("the FEA refuses the part: ") + e.what();
+      } catch (const hinge::FeaFailed& e) {
+        throw FeaHingeFailed("notch_design's FEA of the " + target.material.name + " design failed: " + e.what() +
+                             (e.logTail().empty() ? "" : "\n" + e.logTail()));
+      }
+      if (status != "ok") ++result.failed_solves;
+    }
+    const bool ok = status == "ok";
+    const auto fe = [&](double value) { return Cell::of(ok ? value : nan); };
+    table_.addRow({Cell::of(target.material.name), Cell::of(d.notch.radius / kMm), Cell::of(d.notch.min_thickness / kMm),
+                   fe(r.part.throat / kMm), Cell::of(d.notch.width / kMm), Cell::of(p_.fea_land / kMm), Cell::of(double(p_.fea_level)),
+                   Cell::of(double(r.solves)), fe(r.bending_stiffness), fe(r.error), fe(r.axial_stiffness),
+                   fe(r.axial_stiffness / target.axial_stiffness), fe(r.torsion_stiffness), fe(r.shear_stiffness),
+                   fe(r.stress_at_stop / units::kMPa), fe(r.stress_concentration), fe(r.safety_factor)},
+                  status);
+    KeyFigure f;
+    f.what = "FEA-refined design's safety factor at the stop, " + target.material.name;
+    f.value = ok ? formatNumber(r.safety_factor, 3) + " (throat " + formatNumber(r.part.throat / kMm, 4) + " mm, FEA level " +
+                       std::to_string(p_.fea_level) + ")"
+                 : status;
+    f.required = "at least " + formatNumber(target.required_safety, 3) + ", " + p_.safety_source;
+    f.verdict = !ok ? KeyFigure::Verdict::kNotShown
+                    : r.safety_factor >= target.required_safety ? KeyFigure::Verdict::kMeets : KeyFigure::Verdict::kFails;
+    figures_.push_back(std::move(f));
+  }
+
+  void finish(ResultSet& result) {
+    table_.notes = "Each material's best design (notch_design) meshed as a single notch in a blank t + 2R thick with lands of " +
+                   formatNumber(p_.fea_land / kMm, 4) + " mm, its FEA at level " + std::to_string(p_.fea_level) +
+                   " (a convergence study from level " + std::to_string(std::max(1, p_.fea_level - 3)) +
+                   "): the throat is iterated until one part's FEA bending stiffness 1/C_θxθx, lands included, is within " +
+                   formatNumber(100.0 * hinge::kFeaRefinementTolerance, 2) +
+                   " % of the target, the width held. Axial and torsion are two such parts in series, as the closed forms take "
+                   "the hinge, and the shear two parts at the centre, one across its throat and one along its width, as the "
+                   "closed forms' diagonal; the stress is the FEA's peak von Mises bent "
+                   "to the stop about the notch axis (linear), and the stress concentration that over the beam's throat stress. "
+                   "The closed forms are 8 to 18 % stiff in axial (docs/physics.md), so axial_over_target says how far the "
+                   "refined hinge falls short of the axial target.";
+    result.tables.push_back(std::move(table_));
+  }
+  /// After the closed forms' figures: the refined designs' safety factors.
+  void addFigures(ResultSet& result) {
+    for (KeyFigure& f : figures_) result.figures.push_back(std::move(f));
+  }
+
+ private:
+  const NotchDesignParameters& p_;
+  ResultTable table_;
+  std::vector<KeyFigure> figures_;
 };
 
 class NotchDesignJob : public ScenarioJob {
@@ -58,6 +156,9 @@ class NotchDesignJob : public ScenarioJob {
     plot.title = "Safety factor at the stop against notch radius";
     std::string plot_lines, at_largest_radius;
     int blocks = 0;  // data blocks in the plot: one per material with at least one design
+    ResultSet result;
+    std::optional<FeaRefinementTable> refined;
+    if (p_.refine) refined.emplace(p_);
     for (std::size_t m = 0; m < hinge::knownMaterials().size(); ++m) {
       const hinge::Material& material = hinge::knownMaterials()[m];
       hinge::NotchDesignTarget target = p_.target;
@@ -68,6 +169,7 @@ class NotchDesignJob : public ScenarioJob {
                    Cell::of(d.stiffness.torsion), Cell::of(d.stiffness.shear_x), Cell::of(d.stress_at_stop / units::kMPa),
                    Cell::of(d.safety_factor), Cell::of(target.required_safety)},
                   d.found ? "ok" : d.reason);
+      if (refined) refined->add(target, d, result);
       if (d.safety_factor > 0.0 && d.notch.radius >= p_.bounds.radius_max * (1.0 - 1e-12))
         at_largest_radius += (at_largest_radius.empty() ? "" : ", ") + material.name;
       std::string block;
@@ -94,7 +196,9 @@ class NotchDesignJob : public ScenarioJob {
                  formatNumber(p_.target.stop_angle / kDeg, 3) + " deg against yield / " +
                  formatNumber(p_.target.required_safety, 2) + " (" + p_.safety_source +
                  "). Stress is the beam value 6M/(b·t²) at the throat, without a notch stress-concentration factor (a "
-                 "factor above 1 would lower every safety factor here). For comparison, the hexapod file's hinge "
+                 "factor above 1 would lower every safety factor here). Torsion holds the throat's warping and the shear "
+                 "has its S-bending (hinge_model/notch_flexure.h); against the FEA the axial is 8 to 18 % stiff, which a "
+                 "`fea` section measures. For comparison, the hexapod file's hinge "
                  "reaches " + formatNumber(std::round(current_stress_ / units::kMPa), 6) + " MPa at its stop.";
     if (!at_largest_radius.empty())
       best.notes += " Best design at the largest radius allowed (" + at_largest_radius +
@@ -102,9 +206,9 @@ class NotchDesignJob : public ScenarioJob {
                     "notch, 2R) may do better.";
     scan.notes = "Throat and width that meet both stiffness targets at each radius (log-spaced over the bounds); "
                  "a row whose status is not ok says which condition fails there.";
-    ResultSet result;
     result.tables.push_back(std::move(best));
     result.tables.push_back(std::move(scan));
+    if (refined) refined->finish(result);
     if (blocks > 0 && p_.bounds.radius_max > p_.bounds.radius_min) {
       char tail[192];
       std::snprintf(tail, sizeof tail, ", %.9g with lines dashtype 2 title 'required'\n", p_.target.required_safety);
@@ -130,12 +234,13 @@ class NotchDesignJob : public ScenarioJob {
       f.verdict = std::isfinite(safety) && safety >= p_.target.required_safety ? KeyFigure::Verdict::kMeets : KeyFigure::Verdict::kFails;
       result.figures.push_back(std::move(f));
     }
+    if (refined) refined->addFigures(result);
     result.summary = std::to_string(found) + " of " + std::to_string(hinge::knownMaterials().size()) +
                      " materials reach the required safety factor with circular notches";
     return result;
   }
   Json inputs() const override {
-    return {{"bending_stiffness_Nm_per_rad", p_.target.bending_stiffness},
+    Json j = {{"bending_stiffness_Nm_per_rad", p_.target.bending_stiffness},
             {"axial_stiffness_N_per_m", p_.target.axial_stiffness},
             {"stop_angle_deg", p_.target.stop_angle / kDeg},
             {"required_safety_factor", p_.target.required_safety},
@@ -146,6 +251,8 @@ class NotchDesignJob : public ScenarioJob {
             {"width_min_mm", p_.bounds.width_min / kMm},
             {"width_max_mm", p_.bounds.width_max / kMm},
             {"radii", p_.radii}};
+    if (p_.refine) j["fea"] = {{"land_mm", p_.fea_land / kMm}, {"level", p_.fea_level}};
+    return j;
   }
 
  private:
@@ -191,6 +298,19 @@ ScenarioKind notchDesignKind() {
             double bounds[6];
             for (int k = 0; k < 6; ++k) bounds[k] = in.parameters.quantity(bound_keys[k], Range::physical(1e-3, 1e4, "a notch dimension between 1 um and 10 m"));
             p.radii = in.parameters.integer("radii", Range::closed(2, 1000));
+            // `fea`: each material's best design refined by FEA (hinge_model/notch_design.h).
+            if (in.parameters.has("fea")) {
+              YamlMap fea = in.parameters.map("fea");
+              p.refine = true;
+              p.fea_land = fea.quantity("land_mm", Range::physical(0.01, 1e3, "a land between 10 um and 1 m"));
+              p.fea_level = fea.has("level") ? fea.integer("level", Range::closed(3, 12)) : hinge::kDefaultFeaLevel;
+              fea.finish();
+              try {
+                (void)hinge::findFeaTools();
+              } catch (const hinge::FeaUnavailable& e) {
+                in.problem(in.parameters, "fea", "", e.what());
+              }
+            }
             if (!in.clean()) return nullptr;
             for (int k = 0; k < 6; k += 2) {
               if (bounds[k + 1] >= bounds[k]) continue;

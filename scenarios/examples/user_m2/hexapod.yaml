@@ -35,8 +35,8 @@ hinge:      # every one of the twelve flexure hinges
   material: {value: 17-4PH, assumption: "template value, the paper's hexapod (scenarios/hexapod.yaml); the paper's hinge material; 17-4PH or Ti-6Al-4V"}
   axial_stiffness_N_per_m: 2.6e8   # our hinge FEA, report HF-7
   bending_stiffness_Nm_per_rad: 900   # our hinge FEA, report HF-7
-  torsion_stiffness_Nm_per_rad: {value: 7.7e2, assumption: "template value, the paper's hexapod (scenarios/hexapod.yaml); sized to the paper's hinge by notch design"}
-  shear_stiffness_N_per_m: {value: 1.0e8, assumption: "template value, the paper's hexapod (scenarios/hexapod.yaml); sized to the paper's hinge by notch design"}
+  torsion_stiffness_Nm_per_rad: {value: 7.7e2, assumption: "template value, the paper's hexapod (scenarios/hexapod.yaml); Saint-Venant torsion of the notch design sized to the paper's hinge (1.2e3 with the throat's warping held)"}
+  shear_stiffness_N_per_m: {value: 1.0e8, assumption: "template value, the paper's hexapod (scenarios/hexapod.yaml); Timoshenko shear of the notch design sized to the paper's hinge (3.4e7 with its S-bending)"}
   rotation_limit_deg: {value: 2.5, assumption: "template value, the paper's hexapod (scenarios/hexapod.yaml); the paper's mechanical stop"}
   stop_stiffness_Nm_per_rad: {value: 1.17e5, assumption: "template value, the paper's hexapod (scenarios/hexapod.yaml); 100 times the paper's bending stiffness"}
   stress_at_limit_MPa: {value: 574, assumption: "template value, the paper's hexapod (scenarios/hexapod.yaml); the paper's FEA stress of its hinge at its stop: with another hinge this is wrong"}

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -448,6 +449,34 @@ TEST(HexapodConfig, NotchGeometryGivesTheHingeStiffnessAndStress) {
   ASSERT_TRUE(ti_doc.problems().empty()) << ti_doc.problems()[0].format();
   // measured 1.1e-16 (rounding), about a tenth of the tolerance
   EXPECT_NEAR(ti.hinge.parameters().stiffness(hinge::kAxial, hinge::kAxial) / k.axial, 113.8 / 196.5, 2e-15);
+}
+
+TEST(HexapodConfig, NotchesApartGiveTheCoupledStiffnessTurnedAtThePlatform) {
+  // notch_distance_mm: the two notches 44 mm apart, the coupled 6×6 at the hinge's centre from the
+  // closed forms (notchHingeCompliance), the first notch toward the base at a base hinge and
+  // toward the platform at a platform hinge, as a part given by its geometry.
+  const std::string notch = "  notch: {radius_mm: 20, min_thickness_mm: 3.363, width_mm: 17.76, notch_distance_mm: 44}\n";
+  YamlDocument doc = YamlDocument::parse(withNotch(notch), "h.yaml");
+  YamlMap root = doc.root();
+  const HexapodConfig c = readHexapodConfig(doc, root);
+  ASSERT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
+  const hinge::CircularNotch n{20e-3, 3.363e-3, 17.76e-3};
+  const hinge::Matrix6d C = hinge::notchHingeCompliance({n, n, hinge::material17_4PH()}, 44e-3);
+  const hinge::Matrix6d& K_base = c.baseHinge(0).parameters().stiffness.matrix();
+  const hinge::Matrix6d& K_platform = c.platformHinge(0).parameters().stiffness.matrix();
+  const double residual = (K_base * C - hinge::Matrix6d::Identity()).cwiseAbs().maxCoeff();
+  std::printf("K·C − I: %.2g\n", residual);
+  EXPECT_LT(residual, 2e-13);  // measured 1.4e-14 (the inverse of a coupled matrix in doubles)
+  EXPECT_EQ(K_platform, hinge::turnedEndForEnd(c.baseHinge(0).parameters().stiffness).matrix());
+  // Coupled (the compliance's C(θx, uy) is negative, the bend being at the first notch, z = −d/2),
+  // and the coupling's sign turns with the part.
+  EXPECT_LT(C(hinge::kBendX, hinge::kShearY), 0.0);
+  EXPECT_GT(K_base(hinge::kBendX, hinge::kShearY), 0.0);
+  EXPECT_EQ(K_platform(hinge::kBendX, hinge::kShearY), -K_base(hinge::kBendX, hinge::kShearY));
+  EXPECT_EQ(c.hinge_notch_distance, 44e-3);
+  // Notches closer than their two radii cross.
+  EXPECT_THAT(problemsOf(withNotch("  notch: {radius_mm: 20, min_thickness_mm: 3.363, width_mm: 17.76, notch_distance_mm: 30}\n")),
+              ElementsAre(HasSubstr("hinge.notch.notch_distance_mm = 30 mm: the notches cross: at least 2 radius = 40 mm between their centres")));
 }
 
 TEST(HexapodConfig, NotchGeometryConflictsAndBadDimensionsAreReported) {

@@ -8,6 +8,7 @@ hexbench_add_test(sim_kinds_test
     hinge_sweep_test.cc
     modes_test.cc
     moves_test.cc
+    notch_design_fea_test.cc
     scenario_test.cc
     table3_moves_test.cc
     table3_test.cc
