@@ -163,22 +163,29 @@ double sizeAt(const HingeGeometry& g, const MeshLevel& mesh, double z) {
   return size;
 }
 
-double estimatedNodes(const HingeGeometry& g, const MeshLevel& mesh) {
+MeshTerms meshTerms(const HingeGeometry& g, const MeshLevel& mesh) {
   validate(g);
-  // Not calibrated: 4.6 tetrahedra per s³ of volume and 1.6 nodes per second-order tetrahedron
-  // come low against gmsh 4.8.4's quarters of the default notch: 64 against 508 nodes at level 1,
-  // 1716 against 3155 at 3, 7945 against 10573 at 5, 32541 against 36383 at 8. The surfaces' nodes,
-  // which the volume integral leaves out, dominate coarse meshes; the limit it serves bites at fine
-  // ones. fea_hinge_test prints both.
-  constexpr double kTetrahedraPerCube = 4.6, kNodesPerTetrahedron = 1.6;
   const int slices = 4000;
   const double L = g.length(), dz = L / slices;
-  double count = 0.0;
+  MeshTerms t;
   for (int k = 0; k < slices; ++k) {
     const double z = -0.5 * L + (k + 0.5) * dz;
-    count += hingeSection(g, z).area / std::pow(sizeAt(g, mesh, z), 3) * dz;
+    const HingeSection s = hingeSection(g, z);
+    const double size = sizeAt(g, mesh, z);
+    t.volume += s.area / (size * size * size) * dz / 4.0;  // the quarter
+    t.surface += 2.0 * (s.extent_x + s.extent_y) / (size * size) * dz / 4.0;
   }
-  return kTetrahedraPerCube * kNodesPerTetrahedron * count / 4.0;  // the quarter
+  return t;
+}
+
+double estimatedNodes(const HingeGeometry& g, const MeshLevel& mesh) {
+  // Fitted by least squares (relative) to gmsh 4.8.4's quarters: the default notch at levels 1
+  // to 8, the notch at t/R = 0.05 to 0.8, the tests' rod and four square bars at level 4, 17
+  // meshes of 508 to 47890 nodes (tests/hinge_model/fea_files_test.cc holds them). Within 0.90
+  // to 1.18 of the count from level 2 on; 0.74 at level 1, where the surface is nearly all.
+  constexpr double kPerVolume = 2.28, kPerSurface = 17.5;
+  const MeshTerms t = meshTerms(g, mesh);
+  return kPerVolume * t.volume + kPerSurface * t.surface;
 }
 
 int FeaMesh::largestNodeId() const { return node_ids.empty() ? 0 : *std::max_element(node_ids.begin(), node_ids.end()); }

@@ -56,11 +56,17 @@ double maxElementSize(const HingeGeometry& geometry, const MeshLevel& mesh);
 /// Single-threaded (General.NumThreads = 1: with more, gmsh's mesh differs from run to run).
 std::string gmshScript(const HingeGeometry& geometry, const MeshLevel& mesh);
 
-/// An estimate of the second-order mesh's node count from the size field: ∫ A(z)/s(z)³ dz over
-/// the part, the tetrahedra per unit volume of a mesh of size s, and the nodes per tetrahedron of
-/// a quadratic mesh, of the quarter. Low by a factor of 8 at level 1, 25 % at
-/// level 5 and 11 % at level 8 (fea_files.cc).
+/// An estimate of the quarter's second-order mesh's node count from the size field: a volume
+/// term and a surface term (meshTerms), their weights fitted to gmsh's meshes (fea_files.cc):
+/// within 0.90 to 1.18 of the count from level 2 on, 0.74 at level 1.
 double estimatedNodes(const HingeGeometry& geometry, const MeshLevel& mesh);
+/// The estimate's two integrals over the quarter: ∫A/s³ dz (elements filling the volume) and
+/// ∫P/s² dz (the surface's, P the section's perimeter taken as 2·(extent_x + extent_y)), with s
+/// the local element size.
+struct MeshTerms {
+  double volume = 0.0, surface = 0.0;
+};
+MeshTerms meshTerms(const HingeGeometry& geometry, const MeshLevel& mesh);
 
 struct FeaMesh {
   std::vector<int> node_ids;                 // as gmsh numbered them

@@ -16,6 +16,10 @@ std::string entry(int r, int c) { return "K(" + std::to_string(r) + "," + std::t
 
 }  // namespace
 
+HingeStiffness asHeldAt(const HingeStiffness& base_side, bool platform_side) {
+  return platform_side ? turnedEndForEnd(base_side) : base_side;
+}
+
 Matrix6d wrenchAtSection(double z) {
   Matrix6d B = Matrix6d::Identity();
   B(kBendX, kShearY) = z;

@@ -71,6 +71,9 @@ class HingeStiffness {
 /// their lines: K' = T·K·T with T = diag(1, −1, −1, 1, −1, −1) (θ and u both turn as vectors).
 /// A hinge whose first axis belongs to the platform is a base hinge turned so.
 HingeStiffness turnedEndForEnd(const HingeStiffness& stiffness);
+/// A part's stiffness as a hinge holds it: `base_side` (its first end toward the body its frame
+/// is fixed to, as a base hinge has it) as it is, or turned end for end for a platform hinge.
+HingeStiffness asHeldAt(const HingeStiffness& base_side, bool platform_side);
 
 /// Damping for time-domain runs. Either stiffness-proportional with a given damping ratio at a
 /// reference frequency (C = 2ζ/ω_ref·K, so every mode at ω_ref has ratio ζ), or explicit values

@@ -1,6 +1,7 @@
 // Tests: tests/hinge_model/notch_test.cc (NotchDesign, beside the notch model it inverts).
 #include "hinge_model/notch_design.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hexbench::hinge {
@@ -27,30 +28,53 @@ void check(const NotchDesignTarget& t, const NotchDesignBounds& b) {
   if (!problems.empty()) throw InvalidHinge(problems);
 }
 
-// Axial stiffness of one notch over its bending stiffness (1/m²); independent of the width.
-double stiffnessRatio(double radius, double thickness, const Material& m) {
+// The notch's compliances at unit width: bending about its axis and about its stiff one (the
+// hinge's bending is the first notch's about x in series with the second's about its stiff axis),
+// and axial. At width b they are these over b, b³ and b.
+struct UnitWidth {
+  double bending = 0.0, stiff_axis = 0.0, axial = 0.0;
+};
+UnitWidth unitWidth(double radius, double thickness, const Material& m) {
   const CircularNotch n{radius, thickness, 1.0};
-  return notchAxialStiffness(n, m) / notchBendingStiffness(n, m);
+  const double E = m.youngs_modulus;
+  // As notchCompliance's terms (which it does not call: its torsion costs a solve per throat).
+  return {1.0 / notchBendingStiffness(n, m), profileIntegral(n, [&](double h) { return 12.0 / (E * h); }),
+          1.0 / notchAxialStiffness(n, m)};
 }
+
+// The width that gives the axial target with two notches in series, and the hinge's bending
+// stiffness at that width, for a throat.
+double widthFor(const UnitWidth& c, const NotchDesignTarget& target) { return 2.0 * target.axial_stiffness * c.axial; }
+double bendingAt(const UnitWidth& c, double b) { return 1.0 / (c.bending / b + c.stiff_axis / (b * b * b)); }
 
 // The throat and width at one radius, or which condition fails there.
 enum class AtRadius { kNoRatio, kWidthOutside, kDesign };
 
 AtRadius solveAtRadius(const NotchDesignTarget& target, const NotchDesignBounds& bounds, double radius,
                        NotchDesign& design) {
-  // Each notch alone carries the bending; two in series carry the axial load.
-  const double wanted_ratio = 2.0 * target.axial_stiffness / target.bending_stiffness;
-  // The ratio falls as the throat thickens (bending grows as t^2.5, axial as t^0.5).
-  double lo = bounds.thickness_min, hi = bounds.thickness_max;
-  const double r_lo = stiffnessRatio(radius, lo, target.material) - wanted_ratio;
-  const double r_hi = stiffnessRatio(radius, hi, target.material) - wanted_ratio;
-  if (r_lo < 0.0 || r_hi > 0.0) return AtRadius::kNoRatio;
+  // With the width set by the axial target, the bending grows with the throat (about as t²: the
+  // bending as b·t^2.5, the width as t^−0.5) until the width, shrinking, makes the other notch's
+  // stiff axis soft: then it falls again. The thinnest throat that meets the bending target is the
+  // design: found on a log grid of the bounds, then bisected.
+  const auto excess = [&](double t) {
+    const UnitWidth c = unitWidth(radius, t, target.material);
+    return bendingAt(c, widthFor(c, target)) - target.bending_stiffness;
+  };
+  constexpr int kGrid = 64;
+  double lo = bounds.thickness_min, hi = lo;
+  bool bracketed = false;
+  for (int k = 1; k < kGrid && !bracketed; ++k) {
+    lo = hi;
+    hi = bounds.thickness_min * std::pow(bounds.thickness_max / bounds.thickness_min, k / double(kGrid - 1));
+    bracketed = excess(lo) <= 0.0 && excess(hi) >= 0.0;
+  }
+  if (!bracketed) return AtRadius::kNoRatio;
   for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (stiffnessRatio(radius, mid, target.material) > wanted_ratio ? lo : hi) = mid;
+    (excess(mid) < 0.0 ? lo : hi) = mid;
   }
   const double thickness = 0.5 * (lo + hi);
-  const double width = target.bending_stiffness / notchBendingStiffness({radius, thickness, 1.0}, target.material);
+  const double width = widthFor(unitWidth(radius, thickness, target.material), target);
   if (width < bounds.width_min || width > bounds.width_max) return AtRadius::kWidthOutside;
   design.notch = {radius, thickness, width};
   design.stress_at_stop = notchPeakStress(design.notch, target.material, target.stop_angle);
@@ -60,7 +84,7 @@ AtRadius solveAtRadius(const NotchDesignTarget& target, const NotchDesignBounds&
 
 std::string noRatioReason(const NotchDesignBounds& bounds, const std::string& where) {
   return "no throat thickness within [" + formatNumber(bounds.thickness_min) + ", " +
-         formatNumber(bounds.thickness_max) + "] m gives the wanted axial-to-bending ratio " + where;
+         formatNumber(bounds.thickness_max) + "] m gives the wanted bending at the width the axial stiffness sets " + where;
 }
 
 std::string widthReason(const NotchDesignBounds& bounds) {
@@ -135,24 +159,42 @@ HingeGeometry notchPart(const CircularNotch& notch, double throat, double land) 
   return g;
 }
 
-NotchFeaRefinement refineNotchByFea(const NotchDesign& design, const NotchDesignTarget& target, double land,
-                                    const std::function<FeaHingeResult(const HingeGeometry&)>& analyse, int max_solves) {
+NotchFeaRefinement refineNotchByFea(const NotchDesign& design, const NotchDesignTarget& target, const NotchDesignBounds& bounds,
+                                    double land, const std::function<FeaHingeResult(const HingeGeometry&)>& analyse, int max_solves) {
   if (!(design.notch.radius > 0.0 && design.notch.min_thickness > 0.0 && design.notch.width > 0.0))
     throw InvalidHinge({"a design without a notch cannot be refined by FEA: " +
                         (design.reason.empty() ? std::string("no stiffness met") : design.reason)});
   if (!(std::isfinite(land) && land > 0.0))
     throw InvalidHinge({"land = " + formatNumber(land) + " m: must be positive and finite"});
+  if (max_solves < 1) throw InvalidHinge({"max solves = " + std::to_string(max_solves) + ": at least 1"});
   NotchFeaRefinement r;
   double throat = design.notch.min_thickness;
   const double wanted = target.bending_stiffness;
+  const auto mm = [](double metres) { return formatNumber(metres * 1e3, 5) + " mm"; };
   while (r.solves < max_solves) {
     r.part = notchPart(design.notch, throat, land);
-    const FeaHingeResult fea = analyse(r.part);
+    FeaHingeResult fea;
+    try {
+      fea = analyse(r.part);
+    } catch (const InvalidHinge& e) {
+      r.reason = "the FEA refuses the part at a throat of " + mm(throat) + ": " + e.what();
+      return r;
+    }
     ++r.solves;
-    const double bending = 1.0 / fea.compliance(kBendX, kBendX);
+    // The hinge's bending as notch_design takes it: one part about its axis in series with the
+    // other about its stiff axis, which for alike parts is this part's own C_θyθy.
+    const double bending = 1.0 / (fea.compliance(kBendX, kBendX) + fea.compliance(kBendY, kBendY));
     r.throats.push_back(throat);
     r.bending.push_back(bending);
     if (std::abs(bending / wanted - 1.0) <= kFeaRefinementTolerance) {
+      // Met, as far as the FEA's own discretisation lets it say so.
+      for (const FeaConvergence& c : fea.convergence)
+        if (c.quantity == std::string(coordinateName(kBendX)) + " stiffness") r.error = c.error;
+      if (!(r.error <= kFeaRefinementTolerance)) {
+        r.reason = "the FEA's bending meets the target, but its own discretisation error there (" + formatNumber(100.0 * r.error, 2) +
+                   " %) is not within the " + formatNumber(100.0 * kFeaRefinementTolerance, 2) + " % asked: a finer level is needed";
+        return r;
+      }
       r.converged = true;
       r.bending_stiffness = bending;
       r.axial_stiffness = 1.0 / (2.0 * fea.compliance(kAxial, kAxial));
@@ -161,23 +203,26 @@ NotchFeaRefinement refineNotchByFea(const NotchDesign& design, const NotchDesign
       r.stress_at_stop = fea.stop_stress_x;
       r.stress_concentration = fea.stress_concentration_x;
       r.safety_factor = target.material.yield_strength / fea.stop_stress_x;
-      for (const FeaConvergence& c : fea.convergence)
-        if (c.quantity == std::string(coordinateName(kBendX)) + " stiffness") r.error = c.error;
       return r;
     }
-    // k ∝ t^p: the exponent through the last two solves once there are two, else 2.5.
+    // k ∝ t^p: the exponent through the last two solves once there are two, else 2.5; a step of
+    // at most a factor of 2 either way.
     double p = 2.5;
     const std::size_t n = r.throats.size();
     if (n >= 2 && r.throats[n - 1] != r.throats[n - 2]) {
       const double fitted = std::log(r.bending[n - 1] / r.bending[n - 2]) / std::log(r.throats[n - 1] / r.throats[n - 2]);
       if (std::isfinite(fitted) && fitted > 0.5 && fitted < 5.0) p = fitted;
     }
-    throat *= std::pow(wanted / bending, 1.0 / p);
-    if (!(std::isfinite(throat) && throat > 0.0)) break;
+    throat *= std::clamp(std::pow(wanted / bending, 1.0 / p), 0.5, 2.0);
+    if (!(std::isfinite(throat) && throat >= bounds.thickness_min && throat <= bounds.thickness_max)) {
+      r.reason = "the FEA's bending needs a throat of " + mm(throat) + ", outside the thickness bounds [" + mm(bounds.thickness_min) +
+                 ", " + mm(bounds.thickness_max) + "] (the last solve: " + formatNumber(bending, 5) + " N·m/rad at " + mm(r.throats.back()) + ")";
+      return r;
+    }
   }
   r.reason = "the FEA's bending did not meet the target " + formatNumber(wanted, 4) + " N·m/rad within " +
              formatNumber(100.0 * kFeaRefinementTolerance, 2) + " % in " + std::to_string(r.solves) + " solves (the last: " +
-             formatNumber(r.bending.back(), 5) + " N·m/rad at a throat of " + formatNumber(r.throats.back() * 1e3, 5) + " mm)";
+             formatNumber(r.bending.back(), 5) + " N·m/rad at a throat of " + mm(r.throats.back()) + ")";
   return r;
 }
 

@@ -110,19 +110,14 @@ double rectangleTorsionConstant(double b, double h) {
 double notchTorsionStiffness(const CircularNotch& n, const Material& m) {
   validate(n);
   const double E = m.youngs_modulus, G = m.shearModulus();
-  // The blank either side, b × (t + 2R), holds the throat's warping as far as it can itself: it
-  // is carried on for ten of its own boundary layers √(EΓ/GJ) beyond each end of the notch,
-  // held there, and its free twist over that extra length taken off again, less the one layer
-  // per end the held far end costs (a prismatic bar's (L − 2/μ)/(G·J)); e^−20 is what is left.
-  const double blank = notchThickness(n, n.radius);
-  const TorsionSection blank_section{G * rectangleTorsionConstant(n.width, blank), E * rectangleWarpingConstant(n.width, blank)};
-  const double layer = std::sqrt(blank_section.warping / blank_section.saint_venant), extension = 10.0 * layer;
-  const double twist = warpingRestrainedTwist(-n.radius - extension, n.radius + extension, [&](double x) {
-    if (std::abs(x) >= n.radius) return blank_section;
+  const auto section = [&](double x) {
     const double h = notchThickness(n, x);
     return TorsionSection{G * rectangleTorsionConstant(n.width, h), E * rectangleWarpingConstant(n.width, h)};
-  });
-  return 1.0 / (twist - 2.0 * (extension - layer) / blank_section.saint_venant);
+  };
+  // The blank either side, b × (t + 2R), holds the throat's warping as far as it can itself: a
+  // long blank beyond x = ±R, whose own free twist is left out.
+  const TorsionEnd blank = TorsionEnd::blank(section(n.radius));
+  return 1.0 / warpingRestrainedTwist(-n.radius, n.radius, section, 4001, blank, blank);
 }
 
 double notchSaintVenantTorsionStiffness(const CircularNotch& n, const Material& m) {
@@ -170,8 +165,8 @@ DiagonalStiffness notchHingeStiffness(const NotchHinge& h) {
   const Matrix6d first = notchCompliance(h.first, h.material), second = notchCompliance(h.second, h.material);
   // The second notch is the first turned a quarter about z: its x and y swap.
   DiagonalStiffness k;
-  k.bending_x = 1.0 / first(kBendX, kBendX);
-  k.bending_y = 1.0 / second(kBendX, kBendX);
+  k.bending_x = 1.0 / (first(kBendX, kBendX) + second(kBendY, kBendY));
+  k.bending_y = 1.0 / (second(kBendX, kBendX) + first(kBendY, kBendY));
   k.torsion = 1.0 / (first(kTorsion, kTorsion) + second(kTorsion, kTorsion));
   k.shear_x = 1.0 / (first(kShearX, kShearX) + second(kShearY, kShearY));
   k.shear_y = 1.0 / (first(kShearY, kShearY) + second(kShearX, kShearX));
@@ -180,8 +175,9 @@ DiagonalStiffness notchHingeStiffness(const NotchHinge& h) {
 }
 
 Matrix6d notchHingeCompliance(const NotchHinge& h, double d) {
-  if (!(std::isfinite(d) && d >= 0.0))
-    throw InvalidHinge({"notch distance = " + formatNumber(d) + " m: must be zero or positive and finite"});
+  if (!(std::isfinite(d) && (d == 0.0 || d >= h.first.radius + h.second.radius)))
+    throw InvalidHinge({"notch distance = " + formatNumber(d) + " m: must be 0 (both notches at the centre) or at least the two radii, " +
+                        formatNumber(h.first.radius + h.second.radius) + " m (notches that do not cross)"});
   Matrix6d second = notchCompliance(h.second, h.material);
   // The quarter turn about z: x → y, y → −x; a diagonal compliance only swaps its x and y terms.
   std::swap(second(kBendX, kBendX), second(kBendY, kBendY));
@@ -191,7 +187,7 @@ Matrix6d notchHingeCompliance(const NotchHinge& h, double d) {
 }
 
 HingeStiffness notchHingeStiffnessMatrix(const NotchHinge& h, double d) {
-  if (d == 0.0) return HingeStiffness::diagonal(notchHingeStiffness(h));
+  if (d == 0.0) return HingeStiffness::diagonal(notchHingeStiffness(h));  // the same, without rounding's couplings
   return HingeStiffness::fromMatrix(notchHingeCompliance(h, d).inverse());
 }
 

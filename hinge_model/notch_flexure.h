@@ -14,18 +14,19 @@
 //                                  held by the blank beyond x = ±R
 // and, about the axis the notch does not weaken, ∫ 12/(E·h·b³) dx and the matching shear.
 // Measured against the FEA (single notch R 5 mm, b 10 mm, lands 5 mm; docs/physics.md, "The
-// closed forms against the FEA"): bending within 5 % for t/R from 0.05 to 0.3 (20 % stiff at
-// 0.8); shear with S-bending and torsion with warping restraint within 6 % from 0.05 to 0.8
-// (without them, 1.7–11 times too stiff and 1.3–14 times too compliant); axial 8–18 % stiff
-// everywhere (the notch's sections do not stay plane; no correction is offered).
+// closed forms against the FEA"): bending within 5 % for t/R from 0.05 to 0.2 (9 % stiff at 0.4,
+// 20 % at 0.8); shear with S-bending and torsion with warping restraint within 6 % from 0.05 to
+// 0.8 (without them, 1.8–11 times too stiff and 1.3–14 times too compliant); axial 8–18 % stiff
+// everywhere (the notch's sections do not stay plane; no correction is offered). The torsion's
+// warping restraint is validated for b/R from 0.65 to 2 (within 6 %); for wide notches (b/R ≥ 20)
+// it makes them 150 times stiffer than Saint-Venant's, which no FEA here has checked.
 // The peak bending stress is the beam value at the throat, 6M/(b·t²); the FEA's stress
 // concentration for these notches is 1.0–1.1.
 //
 // In the two-axis hinge the first notch bends about x and the second about y. The coupled 6×6
 // at the hinge's centre (notchHingeCompliance) carries each notch's compliance from its own
 // centre, d/2 either side, to O: bending at a notch is also a translation at O. The diagonal
-// form (notchHingeStiffness) takes both notches at O, with each one's bending about its own axis
-// only.
+// form (notchHingeStiffness) is the same with both notches at O (d = 0).
 #pragma once
 
 #include <functional>
@@ -96,15 +97,16 @@ struct NotchHinge {
   Material material;
 };
 
-/// Both notches at the hinge's centre: bending about x the first notch's alone, about y the
-/// second's; torsion, axial and each shear the two in series (shear with S-bending).
+/// Both notches at the hinge's centre, every term the two in series: bending about x the first
+/// notch's about its axis and the second's about its stiff one (2 to 7 % of the compliance for the
+/// designs of notch_design), and so on (shear with S-bending).
 DiagonalStiffness notchHingeStiffness(const NotchHinge& hinge);
 
 /// The coupled compliance at the centre O of a hinge whose notches are `notch_distance` apart
 /// (the first at z = −d/2, the second at +d/2; z from the fixed end to the loaded one), in
 /// hinge_stiffness.h's order: Σ Bᵀ(z)·C_notch·B(z) with B(z) = wrenchAtSection(z). d = 0 gives
-/// notchHingeStiffness's coupling-free case, with each notch's stiff-axis bending added. Throws
-/// InvalidHinge for a bad notch or a negative distance.
+/// notchHingeStiffness's coupling-free case. Throws InvalidHinge for a bad notch or a distance
+/// that is neither 0 nor at least the two radii (notches that cross).
 Matrix6d notchHingeCompliance(const NotchHinge& hinge, double notch_distance);
 
 /// The hinge's stiffness as the compliant model takes it: with notch_distance = 0 the diagonal

@@ -67,10 +67,13 @@ hinge::StressParameters feaStressParameters(const hinge::FeaHingeResult& fea) {
   return stress;
 }
 
+hinge::HingeStiffness feaStiffness(const hinge::FeaHingeResult& fea, bool platform_side) {
+  return hinge::asHeldAt(hinge::HingeStiffness::fromMatrix(fea.stiffness), platform_side);
+}
+
 hinge::HingeModel withFea(const hinge::HingeModel& like, const hinge::FeaHingeResult& fea, bool platform_side) {
   hinge::HingeModelParameters p = like.parameters();
-  const hinge::HingeStiffness base_side = hinge::HingeStiffness::fromMatrix(fea.stiffness);
-  p.stiffness = platform_side ? hinge::turnedEndForEnd(base_side) : base_side;
+  p.stiffness = feaStiffness(fea, platform_side);
   p.stress = hinge::StressModel(feaStressParameters(fea));
   return hinge::HingeModel(p);
 }

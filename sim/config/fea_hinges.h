@@ -38,6 +38,9 @@ std::shared_ptr<const hinge::FeaHingeResult> feaHinge(const hinge::HingeGeometry
 /// torsion section modulus the FEA's peak stress under a unit torque gives (τ = σ_vm/√3).
 hinge::StressParameters feaStressParameters(const hinge::FeaHingeResult& fea);
 
+/// The FEA's stiffness as the base holds the part, or turned end for end as the platform does.
+hinge::HingeStiffness feaStiffness(const hinge::FeaHingeResult& fea, bool platform_side);
+
 /// `like` (its damping, stop, material and pivot drift) with the FEA's stiffness and stress: the
 /// part as the base holds it, or turned end for end as the platform does (its first notch toward
 /// the platform).

@@ -303,8 +303,7 @@ std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMa
     if (in.form == Form::kNotch) {
       // The first notch (about x) toward the body the hinge's frame is fixed to, as a part given
       // by its geometry: turned end for end at the platform (only coupling terms change).
-      const hinge::HingeStiffness base_side = hinge::notchHingeStiffnessMatrix({in.notch, in.notch, material}, in.notch_distance);
-      stiffness = platform_side ? hinge::turnedEndForEnd(base_side) : base_side;
+      stiffness = hinge::asHeldAt(hinge::notchHingeStiffnessMatrix({in.notch, in.notch, material}, in.notch_distance), platform_side);
       stress = hinge::notchStressParameters(in.notch, material, in.limit);
     }
     if (in.form == Form::kGeometry) {
@@ -319,8 +318,7 @@ std::optional<hinge::HingeModel> buildHinge(YamlDocument& document, const YamlMa
                              ": the hinge's FEA failed: " + e.what() + (e.logTail().empty() ? "" : "\n" + e.logTail()));
       }
       if (fea != nullptr) *fea = result;
-      const hinge::HingeStiffness base_side = hinge::HingeStiffness::fromMatrix(result->stiffness);
-      stiffness = platform_side ? hinge::turnedEndForEnd(base_side) : base_side;
+      stiffness = feaStiffness(*result, platform_side);
       stress = feaStressParameters(*result);
     } else if (in.form != Form::kNotch) {
       stiffness = in.form == Form::kMatrix ? hinge::HingeStiffness::fromMatrix(in.matrix) : hinge::HingeStiffness::diagonal(k);

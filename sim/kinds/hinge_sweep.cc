@@ -333,8 +333,7 @@ class HingeSweepJob : public ScenarioJob {
       c.hinge_notch = n;
       const auto with_notch = [&](const hinge::HingeModel& h, bool platform_side) {
         hinge::HingeModelParameters p = h.parameters();
-        const hinge::HingeStiffness base_side = hinge::notchHingeStiffnessMatrix({n, n, p.material}, config_.hinge_notch_distance);
-        p.stiffness = platform_side ? hinge::turnedEndForEnd(base_side) : base_side;
+        p.stiffness = hinge::asHeldAt(hinge::notchHingeStiffnessMatrix({n, n, p.material}, config_.hinge_notch_distance), platform_side);
         p.stress = hinge::StressModel(hinge::notchStressParameters(n, p.material, p.stop.limit()));
         return hinge::HingeModel(p);
       };

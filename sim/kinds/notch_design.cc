@@ -68,12 +68,10 @@ class FeaRefinementTable {
     } else {
       ++result.solves;
       try {
-        r = hinge::refineNotchByFea(d, target, p_.fea_land, [&](const hinge::HingeGeometry& g) {
+        r = hinge::refineNotchByFea(d, target, p_.bounds, p_.fea_land, [&](const hinge::HingeGeometry& g) {
           return *feaHinge(g, target.material, target.stop_angle, p_.fea_level);
         });
         status = r.converged ? "ok" : r.reason;
-      } catch (const hinge::InvalidHinge& e) {
-        status = std::string("the FEA refuses the part: ") + e.what();
       } catch (const hinge::FeaFailed& e) {
         throw FeaHingeFailed("notch_design's FEA of the " + target.material.name + " design failed: " + e.what() +
                              (e.logTail().empty() ? "" : "\n" + e.logTail()));
@@ -103,7 +101,8 @@ class FeaRefinementTable {
     table_.notes = "Each material's best design (notch_design) meshed as a single notch in a blank t + 2R thick with lands of " +
                    formatNumber(p_.fea_land / kMm, 4) + " mm, its FEA at level " + std::to_string(p_.fea_level) +
                    " (a convergence study from level " + std::to_string(std::max(1, p_.fea_level - 3)) +
-                   "): the throat is iterated until one part's FEA bending stiffness 1/C_θxθx, lands included, is within " +
+                   "): the throat is iterated until the hinge's FEA bending stiffness, one part about its axis in series with the "
+                   "other about its stiff axis (1/(C_θxθx + C_θyθy) of one part, lands included), is within " +
                    formatNumber(100.0 * hinge::kFeaRefinementTolerance, 2) +
                    " % of the target, the width held. Axial and torsion are two such parts in series, as the closed forms take "
                    "the hinge, and the shear two parts at the centre, one across its throat and one along its width, as the "

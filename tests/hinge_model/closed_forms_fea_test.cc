@@ -49,7 +49,7 @@ Matrix6d closedForms(const HingeGeometry& g, const Material& m) {
     return C;
   }
   const CircularNotch notch{g.radius, g.throat, g.thickness};
-  Matrix6d C = notchHingeCompliance({notch, notch, material17_4PH()}, g.notch_distance);
+  Matrix6d C = notchHingeCompliance({notch, notch, m}, g.notch_distance);
   const double inner = 0.5 * g.notch_distance - g.radius, outer = 0.5 * g.notch_distance + g.radius;
   addBlank(C, m, g.thickness, g.thickness, -end, -outer, 1);
   if (inner > 0.0) addBlank(C, m, g.thickness, g.thickness, -inner, inner, 0);
@@ -72,7 +72,7 @@ Vector6d ratio(const FeReference& fe, const Matrix6d& C) {
 //   shear along b       1.080 1.114 1.143 1.162 1.163  8 to 17 % stiff
 //   axial               1.082 1.117 1.152 1.175 1.177  8 to 18 % stiff
 // and what the uncorrected forms gave: Saint-Venant's torsion 1.3 to 14 times too compliant,
-// Timoshenko's shear without S-bending 1.7 to 11 times too stiff. Each bound sits at the
+// Timoshenko's shear without S-bending 1.8 to 11 times too stiff. Each bound sits at the
 // measured range's edge plus the FE's own discretisation error at level 4 (0.3 %), rounded up;
 // the stored FE values are fixed, so the bounds catch a change in the formulas.
 TEST(ClosedFormsAgainstTheFea, EachNotchTermIsWithinItsMeasuredRange) {

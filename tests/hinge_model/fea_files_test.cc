@@ -177,10 +177,43 @@ TEST(FeaFiles, TheScriptIsSingleThreadedGuardedAndItsSizeNeverZero) {
   HingeGeometry bad = defaultNotch();
   bad.throat = -1e-3;
   EXPECT_THROW((void)gmshScript(bad, MeshLevel{3, 0.0}), InvalidHinge);
-  // The estimate grows with the level about as its cube.
-  const double coarse = estimatedNodes(defaultNotch(), MeshLevel{2, 0.0}), fine = estimatedNodes(defaultNotch(), MeshLevel{4, 0.0});
-  EXPECT_GT(fine / coarse, 4.0);
-  EXPECT_LT(fine / coarse, 9.0);
+}
+
+// The node estimate against the quarters gmsh 4.8.4 made (counted 2026-12-21; the estimate's
+// weights were fitted to these): within 0.90 to 1.18 from level 2 on and 0.74 at level 1, held to
+// 0.85 to 1.25 and 0.7 (a change in the size field or the estimate's integrals moves them more).
+TEST(FeaFiles, TheNodeEstimateFollowsGmshsMeshes) {
+  struct Counted {
+    HingeGeometry geometry;
+    int level;
+    double nodes;
+  };
+  std::vector<Counted> counted;
+  const double notch[8] = {508, 1579, 3155, 7000, 10573, 18396, 25969, 36383};
+  for (int level = 1; level <= 8; ++level) counted.push_back({defaultNotch(), level, notch[level - 1]});
+  const double ratios[4] = {0.05, 0.1, 0.4, 0.8}, at_ratio[4] = {47890, 17793, 2968, 1641};
+  for (int k = 0; k < 4; ++k) {
+    HingeGeometry g = defaultNotch();
+    g.throat = ratios[k] * g.radius;
+    g.thickness = g.throat + 2.0 * g.radius;
+    counted.push_back({g, 4, at_ratio[k]});
+  }
+  counted.push_back({testing::twoAxisRod(), 4, 9038});
+  HingeGeometry square;
+  square.kind = HingeGeometry::Kind::kTwoAxisSquare;
+  square.radius = 20e-3, square.throat = 3.218e-3, square.thickness = 21.29e-3, square.notch_distance = 44e-3, square.land = 5e-3;
+  counted.push_back({square, 4, 9725});
+  square.thickness = square.throat + 2.0 * square.radius, square.notch_distance = 2.0 * square.radius, square.land = 2e-3;
+  counted.push_back({square, 4, 18705});
+  square.radius = 5e-3, square.throat = 1e-3, square.thickness = 11e-3, square.notch_distance = 10e-3, square.land = 5e-3;
+  counted.push_back({square, 4, 14396});
+  square.notch_distance = 20e-3;
+  counted.push_back({square, 4, 15074});
+  for (const Counted& c : counted) {
+    const double ratio = estimatedNodes(c.geometry, MeshLevel{c.level, 0.0}) / c.nodes;
+    EXPECT_THAT(ratio, ::testing::AllOf(::testing::Gt(c.level == 1 ? 0.7 : 0.85), ::testing::Lt(1.25)))
+        << c.geometry.kindName() << " at level " << c.level;
+  }
 }
 
 TEST(FeaFiles, CalculixOutputIsReadBlockByBlockAndAMissingNodeIsAnError) {

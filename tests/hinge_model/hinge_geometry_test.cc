@@ -104,17 +104,17 @@ TEST(HingeGeometry, TheTwoNotchFormulasGiveTheSquareBarsCoupledCompliance) {
   for (const int k : {int(kShearX), int(kShearY)}) formulas(k, k) += lever / (E * inertia) + 2.0 * g.land / kGA;
   formulas(kAxial, kAxial) += 2.0 * g.land / (E * a * a);
   const Matrix6d beam = beamCompliance(g, m);
-  // Measured within 3e-15 of each term's scale, the coupling of bending about x with shear along
+  // Measured within 3.9e-15 of each term's scale, the coupling of bending about x with shear along
   // y (the notch 5 mm from O) included.
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c) {
       if (r == kTorsion || c == kTorsion) continue;
-      EXPECT_NEAR(formulas(r, c) / std::sqrt(beam(r, r) * beam(c, c)), beam(r, c) / std::sqrt(beam(r, r) * beam(c, c)), 1e-12)
+      EXPECT_NEAR(formulas(r, c) / std::sqrt(beam(r, r) * beam(c, c)), beam(r, c) / std::sqrt(beam(r, r) * beam(c, c)), 4e-14)
           << coordinateName(r) << ", " << coordinateName(c);
     }
   EXPECT_LT(beam(kBendX, kShearY), -0.5 * std::sqrt(beam(kBendX, kBendX) * beam(kShearY, kShearY)));  // strongly coupled
-  // Torsion: measured 2.4 % apart.
-  EXPECT_NEAR(formulas(kTorsion, kTorsion) / beam(kTorsion, kTorsion), 1.0, 0.05);
+  // Torsion: the formulas' compliance 4.2 % below the beam's (figure as printed; measured 0.9580).
+  EXPECT_NEAR(formulas(kTorsion, kTorsion) / beam(kTorsion, kTorsion), 0.958, 0.001);
 }
 
 // A two-axis hinge bends about x mostly at its first notch, at z = −d/2: a moment about x turns

@@ -129,8 +129,7 @@ Warping rectangleWarping(double b, double h, double x, double y) {
   return w;
 }
 
-// ∫∫ over the rectangle by Gauss–Legendre in 16 × 16 panels, graded toward the sides x = ±b/2
-// where the series' boundary layer sits.
+// ∫∫ over the rectangle by Gauss–Legendre in 10 × 10 equal panels of 24 × 24 points.
 template <typename F>
 double overRectangle(double b, double h, F f) {
   static const GaussLegendre rule;
@@ -199,6 +198,12 @@ TEST(WarpingTorsion, TheNotchIsStifferThanSaintVenantSaysByMoreTheThinnerItsThro
     const double gain = notchTorsionStiffness(n, m) / notchSaintVenantTorsionStiffness(n, m);
     EXPECT_GT(gain, 1.0);
     EXPECT_LT(gain, previous);
+    if (ratio == 0.05) {
+      EXPECT_NEAR(gain, 14.27, 0.01);  // figure as printed; measured 14.269
+    }
+    if (ratio == 0.8) {
+      EXPECT_NEAR(gain, 1.243, 0.001);  // figure as printed; measured 1.2426
+    }
     previous = gain;
   }
   // The finite differences on a notch held at x = ±R, default 4001 nodes against 32001 at t/R =
@@ -225,14 +230,17 @@ constexpr NotchDesignBounds kBounds{1e-3, 50e-3, 0.2e-3, 20e-3, 1e-3, 100e-3};
 
 TEST(NotchDesign, PaperStiffnessIn17_4PHIsNotReachableSafelyWithCircularNotches) {
   // A circular-notch hinge with the paper's bending and axial stiffness needs a 3.2–3.8 mm
-  // throat; bent 2.5° its beam stress is at least 926 MPa (R = 50 mm, the bound), SF 1.19.
+  // throat; bent 2.5° its beam stress is at least 931 MPa (R = 50 mm, the bound), SF 1.18.
   // The paper's FEA hinge reaches 574 MPa, so its shape is not a pair of circular notches.
   const NotchDesign d = designNotchHinge(paperTarget(material17_4PH()), kBounds);
   EXPECT_FALSE(d.found);
-  EXPECT_EQ(d.reason, "the best design in bounds reaches a safety factor of 1.19 at the stop, below the required 1.4");
-  EXPECT_NEAR(d.stress_at_stop / 1e6, 926.1, 0.5);  // figure as printed; measured 3.5e-2
+  EXPECT_EQ(d.reason, "the best design in bounds reaches a safety factor of 1.18 at the stop, below the required 1.4");
+  EXPECT_NEAR(d.stress_at_stop / 1e6, 931.5, 0.5);  // figure as printed; measured 4.1e-2
   EXPECT_NEAR(d.notch.radius, 50e-3, 1e-12);  // measured 0
-  EXPECT_NEAR(d.stiffness.axial / 3.15e8, 1.0, 5e-13);  // measured 5.3e-14, about a tenth of the tolerance
+  // The width is set by the axial target (measured 0) and the throat bisected to 1e-12 of itself
+  // for the bending (measured 2.5e-13, the bending going as about t²).
+  EXPECT_NEAR(d.stiffness.axial / 3.15e8, 1.0, 5e-15);
+  EXPECT_NEAR(d.stiffness.bending_x / 1.17e3, 1.0, 3e-12);
 }
 
 TEST(NotchDesign, TitaniumMeetsTheSameStiffnessWithWiderNotches) {
@@ -240,30 +248,37 @@ TEST(NotchDesign, TitaniumMeetsTheSameStiffnessWithWiderNotches) {
   // given angle falls with E: SF 1.64 at R = 50 mm.
   const NotchDesign d = designNotchHinge(paperTarget(materialTi6Al4V()), kBounds);
   ASSERT_TRUE(d.found) << d.reason;
-  EXPECT_NEAR(d.safety_factor, 1.64, 0.005);  // figure as printed; measured 7.0e-4
-  EXPECT_NEAR(d.stiffness.bending_x / 1.17e3, 1.0, 3e-15);  // measured 2.2e-16, about a tenth of the tolerance
-  EXPECT_NEAR(d.stiffness.axial / 3.15e8, 1.0, 5e-13);  // measured 5.3e-14, about a tenth of the tolerance
+  EXPECT_NEAR(d.safety_factor, 1.64, 0.005);  // figure as printed; measured 2.4e-3
+  EXPECT_NEAR(d.stiffness.bending_x / 1.17e3, 1.0, 3e-12);  // measured 3.0e-13 (the bisection's 1e-12 in the throat)
+  EXPECT_NEAR(d.stiffness.axial / 3.15e8, 1.0, 5e-15);  // measured 2.2e-16
   EXPECT_GT(d.notch.width, 0.05);
 }
 
 TEST(NotchDesign, DefaultTorsionAndShearComeFromTheTwentyMillimetreDesign) {
   // hinge_model.cc takes its assumed torsion (7.7e2 N·m/rad), shear (1.0e8 N/m) and throat
-  // (6.0e-5 m²) from this design; it misses the safety factor, which the stress model's own
-  // anchor (the paper's FEA) replaces. The torsion and shear are the design's by the forms
-  // before issue 27, Saint-Venant's torsion and Timoshenko's shear alone; with the throat's
-  // warping held and its S-bending the same notches give 1196 N·m/rad and 3.43e7 N/m.
+  // (6.0e-5 m²) from the 20 mm design as it was before issue 27: t = 3.363 mm, b = 17.76 mm, its
+  // bending each notch's own (without the other's stiff-axis share), its torsion Saint-Venant's
+  // and its shear Timoshenko's alone. The design now, with the stiff-axis share in the bending,
+  // is t = 3.506 mm, b = 17.28 mm; with the throat's warping held and its S-bending the earlier
+  // notch gives 1196 N·m/rad and 3.43e7 N/m. It misses the safety factor either way, which the
+  // stress model's own anchor (the paper's FEA) replaces.
   const NotchDesign d = designNotchHinge(paperTarget(material17_4PH()), {20e-3, 20e-3, 0.2e-3, 20e-3, 1e-3, 100e-3});
   EXPECT_FALSE(d.found);
-  EXPECT_NEAR(d.notch.min_thickness * 1e3, 3.363, 0.001);  // figure as printed; measured 1.6e-4
-  EXPECT_NEAR(d.notch.width * 1e3, 17.76, 0.01);  // figure as printed; measured 3.0e-3
-  EXPECT_NEAR(d.stiffness.torsion, 1195.8, 0.1);  // figure as printed; measured 1.0e-2
-  EXPECT_NEAR(d.stiffness.shear_x, 3.427e7, 0.001e7);  // figure as printed; measured 4.1e3
+  EXPECT_NEAR(d.notch.min_thickness * 1e3, 3.506, 0.001);  // figure as printed; measured 1.2e-4
+  EXPECT_NEAR(d.notch.width * 1e3, 17.28, 0.01);  // figure as printed; measured 6.9e-4
+  EXPECT_NEAR(d.stiffness.torsion, 1216.1, 0.1);  // figure as printed; measured 8.9e-3
+  EXPECT_NEAR(d.stiffness.shear_x, 3.473e7, 0.001e7);  // figure as printed; measured 4.3e2
   const Material m = material17_4PH();
   const double G = m.shearModulus();
-  EXPECT_NEAR(0.5 * notchSaintVenantTorsionStiffness(d.notch, m), 772.3, 0.1);  // figure as printed; measured 4.3e-2
-  const double timoshenko = profileIntegral(d.notch, [&](double h) { return 1.2 / (G * d.notch.width * h); });
+  const CircularNotch earlier{20e-3, 3.363e-3, 17.76e-3};
+  EXPECT_NEAR(notchBendingStiffness(earlier, m) / 1.17e3, 1.0, 1e-3);  // rounded dimensions; measured 4.8e-5
+  EXPECT_NEAR(0.5 * notchSaintVenantTorsionStiffness(earlier, m), 772.3, 0.1);  // figure as printed; measured 4.3e-2
+  const double timoshenko = profileIntegral(earlier, [&](double h) { return 1.2 / (G * earlier.width * h); });
   EXPECT_NEAR(0.5 / timoshenko, 1.032e8, 0.001e8);  // figure as printed; measured 1.6e4
-  EXPECT_NEAR(d.notch.width * d.notch.min_thickness, 5.97e-5, 0.01e-5);  // figure as printed; measured 2.0e-8
+  EXPECT_NEAR(earlier.width * earlier.min_thickness, 5.97e-5, 0.01e-5);  // figure as printed; measured 2.7e-8
+  const DiagonalStiffness now = notchHingeStiffness({earlier, earlier, m});
+  EXPECT_NEAR(now.torsion, 1196.1, 0.1);  // figure as printed; measured 3.0e-2
+  EXPECT_NEAR(now.shear_x, 3.428e7, 0.001e7);  // figure as printed; measured 1.0e3
 }
 
 TEST(NotchDesign, OneRadiusAgreesWithTheScanAndSaysWhatFails) {
@@ -278,11 +293,11 @@ TEST(NotchDesign, OneRadiusAgreesWithTheScanAndSaysWhatFails) {
   const NotchDesign steel = designNotchAtRadius(paperTarget(material17_4PH()), kBounds, 20e-3);
   EXPECT_FALSE(steel.found);
   EXPECT_THAT(steel.reason, HasSubstr("below the required 1.4"));
-  EXPECT_NEAR(steel.stiffness.torsion, 1195.8, 0.1);  // figure as printed; measured 1.0e-2
+  EXPECT_NEAR(steel.stiffness.torsion, 1216.1, 0.1);  // figure as printed; measured 8.9e-3
   NotchDesignBounds thick = kBounds;
   thick.thickness_min = 10e-3;
   EXPECT_THAT(designNotchAtRadius(paperTarget(material17_4PH()), thick, 20e-3).reason,
-              HasSubstr("axial-to-bending ratio at this radius"));
+              HasSubstr("gives the wanted bending at the width the axial stiffness sets at this radius"));
   EXPECT_THAT([&] { (void)designNotchAtRadius(paperTarget(material17_4PH()), kBounds, -1.0); },
               ::testing::ThrowsMessage<InvalidHinge>(::testing::HasSubstr("notch radius = -1 m: must be positive and finite")));
 }
@@ -291,7 +306,7 @@ TEST(NotchDesign, ImpossibleBoundsSayWhy) {
   NotchDesignBounds thick = kBounds;
   thick.thickness_min = 10e-3;
   EXPECT_THAT(designNotchHinge(paperTarget(material17_4PH()), thick).reason,
-              HasSubstr("no throat thickness within [0.01, 0.02] m gives the wanted axial-to-bending ratio"));
+              HasSubstr("no throat thickness within [0.01, 0.02] m gives the wanted bending at the width the axial stiffness sets"));
   NotchDesignBounds narrow = kBounds;
   narrow.width_min = 1e-5;
   narrow.width_max = 1e-4;
@@ -327,7 +342,7 @@ TEST(NotchDesign, RefinedByFeaTheThroatMeetsTheBendingTarget) {
   const NotchDesign design = designNotchAtRadius(target, kBounds, 20e-3);
   const double land = 5e-3;
   int calls = 0;
-  const NotchFeaRefinement r = refineNotchByFea(design, target, land, [&](const HingeGeometry& part) {
+  const NotchFeaRefinement r = refineNotchByFea(design, target, kBounds, land, [&](const HingeGeometry& part) {
     ++calls;
     return beamAsFea(part, 1.2, target.stop_angle);
   });
@@ -343,6 +358,7 @@ TEST(NotchDesign, RefinedByFeaTheThroatMeetsTheBendingTarget) {
   EXPECT_EQ(r.part.land, land);
   // What is reported is the last solve's, two parts in series for axial and torsion.
   const FeaHingeResult last = beamAsFea(r.part, 1.2, target.stop_angle);
+  EXPECT_DOUBLE_EQ(r.bending_stiffness, 1.0 / (last.compliance(kBendX, kBendX) + last.compliance(kBendY, kBendY)));
   EXPECT_DOUBLE_EQ(r.axial_stiffness, 0.5 / last.compliance(kAxial, kAxial));
   EXPECT_DOUBLE_EQ(r.torsion_stiffness, 0.5 / last.compliance(kTorsion, kTorsion));
   EXPECT_DOUBLE_EQ(r.shear_stiffness, 1.0 / (last.compliance(kShearX, kShearX) + last.compliance(kShearY, kShearY)));
@@ -354,18 +370,42 @@ TEST(NotchDesign, ARefinementThatCannotMeetTheTargetSaysSo) {
   const NotchDesignTarget target = paperTarget(material17_4PH());
   const NotchDesign design = designNotchAtRadius(target, kBounds, 20e-3);
   // An "FEA" whose bending does not follow the throat never gets there.
-  const NotchFeaRefinement r = refineNotchByFea(design, target, 5e-3, [&](const HingeGeometry& part) {
+  const auto stuck = [&](const HingeGeometry& part) {
     FeaHingeResult fea = beamAsFea(part, 1.0, target.stop_angle);
     fea.compliance(kBendX, kBendX) = 1.0 / 500.0;
+    fea.compliance(kBendY, kBendY) = 0.0;
     return fea;
-  }, 5);
+  };
+  const NotchFeaRefinement r = refineNotchByFea(design, target, kBounds, 5e-3, stuck, 3);
   EXPECT_FALSE(r.converged);
-  EXPECT_EQ(r.solves, 5);
-  EXPECT_THAT(r.reason, HasSubstr("did not meet the target 1170 N·m/rad within 0.5 % in 5 solves (the last: 500 N·m/rad"));
+  EXPECT_EQ(r.solves, 3);
+  EXPECT_THAT(r.reason, HasSubstr("did not meet the target 1170 N·m/rad within 0.5 % in 3 solves (the last: 500 N·m/rad"));
   EXPECT_EQ(r.bending_stiffness, 0.0);
-  EXPECT_THAT([&] { (void)refineNotchByFea(NotchDesign{}, target, 5e-3, [](const HingeGeometry&) { return FeaHingeResult{}; }); },
+  // Given more solves, the throat leaves the bounds (20 mm) first: it grows by (1170/500)^(1/2.5)
+  // a step, from 3.506 mm: 19.3 mm at the sixth solve, 27.1 mm after it.
+  const NotchFeaRefinement out = refineNotchByFea(design, target, kBounds, 5e-3, stuck);
+  EXPECT_FALSE(out.converged);
+  EXPECT_EQ(out.solves, 6);
+  EXPECT_THAT(out.reason, HasSubstr("outside the thickness bounds [0.2 mm, 20 mm]"));
+  // A part the FEA refuses (over its node limit), and one whose own error is too large to say.
+  const NotchFeaRefinement refused = refineNotchByFea(design, target, kBounds, 5e-3, [&](const HingeGeometry&) -> FeaHingeResult {
+    throw InvalidHinge({"the single notch at FEA level 5 would need about 1e+06 nodes"});
+  });
+  EXPECT_FALSE(refused.converged);
+  EXPECT_EQ(refused.solves, 0);
+  EXPECT_THAT(refused.reason, HasSubstr("the FEA refuses the part at a throat of 3.5059 mm: invalid hinge model"));
+  const NotchFeaRefinement coarse = refineNotchByFea(design, target, kBounds, 5e-3, [&](const HingeGeometry& part) {
+    FeaHingeResult fea = beamAsFea(part, 1.2, target.stop_angle);
+    fea.convergence[0].error = 0.02;
+    return fea;
+  });
+  EXPECT_FALSE(coarse.converged);
+  EXPECT_THAT(coarse.reason, HasSubstr("its own discretisation error there (2 %) is not within the 0.5 % asked"));
+  EXPECT_THAT([&] { (void)refineNotchByFea(design, target, kBounds, 5e-3, [](const HingeGeometry&) { return FeaHingeResult{}; }, 0); },
+              ::testing::ThrowsMessage<InvalidHinge>(HasSubstr("max solves = 0: at least 1")));
+  EXPECT_THAT([&] { (void)refineNotchByFea(NotchDesign{}, target, kBounds, 5e-3, [](const HingeGeometry&) { return FeaHingeResult{}; }); },
               ::testing::ThrowsMessage<InvalidHinge>(HasSubstr("a design without a notch cannot be refined by FEA")));
-  EXPECT_THAT([&] { (void)refineNotchByFea(design, target, 0.0, [](const HingeGeometry&) { return FeaHingeResult{}; }); },
+  EXPECT_THAT([&] { (void)refineNotchByFea(design, target, kBounds, 0.0, [](const HingeGeometry&) { return FeaHingeResult{}; }); },
               ::testing::ThrowsMessage<InvalidHinge>(HasSubstr("land = 0 m: must be positive and finite")));
 }
 

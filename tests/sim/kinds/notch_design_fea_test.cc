@@ -1,7 +1,7 @@
 // notch_design refined by FEA (issue 27): each material's best design's throat iterated until the
 // FEA's bending meets the target, checked against the FEA of the part the table names, and its
-// input refused with key and value. A 5 mm notch at level 3 (a study of levels 1 to 3, about
-// 1 s a part; 7 s in all), cached in a folder of the test's own.
+// input refused with key and value. A 20 mm notch at level 3 (a study of levels 1 to 3, about
+// 1 s a part), cached in a folder of the test's own.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -24,10 +24,10 @@ using ::testing::HasSubstr;
 
 const std::string kScenarios = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/";
 
-// The paper's hinge stiffness, the radius held at 5 mm.
+// The paper's hinge stiffness, the radius held at 20 mm.
 std::string scenario(const std::string& fea) {
   return "schema_version: 1\nkind: notch_design\nhexapod: hexapod.yaml\nparameters:\n"
-         "  radius_min_mm: 5\n  radius_max_mm: 5\n  thickness_min_mm: 0.2\n  thickness_max_mm: 20\n"
+         "  radius_min_mm: 20\n  radius_max_mm: 20\n  thickness_min_mm: 0.2\n  thickness_max_mm: 20\n"
          "  width_min_mm: 1\n  width_max_mm: 400\n  radii: 2\n" + fea;
 }
 
@@ -72,19 +72,20 @@ TEST(NotchDesignFea, EachBestDesignIsRefinedToTheBendingTarget) {
     const hinge::CircularNotch notch{t.cell(row, "radius_mm").number * 1e-3, 0.0, t.cell(row, "width_mm").number * 1e-3};
     const hinge::HingeGeometry part = hinge::notchPart(notch, t.cell(row, "min_thickness_mm").number * 1e-3, 2e-3);
     const hinge::FeaHingeResult& fea = *feaHinge(part, m, stop, 3);
-    EXPECT_DOUBLE_EQ(bending, 1.0 / fea.compliance(hinge::kBendX, hinge::kBendX));
+    EXPECT_DOUBLE_EQ(bending, 1.0 / (fea.compliance(hinge::kBendX, hinge::kBendX) + fea.compliance(hinge::kBendY, hinge::kBendY)));
     EXPECT_DOUBLE_EQ(t.cell(row, "axial_N_per_m").number, 0.5 / fea.compliance(hinge::kAxial, hinge::kAxial));
     EXPECT_DOUBLE_EQ(t.cell(row, "torsion_Nm_per_rad").number, 0.5 / fea.compliance(hinge::kTorsion, hinge::kTorsion));
     EXPECT_DOUBLE_EQ(t.cell(row, "shear_N_per_m").number,
                      1.0 / (fea.compliance(hinge::kShearX, hinge::kShearX) + fea.compliance(hinge::kShearY, hinge::kShearY)));
     EXPECT_DOUBLE_EQ(t.cell(row, "safety_factor").number, m.yield_strength / fea.stop_stress_x);
-    // Against docs/physics.md's closed forms and FEA: these throats are thick (t/R ≈ 0.8), where the
-    // closed forms' bending is 9 % (t/R = 0.4) to 20 % (0.8) stiff, so with k ∝ t^2.5 the FEA's
-    // throat is 1.036 to 1.077 times theirs (measured 1.079 and 1.060, lands of 2 mm included).
+    // Against docs/physics.md's closed forms and FEA: at t/R ≈ 0.17 the closed forms' bending is
+    // within 2.4 % of the FEA's (0.976 at t/R = 0.1, 1.019 at 0.2), so with k ∝ t^2.5 the FEA's
+    // throat is within 1 % of theirs; the stiff axis's share (7 % of the compliance, 9 to 17 % off
+    // in the FEA) and the 2 mm lands add about 1 %. Measured 1.014 and 0.990; held to 3 %.
     const double closed = t.cell(row, "closed_form_min_thickness_mm").number, refined = t.cell(row, "min_thickness_mm").number;
     std::printf("%s: throat %.4f mm by the closed forms, %.4f mm by FEA in %d solves; axial %.4g of the target\n",
                 m.name.c_str(), closed, refined, int(t.cell(row, "fea_solves").number), t.cell(row, "axial_over_target").number);
-    EXPECT_THAT(refined / closed, ::testing::AllOf(::testing::Gt(1.03), ::testing::Lt(1.09)));
+    EXPECT_NEAR(refined / closed, 1.0, 0.03);
     // The FEA's axial falls short of the target, as the closed forms' axial is stiff.
     EXPECT_LT(t.cell(row, "axial_over_target").number, 1.0);
   }
