@@ -195,11 +195,12 @@ TEST_F(Runner, InlineHexapodOverridesAnIncludedFile) {
 }
 
 TEST_F(Runner, ANotchHingeReplacesTheIncludedStiffness) {
-  // The README's example: the Ti-6Al-4V notch hinge that notch_design finds, over the default file.
+  // docs/reference.md's example: the Ti-6Al-4V notch hinge that notch_design finds, over the
+  // default file.
   const std::string head = "schema_version: 1\nkind: stiffness\nhexapod:\n  include: " +
                            (kSource / "scenarios/hexapod.yaml").string() +
                            "\n  hinge:\n    material: Ti-6Al-4V\n"
-                           "    notch: {radius_mm: 50, min_thickness_mm: 3.187, width_mm: 56.24}\n";
+                           "    notch: {radius_mm: 50, min_thickness_mm: 3.199, width_mm: 56.11}\n";
   const std::string removed =
       "    axial_stiffness_N_per_m: ~\n    bending_stiffness_Nm_per_rad: ~\n    torsion_stiffness_Nm_per_rad: ~\n"
       "    shear_stiffness_N_per_m: ~\n    stress_at_limit_MPa: ~\n    throat_area_mm2: ~\n"
@@ -211,7 +212,7 @@ TEST_F(Runner, ANotchHingeReplacesTheIncludedStiffness) {
   EXPECT_NEAR(h.parameters().stiffness(hinge::kAxial, hinge::kAxial) / 3.15e8, 1.0, 1e-3);
   EXPECT_NEAR(h.parameters().stiffness(hinge::kBendY, hinge::kBendY) / 1.17e3, 1.0, 1e-3);
   EXPECT_EQ(h.parameters().material.name, "Ti-6Al-4V");
-  EXPECT_NEAR(h.vonMisesAtStop() / 1e6, 536.4, 0.5);  // notch_design's figure for this hinge
+  EXPECT_NEAR(h.vonMisesAtStop() / 1e6, 537.4, 0.5);  // notch_design's figure for this hinge
 
   // Without removing them: the including file's notch replaces the included stiffness and stress
   // keys all the same (issue 25), to the same hinge.
@@ -235,17 +236,26 @@ TEST_F(Runner, NotchDesignFindsTheTitaniumHingeAndSaysWhySteelFails) {
   const ResultTable& best = r.tables[0];
   ASSERT_EQ(best.rows.size(), 2u);
   EXPECT_EQ(best.rows[0][0].text, "17-4PH");
-  EXPECT_THAT(best.status[0], HasSubstr("safety factor of 1.19 at the stop, below the required 1.4"));
+  EXPECT_THAT(best.status[0], HasSubstr("safety factor of 1.18 at the stop, below the required 1.4"));
   EXPECT_EQ(best.status[1], "ok");
-  EXPECT_NEAR(best.rows[1][9].number, 1.641, 0.001);  // Ti-6Al-4V safety factor; figure as printed; measured 3.0e-4
-  // Targets default to the hexapod file's hinge.
-  EXPECT_NEAR(best.rows[1][4].number / 1.17e3, 1.0, 3e-15);  // measured 2.2e-16, about a tenth of the tolerance
-  EXPECT_NEAR(best.rows[1][5].number / 3.15e8, 1.0, 5e-13);  // measured 5.3e-14, about a tenth of the tolerance
-  // The trade-off: the safety factor grows with the radius, and the best design is its last row.
+  EXPECT_NEAR(best.rows[1][9].number, 1.638, 0.001);  // Ti-6Al-4V safety factor; figure as printed; measured 4.0e-4
+  // Targets default to the hexapod file's hinge: the bending to the bisection's 1e-12 in the
+  // throat (measured 2.1e-13), the axial by the width it sets (measured 2.2e-16).
+  EXPECT_NEAR(best.rows[1][4].number / 1.17e3, 1.0, 3e-12);
+  EXPECT_NEAR(best.rows[1][5].number / 3.15e8, 1.0, 5e-15);
+  // The trade-off: the small radii have no design (the width the axial target sets comes down
+  // to the throat's size, and the other notch's stiff axis with it), then the safety factor grows
+  // with the radius, and the best design is the last row.
   const ResultTable& scan = r.tables[1];
   ASSERT_EQ(scan.rows.size(), 24u);
   for (std::size_t m = 0; m < 2; ++m) {
-    for (std::size_t k = 1; k < 12; ++k) EXPECT_GT(scan.rows[12 * m + k][5].number, scan.rows[12 * m + k - 1][5].number);
+    std::size_t first = 0;
+    while (first < 12 && scan.rows[12 * m + first][5].number == 0.0) {
+      EXPECT_THAT(scan.status[12 * m + first], HasSubstr("gives the wanted bending at the width the axial stiffness sets"));
+      ++first;
+    }
+    EXPECT_EQ(first, m == 0 ? 6u : 5u);  // 17-4PH from 8.4 mm, Ti-6Al-4V from 5.9 mm
+    for (std::size_t k = first + 1; k < 12; ++k) EXPECT_GT(scan.rows[12 * m + k][5].number, scan.rows[12 * m + k - 1][5].number);
     EXPECT_EQ(scan.rows[12 * m + 11][5].number, best.rows[m][9].number);
   }
 

@@ -419,12 +419,14 @@ TEST(HexapodConfig, ALegsHingeOnASharedNotch) {
 }
 
 TEST(HexapodConfig, NotchGeometryGivesTheHingeStiffnessAndStress) {
-  const std::string notch = "  notch: {radius_mm: 20, min_thickness_mm: 3.363, width_mm: 17.76}\n";
+  // notch_design's 20 mm design (its bending one notch about its axis in series with the other
+  // about its stiff one).
+  const std::string notch = "  notch: {radius_mm: 20, min_thickness_mm: 3.506, width_mm: 17.28}\n";
   YamlDocument doc = YamlDocument::parse(withNotch(notch), "h.yaml");
   YamlMap root = doc.root();
   const HexapodConfig c = readHexapodConfig(doc, root);
   ASSERT_TRUE(doc.problems().empty()) << doc.problems()[0].format();
-  const hinge::CircularNotch n{20e-3, 3.363e-3, 17.76e-3};
+  const hinge::CircularNotch n{20e-3, 3.506e-3, 17.28e-3};
   const hinge::Material steel = hinge::material17_4PH();
   const hinge::DiagonalStiffness k = hinge::notchHingeStiffness({n, n, steel});
   const hinge::HingeStiffness& K = c.hinge.parameters().stiffness;
@@ -433,9 +435,10 @@ TEST(HexapodConfig, NotchGeometryGivesTheHingeStiffnessAndStress) {
   EXPECT_EQ(K(hinge::kAxial, hinge::kAxial), k.axial);
   EXPECT_EQ(K(hinge::kTorsion, hinge::kTorsion), k.torsion);
   EXPECT_EQ(K(hinge::kShearY, hinge::kShearY), k.shear_y);
-  // This notch has the paper's stiffness (the default hinge's torsion and shear come from it)...
-  EXPECT_NEAR(k.bending_x / 1.17e3, 1.0, 1e-3);  // rounded notch inputs; measured 4.8e-5
-  EXPECT_NEAR(k.axial / 3.15e8, 1.0, 1e-3);  // rounded notch inputs; measured 1.4e-4
+  // This notch has the paper's stiffness...
+  std::printf("rounded notch: bending %.2e, axial %.2e off\n", k.bending_x / 1.17e3 - 1.0, k.axial / 3.15e8 - 1.0);
+  EXPECT_NEAR(k.bending_x / 1.17e3, 1.0, 1e-3);  // rounded notch inputs; measured 1.3e-4
+  EXPECT_NEAR(k.axial / 3.15e8, 1.0, 1e-3);  // rounded notch inputs; measured 6.3e-5
   // ...but its own stress at the stop, well above the paper's FEA hinge (574 MPa).
   EXPECT_DOUBLE_EQ(c.hinge.vonMisesAtStop(), hinge::notchPeakStress(n, steel, 2.5 * units::kDeg));
   EXPECT_GT(c.hinge.vonMisesAtStop(), 1000e6);
