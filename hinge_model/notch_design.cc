@@ -36,10 +36,8 @@ struct UnitWidth {
 };
 UnitWidth unitWidth(double radius, double thickness, const Material& m) {
   const CircularNotch n{radius, thickness, 1.0};
-  const double E = m.youngs_modulus;
-  // As notchCompliance's terms (which it does not call: its torsion costs a solve per throat).
-  return {1.0 / notchBendingStiffness(n, m), profileIntegral(n, [&](double h) { return 12.0 / (E * h); }),
-          1.0 / notchAxialStiffness(n, m)};
+  // notchCompliance's terms, not notchCompliance itself: its torsion costs a solve per throat.
+  return {1.0 / notchBendingStiffness(n, m), notchStiffAxisCompliance(n, m), 1.0 / notchAxialStiffness(n, m)};
 }
 
 // The width that gives the axial target with two notches in series, and the hinge's bending

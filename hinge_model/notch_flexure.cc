@@ -126,12 +126,16 @@ double notchSaintVenantTorsionStiffness(const CircularNotch& n, const Material& 
   return 1.0 / profileIntegral(n, [&](double h) { return 1.0 / (G * rectangleTorsionConstant(n.width, h)); });
 }
 
+double notchStiffAxisCompliance(const CircularNotch& n, const Material& m) {
+  validate(n);
+  return profileIntegral(n, [&](double h) { return 12.0 / (m.youngs_modulus * h * n.width * n.width * n.width); });
+}
+
 Matrix6d notchCompliance(const CircularNotch& n, const Material& m) {
   validate(n);
-  const double E = m.youngs_modulus;
   Vector6d c;
   c << 1.0 / notchBendingStiffness(n, m),
-      profileIntegral(n, [&](double h) { return 12.0 / (E * h * n.width * n.width * n.width); }),
+      notchStiffAxisCompliance(n, m),
       1.0 / notchTorsionStiffness(n, m), shearCompliance(n, m, false), shearCompliance(n, m, true),
       1.0 / notchAxialStiffness(n, m);
   return c.asDiagonal();

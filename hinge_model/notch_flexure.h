@@ -58,6 +58,8 @@ double profileIntegralAt(const CircularNotch& notch, const std::function<double(
 
 /// Bending stiffness about the notch axis, N·m/rad (Paros & Weisbord 1965, exact form).
 double notchBendingStiffness(const CircularNotch& notch, const Material& material);
+/// Bending compliance about the axis the notch does not weaken, ∫ 12/(E·h·b³) dx, rad/(N·m).
+double notchStiffAxisCompliance(const CircularNotch& notch, const Material& material);
 /// Axial stiffness along the leg, N/m.
 double notchAxialStiffness(const CircularNotch& notch, const Material& material);
 /// Shear stiffness across the throat at the notch's centre, S-bending included, N/m.
