@@ -87,6 +87,7 @@ bool HexapodConfig::legDiffers(int leg) const {
   const kinematics::ActuatorParameters a = legActuator(leg);
   return a.screw_lead != actuator.screw_lead || a.screw_hand != actuator.screw_hand || a.stroke_min != actuator.stroke_min ||
          a.stroke_max != actuator.stroke_max || legActuatorStiffness(leg) != actuator_stiffness ||
+         legLengthOffset(leg) != length_offset ||
          !sameDrive(legDrive(leg), drive) || !sameHinge(baseHinge(leg), hinge) || !sameHinge(platformHinge(leg), sharedPlatformHinge());
 }
 

@@ -78,6 +78,7 @@ struct LegOverrides {
   std::optional<kinematics::ScrewHand> screw_hand;
   std::optional<double> stroke_min, stroke_max;  // m
   std::optional<double> actuator_stiffness;      // N/m
+  std::optional<double> length_offset;           // m
   std::optional<DriveTrainParameters> drive;
   std::optional<hinge::HingeModel> base_hinge, platform_hinge;
 };
@@ -96,6 +97,10 @@ struct HexapodConfig {
   /// Actuator axial stiffness in series with the hinges, N/m; infinity = rigid (the paper's
   /// co-simulation).
   double actuator_stiffness = std::numeric_limits<double>::infinity();
+  /// The leg's length beyond what its command gives, m (a home zero off by this much): the
+  /// built leg is longer by it, and the inverse kinematics takes it back from the command. What a
+  /// calibration identifies; 0 for a leg whose zero is right.
+  double length_offset = 0.0;
   /// The hinge shared by the twelve (a leg's own in `legs` replaces it for that hinge).
   hinge::HingeModel hinge = hinge::HingeModel::paperDefault();
   /// The shared hinge's notch, when the file describes it by its notch geometry (its stiffness and
@@ -119,6 +124,7 @@ struct HexapodConfig {
   double legActuatorStiffness(int leg) const {
     return legs[std::size_t(leg)].actuator_stiffness.value_or(actuator_stiffness);
   }
+  double legLengthOffset(int leg) const { return legs[std::size_t(leg)].length_offset.value_or(length_offset); }
   const DriveTrainParameters& legDrive(int leg) const {
     const std::optional<DriveTrainParameters>& own = legs[std::size_t(leg)].drive;
     return own ? *own : drive;

@@ -41,6 +41,8 @@ const Range kArea_mm2 = Range::physical(1e-4, 1e6, "a cross-section between 1e-4
 const Range kLead_mm = Range::physical(0.01, 100.0, "a screw's lead between 0.01 and 100 mm");
 const Range kStrokeMin_mm = Range::physical(-1e3, 0.0, "down to 1 m below home");
 const Range kStrokeMax_mm = Range::physical(0.0, 1e3, "up to 1 m above home");
+// A home zero is off by manufacturing and assembly tolerances, not by a stroke.
+const Range kLengthOffset_mm = Range::physical(-50.0, 50.0, "a leg's home zero off by at most 50 mm");
 const Range kSectionModulus_mm3 = Range::physical(1e-6, 1e9, "a section modulus between 1e-6 mm3 and 1 m3");
 
 // A rigid body: mass, centre of mass and principal moments of inertia about it. The moments
@@ -501,6 +503,7 @@ void readLegs(YamlDocument& document, YamlMap& root, const HingeInputs& shared_h
       own.stroke_min = a->optionalQuantity("stroke_min_mm", kStrokeMin_mm);
       own.stroke_max = a->optionalQuantity("stroke_max_mm", kStrokeMax_mm);
       own.actuator_stiffness = a->optionalQuantity("axial_stiffness_N_per_m", kStiffness_N_per_m);
+      own.length_offset = a->optionalQuantity("length_offset_mm", kLengthOffset_mm);
       if ((own.stroke_min || own.stroke_max) && own.stroke_min.value_or(c.actuator.stroke_min) == 0.0 &&
           own.stroke_max.value_or(c.actuator.stroke_max) == 0.0) {
         const char* key = own.stroke_min ? "stroke_min_mm" : "stroke_max_mm";
@@ -508,7 +511,7 @@ void readLegs(YamlDocument& document, YamlMap& root, const HingeInputs& shared_h
                             "this leg's stroke_min_mm and stroke_max_mm are both 0 mm: the leg could not move");
       }
       const std::vector<std::string> keys = {"screw_lead_mm", "screw_hand", "stroke_min_mm", "stroke_max_mm",
-                                             "axial_stiffness_N_per_m"};
+                                             "axial_stiffness_N_per_m", "length_offset_mm"};
       if (valid) count(*a, "actuator.", keys);
       knowKeys(*a, keys);
       a->finish();
@@ -698,6 +701,7 @@ HexapodConfig readHexapodConfig(YamlDocument& document, YamlMap& root) {
                         "stroke_min_mm and stroke_max_mm are both 0: the legs could not move");
   c.actuator_stiffness = actuator.optionalQuantity("axial_stiffness_N_per_m", kStiffness_N_per_m)
                              .value_or(kInf);
+  c.length_offset = actuator.optionalQuantity("length_offset_mm", kLengthOffset_mm).value_or(0.0);
   actuator.finish();
 
   YamlMap hinge = root.map("hinge");

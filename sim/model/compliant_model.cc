@@ -83,7 +83,8 @@ CompliantModel::Impl::Impl(const HexapodConfig& c, const ModelOptions& o)
     const double actuator_stiffness = c.legActuatorStiffness(i);
     const bool compliant_actuator = std::isfinite(actuator_stiffness);
     const double nut_mass = compliant_actuator ? 0.5 * c.leg_bodies.nut_mass : c.leg_bodies.nut_mass;
-    nuts[leg] = MobilizedBody::Screw(screws[leg], Transform(Vec3(0, 0, L0)),
+    // A leg whose home zero is off (actuator.length_offset_mm) is longer by it at every command.
+    nuts[leg] = MobilizedBody::Screw(screws[leg], Transform(Vec3(0, 0, L0 + c.legLengthOffset(i))),
                                      Body::Rigid(cylinder(nut_mass, kNutCom, kNutRadius, kNutLength)), Transform(),
                                      signed_pitch[leg]);
     upper[leg] = nuts[leg];
@@ -166,7 +167,8 @@ kinematics::Vector6d CompliantModel::motorAngles(const kinematics::Pose& pose, b
     const kinematics::LegState& leg = ik.legs[std::size_t(i)];
     // The nut's advance is pitch × (its turn relative to the screw) = pitch × (twist − motor
     // angle): the motor supplies δL1 = −pitch·θ (eq. 6), the twist supplies δL2 (eq. 13).
-    const double active = passive_spiral_correction ? leg.active_length : leg.delta_length;
+    // The length offset is the leg's own; the command takes it back.
+    const double active = (passive_spiral_correction ? leg.active_length : leg.delta_length) - impl_->config.legLengthOffset(i);
     angles[i] = -active / impl_->signed_pitch[std::size_t(i)];
   }
   return angles;

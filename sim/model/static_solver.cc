@@ -47,7 +47,7 @@ void ModelWorkspace::Data::setRigidConfiguration(const kinematics::Pose& pose, c
                                  Rotation(angles[leg].base.about_second_axis, YAxis);
     m.housings[leg].setQToFitTransform(state, Transform(R_FH, Vec3(0)));
     m.screws[leg].setOneQ(state, 0, motor_angles[int(leg)]);
-    m.nuts[leg].setOneQ(state, 0, ik.legs[leg].delta_length / m.signed_pitch[leg]);
+    m.nuts[leg].setOneQ(state, 0, (ik.legs[leg].delta_length - m.config.legLengthOffset(int(leg))) / m.signed_pitch[leg]);
     if (m.rods[leg].isInSubsystem()) m.rods[leg].setOneQ(state, 0, 0.0);
   }
 }

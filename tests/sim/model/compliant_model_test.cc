@@ -74,6 +74,33 @@ TEST(CompliantModel, SoftBendingReturnsTheCommandedPoseWithTheSpiralCorrection) 
   EXPECT_LT(worst_angle, 3e-14);
 }
 
+TEST(CompliantModel, ALegsLengthOffsetLengthensItAndItsCommandTakesItBack) {
+  // Leg 3's home zero 20 µm off, the hinges nearly ideal Hooke joints: the nominal command then
+  // reaches the pose whose rigid leg 3 is 20 µm longer (forward kinematics), and the command of
+  // the hexapod that knows its offset reaches the commanded pose again.
+  const HexapodConfig nominal = withSoftHinges(1e-9);
+  HexapodConfig offset = nominal;
+  offset.legs[2].length_offset = 20e-6;
+  CompliantModel nominal_model(nominal, unloaded()), offset_model(offset, unloaded());
+  ModelWorkspace workspace(offset_model);
+  const Pose pose = nominal_model.geometry().homePose() + (Pose() << 1e-3, -2e-3, 3e-3, 1e-4, -2e-4, 3e-4).finished();
+  const StaticSolution s = workspace.solve(nominal_model.motorAngles(pose, true), pose);
+  ASSERT_TRUE(s.converged()) << s.message;
+  Vector6d lengths = kinematics::legLengths(nominal_model.geometry(), pose);
+  lengths[2] += 20e-6;
+  const kinematics::ForwardKinematicsResult fk = kinematics::solveForwardKinematics(nominal_model.geometry(), lengths, pose);
+  ASSERT_TRUE(fk.converged());
+  const Vector6d moved = s.pose - pose;
+  EXPECT_GT(moved.head<3>().norm(), 5e-6);  // the offset moves the platform by µm
+  // What the forward kinematics leaves out is the passive spiral of the 13 µm move: the legs turn
+  // by some 1e-5 rad, a few nm at the screw's pitch (measured 2.9e-9 m or rad).
+  EXPECT_LT((s.pose - fk.pose()).cwiseAbs().maxCoeff(), 3e-8);
+  const StaticSolution back = workspace.solve(offset_model.motorAngles(pose, true), pose);
+  ASSERT_TRUE(back.converged()) << back.message;
+  // Newton to rounding, as for the nominal hexapod (2e-14 there).
+  EXPECT_LT((back.pose - pose).cwiseAbs().maxCoeff(), 3e-14);
+}
+
 TEST(CompliantModel, LeavingOutTheSpiralCorrectionCostsWhatEquation13Predicts) {
   CompliantModel model(withSoftHinges(1e-9), unloaded());
   ModelWorkspace workspace(model);
