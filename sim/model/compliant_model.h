@@ -191,6 +191,35 @@ class ModelWorkspace {
   /// direction); `rebuild` builds it at the equilibrium first.
   kinematics::Matrix6d poseSensitivity(bool rebuild = false, double step = 1e-7);
 
+  /// A number of the model (a joint coordinate, a hinge stiffness, a length offset) varied for a
+  /// sensitivity: workspaces of the models built with it at its value plus and minus `step`. They
+  /// must have this workspace's structure (the same legs, each with the same kind of actuator)
+  /// and its external load; only their states are used, and changed.
+  struct VariedModel {
+    ModelWorkspace* plus = nullptr;
+    ModelWorkspace* minus = nullptr;
+    double step = 0.0;  // in the parameter's own unit; the sensitivities are per that unit
+  };
+  struct ParameterSensitivity {
+    /// Column k: d(poseError(pose, pose_0))/dp_k of the pivot (m, rad per the parameter's unit).
+    Eigen::Matrix<double, 6, Eigen::Dynamic> pose;
+    /// Column k: d(configuration())/dp_k, the equilibrium's shift (zero for the held screws).
+    Eigen::MatrixXd configuration;
+  };
+  /// The sensitivity of the equilibrium of the last solve (call it after a converged one) to
+  /// numbers of the model, by the implicit function theorem: dx/dp = −J⁻¹·∂r/∂p with ∂r/∂p a
+  /// central difference of the residual of the two varied models at this configuration, not a
+  /// difference of whole solves; the pose's own change at a fixed configuration (a number that
+  /// moves the frame the pose is of) is added. J is rebuilt at the equilibrium first.
+  ParameterSensitivity parameterSensitivity(const std::vector<VariedModel>& varied);
+
+  /// Every generalized coordinate of the model's Simbody state (the unknowns and the screws), for
+  /// evaluating a model of the same structure at the same configuration.
+  Eigen::VectorXd configuration() const;
+  /// Puts the state at `q` (from configuration() of a workspace of a model with the same
+  /// structure), e.g. to linearize a varied model where the equilibrium would be.
+  void setConfiguration(const Eigen::VectorXd& q);
+
   /// Work done in this workspace so far.
   struct Counters {
     long solves = 0;

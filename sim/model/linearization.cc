@@ -5,6 +5,9 @@
 //  limit).
 #include <Eigen/LU>
 #include <cmath>
+#include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sim/model/compliant_model.h"
@@ -209,6 +212,63 @@ kinematics::Matrix6d ModelWorkspace::poseSensitivity(bool rebuild, double step) 
   w.state.updQ() = q0;
   m.system.realize(w.state, SimTK::Stage::Position);
   return S;
+}
+
+Eigen::VectorXd ModelWorkspace::configuration() const {
+  const SimTK::Vector& q = data_->state.getQ();
+  return Eigen::Map<const Eigen::VectorXd>(&q[0], q.size());
+}
+
+void ModelWorkspace::setConfiguration(const Eigen::VectorXd& q) {
+  Data& w = *data_;
+  if (q.size() != w.state.getNQ())
+    throw std::logic_error("a configuration of " + std::to_string(q.size()) + " coordinates for a model of " +
+                           std::to_string(w.state.getNQ()));
+  for (Eigen::Index k = 0; k < q.size(); ++k) w.state.updQ()[int(k)] = q[k];
+  w.m.system.realize(w.state, SimTK::Stage::Position);
+}
+
+ModelWorkspace::ParameterSensitivity ModelWorkspace::parameterSensitivity(const std::vector<VariedModel>& varied) {
+  Data& w = *data_;
+  const CompliantModel::Impl& m = w.m;
+  if (const std::optional<std::string> problem = w.buildJacobian(w.unknowns(), w.options))
+    throw std::runtime_error("no parameter sensitivity: " + *problem);
+  const Eigen::VectorXd q0 = configuration();
+  m.system.realize(w.state, SimTK::Stage::Position);
+  const kinematics::Pose pose0 = poseOf(m.platform, w.state);
+  ParameterSensitivity out;
+  out.pose.resize(6, Eigen::Index(varied.size()));
+  out.configuration = Eigen::MatrixXd::Zero(q0.size(), Eigen::Index(varied.size()));
+  // The residual and the pose of a varied model at this configuration.
+  const auto at = [&](ModelWorkspace& other) {
+    other.setConfiguration(q0);
+    Data& o = *other.data_;
+    std::pair<Eigen::VectorXd, kinematics::Pose> r{o.residual(), poseOf(o.m.platform, o.state)};
+    if (r.first.size() != Eigen::Index(m.u_index.size()))
+      throw std::logic_error("a varied model with other unknowns than the workspace's");
+    return r;
+  };
+  for (std::size_t k = 0; k < varied.size(); ++k) {
+    const VariedModel& v = varied[k];
+    const auto [r_plus, pose_plus] = at(*v.plus);
+    const auto [r_minus, pose_minus] = at(*v.minus);
+    const Eigen::VectorXd dr = (r_plus - r_minus) / (2.0 * v.step);
+    const Eigen::VectorXd dx = -w.lu.solve(dr);  // the unknowns' change per unit of the parameter
+    // The pose along dx by central differences of the kinematics with a step of 1e-6 m (rad),
+    // as in poseSensitivity; plus the pose's own change at this configuration.
+    const double along = 1e-6 / std::max(dx.cwiseAbs().maxCoeff(), 1e-300);
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(q0.size());
+    for (std::size_t j = 0; j < m.q_index.size(); ++j) dq[m.q_index[j]] = dx[Eigen::Index(j)];
+    const auto poseAt = [&](double sign) {
+      setConfiguration(q0 + sign * along * dq);
+      return kinematics::poseError(poseOf(m.platform, w.state), pose0);
+    };
+    out.pose.col(Eigen::Index(k)) = (poseAt(1.0) - poseAt(-1.0)) / (2.0 * along) +
+                                    kinematics::poseError(pose_plus, pose_minus) / (2.0 * v.step);
+    out.configuration.col(Eigen::Index(k)) = dq;
+  }
+  setConfiguration(q0);
+  return out;
 }
 
 }  // namespace hexbench::sim
