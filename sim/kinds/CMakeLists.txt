@@ -12,6 +12,7 @@ add_library(hexbench_sim_kinds
   modes.cc
   monte_carlo.cc
   monte_carlo_plots.cc
+  key_distributions.cc
   monte_carlo_reader.cc
   monte_carlo_study.cc
   notch_design.cc

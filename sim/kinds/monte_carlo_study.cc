@@ -8,43 +8,6 @@
 
 namespace hexbench::sim::monte_carlo {
 
-const char* nameOf(Distribution d) {
-  switch (d) {
-    case Distribution::kNormal: return "normal";
-    case Distribution::kTruncatedNormal: return "truncated_normal";
-    case Distribution::kUniform: return "uniform";
-  }
-  return "";
-}
-
-double Input::draw(RandomStream& rng) const {
-  switch (distribution) {
-    case Distribution::kNormal: return mean + spread * rng.normal();
-    case Distribution::kTruncatedNormal:
-      return spread == 0.0 ? mean : mean + spread * rng.truncatedNormal(lower / spread, upper / spread);
-    case Distribution::kUniform: return rng.uniform(mean - spread, mean + spread);
-  }
-  return kNaN;
-}
-
-std::string unitSymbol(const std::string& key) {
-  const std::optional<units::UnitSuffix> u = units::unitOfKey(key);
-  return u ? std::string(u->symbol) : "";
-}
-
-double unitFactor(const std::string& key) {
-  const std::optional<units::UnitSuffix> u = units::unitOfKey(key);
-  return u ? u->to_si : 1.0;
-}
-
-std::string dimensionOf(const std::string& symbol) {
-  for (const char* length : {"mm", "µm", "nm", "m"})
-    if (symbol == length) return "length";
-  for (const char* angle : {"deg", "rad", "arcsec"})
-    if (symbol == angle) return "angle";
-  return symbol;
-}
-
 const std::vector<std::string> kMetricGroups = {"table3",      "table3_compensated", "lateral_stiffness",
                                                 "payload_sag", "safety",             "first_mode"};
 

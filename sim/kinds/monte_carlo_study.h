@@ -17,6 +17,7 @@
 #include "common/random.h"
 #include "common/units.h"
 #include "sim/config/hexapod_config.h"
+#include "sim/kinds/key_distributions.h"
 #include "sim/kinds/scenario.h"
 #include "sim/kinds/table3_moves.h"
 #include "sim/model/compliant_model.h"
@@ -28,29 +29,12 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ---- inputs ----
 
-enum class Distribution { kNormal, kTruncatedNormal, kUniform };
-const char* nameOf(Distribution d);
-
-/// One drawn number: where it is and how it is drawn, all in the key's unit.
-struct Input {
-  std::string path, key;
-  double nominal = 0.0;
-  Distribution distribution = Distribution::kNormal;
-  double mean = 0.0;
-  double spread = 0.0;  // σ (normal, truncated) or half width (uniform)
-  // Deviations from the mean (truncated).
-  double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
-  std::string where;      // FILE:LINE of its vary entry
-  std::size_t entry = 0;  // index of its vary entry
-
-  double draw(RandomStream& rng) const;
-};
-
-/// The unit symbol of a key's suffix ("" for none), its factor to SI (1 for none), and the
-/// dimension of a symbol ("length", "angle", else the symbol itself).
-std::string unitSymbol(const std::string& key);
-double unitFactor(const std::string& key);
-std::string dimensionOf(const std::string& symbol);
+using sim::Distribution;
+using sim::Input;
+using sim::nameOf;
+using sim::unitSymbol;
+using sim::unitFactor;
+using sim::dimensionOf;
 
 // ---- metrics ----
 
