@@ -24,6 +24,9 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 find_package(Simbody REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+# Calibration's least squares (sim/calibration): Levenberg–Marquardt with robust losses and the
+# covariance of the estimate, which our own code would do less well.
+find_package(Ceres REQUIRED CONFIG)
 
 enable_testing()
 find_package(GTest REQUIRED CONFIG)

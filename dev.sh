@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake make g++ libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev
-          libbenchmark-dev libcli11-dev nlohmann-json3-dev gnuplot-nox)
+          libbenchmark-dev libcli11-dev nlohmann-json3-dev gnuplot-nox libceres-dev)
 # The tests also start a one-node Slurm cluster (tests/slurm/cluster.sh) and open the run index in
 # a headless browser (tests/sim/app/index_browser_test.cc).
 TEST_PACKAGES=(slurm-wlm munge chromium gmsh calculix-ccx)

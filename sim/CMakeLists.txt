@@ -2,8 +2,9 @@
 # downward (each names only what is below it):
 #
 #   app      the batch runner and the `hexbench` program      → kinds, report
-#   kinds    scenario base, registry, one unit per kind        → rig, model, config, report
+#   kinds    scenario base, registry, one unit per kind        → calibration, rig, model, config, report
 #   rig      drive trains, virtual test rig, statistics        → model
+#   calibration  parameters fitted to measurements (Ceres)     → model    (Ceres, private)
 #   model    the compliant Simbody model and its workspace     → config   (Simbody, private)
 #   config   strict YAML and the hexapod as plain structs      → kinematics, hinge_model (yaml-cpp)
 #   report   result tables, CSV, JSON record, golden, plots    → common   (nlohmann-json; no
@@ -11,6 +12,7 @@
 add_subdirectory(config)
 add_subdirectory(model)
 add_subdirectory(rig)
+add_subdirectory(calibration)
 add_subdirectory(report)
 add_subdirectory(kinds)
 add_subdirectory(app)

@@ -6,6 +6,8 @@
 
 #include "common/units.h"
 #include "kinematics/geometry.h"
+#include "sim/config/hexapod_reader.h"
+#include "sim/config/yaml_reader.h"
 
 namespace hexbench::sim {
 namespace {
@@ -108,6 +110,13 @@ YAML::Node legEntry(const YAML::Node& legs, int number) {
   return YAML::Node(YAML::NodeType::Undefined);
 }
 
+// Keys a hexapod file may leave out whose value is then a number, which a study may still
+// address: their value when left out.
+std::optional<double> leftOutValue(const std::string& path) {
+  if (path == "actuator.length_offset_mm") return 0.0;
+  return std::nullopt;
+}
+
 void walk(const YAML::Node& node, const std::vector<Step>& steps, std::size_t k, const std::string& prefix,
           Addressed& out) {
   if (!out.problem.empty()) return;
@@ -164,6 +173,11 @@ void walk(const YAML::Node& node, const std::vector<Step>& steps, std::size_t k,
         YAML::Node value(YAML::NodeType::Undefined);
         if (entry.IsDefined() && entry[section] && entry[section].IsMap() && entry[section][key]) value = entry[section][key];
         else if (node[*shared] && node[*shared].IsMap() && node[*shared][key]) value = node[*shared][key];
+        const std::optional<double> left_out = leftOutValue(*shared + "." + key);
+        if (!value.IsDefined() && left_out) {
+          out.values.push_back({path, key, *left_out});
+          continue;
+        }
         if (!value.IsDefined()) {
           out.problem = "'" + path + "': leg " + std::to_string(leg + 1) + " gives no " + key + " of its own, and " + *shared +
                         " has none to start from (" + *shared + " has: " + keysOf(node[*shared]) + ")";
@@ -179,6 +193,10 @@ void walk(const YAML::Node& node, const std::vector<Step>& steps, std::size_t k,
       return;
     }
     const YAML::Node child = node[step.name];
+    if (!child && k + 1 == steps.size() && leftOutValue(here)) {
+      out.values.push_back({here, step.name, *leftOutValue(here)});
+      return;
+    }
     if (!child) {
       out.problem = "'" + here + "' is not in the hexapod" + (node.size() > 0 ? " (" + (prefix.empty() ? std::string("top level") : prefix) + " has: " + keysOf(node) + ")" : "");
       return;
@@ -323,6 +341,22 @@ YAML::Node withoutAliases(const YAML::Node& node) {
   }
   if (node.IsScalar()) return YAML::Node(node.Scalar());
   return YAML::Node(node.Type());
+}
+
+HexapodConfig readWithValues(const YAML::Node& tree, const std::vector<std::pair<std::string, double>>& values,
+                             const std::string& name, const std::string& source) {
+  YAML::Node copy = YAML::Clone(tree);
+  for (const auto& [path, value] : values) writeValue(copy, path, value);
+  YamlDocument document = YamlDocument::fromTree(copy, name);
+  YamlMap root = document.root();
+  HexapodConfig c = readHexapodConfig(document, root);
+  if (!document.problems().empty()) {
+    ConfigProblem p = document.problems().front();
+    p.key = keyPathOf(copy, p.key);
+    throw ConfigError({p});
+  }
+  c.source = source;
+  return c;
 }
 
 }  // namespace hexbench::sim

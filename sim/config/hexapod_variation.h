@@ -20,6 +20,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/config/hexapod_config.h"
@@ -46,6 +47,13 @@ Addressed addressValues(const YAML::Node& tree, const std::string& pattern);
 /// the leg's `legs` entry and section when it has none. An {value, assumption} wrapper keeps its
 /// reason.
 void writeValue(YAML::Node& tree, const std::string& path, double value);
+
+/// The hexapod `tree` describes with `values` (concrete path, value in the key's unit) written
+/// into a copy, read by the strict reader as `name`; its source is `source`. Throws ConfigError
+/// with the reader's problems, said in the key paths' terms (legs by number), or
+/// kinematics::InvalidGeometry.
+HexapodConfig readWithValues(const YAML::Node& tree, const std::vector<std::pair<std::string, double>>& values,
+                             const std::string& name, const std::string& source);
 
 /// A reader's name of a key in `tree` ("legs[2].hinge_base.X": the third entry of the legs list)
 /// in the key paths' terms ("legs[<its leg number>].hinge_base.X"); any other name as it is.

@@ -252,19 +252,9 @@ class MonteCarloJob : public SampledJob {
   // The hexapod of `values` (one per input): the nominal description with them written in, read
   // by the strict reader. Throws ConfigError with the reader's problems.
   HexapodConfig hexapodOf(const std::vector<double>& values, std::size_t sample) const {
-    YAML::Node tree = YAML::Clone(s_.tree);
-    for (std::size_t k = 0; k < values.size(); ++k) writeValue(tree, s_.inputs[k].path, values[k]);
-    YamlDocument document = YamlDocument::fromTree(tree, "sample " + std::to_string(sample));
-    YamlMap root = document.root();
-    HexapodConfig c = readHexapodConfig(document, root);
-    if (!document.problems().empty()) {
-      // Said in the key paths' terms (legs by number), from this sample's own tree.
-      ConfigProblem p = document.problems().front();
-      p.key = keyPathOf(tree, p.key);
-      throw ConfigError({p});
-    }
-    c.source = s_.nominal.source;
-    return c;
+    std::vector<std::pair<std::string, double>> written;
+    for (std::size_t k = 0; k < values.size(); ++k) written.emplace_back(s_.inputs[k].path, values[k]);
+    return readWithValues(s_.tree, written, "sample " + std::to_string(sample), s_.nominal.source);
   }
 
   Json sampleRow(std::size_t index, const Commands& commands) const {
