@@ -43,7 +43,7 @@ int Measurement::size() const {
   switch (kind) {
     case MeasurementKind::kPose: return 6;
     case MeasurementKind::kPoints: return 3 * int(targets.size());
-    case MeasurementKind::kPush: return 3;
+    case MeasurementKind::kPush: return along_force ? 1 : 3;
     case MeasurementKind::kFrequency: return 1;
   }
   return 0;
@@ -52,7 +52,7 @@ int Measurement::size() const {
 std::vector<std::string> Measurement::componentNames() const {
   switch (kind) {
     case MeasurementKind::kPose: return {"x", "y", "z", "rx", "ry", "rz"};
-    case MeasurementKind::kPush: return {"dx", "dy", "dz"};
+    case MeasurementKind::kPush: return along_force ? std::vector<std::string>{"along"} : std::vector<std::string>{"dx", "dy", "dz"};
     case MeasurementKind::kFrequency: return {"f"};
     case MeasurementKind::kPoints: {
       std::vector<std::string> names;
@@ -290,10 +290,19 @@ Prediction Predictor::predict(const Eigen::VectorXd& p, bool jacobian) const {
           const auto pushed = solveAt(m.force, m.point);
           c.setLoad(none, none);
           if (!pushed) continue;
-          out.values.segment<3>(at) = pointAt(pushed->first, m.point) - pointAt(rest->first, m.point);
+          const Eigen::Vector3d moved = pointAt(pushed->first, m.point) - pointAt(rest->first, m.point);
+          Eigen::MatrixXd d;
           if (jacobian)
-            out.jacobian.middleRows(at, 3) = pointSensitivity(pushed->first, m.point, pushed->second.pose) -
-                                             pointSensitivity(rest->first, m.point, rest->second.pose);
+            d = pointSensitivity(pushed->first, m.point, pushed->second.pose) -
+                pointSensitivity(rest->first, m.point, rest->second.pose);
+          if (m.along_force) {
+            const Eigen::Vector3d u = m.force.normalized();
+            out.values[at] = u.dot(moved);
+            if (jacobian) out.jacobian.row(at) = u.transpose() * d;
+          } else {
+            out.values.segment<3>(at) = moved;
+            if (jacobian) out.jacobian.middleRows(at, 3) = d;
+          }
           break;
         }
         case MeasurementKind::kFrequency: {

@@ -51,6 +51,11 @@ struct Measurement {
   std::string id;     // the row's name, for the tables
   std::string where;  // FILE:LINE of its row
   bool held_out = false;  // kept out of the fit, for validation
+  /// The command as given: a pose (displacement from home) or, when `by_lengths`, each leg's
+  /// length change from home as the drive counts it (m).
+  kinematics::Pose command = kinematics::Pose::Zero();
+  bool by_lengths = false;
+  kinematics::Vector6d command_lengths = kinematics::Vector6d::Zero();
   kinematics::Vector6d motor_angles = kinematics::Vector6d::Zero();  // the screw angles commanded (rad)
   kinematics::Pose guess = kinematics::Pose::Zero();  // where the solve starts (the commanded pose)
   double elevation = 1.5707963267948966;  // rad
@@ -59,9 +64,11 @@ struct Measurement {
   std::vector<Eigen::Vector3d> targets;  // kPoints: each target point in C (m)
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // kPush: N in B
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  // kPush: where, in C (m)
+  /// kPush: only the displacement along the force is read (1 component), as a stiffness is.
+  bool along_force = false;
   int mode = 0;                                     // kFrequency: 0-based, ascending frequency
-  /// What was read (kPose: x, y, z, rx, ry, rz as a rotation vector of R_meas relative to none;
-  /// kPoints: each target's x, y, z in B; kPush: the point's displacement in B; kFrequency: Hz).
+  /// What was read (kPose: the pivot's pose [x, y, z, α, β, γ] in B; kPoints: each target's x, y,
+  /// z in B; kPush: the point's displacement in B, or along the force; kFrequency: Hz).
   Eigen::VectorXd measured;
   Eigen::VectorXd sigma;  // per component, same units, > 0
   /// The names of its components ("x", "t2y", "f"), for the tables.

@@ -712,6 +712,12 @@ std::optional<std::vector<Eigen::Vector3d>> YamlMap::vector3List(const std::stri
   return result;
 }
 
+std::size_t YamlMap::listSize(const std::string& key) const {
+  if (!node_ || !node_.IsMap()) return 0;
+  const YAML::Node n = node_[key];
+  return n && n.IsSequence() ? n.size() : 0;
+}
+
 std::optional<Eigen::Matrix<double, 6, 6>> YamlMap::optionalMatrix6(const std::string& key) {
   const std::optional<YAML::Node> found = valueOf(key, false);
   if (!found) return std::nullopt;

@@ -181,6 +181,8 @@ class YamlMap {
   std::optional<Eigen::Matrix<double, 6, 6>> optionalMatrix6(const std::string& key);
   /// A required plain string.
   std::string text(const std::string& key);
+  /// The length of the list at `key`: 0 when it is absent or not a list.
+  std::size_t listSize(const std::string& key) const;
   /// True when `key` is present and holds a plain value (not a list or map).
   bool isScalar(const std::string& key) const;
   /// True when `key` is present and holds a list, inside a {value, ...} wrapper or not.

@@ -36,8 +36,6 @@ NamedPose readOptionalPose(KindInput& input) {
   return pose;
 }
 
-namespace {
-
 // The cells of one CSV line, with the column each starts at (1-based), trimmed of blanks.
 std::vector<std::pair<std::string, int>> csvCells(const std::string& line) {
   std::vector<std::pair<std::string, int>> cells;
@@ -61,7 +59,6 @@ YAML::Mark markAt(int line, int column) {
   return mark;
 }
 
-}  // namespace
 
 std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& path, std::size_t max_poses,
                                    const kinematics::HexapodGeometry* geometry) {

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kinematics/geometry.h"
@@ -25,6 +26,11 @@ struct NamedPose {
 /// A pose given as its displacement from home; every coordinate defaults to 0. With `named`,
 /// the map also holds a `name`. Finishes the map.
 NamedPose readPose(YamlMap& map, bool named);
+
+/// The cells of one CSV line, with the column each starts at (1-based), trimmed of blanks.
+std::vector<std::pair<std::string, int>> csvCells(const std::string& line);
+/// A position in a data file (1-based line and column) as a problem's mark.
+YAML::Mark markAt(int line, int column);
 
 /// Poses from a CSV file, as a telescope's pointing model exports them: a header line naming
 /// the columns, one pose per line after it, each a displacement from home. Columns: `name`

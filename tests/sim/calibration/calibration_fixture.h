@@ -33,7 +33,7 @@ struct Fixture {
     p.prior_sigma = sigma;
     return p;
   }
-  std::vector<Parameter> each(const std::vector<std::string>& patterns, double sigma) const {
+  std::vector<Parameter> eachOf(const std::vector<std::string>& patterns, double sigma) const {
     std::vector<Parameter> out;
     for (const std::string& pattern : patterns)
       for (const AddressedValue& v : addressValues(tree, pattern).values) out.push_back(each(v.path, sigma));

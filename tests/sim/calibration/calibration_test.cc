@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Geometry>
+
 #include "tests/sim/calibration/calibration_fixture.h"
 
 namespace hexbench::sim::calibration {
@@ -58,6 +60,73 @@ TEST(Calibration, TheJacobianOfEveryMeasurementAgreesWithDifferencesOfWholeSolve
       EXPECT_LT(error, 1e-3 * std::max(size, 1.0)) << parameters[k].name << " / " << measurements[i].id;
     }
   }
+}
+
+}  // namespace
+}  // namespace hexbench::sim::calibration
+
+namespace hexbench::sim::calibration {
+namespace {
+
+// A hexapod "as built": each parameter drawn from its prior; what its measurements read, with
+// noise of their σ.
+struct Truth {
+  Eigen::VectorXd p;
+  Predictor data;
+};
+Truth drawTruth(const Predictor& nominal, std::uint64_t seed) {
+  RandomStream rng(seed, 1);
+  Eigen::VectorXd p = nominal.priorMean();
+  for (Eigen::Index k = 0; k < p.size(); ++k) p[k] += nominal.priorSigma()[k] * rng.normal();
+  const Prediction at = nominal.predict(p, false);
+  if (!at.ok()) throw std::runtime_error(at.failures.front());
+  Eigen::VectorXd measured = at.values;
+  const Eigen::VectorXd sigma = nominal.sigma();
+  for (std::size_t i = 0; i < nominal.measurements().size(); ++i) {
+    const Measurement& m = nominal.measurements()[i];
+    const int a = nominal.offsets()[i];
+    Eigen::VectorXd noise(m.size());
+    for (int c = 0; c < m.size(); ++c) noise[c] = sigma[a + c] * rng.normal();
+    if (m.kind == MeasurementKind::kPose) {
+      // The rotation's noise is a small rotation vector about B's axes.
+      const kinematics::Transform X = kinematics::transformFromPose(measured.segment<6>(a));
+      kinematics::Transform noisy = X;
+      noisy.p_BoPo_B += noise.head<3>();
+      const Eigen::Vector3d w = noise.tail<3>();
+      noisy.R_BP = Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? Eigen::Vector3d(w / w.norm()) : Eigen::Vector3d::UnitX()).toRotationMatrix() * X.R_BP;
+      measured.segment<6>(a) = kinematics::poseFromTransform(noisy);
+    } else {
+      measured.segment(a, m.size()) += noise;
+    }
+  }
+  return {p, nominal.withMeasured(measured)};
+}
+
+TEST(Calibration, OneSyntheticTruth) {
+  const Fixture f;
+  std::vector<Parameter> parameters = f.eachOf({"geometry.joints.base_mm[*][*]", "geometry.joints.platform_mm[*][*]"}, 0.1);
+  for (const Parameter& p : f.eachOf({"legs[*].actuator.length_offset_mm"}, 0.05)) parameters.push_back(p);
+  parameters.push_back(f.factor("hinge.axial_stiffness_N_per_m", 0.1));
+  std::vector<Measurement> measurements;
+  int n = 0;
+  for (double elevation : {90.0, 45.0})
+    for (const kinematics::Pose& pose : Fixture::poses(20, 7))
+      measurements.push_back(f.at(MeasurementKind::kPose, pose, elevation, "pose " + std::to_string(++n)));
+  const Predictor nominal(f.builder(parameters), parameters, measurements);
+  const Truth truth = drawTruth(nominal, 1);
+  const FitResult r = fit(truth.data);
+  std::printf("converged %d (%s), %d iterations, cost %g -> %g, identified %d of %zu\n", r.converged, r.message.c_str(),
+              r.iterations, r.cost_before, r.cost_after, r.identifiability.identified, parameters.size());
+  int inside = 0;
+  for (std::size_t k = 0; k < parameters.size(); ++k) {
+    const double z = (r.estimate[Eigen::Index(k)] - truth.p[Eigen::Index(k)]) / r.sigma()[Eigen::Index(k)];
+    inside += std::abs(z) < 1.96;
+  }
+  std::printf("inside %d of %zu\n", inside, parameters.size());
+  for (const std::string& u : r.identifiability.unseen) std::printf("unseen: %s\n", u.c_str());
+  std::printf("singular values:");
+  for (Eigen::Index k = 0; k < r.identifiability.singular_values.size(); ++k) std::printf(" %.3g", r.identifiability.singular_values[k]);
+  std::printf("\n");
 }
 
 }  // namespace
