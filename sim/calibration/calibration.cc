@@ -321,6 +321,27 @@ Prediction Predictor::predict(const Eigen::VectorXd& p, bool jacobian) const {
   return out;
 }
 
+Eigen::VectorXd withNoise(const Predictor& predictor, const Eigen::VectorXd& values, const std::function<double()>& normal) {
+  Eigen::VectorXd out = values;
+  const Eigen::VectorXd sigma = predictor.sigma();
+  for (std::size_t i = 0; i < predictor.measurements().size(); ++i) {
+    const Measurement& m = predictor.measurements()[i];
+    const int a = predictor.offsets()[i];
+    Eigen::VectorXd noise(m.size());
+    for (int c = 0; c < m.size(); ++c) noise[c] = sigma[a + c] * normal();
+    if (m.kind != MeasurementKind::kPose) {
+      out.segment(a, m.size()) += noise;
+      continue;
+    }
+    kinematics::Transform X = kinematics::transformFromPose(values.segment<6>(a));
+    X.p_BoPo_B += noise.head<3>();
+    const Eigen::Vector3d w = noise.tail<3>();
+    if (w.norm() > 0.0) X.R_BP = Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix() * X.R_BP;
+    out.segment<6>(a) = kinematics::poseFromTransform(X);
+  }
+  return out;
+}
+
 // ---- identifiability ----
 
 std::string describeDirection(const Eigen::VectorXd& v, const std::vector<Parameter>& parameters) {

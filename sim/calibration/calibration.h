@@ -118,6 +118,11 @@ class Predictor {
   StaticOptions solver_;
 };
 
+/// `values` (stacked as `predictor` stacks its measurements) with noise of each measurement's σ
+/// drawn from `normal` (standard normal numbers): added to each component, a pose's rotation as a
+/// small rotation about B's axes.
+Eigen::VectorXd withNoise(const Predictor& predictor, const Eigen::VectorXd& values, const std::function<double()>& normal);
+
 /// What the data can and cannot tell, from the scaled Jacobian Js = W·J·D.
 struct Identifiability {
   Eigen::VectorXd singular_values;  // descending, one per parameter (0 beyond the data's count)

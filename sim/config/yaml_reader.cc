@@ -790,6 +790,25 @@ std::string YamlMap::choice(const std::string& key, const std::vector<std::strin
   return "";
 }
 
+std::vector<std::string> YamlMap::textList(const std::string& key) {
+  std::vector<std::string> texts;
+  const std::optional<YAML::Node> found = valueOf(key, true);
+  if (!found) return texts;
+  if (!found->IsSequence() || found->size() == 0) {
+    document_->addProblem(found->Mark(), pathOf(key), asWritten(*found), "expected a non-empty list of texts, found " + kindOf(*found));
+    return texts;
+  }
+  for (std::size_t i = 0; i < found->size(); ++i) {
+    const YAML::Node item = (*found)[i];
+    const std::string path = pathOf(key) + "[" + std::to_string(i) + "]";
+    if (!item.IsScalar()) document_->addProblem(item.Mark(), path, asWritten(item), "must be a text");
+    else if (std::find(texts.begin(), texts.end(), item.Scalar()) != texts.end())
+      document_->addProblem(item.Mark(), path, item.Scalar(), "is named twice");
+    else texts.push_back(item.Scalar());
+  }
+  return texts;
+}
+
 std::vector<std::string> YamlMap::choiceList(const std::string& key, const std::vector<std::string>& options) {
   std::vector<std::string> chosen;
   const std::optional<YAML::Node> found = valueOf(key, true);

@@ -199,6 +199,8 @@ class YamlMap {
   std::string choice(const std::string& key, const std::vector<std::string>& options);
   /// A required non-empty list of distinct strings, each one of `options`.
   std::vector<std::string> choiceList(const std::string& key, const std::vector<std::string>& options);
+  /// A required non-empty list of plain texts, each named once.
+  std::vector<std::string> textList(const std::string& key);
   /// A required sub-map; an unusable stand-in when it is missing or not a map.
   YamlMap map(const std::string& key);
   /// A required, non-empty list of maps, paths "key[i]".

@@ -12,6 +12,7 @@ add_library(hexbench_sim_kinds
   modes.cc
   monte_carlo.cc
   monte_carlo_plots.cc
+  calibration.cc
   calibration_input.cc
   key_distributions.cc
   monte_carlo_reader.cc
@@ -29,3 +30,6 @@ add_library(hexbench::sim_kinds ALIAS hexbench_sim_kinds)
 target_include_directories(hexbench_sim_kinds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexbench_sim_kinds PUBLIC hexbench::sim_calibration hexbench::sim_rig hexbench::sim_model hexbench::sim_config hexbench::sim_report
   nlohmann_json::nlohmann_json PRIVATE hexbench_warnings)
+# calibration.cc writes the build into the calibrated hexapod file it makes.
+add_dependencies(hexbench_sim_kinds hexbench_build_info)
+target_include_directories(hexbench_sim_kinds PRIVATE ${PROJECT_BINARY_DIR}/sim/app/generated)

@@ -19,6 +19,9 @@ ScenarioKind hingeSweepKind();         // hinge_sweep.cc
 ScenarioKind modesKind();              // modes.cc
 ScenarioKind compensationTableKind();  // compensation_table.cc
 ScenarioKind monteCarloKind();         // monte_carlo.cc
+ScenarioKind calibrationKind();        // calibration.cc
+ScenarioKind measurementSimulationKind();  // calibration.cc
+ScenarioKind measurementPlanKind();    // calibration.cc
 // The virtual test rig of the paper's section 6.
 ScenarioKind resolutionKind();     // positioning.cc
 ScenarioKind repeatabilityKind();  // positioning.cc

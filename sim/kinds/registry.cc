@@ -10,7 +10,7 @@ const std::vector<ScenarioKind>& scenarioKinds() {
   static const std::vector<ScenarioKind> kinds = {ikTableKind(),     stiffnessKind(),        workspaceKind(),
                                                   table3Kind(),      movesKind(),            lateralStiffnessKind(), helixKind(),
                                                   elevationSweepKind(), hingeSweepKind(),    resolutionKind(),
-                                                  repeatabilityKind(), notchDesignKind(),  modesKind(),
+                                                  repeatabilityKind(), notchDesignKind(), calibrationKind(), measurementSimulationKind(), measurementPlanKind(),  modesKind(),
                                                   compensationTableKind(), monteCarloKind()};
   return kinds;
 }

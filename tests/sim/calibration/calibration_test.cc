@@ -80,25 +80,7 @@ Truth drawTruth(const Predictor& nominal, std::uint64_t seed) {
   for (Eigen::Index k = 0; k < p.size(); ++k) p[k] += nominal.priorSigma()[k] * rng.normal();
   const Prediction at = nominal.predict(p, false);
   if (!at.ok()) throw std::runtime_error(at.failures.front());
-  Eigen::VectorXd measured = at.values;
-  const Eigen::VectorXd sigma = nominal.sigma();
-  for (std::size_t i = 0; i < nominal.measurements().size(); ++i) {
-    const Measurement& m = nominal.measurements()[i];
-    const int a = nominal.offsets()[i];
-    Eigen::VectorXd noise(m.size());
-    for (int c = 0; c < m.size(); ++c) noise[c] = sigma[a + c] * rng.normal();
-    if (m.kind == MeasurementKind::kPose) {
-      // The rotation's noise is a small rotation vector about B's axes.
-      const kinematics::Transform X = kinematics::transformFromPose(measured.segment<6>(a));
-      kinematics::Transform noisy = X;
-      noisy.p_BoPo_B += noise.head<3>();
-      const Eigen::Vector3d w = noise.tail<3>();
-      noisy.R_BP = Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? Eigen::Vector3d(w / w.norm()) : Eigen::Vector3d::UnitX()).toRotationMatrix() * X.R_BP;
-      measured.segment<6>(a) = kinematics::poseFromTransform(noisy);
-    } else {
-      measured.segment(a, m.size()) += noise;
-    }
-  }
+  const Eigen::VectorXd measured = withNoise(nominal, at.values, [&] { return rng.normal(); });
   return {p, nominal.withMeasured(measured)};
 }
 

@@ -1,5 +1,6 @@
 hexbench_add_test(sim_kinds_test
   SOURCES
+    calibration_kinds_test.cc
     compensation_table_test.cc
     failed_solves_test.cc
     key_coverage_test.cc
