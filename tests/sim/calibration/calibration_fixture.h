@@ -15,11 +15,18 @@
 
 namespace hexbench::sim::calibration::testing {
 
+#ifdef HEXBENCH_SOURCE_DIR
 inline const std::string kHexapodFile = std::string(HEXBENCH_SOURCE_DIR) + "/scenarios/hexapod.yaml";
+#else
+inline const std::string kHexapodFile = "scenarios/hexapod.yaml";
+#endif
 
 struct Fixture {
-  HexapodConfig nominal = loadHexapodConfig(kHexapodFile);
-  YAML::Node tree = toJointsForm(withoutAliases(YAML::LoadFile(kHexapodFile)), nominal);
+  explicit Fixture(const std::string& file = kHexapodFile)
+      : file_path(file), nominal(loadHexapodConfig(file)), tree(toJointsForm(withoutAliases(YAML::LoadFile(file)), nominal)) {}
+  std::string file_path;
+  HexapodConfig nominal;
+  YAML::Node tree;
 
   /// One parameter per path (in the key's unit) with a prior σ; or one factor on several paths.
   Parameter each(const std::string& path, double sigma) const {
@@ -53,13 +60,14 @@ struct Fixture {
   }
   HexapodBuilder builder(const std::vector<Parameter>& parameters) const {
     const YAML::Node t = tree;
-    return [t, parameters](const Eigen::VectorXd& p) {
+    const std::string source = file_path;
+    return [t, parameters, source](const Eigen::VectorXd& p) {
       std::vector<std::pair<std::string, double>> values;
       for (std::size_t k = 0; k < parameters.size(); ++k) {
         const std::vector<double> w = parameters[k].written(p[Eigen::Index(k)]);
         for (std::size_t j = 0; j < w.size(); ++j) values.emplace_back(parameters[k].paths[j], w[j]);
       }
-      return readWithValues(t, values, "calibration fixture", kHexapodFile);
+      return readWithValues(t, values, "calibration fixture", source);
     };
   }
   /// A measurement at `offset` from home, commanded by the nominal hexapod's inverse kinematics.
