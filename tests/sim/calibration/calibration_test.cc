@@ -84,31 +84,123 @@ Truth drawTruth(const Predictor& nominal, std::uint64_t seed) {
   return {p, nominal.withMeasured(measured)};
 }
 
-TEST(Calibration, OneSyntheticTruth) {
-  const Fixture f;
-  std::vector<Parameter> parameters = f.eachOf({"geometry.joints.base_mm[*][*]", "geometry.joints.platform_mm[*][*]"}, 0.1);
-  for (const Parameter& p : f.eachOf({"legs[*].actuator.length_offset_mm"}, 0.05)) parameters.push_back(p);
-  parameters.push_back(f.factor("hinge.axial_stiffness_N_per_m", 0.1));
+// Parameters of a tolerance study (home zeros, the joints' x, one factor on the hinges' axial
+// stiffness) and tracker readings at poses and elevations with two pushes.
+struct Study {
+  Fixture f;
+  std::vector<Parameter> parameters;
   std::vector<Measurement> measurements;
-  int n = 0;
-  for (double elevation : {90.0, 45.0})
-    for (const kinematics::Pose& pose : Fixture::poses(20, 7))
-      measurements.push_back(f.at(MeasurementKind::kPose, pose, elevation, "pose " + std::to_string(++n)));
-  const Predictor nominal(f.builder(parameters), parameters, measurements);
-  const Truth truth = drawTruth(nominal, 1);
-  const FitResult r = fit(truth.data);
-  std::printf("converged %d (%s), %d iterations, cost %g -> %g, identified %d of %zu\n", r.converged, r.message.c_str(),
-              r.iterations, r.cost_before, r.cost_after, r.identifiability.identified, parameters.size());
-  int inside = 0;
-  for (std::size_t k = 0; k < parameters.size(); ++k) {
-    const double z = (r.estimate[Eigen::Index(k)] - truth.p[Eigen::Index(k)]) / r.sigma()[Eigen::Index(k)];
-    inside += std::abs(z) < 1.96;
+  std::vector<int> fit_rows, held_rows;
+  Study() {
+    parameters = f.eachOf({"legs[*].actuator.length_offset_mm"}, 0.02);
+    for (const Parameter& p : f.eachOf({"geometry.joints.base_mm[*][x]", "geometry.joints.platform_mm[*][x]"}, 0.05))
+      parameters.push_back(p);
+    parameters.push_back(f.factor("hinge.axial_stiffness_N_per_m", 0.1));
+    int n = 0;
+    for (double elevation : {90.0, 45.0})
+      for (const kinematics::Pose& pose : Fixture::poses(8, std::uint64_t(elevation))) {
+        Measurement m = f.at(MeasurementKind::kPoints, pose, elevation, "fit " + std::to_string(++n));
+        m.sigma.setConstant(2e-6);  // a tracker's 2 µm
+        measurements.push_back(m);
+      }
+    for (const Eigen::Vector3d& force : {Eigen::Vector3d(1000, 0, 0), Eigen::Vector3d(0, 1000, 0)}) {
+      Measurement m = f.at(MeasurementKind::kPush, kinematics::Pose::Zero(), 90.0, "push");
+      m.force = force;
+      measurements.push_back(m);
+    }
+    const int fitted = int(measurements.size());
+    for (const kinematics::Pose& pose : Fixture::poses(4, 60)) {
+      Measurement m = f.at(MeasurementKind::kPoints, pose, 60.0, "held out");
+      m.sigma.setConstant(2e-6);
+      measurements.push_back(m);
+    }
+    for (int i = 0; i < int(measurements.size()); ++i) (i < fitted ? fit_rows : held_rows).push_back(i);
   }
-  std::printf("inside %d of %zu\n", inside, parameters.size());
-  for (const std::string& u : r.identifiability.unseen) std::printf("unseen: %s\n", u.c_str());
-  std::printf("singular values:");
-  for (Eigen::Index k = 0; k < r.identifiability.singular_values.size(); ++k) std::printf(" %.3g", r.identifiability.singular_values[k]);
-  std::printf("\n");
+};
+
+// RMS of the residuals in σ.
+double rmsInSigma(const Predictor& p, const Prediction& at) {
+  return std::sqrt(p.residual(at).cwiseQuotient(p.sigma()).squaredNorm() / double(p.offsets().back()));
+}
+
+TEST(Calibration, FiftySyntheticTruthsLieInTheirIntervalsAndTheHeldOutErrorsFallToTheNoise) {
+  const Study s;
+  const Predictor nominal(s.f.builder(s.parameters), s.parameters, s.measurements);
+  int inside = 0, intervals = 0, identified_inside = 0, identified = 0, truths = 0;
+  double held_before = 0.0, held_after = 0.0, worst_unseen_move = 0.0;
+  std::size_t fewest_unseen = 1000;
+  for (std::uint64_t seed = 1; seed <= 50; ++seed, ++truths) {
+    const Truth truth = drawTruth(nominal, seed);
+    const Predictor fitted = truth.data.subset(s.fit_rows), held = truth.data.subset(s.held_rows);
+    const FitResult r = fit(fitted);
+    ASSERT_TRUE(r.converged) << r.message;
+    const Eigen::VectorXd sigma = r.sigma();
+    for (Eigen::Index k = 0; k < sigma.size(); ++k) {
+      const bool in = std::abs(r.estimate[k] - truth.p[k]) < 1.96 * sigma[k];
+      inside += in;
+      ++intervals;
+      // Identified: the data told it to better than half its prior σ.
+      if (sigma[k] < 0.5 * s.parameters[std::size_t(k)].prior_sigma) identified_inside += in, ++identified;
+    }
+    held_before += rmsInSigma(held, held.predict(held.priorMean(), false));
+    held_after += rmsInSigma(held, held.predict(r.estimate, false));
+    // The directions the data cannot see are named and left at the prior, not fitted.
+    const Identifiability& id = r.identifiability;
+    fewest_unseen = std::min(fewest_unseen, id.unseen.size());
+    const Eigen::VectorXd scaled = (r.estimate - nominal.priorMean()).cwiseQuotient(nominal.priorSigma());
+    const Eigen::MatrixXd unseen = id.directions.rightCols(Eigen::Index(id.unseen.size()));
+    if (unseen.cols() > 0) worst_unseen_move = std::max(worst_unseen_move, (unseen.transpose() * scaled).cwiseAbs().maxCoeff());
+  }
+  std::printf("%d truths: %d of %d intervals hold the truth (%.1f %%), %d of %d of the identified ones (%.1f %%); held-out "
+              "rms %.2f σ before, %.2f σ after; at least %zu directions held at the prior, moved by at most %.2g prior σ\n",
+              truths, inside, intervals, 100.0 * inside / intervals, identified_inside, identified,
+              100.0 * identified_inside / std::max(identified, 1), held_before / truths, held_after / truths, fewest_unseen,
+              worst_unseen_move);
+  // 95 % intervals over 950 draws: the count's binomial σ is 0.7 %, so 91–99 % is about ±5 σ.
+  EXPECT_GT(double(inside) / intervals, 0.91);
+  EXPECT_LT(double(inside) / intervals, 0.99);
+  ASSERT_GT(identified, 100);
+  EXPECT_GT(double(identified_inside) / identified, 0.91);
+  EXPECT_LT(double(identified_inside) / identified, 0.99);
+  // The held-out readings: far off before, at the noise after (the 36 numbers of a truth scatter
+  // by about 12 % in rms).
+  EXPECT_GT(held_before / truths, 3.0);
+  EXPECT_LT(held_after / truths, 1.2);
+  // The joints' sideways moves are invisible here; they are reported, and not moved (to rounding).
+  EXPECT_GE(fewest_unseen, 6u);
+  EXPECT_LT(worst_unseen_move, 1e-9);
+}
+
+TEST(Calibration, APlansExpectedSigmaIsTheScatterOfCalibrationsFromItsSimulatedData) {
+  const Study s;
+  std::vector<Parameter> parameters(s.parameters.begin(), s.parameters.begin() + 6);  // the home zeros
+  parameters.push_back(s.parameters.back());                                           // the hinges
+  std::vector<Measurement> candidates(s.measurements.begin(), s.measurements.begin() + Eigen::Index(s.fit_rows.size()));
+  const Predictor all(s.f.builder(parameters), parameters, candidates);
+  const Plan plan = planMeasurements(all, 4);
+  const Predictor planned = all.subset(plan.chosen);
+  Eigen::VectorXd squared = Eigen::VectorXd::Zero(Eigen::Index(parameters.size()));
+  Eigen::VectorXd reported = Eigen::VectorXd::Zero(Eigen::Index(parameters.size()));
+  const int truths = 50;
+  for (int seed = 1; seed <= truths; ++seed) {
+    const Truth truth = drawTruth(planned, std::uint64_t(100 + seed));
+    const FitResult r = fit(truth.data);
+    ASSERT_TRUE(r.converged) << r.message;
+    squared += (r.estimate - truth.p).cwiseAbs2();
+    reported += r.sigma();
+  }
+  const Eigen::VectorXd achieved = (squared / truths).cwiseSqrt();
+  for (std::size_t k = 0; k < parameters.size(); ++k) {
+    const Eigen::Index i = Eigen::Index(k);
+    std::printf("%-40s prior σ %.3g, expected %.3g, achieved %.3g (ratio %.2f), reported %.3g\n", parameters[k].name.c_str(),
+                parameters[k].prior_sigma, plan.expected_sigma[i], achieved[i], achieved[i] / plan.expected_sigma[i],
+                reported[i] / truths);
+    // The rms of 50 errors scatters by 1/√100 = 10 %: 0.7–1.3 is three of those.
+    EXPECT_GT(achieved[i] / plan.expected_sigma[i], 0.7) << parameters[k].name;
+    EXPECT_LT(achieved[i] / plan.expected_sigma[i], 1.3) << parameters[k].name;
+  }
+  // A plan of 4 of the 18 candidates already tells the home zeros to a few % of their prior.
+  for (int k = 0; k < 6; ++k) EXPECT_LT(plan.expected_sigma[k] / parameters[std::size_t(k)].prior_sigma, 0.2);
 }
 
 }  // namespace
