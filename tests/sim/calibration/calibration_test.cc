@@ -171,6 +171,36 @@ TEST(Calibration, FiftySyntheticTruthsLieInTheirIntervalsAndTheHeldOutErrorsFall
   EXPECT_LT(worst_unseen_move, 1e-9);
 }
 
+TEST(Calibration, ARobustLossKeepsAnOutlierFromPullingTheFit) {
+  const Study s;
+  std::vector<Parameter> parameters(s.parameters.begin(), s.parameters.begin() + 6);  // the home zeros
+  parameters.push_back(s.parameters.back());
+  std::vector<Measurement> rows(s.measurements.begin(), s.measurements.begin() + Eigen::Index(s.fit_rows.size()));
+  const Predictor nominal(s.f.builder(parameters), parameters, rows);
+  const Truth truth = drawTruth(nominal, 7);
+  // One tracker reading 100 µm off (50 σ): a target knocked on its mount.
+  Eigen::VectorXd measured = Eigen::VectorXd::Zero(nominal.offsets().back());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    measured.segment(nominal.offsets()[i], rows[i].size()) = truth.data.measurements()[i].measured;
+  measured[nominal.offsets()[3] + 2] += 100e-6;
+  const Predictor data = nominal.withMeasured(measured);
+  FitOptions plain, huber, cauchy;
+  huber.loss = RobustLoss::kHuber;
+  cauchy.loss = RobustLoss::kCauchy;
+  const auto error = [&](const FitResult& r) {
+    EXPECT_TRUE(r.converged) << r.message;
+    return (r.estimate - truth.p).cwiseQuotient(r.sigma()).cwiseAbs().maxCoeff();
+  };
+  const double without = error(fit(data, plain)), with_huber = error(fit(data, huber)), with_cauchy = error(fit(data, cauchy));
+  std::printf("worst error in σ: %.2f with least squares, %.2f with Huber's loss, %.2f with Cauchy's\n", without, with_huber,
+              with_cauchy);
+  // Measured 9.5 σ, 2.6 σ (Huber's still gives the outlier a linear pull) and
+  // 1.6 σ; each is asserted to halve the plain fit's error.
+  EXPECT_GT(without, 5.0);
+  EXPECT_LT(with_huber, 0.5 * without);
+  EXPECT_LT(with_cauchy, 0.5 * without);
+}
+
 TEST(Calibration, APlansExpectedSigmaIsTheScatterOfCalibrationsFromItsSimulatedData) {
   const Study s;
   std::vector<Parameter> parameters(s.parameters.begin(), s.parameters.begin() + 6);  // the home zeros

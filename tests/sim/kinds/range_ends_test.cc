@@ -56,6 +56,14 @@ const Probe kProbes[] = {
     {"notch_design", "notch_design.yaml", "{radii: 2}", false},
     {"resolution", "resolution.yaml", "{segments: 2, sample_time_s: 0.1, settle_time_s: 0.1}", true},
     {"repeatability", "repeatability.yaml", "{cycles: 2, sample_time_s: 0.1, settle_time_s: 0.1}", false},
+    {"calibration", "examples/calibration/paper_lateral_hinges.yaml",
+     "{measurements: " HEXBENCH_SOURCE_DIR "/scenarios/examples/calibration/paper_lateral_stiffness.csv, threshold: 1, "
+     "max_iterations: 50, robust_loss: {type: huber, scale_sigma: 3}}", false},
+    {"measurement_simulation", "examples/calibration/as_built.yaml",
+     "{commands: {random: {count: 2, translation_mm: 1, rotation_deg: 0.01}, elevations_deg: [90]}}", false},
+    {"measurement_plan", "examples/calibration/plan.yaml",
+     "{commands: {random: {count: 2, translation_mm: 1, rotation_deg: 0.01}, elevations_deg: [90]}, count: 2, identify: "
+     "[{key: hinge.axial_stiffness_N_per_m, group: one, distribution: normal, sigma_percent: 10}]}", false},
     {"compensation_table", "compensation_table.yaml", "{elevation: {from_deg: 0, to_deg: 90, step_deg: 45}, max_order: 2, order: 1}",
      false},
     {"monte_carlo", "monte_carlo.yaml", "{samples: 2}", false},
