@@ -185,6 +185,21 @@ std::vector<TemplateFile> templateFiles(const std::string& name, bool joints, co
     }
     files.push_back({std::string(scenario) + ".yaml", copy});
   }
+  // The calibration kinds, from the examples: a built hexapod simulated, its measurements (for
+  // the default hexapod: a start, to be replaced by the lab's), their calibration and a plan.
+  const std::filesystem::path examples = std::filesystem::path(scenarios_dir) / "examples" / "calibration";
+  for (const auto& [source, target] : std::vector<std::pair<std::string, std::string>>{
+           {"as_built.yaml", "measurement_simulation.yaml"},
+           {"calibration.yaml", "calibration.yaml"},
+           {"plan.yaml", "measurement_plan.yaml"},
+           {"measurements.csv", "measurements.csv"}}) {
+    const std::optional<std::string> text = readFile((examples / source).string());
+    if (!text) throw std::runtime_error("cannot read the example " + (examples / source).string());
+    std::string copy = *text;
+    for (std::size_t at = copy.find("../../hexapod.yaml"); at != std::string::npos; at = copy.find("../../hexapod.yaml"))
+      copy.replace(at, 18, "hexapod.yaml");
+    files.push_back({target, copy});
+  }
   // The moves kind from a pointing model's export: a CSV of poses beside a scenario that reads it.
   files.push_back({"pointing_model.csv",
                    "# Poses from home as a pointing model exports them: a header naming the columns (x, y, z with a\n"

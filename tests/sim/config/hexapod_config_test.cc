@@ -171,7 +171,7 @@ TEST(HexapodConfig, ALegMayHaveItsOwnActuatorDriveAndHinges) {
   EXPECT_THAT(problems("legs:\n  - {leg: 2, drive: {}}\n"), ElementsAre(HasSubstr("legs[0].drive = {}: is empty")));
   // A misspelt key is told every key of its section, the optional ones too.
   EXPECT_THAT(problems("legs:\n  - {leg: 2, actuator: {hand: left}}\n"),
-              ElementsAre(HasSubstr("legs[0].actuator.hand: unknown key (known here: axial_stiffness_N_per_m, screw_hand, "
+              ElementsAre(HasSubstr("legs[0].actuator.hand: unknown key (known here: axial_stiffness_N_per_m, length_offset_mm, screw_hand, "
                                     "screw_lead_mm, stroke_max_mm, stroke_min_mm)")));
   EXPECT_THAT(problems("legs:\n  - {leg: 2, drive: {encoder_count_per_rev: 5}}\n"),
               ElementsAre(HasSubstr("known here: dead_band_counts, encoder_counts_per_rev")));
