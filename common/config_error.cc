@@ -21,7 +21,7 @@ std::string ConfigProblem::format() const {
   // The file, key, value and the names a message quotes come from the user: a problem is one
   // line, whatever they hold.
   std::string text = terminalEscaped(file);
-  if (line > 0) text += ":" + std::to_string(line) + ":" + std::to_string(column);
+  if (line > 0) text += ":" + std::to_string(line) + (column > 0 ? ":" + std::to_string(column) : std::string());
   text += ": ";
   if (!key.empty()) {
     text += terminalEscaped(key);

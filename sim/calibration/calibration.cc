@@ -14,6 +14,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <utility>
 
@@ -203,6 +204,7 @@ Prediction Predictor::predict(const Eigen::VectorXd& p, bool jacobian) const {
   Prediction out;
   const Eigen::Index n = Eigen::Index(parameters_.size());
   out.values = Eigen::VectorXd::Zero(offsets_.back());
+  out.failed.assign(measurements_.size(), false);
   if (jacobian) out.jacobian = Eigen::MatrixXd::Zero(offsets_.back(), n);
   HexapodConfig config;
   std::vector<std::pair<HexapodConfig, HexapodConfig>> varied_configs, wide_configs;
@@ -227,6 +229,8 @@ Prediction Predictor::predict(const Eigen::VectorXd& p, bool jacobian) const {
     if (jacobian && frequencies) vary(0.1, wide_configs, wide_steps);
   } catch (const std::exception& e) {
     out.failures.push_back(std::string("the hexapod at these parameter values is not valid: ") + e.what());
+    out.failed.assign(measurements_.size(), true);
+    out.values.setConstant(std::numeric_limits<double>::quiet_NaN());
     return out;
   }
   // The conditions (elevation, payload) in order of first use.
@@ -249,6 +253,19 @@ Prediction Predictor::predict(const Eigen::VectorXd& p, bool jacobian) const {
     const Measurement& m = measurements_[i];
     const Eigen::Index at = offsets_[i];
     const std::string row = m.id + (m.where.empty() ? "" : " (" + m.where + ")");
+    const std::size_t failures_before = out.failures.size();
+    // A measurement whose prediction failed is NaN, never a number (the loop's `continue`s).
+    struct MarkFailed {
+      Prediction& out;
+      std::size_t i, before;
+      Eigen::Index at;
+      int size;
+      ~MarkFailed() {
+        if (out.failures.size() == before) return;
+        out.failed[i] = true;
+        out.values.segment(at, size).setConstant(std::numeric_limits<double>::quiet_NaN());
+      }
+    } mark{out, i, failures_before, at, m.size()};
     ConditionModels& c = modelsFor(m);
     const kinematics::Vector6d angles = m.motor_angles + thermalScrewAngles(*c.model, m.temperature_offset);
     // Solves at a load, with the sensitivity when asked; nothing when the solve failed (said).
@@ -459,6 +476,8 @@ class MeasurementCost : public ceres::CostFunction {
     const Eigen::VectorXd* r = nullptr;
     const Eigen::MatrixXd* J = nullptr;
     if (!e_.at(z[0], jacobians != nullptr && jacobians[0] != nullptr, &r, &J)) return false;
+    if (!r->segment(offset_, size_).allFinite()) return false;
+    if (jacobians != nullptr && jacobians[0] != nullptr && !J->middleRows(offset_, size_).allFinite()) return false;
     for (int k = 0; k < size_; ++k) residuals[k] = (*r)[offset_ + k];
     if (jacobians != nullptr && jacobians[0] != nullptr)
       for (int k = 0; k < size_; ++k)
@@ -498,6 +517,13 @@ double dataCost(const Predictor& predictor, const Prediction& p) {
 }  // namespace
 
 FitResult fit(const Predictor& predictor, const FitOptions& options) {
+  // Ceres logs through glog, to the terminal unless glog is set up: only its fatal errors there.
+  static std::once_flag quiet;
+  std::call_once(quiet, [] {
+    FLAGS_minloglevel = 3;
+    FLAGS_logtostderr = false;
+    if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("hexbench");
+  });
   FitResult result;
   const Eigen::VectorXd mean = predictor.priorMean(), D = predictor.priorSigma();
   const Eigen::Index n = mean.size();
@@ -531,9 +557,11 @@ FitResult fit(const Predictor& predictor, const FitOptions& options) {
   const std::vector<int>& offsets = predictor.offsets();
   for (std::size_t i = 0; i < predictor.measurements().size(); ++i) {
     ceres::LossFunction* loss = nullptr;
-    // The scale is in σ: the weighted residual's squared norm is what the loss sees.
-    if (options.loss == RobustLoss::kHuber) loss = new ceres::HuberLoss(options.loss_scale);
-    if (options.loss == RobustLoss::kCauchy) loss = new ceres::CauchyLoss(options.loss_scale);
+    // The scale is in σ per component: the loss sees a block's squared norm, whose expectation
+    // for a good measurement is its size, so the scale grows with its root.
+    const double scale = options.loss_scale * std::sqrt(double(offsets[i + 1] - offsets[i]));
+    if (options.loss == RobustLoss::kHuber) loss = new ceres::HuberLoss(scale);
+    if (options.loss == RobustLoss::kCauchy) loss = new ceres::CauchyLoss(scale);
     problem.AddResidualBlock(new MeasurementCost(evaluator, offsets[i], offsets[i + 1] - offsets[i], r), loss, z.data());
   }
   problem.AddResidualBlock(new PriorCost(r), nullptr, z.data());
@@ -610,6 +638,7 @@ Plan planMeasurements(const Predictor& candidates, int count) {
         best = i;
       }
     }
+    if (best < 0) throw std::runtime_error("no candidate adds information (the Fisher matrix is not finite)");
     const Eigen::MatrixXd rows = Js.middleRows(offsets[std::size_t(best)], offsets[std::size_t(best) + 1] - offsets[std::size_t(best)]);
     F += rows.transpose() * rows;
     taken[std::size_t(best)] = true;

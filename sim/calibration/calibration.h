@@ -85,6 +85,7 @@ struct Prediction {
   Eigen::VectorXd values;    // stacked, in measurement order; the residual is measured − values
   Eigen::MatrixXd jacobian;  // d values / dp (when asked)
   std::vector<std::string> failures;  // "row r (FILE:LINE): why"; empty when every solve converged
+  std::vector<bool> failed;           // per measurement: its values are NaN, its failure said
   bool ok() const { return failures.empty(); }
 };
 

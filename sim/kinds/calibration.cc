@@ -50,38 +50,68 @@ std::pair<std::string, double> componentUnit(const Measurement& m, int component
   return {"", 1.0};
 }
 
-// The stacked residual of one measurement's component: a pose's by poseError, the others' by
-// difference (Predictor::residual for one prediction).
+// The stacked residuals "measured − model", NaN for the measurements whose prediction failed.
 Eigen::VectorXd residualsOf(const Predictor& predictor, const calibration::Prediction& p) {
-  if (!p.ok()) return Eigen::VectorXd::Constant(predictor.offsets().back(), kNaN);
+  if (p.failed.empty()) return Eigen::VectorXd::Constant(predictor.offsets().back(), kNaN);
   return predictor.residual(p);
 }
 
-// Mode names resolved to their numbers at the nominal hexapod, in each row's condition.
-void resolveModes(std::vector<Measurement>& rows, const std::vector<std::string>& names, const HexapodConfig& config,
-                  const StaticOptions& solver) {
+// Each frequency row's mode checked at the nominal hexapod in its condition: a name resolved to
+// its number (refused when no mode or several have it), a number refused beyond the model's modes,
+// and a mode within 1 % of its neighbour refused (which of the two a measured frequency is cannot
+// be told, and the derivative of one of a near-double pair is not that of a single mode). Bad
+// input is a ConfigError; a nominal equilibrium that does not converge is said in the returned text.
+std::string checkModes(std::vector<Measurement>& rows, const std::vector<std::string>& names, const HexapodConfig& config,
+                       const StaticOptions& solver) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (names[i].empty()) continue;
     Measurement& m = rows[i];
+    if (m.kind != MeasurementKind::kFrequency) continue;
+    const std::string name = i < names.size() ? names[i] : "";
+    const std::size_t colon = m.where.rfind(':');
+    const auto refuse = [&](const std::string& value, const std::string& why) {
+      throw ConfigError({{colon == std::string::npos ? m.where : m.where.substr(0, colon),
+                          colon == std::string::npos ? 0 : std::atoi(m.where.substr(colon + 1).c_str()), 0, "mode", value,
+                          why}});
+    };
     ModelOptions options;
     options.elevation = m.elevation;
     options.payload = m.payload;
     const CompliantModel model(config, options);
     ModelWorkspace w(model, solver);
     const StaticSolution s = w.solve(m.motor_angles, m.guess);
-    if (!s.converged()) throw std::runtime_error(m.where + ": the nominal equilibrium for mode '" + names[i] + "' did not converge");
-    const ModalAnalysis modal = modalAnalysis(w.linearize(), model.geometry().characteristicLength());
-    std::string known;
-    for (std::size_t k = 0; k < modal.modes.size() && k < 12; ++k) known += (k ? "; " : "") + modal.modes[k].name;
-    bool found = false;
-    for (std::size_t k = 0; k < modal.modes.size() && !found; ++k)
-      if (modal.modes[k].name == names[i]) m.mode = int(k), found = true;
-    if (!found) {
-      const std::size_t colon = m.where.rfind(':');
-      throw ConfigError({{m.where.substr(0, colon), std::atoi(m.where.substr(colon + 1).c_str()), 0, "mode", names[i],
-                          "the nominal hexapod has no mode of this name in this condition (its lowest: " + known + ")"}});
+    if (!s.converged()) return (m.where.empty() ? m.id : m.where) + ": the nominal equilibrium did not converge: " + s.message;
+    ModalAnalysis modal;
+    try {
+      modal = modalAnalysis(w.linearize(), model.geometry().characteristicLength());
+    } catch (const std::runtime_error& e) {
+      return (m.where.empty() ? m.id : m.where) + ": no modes at the nominal equilibrium: " + e.what();
+    }
+    const int count = int(modal.modes.size());
+    if (!name.empty()) {
+      std::vector<int> found;
+      std::string known;
+      for (int k = 0; k < count; ++k) {
+        if (modal.modes[std::size_t(k)].name == name) found.push_back(k);
+        if (k < 12) known += (k ? "; " : "") + std::to_string(k + 1) + " " + modal.modes[std::size_t(k)].name;
+      }
+      if (found.empty()) refuse(name, "the nominal hexapod has no mode of this name in this condition (its lowest: " + known + ")");
+      if (found.size() > 1)
+        refuse(name, "names " + std::to_string(found.size()) + " modes of the nominal hexapod here (" + known +
+                         "): give the mode's number");
+      m.mode = found.front();
+    }
+    const std::string shown = name.empty() ? std::to_string(m.mode + 1) : name;
+    if (m.mode >= count) refuse(shown, "the model has " + std::to_string(count) + " modes");
+    for (int k : {m.mode - 1, m.mode + 1}) {
+      if (k < 0 || k >= count) continue;
+      const double f = modal.modes[std::size_t(m.mode)].frequency, g = modal.modes[std::size_t(k)].frequency;
+      if (std::abs(f - g) < 0.01 * f)
+        refuse(shown, "mode " + std::to_string(m.mode + 1) + " (" + formatNumber(f, 4) + " Hz) is within 1 % of mode " +
+                          std::to_string(k + 1) + " (" + formatNumber(g, 4) +
+                          " Hz) at the nominal hexapod: a measured frequency cannot be told to be the one or the other");
     }
   }
+  return "";
 }
 
 std::string nowUtc() {
@@ -109,7 +139,11 @@ class CalibrationJob : public ScenarioJob {
     ResultSet result;
     const std::vector<Parameter>& parameters = p_.identified.parameters;
     std::vector<Measurement> rows = p_.file.rows;
-    resolveModes(rows, p_.file.mode_names, context_.hexapod, context_.solver);
+    if (const std::string failed = checkModes(rows, p_.file.mode_names, context_.hexapod, context_.solver); !failed.empty()) {
+      result.solves = result.failed_solves = 1;
+      result.summary = failed;
+      return result;
+    }
     std::vector<int> fit_rows, held_rows;
     for (std::size_t i = 0; i < rows.size(); ++i) {
       rows[i].held_out = p_.held_out[i];
@@ -142,18 +176,37 @@ class CalibrationJob : public ScenarioJob {
     const calibration::Prediction after = r.converged ? all.predict(r.estimate, false) : calibration::Prediction{};
     const Eigen::VectorXd res_before = residualsOf(all, before);
     const Eigen::VectorXd res_after = r.converged && after.ok() ? residualsOf(all, after) : Eigen::VectorXd::Constant(all.offsets().back(), kNaN);
-    const std::string status = r.converged ? "ok" : "the fit did not converge: " + r.message;
+    std::string status = r.converged ? "ok" : "the fit did not converge: " + r.message;
     if (!r.converged) result.failed_solves = 1;
+    // Measurements whose prediction failed (at the prior mean, or at the estimate): no numbers,
+    // counted as failed solves, each said in its rows.
+    std::vector<std::string> row_status(rows.size());
+    for (const calibration::Prediction* p : {&before, &after}) {
+      if (p->failed.empty()) continue;
+      for (std::size_t i = 0; i < rows.size(); ++i)
+        if (p->failed[i]) {
+          ++result.failed_solves;
+          row_status[i] = std::string(p == &before ? "the nominal model" : "the calibrated model") + " did not solve it";
+        }
+    }
+    for (const std::string& f : before.failures) result.summary += (result.summary.empty() ? "" : "; ") + f;
     result.tables.push_back(parameterTable(r, status));
     result.tables.push_back(singularValueTable(r.identifiability));
     result.tables.push_back(correlationTable(r, status));
-    result.tables.push_back(residualTable(all, res_before, res_after, status));
+    result.tables.push_back(residualTable(all, res_before, res_after, status, row_status));
     result.tables.push_back(validationTable(all, res_before, res_after, status));
     result.plots.push_back(residualPlot(all, res_before, res_after));
     result.plots.push_back(singularValuePlot(r.identifiability));
     if (r.converged) result.plots.push_back(correlationPlot(r));
     if (r.converged && after.ok()) result.files.push_back({"calibrated_hexapod.yaml", calibratedFile(r)});
     const calibration::Identifiability& id = r.identifiability;
+    const double fit_after = rmsOver(all, res_after, false);
+    const std::string misfit =
+        r.converged && fit_after > 3.0
+            ? "; the fit leaves " + formatNumber(fit_after, 3) +
+                  " σ (RMS), far above the noise: a measurement, its σ or the model is wrong (the residuals table)"
+            : "";
+    const std::string failures = result.summary;
     result.summary = !r.converged ? "the fit did not converge: " + r.message
                                   : std::to_string(parameters.size()) + " parameters, " + std::to_string(id.identified) +
                                         " directions identified, " + std::to_string(id.unseen.size()) +
@@ -161,7 +214,12 @@ class CalibrationJob : public ScenarioJob {
                                         formatNumber(rmsOver(all, res_before, false), 3) + " → " +
                                         formatNumber(rmsOver(all, res_after, false), 3) + " σ" +
                                         (held_rows.empty() ? "" : ", held out " + formatNumber(rmsOver(all, res_before, true), 3) +
-                                                                     " → " + formatNumber(rmsOver(all, res_after, true), 3) + " σ");
+                                                                     " → " + formatNumber(rmsOver(all, res_after, true), 3) + " σ") +
+                                        misfit;
+    if (!failures.empty()) result.summary += "; " + failures;
+    if (!misfit.empty())
+      for (std::string& st : result.tables[4].status)
+        if (st == "ok") st = "the fit leaves residuals far above their σ";
     return result;
   }
 
@@ -193,6 +251,7 @@ class CalibrationJob : public ScenarioJob {
       if (all.measurements()[i].held_out != held_out) continue;
       for (int c = 0; c < all.measurements()[i].size(); ++c) {
         const double z = residual[all.offsets()[i] + c] / sigma[all.offsets()[i] + c];
+        if (!std::isfinite(z)) continue;  // a failed prediction, counted as such
         sum += z * z;
         ++n;
       }
@@ -258,7 +317,7 @@ class CalibrationJob : public ScenarioJob {
   }
 
   ResultTable residualTable(const Predictor& all, const Eigen::VectorXd& before, const Eigen::VectorXd& after,
-                            const std::string& status) const {
+                            const std::string& status, const std::vector<std::string>& row_status) const {
     ResultTable t;
     t.name = "residuals";
     t.title = "Residuals (measured − model) before and after the fit";
@@ -275,7 +334,7 @@ class CalibrationJob : public ScenarioJob {
                   Cell::of(std::string(m.held_out ? "held out" : "fit")), Cell::of(names[std::size_t(c)]), Cell::of(unit),
                   Cell::of(sigma[at] / factor), Cell::of(before[at] / factor), Cell::of(after[at] / factor),
                   Cell::of(before[at] / sigma[at]), Cell::of(after[at] / sigma[at])},
-                 status);
+                 row_status[i].empty() ? status : row_status[i]);
       }
     }
     t.worst_by = "after_in_sigma";
@@ -413,6 +472,8 @@ calibration::FitOptions readFitOptions(KindInput& in) {
     const std::string type = loss.choice("type", {"none", "huber", "cauchy"});
     o.loss = type == "huber" ? calibration::RobustLoss::kHuber : type == "cauchy" ? calibration::RobustLoss::kCauchy : calibration::RobustLoss::kNone;
     o.loss_scale = loss.optionalQuantity("scale_sigma", Range::physical(0.1, 100, "between 0.1 and 100 sigma")).value_or(3.0);
+    if (type == "none" && loss.has("scale_sigma"))
+      in.problem(loss, "scale_sigma", formatNumber(o.loss_scale), "is the scale of a robust loss, and type is none");
     loss.finish();
   }
   return o;
@@ -497,6 +558,8 @@ std::vector<Measurement> readDesign(KindInput& in, const std::vector<Eigen::Vect
   const double spush = chosen("push") ? parameters.quantity("sigma_push_um", sigma_range) : 0.0;
   const double sr = chosen("pose") ? parameters.quantity("sigma_rotation_arcsec", sigma_range) : 0.0;
   const double sf = chosen("frequency") ? parameters.quantity("sigma_frequency_Hz", Range::physical(1e-9, 100, "above 0 Hz")) : 0.0;
+  if (!chosen("points") && !targets.empty())
+    in.problem(parameters, "targets_mm", std::to_string(targets.size()) + " targets", "are read by points only, and measure has none");
   if (chosen("points") && targets.size() < 3)
     in.problem(parameters, "targets_mm", std::to_string(targets.size()), "points need 3 or more targets on the platform (targets_mm)");
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pushes;
@@ -510,8 +573,17 @@ std::vector<Measurement> readDesign(KindInput& in, const std::vector<Eigen::Vect
     }
   std::vector<int> modes;
   if (chosen("frequency"))
-    for (double k : parameters.optionalQuantities("modes", Range::closed(1, 100)).value_or(std::vector<double>{1})) modes.push_back(int(k) - 1);
+    for (double k : parameters.optionalQuantities("modes", Range::closed(1, 100)).value_or(std::vector<double>{1})) {
+      if (k != std::floor(k)) in.problem(parameters, "modes", formatNumber(k), "a mode is a whole number from 1 (the lowest)");
+      modes.push_back(int(k) - 1);
+    }
   if (!in.clean()) return rows;
+  // Where a designed measurement comes from, for what is said about it: the scenario's measure
+  // key (a mode: its modes key).
+  const std::string file = in.document.fileOf(parameters.path());
+  const std::string where_measure = file + ":" + std::to_string(parameters.markOf("measure").line + 1);
+  const std::string where_modes =
+      parameters.has("modes") ? file + ":" + std::to_string(parameters.markOf("modes").line + 1) : where_measure;
   const CompliantModel model(config);
   for (double elevation : elevations) {
     const std::string at = " at " + formatNumber(elevation / units::kDeg) + " deg";
@@ -524,6 +596,7 @@ std::vector<Measurement> readDesign(KindInput& in, const std::vector<Eigen::Vect
       m.motor_angles = model.motorAngles(m.guess, true);
       m.elevation = elevation;
       m.payload = payload;
+      m.where = kind == MeasurementKind::kFrequency ? where_modes : where_measure;
       return m;
     };
     for (const NamedPose& pose : poses) {
@@ -579,7 +652,13 @@ class SimulationJob : public ScenarioJob {
     std::vector<std::pair<std::string, double>> drawn;
     for (const Input& input : truth_.inputs) drawn.emplace_back(input.path, input.draw(rng));
     const HexapodConfig built = readWithValues(truth_.tree, drawn, "the hexapod as built", context_.hexapod.source);
-    const Predictor predictor([built](const Eigen::VectorXd&) { return built; }, {}, rows_, context_.solver);
+    std::vector<Measurement> rows = rows_;
+    if (const std::string failed = checkModes(rows, {}, context_.hexapod, context_.solver); !failed.empty()) {
+      result.solves = result.failed_solves = 1;
+      result.summary = failed;
+      return result;
+    }
+    const Predictor predictor([built](const Eigen::VectorXd&) { return built; }, {}, rows, context_.solver);
     const calibration::Prediction p = predictor.predict(Eigen::VectorXd(), false);
     result.solves = 1;
     ResultTable truth;
@@ -644,10 +723,23 @@ class PlanJob : public ScenarioJob {
 
   ResultSet run() const override {
     ResultSet result;
-    const Predictor candidates(builderOf(identified_.tree, identified_.parameters, context_.hexapod.source),
-                               identified_.parameters, rows_, context_.solver);
+    std::vector<Measurement> rows = rows_;
     result.solves = 1;
-    const calibration::Plan plan = calibration::planMeasurements(candidates, count_);
+    if (const std::string failed = checkModes(rows, {}, context_.hexapod, context_.solver); !failed.empty()) {
+      result.failed_solves = 1;
+      result.summary = failed;
+      return result;
+    }
+    const Predictor candidates(builderOf(identified_.tree, identified_.parameters, context_.hexapod.source),
+                               identified_.parameters, rows, context_.solver);
+    calibration::Plan plan;
+    try {
+      plan = calibration::planMeasurements(candidates, count_);
+    } catch (const std::runtime_error& e) {  // a candidate the model does not solve
+      result.failed_solves = 1;
+      result.summary = std::string("no plan: ") + e.what();
+      return result;
+    }
     ResultTable chosen;
     chosen.name = "plan";
     chosen.title = "The measurements to take, in order of what they add (D-optimal, greedy)";
@@ -675,7 +767,7 @@ class PlanJob : public ScenarioJob {
                   "measurement with its σ): near 1 of the prior, the plan does not tell the parameter.";
     result.tables.push_back(chosen);
     result.tables.push_back(sigma);
-    result.files.push_back({"plan.csv", "# the planned measurements: fill in the measured values (hexbench measurement_plan, " +
+    result.files.push_back({"planned_measurements.csv", "# the planned measurements: fill in the measured values (hexbench measurement_plan, " +
                                             context_.source + ")\n" +
                                             measurementCsv(picked, Eigen::VectorXd::Constant(candidates.offsets().back(), kNaN),
                                                            CompliantModel(context_.hexapod).geometry().homePose())});

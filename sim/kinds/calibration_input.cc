@@ -108,7 +108,7 @@ std::optional<CsvColumn> parseColumn(const std::string& name, std::size_t target
              base == "t" + std::to_string(k) + "_" + axis) {
     if (k == 0 || k > targets) {
       problem = "target " + std::to_string(k) + " does not exist: the scenario's targets_mm gives " +
-                std::to_string(targets) + (targets == 1 ? " target" : " targets") + " (t1 to t" + std::to_string(targets) + ")";
+                (targets == 0 ? std::string("none") : std::to_string(targets) + (targets == 1 ? " target" : " targets") + " (t1 to t" + std::to_string(targets) + ")");
       return std::nullopt;
     }
     wanted = Dimension::kLength;
@@ -238,7 +238,7 @@ std::optional<MeasurementFile> readMeasurementFile(KindInput& in, YamlMap& map, 
       char* end = nullptr;
       const double v = std::strtod(cell.c_str(), &end);
       if (end != cell.c_str() + cell.size() || !std::isfinite(v) || v < lower || v > upper) {
-        say(number, at, c.name, cell, "must be a number " + what);
+        say(number, at, c.name, cell, what.empty() ? std::string("must be a finite number") : "must be a number " + what);
         return std::nan("");
       }
       return v * c.to_si;
@@ -273,7 +273,11 @@ std::optional<MeasurementFile> readMeasurementFile(KindInput& in, YamlMap& map, 
       if (!row.has(f)) continue;
       by_pose = true;
       m.command[k] = number_of(f, -1e300, 1e300, k < 3 ? "within 10 m of home" : "within 180 deg of home");
-      if (std::abs(m.command[k]) > (k < 3 ? 10.0 : units::kPi)) m.command[k] = std::nan("");
+      if (std::abs(m.command[k]) > (k < 3 ? 10.0 : units::kPi)) {
+        say(number, row.by_field[f].second, f, row.by_field[f].first,
+            std::string("must be ") + (k < 3 ? "within 10 m of home" : "within 180 deg of home"));
+        m.command[k] = std::nan("");
+      }
     }
     int legs = 0;
     for (int k = 1; k <= 6; ++k) legs += row.has("command_leg" + std::to_string(k));
@@ -298,7 +302,9 @@ std::optional<MeasurementFile> readMeasurementFile(KindInput& in, YamlMap& map, 
               "is beyond leg " + std::to_string(k + 1) + "'s stroke [" + formatNumber(a.stroke_min / units::kMm) + ", " +
                   formatNumber(a.stroke_max / units::kMm) + "] mm");
         lengths[k] = geometry.homeLength(k) + m.command_lengths[k];
-        m.motor_angles[k] = -(m.command_lengths[k] - config.legLengthOffset(k)) / kinematics::signedPitch(config.legActuator(k));
+        // What the drive counts: the screw's turn for this length change (a leg's offset is the
+        // built leg's, which the fit identifies, not the command's).
+        m.motor_angles[k] = -m.command_lengths[k] / kinematics::signedPitch(config.legActuator(k));
       }
       if (in.document.problems().size() == row_problems) {
         const kinematics::ForwardKinematicsResult fk = kinematics::solveForwardKinematics(geometry, lengths, home);
@@ -308,7 +314,9 @@ std::optional<MeasurementFile> readMeasurementFile(KindInput& in, YamlMap& map, 
         }
         m.guess = fk.pose();
       }
-    } else if (m.command.allFinite()) {
+    } else if (!m.command.allFinite()) {
+      continue;  // said
+    } else {
       m.guess = home + m.command;
       const kinematics::LimitReport limits = kinematics::checkLimits(geometry, m.guess);
       if (!limits.withinLimits()) {
@@ -337,8 +345,10 @@ std::optional<MeasurementFile> readMeasurementFile(KindInput& in, YamlMap& map, 
     const auto sigma = [&](const std::string& field) {
       if (!need(field, "a " + type + " row needs its " + field + " (> 0)")) return std::nan("");
       const double s = number_of(field, 0.0, 1e300, "above 0");
-      if (s == 0.0) {
-        say(number, row.by_field[field].second, field, row.by_field[field].first, "must be above 0: every measurement has its own uncertainty");
+      if (s < 1e-15) {  // in SI: below a femtometre, a femtoradian, 1e-15 N/m or Hz, no instrument reads
+        say(number, row.by_field[field].second, field, row.by_field[field].first,
+            s == 0.0 ? "must be above 0: every measurement has its own uncertainty"
+                     : "is below 1e-15 of its SI unit: no instrument reads so finely");
         return std::nan("");
       }
       return s;
@@ -392,7 +402,7 @@ std::optional<MeasurementFile> readMeasurementFile(KindInput& in, YamlMap& map, 
         if (type == "stiffness") {
           m.along_force = true;
           double k = std::nan("");
-          if (need("stiffness", "a stiffness row needs the measured stiffness_N_per_um")) k = number_of("stiffness", 0.0, 1e300, "above 0");
+          if (need("stiffness", "a stiffness row needs the measured stiffness_N_per_um")) k = number_of("stiffness", 1e-300, 1e300, "above 0");
           const double sk = sigma("sigma_stiffness");
           // The push's displacement along the force, F/k, and its σ: F·σ_k/k².
           m.measured = Eigen::VectorXd::Constant(1, m.force.norm() / k);
@@ -421,7 +431,7 @@ std::optional<MeasurementFile> readMeasurementFile(KindInput& in, YamlMap& map, 
           }
         }
         double f = std::nan("");
-        if (need("frequency", "a frequency row needs the measured frequency_Hz")) f = number_of("frequency", 0.0, 1e6, "above 0 Hz");
+        if (need("frequency", "a frequency row needs the measured frequency_Hz")) f = number_of("frequency", 1e-300, 1e6, "above 0 Hz, at most 1 MHz");
         m.measured = Eigen::VectorXd::Constant(1, f);
         m.sigma = Eigen::VectorXd::Constant(1, sigma("sigma_frequency"));
         break;
@@ -432,6 +442,12 @@ std::optional<MeasurementFile> readMeasurementFile(KindInput& in, YamlMap& map, 
       if (!cell.first.empty() && !row.used.count(field)) {
         const CsvColumn& c = *std::find_if(columns.begin(), columns.end(), [&](const CsvColumn& k) { return k.field == field; });
         say(number, cell.second, c.name, cell.first, "a " + type + " row does not use " + c.name + ": leave it empty");
+      }
+    for (const Measurement& other : file.rows)
+      if (other.id == m.id) {
+        say(number, row.by_field.count("id") ? row.by_field["id"].second : 1, "id", m.id,
+            "is the id of " + other.where + " too: give each measurement its own");
+        break;
       }
     if (in.document.problems().size() != row_problems) continue;
     file.rows.push_back(m);
@@ -560,7 +576,9 @@ std::string measurementCsv(const std::vector<calibration::Measurement>& rows, co
     std::vector<std::string> cells(header.size());
     const Eigen::VectorXd v = values.segment(offset, m.size());
     offset += m.size();
-    cells[at["id"]] = csvText(m.id);
+    std::string id = m.id;  // the reader splits at every comma and reads no quotes
+    std::replace(id.begin(), id.end(), ',', ';');
+    cells[at["id"]] = id;
     cells[at["elevation_deg"]] = num(m.elevation / units::kDeg);
     cells[at["payload"]] = m.payload ? "yes" : "no";
     cells[at["temperature_offset_K"]] = num(m.temperature_offset);

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -129,6 +130,11 @@ TEST(CalibrationKinds, BadInputIsRefusedWithFileLineAndValue) {
   EXPECT_THAT(with(header + "a,stiffness,1000,131.6,-1\n"), AllOf(HasSubstr("m.csv:2:"), HasSubstr("-1")));
   EXPECT_THAT(with("id,type,command_x_mm,force_x_N,stiffness_N_per_um,sigma_stiffness_N_per_um\na,stiffness,50,1000,131.6,1\n"),
               AllOf(HasSubstr("m.csv:2:"), HasSubstr("outside the hexapod's limits")));
+  EXPECT_THAT(with(header + "a,stiffness,1000,0,1\n"), AllOf(HasSubstr("m.csv:2:"), HasSubstr("stiffness_N_per_um = 0")));
+  EXPECT_THAT(with("id,type,command_x_mm,force_x_N,stiffness_N_per_um,sigma_stiffness_N_per_um\na,stiffness,20000,1000,131.6,1\n"),
+              AllOf(HasSubstr("m.csv:2:"), HasSubstr("within 10 m of home")));
+  EXPECT_THAT(with(header + "a,stiffness,1000,131.6,1\na,stiffness,1000,131.6,1\n"),
+              AllOf(HasSubstr("m.csv:3:"), HasSubstr("is the id of")));
   // A key path that is not a number.
   folder.write("ok.csv", header + "a,stiffness,1000,131.6,1\n");
   const std::string left = folder.write("left.yaml", "include: " + kHexapod + "\nactuator:\n  screw_hand: left\n");
@@ -143,6 +149,30 @@ TEST(CalibrationKinds, BadInputIsRefusedWithFileLineAndValue) {
                       (folder.path / "c.yaml").string()),
               AllOf(HasSubstr("c.yaml:"), HasSubstr("1 measured numbers in the fit identify at most 1 combinations of the 6"),
                     HasSubstr("singular values")));
+}
+
+TEST(CalibrationKinds, APlanWritesItsMeasurementsAsAFileToFillIn) {
+  const ResultSet r = loadScenario((kExamples / "plan.yaml").string()).job->run();
+  ASSERT_EQ(r.failed_solves, 0) << r.summary;
+  EXPECT_EQ(r.table("plan").rows.size(), 12u);
+  const TextFile* planned = fileOf(r, "planned_measurements.csv");
+  ASSERT_NE(planned, nullptr);
+  // 12 measurements and the header; no file name twice (a table is <name>.csv too).
+  EXPECT_EQ(std::count(planned->text.begin(), planned->text.end(), '\n'), 14);
+  for (const ResultTable& t : r.tables) EXPECT_NE(t.name + ".csv", planned->name);
+  // The home zeros are told to a few % of their prior by 12 of the 96 candidates.
+  const ResultTable& sigma = r.table("expected_sigma");
+  EXPECT_LT(cell(sigma, "legs[1].actuator.length_offset_mm", "expected_over_prior"), 0.1);
+}
+
+TEST(CalibrationKinds, ModesThatCannotBeToldApartAreRefused) {
+  // The symmetric hexapod's first two modes are a pair at 35.47 Hz.
+  const std::string scenario = "schema_version: 1\nkind: measurement_simulation\nhexapod: " + kHexapod +
+                               "\nparameters:\n  vary: [{key: hinge.axial_stiffness_N_per_m, distribution: normal, "
+                               "sigma_percent: 10}]\n  commands: {elevations_deg: [90]}\n  measure: [frequency]\n  modes: [1]\n"
+                               "  sigma_frequency_Hz: 0.05\n";
+  EXPECT_THAT(refusal(scenario, (kExamples / "modes.yaml").string()),
+              AllOf(HasSubstr("modes.yaml:8"), HasSubstr("mode 1 (35.47 Hz) is within 1 % of mode 2")));
 }
 
 TEST(CalibrationKinds, AFitThatDoesNotConvergeWritesNoCalibratedFile) {
