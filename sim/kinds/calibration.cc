@@ -275,9 +275,27 @@ class CalibrationJob : public ScenarioJob {
                 Cell::of(e + 1.96 * sigma), Cell::of((e - p.prior_mean) / p.prior_sigma), Cell::of(sigma / p.prior_sigma)},
                status);
     }
-    t.notes = "Estimates with their σ from Ceres' covariance in the identified directions and the prior's in the "
-              "directions held at it (singular_values); ci95 is estimate ± 1.96 σ. sigma_over_prior near 1 means the "
-              "measurements told little about the parameter. A factor multiplies every value its key path addresses.";
+    // What improved and what stays unknown, in words: the parameters the data told to better
+    // than half their prior σ, and those they did not.
+    std::string told, unknown;
+    int told_count = 0, unknown_count = 0;
+    for (std::size_t k = 0; k < p_.identified.parameters.size() && r.converged; ++k) {
+      const Parameter& p = p_.identified.parameters[k];
+      const double ratio = s[Eigen::Index(k)] / p.prior_sigma;
+      std::string& list = ratio < 0.5 ? told : unknown;
+      int& count = ratio < 0.5 ? told_count : unknown_count;
+      if (++count <= 8)
+        list += (list.empty() ? "" : ", ") + p.name + (ratio < 0.5 ? " (to " + formatNumber(100.0 * ratio, 2) + " % of its prior)" : "");
+      else if (count == 9)
+        list += " and more";
+    }
+    t.notes = (r.converged ? "Told by the measurements (σ below half the prior): " +
+                                 (told.empty() ? std::string("none") : told) + ". Still unknown (σ at half the prior or more): " +
+                                 (unknown.empty() ? std::string("none") : unknown) + ". "
+                           : std::string()) +
+              "Estimates with their σ from Ceres' covariance in the identified directions and the prior's in the "
+              "directions held at it (singular_values); ci95 is estimate ± 1.96 σ. A factor multiplies every value its "
+              "key path addresses.";
     return t;
   }
 
