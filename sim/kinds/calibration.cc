@@ -506,6 +506,10 @@ std::unique_ptr<ScenarioJob> readCalibration(KindInput& in) {
   if (!identified || !file) return nullptr;
   p.identified = std::move(*identified);
   p.file = std::move(*file);
+  if (!targets.empty() && std::none_of(p.file.rows.begin(), p.file.rows.end(),
+                                       [](const Measurement& m) { return m.kind == MeasurementKind::kPoints; }))
+    in.problem(in.parameters, "targets_mm", std::to_string(targets.size()) + " targets",
+               "are read by points rows only, and " + p.file.path + " has none");
   p.held_out.assign(p.file.rows.size(), false);
   if (in.parameters.has("hold_out")) {
     YamlMap hold = in.parameters.map("hold_out");
