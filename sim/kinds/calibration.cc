@@ -556,17 +556,21 @@ std::vector<Measurement> readDesign(KindInput& in, const std::vector<Eigen::Vect
     const int count = random.integer("count", Range::closed(1, 10000));
     const double translation = random.quantity("translation_mm", kMoveRange_mm);
     const double rotation = random.quantity("rotation_deg", kTiltRange_deg);
-    random.finish();
     RandomStream rng(in.context.seed, 1000);
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < count && in.clean(); ++i) {  // the first pose beyond the limits is said
       NamedPose p;
       p.name = "pose " + std::to_string(i + 1);
       for (int k = 0; k < 6; ++k) p.offset[k] = rng.uniform(-1.0, 1.0) * (k < 3 ? translation : rotation);
+      if (std::isfinite(translation) && std::isfinite(rotation)) requireReachable(in, random, geometry, geometry.homePose() + p.offset);
       poses.push_back(p);
     }
+    random.finish();
   }
   if (commands.has("poses"))
-    for (YamlMap& m : commands.mapList("poses")) poses.push_back(readPose(m, true));
+    for (YamlMap& m : commands.mapList("poses")) {
+      poses.push_back(readPose(m, true));
+      if (in.clean()) requireReachable(in, m, geometry, geometry.homePose() + poses.back().offset);
+    }
   if (poses.empty()) poses.push_back({"home", kinematics::Pose::Zero()});
   const std::vector<double> elevations =
       commands.optionalQuantities("elevations_deg", Range::closed(0, 180)).value_or(std::vector<double>{units::kPi / 2});
@@ -622,11 +626,6 @@ std::vector<Measurement> readDesign(KindInput& in, const std::vector<Eigen::Vect
       return m;
     };
     for (const NamedPose& pose : poses) {
-      const kinematics::LimitReport limits = kinematics::checkLimits(geometry, geometry.homePose() + pose.offset);
-      if (!limits.withinLimits()) {
-        in.problem(commands, "poses", pose.name, "the pose is outside the hexapod's limits: " + limits.violations[0].describe());
-        return {};
-      }
       if (chosen("pose")) {
         Measurement m = base(MeasurementKind::kPose, pose, pose.name + " pose");
         m.measured = Eigen::VectorXd::Zero(6);
