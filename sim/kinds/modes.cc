@@ -135,25 +135,17 @@ class ModesJob : public ScenarioJob {
     for (const auto& h : s.hinges) on_stop = on_stop || h.stop_engaged;
     const std::string row_status = on_stop ? "a hinge is on its mechanical stop at this equilibrium" : "ok";
     const double length = model.geometry().characteristicLength();
-    // Hinges whose damping differs (a leg's own damping_ratio) need each hinge's stiffness.
-    const std::vector<HingeRatio> hinges = hingeRatios();
-    const bool alike = hingesAlike(hinges);
-    ModalAnalysis modal;
-    Linearization linearization;
+    HexapodModes modes;
     try {
-      linearization = workspace.linearize(1e-7, !alike);
-      modal = modalAnalysis(linearization, length);
+      modes = modesWithHingeDamping(workspace, p_.damping);
     } catch (const UnstableEquilibrium& e) {
       // A finding about the structure (it buckles under its load), not a failed solve: every row
       // says it, with no numbers.
       return noModes(result, std::string("no modes: ") + e.what(), std::string("no modes: ") + e.what());
     }
-    ModalDamping damping;
-    damping.kind = p_.damping;
-    damping.ratio = hinges.front().ratio;
-    damping.reference_frequency = hinges.front().reference_frequency;
-    if (!alike) damping.per_mode = hingeWeightedRatios(modal, linearization, hinges, p_.damping);
-
+    const ModalAnalysis& modal = modes.modal;
+    const ModalDamping& damping = modes.damping;
+    const bool alike = modes.hinges_alike;
     Drawn drawn;
     result.tables.push_back(modesTable(modal, length, row_status, drawn));
     ResultTable checks = checksTable(modal, drawn);
@@ -207,23 +199,6 @@ class ModesJob : public ScenarioJob {
 
   // The damping of the twelve hinges (base hinges of legs 1..6, then platform hinges), each
   // leg's own where it has one.
-  std::vector<HingeRatio> hingeRatios() const {
-    std::vector<HingeRatio> hinges;
-    for (const bool platform : {false, true})
-      for (int leg = 0; leg < kinematics::kNumLegs; ++leg) {
-        const hinge::HingeDamping& d =
-            (platform ? config_.platformHinge(leg) : config_.baseHinge(leg)).parameters().damping;
-        hinges.push_back({d.dampingRatio(), d.referenceFrequency()});
-      }
-    return hinges;
-  }
-  bool hingesAlike(const std::vector<HingeRatio>& hinges) const {
-    for (const HingeRatio& h : hinges)
-      if (h.ratio != hinges.front().ratio ||
-          (p_.damping == ModalDamping::Kind::kStiffnessProportional && h.reference_frequency != hinges.front().reference_frequency))
-        return false;
-    return true;
-  }
   std::string dampingText(const ModalDamping& damping, bool alike) const {
     if (!alike)
       return std::string("the hinges' damping differs (a leg's own damping_ratio): each mode's ratio is each hinge's ") +

@@ -287,4 +287,36 @@ Matrix6c transmissibility(const ModalAnalysis& modal, const ModalDamping& dampin
   return H;
 }
 
+std::vector<HingeRatio> hingeRatios(const HexapodConfig& config) {
+  std::vector<HingeRatio> hinges;
+  for (const bool platform : {false, true})
+    for (int leg = 0; leg < kinematics::kNumLegs; ++leg) {
+      const hinge::HingeDamping& d = (platform ? config.platformHinge(leg) : config.baseHinge(leg)).parameters().damping;
+      hinges.push_back({d.dampingRatio(), d.referenceFrequency()});
+    }
+  return hinges;
+}
+
+bool hingeRatiosAlike(const std::vector<HingeRatio>& hinges, ModalDamping::Kind kind) {
+  for (const HingeRatio& h : hinges)
+    if (h.ratio != hinges.front().ratio ||
+        (kind == ModalDamping::Kind::kStiffnessProportional && h.reference_frequency != hinges.front().reference_frequency))
+      return false;
+  return true;
+}
+
+HexapodModes modesWithHingeDamping(ModelWorkspace& workspace, ModalDamping::Kind kind) {
+  const CompliantModel& model = workspace.model();
+  const std::vector<HingeRatio> hinges = hingeRatios(model.config());
+  HexapodModes out;
+  out.hinges_alike = hingeRatiosAlike(hinges, kind);
+  out.linearization = workspace.linearize(1e-7, !out.hinges_alike);
+  out.modal = modalAnalysis(out.linearization, model.geometry().characteristicLength());
+  out.damping.kind = kind;
+  out.damping.ratio = hinges.front().ratio;
+  out.damping.reference_frequency = hinges.front().reference_frequency;
+  if (!out.hinges_alike) out.damping.per_mode = hingeWeightedRatios(out.modal, out.linearization, hinges, kind);
+  return out;
+}
+
 }  // namespace hexbench::sim

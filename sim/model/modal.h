@@ -119,6 +119,24 @@ struct HingeRatio {
 std::vector<double> hingeWeightedRatios(const ModalAnalysis& modal, const Linearization& linearization,
                                         const std::vector<HingeRatio>& hinges, ModalDamping::Kind kind);
 
+/// Each hinge's damping as the hexapod file gives it: base hinges of legs 1..6, then platform
+/// hinges 1..6 (hingeWeightedRatios' order).
+std::vector<HingeRatio> hingeRatios(const HexapodConfig& config);
+/// Whether the hinges damp alike under `kind`: one ratio, and for stiffness-proportional damping
+/// one reference frequency.
+bool hingeRatiosAlike(const std::vector<HingeRatio>& hinges, ModalDamping::Kind kind);
+/// The modes at a workspace's equilibrium with the hexapod's own hinge damping.
+struct HexapodModes {
+  Linearization linearization;  // with each hinge's stiffness when the hinges damp differently
+  ModalAnalysis modal;
+  ModalDamping damping;
+  bool hinges_alike = true;
+};
+/// Linearizes the workspace at the equilibrium of its last solve (call it after a converged one),
+/// each hinge's stiffness too when the hinges' damping differs, and takes the modes and the
+/// damping of `kind` from the hinges. Throws UnstableEquilibrium.
+HexapodModes modesWithHingeDamping(ModelWorkspace& workspace, ModalDamping::Kind kind);
+
 using Matrix6c = Eigen::Matrix<std::complex<double>, 6, 6>;
 
 /// Compliance at `frequency` (Hz): the pivot's motion [x, y, z, rx, ry, rz] (m, rad) per unit
