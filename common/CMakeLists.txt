@@ -12,5 +12,5 @@ add_library(hexbench_common
   terminal.cc
   text.cc)
 add_library(hexbench::common ALIAS hexbench_common)
-target_include_directories(hexbench_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexbench_common PUBLIC Threads::Threads PRIVATE hexbench_warnings)
+target_include_directories(hexbench_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${HEXBENCH_INCLUDE_DIR}>)
+target_link_libraries(hexbench_common PUBLIC Threads::Threads PRIVATE $<BUILD_INTERFACE:hexbench_warnings>)

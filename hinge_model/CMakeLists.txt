@@ -13,5 +13,5 @@ add_library(hexbench_hinge_model
   pivot.cc
   warping_torsion.cc)
 add_library(hexbench::hinge_model ALIAS hexbench_hinge_model)
-target_include_directories(hexbench_hinge_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexbench_hinge_model PUBLIC hexbench::common Eigen3::Eigen PRIVATE hexbench_warnings)
+target_include_directories(hexbench_hinge_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${HEXBENCH_INCLUDE_DIR}>)
+target_link_libraries(hexbench_hinge_model PUBLIC hexbench::common Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:hexbench_warnings>)

@@ -5,9 +5,9 @@ add_library(hexbench_sim_hexapod
   hexapod_config.cc
   requirements.cc)
 add_library(hexbench::sim_hexapod ALIAS hexbench_sim_hexapod)
-target_include_directories(hexbench_sim_hexapod PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(hexbench_sim_hexapod PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${HEXBENCH_INCLUDE_DIR}>)
 target_link_libraries(hexbench_sim_hexapod PUBLIC hexbench::kinematics hexbench::hinge_model hexbench::common
-  PRIVATE hexbench_warnings)
+  PRIVATE $<BUILD_INTERFACE:hexbench_warnings>)
 
 add_library(hexbench_sim_config
   fea_hinges.cc
@@ -16,5 +16,5 @@ add_library(hexbench_sim_config
   requirements_reader.cc
   yaml_reader.cc)
 add_library(hexbench::sim_config ALIAS hexbench_sim_config)
-target_include_directories(hexbench_sim_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexbench_sim_config PUBLIC hexbench::sim_hexapod yaml-cpp PRIVATE hexbench_warnings)
+target_include_directories(hexbench_sim_config PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${HEXBENCH_INCLUDE_DIR}>)
+target_link_libraries(hexbench_sim_config PUBLIC hexbench::sim_hexapod yaml-cpp PRIVATE $<BUILD_INTERFACE:hexbench_warnings>)

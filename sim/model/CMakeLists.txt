@@ -10,8 +10,9 @@ add_library(hexbench_sim_model
   platform_load.cc
   static_solver.cc)
 add_library(hexbench::sim_model ALIAS hexbench_sim_model)
-target_include_directories(hexbench_sim_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexbench_sim_model PUBLIC hexbench::sim_hexapod PRIVATE SimTKsimbody hexbench_warnings)
+add_library(hexbench::model ALIAS hexbench_sim_model)  # its name in the installed package
+target_include_directories(hexbench_sim_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${HEXBENCH_INCLUDE_DIR}>)
+target_link_libraries(hexbench_sim_model PUBLIC hexbench::sim_hexapod PRIVATE SimTKsimbody $<BUILD_INTERFACE:hexbench_warnings>)
 
 # The comparison-only integrators (energy minimizer, damped settling, free vibration, the dense
 # Jacobian): for tests and benchmarks, never in the program.
