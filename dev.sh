@@ -10,10 +10,12 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake make g++ libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev
-          libbenchmark-dev libcli11-dev nlohmann-json3-dev gnuplot-nox libceres-dev)
+          libbenchmark-dev libcli11-dev nlohmann-json3-dev gnuplot-nox libceres-dev
+          pybind11-dev python3-dev python3-numpy)
 # The tests also start a one-node Slurm cluster (tests/slurm/cluster.sh) and open the run index in
-# a headless browser (tests/sim/app/index_browser_test.cc).
-TEST_PACKAGES=(slurm-wlm munge chromium gmsh calculix-ccx)
+# a headless browser (tests/sim/app/index_browser_test.cc); the Python module's tests use pytest and
+# its example matplotlib.
+TEST_PACKAGES=(slurm-wlm munge chromium gmsh calculix-ccx python3-pytest python3-matplotlib)
 
 install_missing() {  # install_missing [extra packages...]
   local missing=()
@@ -49,7 +51,9 @@ case "$command" in
   test)
     install_missing "${TEST_PACKAGES[@]}"
     if [ "${1:-}" = "--sanitize" ]; then
-      build build-sanitize -DHEXBENCH_SANITIZE=ON -DHEXBENCH_BUILD_BENCHMARKS=OFF
+      # The Python module is left out: a sanitized extension needs the sanitizer runtime preloaded
+      # into Debian's interpreter (docs/python.md says how to run its tests so).
+      build build-sanitize -DHEXBENCH_SANITIZE=ON -DHEXBENCH_BUILD_BENCHMARKS=OFF -DHEXBENCH_PYTHON=OFF
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
     else
@@ -62,6 +66,7 @@ case "$command" in
     build build
     status=0
     for b in build/tests/bench/*_benchmark; do "$b" || status=1; done
+    PYTHONPATH=build/python /usr/bin/python3 tests/bench/python_benchmark.py --build build || status=1
     exit $status
     ;;
   *)

@@ -1,6 +1,7 @@
 # hexbench::sim — the layers that use Simbody and yaml-cpp, one target each, used strictly
 # downward (each names only what is below it):
 #
+#   python   the Python module hexbench._core (pybind11)       → app, model, config
 #   app      the batch runner and the `hexbench` program      → kinds, report
 #   kinds    scenario base, registry, one unit per kind        → calibration, rig, model, config, report
 #   rig      drive trains, virtual test rig, statistics        → model
@@ -16,3 +17,6 @@ add_subdirectory(calibration)
 add_subdirectory(report)
 add_subdirectory(kinds)
 add_subdirectory(app)
+if(HEXBENCH_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -4,7 +4,6 @@
 // settling, each with the accuracy it reached against the Newton solution (counters
 // "error_m" and "error_rad").
 #include <cmath>
-#include <random>
 #include <stdexcept>
 
 #include "common/units.h"
@@ -19,14 +18,14 @@ namespace hexbench::sim {
 namespace {
 
 
-// Commands within ±6 mm and ±0.6° of home, fixed seed.
+// Commands within ±6 mm and ±0.6° of home: component k of command n is home + amplitude·sin(1 + 6n + k),
+// a sequence without a random generator, so that tests/bench/python_benchmark.py solves the same
+// commands from Python.
 std::vector<kinematics::Pose> commands(const kinematics::HexapodGeometry& g, int count) {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::vector<kinematics::Pose> poses;
   for (int n = 0; n < count; ++n) {
     kinematics::Pose p = g.homePose();
-    for (int k = 0; k < 6; ++k) p[k] += (k < 3 ? 6e-3 : 0.6 * units::kDeg) * unit(rng);
+    for (int k = 0; k < 6; ++k) p[k] += (k < 3 ? 6e-3 : 0.6 * units::kDeg) * std::sin(1.0 + 6.0 * n + k);
     poses.push_back(p);
   }
   return poses;

@@ -1,0 +1,49 @@
+"""hexbench.run and hexbench.read: a scenario run from Python as the command line runs it."""
+
+import os
+
+import numpy as np
+import pytest
+
+import hexbench
+from conftest import SOURCE_DIR, cli
+
+
+def test_run_writes_what_the_command_line_writes(tmp_path):
+    scenario = os.path.join(SOURCE_DIR, "scenarios", "stiffness.yaml")
+    outcomes = hexbench.run(scenario, out=tmp_path / "py")
+    assert [o.status for o in outcomes] == ["ok"] and outcomes[0].folder
+    cli("run", scenario, "--out", str(tmp_path / "cli"))
+    ours = hexbench.read(outcomes[0].folder, frames=False)
+    theirs = hexbench.read(tmp_path / "cli" / "stiffness", frames=False)
+    assert ours.keys() == theirs.keys() and ours
+    for name, table in ours.items():
+        assert table.keys() == theirs[name].keys()
+        for column, values in table.items():
+            if values.dtype == object:
+                assert list(values) == list(theirs[name][column])
+            else:
+                np.testing.assert_array_equal(values, theirs[name][column])
+
+
+def test_read_gives_units_and_si(tmp_path):
+    outcomes = hexbench.run(os.path.join(SOURCE_DIR, "scenarios", "ik_table3_poses.yaml"), out=tmp_path)
+    legs = hexbench.read(outcomes[0].folder, frames=False)["legs"]
+    assert legs.units["length_mm"] == "mm" and legs.units["leg"] is None
+    np.testing.assert_allclose(legs.si("length_mm"), legs["length_mm"] * 1e-3)
+    assert legs["status"][0] == "ok"
+
+
+def test_a_bad_scenario_raises_with_the_exit_code(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("schema_version: 1\nkind: no_such_kind\nhexapod: hexapod.yaml\n", encoding="utf-8")
+    with pytest.raises(hexbench.ScenarioError) as caught:
+        hexbench.run(bad, out=tmp_path / "out")
+    assert caught.value.exit_code == 2
+    assert caught.value.outcomes[0].status == "bad input" and "no_such_kind" in str(caught.value)
+    assert not (tmp_path / "out" / "bad").exists()  # nothing half-written
+
+
+def test_read_refuses_a_folder_without_a_record(tmp_path):
+    with pytest.raises(FileNotFoundError, match="not a hexbench result folder"):
+        hexbench.read(tmp_path)
