@@ -14,8 +14,8 @@ PACKAGES=(cmake make g++ libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-d
           pybind11-dev python3-dev python3-numpy)
 # The tests also start a one-node Slurm cluster (tests/slurm/cluster.sh) and open the run index in
 # a headless browser (tests/sim/app/index_browser_test.cc); the Python module's tests use pytest and
-# its example matplotlib.
-TEST_PACKAGES=(slurm-wlm munge chromium gmsh calculix-ccx python3-pytest python3-matplotlib)
+# its example matplotlib; pandas is there so that read()'s DataFrame form is tested.
+TEST_PACKAGES=(slurm-wlm munge chromium gmsh calculix-ccx python3-pytest python3-matplotlib python3-pandas)
 
 install_missing() {  # install_missing [extra packages...]
   local missing=()

@@ -35,8 +35,12 @@ struct UnitSuffix {
 };
 
 // Longest suffixes first, so that "_N_per_um" is not taken for "_um".
-inline constexpr std::array<UnitSuffix, 24> kUnitSuffixes{{
+inline constexpr std::array<UnitSuffix, 30> kUnitSuffixes{{
+    {"_Nm_per_urad", 1e6, "N·m/µrad"},    // result columns: stiffness and compliance in µrad
+    {"_urad_per_Nm", 1e-6, "µrad/(N·m)"},
+    {"_N_per_urad", 1e6, "N/µrad"},
     {"_Nm_per_rad", 1.0, "N·m/rad"},
+    {"_um_per_N", kUm, "µm/N"},
     {"_N_per_um", kNPerUm, "N/µm"},
     {"_um_per_K", kUm, "µm/K"},
     {"_N_per_m", 1.0, "N/m"},
@@ -49,6 +53,8 @@ inline constexpr std::array<UnitSuffix, 24> kUnitSuffixes{{
     {"_MPa", kMPa, "MPa"},
     {"_GPa", kGPa, "GPa"},
     {"_deg", kDeg, "deg"},
+    {"_mrad", 1e-3, "mrad"},
+    {"_urad", 1e-6, "µrad"},
     {"_rad", 1.0, "rad"},
     {"_mm", kMm, "mm"},
     {"_um", kUm, "µm"},

@@ -2,7 +2,9 @@
 # in ${PROJECT_BINARY_DIR}/python/hexbench so that PYTHONPATH=build/python imports it.
 set(package_dir ${PROJECT_BINARY_DIR}/python/hexbench)
 
-pybind11_add_module(hexbench_python
+# NO_EXTRAS: no link-time optimization of the five binding units (it bought nothing measurable and
+# GCC warns of its serial LTRANS jobs) and no stripping (symbols for debugging).
+pybind11_add_module(hexbench_python NO_EXTRAS
   errors.cc
   hexapod_bindings.cc
   model_bindings.cc

@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "kinematics/geometry.h"
 #include "sim/config/hexapod_config.h"
@@ -48,6 +49,13 @@ struct NotConverged : std::runtime_error {
   int iterations;
   double residual, last_step;  // SI: N or N·m (solves), m (forward kinematics and compensation)
   int jacobian_builds;
+};
+
+/// A commanded pose beyond the hexapod's strokes or hinge stops: hexbench.LimitError.
+struct LimitExceeded : std::runtime_error {
+  LimitExceeded(const std::string& message, std::vector<std::string> violations_)
+      : std::runtime_error(message), violations(std::move(violations_)) {}
+  std::vector<std::string> violations;
 };
 
 /// A workspace called from a thread other than the one that made it: hexbench.ThreadError.

@@ -1,6 +1,8 @@
 // C++ errors as hexbench's Python exceptions (hexbench/_errors.py), with their data as
 // attributes: a ConfigError's problems (file, line, column, key, value, message), a
 // NotConverged's status and counts.
+#include <pybind11/stl.h>
+
 #include "common/config_error.h"
 #include "common/text.h"
 #include "kinematics/geometry.h"
@@ -45,6 +47,8 @@ void bindErrors(py::module_&) {
       counts["last_step"] = e.last_step;
       counts["jacobian_builds"] = e.jacobian_builds;
       raise("NotConverged", py::make_tuple(e.what()), counts);
+    } catch (const LimitExceeded& e) {
+      raise("LimitError", py::make_tuple(e.what(), py::cast(e.violations)));
     } catch (const ThreadError& e) {
       raise("ThreadError", py::make_tuple(e.what()));
     } catch (const sim::UnstableEquilibrium& e) {

@@ -48,7 +48,19 @@ HexapodPtr withValues(const Hexapod& h, const std::map<std::string, double>& val
     if (!std::isfinite(value)) throw ConfigError({{h.name, 0, 0, path, formatNumber(value), "must be a finite number"}});
     sim::writeValue(tree, path, value);
   }
-  sim::HexapodConfig config = sim::readWithValues(tree, {}, h.name, h.config.source);
+  sim::HexapodConfig config;
+  try {
+    config = sim::readWithValues(tree, {}, h.name, h.config.source);
+  } catch (const ConfigError& e) {
+    // A value written by with_values has no line of its own in the file: said as the value given.
+    std::vector<ConfigProblem> problems = e.problems();
+    for (ConfigProblem& p : problems)
+      if (values.count(p.key)) {
+        p.line = p.column = 0;
+        p.message += " (the value given to with_values)";
+      }
+    throw ConfigError(problems);
+  }
   kinematics::HexapodGeometry geometry = config.geometry();
   return std::make_shared<Hexapod>(Hexapod{std::move(config), std::move(geometry), tree, h.name});
 }
@@ -152,8 +164,8 @@ A Hexapod may be used from any thread; its array functions release the GIL.
 )doc")
       .def_static(
           "load",
-          [](const std::string& path) {
-            sim::YamlDocument document = sim::YamlDocument::load(path);
+          [](const py::object& path) {
+            sim::YamlDocument document = sim::YamlDocument::load(py::str(py::module_::import("os").attr("fspath")(path)));
             return read(document);
           },
           py::arg("path"),
@@ -263,12 +275,24 @@ A Hexapod may be used from any thread; its array functions release the GIL.
           "limit_violations",
           [](const Hexapod& h, const Pose& pose) {
             std::vector<std::string> out;
-            for (const kinematics::LimitCheck& c : kinematics::checkLimits(h.geometry, pose).violations)
+            for (const kinematics::LimitCheck& c : kinematics::checkLimits(h.geometry, poseOr(h, pose)).violations)
               out.push_back(c.describe());
             return out;
           },
           py::arg("pose"), "The strokes and hinge stops a pose goes beyond (rigid kinematics), as sentences; [] inside.")
-      .def("__repr__", [](const Hexapod& h) { return "<hexbench.Hexapod from " + h.config.source + ">"; });
+      .def("__repr__", [](const Hexapod& h) { return "<hexbench.Hexapod from " + h.config.source + ">"; })
+      // Pickled as its description (includes resolved) and names: another process reads it again
+      // strictly (multiprocessing, a cluster's workers).
+      .def(py::pickle(
+          [](const Hexapod& h) { return py::make_tuple(toYaml(h), h.name, h.config.source); },
+          [](const py::tuple& state) {
+            if (state.size() != 3) throw py::value_error("not a pickled hexbench.Hexapod");
+            sim::YamlDocument document =
+                sim::YamlDocument::parse(state[0].cast<std::string>(), state[1].cast<std::string>());
+            HexapodPtr h = read(document);
+            h->config.source = state[2].cast<std::string>();
+            return h;
+          }));
 }
 
 }  // namespace hexbench::python

@@ -16,6 +16,7 @@
 
 #include "common/text.h"
 #include "common/units.h"
+#include "kinematics/limits.h"
 #include "sim/model/compensation.h"
 #include "sim/model/compliant_model.h"
 #include "sim/model/modal.h"
@@ -116,6 +117,17 @@ Pose finitePose(const Pose& pose, const char* what) {
   return pose;
 }
 
+// Refuses a commanded pose beyond the strokes or hinge stops, as the command line does.
+void checkLimits(const Hexapod& h, const Pose& pose, const char* what) {
+  std::vector<std::string> violations;
+  std::string text = std::string(what) + " is beyond the hexapod's limits (check_limits=False solves it anyway):";
+  for (const kinematics::LimitCheck& c : kinematics::checkLimits(h.geometry, pose).violations) {
+    violations.push_back(c.describe());
+    text += "\n  " + c.describe();
+  }
+  if (!violations.empty()) throw LimitExceeded(text, violations);
+}
+
 /// The conditions of a model: elevation, payload, gravity.
 struct Conditions {
   double elevation_deg = 90.0;
@@ -124,13 +136,25 @@ struct Conditions {
   auto key() const { return std::make_tuple(elevation_deg, payload, gravity); }
 };
 
+/// Counters of the workspace's models added up.
+struct Tally {
+  long solves = 0, failed_solves = 0, iterations = 0, jacobian_builds = 0, residual_evaluations = 0;
+  void add(const sim::ModelWorkspace::Counters& c) {
+    solves += c.solves;
+    failed_solves += c.failed_solves;
+    iterations += c.iterations;
+    jacobian_builds += c.jacobian_builds;
+    residual_evaluations += c.residual_evaluations;
+  }
+};
+
 class Workspace {
  public:
   Workspace(HexapodPtr hexapod, const sim::StaticOptions& solver)
       : hexapod_(std::move(hexapod)), solver_(solver), owner_(std::this_thread::get_id()) {}
 
   Solution solve(const std::optional<Pose>& command, const std::optional<Vector6d>& motor_angles,
-                 const std::optional<Pose>& guess, const Conditions& c, const std::optional<Load>& load) {
+                 const std::optional<Pose>& guess, const Conditions& c, const std::optional<Load>& load, bool check_limits) {
     Entry& e = entry(c, load);
     if (command.has_value() == motor_angles.has_value())
       throw py::value_error("solve: give a commanded pose or motor_angles (screw angles, rad), one of the two");
@@ -139,12 +163,14 @@ class Workspace {
     std::optional<Pose> commanded;
     if (command) {
       commanded = finitePose(*command, "the commanded pose");
+      if (check_limits) checkLimits(*hexapod_, *commanded, "the commanded pose");
       angles = e.model->motorAngles(*commanded, true);
       start = guess ? finitePose(*guess, "guess") : *commanded;
     } else {
       if (!motor_angles->allFinite()) throw py::value_error("motor_angles must be 6 finite numbers (rad)");
       angles = *motor_angles;
       start = guess ? finitePose(*guess, "guess") : sim::rigidPoseOf(*e.model, angles, hexapod_->geometry.homePose());
+      if (check_limits) checkLimits(*hexapod_, sim::rigidPoseOf(*e.model, angles, start), "the pose the screw angles command");
     }
     sim::StaticSolution s;
     {
@@ -156,9 +182,10 @@ class Workspace {
   }
 
   Compensation compensate(const Pose& target, const Conditions& c, const std::optional<Load>& load,
-                          double temperature_K, int max_iterations) {
+                          double temperature_K, int max_iterations, bool check_limits) {
     Entry& e = entry(c, load);
     finitePose(target, "the target pose");
+    if (check_limits) checkLimits(*hexapod_, target, "the target pose");
     if (!std::isfinite(temperature_K)) throw py::value_error("temperature_K must be a finite number (K)");
     if (max_iterations < 1) throw py::value_error("max_iterations must be at least 1");
     sim::CompensationOptions options;
@@ -170,8 +197,10 @@ class Workspace {
       command = sim::compensate(*e.workspace, target, options);
     }
     if (!command.converged)
-      throw NotConverged("the compensation did not converge: " + command.message, "not converged", command.iterations,
-                         command.residual.head<3>().norm());
+      throw NotConverged("the compensation did not converge: " + command.message,
+                         command.iterations >= max_iterations ? "not converged (iteration limit)" : "not converged",
+                         command.iterations, command.residual.head<3>().norm(), std::nan(""),
+                         command.solution.jacobian_builds);
     Compensation out;
     out.motor_angles = command.motor_angles;
     out.rigid_motor_angles = command.rigid_motor_angles;
@@ -183,14 +212,14 @@ class Workspace {
   }
 
   std::shared_ptr<Modes> modes(const std::optional<Pose>& command, const Conditions& c, const std::optional<Load>& load,
-                               const std::string& damping) {
+                               const std::string& damping, bool check_limits) {
     sim::ModalDamping::Kind kind = sim::ModalDamping::Kind::kModal;
     if (damping == "stiffness_proportional") kind = sim::ModalDamping::Kind::kStiffnessProportional;
     else if (damping != "modal")
       throw py::value_error("damping must be 'modal' or 'stiffness_proportional', not '" + damping + "'");
     const Pose pose = command ? finitePose(*command, "the commanded pose") : hexapod_->geometry.homePose();
     auto out = std::make_shared<Modes>();
-    out->equilibrium = solve(pose, std::nullopt, std::nullopt, c, load);
+    out->equilibrium = solve(pose, std::nullopt, std::nullopt, c, load, check_limits);
     out->pose = pose;
     Entry& e = entry(c, load);
     py::gil_scoped_release release;
@@ -200,15 +229,8 @@ class Workspace {
 
   py::dict counters() {
     check();
-    sim::ModelWorkspace::Counters sum;
-    for (const auto& [key, e] : entries_) {
-      const sim::ModelWorkspace::Counters& c = e.workspace->counters();
-      sum.solves += c.solves;
-      sum.failed_solves += c.failed_solves;
-      sum.iterations += c.iterations;
-      sum.jacobian_builds += c.jacobian_builds;
-      sum.residual_evaluations += c.residual_evaluations;
-    }
+    Tally sum = retired_;
+    for (const auto& [key, e] : entries_) sum.add(e.workspace->counters());
     py::dict d;
     d["solves"] = sum.solves;
     d["failed_solves"] = sum.failed_solves;
@@ -225,7 +247,11 @@ class Workspace {
   struct Entry {
     std::unique_ptr<sim::CompliantModel> model;
     std::unique_ptr<sim::ModelWorkspace> workspace;
+    long used = 0;  // when it was last used (the workspace's use count)
   };
+  /// Models kept (each about 0.3 MB): a sweep over many elevations builds one per elevation, and
+  /// the least recently used go beyond this many (building one again costs under a millisecond).
+  static constexpr std::size_t kKeptModels = 16;
 
   void check() const {
     if (std::this_thread::get_id() != owner_)
@@ -242,6 +268,13 @@ class Workspace {
       throw py::value_error("elevation_deg must be between -90 and 180 deg, not " + formatNumber(c.elevation_deg));
     auto found = entries_.find(c.key());
     if (found == entries_.end()) {
+      if (entries_.size() >= kKeptModels) {
+        auto oldest = entries_.begin();
+        for (auto it = entries_.begin(); it != entries_.end(); ++it)
+          if (it->second.used < oldest->second.used) oldest = it;
+        retired_.add(oldest->second.workspace->counters());
+        entries_.erase(oldest);
+      }
       sim::ModelOptions options;
       options.elevation = c.elevation_deg * units::kDeg;
       options.payload = c.payload;
@@ -251,6 +284,7 @@ class Workspace {
       e.workspace = std::make_unique<sim::ModelWorkspace>(*e.model, solver_);
       found = entries_.emplace(c.key(), std::move(e)).first;
     }
+    found->second.used = ++uses_;
     const Load l = load.value_or(Load{});
     if (!l.force.allFinite() || !l.moment.allFinite() || !l.point.allFinite())
       throw py::value_error("the load's force (N), moment (N m) and point (m) must be finite numbers");
@@ -262,6 +296,8 @@ class Workspace {
   sim::StaticOptions solver_;
   std::thread::id owner_;
   std::map<std::tuple<double, bool, bool>, Entry> entries_;
+  long uses_ = 0;
+  Tally retired_;  // the work of models let go
 };
 
 /// The Python CompliantModel: a hexapod and the solver settings its workspaces start with.
@@ -276,6 +312,7 @@ py::array_t<std::complex<double>> responses(const Modes& m, const std::vector<do
                                             const Eigen::Vector3d& point) {
   for (double f : frequencies)
     if (!std::isfinite(f) || f < 0.0) throw py::value_error("frequencies must be finite and not negative (Hz)");
+  if (!point.allFinite()) throw py::value_error("the point must be 3 finite numbers (m, from the pivot, in the platform frame)");
   sim::ModalDamping damping = m.modes.damping;
   if (damping_ratio) {
     if (!std::isfinite(*damping_ratio) || *damping_ratio < 0.0 || *damping_ratio >= 1.0)
@@ -317,8 +354,10 @@ std::vector<std::string> perModeText(const Modes& m, const Get& get) {
 }
 
 const char* kConditionsDoc =
-    "elevation_deg: the telescope's elevation (90 = zenith, gravity along -z of B); payload: the 1.2 t mirror\n"
-    "and cell on the platform; gravity: off for a weightless structure; load: a hexbench.Load on the platform.";
+    "elevation_deg: the telescope's elevation, -90 to 180 deg (90 = zenith, gravity along -z of B); payload:\n"
+    "the hexapod file's payload (the 1.2 t mirror and cell) on the platform; gravity: False for a weightless\n"
+    "structure; load: a hexbench.Load on the platform. The workspace keeps a model per elevation, payload and\n"
+    "gravity, the 16 most recently used.";
 
 }  // namespace
 
@@ -331,7 +370,18 @@ void bindModel(py::module_& m) {
            py::arg("point") = Eigen::Vector3d::Zero())
       .def_readwrite("force", &Load::force)
       .def_readwrite("moment", &Load::moment)
-      .def_readwrite("point", &Load::point);
+      .def_readwrite("point", &Load::point)
+      .def("__repr__", [](const Load& l) {
+        const auto v = [](const Eigen::Vector3d& x) {
+          return "[" + formatNumber(x[0]) + ", " + formatNumber(x[1]) + ", " + formatNumber(x[2]) + "]";
+        };
+        return "hexbench.Load(force=" + v(l.force) + ", moment=" + v(l.moment) + ", point=" + v(l.point) + ")";
+      })
+      .def(py::pickle([](const Load& l) { return py::make_tuple(l.force, l.moment, l.point); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 3) throw py::value_error("not a pickled hexbench.Load");
+                        return Load{t[0].cast<Eigen::Vector3d>(), t[1].cast<Eigen::Vector3d>(), t[2].cast<Eigen::Vector3d>()};
+                      }));
 
   py::class_<Solution>(m, "Solution", R"doc(
 A converged static equilibrium (a solve that does not converge raises NotConverged instead).
@@ -385,7 +435,11 @@ is not a command to send).
       .def_readonly("iterations", &Compensation::iterations)
       .def_readonly("solution", &Compensation::solution)
       .def_readonly("limit_violations", &Compensation::limit_violations)
-      .def_property_readonly("usable", &Compensation::usable);
+      .def_property_readonly("usable", &Compensation::usable)
+      .def("__repr__", [](const Compensation& c) {
+        return "<hexbench.Compensation " + std::to_string(c.iterations) + " iterations, correction up to " +
+               formatNumber(c.correction().cwiseAbs().maxCoeff(), 4) + " rad of screw" + (c.usable() ? "" : ", NOT usable") + ">";
+      });
 
   py::class_<Modes, std::shared_ptr<Modes>>(m, "Modes", R"doc(
 The natural frequencies and mode shapes at a static equilibrium, the screws held, in ascending
@@ -422,6 +476,11 @@ damping_ratio (n,): each mode's ratio from the hinges' damping; equilibrium: the
       })
       .def_readonly("equilibrium", &Modes::equilibrium)
       .def("__len__", [](const Modes& x) { return x.modes.modal.modes.size(); })
+      .def("__repr__", [](const Modes& x) {
+        const auto& modes = x.modes.modal.modes;
+        return "<hexbench.Modes " + std::to_string(modes.size()) + " modes" +
+               (modes.empty() ? "" : ", the first at " + formatNumber(modes.front().frequency, 5) + " Hz") + ">";
+      })
       .def(
           "compliance",
           [](const Modes& x, const std::vector<double>& f, const Eigen::Vector3d& point, const std::optional<double>& ratio) {
@@ -447,18 +506,20 @@ hexapod and the solver settings; model.workspace() makes a Workspace, which solv
 )doc")
       .def(py::init([](HexapodPtr hexapod, int max_iterations, double residual_tolerance, double step_tolerance) {
              if (max_iterations < 1) throw py::value_error("max_iterations must be at least 1");
-             if (!(residual_tolerance > 0.0) || !(step_tolerance > 0.0))
-               throw py::value_error("residual_tolerance (N, N m) and step_tolerance (m, rad) must be positive");
+             if (!(residual_tolerance > 0.0) || !(step_tolerance > 0.0) || !std::isfinite(residual_tolerance) ||
+                 !std::isfinite(step_tolerance))
+               throw py::value_error("residual_tolerance (N, N m) and step_tolerance (m, rad) must be positive and finite");
              sim::StaticOptions solver;
              solver.max_iterations = max_iterations;
              solver.residual_tolerance = residual_tolerance;
              solver.step_tolerance = step_tolerance;
              return Model{std::move(hexapod), solver};
            }),
-           py::arg("hexapod"), py::arg("max_iterations") = sim::StaticOptions{}.max_iterations,
+           py::arg("hexapod").none(false), py::arg("max_iterations") = sim::StaticOptions{}.max_iterations,
            py::arg("residual_tolerance") = sim::StaticOptions{}.residual_tolerance,
            py::arg("step_tolerance") = sim::StaticOptions{}.step_tolerance)
       .def_readonly("hexapod", &Model::hexapod)
+      .def("__repr__", [](const Model& model) { return "<hexbench.CompliantModel of " + model.hexapod->config.source + ">"; })
       .def(
           "workspace", [](const Model& model) { return std::make_unique<Workspace>(model.hexapod, model.solver); },
           "A new Workspace: where solves happen. It belongs to the thread that calls this (a call from any\n"
@@ -474,38 +535,44 @@ run in parallel.
       .def(
           "solve",
           [](Workspace& w, const std::optional<Pose>& command, const std::optional<Vector6d>& motor_angles,
-             double elevation_deg, bool payload, bool gravity, const std::optional<Load>& load, const std::optional<Pose>& guess) {
-            return w.solve(command, motor_angles, guess, {elevation_deg, payload, gravity}, load);
+             double elevation_deg, bool payload, bool gravity, const std::optional<Load>& load, const std::optional<Pose>& guess,
+             bool check_limits) {
+            return w.solve(command, motor_angles, guess, {elevation_deg, payload, gravity}, load, check_limits);
           },
           py::arg("command") = py::none(), py::kw_only(), py::arg("motor_angles") = py::none(), py::arg("elevation_deg") = 90.0,
-          py::arg("payload") = true, py::arg("gravity") = true, py::arg("load") = py::none(), py::arg("guess") = py::none(),
+          py::arg("payload").noconvert() = true, py::arg("gravity").noconvert() = true, py::arg("load") = py::none(),
+          py::arg("guess") = py::none(), py::arg("check_limits").noconvert() = true,
           (std::string("The static equilibrium for a commanded pose (6,), commanded by the rigid inverse kinematics with\n"
                        "the passive-spiral correction, or for six screw angles (motor_angles, rad). Returns a Solution;\n"
-                       "raises NotConverged (with its counts) when the solve does not converge.\n") +
+                       "raises NotConverged (with its counts) when the solve does not converge, and LimitError for a\n"
+                       "command beyond the strokes or hinge stops (check_limits=False solves it; the Solution's\n"
+                       "limit_violations then say where). guess: where Newton starts (the command by default); far from\n"
+                       "the command it may find another equilibrium, which limit_violations show.\n") +
            kConditionsDoc)
               .c_str())
       .def(
           "compensate",
           [](Workspace& w, const Pose& target, double elevation_deg, bool payload, bool gravity, const std::optional<Load>& load,
-             double temperature_K, int max_iterations) {
-            return w.compensate(target, {elevation_deg, payload, gravity}, load, temperature_K, max_iterations);
+             double temperature_K, int max_iterations, bool check_limits) {
+            return w.compensate(target, {elevation_deg, payload, gravity}, load, temperature_K, max_iterations, check_limits);
           },
-          py::arg("target"), py::kw_only(), py::arg("elevation_deg") = 90.0, py::arg("payload") = true, py::arg("gravity") = true,
-          py::arg("load") = py::none(), py::arg("temperature_K") = 0.0,
-          py::arg("max_iterations") = sim::CompensationOptions{}.max_iterations,
+          py::arg("target"), py::kw_only(), py::arg("elevation_deg") = 90.0, py::arg("payload").noconvert() = true,
+          py::arg("gravity").noconvert() = true, py::arg("load") = py::none(), py::arg("temperature_K") = 0.0,
+          py::arg("max_iterations") = sim::CompensationOptions{}.max_iterations, py::arg("check_limits").noconvert() = true,
           (std::string("The compensated command: the screw angles whose equilibrium is the target pose (6,), to 1 nm and\n"
                        "0.001 arcsec. temperature_K: the legs above their reference (their thermal expansion is taken\n"
-                       "back). Returns a Compensation; raises NotConverged.\n") +
+                       "back). Returns a Compensation; raises NotConverged, and LimitError for a target beyond the limits.\n") +
            kConditionsDoc)
               .c_str())
       .def(
           "modes",
           [](Workspace& w, const std::optional<Pose>& command, double elevation_deg, bool payload, bool gravity,
-             const std::optional<Load>& load, const std::string& damping) {
-            return w.modes(command, {elevation_deg, payload, gravity}, load, damping);
+             const std::optional<Load>& load, const std::string& damping, bool check_limits) {
+            return w.modes(command, {elevation_deg, payload, gravity}, load, damping, check_limits);
           },
-          py::arg("command") = py::none(), py::kw_only(), py::arg("elevation_deg") = 90.0, py::arg("payload") = true,
-          py::arg("gravity") = true, py::arg("load") = py::none(), py::arg("damping") = "modal",
+          py::arg("command") = py::none(), py::kw_only(), py::arg("elevation_deg") = 90.0, py::arg("payload").noconvert() = true,
+          py::arg("gravity").noconvert() = true, py::arg("load") = py::none(), py::arg("damping") = "modal",
+          py::arg("check_limits").noconvert() = true,
           (std::string("The modes at the equilibrium of a commanded pose (home when None), the screws held. damping:\n"
                        "'modal' (each hinge's damping_ratio) or 'stiffness_proportional'. Returns Modes; raises\n"
                        "NotConverged, or UnstableEquilibrium when the equilibrium is not stable.\n") +
@@ -514,20 +581,22 @@ run in parallel.
       .def(
           "frequency_response",
           [](Workspace& w, const std::vector<double>& frequencies, const std::string& kind, const Eigen::Vector3d& point,
-             const std::optional<Pose>& command, double elevation_deg, bool payload, bool gravity, const std::string& damping,
-             const std::optional<double>& damping_ratio) {
+             const std::optional<Pose>& command, double elevation_deg, bool payload, bool gravity, const std::optional<Load>& load,
+             const std::string& damping, const std::optional<double>& damping_ratio, bool check_limits) {
             if (kind != "compliance" && kind != "transmissibility")
               throw py::value_error("kind must be 'compliance' or 'transmissibility', not '" + kind + "'");
-            const std::shared_ptr<Modes> modes = w.modes(command, {elevation_deg, payload, gravity}, std::nullopt, damping);
+            const std::shared_ptr<Modes> modes = w.modes(command, {elevation_deg, payload, gravity}, load, damping, check_limits);
             return responses(*modes, frequencies, damping_ratio, kind == "compliance", point);
           },
           py::arg("frequencies"), py::kw_only(), py::arg("kind") = "compliance", py::arg("point") = Eigen::Vector3d::Zero(),
-          py::arg("command") = py::none(), py::arg("elevation_deg") = 90.0, py::arg("payload") = true, py::arg("gravity") = true,
-          py::arg("damping") = "modal", py::arg("damping_ratio") = py::none(),
+          py::arg("command") = py::none(), py::arg("elevation_deg") = 90.0, py::arg("payload").noconvert() = true,
+          py::arg("gravity").noconvert() = true, py::arg("load") = py::none(), py::arg("damping") = "modal",
+          py::arg("damping_ratio") = py::none(), py::arg("check_limits").noconvert() = true,
           "ws.modes(...) then Modes.compliance(frequencies, point) or Modes.transmissibility(frequencies):\n"
           "(n, 6, 6) complex per frequency (Hz).")
       .def_property_readonly("counters", &Workspace::counters, "Work done so far: solves, failed solves, iterations, Jacobian builds, models.")
-      .def_property_readonly("hexapod", &Workspace::hexapod);
+      .def_property_readonly("hexapod", &Workspace::hexapod)
+      .def("__repr__", [](const Workspace& w) { return "<hexbench.Workspace of " + w.hexapod()->config.source + ">"; });
 }
 
 }  // namespace hexbench::python

@@ -6,6 +6,8 @@ Targets (issue 29):
   Hexapod.ik on 1e5 poses, per pose             <= 2 x the C++ BM_LegLengths (kinematics_benchmark)
   Workspace.solve, warm (the Jacobian kept)     <= 1.1 x the C++ BM_SolveReusedJacobian (compliant_benchmark),
                                                    on the same 50 commands (compliant_benchmark.cc, commands())
+  two threads, a workspace each                 >= 1.6 x the solves per second of one (the GIL is released
+                                                   while solving; on a machine of at least 2 cores)
 
     python3 tests/bench/python_benchmark.py --build build [--scenarios scenarios] [--smoke]
 
@@ -71,14 +73,14 @@ def main():
 
     pose = hexapod.home_pose + np.array([1e-3, -2e-3, 3e-3, 1e-3, 2e-3, -1e-3])
     single = median_per_call(lambda: hexapod.ik(pose), 200 if a.smoke else 20000, repeat)
-    results.append(("ik, one pose from Python", single, 3e-6, f"{single * 1e6:.3g} us, target 3 us"))
+    results.append(("ik, one pose from Python", single <= 3e-6, f"{single * 1e6:.3g} us, target 3 us"))
 
     count = 1000 if a.smoke else 100000
     rng = np.random.default_rng(1)
     poses = hexapod.home_pose + rng.uniform(-1, 1, (count, 6)) * ([6e-3] * 3 + [0.01] * 3)
     per_pose = median_per_call(lambda: hexapod.ik(poses), 1, repeat) / count
     cpp = cpp_median(os.path.join(bench, "kinematics_benchmark"), "BM_LegLengths", a.smoke)
-    results.append(("ik, 1e5 poses, per pose / C++ BM_LegLengths", per_pose / cpp, 2.0,
+    results.append(("ik, 1e5 poses, per pose / C++ BM_LegLengths", per_pose / cpp <= 2.0,
                     f"{per_pose * 1e9:.3g} ns against {cpp * 1e9:.3g} ns: {per_pose / cpp:.3g}x, target 2x"))
 
     ws = hexbench.CompliantModel(hexapod).workspace()
@@ -92,13 +94,36 @@ def main():
 
     warm = median_per_call(solve, 20 if a.smoke else 500, repeat)
     cpp = cpp_median(os.path.join(bench, "compliant_benchmark"), "BM_SolveReusedJacobian", a.smoke)
-    results.append(("warm solve / C++ BM_SolveReusedJacobian", warm / cpp, 1.1,
+    results.append(("warm solve / C++ BM_SolveReusedJacobian", warm / cpp <= 1.1,
                     f"{warm * 1e3:.4g} ms against {cpp * 1e3:.4g} ms: {warm / cpp:.3g}x, target 1.1x"))
+
+    def solves_per_second(threads, n):
+        import threading  # noqa: PLC0415
+
+        def work():
+            own = hexbench.CompliantModel(hexapod).workspace()
+            own.solve(targets[0])
+            for i in range(n):
+                own.solve(targets[i % len(targets)])
+
+        def once():
+            pool = [threading.Thread(target=work) for _ in range(threads)]
+            for t in pool:
+                t.start()
+            for t in pool:
+                t.join()
+
+        return threads * n / median_per_call(once, 1, repeat)
+
+    n = 20 if a.smoke else 400
+    speedup = solves_per_second(2, n) / solves_per_second(1, n)
+    if (os.cpu_count() or 1) >= 2:
+        results.append(("two threads' solves per second / one thread's", speedup >= 1.6,
+                        f"{speedup:.3g}x, target at least 1.6x"))
 
     missed = 0
     print("speed targets (medians):")
-    for name, value, target, text in results:
-        met = value <= target
+    for name, met, text in results:
         missed += 0 if met or a.smoke else 1
         print(f"  {name:48s} {text}  {'met' if met else 'MISSED'}")
     if a.smoke:

@@ -77,3 +77,55 @@ def test_bad_arguments_are_value_errors(hexapod):
         ws.modes(damping="rayleigh")
     with pytest.raises(ValueError, match="max_iterations"):
         hexbench.CompliantModel(hexapod, max_iterations=0)
+
+
+def test_a_command_beyond_the_limits_is_refused_as_the_command_line_refuses_it(hexapod):
+    ws = hexbench.CompliantModel(hexapod).workspace()
+    beyond = hexapod.home_pose + [0.5, 0, 0, 0, 0, 0]
+    with pytest.raises(hexbench.LimitError) as caught:
+        ws.solve(beyond)
+    assert caught.value.violations == hexapod.limit_violations(beyond) and caught.value.violations
+    assert "stroke" in str(caught.value)
+    done = cli("ik", "--hexapod", HEXAPOD_FILE, "--x-mm", "500", check=False)
+    assert done.returncode == 2 and caught.value.violations[0] in done.stderr
+    with pytest.raises(hexbench.LimitError):
+        ws.compensate(beyond)
+    with pytest.raises(hexbench.LimitError):
+        ws.modes(beyond)
+    # On purpose: solved, with the violations in the solution.
+    s = ws.solve(beyond, check_limits=False)
+    assert s.limit_violations
+
+
+def test_with_values_says_a_bad_value_was_given_not_read(hexapod):
+    with pytest.raises(hexbench.ConfigError) as caught:
+        hexapod.with_values({"hinge.axial_stiffness_N_per_m": -1.0})
+    p = caught.value.problems[0]
+    assert p.line == 0 and "given to with_values" in p.message
+
+
+def test_more_bad_arguments(hexapod):
+    with pytest.raises(TypeError):
+        hexbench.CompliantModel(None)
+    ws = hexbench.CompliantModel(hexapod).workspace()
+    with pytest.raises(TypeError):
+        ws.solve(hexapod.home_pose, payload=None)
+    with pytest.raises(ValueError, match="finite"):
+        hexbench.CompliantModel(hexapod, residual_tolerance=float("inf"))
+    with pytest.raises(ValueError, match="finite"):
+        hexapod.limit_violations([np.nan] * 6)
+    with pytest.raises(ValueError, match="point"):
+        ws.modes().compliance([1.0], point=[np.nan, 0, 0])
+
+
+def test_a_hexapod_and_a_load_pickle(hexapod, tmp_path):
+    import pickle
+
+    again = pickle.loads(pickle.dumps(hexapod))
+    np.testing.assert_array_equal(again.ik(hexapod.home_pose), hexapod.ik(hexapod.home_pose))
+    assert again.source == hexapod.source
+    load = pickle.loads(pickle.dumps(hexbench.Load(force=[1, 2, 3], point=[0, 0, 0.3])))
+    np.testing.assert_array_equal(load.force, [1, 2, 3])
+    import pathlib
+
+    assert hexbench.Hexapod.load(pathlib.Path(HEXAPOD_FILE)).source == HEXAPOD_FILE  # a path object too

@@ -124,3 +124,13 @@ def test_a_load_moves_the_platform_by_the_model_stiffness(hexapod, workspace):
     analytic = 1.0 / np.linalg.inv(K)[0, 0]
     assert abs(stiffness / analytic - 1) < 0.03
     assert free.deflection[0] == pytest.approx(0, abs=1e-12)  # nothing pushes it without the load
+
+
+def test_a_sweep_over_many_elevations_keeps_a_bounded_number_of_models(hexapod):
+    ws = hexbench.CompliantModel(hexapod).workspace()
+    first = ws.solve(hexapod.home_pose, elevation_deg=10.0)
+    for k in range(40):
+        ws.solve(hexapod.home_pose, elevation_deg=10.0 + 0.5 * k)
+    assert ws.counters["models"] == 16 and ws.counters["solves"] == 41
+    again = ws.solve(hexapod.home_pose, elevation_deg=10.0)  # built again: the same equilibrium
+    np.testing.assert_allclose(again.pose, first.pose, rtol=0, atol=1e-15)

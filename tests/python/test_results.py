@@ -47,3 +47,13 @@ def test_a_bad_scenario_raises_with_the_exit_code(tmp_path):
 def test_read_refuses_a_folder_without_a_record(tmp_path):
     with pytest.raises(FileNotFoundError, match="not a hexbench result folder"):
         hexbench.read(tmp_path)
+
+
+def test_read_gives_data_frames_with_units_when_pandas_is_installed(tmp_path):
+    pandas = pytest.importorskip("pandas")
+    outcomes = hexbench.run(os.path.join(SOURCE_DIR, "scenarios", "ik_table3_poses.yaml"), out=tmp_path)
+    frame = hexbench.read(outcomes[0].folder)["legs"]  # frames=None: pandas is there
+    assert isinstance(frame, pandas.DataFrame)
+    assert frame.attrs["units"]["length_mm"] == "mm"
+    table = hexbench.read(outcomes[0].folder, frames=False)["legs"]
+    np.testing.assert_array_equal(frame["length_mm"].to_numpy(), table["length_mm"])

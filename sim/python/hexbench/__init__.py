@@ -32,6 +32,7 @@ from ._errors import (  # noqa: F401
     HexbenchError,
     InvalidGeometry,
     InvalidParameters,
+    LimitError,
     NotConverged,
     Problem,
     ScenarioError,

@@ -49,6 +49,16 @@ class InvalidParameters(HexbenchError, ValueError):
         self.problems = list(problems)
 
 
+class LimitError(HexbenchError, ValueError):
+    """A commanded pose beyond the hexapod's strokes or hinge stops (the rigid kinematics'
+    check, as the command line refuses such a pose). ``violations`` lists each as a sentence;
+    ``check_limits=False`` solves it anyway."""
+
+    def __init__(self, text, violations=()):
+        super().__init__(text)
+        self.violations = list(violations)
+
+
 class NotConverged(HexbenchError, RuntimeError):
     """A solve that did not converge. It gives no result, only why and its counts.
 
