@@ -542,8 +542,8 @@ run in parallel.
           py::arg("command") = py::none(), py::kw_only(), py::arg("motor_angles") = py::none(), py::arg("elevation_deg") = 90.0,
           py::arg("payload").noconvert() = true, py::arg("gravity").noconvert() = true, py::arg("load") = py::none(),
           py::arg("guess") = py::none(), py::arg("check_limits").noconvert() = true,
-          (std::string("The static equilibrium for a commanded pose (6,), commanded by the rigid inverse kinematics with\n"
-                       "the passive-spiral correction, or for six screw angles (motor_angles, rad). Returns a Solution;\n"
+          (std::string("The static equilibrium for a commanded pose (6,) of the pivot, [x, y, z (m), alpha, beta, gamma (rad)],\n"
+                       "commanded by the rigid inverse kinematics with the passive-spiral correction, or for six screw angles (motor_angles, rad). Returns a Solution;\n"
                        "raises NotConverged (with its counts) when the solve does not converge, and LimitError for a\n"
                        "command beyond the strokes or hinge stops (check_limits=False solves it; the Solution's\n"
                        "limit_violations then say where). guess: where Newton starts (the command by default); far from\n"
@@ -559,7 +559,8 @@ run in parallel.
           py::arg("target"), py::kw_only(), py::arg("elevation_deg") = 90.0, py::arg("payload").noconvert() = true,
           py::arg("gravity").noconvert() = true, py::arg("load") = py::none(), py::arg("temperature_K") = 0.0,
           py::arg("max_iterations") = sim::CompensationOptions{}.max_iterations, py::arg("check_limits").noconvert() = true,
-          (std::string("The compensated command: the screw angles whose equilibrium is the target pose (6,), to 1 nm and\n"
+          (std::string("The compensated command: the screw angles (rad) whose equilibrium is the target pose (6,) of the pivot,\n"
+                       "[x, y, z (m), alpha, beta, gamma (rad)], to 1 nm and\n"
                        "0.001 arcsec. temperature_K: the legs above their reference (their thermal expansion is taken\n"
                        "back). Returns a Compensation; raises NotConverged, and LimitError for a target beyond the limits.\n") +
            kConditionsDoc)
