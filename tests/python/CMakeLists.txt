@@ -1,5 +1,5 @@
 # The Python module's tests (pytest, Debian's python3-pytest), one CTest test per file so that
-# they run in parallel; and the example a user would write, run as it is given. Each test imports
+# they run in parallel, each with its own temporary folder; and the example a user would write, run as it is given. Each test imports
 # the module from ${PROJECT_BINARY_DIR}/python and compares with the hexbench program beside it.
 set(python_environment
   PYTHONPATH=${PROJECT_BINARY_DIR}/python
@@ -9,7 +9,8 @@ set(python_environment
   HEXBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR})
 foreach(name kinematics model threads errors results)
   add_test(NAME python.${name}
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp_${name}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${python_environment}" LABELS python)
 endforeach()
 

@@ -76,9 +76,12 @@ def test_modes_match_the_modes_scenario(workspace, scenario_results):
     assert list(modes.names[:n]) == list(table["name"])
     for k, axis in enumerate(["x", "y", "z", "rx", "ry", "rz"]):
         column = f"meff_{axis}_kg" if k < 3 else f"meff_{axis}_kg_m2"
-        np.testing.assert_allclose(modes.effective_mass[:n, k], table[column], rtol=1e-8, atol=1e-9 * modes.total_mass[k])
+        # Measured 2.1e-12 of the total mass (the CSV's 12 digits); allowed 2e-11.
+        np.testing.assert_allclose(modes.effective_mass[:n, k], table[column], rtol=0, atol=2e-11 * modes.total_mass[k])
     # Over all modes the effective masses add up to the mobile mass (an independent check).
-    np.testing.assert_allclose(modes.effective_mass.sum(axis=0), modes.total_mass, rtol=1e-8)
+    sums = modes.effective_mass.sum(axis=0) / modes.total_mass - 1
+    print("effective masses over all modes / total - 1:", sums)
+    assert np.all(np.abs(sums) < 2e-14)  # measured 2.0e-15: rounding of the sum of 48 modes
 
 
 def test_frequency_response_matches_the_modes_scenario(workspace, scenario_results):
