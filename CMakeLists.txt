@@ -14,7 +14,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HEXBENCH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEXBENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HEXBENCH_WERROR "Treat compiler warnings as errors" OFF)
-option(HEXBENCH_PYTHON "Build the Python module (pybind11) in build/python" ON)
+# The Python module is off by default under the sanitizers: an instrumented extension needs their
+# runtime preloaded into the interpreter (docs/python.md).
+if(HEXBENCH_SANITIZE OR HEXBENCH_FUZZ)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(HEXBENCH_PYTHON "Build the Python module (pybind11) in build/python" ${python_default})
 option(HEXBENCH_FUZZ "Build the libFuzzer targets (clang only; instruments everything with ASan)" OFF)
 
 include(cmake/HexbenchFlags.cmake)

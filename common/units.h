@@ -35,12 +35,13 @@ struct UnitSuffix {
 };
 
 // Longest suffixes first, so that "_N_per_um" is not taken for "_um".
-inline constexpr std::array<UnitSuffix, 30> kUnitSuffixes{{
+inline constexpr std::array<UnitSuffix, 31> kUnitSuffixes{{
     {"_Nm_per_urad", 1e6, "N·m/µrad"},    // result columns: stiffness and compliance in µrad
     {"_urad_per_Nm", 1e-6, "µrad/(N·m)"},
     {"_N_per_urad", 1e6, "N/µrad"},
     {"_Nm_per_rad", 1.0, "N·m/rad"},
     {"_um_per_N", kUm, "µm/N"},
+    {"_Nm_per_um", 1.0 / kUm, "N·m/µm"},
     {"_N_per_um", kNPerUm, "N/µm"},
     {"_um_per_K", kUm, "µm/K"},
     {"_N_per_m", 1.0, "N/m"},

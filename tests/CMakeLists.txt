@@ -57,4 +57,7 @@ endif()
 if(HEXBENCH_PYTHON)
   add_subdirectory(python)
 endif()
-add_subdirectory(package)
+# The consumer is built without the sanitizers, so it cannot link their instrumented libraries.
+if(NOT HEXBENCH_SANITIZE AND NOT HEXBENCH_FUZZ)
+  add_subdirectory(package)
+endif()

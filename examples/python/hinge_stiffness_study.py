@@ -67,6 +67,10 @@ f1 = np.array([r["f1_Hz"] for r in rows])
 i0 = int(np.argmin(np.abs(factors - 1.0)))
 print("sag x k relative to nominal:", np.round(sag * factors / sag[i0], 3))
 print("f1 / sqrt(k) relative to nominal:", np.round(f1 / np.sqrt(factors) / f1[i0], 3))
+# The hinges' bending and the payload's weight on the tilted legs add a little of their own: measured
+# within 1 % (sag) and 1.2 % (frequency) over the sweep. Beyond 5 % something is wrong.
+if np.max(np.abs(sag * factors / sag[i0] - 1)) > 0.05 or np.max(np.abs(f1 / np.sqrt(factors) / f1[i0] - 1)) > 0.05:
+    raise SystemExit("the sag is not about 1/k or the first mode not about sqrt(k): the model is not leg-dominated here")
 
 # %% Plot
 fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), constrained_layout=True)

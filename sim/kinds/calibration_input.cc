@@ -36,7 +36,7 @@ const char* describe(Dimension d) {
   switch (d) {
     case Dimension::kText: return "no unit";
     case Dimension::kLength: return "a length unit (mm, um, nm, m)";
-    case Dimension::kAngle: return "an angle unit (deg, rad, arcsec)";
+    case Dimension::kAngle: return "an angle unit (deg, rad, mrad, urad, arcsec)";
     case Dimension::kForce: return "N";
     case Dimension::kStiffness: return "a stiffness unit (N_per_um, N_per_m)";
     case Dimension::kFrequency: return "Hz";

@@ -48,7 +48,7 @@ double unitFactor(const std::string& key) {
 std::string dimensionOf(const std::string& symbol) {
   for (const char* length : {"mm", "µm", "nm", "m"})
     if (symbol == length) return "length";
-  for (const char* angle : {"deg", "rad", "arcsec"})
+  for (const char* angle : {"deg", "rad", "mrad", "µrad", "arcsec"})
     if (symbol == angle) return "angle";
   return symbol;
 }

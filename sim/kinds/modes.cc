@@ -197,8 +197,7 @@ class ModesJob : public ScenarioJob {
     return result;
   }
 
-  // The damping of the twelve hinges (base hinges of legs 1..6, then platform hinges), each
-  // leg's own where it has one.
+  // What the responses' damping is, in words.
   std::string dampingText(const ModalDamping& damping, bool alike) const {
     if (!alike)
       return std::string("the hinges' damping differs (a leg's own damping_ratio): each mode's ratio is each hinge's ") +

@@ -99,7 +99,7 @@ std::vector<NamedPose> readPoseCsv(YamlDocument& document, const std::string& pa
             if (cell.rfind(axis + "_", 0) != 0 || !unit || cell.size() != axis.size() + unit->suffix.size()) continue;
             const std::string symbol(unit->symbol);
             const bool length = symbol == "m" || symbol == "mm" || symbol == "µm" || symbol == "nm";
-            const bool angle = symbol == "deg" || symbol == "rad" || symbol == "arcsec";
+            const bool angle = symbol == "deg" || symbol == "rad" || symbol == "mrad" || symbol == "µrad" || symbol == "arcsec";
             if (k < 3 ? length : angle) c.axis = k, c.to_si = unit->to_si;
           }
         }

@@ -11,7 +11,7 @@ pybind11_add_module(hexbench_python NO_EXTRAS
   module.cc
   run_bindings.cc)
 set_target_properties(hexbench_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-target_include_directories(hexbench_python PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/sim/app/generated)
+target_include_directories(hexbench_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexbench_python PRIVATE hexbench::sim_app hexbench::sim_model hexbench::sim_config hexbench_warnings)
 
 set(package_sources __init__.py _errors.py results.py)

@@ -197,7 +197,9 @@ class Workspace {
       command = sim::compensate(*e.workspace, target, options);
     }
     if (!command.converged)
-      throw NotConverged("the compensation did not converge: " + command.message,
+      throw NotConverged("the compensation did not converge: " + command.message + " (the reached pose " +
+                             formatNumber(command.residual.head<3>().norm(), 3) + " m and " +
+                             formatNumber(command.residual.tail<3>().norm(), 3) + " rad from the target)",
                          command.iterations >= max_iterations ? "not converged (iteration limit)" : "not converged",
                          command.iterations, command.residual.head<3>().norm(), std::nan(""),
                          command.solution.jacobian_builds);
@@ -266,6 +268,9 @@ class Workspace {
     check();
     if (!std::isfinite(c.elevation_deg) || c.elevation_deg < -90.0 || c.elevation_deg > 180.0)
       throw py::value_error("elevation_deg must be between -90 and 180 deg, not " + formatNumber(c.elevation_deg));
+    const Load l = load.value_or(Load{});
+    if (!l.force.allFinite() || !l.moment.allFinite() || !l.point.allFinite())
+      throw py::value_error("the load's force (N), moment (N m) and point (m) must be finite numbers");
     auto found = entries_.find(c.key());
     if (found == entries_.end()) {
       if (entries_.size() >= kKeptModels) {
@@ -285,9 +290,6 @@ class Workspace {
       found = entries_.emplace(c.key(), std::move(e)).first;
     }
     found->second.used = ++uses_;
-    const Load l = load.value_or(Load{});
-    if (!l.force.allFinite() || !l.moment.allFinite() || !l.point.allFinite())
-      throw py::value_error("the load's force (N), moment (N m) and point (m) must be finite numbers");
     found->second.workspace->setExternalLoad(l.force, l.moment, l.point);
     return found->second;
   }

@@ -19,8 +19,11 @@ add_test(NAME python.example
                  --hexapod ${PROJECT_SOURCE_DIR}/scenarios/hexapod.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/example)
 set_tests_properties(python.example PROPERTIES ENVIRONMENT "${python_environment}" LABELS python)
 
-# The speed targets are checked by ./dev.sh bench; CTest runs the benchmark once, small.
-add_test(NAME python.benchmark_smoke
-         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/bench/python_benchmark.py --smoke
-                 --build ${PROJECT_BINARY_DIR} --scenarios ${PROJECT_SOURCE_DIR}/scenarios)
-set_tests_properties(python.benchmark_smoke PROPERTIES ENVIRONMENT "${python_environment}" LABELS python)
+# The speed targets are checked by ./dev.sh bench; CTest runs the benchmark once, small (it times
+# the C++ benchmark programs beside it).
+if(HEXBENCH_BUILD_BENCHMARKS)
+  add_test(NAME python.benchmark_smoke
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/bench/python_benchmark.py --smoke
+                   --build ${PROJECT_BINARY_DIR} --scenarios ${PROJECT_SOURCE_DIR}/scenarios)
+  set_tests_properties(python.benchmark_smoke PROPERTIES ENVIRONMENT "${python_environment}" LABELS python)
+endif()

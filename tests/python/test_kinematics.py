@@ -75,9 +75,9 @@ def test_fk_matches_the_command_line_and_inverts_ik(hexapod):
     angles = np.array([float(row[c]) for c in ("alpha_deg", "beta_deg", "gamma_deg")]) * DEG
     print("fk: |python - CLI|", np.abs(offset[:3] - theirs), np.abs(pose[3:] - angles))
     # The same Newton iteration; the CLI writes 12 significant digits (4e-18 m of a 4 um offset).
-    # Measured 2.4e-17 m and 3.3e-17 rad; allowed 1e-15 m and rad.
-    assert np.all(np.abs(offset[:3] - theirs) < 1e-15)
-    assert np.all(np.abs(pose[3:] - angles) < 1e-15)
+    # Measured 2.4e-17 m and 3.3e-17 rad; allowed 3e-16 m and rad.
+    assert np.all(np.abs(offset[:3] - theirs) < 3e-16)
+    assert np.all(np.abs(pose[3:] - angles) < 3e-16)
     np.testing.assert_allclose(hexapod.ik(pose), hexapod.home_lengths + np.array(delta_um) * 1e-6, rtol=0, atol=1e-13)
 
 

@@ -41,8 +41,8 @@ def test_solve_matches_the_command_line(hexapod, workspace, compensated_cli):
     residual = np.abs(solution.deflection - theirs)
     print("solve: |python - CLI| =", residual, "deflection", solution.deflection)
     # The same solve from the same start: the CLI's 12 significant digits of a 64 um deflection are
-    # 3e-16 m; measured 2.4e-17 m and 2.4e-17 rad. Allowed 1e-15 m and rad.
-    assert np.all(residual < 1e-15)
+    # 3e-16 m; measured 2.4e-17 m and 2.4e-17 rad. Allowed 3e-16 m and rad (the CSV's rounding).
+    assert np.all(residual < 3e-16)
     assert np.linalg.norm(solution.deflection[:3]) > 1e-6  # the structure does deflect under 1.2 t at 45 deg
     assert solution.leg_force.shape == (6,) and solution.hinge_bending.shape == (12, 2)
     assert np.all(solution.safety_factor > 1)

@@ -57,3 +57,24 @@ def test_read_gives_data_frames_with_units_when_pandas_is_installed(tmp_path):
     assert frame.attrs["units"]["length_mm"] == "mm"
     table = hexbench.read(outcomes[0].folder, frames=False)["legs"]
     np.testing.assert_array_equal(frame["length_mm"].to_numpy(), table["length_mm"])
+
+
+def test_every_result_column_unit_is_read_whole():
+    """A compound unit (N_per_um, urad_per_Nm) must not be read as its last part (um, Nm)."""
+    golden = os.path.join(SOURCE_DIR, "results", "golden")
+    checked = 0
+    for scenario in sorted(os.listdir(golden)):
+        for name in sorted(os.listdir(os.path.join(golden, scenario))):
+            if not name.endswith(".csv") or name.endswith(".tolerances.csv"):
+                continue
+            with open(os.path.join(golden, scenario, name), encoding="utf-8") as f:
+                header = f.readline().strip().split(",")
+            for column in header:
+                unit = hexbench.unit_of(column)
+                if "_per_" in column:
+                    assert unit is not None and "/" in unit[0], (scenario, name, column, unit)
+                    checked += 1
+    assert checked > 20
+    assert hexbench.unit_of("K_x_Nm_per_um") == ("N·m/µm", pytest.approx(1e6))
+    assert hexbench.unit_of("compliance_rx_urad_per_Nm")[1] == pytest.approx(1e-6)
+    assert hexbench.unit_of("shape_rx_urad")[1] == pytest.approx(1e-6)

@@ -63,8 +63,9 @@ class NotConverged(HexbenchError, RuntimeError):
     """A solve that did not converge. It gives no result, only why and its counts.
 
     Attributes: ``status`` ("max iterations", "singular", "non-finite", ...), ``iterations``,
-    ``residual`` (the largest generalized residual, N or N·m, for a static solve; the pose error,
-    m, for forward kinematics and compensation), ``last_step`` (m or rad) and ``jacobian_builds``.
+    ``residual`` (the largest generalized residual, N or N·m, for a static solve; the largest leg
+    length error, m, for forward kinematics; the translation error, m, for a compensation, whose
+    message gives the rotation's too), ``last_step`` (m or rad) and ``jacobian_builds``.
     """
 
     def __init__(self, text, status="", iterations=0, residual=float("nan"), last_step=float("nan"),

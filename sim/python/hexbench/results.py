@@ -38,6 +38,8 @@ def run(scenario, out="results", jobs=1, hexapod=None):
     """
     paths = [scenario] if isinstance(scenario, (str, os.PathLike)) else list(scenario)
     paths = [os.fspath(p) for p in paths]
+    if not paths:
+        raise ValueError("hexbench.run: no scenario given")
     out = os.fspath(out)
     command_line = ["python", "hexbench.run"] + paths + ["--out", out]
     rows = _core._run(paths, out, int(jobs), os.fspath(hexapod) if hexapod else "", command_line)
