@@ -135,6 +135,15 @@ TEST_F(Moves, PosesFromACsvFileInAnyUnitOfTheirAxis) {
   EXPECT_EQ(s.job->run().table("moves").rows.size(), 2u);
 }
 
+// Milliradians and microradians are angles too (the unit table's mrad and urad).
+TEST_F(Moves, PosesFromACsvFileInRadianUnits) {
+  write("radians.csv", "name, alpha_urad, beta_mrad\nsmall, 1745.32925199, 0\n");
+  const Json moves = scenario("  csv: radians.csv\n  payload: off\n  commands: [rigid]\n").job->inputs()["moves"];
+  ASSERT_EQ(moves.size(), 1u);
+  // 1745.32925199 urad is 0.1 deg to its 12 digits (2e-13 deg); 1e-11 allowed.
+  EXPECT_NEAR(moves[0]["alpha_deg"].get<double>(), 0.1, 1e-11);
+}
+
 // A move's name may be as long as a CSV cell allows: the plot's data line keeps its numbers after
 // the whole name (a fixed line buffer once cut them off, and the plot was not drawn).
 TEST_F(Moves, ALongMoveNameKeepsThePlotsNumbers) {
