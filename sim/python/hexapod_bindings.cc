@@ -138,9 +138,7 @@ Pose forwardKinematics(const Hexapod& h, const Vector6d& lengths, const std::opt
 }
 
 Pose poseOr(const Hexapod& h, const std::optional<Pose>& pose) {
-  const Pose p = pose.value_or(h.geometry.homePose());
-  if (!p.allFinite()) throw py::value_error("the pose must be 6 finite numbers [x, y, z (m), alpha, beta, gamma (rad)]");
-  return p;
+  return finitePose(pose.value_or(h.geometry.homePose()), "the pose");
 }
 
 py::array_t<double> jointsArray(const Hexapod& h, bool base) {

@@ -111,12 +111,6 @@ void throwUnlessConverged(const sim::StaticSolution& s, const std::string& what)
                      sim::toString(s.status), s.iterations, s.residual, s.last_step, s.jacobian_builds);
 }
 
-Pose finitePose(const Pose& pose, const char* what) {
-  if (!pose.allFinite())
-    throw py::value_error(std::string(what) + " must be 6 finite numbers [x, y, z (m), alpha, beta, gamma (rad)]");
-  return pose;
-}
-
 // Refuses a commanded pose beyond the strokes or hinge stops, as the command line does.
 void checkLimits(const Hexapod& h, const Pose& pose, const char* what) {
   std::vector<std::string> violations;
@@ -136,17 +130,16 @@ struct Conditions {
   auto key() const { return std::make_tuple(elevation_deg, payload, gravity); }
 };
 
-/// Counters of the workspace's models added up.
-struct Tally {
-  long solves = 0, failed_solves = 0, iterations = 0, jacobian_builds = 0, residual_evaluations = 0;
-  void add(const sim::ModelWorkspace::Counters& c) {
-    solves += c.solves;
-    failed_solves += c.failed_solves;
-    iterations += c.iterations;
-    jacobian_builds += c.jacobian_builds;
-    residual_evaluations += c.residual_evaluations;
-  }
-};
+using Counters = sim::ModelWorkspace::Counters;
+
+/// Adds the work of one model's workspace to `sum`.
+void add(Counters& sum, const Counters& c) {
+  sum.solves += c.solves;
+  sum.failed_solves += c.failed_solves;
+  sum.iterations += c.iterations;
+  sum.jacobian_builds += c.jacobian_builds;
+  sum.residual_evaluations += c.residual_evaluations;
+}
 
 class Workspace {
  public:
@@ -155,32 +148,8 @@ class Workspace {
 
   Solution solve(const std::optional<Pose>& command, const std::optional<Vector6d>& motor_angles,
                  const std::optional<Pose>& guess, const Conditions& c, const std::optional<Load>& load, bool check_limits) {
-    Entry& e = entry(c, load);
-    if (command.has_value() == motor_angles.has_value())
-      throw py::value_error("solve: give a commanded pose or motor_angles (screw angles, rad), one of the two");
-    Vector6d angles;
-    Pose start;
-    std::optional<Pose> commanded;
-    if (command) {
-      commanded = finitePose(*command, "the commanded pose");
-      if (check_limits) checkLimits(*hexapod_, *commanded, "the commanded pose");
-      angles = e.model->motorAngles(*commanded, true);
-      start = guess ? finitePose(*guess, "guess") : *commanded;
-    } else {
-      if (!motor_angles->allFinite()) throw py::value_error("motor_angles must be 6 finite numbers (rad)");
-      angles = *motor_angles;
-      start = guess ? finitePose(*guess, "guess") : sim::rigidPoseOf(*e.model, angles, hexapod_->geometry.homePose());
-      if (check_limits) checkLimits(*hexapod_, sim::rigidPoseOf(*e.model, angles, start), "the pose the screw angles command");
-    }
-    sim::StaticSolution s;
-    {
-      py::gil_scoped_release release;
-      s = e.workspace->solve(angles, start);
-    }
-    throwUnlessConverged(s, "the static solve");
-    return solutionOf(s, angles, commanded, c.elevation_deg, c.payload);
+    return solveIn(entry(c, load), command, motor_angles, guess, c, check_limits);
   }
-
   Compensation compensate(const Pose& target, const Conditions& c, const std::optional<Load>& load,
                           double temperature_K, int max_iterations, bool check_limits) {
     Entry& e = entry(c, load);
@@ -219,11 +188,11 @@ class Workspace {
     if (damping == "stiffness_proportional") kind = sim::ModalDamping::Kind::kStiffnessProportional;
     else if (damping != "modal")
       throw py::value_error("damping must be 'modal' or 'stiffness_proportional', not '" + damping + "'");
-    const Pose pose = command ? finitePose(*command, "the commanded pose") : hexapod_->geometry.homePose();
-    auto out = std::make_shared<Modes>();
-    out->equilibrium = solve(pose, std::nullopt, std::nullopt, c, load, check_limits);
-    out->pose = pose;
+    const Pose pose = command.value_or(hexapod_->geometry.homePose());
     Entry& e = entry(c, load);
+    auto out = std::make_shared<Modes>();
+    out->equilibrium = solveIn(e, pose, std::nullopt, std::nullopt, c, check_limits);
+    out->pose = pose;
     py::gil_scoped_release release;
     out->modes = sim::modesWithHingeDamping(*e.workspace, kind);
     return out;
@@ -231,8 +200,8 @@ class Workspace {
 
   py::dict counters() {
     check();
-    Tally sum = retired_;
-    for (const auto& [key, e] : entries_) sum.add(e.workspace->counters());
+    Counters sum = retired_;
+    for (const auto& [key, e] : entries_) add(sum, e.workspace->counters());
     py::dict d;
     d["solves"] = sum.solves;
     d["failed_solves"] = sum.failed_solves;
@@ -254,6 +223,39 @@ class Workspace {
   /// Models kept (each about 0.3 MB): a sweep over many elevations builds one per elevation, and
   /// the least recently used go beyond this many (building one again costs under a millisecond).
   static constexpr std::size_t kKeptModels = 16;
+
+  // A solve in the model of `e`, whose load entry() has set.
+  Solution solveIn(Entry& e, const std::optional<Pose>& command, const std::optional<Vector6d>& motor_angles,
+                   const std::optional<Pose>& guess, const Conditions& c, bool check_limits) {
+    if (command.has_value() == motor_angles.has_value())
+      throw py::value_error("solve: give a commanded pose or motor_angles (screw angles, rad), one of the two");
+    Vector6d angles;
+    Pose start;
+    std::optional<Pose> commanded;
+    if (command) {
+      commanded = finitePose(*command, "the commanded pose");
+      if (check_limits) checkLimits(*hexapod_, *commanded, "the commanded pose");
+      angles = e.model->motorAngles(*commanded, true);
+      start = guess ? finitePose(*guess, "guess") : *commanded;
+    } else {
+      if (!motor_angles->allFinite()) throw py::value_error("motor_angles must be 6 finite numbers (rad)");
+      angles = *motor_angles;
+      // The pose the rigid kinematics give the angles (from the guess, or from home): where Newton
+      // starts unless guessed, and where the limits are checked.
+      const Pose near = guess ? finitePose(*guess, "guess") : hexapod_->geometry.homePose();
+      std::optional<Pose> rigid;
+      if (!guess || check_limits) rigid = sim::rigidPoseOf(*e.model, angles, near);
+      start = guess ? near : *rigid;
+      if (check_limits) checkLimits(*hexapod_, *rigid, "the pose the screw angles command");
+    }
+    sim::StaticSolution s;
+    {
+      py::gil_scoped_release release;
+      s = e.workspace->solve(angles, start);
+    }
+    throwUnlessConverged(s, "the static solve");
+    return solutionOf(s, angles, commanded, c.elevation_deg, c.payload);
+  }
 
   void check() const {
     if (std::this_thread::get_id() != owner_)
@@ -277,7 +279,7 @@ class Workspace {
         auto oldest = entries_.begin();
         for (auto it = entries_.begin(); it != entries_.end(); ++it)
           if (it->second.used < oldest->second.used) oldest = it;
-        retired_.add(oldest->second.workspace->counters());
+        add(retired_, oldest->second.workspace->counters());
         entries_.erase(oldest);
       }
       sim::ModelOptions options;
@@ -299,7 +301,7 @@ class Workspace {
   std::thread::id owner_;
   std::map<std::tuple<double, bool, bool>, Entry> entries_;
   long uses_ = 0;
-  Tally retired_;  // the work of models let go
+  Counters retired_;  // the work of models let go
 };
 
 /// The Python CompliantModel: a hexapod and the solver settings its workspaces start with.

@@ -1,5 +1,6 @@
-// Arrays of rows for the vectorised functions: one row (shape (k,)) or many (shape (n, k)), read
-// in place from a C-contiguous float64 array (others are converted once by pybind11).
+// Arguments of the bindings: arrays of rows for the vectorised functions, one row (shape (k,)) or
+// many (shape (n, k)), read in place from a C-contiguous float64 array (others are converted once
+// by pybind11); and one pose, checked.
 #pragma once
 
 #include <pybind11/numpy.h>
@@ -44,6 +45,13 @@ inline Rows rowsOf(const Array& a, py::ssize_t width, const char* what) {
       throw py::value_error(std::string("the ") + what + (rows.single ? "" : " in row " + std::to_string(i / width)) +
                             " has a value that is not a finite number");
   return rows;
+}
+
+/// `pose`, or a ValueError naming `what` when a number of it is not finite.
+inline kinematics::Pose finitePose(const kinematics::Pose& pose, const char* what) {
+  if (!pose.allFinite())
+    throw py::value_error(std::string(what) + " must be 6 finite numbers [x, y, z (m), alpha, beta, gamma (rad)]");
+  return pose;
 }
 
 /// A result of `width` numbers per row, shaped as the rows were given.

@@ -30,12 +30,12 @@ import numpy as np
 import hexbench
 
 
-def cpp_median(program, name, smoke):
+def cpp_median(program, name, scenarios, smoke):
     """The median real time (s) of one C++ benchmark, run now."""
     with tempfile.TemporaryDirectory() as folder:
         out = os.path.join(folder, "out.json")
         arguments = [program, f"--benchmark_filter=^{name}(/|$)", f"--benchmark_out={out}", "--benchmark_out_format=json",
-                     "--scenarios", SCENARIOS]
+                     "--scenarios", scenarios]
         if smoke:
             arguments.append("--smoke")
         subprocess.run(arguments, check=True, capture_output=True, timeout=600)
@@ -59,13 +59,11 @@ def commands(home, count):
 
 
 def main():
-    global SCENARIOS
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default="build")
     parser.add_argument("--scenarios", default="scenarios")
     parser.add_argument("--smoke", action="store_true")
     a = parser.parse_args()
-    SCENARIOS = a.scenarios
     bench = os.path.join(a.build, "tests", "bench")
     hexapod = hexbench.Hexapod.load(os.path.join(a.scenarios, "hexapod.yaml"))
     repeat = 3 if a.smoke else 7
@@ -79,7 +77,7 @@ def main():
     rng = np.random.default_rng(1)
     poses = hexapod.home_pose + rng.uniform(-1, 1, (count, 6)) * ([6e-3] * 3 + [0.01] * 3)
     per_pose = median_per_call(lambda: hexapod.ik(poses), 1, repeat) / count
-    cpp = cpp_median(os.path.join(bench, "kinematics_benchmark"), "BM_LegLengths", a.smoke)
+    cpp = cpp_median(os.path.join(bench, "kinematics_benchmark"), "BM_LegLengths", a.scenarios, a.smoke)
     results.append(("ik, 1e5 poses, per pose / C++ BM_LegLengths", per_pose / cpp <= 2.0,
                     f"{per_pose * 1e9:.3g} ns against {cpp * 1e9:.3g} ns: {per_pose / cpp:.3g}x, target 2x"))
 
@@ -93,7 +91,7 @@ def main():
         state["i"] = (state["i"] + 1) % len(targets)
 
     warm = median_per_call(solve, 20 if a.smoke else 500, repeat)
-    cpp = cpp_median(os.path.join(bench, "compliant_benchmark"), "BM_SolveReusedJacobian", a.smoke)
+    cpp = cpp_median(os.path.join(bench, "compliant_benchmark"), "BM_SolveReusedJacobian", a.scenarios, a.smoke)
     results.append(("warm solve / C++ BM_SolveReusedJacobian", warm / cpp <= 1.1,
                     f"{warm * 1e3:.4g} ms against {cpp * 1e3:.4g} ms: {warm / cpp:.3g}x, target 1.1x"))
 
@@ -131,6 +129,5 @@ def main():
     return 1 if missed else 0
 
 
-SCENARIOS = "scenarios"
 if __name__ == "__main__":
     sys.exit(main())

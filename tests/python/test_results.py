@@ -26,9 +26,15 @@ def test_run_writes_what_the_command_line_writes(tmp_path):
                 np.testing.assert_array_equal(values, theirs[name][column])
 
 
-def test_read_gives_units_and_si(tmp_path):
-    outcomes = hexbench.run(os.path.join(SOURCE_DIR, "scenarios", "ik_table3_poses.yaml"), out=tmp_path)
-    legs = hexbench.read(outcomes[0].folder, frames=False)["legs"]
+@pytest.fixture(scope="module")
+def ik_table_folder(tmp_path_factory):
+    """The ik_table3_poses scenario, run once from Python."""
+    out = tmp_path_factory.mktemp("ik_table")
+    return hexbench.run(os.path.join(SOURCE_DIR, "scenarios", "ik_table3_poses.yaml"), out=out)[0].folder
+
+
+def test_read_gives_units_and_si(ik_table_folder):
+    legs = hexbench.read(ik_table_folder, frames=False)["legs"]
     assert legs.units["length_mm"] == "mm" and legs.units["leg"] is None
     np.testing.assert_allclose(legs.si("length_mm"), legs["length_mm"] * 1e-3)
     assert legs["status"][0] == "ok"
@@ -49,13 +55,12 @@ def test_read_refuses_a_folder_without_a_record(tmp_path):
         hexbench.read(tmp_path)
 
 
-def test_read_gives_data_frames_with_units_when_pandas_is_installed(tmp_path):
+def test_read_gives_data_frames_with_units_when_pandas_is_installed(ik_table_folder):
     pandas = pytest.importorskip("pandas")
-    outcomes = hexbench.run(os.path.join(SOURCE_DIR, "scenarios", "ik_table3_poses.yaml"), out=tmp_path)
-    frame = hexbench.read(outcomes[0].folder)["legs"]  # frames=None: pandas is there
+    frame = hexbench.read(ik_table_folder)["legs"]  # frames=None: pandas is there
     assert isinstance(frame, pandas.DataFrame)
     assert frame.attrs["units"]["length_mm"] == "mm"
-    table = hexbench.read(outcomes[0].folder, frames=False)["legs"]
+    table = hexbench.read(ik_table_folder, frames=False)["legs"]
     np.testing.assert_array_equal(frame["length_mm"].to_numpy(), table["length_mm"])
 
 

@@ -1,9 +1,9 @@
 """Running scenarios and reading their result folders."""
 
 import csv
+import importlib.util
 import json
 import os
-import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -118,7 +118,7 @@ def read(folder, frames=None):
         listed = [{"name": n[:-4]} for n in sorted(os.listdir(folder))
                   if n.endswith(".csv") and not n.endswith(".tolerances.csv")]
     if frames is None:
-        frames = "pandas" in sys.modules or _pandas_available()
+        frames = importlib.util.find_spec("pandas") is not None
     tables = {}
     for entry in listed:
         name = entry["name"]
@@ -127,8 +127,3 @@ def read(folder, frames=None):
         tables[name] = table.to_pandas() if frames else table
     return tables
 
-
-def _pandas_available():
-    import importlib.util  # noqa: PLC0415
-
-    return importlib.util.find_spec("pandas") is not None
